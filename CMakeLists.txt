@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.16)
+project(locomod VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2")
+add_compile_options(-Wall -Wextra)
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(nlohmann_json REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(PkgConfig REQUIRED)
+# Debian's BulletConfig.cmake carries broken relative paths (bullet-notes.md, trap 9).
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+
+# Where the built plugins land; the loader searches here first, then LOCOMOD_PLUGIN_PATH.
+set(LOCOMOD_PLUGIN_DIR ${CMAKE_BINARY_DIR}/plugins)
+# Robots, scenes and weights are read from the source tree unless LOCOMOD_HOME says otherwise.
+set(LOCOMOD_HOME_DIR ${CMAKE_SOURCE_DIR})
+
+add_subdirectory(core)
+add_subdirectory(plugins)
+add_subdirectory(sim)
+add_subdirectory(server)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

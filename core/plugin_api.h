@@ -1,0 +1,119 @@
+/* locomod behaviour plugin ABI.
+ *
+ * A behaviour plugin is a shared library exporting one C entry point, LOCOMOD_PLUGIN_ENTRY, that
+ * returns a pointer to a static LocomodPlugin descriptor (MuJoCo's mjpPlugin idea: a plain,
+ * versioned struct of callbacks). A plugin sees read-only sensor data and returns numbers; it
+ * never reaches into the simulator (Gazebo's narrow system interfaces). This header is plain C
+ * so that a plugin needs nothing else from locomod.
+ *
+ * Bump LOCOMOD_PLUGIN_ABI_VERSION on any change of a struct below; the loader rejects a plugin
+ * built against another version. */
+#ifndef LOCOMOD_CORE_PLUGIN_API_H
+#define LOCOMOD_CORE_PLUGIN_API_H
+
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define LOCOMOD_PLUGIN_ABI_VERSION 1u
+#define LOCOMOD_PLUGIN_ENTRY locomod_plugin_entry
+#define LOCOMOD_PLUGIN_ENTRY_NAME "locomod_plugin_entry"
+#define LOCOMOD_LEGS 6
+
+/* What the robot senses at one control step (60 Hz), filled by the simulator (or a real robot).
+ * Angles in radians, lengths in metres, world frame z up; the body frame has x forward. */
+typedef struct LocomodSensorFrame {
+  double time_s;           /* time since the rollout started */
+  double roll;             /* rotation about the body's long axis (lateral tilt), + = left side up */
+  double pitch;            /* rotation about the body's lateral axis, + = nose down */
+  double yaw;              /* heading, unwrapped across +-pi */
+  double position[3];      /* body centre, world frame */
+  double velocity[3];      /* body centre velocity, world frame */
+  int32_t has_target;      /* 1 when a heading target (waypoint) is active */
+  double heading_error;    /* yaw minus the direction to the target, wrapped to (-pi, pi]; 0 without target */
+  double optic_distance;   /* range of the head's optic distance sensor; the cut-off when nothing is seen */
+  int32_t optic_hit;       /* 1 when the optic sensor sees something within its cut-off */
+  int32_t foot_contact[LOCOMOD_LEGS];    /* 1 when the foot touches anything */
+  double foot_slip_speed[LOCOMOD_LEGS];  /* horizontal foot speed while in contact, else 0 */
+} LocomodSensorFrame;
+
+/* What a whole rollout measured: every term the rewards of the paper use. Angles in degrees.
+ * Means and spreads are taken over the steps after the settling time of the rollout. */
+typedef struct LocomodRolloutMetrics {
+  double duration_s;
+  int32_t steps;
+  double distance_m;              /* displacement along the initial heading */
+  double lateral_m;               /* displacement perpendicular to it, + = left */
+  double heading_change_deg;      /* final yaw minus initial yaw */
+  double heading_abs_mean_deg;    /* mean |yaw - initial yaw| */
+  double heading_std_deg;         /* spread of yaw */
+  double heading_error_deg;       /* |heading error to the target| at the end (0 without target) */
+  double heading_error_abs_mean_deg;
+  double height_mean_m;           /* body centre height above the ground plane */
+  double height_std_m;
+  double height_final_m;
+  double height_gained_m;         /* final minus initial body height */
+  double tilt_abs_mean_deg;       /* mean angle between body z and world z */
+  double tilt_std_deg;
+  double roll_abs_mean_deg;
+  double roll_std_deg;
+  double pitch_abs_mean_deg;
+  double pitch_std_deg;
+  double slip;                    /* fraction of steps in which the worst foot slips while in contact, 0..1 */
+  double width_mean_m;            /* lateral extent of the robot's links, body frame */
+  double width_max_m;
+  double height_box_mean_m;       /* vertical extent of the robot's links, body frame */
+  double height_max_m;
+  double obstacle_touch;          /* fraction of steps a leg touches a scene obstacle */
+  double optic_hit_fraction;      /* fraction of steps the optic sensor fired */
+  double final_position[3];
+  int32_t reached_goal;           /* 1 when the body reached the scene's goal region */
+  int32_t fell;                   /* 1 when the body ended upside down or on its back */
+  int32_t failed;                 /* 1 when physics blew up (NaN, body flung); metrics then invalid */
+} LocomodRolloutMetrics;
+
+/* A named number with a default: reward weights, filter coefficients. The host passes the
+ * values (defaults overridden by a job file) as an array in the order declared. */
+typedef struct LocomodParam {
+  const char* name;
+  double value;
+  const char* doc;
+} LocomodParam;
+
+typedef struct LocomodPlugin {
+  uint32_t abi_version;          /* LOCOMOD_PLUGIN_ABI_VERSION */
+  const char* name;              /* unique: "base", "obstacle", ... */
+  const char* kind;              /* "base" | "primitive" | "advanced" */
+  const char* description;       /* one sentence */
+  /* Training defaults. */
+  const char* scene;             /* scene file under environments/, e.g. "obstacle.json" */
+  double rollout_seconds;
+  double noise_sigma;            /* initial exploration noise (std dev) of PI^BB */
+  const char* inhibits;          /* comma-separated module names silenced while this one is active; "" */
+  /* Parameters: reward weights and filter constants. */
+  const LocomodParam* params;
+  uint32_t param_count;
+  /* Named reward terms written by reward(); the total is its return value. */
+  const char* const* reward_terms;
+  uint32_t reward_term_count;
+  /* Signal filter. The host allocates filter_state_size zeroed bytes per rollout, calls
+   * filter_reset once, then filter_step every control step. activation is the module's
+   * high-level command (advanced modules: 0 or 1 from the schedule; others: 1). The filter
+   * writes the six per-leg signals S_n. May be NULL for the base behaviour. */
+  uint32_t filter_state_size;
+  void (*filter_reset)(void* state, const double* params);
+  void (*filter_step)(void* state, const double* params, const LocomodSensorFrame* frame,
+                      double activation, double signal[LOCOMOD_LEGS]);
+  /* Reward of one rollout; writes reward_term_count terms (may be NULL when there are none). */
+  double (*reward)(const LocomodRolloutMetrics* metrics, const double* params, double* terms);
+} LocomodPlugin;
+
+typedef const LocomodPlugin* (*LocomodPluginEntryFn)(void);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs every Debian package that building and testing locomod needs. Idempotent and
+# non-interactive: packages already present are not touched, so a second run costs a second.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  libbullet-dev libeigen3-dev liburdfdom-dev
+  nlohmann-json3-dev libspdlog-dev libcli11-dev catch2
+  libcpp-httplib-dev libsqlite3-dev libhiredis-dev redis-server
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,11 @@
+# server/: everything that knows about processes, job files, HTTP, SQLite and Redis.
+file(GLOB server_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(locomod_server STATIC ${server_sources})
+target_link_libraries(locomod_server PUBLIC locomod_sim locomod_core)
+
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(locomod ${cli_sources})
+target_link_libraries(locomod PRIVATE locomod_server)
+target_include_directories(locomod PRIVATE ${CMAKE_SOURCE_DIR})
+add_dependencies(locomod locomod_plugins)
+set_target_properties(locomod PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

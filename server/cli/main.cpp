@@ -1,0 +1,21 @@
+// The locomod command line: one executable, one subcommand per task.
+#include <cstdio>
+#include <exception>
+
+#include "server/cli/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"locomod: learn and run modular CPG-RBF locomotion controllers in Bullet"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", LOCOMOD_VERSION);
+  locomod::cli::register_plugins(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "locomod: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
