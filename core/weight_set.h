@@ -1,0 +1,32 @@
+// One set of plastic weights of the motor network and where it came from.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+
+#include "core/types.h"
+
+namespace locomod {
+
+/// Where a weight set came from: the training job, its iteration and reward, the seed.
+struct Provenance {
+  std::string job;
+  int iteration = -1;
+  double reward = 0;
+  uint64_t seed = 0;
+  std::string locomod_version;
+};
+
+/// 60 plastic weights of one behaviour ("indirect" tripod encoding: [0,20) BC, [20,40) CF,
+/// [40,60) FT), shared by all six legs.
+struct WeightSet {
+  std::string behaviour;  // "base", "obstacle", ...
+  std::string robot = "morf";
+  int kernels = kKernels;
+  std::string encoding = "indirect";
+  std::array<double, kWeightsPerSet> weights{};
+  Provenance provenance;
+};
+
+}  // namespace locomod

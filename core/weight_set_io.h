@@ -1,0 +1,26 @@
+// Reading and writing weight sets as JSON (locomod format; import of the original's files).
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/weight_set.h"
+
+namespace locomod {
+
+/// Reads a weight set: the locomod format, or the original implementation's RL_job_*.json
+/// (behaviour taken from the file name). Throws std::runtime_error naming the file and field.
+WeightSet read_weight_set(const std::string& path);
+
+/// The locomod JSON form {"format": "locomod.weights", "version": 1, ...}.
+nlohmann::json to_json(const WeightSet& w);
+
+/// Parses the locomod JSON form; `origin` (usually the file path) is named in every error.
+WeightSet weight_set_from_json(const nlohmann::json& j, const std::string& origin);
+
+/// Writes atomically (temporary file in the same folder, then rename) so that a reader never
+/// sees half a file.
+void write_weight_set(const std::string& path, const WeightSet& w);
+
+}  // namespace locomod
