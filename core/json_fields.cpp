@@ -1,0 +1,93 @@
+#include "core/json_fields.h"
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+namespace locomod {
+
+nlohmann::json read_json_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open file");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw std::runtime_error(path + ": not valid JSON (" + e.what() + ")");
+  }
+}
+
+JsonFields::JsonFields(const nlohmann::json& j, std::string origin, std::string prefix)
+    : j_(j), origin_(std::move(origin)), prefix_(std::move(prefix)) {
+  if (!j_.is_object())
+    throw std::runtime_error(origin_ + ": " + (prefix_.empty() ? std::string("top level") : "field '" + prefix_ + "'") +
+                             ": expected a JSON object");
+}
+
+std::string JsonFields::path(const std::string& field) const {
+  return prefix_.empty() ? field : prefix_ + "." + field;
+}
+
+void JsonFields::fail(const std::string& field, const std::string& what) const {
+  throw std::runtime_error(origin_ + ": field '" + path(field) + "': " + what);
+}
+
+bool JsonFields::has(const std::string& field) const { return j_.contains(field); }
+
+const nlohmann::json& JsonFields::at(const std::string& field) const {
+  const auto it = j_.find(field);
+  if (it == j_.end()) fail(field, "missing");
+  return *it;
+}
+
+std::string JsonFields::string(const std::string& field) const {
+  const nlohmann::json& v = at(field);
+  if (!v.is_string()) fail(field, "expected a string");
+  return v.get<std::string>();
+}
+
+int JsonFields::integer(const std::string& field) const {
+  const nlohmann::json& v = at(field);
+  if (!v.is_number_integer()) fail(field, "expected an integer");
+  return v.get<int>();
+}
+
+uint64_t JsonFields::unsigned64(const std::string& field) const {
+  const nlohmann::json& v = at(field);
+  if (!v.is_number_unsigned()) fail(field, "expected an unsigned integer");
+  return v.get<uint64_t>();
+}
+
+double JsonFields::number(const std::string& field) const {
+  const nlohmann::json& v = at(field);
+  if (!v.is_number() || !std::isfinite(v.get<double>())) fail(field, "expected a finite number");
+  return v.get<double>();
+}
+
+std::vector<double> JsonFields::numbers(const std::string& field, size_t n) const {
+  const nlohmann::json& v = at(field);
+  if (!v.is_array() || v.size() != n)
+    fail(field, "expected an array of " + std::to_string(n) + " numbers, got " +
+                    (v.is_array() ? std::to_string(v.size()) + " elements" : std::string(v.type_name())));
+  std::vector<double> out(n);
+  for (size_t i = 0; i < n; ++i) {
+    if (!v[i].is_number() || !std::isfinite(v[i].get<double>()))
+      fail(field + "[" + std::to_string(i) + "]", "expected a finite number, got " + v[i].dump());
+    out[i] = v[i].get<double>();
+  }
+  return out;
+}
+
+void JsonFields::check_format(const std::string& tag, int version) const {
+  if (string("format") != tag) fail("format", "expected \"" + tag + "\", got \"" + string("format") + "\"");
+  if (integer("version") != version)
+    fail("version", "unsupported version " + std::to_string(integer("version")) + " (this build reads " +
+                        std::to_string(version) + ")");
+}
+
+JsonFields JsonFields::object(const std::string& field) const {
+  const nlohmann::json& v = at(field);
+  if (!v.is_object()) fail(field, "expected a JSON object");
+  return JsonFields(v, origin_, path(field));
+}
+
+}  // namespace locomod

@@ -1,0 +1,44 @@
+// Reading JSON files and typed fields with errors that name the file and the field.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace locomod {
+
+/// Parses a JSON file; throws std::runtime_error "<path>: ..." when it cannot be read or parsed.
+nlohmann::json read_json_file(const std::string& path);
+
+/// Typed access to the fields of one JSON object. `origin` (a file path) and the field path
+/// ("modules[2].weights") appear in every error, a std::runtime_error.
+class JsonFields {
+ public:
+  /// Throws unless j is an object.
+  JsonFields(const nlohmann::json& j, std::string origin, std::string prefix = "");
+
+  bool has(const std::string& field) const;
+  const nlohmann::json& at(const std::string& field) const;  // required, any type
+  std::string string(const std::string& field) const;
+  int integer(const std::string& field) const;
+  uint64_t unsigned64(const std::string& field) const;
+  double number(const std::string& field) const;  // finite
+  /// Exactly n finite numbers.
+  std::vector<double> numbers(const std::string& field, size_t n) const;
+  /// Checks "format" == tag and "version" == version.
+  void check_format(const std::string& tag, int version) const;
+
+  /// The fields of a nested object, errors prefixed with its path.
+  JsonFields object(const std::string& field) const;
+  /// The path of a field, for errors raised by the caller.
+  std::string path(const std::string& field) const;
+  [[noreturn]] void fail(const std::string& field, const std::string& what) const;
+
+ private:
+  const nlohmann::json& j_;
+  std::string origin_, prefix_;
+};
+
+}  // namespace locomod

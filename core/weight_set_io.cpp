@@ -1,0 +1,112 @@
+#include "core/weight_set_io.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+
+#include "core/json_fields.h"
+
+namespace locomod {
+
+namespace {
+constexpr const char* kFormat = "locomod.weights";
+constexpr int kVersion = 1;
+
+// The original implementation's data/RL_job_<module>.json (reference spec section 7): the base
+// behaviour is its ParameterSet, a module its SensorParameterSet; "tilt" is our "posture".
+WeightSet import_original(const nlohmann::json& j, const std::string& path) {
+  const std::string stem = std::filesystem::path(path).stem().string();
+  const std::string prefix = "RL_job_";
+  if (stem.rfind(prefix, 0) != 0 || stem.size() == prefix.size())
+    throw std::runtime_error(path + ": field 'format': missing, and the file name is not RL_job_<behaviour>.json "
+                                    "of the original implementation");
+  const JsonFields f(j, path);
+  WeightSet w;
+  w.behaviour = stem.substr(prefix.size());
+  if (w.behaviour == "tilt") w.behaviour = "posture";
+  if (f.string("checked") != "indirect") f.fail("checked", "only the \"indirect\" encoding is supported");
+  const auto values = f.numbers(w.behaviour == "base" ? "ParameterSet" : "SensorParameterSet", kWeightsPerSet);
+  std::copy(values.begin(), values.end(), w.weights.begin());
+  w.provenance.job = "original:" + stem;
+  w.provenance.iteration = f.integer("iteration");
+  return w;
+}
+}  // namespace
+
+nlohmann::json to_json(const WeightSet& w) {
+  const Provenance& p = w.provenance;
+  return {{"format", kFormat},
+          {"version", kVersion},
+          {"behaviour", w.behaviour},
+          {"robot", w.robot},
+          {"kernels", w.kernels},
+          {"encoding", w.encoding},
+          {"weights", w.weights},
+          {"provenance",
+           {{"job", p.job}, {"iteration", p.iteration}, {"reward", p.reward}, {"seed", p.seed},
+            {"locomod_version", p.locomod_version}}}};
+}
+
+WeightSet weight_set_from_json(const nlohmann::json& j, const std::string& origin) {
+  const JsonFields f(j, origin);
+  f.check_format(kFormat, kVersion);
+  WeightSet w;
+  w.behaviour = f.string("behaviour");
+  if (w.behaviour.empty()) f.fail("behaviour", "must not be empty");
+  w.robot = f.string("robot");
+  w.kernels = f.integer("kernels");
+  if (w.kernels != kKernels) f.fail("kernels", "only " + std::to_string(kKernels) + " kernels are supported");
+  w.encoding = f.string("encoding");
+  if (w.encoding != "indirect") f.fail("encoding", "only \"indirect\" is supported");
+  const auto values = f.numbers("weights", kWeightsPerSet);
+  std::copy(values.begin(), values.end(), w.weights.begin());
+  // Provenance is optional so that hand-made weight files stay short.
+  if (f.has("provenance")) {
+    const JsonFields p = f.object("provenance");
+    Provenance& out = w.provenance;
+    if (p.has("job")) out.job = p.string("job");
+    if (p.has("iteration")) out.iteration = p.integer("iteration");
+    if (p.has("reward")) out.reward = p.number("reward");
+    if (p.has("seed")) out.seed = p.unsigned64("seed");
+    if (p.has("locomod_version")) out.locomod_version = p.string("locomod_version");
+  }
+  return w;
+}
+
+WeightSet read_weight_set(const std::string& path) {
+  const nlohmann::json j = read_json_file(path);
+  if (j.is_object() && !j.contains("format") && j.contains("ParameterSet")) return import_original(j, path);
+  return weight_set_from_json(j, path);
+}
+
+void write_weight_set(const std::string& path, const WeightSet& w) {
+  for (size_t i = 0; i < w.weights.size(); ++i)
+    if (!std::isfinite(w.weights[i]))
+      throw std::runtime_error(path + ": field 'weights[" + std::to_string(i) + "]': not finite, not written");
+  const std::string text = to_json(w).dump(2) + "\n";
+  // Unique per process and call, in the target's folder so that rename() is atomic.
+  static std::atomic<unsigned> counter{0};
+  const std::string tmp = path + ".tmp." + std::to_string(getpid()) + "." + std::to_string(counter++);
+  FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f) throw std::runtime_error(path + ": cannot create " + tmp + ": " + std::strerror(errno));
+  const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size() && std::fflush(f) == 0 &&
+                  fsync(fileno(f)) == 0;
+  const int err = errno;
+  if (std::fclose(f) != 0 || !ok) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(path + ": cannot write " + tmp + ": " + std::strerror(ok ? errno : err));
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int rename_err = errno;
+    std::remove(tmp.c_str());
+    throw std::runtime_error(path + ": cannot rename " + tmp + ": " + std::strerror(rename_err));
+  }
+}
+
+}  // namespace locomod
