@@ -1,0 +1,23 @@
+// A plugin's parameter values: its declared defaults with a job file's overrides applied.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/plugin_api.h"
+
+namespace locomod {
+
+/// The defaults of `plugin` in declaration order, with `overrides` (a JSON object
+/// {"name": number, ...}, or null for none) applied. Throws std::invalid_argument naming
+/// `origin` (e.g. "job.json: params") and the field for a non-object, an unknown name, a
+/// non-number or a non-finite value.
+std::vector<double> resolve_params(const LocomodPlugin& plugin, const nlohmann::json& overrides,
+                                   const std::string& origin);
+
+/// The defaults of `plugin` as a JSON object {"name": value, ...}.
+nlohmann::json param_defaults(const LocomodPlugin& plugin);
+
+}  // namespace locomod

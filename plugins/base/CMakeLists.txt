@@ -1,0 +1,1 @@
+locomod_add_plugin(base base.c)

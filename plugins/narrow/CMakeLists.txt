@@ -1,0 +1,1 @@
+locomod_add_plugin(narrow narrow.c)
