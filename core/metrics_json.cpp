@@ -1,0 +1,64 @@
+#include "core/metrics_json.h"
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace locomod {
+
+namespace {
+using M = RolloutMetrics;
+const std::pair<const char*, double M::*> kNumbers[] = {
+    {"duration_s", &M::duration_s},
+    {"distance_m", &M::distance_m},
+    {"lateral_m", &M::lateral_m},
+    {"heading_change_deg", &M::heading_change_deg},
+    {"heading_abs_mean_deg", &M::heading_abs_mean_deg},
+    {"heading_std_deg", &M::heading_std_deg},
+    {"heading_error_deg", &M::heading_error_deg},
+    {"heading_error_abs_mean_deg", &M::heading_error_abs_mean_deg},
+    {"height_mean_m", &M::height_mean_m},
+    {"height_std_m", &M::height_std_m},
+    {"height_final_m", &M::height_final_m},
+    {"height_gained_m", &M::height_gained_m},
+    {"tilt_abs_mean_deg", &M::tilt_abs_mean_deg},
+    {"tilt_std_deg", &M::tilt_std_deg},
+    {"roll_abs_mean_deg", &M::roll_abs_mean_deg},
+    {"roll_std_deg", &M::roll_std_deg},
+    {"pitch_abs_mean_deg", &M::pitch_abs_mean_deg},
+    {"pitch_std_deg", &M::pitch_std_deg},
+    {"slip", &M::slip},
+    {"width_mean_m", &M::width_mean_m},
+    {"width_max_m", &M::width_max_m},
+    {"height_box_mean_m", &M::height_box_mean_m},
+    {"height_max_m", &M::height_max_m},
+    {"obstacle_touch", &M::obstacle_touch},
+    {"optic_hit_fraction", &M::optic_hit_fraction},
+};
+const std::pair<const char*, int32_t M::*> kFlags[] = {
+    {"reached_goal", &M::reached_goal}, {"fell", &M::fell}, {"failed", &M::failed}};
+}  // namespace
+
+nlohmann::json to_json(const RolloutMetrics& m) {
+  nlohmann::json j;
+  for (const auto& [name, field] : kNumbers) j[name] = m.*field;
+  j["steps"] = m.steps;
+  j["final_position"] = {m.final_position[0], m.final_position[1], m.final_position[2]};
+  for (const auto& [name, field] : kFlags) j[name] = m.*field != 0;
+  return j;
+}
+
+RolloutMetrics metrics_from_json(const nlohmann::json& j) {
+  RolloutMetrics m{};
+  try {
+    for (const auto& [name, field] : kNumbers) m.*field = j.at(name).get<double>();
+    m.steps = j.at("steps").get<int32_t>();
+    for (int i = 0; i < 3; ++i) m.final_position[i] = j.at("final_position").at(i).get<double>();
+    for (const auto& [name, field] : kFlags) m.*field = j.at(name).get<bool>() ? 1 : 0;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(std::string("rollout metrics: ") + e.what());
+  }
+  return m;
+}
+
+}  // namespace locomod
