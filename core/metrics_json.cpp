@@ -1,5 +1,7 @@
 #include "core/metrics_json.h"
 
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -41,9 +43,11 @@ const std::pair<const char*, int32_t M::*> kFlags[] = {
 
 nlohmann::json to_json(const RolloutMetrics& m) {
   nlohmann::json j;
-  for (const auto& [name, field] : kNumbers) j[name] = m.*field;
+  // A blown-up rollout may hold NaN, which JSON cannot: it travels as null.
+  for (const auto& [name, field] : kNumbers) j[name] = std::isfinite(m.*field) ? nlohmann::json(m.*field) : nlohmann::json();
   j["steps"] = m.steps;
-  j["final_position"] = {m.final_position[0], m.final_position[1], m.final_position[2]};
+  j["final_position"] = nlohmann::json::array();
+  for (double x : m.final_position) j["final_position"].push_back(std::isfinite(x) ? nlohmann::json(x) : nlohmann::json());
   for (const auto& [name, field] : kFlags) j[name] = m.*field != 0;
   return j;
 }
@@ -51,9 +55,15 @@ nlohmann::json to_json(const RolloutMetrics& m) {
 RolloutMetrics metrics_from_json(const nlohmann::json& j) {
   RolloutMetrics m{};
   try {
-    for (const auto& [name, field] : kNumbers) m.*field = j.at(name).get<double>();
+    for (const auto& [name, field] : kNumbers) {
+      const nlohmann::json& v = j.at(name);
+      m.*field = v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>();
+    }
     m.steps = j.at("steps").get<int32_t>();
-    for (int i = 0; i < 3; ++i) m.final_position[i] = j.at("final_position").at(i).get<double>();
+    for (int i = 0; i < 3; ++i) {
+      const nlohmann::json& v = j.at("final_position").at(i);
+      m.final_position[i] = v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>();
+    }
     for (const auto& [name, field] : kFlags) m.*field = j.at(name).get<bool>() ? 1 : 0;
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(std::string("rollout metrics: ") + e.what());
