@@ -133,8 +133,8 @@ void Controller::reset(int warmup_steps) {
     history_[head_] = kernels_at(o_);
   }
   for (Module& m : modules_) {
+    if (!m.plugin) continue;  // plugin-less signals belong to the caller
     m.signals = {};
-    if (!m.plugin) continue;
     std::memset(m.filter_state.data(), 0, m.filter_state.size() * sizeof(std::max_align_t));
     if (m.plugin->filter_reset) m.plugin->filter_reset(m.filter_state.data(), m.params.data());
   }

@@ -36,7 +36,8 @@ std::vector<std::pair<double, double>> read_intervals(const nlohmann::json& acti
 }  // namespace
 
 ControllerFile read_controller_file(const std::string& path) {
-  const JsonFields f(read_json_file(path), path);
+  const nlohmann::json j = read_json_file(path);
+  const JsonFields f(j, path);
   f.check_format(kFormat, kVersion);
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
   ControllerFile c;

@@ -13,7 +13,8 @@ namespace locomod {
 nlohmann::json read_json_file(const std::string& path);
 
 /// Typed access to the fields of one JSON object. `origin` (a file path) and the field path
-/// ("modules[2].weights") appear in every error, a std::runtime_error.
+/// ("modules[2].weights") appear in every error, a std::runtime_error. Holds a reference: the
+/// JSON value must outlive it.
 class JsonFields {
  public:
   /// Throws unless j is an object.

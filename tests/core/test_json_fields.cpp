@@ -1,0 +1,37 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "core/json_fields.h"
+#include "test_support.h"
+
+using namespace locomod;
+using locomod::test::require_error;
+
+TEST_CASE("typed fields and their errors", "[json_fields]") {
+  const nlohmann::json j = {{"name", "x"}, {"n", 3}, {"u", 5u}, {"v", 1.5}, {"xs", {1, 2.5}}, {"sub", {{"k", "v"}}}};
+  const JsonFields f(j, "file.json");
+  CHECK(f.string("name") == "x");
+  CHECK(f.integer("n") == 3);
+  CHECK(f.unsigned64("u") == 5u);
+  CHECK(f.number("v") == 1.5);
+  CHECK(f.numbers("xs", 2) == std::vector<double>{1, 2.5});
+  CHECK(f.object("sub").string("k") == "v");
+  CHECK(f.has("n"));
+  CHECK_FALSE(f.has("m"));
+  require_error([&] { f.string("n"); }, {"file.json", "'n'", "string"});
+  require_error([&] { f.integer("v"); }, {"file.json", "'v'", "integer"});
+  require_error([&] { f.numbers("xs", 3); }, {"file.json", "'xs'", "3"});
+  require_error([&] { f.object("sub").string("missing"); }, {"file.json", "'sub.missing'", "missing"});
+  require_error([&] { f.object("name"); }, {"file.json", "'name'", "object"});
+  require_error([&] { f.check_format("tag", 1); }, {"file.json", "'format'", "missing"});
+  require_error([] { JsonFields(nlohmann::json::array(), "a.json"); }, {"a.json", "object"});
+}
+
+TEST_CASE("reading JSON files", "[json_fields]") {
+  const auto dir = test::scratch_dir("json_fields");
+  test::write_text(dir / "ok.json", R"({"a": 1})");
+  CHECK(read_json_file((dir / "ok.json").string())["a"] == 1);
+  test::write_text(dir / "bad.json", R"({"a": NaN})");
+  require_error([&] { read_json_file((dir / "bad.json").string()); }, {"bad.json", "not valid JSON"});
+}

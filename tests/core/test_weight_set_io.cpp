@@ -1,0 +1,119 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <functional>
+
+#include "core/weight_set_io.h"
+#include "test_support.h"
+
+using namespace locomod;
+using locomod::test::require_error;
+
+namespace {
+WeightSet sample() {
+  WeightSet w;
+  w.behaviour = "obstacle";
+  for (int i = 0; i < kWeightsPerSet; ++i) w.weights[i] = std::sin(i + 0.1) / 3.0;
+  w.provenance = {"job-17", 42, -3.25, 18446744073709551557ull, "0.1.0"};
+  return w;
+}
+
+void check_equal(const WeightSet& a, const WeightSet& b) {
+  CHECK(a.behaviour == b.behaviour);
+  CHECK(a.robot == b.robot);
+  CHECK(a.kernels == b.kernels);
+  CHECK(a.encoding == b.encoding);
+  CHECK(a.weights == b.weights);
+  CHECK(a.provenance.job == b.provenance.job);
+  CHECK(a.provenance.iteration == b.provenance.iteration);
+  CHECK(a.provenance.reward == b.provenance.reward);
+  CHECK(a.provenance.seed == b.provenance.seed);
+  CHECK(a.provenance.locomod_version == b.provenance.locomod_version);
+}
+}  // namespace
+
+TEST_CASE("weight sets round-trip through JSON and files", "[weight_set_io]") {
+  const WeightSet w = sample();
+  const nlohmann::json j = to_json(w);
+  CHECK(j["format"] == "locomod.weights");
+  CHECK(j["version"] == 1);
+  check_equal(weight_set_from_json(j, "memory"), w);
+
+  const auto dir = test::scratch_dir("weight_set_io");
+  const std::string path = (dir / "w.json").string();
+  write_weight_set(path, w);
+  write_weight_set(path, w);  // overwriting is fine
+  check_equal(read_weight_set(path), w);
+  CHECK(std::distance(std::filesystem::directory_iterator(dir), {}) == 1);  // no temp file left
+}
+
+TEST_CASE("the original's nine RL_job files import as 60 finite weights", "[weight_set_io]") {
+  const std::filesystem::path dir = std::string(LOCOMOD_TEST_SHARED_DIR) + "/reference/weights";
+  if (!std::filesystem::exists(dir)) {
+    WARN("skipped: " << dir << " is absent");
+    return;
+  }
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {"base", "base"},     {"direction", "direction"}, {"high", "high"}, {"low", "low"},   {"narrow", "narrow"},
+      {"obstacle", "obstacle"}, {"pipe", "pipe"},       {"tilt", "posture"}, {"wall", "wall"}};
+  for (const auto& [file, behaviour] : files) {
+    const std::string path = (dir / ("RL_job_" + file + ".json")).string();
+    INFO(path);
+    const WeightSet w = read_weight_set(path);
+    CHECK(w.behaviour == behaviour);
+    CHECK(w.encoding == "indirect");
+    CHECK(w.provenance.iteration >= 0);
+    double norm = 0;
+    for (double x : w.weights) {
+      CHECK(std::isfinite(x));
+      norm += x * x;
+    }
+    CHECK(norm > 0);  // the base file's SensorParameterSet is all zero: the right set was taken
+  }
+  // Spot values of the base ParameterSet (first weight, reference/weights/RL_job_base.json).
+  CHECK(read_weight_set((dir / "RL_job_base.json").string()).weights[0] == Approx(-0.006947361864590223));
+}
+
+TEST_CASE("broken weight files fail naming the file and the field", "[weight_set_io]") {
+  const auto dir = test::scratch_dir("weight_set_io_broken");
+  const nlohmann::json good = to_json(sample());
+  auto write = [&](const std::string& name, const std::string& text) {
+    const std::string p = (dir / name).string();
+    test::write_text(p, text);
+    return p;
+  };
+  auto with = [&](const std::function<void(nlohmann::json&)>& change) {
+    nlohmann::json j = good;
+    change(j);
+    return j.dump();
+  };
+  const std::string bad_json = write("bad.json", "{\"format\": \"locomod.weights\", ");
+  require_error([&] { read_weight_set(bad_json); }, {bad_json, "not valid JSON"});
+  const std::string short_w = write("short.json", with([](auto& j) { j["weights"].erase(0); }));
+  require_error([&] { read_weight_set(short_w); }, {short_w, "'weights'", "60", "59"});
+  const std::string nan = write("nan.json", with([](auto& j) { j["weights"][7] = NAN; }));  // dumps as null
+  require_error([&] { read_weight_set(nan); }, {nan, "'weights[7]'"});
+  const std::string text = write("text.json", with([](auto& j) { j["weights"][3] = "x"; }));
+  require_error([&] { read_weight_set(text); }, {text, "'weights[3]'"});
+  const std::string missing = write("missing.json", with([](auto& j) { j.erase("behaviour"); }));
+  require_error([&] { read_weight_set(missing); }, {missing, "'behaviour'", "missing"});
+  const std::string version = write("version.json", with([](auto& j) { j["version"] = 2; }));
+  require_error([&] { read_weight_set(version); }, {version, "'version'", "2"});
+  const std::string format = write("format.json", with([](auto& j) { j["format"] = "other"; }));
+  require_error([&] { read_weight_set(format); }, {format, "'format'"});
+  const std::string kernels = write("kernels.json", with([](auto& j) { j["kernels"] = 10; }));
+  require_error([&] { read_weight_set(kernels); }, {kernels, "'kernels'"});
+  const std::string prov = write("prov.json", with([](auto& j) { j["provenance"]["seed"] = -1; }));
+  require_error([&] { read_weight_set(prov); }, {prov, "'provenance.seed'"});
+  const std::string original = write("RL_job_pipe.json", R"({"ParameterSet": [], "checked": "indirect", "iteration": 3})");
+  require_error([&] { read_weight_set(original); }, {original, "'SensorParameterSet'", "missing"});
+  const std::string unknown = write("notes.json", R"({"ParameterSet": []})");
+  require_error([&] { read_weight_set(unknown); }, {unknown, "'format'"});
+  require_error([&] { read_weight_set((dir / "absent.json").string()); }, {"absent.json", "cannot open"});
+
+  WeightSet w = sample();
+  w.weights[5] = INFINITY;
+  const std::string out = (dir / "inf.json").string();
+  require_error([&] { write_weight_set(out, w); }, {out, "'weights[5]'"});
+  CHECK_FALSE(std::filesystem::exists(out));
+}
