@@ -7,5 +7,6 @@
 namespace locomod::cli {
 
 void register_plugins(CLI::App& app);
+void register_train(CLI::App& app);
 
 }  // namespace locomod::cli

@@ -1,0 +1,102 @@
+#include "server/rollout_task.h"
+
+#include <exception>
+#include <stdexcept>
+
+#include "core/controller.h"
+#include "core/metrics_json.h"
+#include "core/plugin_reward.h"
+#include "sim/robot_model.h"
+#include "sim/rollout.h"
+#include "sim/scene_loader.h"
+
+namespace locomod {
+
+uint64_t rollout_seed(uint64_t job_seed, int iteration, int k) {
+  // splitmix64 folded over the three numbers: well mixed, and the same on every machine.
+  uint64_t x = job_seed;
+  for (const uint64_t part : {uint64_t(uint32_t(iteration)), uint64_t(uint32_t(k))}) {
+    x += 0x9E3779B97F4A7C15ull + part;
+    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+    x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+    x ^= x >> 31;
+  }
+  return x;
+}
+
+nlohmann::json to_json(const RolloutTask& t) {
+  return {{"job", t.job_id}, {"iteration", t.iteration}, {"k", t.k}, {"weights", t.weights}, {"seed", t.seed}};
+}
+
+RolloutTask rollout_task_from_json(const nlohmann::json& j) {
+  return {j.at("job").get<std::string>(), j.at("iteration").get<int>(), j.at("k").get<int>(),
+          j.at("weights").get<std::vector<double>>(), j.at("seed").get<uint64_t>()};
+}
+
+nlohmann::json to_json(const RolloutOutcome& o) {
+  nlohmann::json terms = nlohmann::json::array();
+  for (const auto& [name, value] : o.reward.terms) terms.push_back({name, value});
+  return {{"iteration", o.iteration}, {"k", o.k},          {"reward", o.reward.total},
+          {"terms", terms},           {"metrics", to_json(o.metrics)}, {"failure", o.failure}};
+}
+
+RolloutOutcome rollout_outcome_from_json(const nlohmann::json& j) {
+  RolloutOutcome o;
+  o.iteration = j.at("iteration").get<int>();
+  o.k = j.at("k").get<int>();
+  o.reward.total = j.at("reward").get<double>();
+  for (const nlohmann::json& t : j.at("terms")) o.reward.terms.emplace_back(t.at(0).get<std::string>(), t.at(1).get<double>());
+  o.metrics = metrics_from_json(j.at("metrics"));
+  o.failure = j.at("failure").get<std::string>();
+  return o;
+}
+
+struct RolloutContext::World {
+  const sim::RobotModel* robot;
+  sim::Scene scene;
+  const LocomodPlugin* plugin;
+  std::vector<const LocomodPlugin*> module_plugins;
+};
+
+RolloutContext::RolloutContext(TrainingJob job, std::shared_ptr<const PluginRegistry> plugins)
+    : job_(std::move(job)), plugins_(std::move(plugins)) {
+  auto w = std::make_unique<World>();
+  w->robot = &sim::robot_model(job_.robot);
+  w->scene = sim::load_scene(job_.scene, job_.scene_params);
+  w->plugin = &plugins_->get(job_.behaviour);
+  for (const WeightSet& m : job_.modules) w->module_plugins.push_back(&plugins_->get(m.behaviour));
+  world_ = std::move(w);
+}
+
+RolloutContext::~RolloutContext() = default;
+
+RolloutOutcome RolloutContext::run(const RolloutTask& task) const {
+  RolloutOutcome out;
+  out.iteration = task.iteration;
+  out.k = task.k;
+  try {
+    WeightSet learned = job_.initial;
+    if (task.weights.size() != learned.weights.size())
+      throw std::invalid_argument("task has " + std::to_string(task.weights.size()) + " weights, expected " +
+                                  std::to_string(learned.weights.size()));
+    std::copy(task.weights.begin(), task.weights.end(), learned.weights.begin());
+    // The learned set is the base itself, or one more module on the frozen base.
+    Controller controller(job_.learns_base() ? learned : job_.base);
+    for (size_t i = 0; i < job_.modules.size(); ++i)
+      controller.add_module(job_.modules[i].behaviour, world_->module_plugins[i], job_.modules[i]);
+    if (!job_.learns_base()) controller.add_module(job_.behaviour, world_->plugin, learned, job_.params);
+
+    sim::RolloutOptions options;
+    options.seconds = job_.rollout_seconds;
+    options.seed = task.seed;
+    const sim::RolloutResult r = sim::run_rollout(*world_->robot, world_->scene, controller, options);
+    out.metrics = r.metrics;
+    out.failure = r.failure;
+    if (r.failure.empty()) out.reward = evaluate_reward(*world_->plugin, r.metrics, job_.params);
+  } catch (const std::exception& e) {
+    out.failure = e.what();
+  }
+  return out;
+}
+
+}  // namespace locomod

@@ -1,0 +1,266 @@
+#include "server/training_job.h"
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "core/home.h"
+#include "core/json_fields.h"
+#include "core/plugin_params.h"
+#include "core/weight_set_io.h"
+
+namespace locomod {
+
+namespace fs = std::filesystem;
+
+JobError::JobError(const std::string& origin, std::vector<std::string> problems)
+    : std::runtime_error([&] {
+        std::string msg = origin + ": invalid job";
+        for (const std::string& p : problems) msg += "\n  " + p;
+        return msg;
+      }()),
+      problems_(std::move(problems)) {}
+
+namespace {
+
+const std::set<std::string> kKeys = {"name",    "behaviour", "robot",      "base",   "modules",
+                                     "initial", "scene",     "scene_params", "params", "iterations",
+                                     "rollouts", "noise",    "decay",      "rollout_seconds", "seed"};
+
+/// Collects the problems of one job file instead of stopping at the first.
+class Checker {
+ public:
+  explicit Checker(const nlohmann::json& j) : j_(j) {}
+
+  void problem(const std::string& field, const std::string& what) {
+    problems_.push_back("field '" + field + "': " + what);
+  }
+  const std::vector<std::string>& problems() const { return problems_; }
+
+  bool has(const std::string& f) const { return j_.contains(f); }
+
+  std::string string(const std::string& f, const std::string& fallback) {
+    if (!has(f)) return fallback;
+    if (!j_[f].is_string() || j_[f].get<std::string>().empty()) {
+      problem(f, "expected a non-empty string");
+      return fallback;
+    }
+    return j_[f].get<std::string>();
+  }
+
+  /// Non-negative integers only (every integer field of a job is a count or a seed).
+  template <typename T>
+  T integer(const std::string& f, T fallback, T lo, T hi) {
+    if (!has(f)) return fallback;
+    const nlohmann::json& v = j_[f];
+    const bool ok = v.is_number_unsigned() && v.get<uint64_t>() >= uint64_t(lo) && v.get<uint64_t>() <= uint64_t(hi);
+    if (!ok) {
+      problem(f, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      return fallback;
+    }
+    return static_cast<T>(v.get<uint64_t>());
+  }
+
+  double number(const std::string& f, double fallback, double lo, double hi, bool open_lo) {
+    if (!has(f)) return fallback;
+    const nlohmann::json& v = j_[f];
+    const double x = v.is_number() ? v.get<double>() : NAN;
+    if (!std::isfinite(x) || x > hi || (open_lo ? x <= lo : x < lo)) {
+      problem(f, "expected a number in " + std::string(open_lo ? "(" : "[") + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "]");
+      return fallback;
+    }
+    return x;
+  }
+
+ private:
+  const nlohmann::json& j_;
+  std::vector<std::string> problems_;
+};
+
+/// Resolves a path of a job file; returns "" (and records why) when it is not allowed or absent.
+std::string resolve_path(Checker& c, const std::string& field, const std::string& p, const JobPaths& paths) {
+  const fs::path path(p);
+  if (paths.confined) {
+    if (path.is_absolute()) {
+      c.problem(field, "absolute paths are not accepted here");
+      return "";
+    }
+    for (const auto& part : path)
+      if (part == "..") {
+        c.problem(field, "'..' is not accepted here");
+        return "";
+      }
+  }
+  std::vector<fs::path> candidates;
+  if (path.is_absolute()) candidates.push_back(path);
+  if (!path.is_absolute() && !paths.job_dir.empty()) candidates.push_back(fs::path(paths.job_dir) / path);
+  if (!path.is_absolute()) candidates.push_back(fs::path(paths.home) / path);
+  for (const fs::path& cand : candidates)
+    if (fs::is_regular_file(cand)) return cand.lexically_normal().string();
+  c.problem(field, "no such file: " + p);
+  return "";
+}
+
+/// Reads a weight set; "file.json#ParameterSet" takes that 60-number field of an original
+/// RL_job file (its module files carry the original's initial base weights there).
+WeightSet load_weights(Checker& c, const std::string& field, const std::string& spec, const JobPaths& paths,
+                       const std::string& behaviour) {
+  const size_t hash = spec.find('#');
+  const std::string file = resolve_path(c, field, spec.substr(0, hash), paths);
+  if (file.empty()) return {};
+  try {
+    if (hash == std::string::npos) return read_weight_set(file);
+    const std::string key = spec.substr(hash + 1);
+    const JsonFields f(read_json_file(file), file);
+    WeightSet w;
+    w.behaviour = behaviour;
+    const std::vector<double> v = f.numbers(key, kWeightsPerSet);
+    std::copy(v.begin(), v.end(), w.weights.begin());
+    w.provenance.job = spec;
+    return w;
+  } catch (const std::exception& e) {
+    c.problem(field, e.what());
+    return {};
+  }
+}
+
+}  // namespace
+
+TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const PluginRegistry& plugins,
+                      const JobPaths& paths) {
+  if (!j.is_object()) throw JobError(origin, {"top level: expected a JSON object"});
+  Checker c(j);
+  for (const auto& [key, value] : j.items())
+    if (!kKeys.count(key)) c.problem(key, "unknown key (known: behaviour, name, robot, base, modules, initial, scene, "
+                                          "scene_params, params, iterations, rollouts, noise, decay, rollout_seconds, seed)");
+  TrainingJob job;
+  job.behaviour = c.string("behaviour", "");
+  if (!c.has("behaviour")) c.problem("behaviour", "missing");
+  const LocomodPlugin* plugin = job.behaviour.empty() ? nullptr : plugins.find(job.behaviour);
+  if (!job.behaviour.empty() && !plugin)
+    c.problem("behaviour", "unknown behaviour '" + job.behaviour + "' (loaded: " + plugins.known_names() + ")");
+  job.name = c.string("name", job.behaviour);
+  job.robot = c.string("robot", "morf");
+  if (job.robot != "morf") c.problem("robot", "only 'morf' is available");
+
+  job.iterations = c.integer<int>("iterations", 100, 1, 10000);
+  job.rollouts = c.integer<int>("rollouts", 8, 2, 256);
+  job.seed = c.integer<uint64_t>("seed", 1, 0, UINT64_MAX);
+  job.decay = c.number("decay", 0.995, 0.0, 1.0, true);
+  job.noise = c.number("noise", plugin ? plugin->noise_sigma : 0.02, 0.0, 10.0, true);
+  job.rollout_seconds = c.number("rollout_seconds", plugin ? plugin->rollout_seconds : 6.0, 0.0, 600.0, true);
+  job.scene = c.string("scene", plugin && plugin->scene ? plugin->scene : "");
+
+  if (c.has("scene_params")) {
+    const nlohmann::json& sp = j["scene_params"];
+    if (!sp.is_object()) c.problem("scene_params", "expected an object {name: number}");
+    else
+      for (const auto& [k, v] : sp.items()) {
+        if (!v.is_number() || !std::isfinite(v.get<double>())) c.problem("scene_params." + k, "expected a finite number");
+        else job.scene_params[k] = v.get<double>();
+      }
+  }
+  if (c.has("params")) job.param_overrides = j["params"];
+  if (plugin) {
+    try {
+      job.params = resolve_params(*plugin, c.has("params") ? j["params"] : nlohmann::json(), "params");
+    } catch (const std::exception& e) {
+      c.problem("params", e.what());
+    }
+  }
+
+  const bool base = job.behaviour == "base";
+  if (base && c.has("base")) c.problem("base", "a base job learns the base itself; use 'initial' to start elsewhere");
+  if (base && c.has("modules")) c.problem("modules", "a base job runs without modules");
+  if (!base) {
+    job.base = load_weights(c, "base", c.string("base", "weights/morf/base.json"), paths, "base");
+    if (!job.base.behaviour.empty() && job.base.behaviour != "base")
+      c.problem("base", "is a '" + job.base.behaviour + "' weight set, not a base");
+  }
+  if (c.has("modules")) {
+    const nlohmann::json& m = j["modules"];
+    if (!m.is_array()) c.problem("modules", "expected an array of weight-set paths");
+    else
+      for (size_t i = 0; i < m.size(); ++i) {
+        const std::string field = "modules[" + std::to_string(i) + "]";
+        if (!m[i].is_string()) {
+          c.problem(field, "expected a path");
+          continue;
+        }
+        WeightSet w = load_weights(c, field, m[i].get<std::string>(), paths, "");
+        if (w.behaviour.empty()) continue;
+        if (!plugins.find(w.behaviour)) c.problem(field, "no plugin for behaviour '" + w.behaviour + "'");
+        else if (w.behaviour == job.behaviour || w.behaviour == "base")
+          c.problem(field, "'" + w.behaviour + "' cannot be a frozen module of this job");
+        else job.modules.push_back(std::move(w));
+      }
+  }
+  job.initial.behaviour = job.behaviour;
+  if (c.has("initial")) {
+    job.initial = load_weights(c, "initial", c.string("initial", ""), paths, job.behaviour);
+    job.initial.behaviour = job.behaviour;
+  } else if (base) {
+    // A neutral standing pose: femurs raised 20 deg, tibiae slightly open, no rhythm yet.
+    for (int h = 0; h < kKernels; ++h) {
+      job.initial.weights[kKernels + h] = 0.35;
+      job.initial.weights[2 * kKernels + h] = -0.04;
+    }
+  }
+  job.initial.provenance = {};
+  if (!c.problems().empty()) throw JobError(origin, c.problems());
+  return job;
+}
+
+TrainingJob read_job_file(const std::string& path, const PluginRegistry& plugins) {
+  const JobPaths paths{fs::path(path).parent_path().string(), locomod_home(), false};
+  return parse_job(read_json_file(path), path, plugins, paths);
+}
+
+nlohmann::json to_json(const TrainingJob& job) {
+  nlohmann::json modules = nlohmann::json::array();
+  for (const WeightSet& w : job.modules) modules.push_back(to_json(w));
+  return {{"format", "locomod.training_job"},
+          {"version", 1},
+          {"name", job.name},
+          {"behaviour", job.behaviour},
+          {"robot", job.robot},
+          {"scene", job.scene},
+          {"scene_params", job.scene_params},
+          {"params", job.param_overrides},
+          {"base", job.learns_base() ? nlohmann::json() : to_json(job.base)},
+          {"modules", modules},
+          {"initial", to_json(job.initial)},
+          {"iterations", job.iterations},
+          {"rollouts", job.rollouts},
+          {"noise", job.noise},
+          {"decay", job.decay},
+          {"rollout_seconds", job.rollout_seconds},
+          {"seed", job.seed}};
+}
+
+TrainingJob training_job_from_json(const nlohmann::json& j, const PluginRegistry& plugins) {
+  const std::string origin = "resolved job";
+  const JsonFields f(j, origin);
+  f.check_format("locomod.training_job", 1);
+  TrainingJob job;
+  job.name = f.string("name");
+  job.behaviour = f.string("behaviour");
+  job.robot = f.string("robot");
+  job.scene = f.string("scene");
+  job.scene_params = f.at("scene_params").get<std::map<std::string, double>>();
+  job.param_overrides = f.at("params");
+  job.params = resolve_params(plugins.get(job.behaviour), job.param_overrides, origin + ": params");
+  if (!job.learns_base()) job.base = weight_set_from_json(f.at("base"), origin + ": base");
+  for (const nlohmann::json& m : f.at("modules")) job.modules.push_back(weight_set_from_json(m, origin + ": modules"));
+  job.initial = weight_set_from_json(f.at("initial"), origin + ": initial");
+  job.iterations = f.integer("iterations");
+  job.rollouts = f.integer("rollouts");
+  job.noise = f.number("noise");
+  job.decay = f.number("decay");
+  job.rollout_seconds = f.number("rollout_seconds");
+  job.seed = f.unsigned64("seed");
+  return job;
+}
+
+}  // namespace locomod

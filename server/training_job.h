@@ -1,0 +1,70 @@
+// A training job: what a job file asks for, validated and resolved into everything a worker
+// needs to run its rollouts.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/plugin_registry.h"
+#include "core/weight_set.h"
+
+namespace locomod {
+
+/// Every problem of a job file at once (a server answers 400 listing them all).
+class JobError : public std::runtime_error {
+ public:
+  JobError(const std::string& origin, std::vector<std::string> problems);
+  const std::vector<std::string>& problems() const { return problems_; }
+
+ private:
+  std::vector<std::string> problems_;
+};
+
+/// Where the relative paths of a job file point, and whether they may leave those folders.
+struct JobPaths {
+  std::string job_dir;    // folder of the job file ("" for a submitted job)
+  std::string home;       // LOCOMOD_HOME: weights/, environments/, robots/
+  bool confined = false;  // server: no absolute paths, no "..", only files under home
+};
+
+/// A validated job with its weight sets loaded: self-contained, so that it serialises to one
+/// JSON document that any worker can run without the job's files.
+struct TrainingJob {
+  std::string name;              // for logs; defaults to the behaviour
+  std::string behaviour;
+  std::string robot = "morf";
+  std::string scene;             // scene name or path
+  std::map<std::string, double> scene_params;
+  nlohmann::json param_overrides = nlohmann::json::object();  // the job's "params"
+  std::vector<double> params;    // the plugin's parameter values, overrides applied
+  WeightSet base;                // frozen base controller (module jobs)
+  std::vector<WeightSet> modules;  // already-learned modules that stay active
+  WeightSet initial;             // where the learned weight set starts
+  int iterations = 100;
+  int rollouts = 8;
+  double noise = 0;
+  double decay = 0.995;
+  double rollout_seconds = 0;
+  uint64_t seed = 1;
+
+  bool learns_base() const { return behaviour == "base"; }
+};
+
+/// Validates a job file's JSON against the loaded plugins and loads its weight sets.
+/// Throws JobError listing every bad field, each named.
+TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const PluginRegistry& plugins,
+                      const JobPaths& paths);
+/// Reads and parses a job file; relative paths resolve against its folder, then LOCOMOD_HOME.
+TrainingJob read_job_file(const std::string& path, const PluginRegistry& plugins);
+
+/// The resolved, self-contained form (weights inline) and back.
+nlohmann::json to_json(const TrainingJob& job);
+TrainingJob training_job_from_json(const nlohmann::json& j, const PluginRegistry& plugins);
+
+
+}  // namespace locomod
