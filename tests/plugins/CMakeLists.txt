@@ -1,0 +1,30 @@
+# Tests of the plugin loader (core/plugin_*) and of the nine shipped behaviour plugins.
+
+# Fixture plugins, one source built with different defines. fixtures/mixed holds one good
+# plugin next to one broken in each way the loader must survive; fixtures/path holds one good
+# plugin for the LOCOMOD_PLUGIN_PATH test.
+set(fixture_root ${CMAKE_CURRENT_BINARY_DIR}/fixtures)
+function(locomod_fixture_plugin name folder)
+  add_library(fixture_${name} MODULE ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/fixture_plugin.c)
+  target_include_directories(fixture_${name} PRIVATE ${CMAKE_SOURCE_DIR}/core)
+  target_compile_definitions(fixture_${name} PRIVATE ${ARGN})
+  set_target_properties(fixture_${name} PROPERTIES
+    PREFIX "lib" OUTPUT_NAME fixture_${name} LIBRARY_OUTPUT_DIRECTORY ${fixture_root}/${folder})
+  list(APPEND fixture_targets fixture_${name})
+  set(fixture_targets ${fixture_targets} PARENT_SCOPE)
+endfunction()
+
+locomod_fixture_plugin(good mixed FIXTURE_NAME="fixture")
+locomod_fixture_plugin(wrong_abi mixed FIXTURE_NAME="fixture_wrong_abi" FIXTURE_ABI=99u)
+locomod_fixture_plugin(no_entry mixed FIXTURE_NAME="fixture_no_entry" FIXTURE_NO_ENTRY)
+locomod_fixture_plugin(duplicate mixed FIXTURE_NAME="base")
+locomod_fixture_plugin(on_path path FIXTURE_NAME="fixture_on_path")
+# Not a shared library at all: dlopen itself must fail.
+file(WRITE ${fixture_root}/mixed/libfixture_not_elf.so "this is not an ELF file\n")
+
+file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(test_plugins ${test_sources})
+target_link_libraries(test_plugins PRIVATE locomod_core locomod_test_main)
+target_compile_definitions(test_plugins PRIVATE LOCOMOD_TEST_FIXTURE_DIR="${fixture_root}")
+add_dependencies(test_plugins locomod_plugins ${fixture_targets})
+catch_discover_tests(test_plugins)

@@ -1,0 +1,60 @@
+// plugins/common/plugin_kit.h, through the nine plugins built with it.
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include "tests/plugins/shipped_plugins.h"
+
+using namespace locomod;
+using namespace locomod::test;
+
+namespace {
+
+const char* const kShipped[] = {"base", "obstacle", "posture", "direction", "high",
+                                "low",  "narrow",   "pipe",    "wall"};
+
+}  // namespace
+
+TEST_CASE("all nine shipped plugins load cleanly with their scene file", "[plugin_kit]") {
+  CHECK(shipped_plugins().diagnostics().empty());
+  CHECK(shipped_plugins().plugins().size() == 9);
+  for (const std::string name : kShipped) {
+    INFO(name);
+    REQUIRE(shipped_plugins().find(name) != nullptr);
+    CHECK(std::string(shipped(name).scene) == name + ".json");
+  }
+}
+
+TEST_CASE("every shipped reward is the sum of its signed terms", "[plugin_kit]") {
+  for (const std::string name : kShipped) {
+    INFO(name);
+    const RewardBreakdown r = shipped_reward(name, sample_metrics());
+    double sum = 0.0;
+    for (const auto& term : r.terms) sum += term.second;
+    CHECK(r.total == Approx(sum).margin(1e-12));
+    CHECK(term(r, "distance") > 0.0);
+    CHECK(term(r, "stability") < 0.0);
+    CHECK(term(r, "slip") < 0.0);
+  }
+}
+
+TEST_CASE("every shipped instability is capped at stability_max", "[plugin_kit]") {
+  RolloutMetrics wobbly = sample_metrics();
+  wobbly.height_std_m = 100.0;
+  wobbly.roll_abs_mean_deg = wobbly.pitch_abs_mean_deg = 180.0;
+  for (const std::string name : kShipped) {
+    INFO(name);
+    CHECK(term(shipped_reward(name, wobbly), "stability") == Approx(-8.0));
+    CHECK(term(shipped_reward(name, wobbly, {{"stability_max", 20.0}}), "stability") ==
+          Approx(-20.0));
+  }
+}
+
+TEST_CASE("the instability reads roll and pitch in radians", "[plugin_kit]") {
+  RolloutMetrics m{};
+  m.pitch_abs_mean_deg = 10.0;
+  const nlohmann::json only_pitch = {{"w_stability", 1.0}, {"stability_pitch", 1.0}};
+  CHECK(term(shipped_reward("pipe", m, only_pitch), "stability") == Approx(-rad(10.0)));
+  m.roll_abs_mean_deg = 10.0;  // pipe's stability_roll is 16
+  CHECK(term(shipped_reward("pipe", m, only_pitch), "stability") == Approx(-17.0 * rad(10.0)));
+}

@@ -1,0 +1,53 @@
+#include "core/plugin_params.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <vector>
+
+using locomod::param_defaults;
+using locomod::resolve_params;
+using nlohmann::json;
+
+namespace {
+
+const LocomodParam kParams[] = {{"w_distance", 3.0, "doc"}, {"w_slip", 0.75, "doc"}};
+
+LocomodPlugin plugin_with_params() {
+  LocomodPlugin p{};
+  p.name = "probe";
+  p.params = kParams;
+  p.param_count = 2;
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("resolve_params gives the defaults in declaration order", "[plugin_params]") {
+  const LocomodPlugin p = plugin_with_params();
+  CHECK(resolve_params(p, nullptr, "job.json: params") == std::vector<double>{3.0, 0.75});
+  CHECK(resolve_params(p, json::object(), "job.json: params") == std::vector<double>{3.0, 0.75});
+  CHECK(param_defaults(p) == json{{"w_distance", 3.0}, {"w_slip", 0.75}});
+}
+
+TEST_CASE("resolve_params applies overrides by name", "[plugin_params]") {
+  const LocomodPlugin p = plugin_with_params();
+  CHECK(resolve_params(p, json{{"w_slip", 2}}, "job.json: params") == std::vector<double>{3.0, 2.0});
+}
+
+TEST_CASE("resolve_params rejects an unknown name, naming origin, field and the known names",
+          "[plugin_params]") {
+  CHECK_THROWS_WITH(resolve_params(plugin_with_params(), json{{"w_slpi", 1.0}}, "job.json: params"),
+                    "job.json: params.w_slpi: unknown parameter of plugin 'probe' "
+                    "(known: w_distance, w_slip)");
+}
+
+TEST_CASE("resolve_params rejects values that are not finite numbers", "[plugin_params]") {
+  const LocomodPlugin p = plugin_with_params();
+  CHECK_THROWS_WITH(resolve_params(p, json{{"w_slip", "1"}}, "j"), "j.w_slip: must be a number");
+  CHECK_THROWS_WITH(resolve_params(p, json{{"w_slip", true}}, "j"), "j.w_slip: must be a number");
+  CHECK_THROWS_WITH(resolve_params(p, json{{"w_slip", NAN}}, "j"), "j.w_slip: must be finite");
+  CHECK_THROWS_WITH(resolve_params(p, json{{"w_slip", INFINITY}}, "j"), "j.w_slip: must be finite");
+  CHECK_THROWS_WITH(resolve_params(p, json::array({1.0}), "j"),
+                    "j: must be an object of parameter values for plugin 'probe'");
+}

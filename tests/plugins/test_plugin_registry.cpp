@@ -1,0 +1,96 @@
+#include "core/plugin_registry.h"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+using locomod::PluginRegistry;
+
+namespace {
+
+const std::string kMixed = LOCOMOD_TEST_FIXTURE_DIR "/mixed";
+const std::string kPath = LOCOMOD_TEST_FIXTURE_DIR "/path";
+
+// The one diagnostic that names `file`; fails the test unless there is exactly one.
+std::string diagnostic_for(const PluginRegistry& registry, const std::string& file) {
+  std::vector<std::string> found;
+  for (const std::string& line : registry.diagnostics()) {
+    if (line.find(file) != std::string::npos) found.push_back(line);
+  }
+  REQUIRE(found.size() == 1);
+  return found.front();
+}
+
+std::vector<std::string> names(const PluginRegistry& registry) {
+  std::vector<std::string> result;
+  for (const auto& library : registry.plugins()) result.push_back(library.descriptor().name);
+  return result;
+}
+
+}  // namespace
+
+TEST_CASE("broken libraries each give a diagnostic and the good ones still load", "[plugin_registry]") {
+  const PluginRegistry registry = PluginRegistry::load_from({LOCOMOD_BUILD_PLUGIN_DIR, kMixed});
+
+  REQUIRE(registry.find("fixture") != nullptr);
+  CHECK(registry.file_of("fixture") == kMixed + "/libfixture_good.so");
+  CHECK(registry.plugins().size() == 10);  // nine shipped + the good fixture
+  CHECK(registry.diagnostics().size() == 4);
+
+  CHECK(diagnostic_for(registry, "libfixture_wrong_abi.so").find("abi_version") != std::string::npos);
+  CHECK(diagnostic_for(registry, "libfixture_no_entry.so").find("no entry point") != std::string::npos);
+  CHECK(diagnostic_for(registry, "libfixture_not_elf.so").find("cannot load") != std::string::npos);
+  const std::string duplicate = diagnostic_for(registry, "libfixture_duplicate.so");
+  CHECK(duplicate.find("duplicate plugin name 'base'") != std::string::npos);
+  CHECK(duplicate.find(registry.file_of("base")) != std::string::npos);
+}
+
+TEST_CASE("for a duplicate name the first folder wins", "[plugin_registry]") {
+  const PluginRegistry registry = PluginRegistry::load_from({kMixed, LOCOMOD_BUILD_PLUGIN_DIR});
+  CHECK(registry.file_of("base") == kMixed + "/libfixture_duplicate.so");
+  CHECK(diagnostic_for(registry, "liblocomod_base.so").find("duplicate") != std::string::npos);
+}
+
+TEST_CASE("the same folder listed twice is not a duplicate", "[plugin_registry]") {
+  const PluginRegistry registry = PluginRegistry::load_from({kPath, kPath + "/"});
+  CHECK(names(registry) == std::vector<std::string>{"fixture_on_path"});
+  CHECK(registry.diagnostics().empty());
+}
+
+TEST_CASE("a missing folder is a diagnostic, not a failure", "[plugin_registry]") {
+  const PluginRegistry registry = PluginRegistry::load_from({kPath + "/nope", kPath});
+  CHECK(names(registry) == std::vector<std::string>{"fixture_on_path"});
+  REQUIRE(registry.diagnostics().size() == 1);
+  CHECK(registry.diagnostics()[0].find(kPath + "/nope: plugin folder not readable") == 0);
+}
+
+TEST_CASE("load_default searches the build folder, then LOCOMOD_PLUGIN_PATH", "[plugin_registry]") {
+  setenv("LOCOMOD_PLUGIN_PATH", ("::" + kPath + ":").c_str(), 1);
+  const std::vector<std::string> folders = PluginRegistry::default_folders();
+  const PluginRegistry registry = PluginRegistry::load_default();
+  unsetenv("LOCOMOD_PLUGIN_PATH");
+
+  CHECK(folders == std::vector<std::string>{LOCOMOD_BUILD_PLUGIN_DIR, kPath});
+  CHECK(registry.find("fixture_on_path") != nullptr);
+  CHECK(registry.find("base") != nullptr);
+  CHECK(registry.diagnostics().empty());
+}
+
+TEST_CASE("get of an unknown plugin names the known ones", "[plugin_registry]") {
+  const PluginRegistry registry = PluginRegistry::load_from({kPath});
+  CHECK(registry.find("walk") == nullptr);
+  CHECK_THROWS_WITH(registry.get("walk"),
+                    "unknown behaviour plugin 'walk' (loaded: fixture_on_path)");
+  CHECK(PluginRegistry::load_from({}).known_names() == "none");
+}
+
+TEST_CASE("descriptors stay valid when the registry is moved", "[plugin_registry]") {
+  PluginRegistry first = PluginRegistry::load_from({kPath});
+  const LocomodPlugin* before = first.find("fixture_on_path");
+  const PluginRegistry moved = std::move(first);
+  CHECK(moved.find("fixture_on_path") == before);
+  CHECK(std::string(before->name) == "fixture_on_path");
+}

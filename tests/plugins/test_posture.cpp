@@ -1,0 +1,57 @@
+#include <catch2/catch.hpp>
+
+#include "tests/plugins/shipped_plugins.h"
+
+using namespace locomod;
+using namespace locomod::test;
+
+TEST_CASE("posture has the paper's defaults", "[posture]") {
+  const LocomodPlugin& p = shipped("posture");
+  CHECK(std::string(p.kind) == "primitive");
+  CHECK(p.rollout_seconds == 6.0);
+  CHECK(p.noise_sigma == 0.1);
+}
+
+TEST_CASE("posture: positive roll drives only the left legs 0-2", "[posture]") {
+  SignalFilter filter = shipped_filter("posture");
+  SensorFrame frame = frame_at(1.0);
+  frame.roll = 0.1;
+  const double s1 = 0.04 * 5.0 * 0.1;  // 0.96*0 + 0.04*(5*0.1)
+  CHECK(near(filter.step(frame), LegSignals{s1, s1, s1, 0, 0, 0}));
+  const double s2 = 0.96 * s1 + 0.04 * 0.5;
+  CHECK(filter.step(frame)[2] == Approx(s2));
+}
+
+TEST_CASE("posture: negative roll drives only the right legs 3-5 with its magnitude", "[posture]") {
+  SignalFilter filter = shipped_filter("posture");
+  SensorFrame frame = frame_at(1.0);
+  frame.roll = -0.2;
+  const double s = 0.04 * 5.0 * 0.2;
+  const LegSignals signal = filter.step(frame);
+  CHECK(signal[0] == 0.0);
+  CHECK(signal[2] == 0.0);
+  CHECK(signal[3] == Approx(s));
+  CHECK(signal[5] == Approx(s));
+}
+
+TEST_CASE("posture's filter smooths: one tilted step barely moves the signal", "[posture]") {
+  SignalFilter filter = shipped_filter("posture");
+  SensorFrame frame = frame_at(1.0);
+  frame.roll = 0.1;
+  for (int i = 0; i < 200; ++i) filter.step(frame);
+  frame.roll = -0.1;
+  const LegSignals after_flip = filter.step(frame);
+  CHECK(after_flip[0] == Approx(0.5 * 0.92).epsilon(0.01));  // 0.96*0.5 + 0.04*(-0.5)
+  CHECK(after_flip[3] == 0.0);
+}
+
+TEST_CASE("posture reward matches a hand computation", "[posture]") {
+  const RewardBreakdown r = shipped_reward("posture", sample_metrics());
+  const double stability = 0.002 + 8 * rad(2.0) + rad(3.0);
+  CHECK(term(r, "distance") == Approx(0.8));
+  CHECK(term(r, "stability") == Approx(-stability));
+  CHECK(term(r, "tilt_mean") == Approx(-40 * rad(1.5)));
+  CHECK(term(r, "tilt_std") == Approx(-10 * rad(0.8)));
+  CHECK(term(r, "slip") == Approx(-0.3));
+  CHECK(r.total == Approx(0.8 - stability - 40 * rad(1.5) - 10 * rad(0.8) - 0.3));
+}
