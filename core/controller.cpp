@@ -1,5 +1,6 @@
 #include "core/controller.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -34,8 +35,10 @@ Controller::Controller(const WeightSet& base, const CpgConfig& cfg) : osc_(cfg) 
   const CpgCycle cycle = measure_cycle(cfg);
   period_steps_ = static_cast<int>(std::lround(cycle.period));
   delay_ = static_cast<int>(std::lround(cycle.period / 2));
-  for (int h = 0; h < kKernels; ++h)
-    centres_[h] = cycle.samples[std::lround(h * cycle.period / kKernels)];
+  for (int h = 0; h < kKernels; ++h) {
+    const size_t at = static_cast<size_t>(std::lround(h * cycle.period / kKernels));
+    centres_[h] = cycle.samples[std::min(at, cycle.samples.size() - 1)];
+  }
   history_.resize(delay_ + 1);
   contributions_.push_back({"base", {}});
   reset(0);

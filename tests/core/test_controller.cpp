@@ -1,12 +1,27 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 #include <random>
 
 #include "core/controller.h"
 
 using namespace locomod;
+
+// Counts every allocation of this test program, to show that Controller::step makes none.
+static std::atomic<long> g_allocations{0};
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+// Out of line, so that GCC does not pair an inlined new with free() (-Wmismatched-new-delete).
+[[gnu::noinline]] static void release(void* p) noexcept { std::free(p); }
+void operator delete(void* p) noexcept { release(p); }
+void operator delete(void* p, std::size_t) noexcept { release(p); }
 
 namespace {
 WeightSet random_weights(std::mt19937_64& rng, const std::string& behaviour) {
@@ -276,4 +291,27 @@ TEST_CASE("module bookkeeping", "[controller]") {
   WeightSet direct;
   direct.encoding = "direct";
   CHECK_THROWS_AS(Controller(direct), std::invalid_argument);
+}
+
+TEST_CASE("a control step allocates nothing", "[controller]") {
+  std::mt19937_64 rng(13);
+  const LocomodPlugin high = test_plugin("high", "advanced", "obstacle");
+  Controller c(random_weights(rng, "base"));
+  c.add_module("obstacle", nullptr, random_weights(rng, "obstacle"));
+  c.add_module("high", &high, random_weights(rng, "high"));
+  c.set_signals("obstacle", random_signals(rng));
+  c.reset(300);
+  SensorFrame frame{};
+  frame.roll = 0.3;
+  const long before = g_allocations;
+  double sink = 0;
+  for (int t = 0; t < 1000; ++t) {
+    c.set_activation("high", t % 200 < 100 ? 1.0 : 0.0);
+    sink += c.step(frame)[t % kJoints];
+  }
+  const long during = g_allocations - before;
+  CHECK(during == 0);
+  { const std::vector<int> v(100); }
+  CHECK(g_allocations > before);  // the counter does see allocations
+  CHECK(std::isfinite(sink));
 }
