@@ -10,6 +10,7 @@
 
 namespace locomod {
 
+/// PI^BB settings; the defaults are the paper's (K = 8, gamma = 0.995, h = 10).
 struct PibbConfig {
   int rollouts = 8;     // K
   double sigma = 0.02;  // initial exploration noise
