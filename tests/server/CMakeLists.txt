@@ -1,0 +1,7 @@
+# Every tests/server/test_*.cpp tests one source file of server/.
+file(GLOB server_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(test_server ${server_test_sources})
+target_link_libraries(test_server PRIVATE locomod_server locomod_test_main)
+target_compile_definitions(test_server PRIVATE LOCOMOD_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(test_server locomod_plugins)
+catch_discover_tests(test_server)
