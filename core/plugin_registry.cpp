@@ -36,6 +36,7 @@ PluginRegistry PluginRegistry::load_default() { return load_from(default_folders
 
 PluginRegistry PluginRegistry::load_from(const std::vector<std::string>& folders) {
   PluginRegistry registry;
+  registry.folders_ = folders;
   for (const std::string& folder : folders) registry.load_folder(folder);
   return registry;
 }

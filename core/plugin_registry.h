@@ -30,6 +30,8 @@ class PluginRegistry {
   const std::string& file_of(const std::string& name) const;
 
   const std::vector<PluginLibrary>& plugins() const { return plugins_; }
+  /// The folders searched, in order.
+  const std::vector<std::string>& folders() const { return folders_; }
   /// One line per library or folder that could not be used, each naming the file.
   const std::vector<std::string>& diagnostics() const { return diagnostics_; }
   /// Names of the loaded plugins, comma-separated, for error messages.
@@ -40,6 +42,7 @@ class PluginRegistry {
   void add(const std::string& file);
   const PluginLibrary& library(const std::string& name) const;
 
+  std::vector<std::string> folders_;
   std::vector<PluginLibrary> plugins_;
   std::vector<std::string> diagnostics_;
   std::vector<std::string> seen_files_;

@@ -1,0 +1,62 @@
+// `locomod plugins [--json]`: which behaviour plugins loaded, their defaults, and why others did not.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "core/plugin_json.h"
+#include "server/cli/commands.h"
+
+namespace locomod::cli {
+
+namespace {
+
+void print_plugin(const nlohmann::json& p) {
+  std::string inhibits;
+  for (const auto& name : p["inhibits"]) inhibits += (inhibits.empty() ? "" : ",") + name.get<std::string>();
+  std::string terms;
+  for (const auto& term : p["reward_terms"]) terms += (terms.empty() ? "" : ", ") + term.get<std::string>();
+  std::printf("%s (%s): %s\n", p["name"].get<std::string>().c_str(),
+              p["kind"].get<std::string>().c_str(), p["description"].get<std::string>().c_str());
+  std::printf("  file      %s\n", p["file"].get<std::string>().c_str());
+  std::printf("  training  scene %s, rollout %g s, noise sigma %g, inhibits %s\n",
+              p["scene"].get<std::string>().c_str(), p["rollout_seconds"].get<double>(),
+              p["noise_sigma"].get<double>(), inhibits.empty() ? "none" : inhibits.c_str());
+  std::printf("  reward    %s\n", terms.c_str());
+  std::printf("  params\n");
+  for (const auto& param : p["params"]) {
+    std::printf("    %-22s %-8g %s\n", param["name"].get<std::string>().c_str(),
+                param["default"].get<double>(), param["doc"].get<std::string>().c_str());
+  }
+}
+
+void run_plugins(bool json) {
+  const nlohmann::json listing = describe_registry(PluginRegistry::load_default());
+  if (json) {
+    std::printf("%s\n", listing.dump(2).c_str());
+    return;
+  }
+  std::string folders;
+  for (const auto& folder : listing["folders"]) folders += (folders.empty() ? "" : ":") + folder.get<std::string>();
+  std::printf("%zu behaviour plugins loaded from %s\n", listing["plugins"].size(), folders.c_str());
+  for (const auto& plugin : listing["plugins"]) {
+    std::printf("\n");
+    print_plugin(plugin);
+  }
+  for (const auto& line : listing["diagnostics"]) {
+    std::fprintf(stderr, "locomod: plugin not loaded: %s\n", line.get<std::string>().c_str());
+  }
+}
+
+}  // namespace
+
+void register_plugins(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand(
+      "plugins", "List the behaviour plugins found in the build's plugin folder and in "
+                 "LOCOMOD_PLUGIN_PATH (colon-separated), with their defaults; report those that "
+                 "failed to load");
+  auto json = std::make_shared<bool>(false);
+  cmd->add_flag("--json", *json, "Print one JSON object {folders, plugins, diagnostics}");
+  cmd->callback([json] { run_plugins(*json); });
+}
+
+}  // namespace locomod::cli
