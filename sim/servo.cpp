@@ -1,0 +1,28 @@
+#include "sim/servo.h"
+
+#include <algorithm>
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+
+#include "sim/world.h"
+
+namespace locomod::sim {
+
+JointServos::JointServos(World& world) : world_(world) { sync(); }
+
+void JointServos::sync() {
+  for (int j = 0; j < kJoints; ++j) setpoints_[j] = targets_[j] = world_.joint_position(j);
+}
+
+void JointServos::apply() {
+  const ServoConfig& s = world_.robot().config.servo;
+  btMultiBody& body = world_.multibody();
+  const double max_move = s.max_speed * world_.dt();
+  for (int j = 0; j < kJoints; ++j) {
+    setpoints_[j] += std::clamp(targets_[j] - setpoints_[j], -max_move, max_move);
+    const double torque = s.kp * (setpoints_[j] - world_.joint_position(j)) - s.kd * world_.joint_velocity(j);
+    body.addJointTorque(world_.robot().joint_link[j] - 1, std::clamp(torque, -s.max_torque, s.max_torque));
+  }
+}
+
+}  // namespace locomod::sim
