@@ -1,7 +1,12 @@
 # server/: everything that knows about processes, job files, HTTP, SQLite and Redis.
 file(GLOB server_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(locomod_server STATIC ${server_sources})
-target_link_libraries(locomod_server PUBLIC locomod_sim locomod_core)
+find_package(SQLite3 REQUIRED)
+pkg_check_modules(HIREDIS REQUIRED IMPORTED_TARGET hiredis)
+# Debian builds cpp-httplib as a shared library; its .pc carries the matching defines.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+target_link_libraries(locomod_server PUBLIC locomod_sim locomod_core SQLite::SQLite3 PkgConfig::HIREDIS
+                      PkgConfig::HTTPLIB Threads::Threads)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(locomod ${cli_sources})

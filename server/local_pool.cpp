@@ -1,6 +1,7 @@
 #include "server/local_pool.h"
 
 #include <algorithm>
+#include <chrono>
 
 namespace locomod {
 
@@ -31,25 +32,46 @@ void LocalPool::forget(const std::string& job_id) {
 }
 
 std::vector<RolloutOutcome> LocalPool::run(const std::string& job_id, const TrainingJob& job,
-                                           const std::vector<RolloutTask>& tasks) {
+                                           const std::vector<RolloutTask>& tasks, const std::atomic<bool>* abandon) {
   const std::shared_ptr<const RolloutContext> ctx = context(job_id, job);
   std::vector<RolloutOutcome> out(tasks.size());
+  std::vector<bool> ran(tasks.size(), false);
   std::mutex done_mutex;
   std::condition_variable done;
   size_t remaining = tasks.size();
+  const void* const owner = &out;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     for (size_t i = 0; i < tasks.size(); ++i)
-      queue_.emplace_back([&, i] {
-        RolloutOutcome o = ctx->run(tasks[i]);
-        std::lock_guard<std::mutex> l(done_mutex);
-        out[i] = std::move(o);
-        if (--remaining == 0) done.notify_one();
-      });
+      queue_.push_back({owner, [&, i] {
+                          RolloutOutcome o = ctx->run(tasks[i]);
+                          std::lock_guard<std::mutex> l(done_mutex);
+                          out[i] = std::move(o);
+                          ran[i] = true;
+                          if (--remaining == 0) done.notify_one();
+                        }});
   }
   wake_.notify_all();
   std::unique_lock<std::mutex> lock(done_mutex);
-  done.wait(lock, [&] { return remaining == 0; });
+  while (!done.wait_for(lock, std::chrono::milliseconds(20), [&] { return remaining == 0; })) {
+    if (!abandon || !abandon->load()) continue;
+    lock.unlock();
+    size_t withdrawn = 0;
+    {
+      std::lock_guard<std::mutex> q(mutex_);
+      const auto mine = [owner](const Queued& t) { return t.owner == owner; };
+      withdrawn = std::count_if(queue_.begin(), queue_.end(), mine);
+      queue_.erase(std::remove_if(queue_.begin(), queue_.end(), mine), queue_.end());
+    }
+    lock.lock();
+    remaining -= withdrawn;
+    // The rollouts already running reference this frame: wait for them, then drop the rest.
+    done.wait(lock, [&] { return remaining == 0; });
+    std::vector<RolloutOutcome> finished;
+    for (size_t i = 0; i < tasks.size(); ++i)
+      if (ran[i]) finished.push_back(std::move(out[i]));
+    return finished;
+  }
   return out;
 }
 
@@ -60,7 +82,7 @@ void LocalPool::work() {
       std::unique_lock<std::mutex> lock(mutex_);
       wake_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
       if (queue_.empty()) return;
-      task = std::move(queue_.front());
+      task = std::move(queue_.front().fn);
       queue_.pop_front();
     }
     task();

@@ -24,7 +24,8 @@ class LocalPool : public Executor {
   LocalPool& operator=(const LocalPool&) = delete;
 
   std::vector<RolloutOutcome> run(const std::string& job_id, const TrainingJob& job,
-                                  const std::vector<RolloutTask>& tasks) override;
+                                  const std::vector<RolloutTask>& tasks,
+                                  const std::atomic<bool>* abandon) override;
   void forget(const std::string& job_id) override;
   int workers() const override { return static_cast<int>(threads_.size()); }
 
@@ -36,7 +37,11 @@ class LocalPool : public Executor {
   std::vector<std::thread> threads_;
   std::mutex mutex_;
   std::condition_variable wake_;
-  std::deque<std::function<void()>> queue_;
+  struct Queued {
+    const void* owner;  // the run() call that queued it, so an abandoned call can withdraw it
+    std::function<void()> fn;
+  };
+  std::deque<Queued> queue_;
   std::map<std::string, std::shared_ptr<const RolloutContext>> contexts_;
   bool stopping_ = false;
 };

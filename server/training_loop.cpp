@@ -6,7 +6,10 @@ bool run_training(TrainingRun& run, Executor& executor, TrainingObserver& observ
   while (!run.finished()) {
     if (cancel && cancel->load()) return false;
     const std::vector<RolloutTask> tasks = run.tasks();
-    const IterationRecord record = run.complete(executor.run(run.id(), run.job(), tasks));
+    std::vector<RolloutOutcome> outcomes = executor.run(run.id(), run.job(), tasks, cancel);
+    // An abandoned iteration is discarded whole: the learner never sees a partial one.
+    if (cancel && cancel->load()) return false;
+    const IterationRecord record = run.complete(std::move(outcomes));
     observer.iteration_done(run, record);
   }
   executor.forget(run.id());

@@ -16,8 +16,9 @@ class TrainingObserver {
   virtual void iteration_done(const TrainingRun& run, const IterationRecord& record) = 0;
 };
 
-/// Runs iterations until the job finishes or `cancel` becomes true (checked between
-/// iterations). Returns true when the job finished.
+/// Runs iterations until the job finishes or `cancel` becomes true (the executor then abandons
+/// the iteration in progress, which is not told to the learner). Returns true when the job
+/// finished.
 bool run_training(TrainingRun& run, Executor& executor, TrainingObserver& observer,
                   const std::atomic<bool>* cancel = nullptr);
 

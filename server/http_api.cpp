@@ -1,0 +1,162 @@
+#include "server/http_api.h"
+
+#include <fstream>
+#include <iterator>
+
+#include <httplib.h>
+#include <spdlog/spdlog.h>
+
+#include "core/plugin_json.h"
+
+namespace locomod {
+
+namespace {
+
+constexpr size_t kMaxBody = 1 << 20;  // a job file with inline paths is a few kB
+
+void reply(httplib::Response& res, int status, const nlohmann::json& body) {
+  res.status = status;
+  res.set_content(body.dump() + "\n", "application/json");
+}
+
+void error(httplib::Response& res, int status, const std::string& message) {
+  reply(res, status, {{"error", message}});
+}
+
+/// Constant time in the token's length, so that response timing does not reveal a prefix.
+bool same_token(const std::string& given, const std::string& token) {
+  unsigned char diff = given.size() != token.size();
+  for (size_t i = 0; i < token.size(); ++i) diff |= token[i] ^ (i < given.size() ? given[i] : 0);
+  return diff == 0;
+}
+
+nlohmann::json optional(const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(); }
+
+}  // namespace
+
+bool is_loopback(const std::string& host) {
+  return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
+}
+
+nlohmann::json to_json(const JobSummary& j) {
+  nlohmann::json time_left;
+  if (is_final(j.status)) time_left = 0.0;
+  else if (j.seconds_per_iteration > 0) time_left = j.seconds_per_iteration * (j.iterations - j.iteration);
+  return {{"id", j.id},
+          {"name", j.name},
+          {"behaviour", j.behaviour},
+          {"state", to_string(j.status)},
+          {"error", j.error},
+          {"iteration", j.iteration},
+          {"iterations", j.iterations},
+          {"sigma", optional(j.sigma)},
+          {"mean_reward", optional(j.mean_reward)},
+          {"best_mean_reward", optional(j.best_mean_reward)},
+          {"best_max_reward", optional(j.best_max_reward)},
+          {"seconds_per_iteration", j.seconds_per_iteration},
+          {"time_left_s", time_left},
+          {"created", j.created},
+          {"updated", j.updated}};
+}
+
+HttpApi::HttpApi(JobService& service, std::string token)
+    : service_(service), token_(std::move(token)), server_(std::make_unique<httplib::Server>()) {
+  routes();
+}
+
+HttpApi::~HttpApi() = default;
+
+int HttpApi::bind(const std::string& host, int port) {
+  if (token_.empty() && !is_loopback(host))
+    throw std::runtime_error("refusing to listen on " + host +
+                             " without a token: pass --token or set LOCOMOD_TOKEN, or listen on 127.0.0.1");
+  const int bound = port == 0 ? server_->bind_to_any_port(host) : (server_->bind_to_port(host, port) ? port : -1);
+  if (bound <= 0) throw std::runtime_error("cannot listen on " + host + ":" + std::to_string(port));
+  return bound;
+}
+
+void HttpApi::serve() { server_->listen_after_bind(); }
+void HttpApi::stop() { server_->stop(); }
+
+void HttpApi::routes() {
+  httplib::Server& s = *server_;
+  s.set_payload_max_length(kMaxBody);
+  s.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+    if (token_.empty() || same_token(req.get_header_value("Authorization"), "Bearer " + token_))
+      return httplib::Server::HandlerResponse::Unhandled;
+    res.set_header("WWW-Authenticate", "Bearer");
+    error(res, 401, "missing or wrong bearer token");
+    return httplib::Server::HandlerResponse::Handled;
+  });
+  s.set_exception_handler([](const httplib::Request& req, httplib::Response& res, std::exception_ptr ep) {
+    std::string what = "unknown error";
+    try {
+      std::rethrow_exception(ep);
+    } catch (const std::exception& e) {
+      what = e.what();
+    } catch (...) {
+    }
+    spdlog::error("{} {}: {}", req.method, req.path, what);
+    error(res, 500, what);
+  });
+  // Fills in a message for the statuses httplib answers itself (404 no route, 413 too large).
+  s.set_error_handler([](const httplib::Request&, httplib::Response& res) {
+    if (!res.body.empty()) return;
+    if (res.status == 404) error(res, 404, "no such route");
+    else if (res.status == 413) error(res, 413, "request body larger than " + std::to_string(kMaxBody) + " bytes");
+    else error(res, res.status, "HTTP error " + std::to_string(res.status));
+  });
+
+  s.Get("/health", [this](const httplib::Request&, httplib::Response& res) {
+    reply(res, 200, {{"status", "ok"}, {"version", LOCOMOD_VERSION}, {"workers", service_.executor().workers()}});
+  });
+  s.Get("/plugins", [this](const httplib::Request&, httplib::Response& res) {
+    reply(res, 200, describe_registry(service_.plugins()));
+  });
+  s.Post("/jobs", [this](const httplib::Request& req, httplib::Response& res) {
+    const nlohmann::json body = nlohmann::json::parse(req.body, nullptr, false);
+    if (body.is_discarded()) return error(res, 400, "request body is not valid JSON");
+    try {
+      reply(res, 201, {{"id", service_.submit(body)}});
+    } catch (const JobError& e) {
+      reply(res, 400, {{"error", "invalid job"}, {"problems", e.problems()}});
+    }
+  });
+  s.Get("/jobs", [this](const httplib::Request&, httplib::Response& res) {
+    nlohmann::json jobs = nlohmann::json::array();
+    for (const JobSummary& j : service_.list()) jobs.push_back(to_json(j));
+    reply(res, 200, {{"jobs", jobs}});
+  });
+  s.Get("/jobs/([^/]+)", [this](const httplib::Request& req, httplib::Response& res) {
+    const auto job = service_.get(req.matches[1]);
+    if (!job) return error(res, 404, "no job '" + std::string(req.matches[1]) + "'");
+    reply(res, 200, to_json(*job));
+  });
+  s.Get("/jobs/([^/]+)/curve", [this](const httplib::Request& req, httplib::Response& res) {
+    const std::string id = req.matches[1];
+    if (!service_.get(id)) return error(res, 404, "no job '" + id + "'");
+    reply(res, 200, {{"id", id}, {"curve", service_.curve(id)}});
+  });
+  s.Get("/jobs/([^/]+)/weights/([^/]+)", [this](const httplib::Request& req, httplib::Response& res) {
+    const std::string id = req.matches[1], kind = req.matches[2];
+    if (kind != "latest" && kind != "best_mean" && kind != "best_max")
+      return error(res, 404, "no weight set '" + kind + "' (known: latest, best_mean, best_max)");
+    if (!service_.get(id)) return error(res, 404, "no job '" + id + "'");
+    const auto file = service_.weights_file(id, kind);
+    if (!file) return error(res, 404, "job '" + id + "' has no finished iteration yet");
+    std::ifstream in(*file, std::ios::binary);
+    res.set_content(std::string(std::istreambuf_iterator<char>(in), {}), "application/json");
+  });
+  s.Post("/jobs/([^/]+)/cancel", [this](const httplib::Request& req, httplib::Response& res) {
+    const std::string id = req.matches[1];
+    if (!service_.cancel(id)) return error(res, 404, "no job '" + id + "'");
+    reply(res, 200, to_json(*service_.get(id)));
+  });
+  s.Delete("/jobs/([^/]+)", [this](const httplib::Request& req, httplib::Response& res) {
+    const std::string id = req.matches[1];
+    if (!service_.remove(id)) return error(res, 404, "no job '" + id + "'");
+    reply(res, 200, {{"deleted", id}});
+  });
+}
+
+}  // namespace locomod
