@@ -170,7 +170,7 @@ TEST_CASE("the courses have waypoints, a fallback path and module switches") {
   CHECK(deactivated == advanced_modules);
 }
 
-TEST_CASE("--set overrides change the geometry") {
+TEST_CASE("overrides (--set) change the geometry") {
   const Scene obstacle = load_scene("obstacle", {{"plate_height", 0.07}});
   CHECK(box_named(obstacle, "plate").size[2] == Approx(0.07));
   CHECK(box_named(obstacle, "plate").position[2] == Approx(0.035));
@@ -257,7 +257,7 @@ TEST_CASE("bad scene files fail naming the file and the field") {
   }
 }
 
-TEST_CASE("--set arguments parse as name=number") {
+TEST_CASE("override arguments parse as name=number") {
   CHECK(parse_scene_override("plate_height=0.07") == std::make_pair(std::string("plate_height"), 0.07));
   CHECK(parse_scene_override("target_angle_deg=-90") ==
         std::make_pair(std::string("target_angle_deg"), -90.0));
