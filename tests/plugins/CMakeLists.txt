@@ -19,6 +19,26 @@ locomod_fixture_plugin(wrong_abi mixed FIXTURE_NAME="fixture_wrong_abi" FIXTURE_
 locomod_fixture_plugin(no_entry mixed FIXTURE_NAME="fixture_no_entry" FIXTURE_NO_ENTRY)
 locomod_fixture_plugin(duplicate mixed FIXTURE_NAME="base")
 locomod_fixture_plugin(on_path path FIXTURE_NAME="fixture_on_path")
+# The minimal plugin of docs/plugins.md (its first ```c block), built as the docs say, so that
+# the example cannot rot.
+file(READ ${CMAKE_SOURCE_DIR}/docs/plugins.md plugins_doc)
+string(FIND "${plugins_doc}" "```c\n" doc_start)
+if(doc_start EQUAL -1)
+  message(FATAL_ERROR "docs/plugins.md: no ```c block with the example plugin")
+endif()
+math(EXPR doc_start "${doc_start} + 5")
+string(SUBSTRING "${plugins_doc}" ${doc_start} -1 doc_rest)
+string(FIND "${doc_rest}" "```" doc_length)
+string(SUBSTRING "${doc_rest}" 0 ${doc_length} doc_example)
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/docs_example/yaw_hold.c CONTENT "${doc_example}" @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/docs/plugins.md)
+add_library(fixture_docs_example MODULE ${CMAKE_CURRENT_BINARY_DIR}/docs_example/yaw_hold.c)
+target_include_directories(fixture_docs_example PRIVATE ${CMAKE_SOURCE_DIR}/core)
+set_target_properties(fixture_docs_example PROPERTIES
+  PREFIX "lib" OUTPUT_NAME yaw_hold LIBRARY_OUTPUT_DIRECTORY ${fixture_root}/docs
+  C_VISIBILITY_PRESET hidden)
+list(APPEND fixture_targets fixture_docs_example)
+
 # Not a shared library at all: dlopen itself must fail.
 file(WRITE ${fixture_root}/mixed/libfixture_not_elf.so "this is not an ELF file\n")
 
