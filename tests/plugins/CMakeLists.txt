@@ -48,3 +48,15 @@ target_link_libraries(test_plugins PRIVATE locomod_core locomod_test_main)
 target_compile_definitions(test_plugins PRIVATE LOCOMOD_TEST_FIXTURE_DIR="${fixture_root}")
 add_dependencies(test_plugins locomod_plugins ${fixture_targets})
 catch_discover_tests(test_plugins)
+
+# End to end: `locomod plugins` lists the good fixture and reports the broken ones, and goes on.
+if(TARGET locomod)
+  add_test(NAME cli_plugins_lists_fixture_and_diagnostics COMMAND locomod plugins --json)
+  set_tests_properties(cli_plugins_lists_fixture_and_diagnostics PROPERTIES
+    ENVIRONMENT "LOCOMOD_PLUGIN_PATH=${fixture_root}/mixed"
+    PASS_REGULAR_EXPRESSION "libfixture_wrong_abi.so: abi_version[^\n]*\n.*\"name\": \"fixture\"")
+  add_test(NAME cli_plugins_text_lists_fixture COMMAND locomod plugins)
+  set_tests_properties(cli_plugins_text_lists_fixture PROPERTIES
+    ENVIRONMENT "LOCOMOD_PLUGIN_PATH=${fixture_root}/mixed"
+    PASS_REGULAR_EXPRESSION "10 behaviour plugins loaded.*fixture \\(advanced\\): Test fixture")
+endif()
