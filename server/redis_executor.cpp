@@ -1,0 +1,96 @@
+#include "server/redis_executor.h"
+
+#include <hiredis/hiredis.h>
+
+#include <chrono>
+#include <map>
+#include <stdexcept>
+
+#include "server/redis_connection.h"
+#include "server/redis_protocol.h"
+
+namespace locomod {
+
+namespace rp = redis_protocol;
+
+void ensure_consumer_group(RedisConnection& redis) {
+  // From id 0: tasks added before the first worker joined are still served.
+  const std::vector<RedisReply> r = redis.pipeline({{"XGROUP", "CREATE", rp::kTasks, rp::kGroup, "0", "MKSTREAM"}});
+  if (is_error(r[0].get()) && !is_error(r[0].get(), "BUSYGROUP"))
+    throw std::runtime_error("redis " + redis.url() + ": cannot create consumer group: " + reply_text(r[0].get()));
+}
+
+RedisExecutor::RedisExecutor(std::string url) : url_(std::move(url)) {
+  RedisConnection redis(url_);
+  ensure_consumer_group(redis);
+}
+
+std::vector<RolloutOutcome> RedisExecutor::run(const std::string& job_id, const TrainingJob& job,
+                                               const std::vector<RolloutTask>& tasks,
+                                               const std::atomic<bool>* abandon) {
+  if (tasks.empty()) return {};
+  const int iteration = tasks.front().iteration;
+  RedisConnection redis(url_);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!published_.count(job_id)) {
+      redis.command({"SET", rp::job_key(job_id), to_json(job).dump()});
+      published_.insert(job_id);
+    }
+  }
+  const std::string results = rp::results_key(job_id, iteration), done = rp::done_key(job_id, iteration);
+
+  std::set<int> have;
+  const RedisReply keys = redis.command({"HKEYS", results});
+  for (size_t i = 0; i < keys->elements; ++i) have.insert(std::stoi(reply_text(keys->element[i])));
+  std::vector<std::vector<std::string>> adds;
+  for (const RolloutTask& t : tasks)
+    if (!have.count(t.k)) adds.push_back({"XADD", rp::kTasks, "*", "task", to_json(t).dump()});
+  for (const RedisReply& r : redis.pipeline(adds))
+    if (is_error(r.get())) throw std::runtime_error("redis " + url_ + ": XADD: " + reply_text(r.get()));
+
+  // Block on the notification list rather than poll; the timeout bounds how late a cancel is seen.
+  while (redis.command({"HLEN", results})->integer < static_cast<long long>(tasks.size())) {
+    if (abandon && abandon->load()) return {};
+    redis.command({"BLPOP", done, "0.1"});
+  }
+
+  const RedisReply all = redis.command({"HGETALL", results});
+  std::map<int, RolloutOutcome> by_k;
+  for (size_t i = 0; i + 1 < all->elements; i += 2) {
+    rp::Result r = rp::decode_result(reply_text(all->element[i + 1]), results);
+    by_k[std::stoi(reply_text(all->element[i]))] = std::move(r.outcome);
+  }
+  std::vector<RolloutOutcome> out;
+  for (const RolloutTask& t : tasks) {
+    const auto it = by_k.find(t.k);
+    if (it == by_k.end() || it->second.iteration != iteration || it->second.k != t.k)
+      throw std::runtime_error("redis " + url_ + ": " + results + " lacks a result for rollout " + std::to_string(t.k));
+    out.push_back(std::move(it->second));
+  }
+  redis.pipeline({{"DEL", results}, {"DEL", done}});
+  return out;
+}
+
+void RedisExecutor::forget(const std::string& job_id) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    published_.erase(job_id);
+  }
+  RedisConnection redis(url_);
+  redis.command({"DEL", rp::job_key(job_id)});
+}
+
+int RedisExecutor::workers() const {
+  try {
+    RedisConnection redis(url_, 1.0);
+    const long long now = std::chrono::duration_cast<std::chrono::milliseconds>(
+                              std::chrono::system_clock::now().time_since_epoch()).count();
+    return static_cast<int>(
+        redis.command({"ZCOUNT", rp::kWorkers, std::to_string(now - rp::kWorkerTtlMs), "+inf"})->integer);
+  } catch (const std::exception&) {
+    return 0;  // Redis unreachable: no worker can serve either
+  }
+}
+
+}  // namespace locomod

@@ -1,0 +1,41 @@
+// The scale-out executor: rollout tasks on a Redis stream, run by `locomod worker` processes.
+#pragma once
+
+#include <mutex>
+#include <set>
+#include <string>
+
+#include "server/executor.h"
+
+namespace locomod {
+
+class RedisConnection;
+
+/// Publishes each job once (self-contained JSON under its key), adds an iteration's tasks to
+/// the task stream and collects the results keyed by (job, iteration, k). Results already
+/// there (from a run before a server crash, or a duplicate) are reused, never counted twice.
+/// Every run() uses its own connection, so jobs on several threads proceed independently.
+class RedisExecutor : public Executor {
+ public:
+  /// Connects once to check the URL and creates the consumer group; throws naming the URL.
+  explicit RedisExecutor(std::string url);
+
+  std::vector<RolloutOutcome> run(const std::string& job_id, const TrainingJob& job,
+                                  const std::vector<RolloutTask>& tasks,
+                                  const std::atomic<bool>* abandon) override;
+  /// Deletes the job's key: workers then drop its remaining tasks.
+  void forget(const std::string& job_id) override;
+  /// Workers whose heartbeat is recent.
+  int workers() const override;
+
+ private:
+  std::string url_;
+  std::mutex mutex_;
+  std::set<std::string> published_;
+};
+
+/// Creates the task stream's consumer group if it does not exist yet (server and workers both
+/// call it, whoever comes first).
+void ensure_consumer_group(RedisConnection& redis);
+
+}  // namespace locomod

@@ -1,0 +1,155 @@
+#include "server/redis_worker.h"
+
+#include <hiredis/hiredis.h>
+
+#include <chrono>
+#include <thread>
+
+#include <spdlog/spdlog.h>
+
+#include "server/redis_executor.h"
+#include "server/redis_protocol.h"
+
+namespace locomod {
+
+namespace rp = redis_protocol;
+
+namespace {
+
+long long now_ms() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+/// The first entry [id, [field, value, ...]] of a list of stream entries, if any.
+bool first_entry(const redisReply* entries, std::string& id, std::string& task) {
+  if (!entries || entries->type != REDIS_REPLY_ARRAY) return false;
+  for (size_t i = 0; i < entries->elements; ++i) {
+    const redisReply* e = entries->element[i];
+    // XAUTOCLAIM of Redis 6.2 lists entries deleted meanwhile as nil.
+    if (e->type != REDIS_REPLY_ARRAY || e->elements != 2) continue;
+    id = reply_text(e->element[0]);
+    const redisReply* fields = e->element[1];
+    task.clear();
+    for (size_t f = 0; fields && f + 1 < fields->elements; f += 2)
+      if (reply_text(fields->element[f]) == "task") task = reply_text(fields->element[f + 1]);
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+RolloutOutcome ContextRunner::run(const std::string& job_id, const std::string& job_json, const RolloutTask& task) {
+  std::shared_ptr<const RolloutContext> ctx;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = contexts_.find(job_id);
+    if (it != contexts_.end()) ctx = it->second;
+  }
+  if (!ctx) {
+    // Built outside the lock: other threads keep running rollouts of other jobs meanwhile.
+    auto built = std::make_shared<const RolloutContext>(
+        training_job_from_json(nlohmann::json::parse(job_json), *plugins_), plugins_);
+    std::lock_guard<std::mutex> lock(mutex_);
+    ctx = contexts_.emplace(job_id, std::move(built)).first->second;
+  }
+  return ctx->run(task);
+}
+
+bool ContextRunner::knows(const std::string& job_id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return contexts_.count(job_id) > 0;
+}
+
+void ContextRunner::forget(const std::string& job_id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  contexts_.erase(job_id);
+}
+
+RedisWorker::RedisWorker(RedisWorkerOptions options, TaskRunner& runner)
+    : options_(std::move(options)), runner_(runner), redis_(options_.url, 5.0 + options_.block_ms / 1000.0) {
+  ensure_consumer_group(redis_);
+  heartbeat();
+}
+
+void RedisWorker::heartbeat() {
+  const long long now = now_ms();
+  if (now - last_beat_ms_ < rp::kWorkerTtlMs / 5) return;
+  redis_.pipeline({{"ZADD", rp::kWorkers, std::to_string(now), options_.name},
+                   {"ZREMRANGEBYSCORE", rp::kWorkers, "-inf", std::to_string(now - 10 * rp::kWorkerTtlMs)}});
+  last_beat_ms_ = now;
+}
+
+long RedisWorker::serve(const std::atomic<bool>& stop) {
+  while (!stop.load()) step();
+  redis_.command({"ZREM", rp::kWorkers, options_.name});
+  return rollouts_;
+}
+
+bool RedisWorker::step() {
+  heartbeat();
+  std::string id, task;
+  // Tasks a dead worker left behind come first: they hold up an iteration already.
+  const RedisReply claimed = redis_.command({"XAUTOCLAIM", rp::kTasks, rp::kGroup, options_.name,
+                                             std::to_string(options_.claim_after_ms), "0-0", "COUNT", "1"});
+  bool got = claimed->elements >= 2 && first_entry(claimed->element[1], id, task);
+  if (!got) {
+    const RedisReply read = redis_.command({"XREADGROUP", "GROUP", rp::kGroup, options_.name, "COUNT", "1", "BLOCK",
+                                            std::to_string(options_.block_ms), "STREAMS", rp::kTasks, ">"});
+    got = read->type == REDIS_REPLY_ARRAY && read->elements > 0 && read->element[0]->elements == 2 &&
+          first_entry(read->element[0]->element[1], id, task);
+  }
+  if (!got) return false;
+  handle(id, task);
+  return true;
+}
+
+bool RedisWorker::handle(const std::string& entry_id, const std::string& task_json) {
+  const std::vector<std::string> ack = {"XACK", rp::kTasks, rp::kGroup, entry_id};
+  const std::vector<std::string> del = {"XDEL", rp::kTasks, entry_id};
+  RolloutTask task;
+  try {
+    task = rollout_task_from_json(nlohmann::json::parse(task_json));
+  } catch (const std::exception& e) {
+    spdlog::warn("worker {}: dropping malformed task {}: {}", options_.name, entry_id, e.what());
+    redis_.pipeline({ack, del});
+    return false;
+  }
+  const std::string job = rp::job_key(task.job_id), results = rp::results_key(task.job_id, task.iteration);
+  const std::string k = std::to_string(task.k);
+  const bool cached = runner_.knows(task.job_id);
+  const std::vector<RedisReply> state =
+      redis_.pipeline({{cached ? "EXISTS" : "GET", job}, {"HEXISTS", results, k}});
+  const bool job_gone = cached ? state[0]->integer == 0 : state[0]->type == REDIS_REPLY_NIL;
+  if (job_gone || state[1]->integer == 1) {
+    // The job ended, or another worker already stored this result: nothing left to do.
+    if (job_gone) runner_.forget(task.job_id);
+    redis_.pipeline({ack, del});
+    return false;
+  }
+  rp::Result result;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    result.outcome = runner_.run(task.job_id, cached ? "" : reply_text(state[0].get()), task);
+  } catch (const std::exception& e) {
+    // Left unacknowledged: a worker that can build the job (plugins, files) claims it later.
+    spdlog::error("worker {}: cannot run job {}: {}", options_.name, task.job_id, e.what());
+    std::this_thread::sleep_for(std::chrono::milliseconds(options_.block_ms));
+    return false;
+  }
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.worker = options_.name;
+  const std::string done = rp::done_key(task.job_id, task.iteration), ttl = std::to_string(rp::kResultTtlS);
+  for (const RedisReply& r : redis_.pipeline({{"HSET", results, k, rp::encode(result)},
+                                              {"EXPIRE", results, ttl},
+                                              {"RPUSH", done, k},
+                                              {"EXPIRE", done, ttl},
+                                              ack,
+                                              del}))
+    if (is_error(r.get())) throw std::runtime_error("redis " + options_.url + ": storing a result: " + reply_text(r.get()));
+  ++rollouts_;
+  return true;
+}
+
+}  // namespace locomod
