@@ -1,0 +1,50 @@
+// Accumulates a rollout's observations into RolloutMetrics (spec section 4, without the
+// original's quirks: see docs/simulation.md, "Metrics").
+#pragma once
+
+#include <Eigen/Geometry>
+
+#include "core/types.h"
+#include "sim/scene.h"
+#include "sim/sensors.h"
+
+namespace locomod::sim {
+
+/// Running mean and population standard deviation (Welford), for one signal.
+class RunningStat {
+ public:
+  void add(double x);
+  double mean() const { return n_ ? mean_ : 0.0; }
+  double std() const;
+  double abs_mean() const { return n_ ? abs_sum_ / n_ : 0.0; }
+  long count() const { return n_; }
+
+ private:
+  long n_ = 0;
+  double mean_ = 0, m2_ = 0, abs_sum_ = 0;
+};
+
+/// Collects every control step; means and spreads only over steps at or after settle_s.
+/// Heights are relative to ground_z, the ground under the start position.
+class MetricsAccumulator {
+ public:
+  MetricsAccumulator(const Observation& start, double ground_z, double settle_s, const SceneGoal& goal);
+  void add(const Observation& o);
+  /// Metrics after the last observation `end` (the state when the rollout stopped).
+  RolloutMetrics finish(const Observation& end, int steps) const;
+
+ private:
+  Eigen::Vector2d start_xy_;
+  double start_yaw_;
+  double ground_z_;
+  double settle_s_;
+  SceneGoal goal_;
+  bool reached_goal_ = false;
+  bool have_first_height_ = false;
+  double first_height_ = 0;
+  RunningStat yaw_, heading_error_, height_, tilt_, roll_, pitch_, width_, box_height_;
+  double width_max_ = 0, box_height_max_ = 0;
+  long slip_steps_ = 0, touch_steps_ = 0, optic_steps_ = 0;
+};
+
+}  // namespace locomod::sim

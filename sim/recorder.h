@@ -1,0 +1,26 @@
+// Records body and link poses of every control step of a rollout, for replay in a browser.
+#pragma once
+
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace locomod::sim {
+
+class World;
+
+/// Collects link poses; to_json() gives {"format": "locomod.recording", "version": 1,
+/// "links": [{name, shapes: [{type, size, xyz, quat}]}], "frames": [{t, poses: [[x, y, z,
+/// qw, qx, qy, qz] per link]}]}. Shapes are in the link frame, poses are link frames.
+class Recorder {
+ public:
+  void record(double time_s, const World& world);
+  nlohmann::json to_json() const;
+
+ private:
+  nlohmann::json links_ = nlohmann::json::array();
+  std::vector<double> times_;
+  std::vector<std::vector<double>> poses_;  // per frame, 7 numbers per link
+};
+
+}  // namespace locomod::sim

@@ -1,0 +1,158 @@
+#include "sim/rollout.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <btBulletDynamicsCommon.h>
+
+#include "sim/metrics.h"
+#include "sim/recorder.h"
+#include "sim/sensors.h"
+#include "sim/servo.h"
+#include "sim/waypoints.h"
+#include "sim/world.h"
+
+namespace locomod::sim {
+namespace {
+
+// Gap between the lowest foot and the ground when the robot is placed.
+constexpr double kDropClearance = 0.002;
+// Ground probes start this high above z = 0 (below any bar the robot must pass under).
+constexpr double kProbeTop = 0.12;
+// Beyond these the physics has blown up (MORF walks at a few cm/s).
+constexpr double kMaxSpeed = 20.0;         // m/s, body
+constexpr double kMaxJointSpeed = 200.0;   // rad/s
+constexpr double kMaxTravel = 50.0;        // m from the start
+
+// Height of whatever is below (x, y, top), 0 when nothing is.
+double ground_below(World& world, double x, double y, double top) {
+  const btVector3 from(x, y, top), to(x, y, top - 10);
+  btCollisionWorld::ClosestRayResultCallback ray(from, to);
+  ray.m_collisionFilterMask = btBroadphaseProxy::AllFilter ^ World::kRobotGroup;
+  world.bullet().rayTest(from, to, ray);
+  return ray.hasHit() ? ray.m_hitPointWorld.z() : 0.0;
+}
+
+/// The body pose at which, with joints at q, the foot closest to the ground below it hangs
+/// just above it (feet may stand on different levels, e.g. on a plate).
+Eigen::Isometry3d drop_pose(World& world, const Scene& scene, const std::array<double, kJoints>& q) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Vector3d(scene.start_position[0], scene.start_position[1], 0);
+  pose.rotate(Eigen::AngleAxisd(scene.start_yaw, Eigen::Vector3d::UnitZ()));
+  world.reset_pose(pose, q);
+  if (scene.start_position[2] != 0) {
+    pose.translation().z() = scene.start_position[2];
+    return pose;
+  }
+  const RobotModel& r = world.robot();
+  double lift = -1e9;
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const UrdfShape& foot = r.urdf.links[r.foot_link[leg]].shapes[r.foot_shape[leg]];
+    const Eigen::Vector3d p = (world.link_pose(r.foot_link[leg]) * foot.origin).translation();
+    // Probe from the body's level: overhead bars must not count as ground.
+    lift = std::max(lift, ground_below(world, p.x(), p.y(), kProbeTop) - (p.z() - foot.size[0]));
+  }
+  pose.translation().z() = lift + kDropClearance;
+  return pose;
+}
+
+std::string blow_up(const World& world, const Eigen::Vector3d& start) {
+  const Eigen::Vector3d p = world.link_pose(0).translation();
+  const Eigen::Vector3d v = world.body_velocity();
+  if (!p.allFinite() || !v.allFinite()) return "physics blew up: body state is not finite";
+  if (v.norm() > kMaxSpeed) return "physics blew up: body speed " + std::to_string(v.norm()) + " m/s";
+  if ((p - start).norm() > kMaxTravel) return "physics blew up: body flung " + std::to_string((p - start).norm()) + " m";
+  for (int j = 0; j < kJoints; ++j)
+    if (!std::isfinite(world.joint_velocity(j)) || std::abs(world.joint_velocity(j)) > kMaxJointSpeed)
+      return "physics blew up: joint " + std::to_string(j) + " speed " + std::to_string(world.joint_velocity(j)) + " rad/s";
+  return "";
+}
+
+void apply(const ModuleEvent& e, Controller& c, WaypointTracker& waypoints) {
+  switch (e.action) {
+    case ModuleEvent::Action::Remove:
+      c.remove_module(e.module);
+      waypoints.on_module_removed(e.module);
+      break;
+    case ModuleEvent::Action::Disable:
+      c.set_enabled(e.module, false);
+      break;
+    case ModuleEvent::Action::Enable:
+      c.set_enabled(e.module, true);
+      break;
+  }
+}
+
+}  // namespace
+
+RolloutResult run_rollout(const RobotModel& robot, const Scene& scene, Controller& controller,
+                          const RolloutOptions& options) {
+  std::vector<ModuleEvent> events = options.events;
+  std::stable_sort(events.begin(), events.end(), [](const ModuleEvent& a, const ModuleEvent& b) { return a.time_s < b.time_s; });
+  for (const ModuleEvent& e : events)
+    if (!controller.has_module(e.module))
+      throw std::invalid_argument("module event at " + std::to_string(e.time_s) + " s: no module '" + e.module + "'");
+
+  // The seed fixes the CPG start phase (the original drew 300 + U{1..300} warm-up steps) and
+  // the centre-of-mass noise.
+  std::mt19937_64 rng(options.seed);
+  controller.reset(300 + std::uniform_int_distribution<int>(1, 300)(rng));
+  Eigen::Vector3d com_offset = Eigen::Vector3d::Zero();
+  if (scene.com_noise_std > 0) {
+    std::normal_distribution<double> noise(0.0, scene.com_noise_std);
+    for (int i = 0; i < 3; ++i) com_offset[i] = noise(rng);
+  }
+
+  World world(robot, scene, com_offset);
+  WaypointTracker waypoints(scene);
+  waypoints.prime(controller);
+  const double ground_z = ground_below(world, scene.start_position[0], scene.start_position[1], kProbeTop);
+  const double control_dt = 1.0 / robot.config.physics.controller_rate_hz;
+  const int steps = static_cast<int>(std::lround(options.seconds / control_dt));
+
+  // The first targets decide the pose the robot is placed in, so the servos start on target.
+  Eigen::Isometry3d start = drop_pose(world, scene, {});
+  const SceneWaypoint* target = waypoints.update(0.0, start.translation().x(), start.translation().y(), controller);
+  std::array<double, kJoints> q = robot.to_sim(controller.step(Sensors(world).read(0.0, target).frame));
+  start = drop_pose(world, scene, q);
+  world.reset_pose(start, q);
+  world.hold_body(start);
+  JointServos servos(world);
+  Sensors sensors(world);
+  Observation obs = sensors.read(0.0, target);
+  MetricsAccumulator metrics(obs, ground_z, options.settle_s, scene.goal);
+
+  RolloutResult result;
+  size_t next_event = 0;
+  int step = 0;
+  for (; step < steps; ++step) {
+    const double t = step * control_dt;
+    if (step > 0) {
+      while (next_event < events.size() && events[next_event].time_s <= t + 1e-9) apply(events[next_event++], controller, waypoints);
+      target = waypoints.update(t, obs.frame.position[0], obs.frame.position[1], controller);
+      obs = sensors.read(t, target);
+      q = robot.to_sim(controller.step(obs.frame));
+    }
+    metrics.add(obs);
+    if (options.recorder) options.recorder->record(t, world);
+    servos.command(q);
+    for (int k = 0; k < world.substeps(); ++k) {
+      if (t + k * world.dt() >= options.hold_s) world.release_body();
+      servos.apply();
+      world.step();
+    }
+    result.failure = blow_up(world, start.translation());
+    if (!result.failure.empty()) break;
+  }
+  const double end_t = (step + (result.failure.empty() ? 0 : 1)) * control_dt;
+  const Observation end = result.failure.empty() ? sensors.read(end_t, waypoints.update(end_t, obs.frame.position[0], obs.frame.position[1], controller)) : obs;
+  result.metrics = metrics.finish(end, step);
+  result.metrics.duration_s = end_t;
+  result.metrics.failed = result.failure.empty() ? 0 : 1;
+  return result;
+}
+
+}  // namespace locomod::sim

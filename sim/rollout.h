@@ -1,0 +1,48 @@
+// One rollout: a robot in a scene driven by a controller for a number of seconds, measured.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/controller.h"
+#include "core/types.h"
+#include "sim/robot_model.h"
+#include "sim/scene.h"
+
+namespace locomod::sim {
+
+class Recorder;
+
+/// A change to the controller at a given time, e.g. a sensor fault that removes a module.
+struct ModuleEvent {
+  enum class Action { Remove, Disable, Enable };
+  double time_s = 0;
+  Action action = Action::Remove;
+  std::string module;
+};
+
+/// How to run a rollout. Timing follows the original (spec section 0): the body hangs fixed
+/// for hold_s while the legs already move; means and spreads start at settle_s.
+struct RolloutOptions {
+  double seconds = 6;
+  uint64_t seed = 0;
+  double hold_s = 1.0;
+  double settle_s = 1.3;
+  std::vector<ModuleEvent> events;
+  Recorder* recorder = nullptr;
+};
+
+/// Metrics, and why the rollout failed (empty when it did not; metrics.failed is then 0).
+struct RolloutResult {
+  RolloutMetrics metrics{};
+  std::string failure;
+};
+
+/// Runs one rollout. Deterministic: the same robot, scene, controller state and options give
+/// bit-identical metrics on any thread. A physics blow-up ends it with metrics.failed = 1.
+/// Throws std::invalid_argument for an event naming a module the controller does not have.
+RolloutResult run_rollout(const RobotModel& robot, const Scene& scene, Controller& controller,
+                          const RolloutOptions& options);
+
+}  // namespace locomod::sim

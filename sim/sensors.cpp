@@ -1,0 +1,126 @@
+#include "sim/sensors.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <btBulletDynamicsCommon.h>
+
+#include "sim/world.h"
+
+namespace locomod::sim {
+namespace {
+
+// Contacts deeper than this (signed distance) count as touching; Bullet keeps points up to
+// its breaking threshold, slightly apart.
+constexpr double kTouchDistance = 0.002;
+
+btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+
+}  // namespace
+
+double wrap_angle(double a) {
+  a = std::remainder(a, 2 * M_PI);
+  return a <= -M_PI ? a + 2 * M_PI : a;
+}
+
+Sensors::Sensors(World& world) : world_(world) {}
+
+Eigen::Vector3d Sensors::foot_position(int leg) const {
+  const RobotModel& r = world_.robot();
+  const int link = r.foot_link[leg];
+  return world_.link_pose(link) * r.urdf.links[link].shapes[r.foot_shape[leg]].origin.translation();
+}
+
+Observation Sensors::read(double time_s, const SceneWaypoint* target) {
+  Observation o;
+  SensorFrame& f = o.frame;
+  const Eigen::Isometry3d body = world_.link_pose(world_.robot().imu_link);
+  const Eigen::Matrix3d R = body.rotation();
+  f.time_s = time_s;
+  f.roll = std::atan2(R(2, 1), R(2, 2));
+  f.pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+  const double yaw = std::atan2(R(1, 0), R(0, 0));
+  yaw_ = first_ ? yaw : yaw_ + wrap_angle(yaw - wrap_angle(yaw_));
+  f.yaw = yaw_;
+  o.tilt = std::acos(std::clamp(R(2, 2), -1.0, 1.0));
+  const Eigen::Vector3d p = body * Eigen::Vector3d(world_.robot().config.imu.xyz.data());
+  const Eigen::Vector3d v = world_.body_velocity();
+  for (int i = 0; i < 3; ++i) {
+    f.position[i] = p[i];
+    f.velocity[i] = v[i];
+  }
+  if (target) {
+    f.has_target = 1;
+    f.heading_error = wrap_angle(yaw - std::atan2(target->position[1] - p.y(), target->position[0] - p.x()));
+  }
+  read_optic(o);
+  read_contacts(o);
+  read_box(body, o);
+
+  const double dt = time_s - last_time_;
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const Eigen::Vector3d foot = foot_position(leg);
+    if (!first_ && dt > 0 && f.foot_contact[leg]) {
+      f.foot_slip_speed[leg] = (foot - last_foot_[leg]).head<2>().norm() / dt;
+      o.slipping = o.slipping || f.foot_slip_speed[leg] > kSlipSpeed;
+    }
+    last_foot_[leg] = foot;
+  }
+  last_time_ = time_s;
+  first_ = false;
+  return o;
+}
+
+void Sensors::read_optic(Observation& o) const {
+  const OpticConfig& c = world_.robot().config.optic;
+  const Eigen::Isometry3d mount = world_.link_pose(world_.robot().optic_link);
+  const Eigen::Vector3d from = mount * Eigen::Vector3d(c.mount.xyz.data());
+  const Eigen::Vector3d dir = mount.rotation() * Eigen::Vector3d(std::sin(c.forward_of_down), 0, -std::cos(c.forward_of_down));
+  const Eigen::Vector3d to = from + c.cutoff * dir;
+  btCollisionWorld::ClosestRayResultCallback ray(bt(from), bt(to));
+  ray.m_collisionFilterMask = btBroadphaseProxy::AllFilter ^ World::kRobotGroup;  // never see itself
+  world_.bullet().rayTest(bt(from), bt(to), ray);
+  o.frame.optic_hit = ray.hasHit() ? 1 : 0;
+  o.frame.optic_distance = ray.hasHit() ? ray.m_closestHitFraction * c.cutoff : c.cutoff;
+}
+
+void Sensors::read_contacts(Observation& o) const {
+  const RobotModel& r = world_.robot();
+  btDispatcher* d = world_.bullet().getDispatcher();
+  for (int m = 0; m < d->getNumManifolds(); ++m) {
+    const btPersistentManifold* mf = d->getManifoldByIndexInternal(m);
+    for (int side = 0; side < 2; ++side) {
+      const btCollisionObject* self = side == 0 ? mf->getBody0() : mf->getBody1();
+      const btCollisionObject* other = side == 0 ? mf->getBody1() : mf->getBody0();
+      const int link = world_.link_of(self);
+      if (link < 0) continue;
+      for (int c = 0; c < mf->getNumContacts(); ++c) {
+        const btManifoldPoint& pt = mf->getContactPoint(c);
+        if (pt.getDistance() > kTouchDistance) continue;
+        const int child = side == 0 ? pt.m_index0 : pt.m_index1;
+        for (int leg = 0; leg < kLegs; ++leg)
+          if (r.foot_link[leg] == link && r.foot_shape[leg] == child) o.frame.foot_contact[leg] = 1;
+        if (link != 0 && world_.scene().is_obstacle(other)) o.leg_obstacle_touch = true;
+      }
+    }
+  }
+}
+
+void Sensors::read_box(const Eigen::Isometry3d& body, Observation& o) const {
+  const int n = static_cast<int>(world_.robot().urdf.links.size());
+  const Eigen::Quaterniond q(body.rotation());
+  const btTransform to_body = btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), bt(body.translation())).inverse();
+  btVector3 lo(1e9, 1e9, 1e9), hi(-1e9, -1e9, -1e9);
+  for (int link = 0; link < n; ++link) {
+    const btCollisionObject* c = world_.collider(link);
+    btVector3 a, b;
+    c->getCollisionShape()->getAabb(to_body * c->getWorldTransform(), a, b);
+    lo.setMin(a);
+    hi.setMax(b);
+  }
+  o.box_width = hi.y() - lo.y();
+  o.box_height = hi.z() - lo.z();
+}
+
+}  // namespace locomod::sim

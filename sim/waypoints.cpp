@@ -1,0 +1,50 @@
+#include "sim/waypoints.h"
+
+#include <cmath>
+
+#include "core/controller.h"
+
+namespace locomod::sim {
+namespace {
+
+void switch_modules(const SceneWaypoint& w, Controller& c) {
+  for (const std::string& m : w.activate)
+    if (c.has_module(m)) c.set_activation(m, 1.0);
+  for (const std::string& m : w.deactivate)
+    if (c.has_module(m)) c.set_activation(m, 0.0);
+}
+
+}  // namespace
+
+WaypointTracker::WaypointTracker(const Scene& scene) : scene_(scene), path_(scene.waypoints) {}
+
+void WaypointTracker::prime(Controller& controller) const {
+  auto prime_path = [&](const std::vector<SceneWaypoint>& path) {
+    for (const SceneWaypoint& w : path)
+      for (const std::string& m : w.activate)
+        if (controller.has_module(m)) controller.set_activation(m, 0.0);
+  };
+  prime_path(scene_.waypoints);
+  for (const auto& [module, path] : scene_.fallback_waypoints) prime_path(path);
+}
+
+const SceneWaypoint* WaypointTracker::update(double time_s, double x, double y, Controller& controller) {
+  while (next_ < path_.size()) {
+    const SceneWaypoint& w = path_[next_];
+    if (time_s < w.spawn_time_s) return nullptr;
+    if (std::hypot(w.position[0] - x, w.position[1] - y) > w.reach_radius_m) return &w;
+    switch_modules(w, controller);
+    ++next_;
+  }
+  return nullptr;
+}
+
+bool WaypointTracker::on_module_removed(const std::string& module) {
+  const auto it = scene_.fallback_waypoints.find(module);
+  if (it == scene_.fallback_waypoints.end()) return false;
+  path_ = it->second;
+  next_ = 0;
+  return true;
+}
+
+}  // namespace locomod::sim

@@ -1,0 +1,103 @@
+#include "sim/rollout.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstring>
+#include <thread>
+
+#include "sim/recorder.h"
+#include "sim/robot_model.h"
+#include "sim_test_support.h"
+
+using namespace locomod;
+using namespace locomod::sim;
+
+TEST_CASE("the published base weights walk MORF forward, upright and straight", "[rollout]") {
+  if (!test::have_reference()) {
+    WARN("skipped: " << test::reference_dir() << " is absent");
+    return;
+  }
+  Controller c(test::published_base());
+  RolloutOptions o;
+  o.seed = 1;
+  const RolloutResult r = run_rollout(robot_model("morf"), test::flat_scene(), c, o);
+  INFO("distance " << r.metrics.distance_m << " heading " << r.metrics.heading_change_deg << " tilt "
+                   << r.metrics.tilt_abs_mean_deg << " height " << r.metrics.height_mean_m);
+  REQUIRE(r.failure.empty());
+  CHECK(r.metrics.distance_m >= 0.3);
+  CHECK(std::abs(r.metrics.heading_change_deg) < 10);
+  CHECK(r.metrics.tilt_abs_mean_deg < 10);
+  CHECK(r.metrics.fell == 0);
+  CHECK(r.metrics.height_mean_m > 0.06);
+}
+
+TEST_CASE("a constant stance stands still", "[rollout]") {
+  if (!test::have_reference()) {
+    WARN("skipped: " << test::reference_dir() << " is absent");
+    return;
+  }
+  Controller c(test::constant_stance(test::published_base()));
+  RolloutOptions o;
+  o.seconds = 11.3;  // 10 s after settling
+  const RolloutResult r = run_rollout(robot_model("morf"), test::flat_scene(), c, o);
+  REQUIRE(r.failure.empty());
+  INFO("height std " << r.metrics.height_std_m << " distance " << r.metrics.distance_m << " lateral "
+                     << r.metrics.lateral_m << " mean height " << r.metrics.height_mean_m);
+  CHECK(r.metrics.height_std_m * 2 < 0.005);
+  CHECK(std::hypot(r.metrics.distance_m, r.metrics.lateral_m) < 0.01);
+  CHECK(r.metrics.height_mean_m > 0.06);
+}
+
+namespace {
+
+RolloutMetrics walk(uint64_t seed) {
+  WeightSet w;
+  for (int i = 0; i < kKernels; ++i) {
+    const double phase = 2 * M_PI * i / kKernels;
+    w.weights[i] = 0.35 * std::cos(phase);
+    w.weights[kKernels + i] = 1.9 + 0.25 * std::sin(phase);
+    w.weights[2 * kKernels + i] = -0.5;
+  }
+  Controller c(w);
+  RolloutOptions o;
+  o.seconds = 3;
+  o.seed = seed;
+  return run_rollout(robot_model("morf"), test::flat_scene(), c, o).metrics;
+}
+
+bool same(const RolloutMetrics& a, const RolloutMetrics& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+}  // namespace
+
+TEST_CASE("rollouts are deterministic: same seed twice and on two threads at once", "[rollout]") {
+  const RolloutMetrics first = walk(7);
+  CHECK(same(first, walk(7)));
+  CHECK_FALSE(same(first, walk(8)));  // the seed does matter (start phase)
+  RolloutMetrics a{}, b{};
+  std::thread ta([&] { a = walk(7); });
+  std::thread tb([&] { b = walk(7); });
+  ta.join();
+  tb.join();
+  CHECK(same(first, a));
+  CHECK(same(first, b));
+}
+
+TEST_CASE("a recorder gets one frame per control step with every link", "[rollout]") {
+  Controller c(WeightSet{});
+  Recorder rec;
+  RolloutOptions o;
+  o.seconds = 0.5;
+  o.recorder = &rec;
+  run_rollout(robot_model("morf"), test::flat_scene(), c, o);
+  const nlohmann::json j = rec.to_json();
+  CHECK(j["frames"].size() == 30);
+  CHECK(j["links"].size() == 19);
+  CHECK(j["frames"][0]["poses"].size() == 19);
+}
+
+TEST_CASE("an event naming a missing module is refused", "[rollout]") {
+  Controller c(WeightSet{});
+  RolloutOptions o;
+  o.events.push_back({1.0, ModuleEvent::Action::Remove, "obstacle"});
+  CHECK_THROWS_WITH(run_rollout(robot_model("morf"), test::flat_scene(), c, o), Catch::Contains("obstacle"));
+}
