@@ -9,7 +9,12 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", LOCOMOD_VERSION);
   locomod::cli::register_plugins(app);
+  locomod::cli::register_rollout(app);
+  locomod::cli::register_bench(app);
   locomod::cli::register_train(app);
+  locomod::cli::register_serve(app);
+  locomod::cli::register_worker(app);
+  locomod::cli::register_client(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

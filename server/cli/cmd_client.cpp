@@ -1,0 +1,128 @@
+// `locomod submit|jobs|status|cancel|weights --server URL`: the job server's API from the shell.
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <memory>
+#include <thread>
+
+#include "core/atomic_file.h"
+#include "core/json_fields.h"
+#include "server/api_client.h"
+#include "server/cli/commands.h"
+
+namespace locomod::cli {
+
+namespace {
+
+struct ClientOptions {
+  std::string server;
+  std::string token;
+  std::string job_file;
+  std::string id;
+  std::string kind = "best_mean";
+  std::string out;
+  bool json = false;
+  bool wait = false;
+};
+
+std::string env_or(const char* name, const std::string& fallback) {
+  const char* v = std::getenv(name);
+  return v && *v ? v : fallback;
+}
+
+ApiClient connect(const ClientOptions& o) {
+  return ApiClient(o.server.empty() ? env_or("LOCOMOD_SERVER", "http://127.0.0.1:8080") : o.server,
+                   o.token.empty() ? env_or("LOCOMOD_TOKEN", "") : o.token);
+}
+
+std::string number(const nlohmann::json& x, const char* format = "%.4f") {
+  if (!x.is_number()) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, format, x.get<double>());
+  return buf;
+}
+
+void print_job(const nlohmann::json& j) {
+  std::printf("%-16s  %-9s  %4d/%-4d  mean %10s  best %10s  sigma %8s  left %6s s  %s\n",
+              j["id"].get<std::string>().c_str(), j["state"].get<std::string>().c_str(), j["iteration"].get<int>(),
+              j["iterations"].get<int>(), number(j["mean_reward"]).c_str(), number(j["best_mean_reward"]).c_str(),
+              number(j["sigma"]).c_str(), number(j["time_left_s"], "%.0f").c_str(), j["name"].get<std::string>().c_str());
+  if (!j["error"].get<std::string>().empty()) std::printf("  error: %s\n", j["error"].get<std::string>().c_str());
+}
+
+void show(const nlohmann::json& j, bool json) {
+  if (json) std::printf("%s\n", j.dump(2).c_str());
+  else print_job(j);
+}
+
+void submit(const ClientOptions& o) {
+  ApiClient api = connect(o);
+  const std::string id = api.post("/jobs", read_json_file(o.job_file).dump())["id"];
+  std::printf("%s\n", id.c_str());
+  if (!o.wait) return;
+  for (;;) {
+    const nlohmann::json j = api.get("/jobs/" + id);
+    const std::string state = j["state"];
+    if (state == "done" || state == "failed" || state == "cancelled") {
+      show(j, o.json);
+      if (state != "done") throw std::runtime_error("job " + id + " " + state);
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  }
+}
+
+void jobs(const ClientOptions& o) {
+  const nlohmann::json all = connect(o).get("/jobs");
+  if (o.json) return show(all, true);
+  for (const auto& j : all["jobs"]) print_job(j);
+}
+
+void weights(const ClientOptions& o) {
+  const nlohmann::json w = connect(o).get("/jobs/" + o.id + "/weights/" + o.kind);
+  if (o.out.empty()) std::printf("%s\n", w.dump(2).c_str());
+  else write_file_atomically(o.out, w.dump(2) + "\n");
+}
+
+CLI::App* command(CLI::App& app, const std::string& name, const std::string& help,
+                  const std::shared_ptr<ClientOptions>& o) {
+  CLI::App* cmd = app.add_subcommand(name, help);
+  cmd->add_option("--server", o->server, "Job server URL (default: $LOCOMOD_SERVER or http://127.0.0.1:8080)");
+  cmd->add_option("--token", o->token, "Bearer token (default: $LOCOMOD_TOKEN)");
+  return cmd;
+}
+
+}  // namespace
+
+void register_client(CLI::App& app) {
+  auto o = std::make_shared<ClientOptions>();
+  CLI::App* sub = command(app, "submit", "Submit a training job file to a job server; prints the job id", o);
+  sub->add_option("job", o->job_file, "Job file (JSON), as `locomod train` takes")->required()->check(CLI::ExistingFile);
+  sub->add_flag("--wait", o->wait, "Wait until the job ends and print its state");
+  sub->add_flag("--json", o->json, "With --wait: print the final state as JSON");
+  sub->callback([o] { submit(*o); });
+
+  CLI::App* list = command(app, "jobs", "List the jobs of a job server", o);
+  list->add_flag("--json", o->json, "Print the server's JSON answer");
+  list->callback([o] { jobs(*o); });
+
+  CLI::App* status = command(app, "status", "State, iteration, rewards, sigma and time left of one job", o);
+  status->add_option("id", o->id, "Job id")->required();
+  status->add_flag("--json", o->json, "Print the server's JSON answer");
+  status->callback([o] { show(connect(*o).get("/jobs/" + o->id), o->json); });
+
+  CLI::App* cancel = command(app, "cancel", "Cancel a queued or running job", o);
+  cancel->add_option("id", o->id, "Job id")->required();
+  cancel->callback([o] { print_job(connect(*o).post("/jobs/" + o->id + "/cancel")); });
+
+  CLI::App* w = command(app, "weights", "Fetch a weight set of a job", o);
+  w->add_option("id", o->id, "Job id")->required();
+  w->add_option("--kind", o->kind, "latest, best_mean or best_max")
+      ->check(CLI::IsMember({"latest", "best_mean", "best_max"}))
+      ->capture_default_str();
+  w->add_option("--out", o->out, "Write to this file (atomically) instead of stdout");
+  w->callback([o] { weights(*o); });
+}
+
+}  // namespace locomod::cli

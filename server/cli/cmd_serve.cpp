@@ -1,0 +1,106 @@
+// `locomod serve`: the job server (HTTP API, SQLite job store, local pool or Redis workers).
+#include <pthread.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdlib>
+#include <memory>
+#include <thread>
+
+#include <spdlog/spdlog.h>
+
+#include "server/cli/commands.h"
+#include "server/http_api.h"
+#include "server/local_pool.h"
+#include "server/redis_executor.h"
+
+namespace locomod::cli {
+
+namespace {
+
+struct ServeOptions {
+  std::string listen = "127.0.0.1:8080";
+  std::string data = "locomod-data";
+  int workers = 0;
+  int max_running = 4;
+  std::string redis;
+  std::string token;
+  bool durable = false;
+};
+
+void split_listen(const std::string& listen, std::string& host, int& port) {
+  const size_t colon = listen.rfind(':');
+  if (colon == std::string::npos) throw std::invalid_argument("--listen '" + listen + "': expected HOST:PORT");
+  host = listen.substr(0, colon);
+  if (host.size() > 2 && host.front() == '[' && host.back() == ']') host = host.substr(1, host.size() - 2);
+  try {
+    size_t used = 0;
+    port = std::stoi(listen.substr(colon + 1), &used);
+    if (used != listen.size() - colon - 1 || port < 0 || port > 65535) throw std::out_of_range("port");
+  } catch (const std::exception&) {
+    throw std::invalid_argument("--listen '" + listen + "': bad port");
+  }
+}
+
+void serve(ServeOptions o) {
+  if (o.token.empty()) {
+    if (const char* env = std::getenv("LOCOMOD_TOKEN")) o.token = env;
+  }
+  std::string host;
+  int port = 0;
+  split_listen(o.listen, host, port);
+
+  // Signals are taken by one thread with sigwait, so every other thread keeps them blocked.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+
+  auto plugins = std::make_shared<const PluginRegistry>(PluginRegistry::load_default());
+  std::shared_ptr<Executor> executor;
+  if (o.redis.empty()) executor = std::make_shared<LocalPool>(plugins, o.workers);
+  else executor = std::make_shared<RedisExecutor>(o.redis);
+  JobServiceOptions so;
+  so.data_dir = o.data;
+  so.max_running = o.max_running;
+  so.durable = o.durable;
+  JobService service(so, plugins, executor);
+  HttpApi api(service, o.token);
+  port = api.bind(host, port);
+  spdlog::info("locomod serve: listening on http://{}:{} (data {}, {}{})", host, port, o.data,
+               o.redis.empty() ? "local pool of " + std::to_string(executor->workers()) + " workers" : "redis " + o.redis,
+               o.token.empty() ? ", no token: loopback only" : ", bearer token required");
+  std::thread waiter([&] {
+    int sig = 0;
+    sigwait(&signals, &sig);
+    spdlog::info("locomod serve: signal {}, stopping (unfinished jobs resume on the next start)", sig);
+    api.stop();
+  });
+  api.serve();
+  // serve() also returns when listening fails; make the waiter return in every case.
+  kill(getpid(), SIGTERM);
+  waiter.join();
+}
+
+}  // namespace
+
+void register_serve(CLI::App& app) {
+  auto o = std::make_shared<ServeOptions>();
+  CLI::App* cmd = app.add_subcommand("serve", "Run the job server: HTTP/JSON API, SQLite job store, training on a "
+                                              "local worker pool or on Redis workers; see docs/server.md");
+  cmd->add_option("--listen", o->listen, "HOST:PORT to listen on (non-loopback needs a token)")->capture_default_str();
+  cmd->add_option("--data", o->data, "Data folder: locomod.db and weights/")->capture_default_str();
+  cmd->add_option("--workers", o->workers, "Local worker threads (default: one per core); ignored with --redis")
+      ->check(CLI::Range(0, 1024));
+  cmd->add_option("--max-running", o->max_running, "Jobs trained at the same time; they share the workers")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  cmd->add_option("--redis", o->redis, "redis://HOST:PORT: run rollouts on `locomod worker` processes");
+  cmd->add_option("--token", o->token, "Bearer token every request must carry (default: $LOCOMOD_TOKEN)");
+  cmd->add_flag("--durable", o->durable, "Sync every iteration's commit to disk (survives power loss; slower)");
+  cmd->callback([o] { serve(*o); });
+}
+
+}  // namespace locomod::cli
