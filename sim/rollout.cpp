@@ -83,6 +83,12 @@ void apply(const ModuleEvent& e, Controller& c, WaypointTracker& waypoints) {
     case ModuleEvent::Action::Enable:
       c.set_enabled(e.module, true);
       break;
+    case ModuleEvent::Action::Activate:
+      c.set_activation(e.module, 1.0);
+      break;
+    case ModuleEvent::Action::Deactivate:
+      c.set_activation(e.module, 0.0);
+      break;
   }
 }
 

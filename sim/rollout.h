@@ -14,9 +14,10 @@ namespace locomod::sim {
 
 class Recorder;
 
-/// A change to the controller at a given time, e.g. a sensor fault that removes a module.
+/// A change to the controller at a given time: a sensor fault that removes or disables a
+/// module, or an advanced module's scheduled activation (Activate/Deactivate).
 struct ModuleEvent {
-  enum class Action { Remove, Disable, Enable };
+  enum class Action { Remove, Disable, Enable, Activate, Deactivate };
   double time_s = 0;
   Action action = Action::Remove;
   std::string module;

@@ -1,0 +1,109 @@
+// `locomod bench`: how fast MORF walks in simulation, one thread alone and N threads at once.
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <thread>
+#include <vector>
+
+#include "core/controller.h"
+#include "core/home.h"
+#include "core/weight_set_io.h"
+#include "server/cli/commands.h"
+#include "sim/robot_model.h"
+#include "sim/rollout.h"
+
+namespace locomod::cli {
+namespace {
+
+struct BenchArgs {
+  int threads = 2;
+  double seconds = 60;
+  bool json = false;
+};
+
+/// The original's published base weights when the reference data is next to the source tree,
+/// else a plain tripod gait (BC swing, CF lift, FT fixed) on the same kernels.
+WeightSet bench_weights(std::string& source) {
+  const std::string published = locomod_home() + "/../shared/reference/weights/RL_job_base.json";
+  if (std::filesystem::is_regular_file(published)) {
+    source = published;
+    return read_weight_set(published);
+  }
+  source = "built-in tripod";
+  WeightSet w;
+  for (int i = 0; i < kKernels; ++i) {
+    const double phase = 2 * M_PI * i / kKernels;
+    w.weights[i] = 0.35 * std::cos(phase);
+    w.weights[kKernels + i] = 1.9 + 0.25 * std::sin(phase);
+    w.weights[2 * kKernels + i] = -0.5;
+  }
+  return w;
+}
+
+/// Simulated seconds of walking on flat ground, split into 6 s rollouts as training runs them.
+void walk(const WeightSet& w, double seconds, uint64_t seed) {
+  const sim::RobotModel& robot = sim::robot_model("morf");
+  const sim::Scene flat;
+  for (double done = 0; done < seconds; done += 6, ++seed) {
+    Controller c(w);
+    sim::RolloutOptions o;
+    o.seconds = std::min(6.0, seconds - done);
+    o.seed = seed;
+    sim::run_rollout(robot, flat, c, o);
+  }
+}
+
+double wall_seconds(const std::function<void()>& f) {
+  const auto t0 = std::chrono::steady_clock::now();
+  f();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void run(const BenchArgs& a) {
+  std::string source;
+  const WeightSet w = bench_weights(source);
+  const sim::RobotModel& robot = sim::robot_model("morf");  // load before timing
+  const double single = wall_seconds([&] { walk(w, a.seconds, 1); });
+  const double parallel = wall_seconds([&] {
+    std::vector<std::thread> pool;
+    for (int t = 0; t < a.threads; ++t) pool.emplace_back([&, t] { walk(w, a.seconds, 1 + 1000 * t); });
+    for (std::thread& t : pool) t.join();
+  });
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const double rtf_single = a.seconds / single;
+  const double rtf_total = a.seconds * a.threads / parallel;
+  const double steps_per_s = a.seconds * robot.config.physics.rate_hz / single;
+  const double rss_mb = usage.ru_maxrss / 1024.0;
+  if (a.json) {
+    std::printf("{\"rtf_single\": %.2f, \"rtf_total\": %.2f, \"threads\": %d, \"physics_steps_per_s\": %.0f, "
+                "\"physics_rate_hz\": %.0f, \"seconds\": %.1f, \"peak_rss_mb\": %.1f}\n",
+                rtf_single, rtf_total, a.threads, steps_per_s, robot.config.physics.rate_hz, a.seconds, rss_mb);
+    return;
+  }
+  std::printf("weights: %s; %.0f s walking per thread at %.0f Hz physics\n", source.c_str(), a.seconds,
+              robot.config.physics.rate_hz);
+  std::printf("1 thread: %.1f simulated s per wall s (%.0f physics steps/s)\n", rtf_single, steps_per_s);
+  std::printf("%d threads: %.1f simulated s per wall s in total (%.2fx one thread)\n", a.threads, rtf_total,
+              rtf_total / rtf_single);
+  std::printf("peak memory: %.1f MB\n", rss_mb);
+}
+
+}  // namespace
+
+void register_bench(CLI::App& app) {
+  auto args = std::make_shared<BenchArgs>();
+  CLI::App* cmd = app.add_subcommand("bench", "Measure simulation speed: MORF walking a tripod gait on flat ground");
+  cmd->add_option("--threads", args->threads, "Threads run together in the second measurement (default 2)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--seconds", args->seconds, "Simulated seconds per thread (default 60)")->check(CLI::PositiveNumber);
+  cmd->add_flag("--json", args->json, "Print rtf_single, rtf_total, threads, physics_steps_per_s, peak_rss_mb as JSON");
+  cmd->callback([args] { run(*args); });
+}
+
+}  // namespace locomod::cli

@@ -1,0 +1,133 @@
+// `locomod rollout`: one rollout of a controller in a scene, metrics printed or as JSON.
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/controller.h"
+#include "core/controller_file.h"
+#include "core/json_fields.h"
+#include "core/metrics_json.h"
+#include "core/plugin_registry.h"
+#include "core/weight_set_io.h"
+#include "server/cli/commands.h"
+#include "sim/recorder.h"
+#include "sim/robot_model.h"
+#include "sim/rollout.h"
+#include "sim/scene_loader.h"
+
+namespace locomod::cli {
+namespace {
+
+struct RolloutArgs {
+  std::string scene, controller, record;
+  std::vector<std::string> modules, sets, removals;
+  double seconds = 6;
+  uint64_t seed = 0;
+  bool json = false;
+};
+
+/// "obstacle@4.5" -> remove module obstacle at 4.5 s.
+sim::ModuleEvent parse_removal(const std::string& arg) {
+  const size_t at = arg.rfind('@');
+  if (at == std::string::npos || at == 0) throw std::runtime_error("--remove-module '" + arg + "': expected NAME@SECONDS");
+  try {
+    size_t used = 0;
+    const double t = std::stod(arg.substr(at + 1), &used);
+    if (used != arg.size() - at - 1 || t < 0) throw std::invalid_argument("");
+    return {t, sim::ModuleEvent::Action::Remove, arg.substr(0, at)};
+  } catch (const std::exception&) {
+    throw std::runtime_error("--remove-module '" + arg + "': '" + arg.substr(at + 1) + "' is not a time in seconds");
+  }
+}
+
+/// A controller file, or a single weight set taken as the base (ours or an original RL_job_*.json).
+ControllerFile controller_spec(const std::string& path) {
+  const nlohmann::json j = read_json_file(path);
+  if (j.is_object() && j.value("format", "") == "locomod.controller") return read_controller_file(path);
+  ControllerFile f;
+  f.base_path = path;
+  return f;
+}
+
+void add_module(Controller& c, const PluginRegistry& plugins, const ModuleEntry& m, std::vector<sim::ModuleEvent>& events) {
+  const WeightSet w = read_weight_set(m.weights_path);
+  c.add_module(w.behaviour, &plugins.get(w.behaviour), w);
+  if (m.active_intervals_s.empty()) return;
+  events.push_back({0.0, sim::ModuleEvent::Action::Deactivate, w.behaviour});
+  for (const auto& [from, to] : m.active_intervals_s) {
+    events.push_back({from, sim::ModuleEvent::Action::Activate, w.behaviour});
+    events.push_back({to, sim::ModuleEvent::Action::Deactivate, w.behaviour});
+  }
+}
+
+void print_human(const sim::Scene& scene, const sim::RolloutResult& r) {
+  const RolloutMetrics& m = r.metrics;
+  std::printf("scene %s, %.2f s (%d steps)%s\n", scene.name.c_str(), m.duration_s, m.steps, m.failed ? ", FAILED" : "");
+  if (!r.failure.empty()) std::printf("failure: %s\n", r.failure.c_str());
+  std::printf("distance %.3f m, lateral %.3f m, heading change %.1f deg, heading error %.1f deg\n", m.distance_m,
+              m.lateral_m, m.heading_change_deg, m.heading_error_deg);
+  std::printf("height mean %.4f m (std %.4f), final %.4f, gained %.4f\n", m.height_mean_m, m.height_std_m,
+              m.height_final_m, m.height_gained_m);
+  std::printf("tilt %.2f deg, roll %.2f deg, pitch %.2f deg (abs means); slip %.2f\n", m.tilt_abs_mean_deg,
+              m.roll_abs_mean_deg, m.pitch_abs_mean_deg, m.slip);
+  std::printf("box width max %.3f m, height max %.3f m; obstacle touch %.2f, optic hits %.2f\n", m.width_max_m,
+              m.height_max_m, m.obstacle_touch, m.optic_hit_fraction);
+  std::printf("final position %.3f %.3f %.3f; reached goal %s; fell %s\n", m.final_position[0], m.final_position[1],
+              m.final_position[2], m.reached_goal ? "yes" : "no", m.fell ? "yes" : "no");
+}
+
+void run(const RolloutArgs& a) {
+  sim::SceneOverrides overrides;
+  for (const std::string& s : a.sets) overrides.insert(sim::parse_scene_override(s));
+  const sim::Scene scene = sim::load_scene(a.scene, overrides);
+  const ControllerFile spec = controller_spec(a.controller);
+  Controller controller(read_weight_set(spec.base_path));
+  const PluginRegistry plugins = PluginRegistry::load_default();
+  sim::RolloutOptions options;
+  options.seconds = a.seconds;
+  options.seed = a.seed;
+  for (const ModuleEntry& m : spec.modules) add_module(controller, plugins, m, options.events);
+  for (const std::string& path : a.modules) add_module(controller, plugins, ModuleEntry{path, "", {}}, options.events);
+  for (const std::string& r : a.removals) options.events.push_back(parse_removal(r));
+  sim::Recorder recorder;
+  if (!a.record.empty()) options.recorder = &recorder;
+
+  const sim::RolloutResult r = sim::run_rollout(sim::robot_model("morf"), scene, controller, options);
+  if (!a.record.empty()) {
+    std::ofstream out(a.record);
+    out << recorder.to_json().dump() << "\n";
+    if (!out) throw std::runtime_error(a.record + ": cannot write the recording");
+  }
+  if (a.json) {
+    nlohmann::json j = to_json(r.metrics);
+    j["failure"] = r.failure;
+    j["scene"] = scene.name;
+    j["seed"] = a.seed;
+    std::printf("%s\n", j.dump().c_str());
+  } else {
+    print_human(scene, r);
+  }
+}
+
+}  // namespace
+
+void register_rollout(CLI::App& app) {
+  auto args = std::make_shared<RolloutArgs>();
+  CLI::App* cmd = app.add_subcommand("rollout", "Run one rollout of a controller in a scene and print its metrics");
+  cmd->add_option("--scene", args->scene, "Scene file, or a bare name looked up in environments/ (\"obstacle\")")->required();
+  cmd->add_option("--controller", args->controller,
+                  "Controller file, or one weight set used as the base (locomod format or an original RL_job_*.json)")
+      ->required();
+  cmd->add_option("--module", args->modules, "Add a module weight set (its behaviour names the plugin); repeatable");
+  cmd->add_option("--seconds", args->seconds, "Simulated seconds (default 6)")->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", args->seed, "Seed of the CPG start phase and the centre-of-mass noise (default 0)");
+  cmd->add_option("--set", args->sets, "Override a scene parameter, name=value; repeatable");
+  cmd->add_option("--record", args->record, "Write body and link poses of every control step to this JSON file");
+  cmd->add_option("--remove-module", args->removals, "Remove a module at a time, NAME@SECONDS (a sensor fault); repeatable");
+  cmd->add_flag("--json", args->json, "Print one JSON object with every metric");
+  cmd->callback([args] { run(*args); });
+}
+
+}  // namespace locomod::cli
