@@ -9,8 +9,6 @@ namespace locomod::cli {
 void register_plugins(CLI::App& app);
 void register_rollout(CLI::App& app);
 void register_bench(CLI::App& app);
-void register_rollout(CLI::App& app);
-void register_bench(CLI::App& app);
 void register_train(CLI::App& app);
 void register_serve(CLI::App& app);
 void register_worker(CLI::App& app);

@@ -11,8 +11,6 @@ int main(int argc, char** argv) {
   locomod::cli::register_plugins(app);
   locomod::cli::register_rollout(app);
   locomod::cli::register_bench(app);
-  locomod::cli::register_rollout(app);
-  locomod::cli::register_bench(app);
   locomod::cli::register_train(app);
   locomod::cli::register_serve(app);
   locomod::cli::register_worker(app);
