@@ -1,0 +1,83 @@
+#include "server/controller_assembly.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "core/controller_file.h"
+#include "core/json_fields.h"
+#include "core/weight_set_io.h"
+
+namespace locomod {
+
+namespace {
+
+bool is_controller_file(const std::string& path) {
+  const nlohmann::json j = read_json_file(path);
+  return j.is_object() && j.value("format", "") == "locomod.controller";
+}
+
+void add(ControllerSpec& spec, ControllerModuleSpec m) {
+  if (spec.has_module(m.name))
+    throw std::runtime_error(m.path + ": module '" + m.name + "' is already part of the controller " + spec.path);
+  spec.modules.push_back(std::move(m));
+}
+
+}  // namespace
+
+bool ControllerSpec::has_module(const std::string& name) const {
+  return std::any_of(modules.begin(), modules.end(), [&](const ControllerModuleSpec& m) { return m.name == name; });
+}
+
+void ControllerSpec::remove_module(const std::string& name) {
+  const auto it = std::find_if(modules.begin(), modules.end(), [&](const ControllerModuleSpec& m) { return m.name == name; });
+  if (it == modules.end())
+    throw std::invalid_argument("no module '" + name + "' in the controller " + path + " (modules: " + module_names() + ")");
+  modules.erase(it);
+}
+
+std::string ControllerSpec::module_names() const {
+  std::string out;
+  for (const ControllerModuleSpec& m : modules) out += (out.empty() ? "" : ", ") + m.name;
+  return out.empty() ? "none" : out;
+}
+
+ControllerSpec read_controller_spec(const std::string& path, const std::vector<std::string>& module_paths) {
+  ControllerSpec spec;
+  spec.path = path;
+  if (is_controller_file(path)) {
+    const ControllerFile file = read_controller_file(path);
+    spec.base = read_weight_set(file.base_path);
+    for (const ModuleEntry& e : file.modules)
+      add(spec, {e.behaviour, e.weights_path, read_weight_set(e.weights_path), e.active_intervals_s});
+  } else {
+    spec.base = read_weight_set(path);
+  }
+  for (const std::string& p : module_paths) {
+    WeightSet w = read_weight_set(p);
+    add(spec, {w.behaviour, p, std::move(w), {}});
+  }
+  return spec;
+}
+
+AssembledController make_controller(const ControllerSpec& spec, const PluginRegistry& plugins) {
+  AssembledController out{Controller(spec.base), {}};
+  using Action = sim::ModuleEvent::Action;
+  for (const ControllerModuleSpec& m : spec.modules) {
+    const LocomodPlugin* plugin = plugins.find(m.name);
+    if (!plugin)
+      throw std::runtime_error(m.path + ": behaviour '" + m.name + "' has no loaded plugin (loaded: " +
+                               plugins.known_names() + ")");
+    out.controller.add_module(m.name, plugin, m.weights);
+    if (m.active_intervals_s.empty()) continue;
+    const auto starts_at_zero = [](const std::pair<double, double>& i) { return i.first <= 0; };
+    if (std::none_of(m.active_intervals_s.begin(), m.active_intervals_s.end(), starts_at_zero))
+      out.controller.set_activation(m.name, 0.0);
+    for (const auto& [from, to] : m.active_intervals_s) {
+      if (from > 0) out.events.push_back({from, Action::Activate, m.name});
+      out.events.push_back({to, Action::Deactivate, m.name});
+    }
+  }
+  return out;
+}
+
+}  // namespace locomod

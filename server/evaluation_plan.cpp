@@ -1,0 +1,228 @@
+#include "server/evaluation_plan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <stdexcept>
+
+#include "core/home.h"
+#include "core/json_fields.h"
+#include "core/metrics_json.h"
+#include "sim/scene_loader.h"
+
+namespace locomod {
+
+namespace {
+
+namespace fs = std::filesystem;
+constexpr const char* kFormat = "locomod.eval";
+constexpr int kVersion = 1;
+constexpr size_t kMaxSeeds = 100000;
+
+void check_keys(const nlohmann::json& j, const JsonFields& f, const std::set<std::string>& allowed) {
+  for (const auto& [key, value] : j.items())
+    if (!allowed.count(key)) f.fail(key, "unknown field");
+}
+
+/// Plan folder, then the working directory, then LOCOMOD_HOME; `dir` asks for a folder.
+std::string resolve(const JsonFields& f, const std::string& field, const std::string& p, const std::string& folder,
+                    bool dir = false) {
+  const fs::path path(p);
+  std::vector<fs::path> candidates{path};
+  if (!path.is_absolute()) candidates = {fs::path(folder) / path, path, fs::path(locomod_home()) / path};
+  for (const fs::path& c : candidates)
+    if (dir ? fs::is_directory(c) : fs::is_regular_file(c)) return c.lexically_normal().string();
+  f.fail(field, std::string("no such ") + (dir ? "folder" : "file") + ": " + p);
+}
+
+std::vector<std::string> strings(const JsonFields& f, const std::string& field) {
+  const nlohmann::json& v = f.at(field);
+  if (!v.is_array()) f.fail(field, "expected an array of strings");
+  std::vector<std::string> out;
+  for (size_t i = 0; i < v.size(); ++i) {
+    if (!v[i].is_string() || v[i].get<std::string>().empty())
+      f.fail(field + "[" + std::to_string(i) + "]", "expected a non-empty string");
+    out.push_back(v[i].get<std::string>());
+  }
+  return out;
+}
+
+double finite(const JsonFields& f, const std::string& field, const nlohmann::json& v) {
+  if (!v.is_number() || !std::isfinite(v.get<double>())) f.fail(field, "expected a finite number, got " + v.dump());
+  return v.get<double>();
+}
+
+EvalController controller(const JsonFields& f, const std::string& field, const std::string& label,
+                          const std::string& folder) {
+  const nlohmann::json& v = f.at(field);
+  EvalController c;
+  c.label = label;
+  if (v.is_string()) {
+    c.path = resolve(f, field, v.get<std::string>(), folder);
+    return c;
+  }
+  if (!v.is_object()) f.fail(field, "expected a file name or {\"controller\": ..., \"modules\": [...], \"label\": ...}");
+  const JsonFields o = f.object(field);
+  check_keys(v, o, {"controller", "modules", "label"});
+  c.path = resolve(o, "controller", o.string("controller"), folder);
+  if (o.has("label")) c.label = o.string("label");
+  if (o.has("modules"))
+    for (const std::string& m : strings(o, "modules")) c.modules.push_back(resolve(o, "modules", m, folder));
+  return c;
+}
+
+std::vector<uint64_t> seeds(const JsonFields& f) {
+  const nlohmann::json& v = f.at("seeds");
+  std::vector<uint64_t> out;
+  if (v.is_array()) {
+    for (size_t i = 0; i < v.size(); ++i) {
+      if (!v[i].is_number_unsigned()) f.fail("seeds[" + std::to_string(i) + "]", "expected an unsigned integer");
+      out.push_back(v[i].get<uint64_t>());
+    }
+  } else if (v.is_object()) {
+    const JsonFields r = f.object("seeds");
+    check_keys(v, r, {"from", "count"});
+    const uint64_t from = r.unsigned64("from"), count = r.unsigned64("count");
+    if (count > kMaxSeeds) r.fail("count", "at most " + std::to_string(kMaxSeeds));
+    for (uint64_t s = 0; s < count; ++s) out.push_back(from + s);
+  } else {
+    f.fail("seeds", "expected an array of seeds or {\"from\": N, \"count\": K}");
+  }
+  if (out.empty()) f.fail("seeds", "needs at least one seed");
+  if (std::set<uint64_t>(out.begin(), out.end()).size() != out.size()) f.fail("seeds", "a seed is listed twice");
+  return out;
+}
+
+std::map<std::string, std::vector<double>> sweep(const JsonFields& f) {
+  std::map<std::string, std::vector<double>> out;
+  const JsonFields s = f.object("set");
+  for (const auto& [name, v] : f.at("set").items()) {
+    std::vector<double>& values = out[name];
+    if (v.is_array()) {
+      for (size_t i = 0; i < v.size(); ++i) values.push_back(finite(s, name + "[" + std::to_string(i) + "]", v[i]));
+      if (values.empty()) s.fail(name, "needs at least one value");
+    } else {
+      values.push_back(finite(s, name, v));
+    }
+  }
+  return out;
+}
+
+EvalCase eval_case(const nlohmann::json& j, const std::string& origin, size_t index) {
+  EvalCase c;
+  c.field = "cases[" + std::to_string(index) + "]";
+  const JsonFields f(j, origin, c.field);
+  check_keys(j, f, {"name", "scene", "seconds", "seeds", "set", "without", "remove_at", "plot"});
+  c.scene = f.string("scene");
+  c.name = f.has("name") ? f.string("name") : c.scene;
+  if (f.has("seconds")) c.seconds = f.number("seconds");
+  if (!(c.seconds > 0 && c.seconds <= 3600)) f.fail("seconds", "expected 0 < seconds <= 3600");
+  c.seeds = seeds(f);
+  if (f.has("set")) c.sweep = sweep(f);
+  if (f.has("without")) c.without = strings(f, "without");
+  if (f.has("remove_at")) {
+    const JsonFields r = f.object("remove_at");
+    for (const auto& [module, t] : f.at("remove_at").items()) {
+      c.remove_at[module] = finite(r, module, t);
+      if (c.remove_at[module] < 0) r.fail(module, "expected a time >= 0 s");
+      if (std::count(c.without.begin(), c.without.end(), module)) r.fail(module, "module is also in \"without\"");
+    }
+  }
+  if (f.has("plot")) {
+    c.plot = strings(f, "plot");
+    for (size_t i = 0; i < c.plot.size(); ++i)
+      if (!is_report_metric(c.plot[i])) f.fail("plot[" + std::to_string(i) + "]", "unknown metric '" + c.plot[i] + "'");
+  }
+  for (const SweepPoint& p : c.points()) {
+    try {
+      sim::load_scene(c.scene, sim::SceneOverrides(p.begin(), p.end()));
+    } catch (const std::exception& e) {
+      f.fail(f.has("set") ? "set" : "scene", e.what());
+    }
+  }
+  return c;
+}
+
+LearningGroup learning_group(const nlohmann::json& j, const std::string& origin, size_t index,
+                             const std::string& folder) {
+  const JsonFields f(j, origin, "learning[" + std::to_string(index) + "]");
+  check_keys(j, f, {"label", "runs"});
+  LearningGroup g;
+  g.label = f.string("label");
+  const std::vector<std::string> runs = strings(f, "runs");
+  if (runs.empty()) f.fail("runs", "needs at least one run folder");
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const std::string field = "runs[" + std::to_string(i) + "]";
+    g.runs.push_back(resolve(f, field, runs[i], folder, true));
+    if (!fs::is_regular_file(g.runs.back() + "/log.csv")) f.fail(field, "no log.csv in " + g.runs.back());
+  }
+  return g;
+}
+
+}  // namespace
+
+std::vector<SweepPoint> EvalCase::points() const {
+  std::vector<SweepPoint> out{SweepPoint{}};
+  for (const auto& [name, values] : sweep) {
+    std::vector<SweepPoint> next;
+    for (const SweepPoint& p : out)
+      for (double v : values) {
+        next.push_back(p);
+        next.back()[name] = v;
+      }
+    out = std::move(next);
+  }
+  return out;
+}
+
+std::vector<EvalController> EvalPlan::controllers() const {
+  std::vector<EvalController> out{controller};
+  if (baseline) out.push_back(*baseline);
+  return out;
+}
+
+bool is_report_metric(const std::string& name) {
+  static const nlohmann::json fields = to_json(RolloutMetrics{});
+  return name == "success_rate" || fields.contains(name);
+}
+
+EvalPlan parse_eval_plan(const nlohmann::json& j, const std::string& origin, const std::string& folder) {
+  const JsonFields f(j, origin);
+  check_keys(j, f, {"format", "version", "name", "robot", "label", "controller", "modules", "baseline", "cases",
+                    "learning"});
+  f.check_format(kFormat, kVersion);
+  EvalPlan plan;
+  plan.path = origin;
+  plan.name = f.has("name") ? f.string("name") : fs::path(origin).stem().string();
+  if (plan.name.empty() || plan.name.find('/') != std::string::npos) f.fail("name", "expected a name without '/'");
+  if (f.has("robot")) plan.robot = f.string("robot");
+  plan.controller = controller(f, "controller", f.has("label") ? f.string("label") : "controller", folder);
+  if (f.has("modules"))
+    for (const std::string& m : strings(f, "modules")) plan.controller.modules.push_back(resolve(f, "modules", m, folder));
+  if (f.has("baseline")) {
+    plan.baseline = controller(f, "baseline", "baseline", folder);
+    if (plan.baseline->label == plan.controller.label) f.fail("baseline", "needs a label other than the controller's");
+  }
+  const nlohmann::json& cases = f.at("cases");
+  if (!cases.is_array() || cases.empty()) f.fail("cases", "expected a non-empty array of cases");
+  for (size_t i = 0; i < cases.size(); ++i) {
+    plan.cases.push_back(eval_case(cases[i], origin, i));
+    for (size_t k = 0; k < i; ++k)
+      if (plan.cases[k].name == plan.cases[i].name)
+        f.fail("cases[" + std::to_string(i) + "].name", "'" + plan.cases[i].name + "' is used by cases[" +
+                                                            std::to_string(k) + "] too");
+  }
+  if (f.has("learning")) {
+    const nlohmann::json& learning = f.at("learning");
+    if (!learning.is_array()) f.fail("learning", "expected an array of {\"label\", \"runs\"}");
+    for (size_t i = 0; i < learning.size(); ++i) plan.learning.push_back(learning_group(learning[i], origin, i, folder));
+  }
+  return plan;
+}
+
+EvalPlan read_eval_plan(const std::string& path) {
+  return parse_eval_plan(read_json_file(path), path, fs::path(path).parent_path().string());
+}
+
+}  // namespace locomod
