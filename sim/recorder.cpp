@@ -30,7 +30,7 @@ nlohmann::json links_json(const UrdfModel& urdf) {
 
 }  // namespace
 
-void Recorder::record(double time_s, const World& world) {
+void Recorder::record(const SensorFrame& sensed, const World& world) {
   const UrdfModel& urdf = world.robot().urdf;
   if (links_.empty()) links_ = links_json(urdf);
   std::vector<double> frame;
@@ -39,17 +39,22 @@ void Recorder::record(double time_s, const World& world) {
     const Eigen::Quaterniond q(t.rotation());
     frame.insert(frame.end(), {t.translation().x(), t.translation().y(), t.translation().z(), q.w(), q.x(), q.y(), q.z()});
   }
-  times_.push_back(time_s);
+  frames_.push_back(sensed);
   poses_.push_back(std::move(frame));
 }
 
 nlohmann::json Recorder::to_json() const {
   nlohmann::json frames = nlohmann::json::array();
-  for (size_t i = 0; i < times_.size(); ++i) {
+  for (size_t i = 0; i < frames_.size(); ++i) {
     nlohmann::json poses = nlohmann::json::array();
     for (size_t k = 0; k + 7 <= poses_[i].size(); k += 7)
       poses.push_back(std::vector<double>(poses_[i].begin() + k, poses_[i].begin() + k + 7));
-    frames.push_back({{"t", times_[i]}, {"poses", poses}});
+    const SensorFrame& f = frames_[i];
+    const nlohmann::json sensors = {{"roll", f.roll}, {"pitch", f.pitch}, {"yaw", f.yaw},
+                                    {"heading_error", f.heading_error}, {"has_target", f.has_target != 0},
+                                    {"optic_hit", f.optic_hit != 0}, {"optic_distance", f.optic_distance},
+                                    {"foot_contact", std::vector<int>(f.foot_contact, f.foot_contact + kLegs)}};
+    frames.push_back({{"t", f.time_s}, {"poses", poses}, {"sensors", sensors}});
   }
   return {{"format", "locomod.recording"}, {"version", 1}, {"links", links_}, {"frames", frames}};
 }

@@ -5,21 +5,25 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/types.h"
+
 namespace locomod::sim {
 
 class World;
 
-/// Collects link poses; to_json() gives {"format": "locomod.recording", "version": 1,
-/// "links": [{name, shapes: [{type, size, xyz, quat}]}], "frames": [{t, poses: [[x, y, z,
-/// qw, qx, qy, qz] per link]}]}. Shapes are in the link frame, poses are link frames.
+/// Collects link poses and what the sensors read; to_json() gives {"format":
+/// "locomod.recording", "version": 1, "links": [{name, shapes: [{type, size, xyz, quat}]}],
+/// "frames": [{t, poses: [[x, y, z, qw, qx, qy, qz] per link], sensors: {roll, pitch, yaw,
+/// heading_error, has_target, optic_hit, optic_distance, foot_contact}}]}. Shapes are in the
+/// link frame, poses are link frames.
 class Recorder {
  public:
-  void record(double time_s, const World& world);
+  void record(const SensorFrame& frame, const World& world);
   nlohmann::json to_json() const;
 
  private:
   nlohmann::json links_ = nlohmann::json::array();
-  std::vector<double> times_;
+  std::vector<SensorFrame> frames_;
   std::vector<std::vector<double>> poses_;  // per frame, 7 numbers per link
 };
 

@@ -143,7 +143,7 @@ RolloutResult run_rollout(const RobotModel& robot, const Scene& scene, Controlle
       q = robot.to_sim(controller.step(obs.frame));
     }
     metrics.add(obs);
-    if (options.recorder) options.recorder->record(t, world);
+    if (options.recorder) options.recorder->record(obs.frame, world);
     servos.command(q);
     for (int k = 0; k < world.substeps(); ++k) {
       if (t + k * world.dt() >= options.hold_s) world.release_body();
