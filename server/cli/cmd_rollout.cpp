@@ -5,13 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "core/controller.h"
-#include "core/controller_file.h"
-#include "core/json_fields.h"
 #include "core/metrics_json.h"
 #include "core/plugin_registry.h"
-#include "core/weight_set_io.h"
 #include "server/cli/commands.h"
+#include "server/controller_assembly.h"
 #include "sim/recorder.h"
 #include "sim/robot_model.h"
 #include "sim/rollout.h"
@@ -42,26 +39,6 @@ sim::ModuleEvent parse_removal(const std::string& arg) {
   }
 }
 
-/// A controller file, or a single weight set taken as the base (ours or an original RL_job_*.json).
-ControllerFile controller_spec(const std::string& path) {
-  const nlohmann::json j = read_json_file(path);
-  if (j.is_object() && j.value("format", "") == "locomod.controller") return read_controller_file(path);
-  ControllerFile f;
-  f.base_path = path;
-  return f;
-}
-
-void add_module(Controller& c, const PluginRegistry& plugins, const ModuleEntry& m, std::vector<sim::ModuleEvent>& events) {
-  const WeightSet w = read_weight_set(m.weights_path);
-  c.add_module(w.behaviour, &plugins.get(w.behaviour), w);
-  if (m.active_intervals_s.empty()) return;
-  events.push_back({0.0, sim::ModuleEvent::Action::Deactivate, w.behaviour});
-  for (const auto& [from, to] : m.active_intervals_s) {
-    events.push_back({from, sim::ModuleEvent::Action::Activate, w.behaviour});
-    events.push_back({to, sim::ModuleEvent::Action::Deactivate, w.behaviour});
-  }
-}
-
 void print_human(const sim::Scene& scene, const sim::RolloutResult& r) {
   const RolloutMetrics& m = r.metrics;
   std::printf("scene %s, %.2f s (%d steps)%s\n", scene.name.c_str(), m.duration_s, m.steps, m.failed ? ", FAILED" : "");
@@ -82,14 +59,13 @@ void run(const RolloutArgs& a) {
   sim::SceneOverrides overrides;
   for (const std::string& s : a.sets) overrides.insert(sim::parse_scene_override(s));
   const sim::Scene scene = sim::load_scene(a.scene, overrides);
-  const ControllerFile spec = controller_spec(a.controller);
-  Controller controller(read_weight_set(spec.base_path));
   const PluginRegistry plugins = PluginRegistry::load_default();
+  AssembledController assembled = make_controller(read_controller_spec(a.controller, a.modules), plugins);
+  Controller& controller = assembled.controller;
   sim::RolloutOptions options;
   options.seconds = a.seconds;
   options.seed = a.seed;
-  for (const ModuleEntry& m : spec.modules) add_module(controller, plugins, m, options.events);
-  for (const std::string& path : a.modules) add_module(controller, plugins, ModuleEntry{path, "", {}}, options.events);
+  options.events = assembled.events;
   for (const std::string& r : a.removals) options.events.push_back(parse_removal(r));
   sim::Recorder recorder;
   if (!a.record.empty()) options.recorder = &recorder;
