@@ -3,6 +3,8 @@
 #include <cmath>
 #include <filesystem>
 #include <mutex>
+#include <set>
+#include <sstream>
 #include <stdexcept>
 
 #include <Eigen/Eigenvalues>
@@ -25,8 +27,42 @@ class ErrorCapture : public console_bridge::OutputHandler {
 // console_bridge's output handler is process-wide.
 std::mutex g_parse_mutex;
 
+// Attributes that hold numbers. urdfdom reads some of them leniently ("two" as a mass of 0),
+// so every one is checked before it parses.
+const std::set<std::string> kNumeric = {"value", "xyz", "rpy", "size", "radius", "length", "ixx", "ixy", "ixz",
+                                        "iyy", "iyz", "izz", "lower", "upper", "effort", "velocity"};
+
+bool all_numbers(const std::string& text) {
+  std::istringstream in(text);
+  std::string token;
+  bool any = false;
+  while (in >> token) {
+    char* end = nullptr;
+    const double v = std::strtod(token.c_str(), &end);
+    if (*end != '\0' || !std::isfinite(v)) return false;
+    any = true;
+  }
+  return any;
+}
+
+void check_numbers(const std::string& path, const TiXmlElement* e, const std::string& owner) {
+  for (; e; e = e->NextSiblingElement()) {
+    std::string where = owner;
+    const std::string tag = e->ValueStr();
+    if ((tag == "link" || tag == "joint") && e->Attribute("name")) where = tag + " '" + *e->Attribute(std::string("name")) + "'";
+    for (const TiXmlAttribute* a = e->FirstAttribute(); a; a = a->Next())
+      if (kNumeric.count(a->NameTStr()) && !all_numbers(a->ValueStr()))
+        throw std::runtime_error(path + ": " + where + " <" + tag + "> " + a->NameTStr() + ": '" + a->ValueStr() +
+                                 "' is not a finite number");
+    check_numbers(path, e->FirstChildElement(), where);
+  }
+}
+
 urdf::ModelInterfaceSharedPtr parse(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": cannot open file");
+  TiXmlDocument doc;
+  if (!doc.LoadFile(path)) throw std::runtime_error(path + ": not valid XML: " + doc.ErrorDesc());
+  check_numbers(path, doc.RootElement(), "robot");
   std::lock_guard<std::mutex> lock(g_parse_mutex);
   ErrorCapture capture;
   console_bridge::useOutputHandler(&capture);

@@ -1,0 +1,66 @@
+#include "sim/urdf_model.h"
+
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "core/home.h"
+
+using namespace locomod::sim;
+
+namespace {
+
+std::string morf_urdf() { return locomod::locomod_home() + "/robots/morf.urdf"; }
+
+std::string text_of(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+/// The MORF URDF with one edit, written to the test build folder.
+std::string edited(const std::string& name, const std::string& from, const std::string& to) {
+  std::string text = text_of(morf_urdf());
+  const size_t at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, from.size(), to);
+  const std::string path = std::string(LOCOMOD_TEST_BINARY_DIR) + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+}  // namespace
+
+TEST_CASE("the MORF URDF reads as 19 links, parents first, 4.2 kg", "[urdf]") {
+  const UrdfModel m = read_urdf(morf_urdf());
+  REQUIRE(m.links.size() == 19);
+  CHECK(m.links[0].name == "body");
+  double mass = 0;
+  for (size_t i = 0; i < m.links.size(); ++i) {
+    mass += m.links[i].mass;
+    CHECK(m.links[i].parent < static_cast<int>(i));
+  }
+  CHECK(mass == Approx(4.2).epsilon(0.01));
+  const int tibia = m.joint_link_index("FT3");
+  REQUIRE(tibia > 0);
+  CHECK(m.links[tibia].name == "tibia3");
+  CHECK(m.links[tibia].shapes.size() == 2);
+  CHECK(m.joint_link_index("nope") == -1);
+}
+
+TEST_CASE("a broken URDF fails with an error naming the file and the element", "[urdf]") {
+  SECTION("missing file") { CHECK_THROWS_WITH(read_urdf("/nonexistent/morf.urdf"), Catch::Contains("/nonexistent/morf.urdf")); }
+  SECTION("missing mesh") {
+    const std::string path = edited("bad_mesh.urdf", "<sphere radius=\"0.012\"/>", "<mesh filename=\"foot.stl\"/>");
+    CHECK_THROWS_WITH(read_urdf(path), Catch::Contains(path) && Catch::Contains("link 'tibia0'") &&
+                                           Catch::Contains("mesh 'foot.stl' not found"));
+  }
+  SECTION("bad number") {
+    const std::string path = edited("bad_number.urdf", "<mass value=\"2.4\"/>", "<mass value=\"two\"/>");
+    CHECK_THROWS_WITH(read_urdf(path), Catch::Contains(path) && Catch::Contains("two"));
+  }
+  SECTION("non-positive mass") {
+    const std::string path = edited("zero_mass.urdf", "<mass value=\"2.4\"/>", "<mass value=\"0\"/>");
+    CHECK_THROWS_WITH(read_urdf(path), Catch::Contains("link 'body' inertial mass"));
+  }
+}
