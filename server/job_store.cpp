@@ -170,6 +170,17 @@ void JobStore::set_status(const std::string& id, JobStatus status, const std::st
 void JobStore::commit_iteration(const TrainingRun& run, const IterationRecord& r, double seconds) {
   std::lock_guard<std::mutex> lock(mutex_);
   SqliteTransaction tx(db_);
+  // The job row first: it names the job when it is gone or was already past this iteration.
+  SqliteStatement job(db_,
+                      "UPDATE jobs SET iteration = ?, sigma = ?, mean_reward = ?, best_mean_reward = ?, "
+                      "best_max_reward = ?, state = ?, updated = ? WHERE id = ? AND iteration = ?");
+  job.bind(1, int64_t(run.iteration())).bind(2, run.sigma()).bind(3, r.mean);
+  job.bind(4, run.best_mean().provenance.reward).bind(5, run.best_max().provenance.reward);
+  job.bind(6, run.state().dump()).bind(7, now_seconds()).bind(8, run.id()).bind(9, int64_t(r.iteration));
+  job.run();
+  if (db_.changes() != 1)
+    throw std::runtime_error(db_.path() + ": job '" + run.id() + "' is gone or not at iteration " +
+                             std::to_string(r.iteration));
   SqliteStatement it(db_,
                      "INSERT INTO iterations (job, iteration, sigma, mean, max, min, failures, terms, theta, seconds) "
                      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
@@ -184,16 +195,6 @@ void JobStore::commit_iteration(const TrainingRun& run, const IterationRecord& r
     ro.run();
     ro.reset();
   }
-  SqliteStatement job(db_,
-                      "UPDATE jobs SET iteration = ?, sigma = ?, mean_reward = ?, best_mean_reward = ?, "
-                      "best_max_reward = ?, state = ?, updated = ? WHERE id = ? AND iteration = ?");
-  job.bind(1, int64_t(run.iteration())).bind(2, run.sigma()).bind(3, r.mean);
-  job.bind(4, run.best_mean().provenance.reward).bind(5, run.best_max().provenance.reward);
-  job.bind(6, run.state().dump()).bind(7, now_seconds()).bind(8, run.id()).bind(9, int64_t(r.iteration));
-  job.run();
-  if (db_.changes() != 1)
-    throw std::runtime_error(db_.path() + ": job '" + run.id() + "' is gone or not at iteration " +
-                             std::to_string(r.iteration));
   tx.commit();
 }
 

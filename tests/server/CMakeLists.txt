@@ -3,5 +3,6 @@ file(GLOB server_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test
 add_executable(test_server ${server_test_sources})
 target_link_libraries(test_server PRIVATE locomod_server locomod_test_main)
 target_compile_definitions(test_server PRIVATE LOCOMOD_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-add_dependencies(test_server locomod_plugins)
+# The end-to-end tests start the locomod executable (serve, worker, client commands).
+add_dependencies(test_server locomod_plugins locomod)
 catch_discover_tests(test_server)

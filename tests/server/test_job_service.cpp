@@ -1,0 +1,122 @@
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+#include "core/weight_set_io.h"
+#include "server/job_service.h"
+#include "server_test_support.h"
+
+using namespace locomod;
+using namespace std::chrono_literals;
+
+namespace {
+
+const nlohmann::json kJob = nlohmann::json::parse(R"({"behaviour": "base", "iterations": 8, "rollouts": 4, "seed": 7})");
+
+JobServiceOptions options(const std::string& dir, int max_running = 2) {
+  JobServiceOptions o;
+  o.data_dir = dir;
+  o.max_running = max_running;
+  return o;
+}
+
+bool reaches(JobService& s, const std::string& id, JobStatus status) {
+  return test::eventually([&] { return s.get(id)->status == status; });
+}
+
+/// The weights an uninterrupted run of kJob ends with.
+TrainingRun reference_run() {
+  TrainingRun run("ref", parse_job(kJob, "test", *test::plugins(), {}));
+  while (!run.finished()) {
+    std::vector<RolloutOutcome> out;
+    for (const RolloutTask& t : run.tasks()) out.push_back(test::fake_outcome(t));
+    run.complete(out);
+  }
+  return run;
+}
+
+}  // namespace
+
+TEST_CASE("job service: a submitted job trains to done with its weight files", "[job_service]") {
+  test::TempDir dir("service");
+  JobService service(options(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>());
+  const std::string id = service.submit(kJob);
+  REQUIRE(reaches(service, id, JobStatus::done));
+  CHECK(service.get(id)->iteration == 8);
+  CHECK(service.curve(id).size() == 8);
+  const auto file = service.weights_file(id, "latest");
+  REQUIRE(file);
+  CHECK(read_weight_set(*file).weights == reference_run().latest().weights);
+  CHECK_FALSE(service.weights_file("nope", "latest").has_value());
+}
+
+TEST_CASE("job service: an invalid job is refused with every problem and stores nothing", "[job_service]") {
+  test::TempDir dir("service");
+  JobService service(options(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>());
+  try {
+    service.submit(nlohmann::json::parse(R"({"behaviour": "base", "iterations": -1, "rollouts": "many",
+                                              "initial": "/etc/passwd"})"));
+    FAIL("accepted an invalid job");
+  } catch (const JobError& e) {
+    CHECK(e.problems().size() == 3);
+  }
+  CHECK_THROWS_AS(service.submit(nlohmann::json::array()), JobError);
+  CHECK(service.list().empty());
+}
+
+TEST_CASE("job service: a restarted service resumes and ends bit-identical", "[job_service]") {
+  test::TempDir dir("service");
+  std::string id;
+  {
+    // Slow rollouts so that the service is torn down in the middle of the job.
+    JobService service(options(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>(5ms));
+    id = service.submit(kJob);
+    REQUIRE(test::eventually([&] { return service.get(id)->iteration >= 3; }));
+  }
+  JobStore(dir.path() + "/locomod.db").get(id);  // the database is consistent after the teardown
+  JobService service(options(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>());
+  REQUIRE(reaches(service, id, JobStatus::done));
+  const TrainingRun ref = reference_run();
+  CHECK(read_weight_set(*service.weights_file(id, "latest")).weights == ref.latest().weights);
+  CHECK(read_weight_set(*service.weights_file(id, "best_mean")).weights == ref.best_mean().weights);
+  CHECK(read_weight_set(*service.weights_file(id, "best_max")).weights == ref.best_max().weights);
+  const nlohmann::json curve = service.curve(id);
+  REQUIRE(curve.size() == 8);
+  for (int i = 0; i < 8; ++i) CHECK(curve[i]["iteration"] == i);
+}
+
+TEST_CASE("job service: cancel stops a running job within a second, delete removes it", "[job_service]") {
+  test::TempDir dir("service");
+  // 4 rollouts of 400 ms: an iteration takes 1.6 s, so only abandoning it is fast enough.
+  JobService service(options(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>(400ms));
+  const std::string id = service.submit(kJob);
+  REQUIRE(reaches(service, id, JobStatus::running));
+  std::this_thread::sleep_for(100ms);
+  const auto start = std::chrono::steady_clock::now();
+  CHECK(service.cancel(id));
+  CHECK(std::chrono::steady_clock::now() - start < 1s);
+  CHECK(service.get(id)->status == JobStatus::cancelled);
+  CHECK(service.get(id)->iteration == 0);  // the abandoned iteration was not counted
+  CHECK(service.remove(id));
+  CHECK_FALSE(service.get(id).has_value());
+  CHECK_FALSE(std::filesystem::exists(dir.path() + "/weights/" + id));
+  CHECK_FALSE(service.cancel(id));
+}
+
+TEST_CASE("job service: running jobs share the executor; extra jobs wait queued", "[job_service]") {
+  test::TempDir dir("service");
+  auto executor = std::make_shared<test::FakeExecutor>(2ms);
+  JobService service(options(dir.path(), 2), test::plugins(), executor);
+  const std::string a = service.submit(kJob), b = service.submit(kJob), c = service.submit(kJob);
+  CHECK(test::eventually([&] { return service.get(a)->iteration > 0 && service.get(b)->iteration > 0; }));
+  CHECK(service.get(c)->status == JobStatus::queued);
+  CHECK(service.cancel(c));
+  REQUIRE(reaches(service, a, JobStatus::done));
+  REQUIRE(reaches(service, b, JobStatus::done));
+  // Both ran interleaved: b's first task came before a's last.
+  const std::vector<std::string> ran = executor->ran();
+  const auto first_b = std::find(ran.begin(), ran.end(), b);
+  const auto last_a = std::find(ran.rbegin(), ran.rend(), a).base();
+  CHECK(first_b < last_a);
+  CHECK(service.get(c)->status == JobStatus::cancelled);
+}

@@ -1,0 +1,112 @@
+#include <catch2/catch.hpp>
+
+#include "server/job_store.h"
+#include "server_test_support.h"
+
+using namespace locomod;
+
+namespace {
+
+TrainingJob tiny_job(int iterations = 3) {
+  // Parsed from text, as a job file is: positive integers are then unsigned, as parse_job wants.
+  const std::string text = R"({"behaviour": "base", "rollouts": 3, "iterations": )" + std::to_string(iterations) + "}";
+  return parse_job(nlohmann::json::parse(text), "test", *test::plugins(), {});
+}
+
+/// Runs one iteration of `run` on fake outcomes.
+IterationRecord step(TrainingRun& run) {
+  std::vector<RolloutOutcome> out;
+  for (const RolloutTask& t : run.tasks()) out.push_back(test::fake_outcome(t));
+  return run.complete(out);
+}
+
+}  // namespace
+
+TEST_CASE("job store: a job goes in queued and its summary comes back", "[job_store]") {
+  test::TempDir dir("store");
+  JobStore store(dir.path() + "/locomod.db");
+  const TrainingJob job = tiny_job();
+  store.create("a1", job, {{"behaviour", "base"}});
+  const auto s = store.get("a1");
+  REQUIRE(s);
+  CHECK(s->status == JobStatus::queued);
+  CHECK(s->behaviour == "base");
+  CHECK(s->iteration == 0);
+  CHECK(s->iterations == 3);
+  CHECK(s->sigma == Approx(job.noise));
+  CHECK_FALSE(s->mean_reward.has_value());
+  CHECK_FALSE(store.get("nope").has_value());
+  CHECK(store.load("a1").state.is_null());
+  CHECK(training_job_from_json(store.load("a1").job, *test::plugins()).iterations == 3);
+}
+
+TEST_CASE("job store: each iteration commits rollouts, curve and the exact learner state", "[job_store]") {
+  test::TempDir dir("store");
+  JobStore store(dir.path() + "/locomod.db");
+  store.create("j", tiny_job(), {});
+  TrainingRun run("j", tiny_job());
+  for (int i = 0; i < 2; ++i) store.commit_iteration(run, step(run), 0.5);
+
+  const auto s = store.get("j");
+  CHECK(s->iteration == 2);
+  CHECK(s->sigma == run.sigma());
+  CHECK(s->best_mean_reward == run.best_mean().provenance.reward);
+  CHECK(s->seconds_per_iteration == Approx(0.5));
+  CHECK(store.load("j").state == run.state());
+
+  const nlohmann::json curve = store.curve("j");
+  REQUIRE(curve.size() == 2);
+  CHECK(curve[1]["iteration"] == 1);
+  CHECK(curve[0]["terms"].contains("cost"));
+  CHECK(store.rollouts("j", 1).size() == 3);
+  CHECK(store.rollouts("j", 1)[2]["k"] == 2);
+}
+
+TEST_CASE("job store: an iteration committed twice is refused and changes nothing", "[job_store]") {
+  test::TempDir dir("store");
+  JobStore store(dir.path() + "/locomod.db");
+  store.create("j", tiny_job(), {});
+  TrainingRun run("j", tiny_job());
+  const IterationRecord first = step(run);
+  store.commit_iteration(run, first, 0.1);
+  const nlohmann::json state = store.load("j").state;
+  CHECK_THROWS(store.commit_iteration(run, first, 0.1));
+  CHECK(store.curve("j").size() == 1);
+  CHECK(store.rollouts("j", 0).size() == 3);
+  CHECK(store.load("j").state == state);
+  // A commit for a job that is gone fails too, leaving no orphan rows.
+  TrainingRun other("ghost", tiny_job());
+  CHECK_THROWS_WITH(store.commit_iteration(other, step(other), 0.1), Catch::Contains("ghost"));
+  CHECK(store.rollouts("ghost", 0).empty());
+}
+
+TEST_CASE("job store: unfinished jobs in submission order; remove cascades", "[job_store]") {
+  test::TempDir dir("store");
+  const std::string path = dir.path() + "/locomod.db";
+  {
+    JobStore store(path);
+    for (const char* id : {"c", "a", "b", "d"}) store.create(id, tiny_job(), {});
+    store.set_status("a", JobStatus::done);
+    store.set_status("b", JobStatus::running);
+    store.set_status("d", JobStatus::failed, "it broke");
+    TrainingRun run("c", tiny_job());
+    store.commit_iteration(run, step(run), 0.1);
+  }
+  JobStore store(path);  // reopened: everything was on disk
+  CHECK(store.unfinished() == std::vector<std::string>{"c", "b"});
+  CHECK(store.get("d")->error == "it broke");
+  CHECK(store.list().size() == 4);
+  CHECK(store.list()[0].id == "c");
+  CHECK(store.remove("c"));
+  CHECK_FALSE(store.remove("c"));
+  CHECK(store.curve("c").empty());
+  CHECK(store.rollouts("c", 0).empty());
+}
+
+TEST_CASE("job store: status names round-trip and unknown ones are refused", "[job_store]") {
+  for (JobStatus s : {JobStatus::queued, JobStatus::running, JobStatus::done, JobStatus::failed, JobStatus::cancelled})
+    CHECK(job_status_from_string(to_string(s)) == s);
+  CHECK_THROWS_WITH(job_status_from_string("paused"), Catch::Contains("paused"));
+  CHECK(is_final(JobStatus::cancelled));
+  CHECK_FALSE(is_final(JobStatus::running));
+}
