@@ -10,6 +10,7 @@
 
 #include "core/home.h"
 #include "server/training_loop.h"
+#include "sim/scene_loader.h"
 
 namespace locomod {
 
@@ -37,6 +38,21 @@ class StoreObserver : public TrainingObserver {
 std::string database_in(const std::string& data_dir) {
   std::filesystem::create_directories(data_dir);
   return data_dir + "/locomod.db";
+}
+
+/// A submitted job names its scene, never a path: workers on other hosts resolve the name in
+/// their own LOCOMOD_HOME, and a request must not make the server read files outside it.
+void check_scene(const TrainingJob& job, const std::string& origin) {
+  const bool plain = !job.scene.empty() && job.scene.find_first_of("/\\") == std::string::npos &&
+                     job.scene.find("..") == std::string::npos;
+  if (!plain)
+    throw JobError(origin, {"field 'scene': expected a scene name from environments/ (no paths here), got '" +
+                                job.scene + "'"});
+  try {
+    sim::load_scene(job.scene, job.scene_params);
+  } catch (const std::exception& e) {
+    throw JobError(origin, {std::string("field 'scene': ") + e.what()});
+  }
 }
 
 TrainingRun restore(const std::string& id, const StoredJob& stored, const PluginRegistry& plugins) {
@@ -91,6 +107,7 @@ std::string JobService::submit(const nlohmann::json& job_file) {
   TrainingJob job;
   try {
     job = parse_job(job_file, origin, *plugins_, JobPaths{"", locomod_home(), true});
+    check_scene(job, origin);
   } catch (const JobError&) {
     throw;
   } catch (const std::exception& e) {

@@ -50,7 +50,10 @@ std::vector<RolloutOutcome> RedisExecutor::run(const std::string& job_id, const 
     if (is_error(r.get())) throw std::runtime_error("redis " + url_ + ": XADD: " + reply_text(r.get()));
 
   // Block on the notification list rather than poll; the timeout bounds how late a cancel is seen.
-  while (redis.command({"HLEN", results})->integer < static_cast<long long>(tasks.size())) {
+  for (;;) {
+    const std::vector<RedisReply> progress = redis.pipeline({{"HLEN", results}, {"GET", rp::error_key(job_id)}});
+    if (progress[1]->type == REDIS_REPLY_STRING) throw std::runtime_error(reply_text(progress[1].get()));
+    if (progress[0]->integer >= static_cast<long long>(tasks.size())) break;
     if (abandon && abandon->load()) return {};
     redis.command({"BLPOP", done, "0.1"});
   }
@@ -78,7 +81,7 @@ void RedisExecutor::forget(const std::string& job_id) {
     published_.erase(job_id);
   }
   RedisConnection redis(url_);
-  redis.command({"DEL", rp::job_key(job_id)});
+  redis.pipeline({{"DEL", rp::job_key(job_id)}, {"DEL", rp::error_key(job_id)}});
 }
 
 int RedisExecutor::workers() const {

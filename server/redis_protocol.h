@@ -31,6 +31,9 @@ inline std::string done_key(const std::string& job, int iteration) {
   return "locomod:done:" + job + ":" + std::to_string(iteration);
 }
 
+/// Why a worker could not run the job at all (e.g. a plugin it lacks); the server fails the job.
+inline std::string error_key(const std::string& job) { return "locomod:error:" + job; }
+
 /// A result entry: the outcome plus who ran it and how long it took (for throughput reports).
 struct Result {
   RolloutOutcome outcome;

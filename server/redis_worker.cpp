@@ -3,7 +3,6 @@
 #include <hiredis/hiredis.h>
 
 #include <chrono>
-#include <thread>
 
 #include <spdlog/spdlog.h>
 
@@ -133,9 +132,13 @@ bool RedisWorker::handle(const std::string& entry_id, const std::string& task_js
   try {
     result.outcome = runner_.run(task.job_id, cached ? "" : reply_text(state[0].get()), task);
   } catch (const std::exception& e) {
-    // Left unacknowledged: a worker that can build the job (plugins, files) claims it later.
+    // Rollouts never throw (a blow-up is a failed outcome): this worker cannot build the job
+    // at all. Waiting would hang the job, so the server is told and fails it.
     spdlog::error("worker {}: cannot run job {}: {}", options_.name, task.job_id, e.what());
-    std::this_thread::sleep_for(std::chrono::milliseconds(options_.block_ms));
+    redis_.pipeline({{"SET", rp::error_key(task.job_id), "worker " + options_.name + ": " + e.what(), "EX",
+                      std::to_string(rp::kResultTtlS)},
+                     ack,
+                     del});
     return false;
   }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -46,7 +46,8 @@ struct RedisWorkerOptions {
 
 /// One consumer of the task stream: reads a task (XREADGROUP, or XAUTOCLAIM of one a dead
 /// worker left idle), runs it, stores the result under (job, iteration, k), notifies, XACKs.
-/// Tasks of jobs that ended (job key gone) or already done are acknowledged without running.
+/// Tasks of jobs that ended (job key gone) or already done are acknowledged without running; a
+/// job this worker cannot build (missing plugin, bad scene) is reported under its error key.
 class RedisWorker {
  public:
   RedisWorker(RedisWorkerOptions options, TaskRunner& runner);
