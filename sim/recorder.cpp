@@ -53,7 +53,8 @@ nlohmann::json Recorder::to_json() const {
     const nlohmann::json sensors = {{"roll", f.roll}, {"pitch", f.pitch}, {"yaw", f.yaw},
                                     {"heading_error", f.heading_error}, {"has_target", f.has_target != 0},
                                     {"optic_hit", f.optic_hit != 0}, {"optic_distance", f.optic_distance},
-                                    {"foot_contact", std::vector<int>(f.foot_contact, f.foot_contact + kLegs)}};
+                                    {"foot_contact", std::vector<int>(f.foot_contact, f.foot_contact + kLegs)},
+                                    {"foot_slip_speed", std::vector<double>(f.foot_slip_speed, f.foot_slip_speed + kLegs)}};
     frames.push_back({{"t", f.time_s}, {"poses", poses}, {"sensors", sensors}});
   }
   return {{"format", "locomod.recording"}, {"version", 1}, {"links", links_}, {"frames", frames}};

@@ -14,7 +14,7 @@ class World;
 /// Collects link poses and what the sensors read; to_json() gives {"format":
 /// "locomod.recording", "version": 1, "links": [{name, shapes: [{type, size, xyz, quat}]}],
 /// "frames": [{t, poses: [[x, y, z, qw, qx, qy, qz] per link], sensors: {roll, pitch, yaw,
-/// heading_error, has_target, optic_hit, optic_distance, foot_contact}}]}. Shapes are in the
+/// heading_error, has_target, optic_hit, optic_distance, foot_contact, foot_slip_speed}}]}. Shapes are in the
 /// link frame, poses are link frames.
 class Recorder {
  public:

@@ -24,8 +24,8 @@ struct LegConfig {
 struct ServoConfig {
   double max_torque = 4.0;     // N m
   double max_speed = 1.8;      // rad/s
-  double kp = 80;              // N m/rad
-  double kd = 1.0;             // N m s/rad
+  double kp = 60;              // N m/rad
+  double kd = 0.3;             // N m s/rad
   double armature = 0.004;     // kg m^2: gearbox-reflected rotor inertia added about each joint axis
 };
 

@@ -194,6 +194,7 @@ double World::joint_velocity(int joint) const { return body_->getJointVel(robot_
 const btCollisionObject* World::collider(int link) const { return colliders_[link].get(); }
 
 int World::link_of(const btCollisionObject* object) const {
+  if (!object) return -1;
   const auto* c = btMultiBodyLinkCollider::upcast(object);
   if (!c || c->m_multiBody != body_.get()) return -1;
   return c->m_link + 1;

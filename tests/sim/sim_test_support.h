@@ -1,10 +1,13 @@
 // Shared helpers of the sim tests: the published base weights, a flat scene, a controller.
 #pragma once
 
+#include <catch2/catch.hpp>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "core/controller.h"
+#include "core/home.h"
 #include "core/weight_set_io.h"
 #include "sim/scene.h"
 
@@ -29,6 +32,28 @@ inline Scene flat_scene() {
   Scene s;
   s.name = "flat";
   return s;
+}
+
+inline std::string text_of(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+/// A copy of robots/morf.{json,urdf} with one edit in `file` ("json" or "urdf").
+inline std::string edited_robot(const std::string& tag, const std::string& file, const std::string& from, const std::string& to) {
+  const std::string home = locomod_home() + "/robots/morf.";
+  const std::string dir = std::string(LOCOMOD_TEST_BINARY_DIR) + "/";
+  for (const std::string ext : {"json", "urdf"}) {
+    std::string text = text_of(home + ext);
+    if (ext == file) {
+      const size_t at = text.find(from);
+      REQUIRE(at != std::string::npos);
+      text.replace(at, from.size(), to);
+    }
+    if (ext == "json") text.replace(text.find("\"morf.urdf\""), 11, "\"" + tag + ".urdf\"");
+    std::ofstream(dir + tag + "." + ext) << text;
+  }
+  return dir + tag + ".json";
 }
 
 }  // namespace locomod::sim::test

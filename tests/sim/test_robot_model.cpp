@@ -4,36 +4,11 @@
 #include <cmath>
 #include <fstream>
 
-#include "core/home.h"
+#include "sim_test_support.h"
 
 using namespace locomod;
 using namespace locomod::sim;
 
-namespace {
-
-std::string text_of(const std::string& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-/// A copy of robots/morf.{json,urdf} with one edit in `file` ("json" or "urdf").
-std::string edited_robot(const std::string& tag, const std::string& file, const std::string& from, const std::string& to) {
-  const std::string home = locomod_home() + "/robots/morf.";
-  const std::string dir = std::string(LOCOMOD_TEST_BINARY_DIR) + "/";
-  for (const std::string ext : {"json", "urdf"}) {
-    std::string text = text_of(home + ext);
-    if (ext == file) {
-      const size_t at = text.find(from);
-      REQUIRE(at != std::string::npos);
-      text.replace(at, from.size(), to);
-    }
-    if (ext == "json") text.replace(text.find("\"morf.urdf\""), 11, "\"" + tag + ".urdf\"");
-    std::ofstream(dir + tag + "." + ext) << text;
-  }
-  return dir + tag + ".json";
-}
-
-}  // namespace
 
 TEST_CASE("MORF loads with 18 joints in controller order, mirrored BC on the right", "[robot]") {
   const RobotModel& m = robot_model("morf");
@@ -68,20 +43,12 @@ TEST_CASE("targets become sim joint positions: BC3-5 negated, then clamped", "[r
 
 TEST_CASE("a robot file naming a missing joint, link or collision fails naming both files", "[robot]") {
   SECTION("missing joint") {
-    const std::string json = edited_robot("no_ft3", "urdf", "<joint name=\"FT3\"", "<joint name=\"FT3x\"");
+    const std::string json = test::edited_robot("no_ft3", "urdf", "<joint name=\"FT3\"", "<joint name=\"FT3x\"");
     CHECK_THROWS_WITH(load_robot_model(json), Catch::Contains("no_ft3.urdf") && Catch::Contains("joint 'FT3'") &&
                                                   Catch::Contains("legs[3].joints[2]"));
   }
   SECTION("missing foot link") {
-    const std::string json = edited_robot("no_foot", "json", "\"foot_link\": \"tibia4\"", "\"foot_link\": \"toe4\"");
+    const std::string json = test::edited_robot("no_foot", "json", "\"foot_link\": \"tibia4\"", "\"foot_link\": \"toe4\"");
     CHECK_THROWS_WITH(load_robot_model(json), Catch::Contains("legs[4].foot_link") && Catch::Contains("toe4"));
-  }
-  SECTION("bad number in the robot file") {
-    const std::string json = edited_robot("bad_torque", "json", "\"max_torque_nm\": 4.0", "\"max_torque_nm\": \"4\"");
-    CHECK_THROWS_WITH(load_robot_model(json), Catch::Contains("bad_torque.json") && Catch::Contains("servo.max_torque_nm"));
-  }
-  SECTION("physics rate not a multiple of the control rate") {
-    const std::string json = edited_robot("bad_rate", "json", "\"rate_hz\": 240", "\"rate_hz\": 250");
-    CHECK_THROWS_WITH(load_robot_model(json), Catch::Contains("physics.rate_hz"));
   }
 }

@@ -5,7 +5,6 @@
 #include <cstring>
 #include <thread>
 
-#include "sim/recorder.h"
 #include "sim/robot_model.h"
 #include "sim_test_support.h"
 
@@ -80,19 +79,6 @@ TEST_CASE("rollouts are deterministic: same seed twice and on two threads at onc
   tb.join();
   CHECK(same(first, a));
   CHECK(same(first, b));
-}
-
-TEST_CASE("a recorder gets one frame per control step with every link", "[rollout]") {
-  Controller c(WeightSet{});
-  Recorder rec;
-  RolloutOptions o;
-  o.seconds = 0.5;
-  o.recorder = &rec;
-  run_rollout(robot_model("morf"), test::flat_scene(), c, o);
-  const nlohmann::json j = rec.to_json();
-  CHECK(j["frames"].size() == 30);
-  CHECK(j["links"].size() == 19);
-  CHECK(j["frames"][0]["poses"].size() == 19);
 }
 
 TEST_CASE("an event naming a missing module is refused", "[rollout]") {

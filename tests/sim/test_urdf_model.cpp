@@ -3,9 +3,9 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 
 #include "core/home.h"
+#include "sim_test_support.h"
 
 using namespace locomod::sim;
 
@@ -13,14 +13,9 @@ namespace {
 
 std::string morf_urdf() { return locomod::locomod_home() + "/robots/morf.urdf"; }
 
-std::string text_of(const std::string& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
 /// The MORF URDF with one edit, written to the test build folder.
 std::string edited(const std::string& name, const std::string& from, const std::string& to) {
-  std::string text = text_of(morf_urdf());
+  std::string text = test::text_of(morf_urdf());
   const size_t at = text.find(from);
   REQUIRE(at != std::string::npos);
   text.replace(at, from.size(), to);

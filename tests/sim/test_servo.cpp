@@ -1,0 +1,68 @@
+#include "sim/servo.h"
+
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "sim/robot_model.h"
+#include "sim/world.h"
+
+using namespace locomod;
+using namespace locomod::sim;
+
+namespace {
+
+struct Hanging {
+  World world{robot_model("morf"), Scene{}};  // nothing to stand on
+  JointServos servos{world};
+  Hanging() {
+    Eigen::Isometry3d up = Eigen::Isometry3d::Identity();
+    up.translation().z() = 1.0;
+    world.reset_pose(up, {});
+    world.hold_body(up);
+    servos.sync();
+  }
+  double run(double seconds, double& max_speed) {
+    max_speed = 0;
+    for (int i = 0; i < std::lround(seconds / world.dt()); ++i) {
+      servos.apply();
+      world.step();
+      for (int j = 0; j < kJoints; ++j) max_speed = std::max(max_speed, std::abs(world.joint_velocity(j)));
+    }
+    return seconds;
+  }
+};
+
+std::array<double, kJoints> stance() {
+  std::array<double, kJoints> q{};
+  for (int leg = 0; leg < kLegs; ++leg) {
+    q[3 * leg] = leg < 3 ? -0.3 : 0.3;
+    q[3 * leg + 1] = 1.9;
+    q[3 * leg + 2] = -0.5;
+  }
+  return q;
+}
+
+}  // namespace
+
+TEST_CASE("servos reach their targets in the air and then hold still, without chatter", "[servo]") {
+  Hanging h;
+  h.servos.command(stance());
+  double max_speed = 0;
+  h.run(1.5, max_speed);
+  for (int j = 0; j < kJoints; ++j) CHECK(h.world.joint_position(j) == Approx(stance()[j]).margin(0.02));
+  // A PD that chatters at the step frequency keeps several rad/s at rest.
+  h.run(0.5, max_speed);
+  CHECK(max_speed < 0.05);
+}
+
+TEST_CASE("a large step moves at the servo's speed, not at once", "[servo]") {
+  Hanging h;
+  auto q = h.servos.targets();
+  q[1] = 1.9;  // CF0 by 1.9 rad
+  h.servos.command(q);
+  double max_speed = 0;
+  h.run(0.5, max_speed);
+  const double limit = robot_model("morf").config.servo.max_speed;
+  CHECK(h.world.joint_position(1) == Approx(limit * 0.5).margin(0.1));
+}
