@@ -8,7 +8,7 @@
 
 #include "core/home.h"
 #include "core/json_fields.h"
-#include "core/metrics_json.h"
+#include "server/evaluation_summary.h"
 #include "sim/scene_loader.h"
 
 namespace locomod {
@@ -183,8 +183,8 @@ std::vector<EvalController> EvalPlan::controllers() const {
 }
 
 bool is_report_metric(const std::string& name) {
-  static const nlohmann::json fields = to_json(RolloutMetrics{});
-  return name == "success_rate" || fields.contains(name);
+  const std::vector<std::string>& m = summary_metrics();
+  return name == "success_rate" || std::find(m.begin(), m.end(), name) != m.end();
 }
 
 EvalPlan parse_eval_plan(const nlohmann::json& j, const std::string& origin, const std::string& folder) {

@@ -60,7 +60,7 @@ struct EvalPlan {
   std::vector<EvalController> controllers() const;
 };
 
-/// Metrics a plot or table may name: every field of RolloutMetrics plus "success_rate".
+/// Metrics a plot or table may name: summary_metrics() plus "success_rate".
 bool is_report_metric(const std::string& name);
 
 /// Checks {"format": "locomod.eval", "version": 1, ...} and resolves its paths against

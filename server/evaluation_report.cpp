@@ -1,0 +1,71 @@
+#include "server/evaluation_report.h"
+
+#include <cstdio>
+
+#include "core/metrics_json.h"
+
+namespace locomod {
+
+namespace {
+
+nlohmann::json case_json(const EvalCase& c) {
+  return {{"name", c.name},       {"scene", c.scene},     {"seconds", c.seconds},     {"seeds", c.seeds},
+          {"sweep", c.sweep},     {"points", c.points()}, {"without", c.without},     {"remove_at", c.remove_at},
+          {"plot", c.plot}};
+}
+
+}  // namespace
+
+std::string point_label(const SweepPoint& p) {
+  std::string out;
+  char buf[64];
+  for (const auto& [name, value] : p) {
+    std::snprintf(buf, sizeof buf, "%.6g", value);
+    out += (out.empty() ? "" : ", ") + name + "=" + buf;
+  }
+  return out.empty() ? "-" : out;
+}
+
+nlohmann::json report_json(const EvalPlan& plan, const std::vector<EvalRollout>& rollouts,
+                           const std::vector<EvalGroup>& groups, const std::vector<LearningCurves>& learning) {
+  const std::vector<EvalController> controllers = plan.controllers();
+  std::vector<std::vector<SweepPoint>> points;
+  nlohmann::json j = {{"format", "locomod.eval-report"},
+                      {"version", 1},
+                      {"plan", {{"name", plan.name}, {"path", plan.path}, {"robot", plan.robot}}},
+                      {"controllers", nlohmann::json::array()},
+                      {"cases", nlohmann::json::array()},
+                      {"summary", nlohmann::json::array()},
+                      {"rollouts", nlohmann::json::array()},
+                      {"learning", nlohmann::json::array()}};
+  for (const EvalController& c : controllers)
+    j["controllers"].push_back({{"label", c.label}, {"path", c.path}, {"modules", c.modules}});
+  for (const EvalCase& c : plan.cases) {
+    j["cases"].push_back(case_json(c));
+    points.push_back(c.points());
+  }
+  for (const EvalGroup& g : groups) {
+    nlohmann::json metrics = nlohmann::json::object();
+    for (const auto& [name, s] : g.metrics) metrics[name] = {{"mean", s.mean}, {"sd", s.sd}};
+    j["summary"].push_back({{"controller", controllers[g.controller].label},
+                            {"case", plan.cases[g.case_index].name},
+                            {"point", points[g.case_index][g.point]},
+                            {"rollouts", g.rollouts},
+                            {"successes", g.successes},
+                            {"failed", g.failed},
+                            {"success_rate", g.success_rate},
+                            {"metrics", metrics}});
+  }
+  for (const EvalRollout& r : rollouts)
+    j["rollouts"].push_back({{"controller", controllers[r.controller].label},
+                             {"case", plan.cases[r.case_index].name},
+                             {"point", points[r.case_index][r.point]},
+                             {"seed", r.seed},
+                             {"success", rollout_succeeded(r.metrics)},
+                             {"failure", r.failure},
+                             {"metrics", to_json(r.metrics)}});
+  for (const LearningCurves& l : learning) j["learning"].push_back(to_json(l));
+  return j;
+}
+
+}  // namespace locomod

@@ -1,0 +1,25 @@
+// report.json of `locomod eval`: the plan as run, the summary per group and every rollout.
+#pragma once
+
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "server/evaluation_learning.h"
+#include "server/evaluation_plan.h"
+#include "server/evaluation_runner.h"
+#include "server/evaluation_summary.h"
+
+namespace locomod {
+
+/// {"format": "locomod.eval-report", "version": 1, "plan", "controllers", "cases" (with their
+/// sweep points), "summary" (per controller, case and point: success rate, mean/sd of the
+/// summary metrics), "rollouts" (every rollout's metrics), "learning"}. No times or host
+/// names: the same plan gives the same document.
+nlohmann::json report_json(const EvalPlan& plan, const std::vector<EvalRollout>& rollouts,
+                           const std::vector<EvalGroup>& groups, const std::vector<LearningCurves>& learning);
+
+/// "plate_height=0.05, friction=0.5", or "-" when nothing is swept.
+std::string point_label(const SweepPoint& p);
+
+}  // namespace locomod

@@ -1,0 +1,148 @@
+// Renders a locomod evaluation report (report.json inlined as #report-data): tables per case,
+// success-rate bars, metric-vs-sweep plots and learning curves. Plots use uPlot when the page
+// carries it; the tables need nothing.
+(function () {
+  'use strict';
+  const report = JSON.parse(document.getElementById('report-data').textContent);
+  const root = document.getElementById('report');
+  const havePlots = typeof uPlot !== 'undefined';
+  const colours = ['#1f77b4', '#d62728', '#2ca02c', '#ff7f0e', '#9467bd', '#8c564b', '#e377c2', '#17becf'];
+  const metricNames = ['success_rate'].concat(
+    report.summary.length ? Object.keys(report.summary[0].metrics) : []);
+
+  function el(tag, attrs, children) {
+    const e = document.createElement(tag);
+    Object.entries(attrs || {}).forEach(([k, v]) => { if (k === 'text') e.textContent = v; else e.setAttribute(k, v); });
+    (children || []).forEach((c) => e.appendChild(typeof c === 'string' ? document.createTextNode(c) : c));
+    return e;
+  }
+  function fmt(x, digits) { return x === null || x === undefined || !isFinite(x) ? '–' : Number(x).toPrecision(digits || 4); }
+  function pointLabel(p, skip) {
+    const parts = Object.keys(p).filter((k) => k !== skip).map((k) => k + '=' + p[k]);
+    return parts.length ? parts.join(', ') : '';
+  }
+  function stat(group, metric) {
+    if (metric === 'success_rate') return { mean: group.success_rate, sd: null };
+    return group.metrics[metric] || { mean: null, sd: null };
+  }
+  function table(head, rows) {
+    return el('table', {}, [el('tr', {}, head.map((h) => el('th', { text: h })))].concat(
+      rows.map((r) => el('tr', {}, r.map((c) => (c instanceof Node ? el('td', {}, [c]) : el('td', { text: String(c) })))))));
+  }
+
+  // Header: what ran.
+  root.appendChild(el('p', { class: 'muted', text:
+    'plan ' + report.plan.path + ', robot ' + report.plan.robot + ', ' + report.rollouts.length + ' rollouts' }));
+  root.appendChild(table(['controller', 'file', 'extra modules'], report.controllers.map(
+    (c) => [c.label, c.path, c.modules.length ? c.modules.join(', ') : '–'])));
+
+  // Per case: summary table with success bars.
+  root.appendChild(el('h2', { text: 'Cases' }));
+  report.cases.forEach((c) => {
+    const metrics = c.plot.filter((m) => m !== 'success_rate');
+    if (!metrics.includes('distance_m')) metrics.push('distance_m');
+    const groups = report.summary.filter((g) => g.case === c.name);
+    const extra = [];
+    if (c.without.length) extra.push('without ' + c.without.join(', '));
+    Object.entries(c.remove_at).forEach(([m, t]) => extra.push(m + ' removed at ' + t + ' s'));
+    root.appendChild(el('h3', { text: c.name + ' (' + c.scene + ', ' + c.seconds + ' s, ' + c.seeds.length + ' seeds' +
+      (extra.length ? '; ' + extra.join('; ') : '') + ')' }));
+    root.appendChild(table(['point', 'controller', 'success', ''].concat(metrics.map((m) => m + ' (mean ± SD)')),
+      groups.map((g) => [pointLabel(g.point) || '–', g.controller, g.successes + '/' + g.rollouts,
+        el('span', { class: 'bar', style: 'width:' + Math.round(80 * g.success_rate) + 'px' })].concat(
+        metrics.map((m) => fmt(stat(g, m).mean) + ' ± ' + fmt(stat(g, m).sd, 2))))));
+  });
+
+  // Metric vs sweep value: cases of one scene that sweep the same parameter share a plot, one
+  // line per case, controller and value of any other swept parameter.
+  function sweptParameter(c) { return Object.keys(c.sweep).find((k) => c.sweep[k].length > 1); }
+  const sweepPlots = {};
+  report.cases.forEach((c) => {
+    const x = sweptParameter(c);
+    if (!x) return;
+    const key = c.scene + ' / ' + x;
+    (sweepPlots[key] = sweepPlots[key] || { scene: c.scene, x: x, cases: [] }).cases.push(c);
+  });
+
+  function drawSweep(box, spec, metric) {
+    box.innerHTML = '';
+    const xs = Array.from(new Set(spec.cases.flatMap((c) => c.sweep[spec.x]))).sort((a, b) => a - b);
+    const lines = {};
+    spec.cases.forEach((c) => report.summary.filter((g) => g.case === c.name).forEach((g) => {
+      const others = pointLabel(g.point, spec.x);
+      const name = c.name + ' · ' + g.controller + (others ? ' · ' + others : '');
+      const line = (lines[name] = lines[name] || { mean: xs.map(() => null), sd: xs.map(() => null) });
+      const s = stat(g, metric), i = xs.indexOf(g.point[spec.x]);
+      line.mean[i] = s.mean;
+      line.sd[i] = s.sd;
+    }));
+    const data = [xs], series = [{ label: spec.x }], bands = [];
+    Object.entries(lines).forEach(([name, line], k) => {
+      const colour = colours[k % colours.length];
+      data.push(line.mean);
+      series.push({ label: name, stroke: colour, width: 2, points: { show: true, size: 6 }, spanGaps: true });
+      if (line.sd.some((v) => v !== null)) {
+        const mean = data.length - 1;
+        data.push(line.mean.map((m, i) => (m === null || line.sd[i] === null ? null : m + line.sd[i])));
+        data.push(line.mean.map((m, i) => (m === null || line.sd[i] === null ? null : m - line.sd[i])));
+        series.push({ label: '+SD', stroke: colour + '55', width: 1, spanGaps: true });
+        series.push({ label: '−SD', stroke: colour + '55', width: 1, spanGaps: true });
+        bands.push({ series: [mean + 1, mean + 2], fill: colour + '22' });
+      }
+    });
+    new uPlot({ title: metric + ' vs ' + spec.x + ' (' + spec.scene + ')', width: 900, height: 320, series: series,
+      bands: bands, scales: { x: { time: false } }, axes: [{ label: spec.x }, { label: metric }] }, data, box);
+  }
+
+  function drawLearning(box, curves) {
+    const n = Math.max.apply(null, curves.map((c) => c.reward_mean.length));
+    const data = [Array.from({ length: n }, (_, i) => i)], series = [{ label: 'iteration' }], bands = [];
+    curves.forEach((c, k) => {
+      const colour = colours[k % colours.length];
+      const pad = (a) => a.concat(Array(n - a.length).fill(null));
+      data.push(pad(c.reward_mean));
+      data.push(pad(c.reward_mean.map((m, i) => m + c.reward_sd[i])));
+      data.push(pad(c.reward_mean.map((m, i) => m - c.reward_sd[i])));
+      series.push({ label: c.label + ' (mean of ' + c.runs.length + ')', stroke: colour, width: 2 });
+      series.push({ label: '+SD', stroke: colour + '55', width: 1 });
+      series.push({ label: '−SD', stroke: colour + '55', width: 1 });
+      bands.push({ series: [data.length - 2, data.length - 1], fill: colour + '22' });
+    });
+    new uPlot({ title: 'mean reward per iteration (± SD over runs)', width: 900, height: 320, series: series,
+      bands: bands, scales: { x: { time: false } }, axes: [{ label: 'iteration' }, { label: 'reward' }] }, data, box);
+  }
+
+  if (Object.keys(sweepPlots).length) {
+    root.appendChild(el('h2', { text: 'Metrics vs sweep' }));
+    Object.values(sweepPlots).forEach((spec) => {
+      const initial = spec.cases.map((c) => c.plot[0]).find((m) => m) || 'success_rate';
+      const box = el('div', { class: 'plot' });
+      const select = el('select', {}, metricNames.map((m) => el('option', { value: m, text: m })));
+      select.value = initial;
+      root.appendChild(el('p', {}, ['metric', select]));
+      root.appendChild(box);
+      if (havePlots) {
+        drawSweep(box, spec, initial);
+        select.addEventListener('change', () => drawSweep(box, spec, select.value));
+      }
+    });
+  }
+
+  if (report.learning.length) {
+    root.appendChild(el('h2', { text: 'Learning curves' }));
+    root.appendChild(table(['label', 'runs', 'iterations to 90 % (per run)', 'median'], report.learning.map(
+      (c) => [c.label, c.runs.length, c.runs.map((r) => r.iterations_to_90pct).join(', '), c.median_iterations_to_90pct])));
+    const box = el('div', { class: 'plot' });
+    root.appendChild(box);
+    if (havePlots) drawLearning(box, report.learning);
+  }
+
+  // Every rollout, folded away.
+  const details = el('details', {}, [el('summary', { text: 'all ' + report.rollouts.length + ' rollouts' })]);
+  details.appendChild(table(['controller', 'case', 'point', 'seed', 'success', 'distance_m', 'failure'],
+    report.rollouts.map((r) => [r.controller, r.case, pointLabel(r.point) || '–', r.seed, r.success ? 'yes' : 'no',
+      fmt(r.metrics.distance_m), r.failure || ''])));
+  root.appendChild(details);
+
+  if (!havePlots) document.getElementById('library-note').hidden = false;
+})();
