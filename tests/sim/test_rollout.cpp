@@ -87,3 +87,21 @@ TEST_CASE("an event naming a missing module is refused", "[rollout]") {
   o.events.push_back({1.0, ModuleEvent::Action::Remove, "obstacle"});
   CHECK_THROWS_WITH(run_rollout(robot_model("morf"), test::flat_scene(), c, o), Catch::Contains("obstacle"));
 }
+
+TEST_CASE("module events take effect during the rollout", "[rollout]") {
+  WeightSet module;
+  module.weights.fill(0.05);
+  Controller c(WeightSet{});
+  c.add_module("posture", nullptr, module);
+  c.add_module("obstacle", nullptr, module);
+  RolloutOptions o;
+  o.seconds = 1.0;
+  o.events.push_back({0.5, ModuleEvent::Action::Remove, "obstacle"});
+  o.events.push_back({0.2, ModuleEvent::Action::Disable, "posture"});
+  run_rollout(robot_model("morf"), test::flat_scene(), c, o);
+  CHECK_FALSE(c.has_module("obstacle"));
+  REQUIRE(c.has_module("posture"));
+  c.set_signals("posture", {1, 1, 1, 1, 1, 1});
+  c.step(SensorFrame{});
+  CHECK(c.contributions().back().value[1] == 0);  // still disabled
+}
