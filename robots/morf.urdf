@@ -57,7 +57,7 @@
   <joint name="BC0" type="revolute">
     <parent link="body"/>
     <child link="coxa0"/>
-    <origin xyz="0.14 0.04 -0.01" rpy="0 0 1.22173048"/>
+    <origin xyz="0.14 0.02 -0.01" rpy="0 0 1.22173048"/>
     <axis xyz="0 0 1"/>
     <limit lower="-2.0944" upper="2.0944" effort="4.1" velocity="4.8"/>
   </joint>
@@ -115,7 +115,7 @@
   <joint name="BC1" type="revolute">
     <parent link="body"/>
     <child link="coxa1"/>
-    <origin xyz="0 0.04 -0.01" rpy="0 0 1.57079633"/>
+    <origin xyz="0 0.02 -0.01" rpy="0 0 1.57079633"/>
     <axis xyz="0 0 1"/>
     <limit lower="-2.0944" upper="2.0944" effort="4.1" velocity="4.8"/>
   </joint>
@@ -173,7 +173,7 @@
   <joint name="BC2" type="revolute">
     <parent link="body"/>
     <child link="coxa2"/>
-    <origin xyz="-0.14 0.04 -0.01" rpy="0 0 1.91986218"/>
+    <origin xyz="-0.14 0.02 -0.01" rpy="0 0 1.91986218"/>
     <axis xyz="0 0 1"/>
     <limit lower="-2.0944" upper="2.0944" effort="4.1" velocity="4.8"/>
   </joint>
@@ -231,7 +231,7 @@
   <joint name="BC3" type="revolute">
     <parent link="body"/>
     <child link="coxa3"/>
-    <origin xyz="0.14 -0.04 -0.01" rpy="0 0 -1.22173048"/>
+    <origin xyz="0.14 -0.02 -0.01" rpy="0 0 -1.22173048"/>
     <axis xyz="0 0 1"/>
     <limit lower="-2.0944" upper="2.0944" effort="4.1" velocity="4.8"/>
   </joint>
@@ -289,7 +289,7 @@
   <joint name="BC4" type="revolute">
     <parent link="body"/>
     <child link="coxa4"/>
-    <origin xyz="0 -0.04 -0.01" rpy="0 0 -1.57079633"/>
+    <origin xyz="0 -0.02 -0.01" rpy="0 0 -1.57079633"/>
     <axis xyz="0 0 1"/>
     <limit lower="-2.0944" upper="2.0944" effort="4.1" velocity="4.8"/>
   </joint>
@@ -347,7 +347,7 @@
   <joint name="BC5" type="revolute">
     <parent link="body"/>
     <child link="coxa5"/>
-    <origin xyz="-0.14 -0.04 -0.01" rpy="0 0 -1.91986218"/>
+    <origin xyz="-0.14 -0.02 -0.01" rpy="0 0 -1.91986218"/>
     <axis xyz="0 0 1"/>
     <limit lower="-2.0944" upper="2.0944" effort="4.1" velocity="4.8"/>
   </joint>
