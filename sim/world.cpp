@@ -145,6 +145,7 @@ void World::reset_pose(const Eigen::Isometry3d& body, const std::array<double, k
   body_->setBaseVel(btVector3(0, 0, 0));
   body_->setBaseOmega(btVector3(0, 0, 0));
   for (int i = 0; i < body_->getNumLinks(); ++i) {
+    if (body_->getLink(i).m_dofCount == 0) continue;  // fixed links have no coordinate
     body_->setJointPos(i, 0);
     body_->setJointVel(i, 0);
   }
