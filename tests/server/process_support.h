@@ -8,7 +8,10 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <thread>
 #include <vector>
@@ -40,6 +43,9 @@ class Child {
  public:
   /// Runs locomod with `args`, stdout and stderr appended to `log`.
   Child(const std::vector<std::string>& args, const std::string& log) {
+    // Unflushed output of the test would otherwise be written again by the child.
+    std::fflush(stdout);
+    std::fflush(stderr);
     pid_ = fork();
     if (pid_ == 0) {
       const std::string exe = locomod_exe();
@@ -89,6 +95,19 @@ class Child {
  private:
   pid_t pid_ = -1;
 };
+
+/// Runs locomod to completion (at most `timeout`); returns its exit status, -1 on timeout.
+inline int run_locomod(const std::vector<std::string>& args, const std::string& log,
+                       std::chrono::milliseconds timeout = std::chrono::milliseconds(60000)) {
+  Child c(args, log);
+  return c.wait_exit(timeout);
+}
+
+/// The whole content of a (log) file.
+inline std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
 
 /// Waits until GET /health on 127.0.0.1:port answers (any status); false after `timeout`.
 inline bool wait_for_server(int port, std::chrono::milliseconds timeout = std::chrono::milliseconds(10000)) {

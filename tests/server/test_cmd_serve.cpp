@@ -1,0 +1,116 @@
+// End to end: `locomod serve` killed with SIGKILL and restarted, against `locomod train`.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "core/weight_set_io.h"
+#include "process_support.h"
+#include "server/api_client.h"
+#include "server_test_support.h"
+
+using namespace locomod;
+using namespace std::chrono_literals;
+
+namespace {
+
+const char* const kJob = R"({"behaviour": "base", "iterations": 60, "rollouts": 4, "rollout_seconds": 1.5, "seed": 11})";
+
+/// The reward_mean column of a `locomod train` log.csv.
+std::vector<double> train_log_means(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<double> means;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    for (int c = 0; c < 3; ++c) std::getline(row, cell, ',');
+    means.push_back(std::stod(cell));
+  }
+  return means;
+}
+
+std::vector<std::string> serve_args(int port, const std::string& data) {
+  return {"serve", "--listen", "127.0.0.1:" + std::to_string(port), "--data", data, "--workers", "2"};
+}
+
+}  // namespace
+
+TEST_CASE("serve: SIGKILL at five random moments, each restart resumes; weights bit-identical to train",
+          "[cmd_serve][e2e]") {
+  test::TempDir dir("serve-kill");
+  const std::string job_file = dir.path() + "/job.json";
+  std::ofstream(job_file) << kJob;
+  REQUIRE(test::run_locomod({"train", job_file, "--out", dir.path() + "/ref", "--quiet"}, dir.path() + "/train.log") == 0);
+
+  const int port = test::free_port();
+  const std::string data = dir.path() + "/data", log = dir.path() + "/serve.log";
+  auto server = std::make_unique<test::Child>(serve_args(port, data), log);
+  REQUIRE(test::wait_for_server(port));
+  ApiClient api("http://127.0.0.1:" + std::to_string(port), "");
+  const std::string id = api.post("/jobs", kJob)["id"];
+
+  std::mt19937 rng(std::random_device{}());
+  std::uniform_int_distribution<int> delay_ms(30, 400);
+  int kills_while_running = 0;
+  std::vector<int> killed_at;  // iterations committed when each kill hit
+  for (int kill = 0; kill < 5; ++kill) {
+    const int d = delay_ms(rng);
+    std::this_thread::sleep_for(std::chrono::milliseconds(d));
+    const nlohmann::json before = api.get("/jobs/" + id);
+    server->kill_now();
+    INFO("kill " << kill << " after " << d << " ms at iteration " << before["iteration"]);
+    killed_at.push_back(before["iteration"]);
+    kills_while_running += before["state"] != "done";
+    server = std::make_unique<test::Child>(serve_args(port, data), log);
+    REQUIRE(test::wait_for_server(port));
+  }
+  CHECK(kills_while_running == 5);  // every kill hit the job while it was training
+  REQUIRE(test::eventually([&] { return api.get("/jobs/" + id)["state"] == "done"; }, 60s));
+
+  for (const char* kind : {"latest", "best_mean", "best_max"}) {
+    INFO(kind);
+    const WeightSet ref = read_weight_set(dir.path() + "/ref/" + kind + ".json");
+    const WeightSet got = weight_set_from_json(api.get("/jobs/" + id + "/weights/" + kind), kind);
+    CHECK(got.weights == ref.weights);  // bit for bit
+    CHECK(got.provenance.iteration == ref.provenance.iteration);
+    CHECK(got.provenance.reward == ref.provenance.reward);
+  }
+  // Every iteration exactly once, each with the reward the uninterrupted run saw.
+  const nlohmann::json curve = api.get("/jobs/" + id + "/curve")["curve"];
+  const std::vector<double> ref_means = train_log_means(dir.path() + "/ref/log.csv");
+  REQUIRE(curve.size() == 60);
+  REQUIRE(ref_means.size() == 60);
+  for (int i = 0; i < 60; ++i) {
+    CHECK(curve[i]["iteration"] == i);
+    CHECK(curve[i]["mean"].get<double>() == Approx(ref_means[i]).epsilon(1e-8));
+  }
+  CHECK(server->stop(SIGTERM) == 0);
+}
+
+TEST_CASE("serve: a non-loopback listen without a token is refused", "[cmd_serve][e2e]") {
+  test::TempDir dir("serve-open");
+  const std::string log = dir.path() + "/serve.log";
+  const std::string listen = "0.0.0.0:" + std::to_string(test::free_port());
+  CHECK(test::run_locomod({"serve", "--listen", listen, "--data", dir.path() + "/data"}, log, 20s) == 1);
+  CHECK(test::read_text(log).find("without a token") != std::string::npos);
+}
+
+TEST_CASE("serve: with --token, requests without it get 401", "[cmd_serve][e2e]") {
+  test::TempDir dir("serve-token");
+  const int port = test::free_port();
+  test::Child server({"serve", "--listen", "0.0.0.0:" + std::to_string(port), "--data", dir.path() + "/data", "--token",
+                      "tok-123"},
+                     dir.path() + "/serve.log");
+  REQUIRE(test::wait_for_server(port));
+  const std::string url = "http://127.0.0.1:" + std::to_string(port);
+  try {
+    ApiClient(url, "").get("/jobs");
+    FAIL("answered without a token");
+  } catch (const ApiError& e) {
+    CHECK(e.status() == 401);
+  }
+  CHECK(ApiClient(url, "tok-123").get("/jobs")["jobs"].empty());
+}
