@@ -105,3 +105,18 @@ TEST_CASE("module events take effect during the rollout", "[rollout]") {
   c.step(SensorFrame{});
   CHECK(c.contributions().back().value[1] == 0);  // still disabled
 }
+
+TEST_CASE("a physics blow-up ends the rollout as failed, with a message", "[rollout]") {
+  // Absurd servo gains and torque make the joints explode within a few steps.
+  RobotModel wild = robot_model("morf");
+  wild.config.servo.max_torque = 1e9;
+  wild.config.servo.kp = 1e9;
+  wild.config.servo.kd = 1e6;
+  Controller c(WeightSet{});
+  RolloutOptions o;
+  o.seconds = 2;
+  const RolloutResult r = run_rollout(wild, test::flat_scene(), c, o);
+  CHECK(r.metrics.failed == 1);
+  CHECK_THAT(r.failure, Catch::Contains("physics blew up"));
+  CHECK(r.metrics.steps < 120);
+}
