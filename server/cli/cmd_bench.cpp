@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <functional>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "core/controller.h"
@@ -58,18 +59,27 @@ void walk(const WeightSet& w, double seconds, uint64_t seed) {
   }
 }
 
-double wall_seconds(const std::function<void()>& f) {
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_utime.tv_sec + u.ru_stime.tv_sec + 1e-6 * (u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+/// Wall and CPU seconds of f. CPU time tells whether threads slow each other down even when
+/// other processes share the cores and the wall clock cannot.
+std::pair<double, double> timed(const std::function<void()>& f) {
   const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = cpu_seconds();
   f();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return {std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), cpu_seconds() - c0};
 }
 
 void run(const BenchArgs& a) {
   std::string source;
   const WeightSet w = bench_weights(source);
   const sim::RobotModel& robot = sim::robot_model("morf");  // load before timing
-  const double single = wall_seconds([&] { walk(w, a.seconds, 1); });
-  const double parallel = wall_seconds([&] {
+  const auto [single, single_cpu] = timed([&] { walk(w, a.seconds, 1); });
+  const auto [parallel, parallel_cpu] = timed([&] {
     std::vector<std::thread> pool;
     for (int t = 0; t < a.threads; ++t) pool.emplace_back([&, t] { walk(w, a.seconds, 1 + 1000 * t); });
     for (std::thread& t : pool) t.join();
@@ -80,10 +90,14 @@ void run(const BenchArgs& a) {
   const double rtf_total = a.seconds * a.threads / parallel;
   const double steps_per_s = a.seconds * robot.config.physics.rate_hz / single;
   const double rss_mb = usage.ru_maxrss / 1024.0;
+  const double cpu_single = a.seconds / single_cpu;
+  const double cpu_parallel = a.seconds * a.threads / parallel_cpu;
   if (a.json) {
     std::printf("{\"rtf_single\": %.2f, \"rtf_total\": %.2f, \"threads\": %d, \"physics_steps_per_s\": %.0f, "
-                "\"physics_rate_hz\": %.0f, \"seconds\": %.1f, \"peak_rss_mb\": %.1f}\n",
-                rtf_single, rtf_total, a.threads, steps_per_s, robot.config.physics.rate_hz, a.seconds, rss_mb);
+                "\"physics_rate_hz\": %.0f, \"seconds\": %.1f, \"peak_rss_mb\": %.1f, "
+                "\"sim_s_per_cpu_s_single\": %.2f, \"sim_s_per_cpu_s_threads\": %.2f}\n",
+                rtf_single, rtf_total, a.threads, steps_per_s, robot.config.physics.rate_hz, a.seconds, rss_mb,
+                cpu_single, cpu_parallel);
     return;
   }
   std::printf("weights: %s; %.0f s walking per thread at %.0f Hz physics\n", source.c_str(), a.seconds,
@@ -91,6 +105,7 @@ void run(const BenchArgs& a) {
   std::printf("1 thread: %.1f simulated s per wall s (%.0f physics steps/s)\n", rtf_single, steps_per_s);
   std::printf("%d threads: %.1f simulated s per wall s in total (%.2fx one thread)\n", a.threads, rtf_total,
               rtf_total / rtf_single);
+  std::printf("per CPU second: %.1f simulated s alone, %.1f with %d threads\n", cpu_single, cpu_parallel, a.threads);
   std::printf("peak memory: %.1f MB\n", rss_mb);
 }
 
