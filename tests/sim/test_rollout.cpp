@@ -120,3 +120,17 @@ TEST_CASE("a physics blow-up ends the rollout as failed, with a message", "[roll
   CHECK_THAT(r.failure, Catch::Contains("physics blew up"));
   CHECK(r.metrics.steps < 120);
 }
+
+TEST_CASE("centre-of-mass noise is drawn from the seed", "[rollout]") {
+  Scene noisy = test::flat_scene();
+  noisy.com_noise_std = 0.01;
+  auto run = [](const Scene& s, uint64_t seed) {
+    Controller c(WeightSet{});
+    RolloutOptions o;
+    o.seconds = 2;
+    o.seed = seed;
+    return run_rollout(robot_model("morf"), s, c, o).metrics;
+  };
+  CHECK(same(run(noisy, 3), run(noisy, 3)));
+  CHECK_FALSE(same(run(noisy, 3), run(test::flat_scene(), 3)));
+}
