@@ -72,18 +72,23 @@ EvalController controller(const JsonFields& f, const std::string& field, const s
   return c;
 }
 
+/// A seed: any integer >= 0 (JSON written by code holds small numbers as signed).
+uint64_t seed(const JsonFields& f, const std::string& field, const nlohmann::json& v) {
+  if (v.is_number_unsigned() || (v.is_number_integer() && v.get<int64_t>() >= 0)) return v.get<uint64_t>();
+  f.fail(field, "expected an integer >= 0, got " + v.dump());
+}
+
 std::vector<uint64_t> seeds(const JsonFields& f) {
   const nlohmann::json& v = f.at("seeds");
   std::vector<uint64_t> out;
   if (v.is_array()) {
     for (size_t i = 0; i < v.size(); ++i) {
-      if (!v[i].is_number_unsigned()) f.fail("seeds[" + std::to_string(i) + "]", "expected an unsigned integer");
-      out.push_back(v[i].get<uint64_t>());
+      out.push_back(seed(f, "seeds[" + std::to_string(i) + "]", v[i]));
     }
   } else if (v.is_object()) {
     const JsonFields r = f.object("seeds");
     check_keys(v, r, {"from", "count"});
-    const uint64_t from = r.unsigned64("from"), count = r.unsigned64("count");
+    const uint64_t from = seed(r, "from", r.at("from")), count = seed(r, "count", r.at("count"));
     if (count > kMaxSeeds) r.fail("count", "at most " + std::to_string(kMaxSeeds));
     for (uint64_t s = 0; s < count; ++s) out.push_back(from + s);
   } else {
@@ -134,11 +139,16 @@ EvalCase eval_case(const nlohmann::json& j, const std::string& origin, size_t in
     for (size_t i = 0; i < c.plot.size(); ++i)
       if (!is_report_metric(c.plot[i])) f.fail("plot[" + std::to_string(i) + "]", "unknown metric '" + c.plot[i] + "'");
   }
+  try {
+    sim::load_scene(c.scene);
+  } catch (const std::exception& e) {
+    f.fail("scene", e.what());
+  }
   for (const SweepPoint& p : c.points()) {
     try {
       sim::load_scene(c.scene, sim::SceneOverrides(p.begin(), p.end()));
     } catch (const std::exception& e) {
-      f.fail(f.has("set") ? "set" : "scene", e.what());
+      f.fail("set", e.what());
     }
   }
   return c;

@@ -1,5 +1,6 @@
 #include "server/evaluation_report.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include "core/metrics_json.h"
@@ -13,6 +14,9 @@ nlohmann::json case_json(const EvalCase& c) {
           {"sweep", c.sweep},     {"points", c.points()}, {"without", c.without},     {"remove_at", c.remove_at},
           {"plot", c.plot}};
 }
+
+/// NaN (no valid rollout) as null, as the file will hold it, so that reports compare equal.
+nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
 
 }  // namespace
 
@@ -46,7 +50,7 @@ nlohmann::json report_json(const EvalPlan& plan, const std::vector<EvalRollout>&
   }
   for (const EvalGroup& g : groups) {
     nlohmann::json metrics = nlohmann::json::object();
-    for (const auto& [name, s] : g.metrics) metrics[name] = {{"mean", s.mean}, {"sd", s.sd}};
+    for (const auto& [name, s] : g.metrics) metrics[name] = {{"mean", number(s.mean)}, {"sd", number(s.sd)}};
     j["summary"].push_back({{"controller", controllers[g.controller].label},
                             {"case", plan.cases[g.case_index].name},
                             {"point", points[g.case_index][g.point]},

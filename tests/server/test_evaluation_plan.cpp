@@ -1,0 +1,101 @@
+#include "server/evaluation_plan.h"
+
+#include <catch2/catch.hpp>
+#include <functional>
+
+#include "evaluation_test_support.h"
+
+using namespace locomod;
+
+namespace {
+
+struct PlanFixture {
+  test::TempDir dir{"plan"};
+  PlanFixture() { test::write_weight_files(dir.path()); }
+  EvalPlan parse(const nlohmann::json& j) { return parse_eval_plan(j, "plan.json", dir.path()); }
+  /// The error of parsing the twelve-rollout plan with `edit` applied.
+  template <typename Edit>
+  std::string error(Edit edit) {
+    nlohmann::json j = test::twelve_rollout_plan();
+    edit(j);
+    try {
+      parse(j);
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+};
+
+/// The error of the edited plan names plan.json and contains every one of `parts`.
+void check_error(PlanFixture& f, const std::function<void(nlohmann::json&)>& edit, const std::vector<std::string>& parts) {
+  const std::string error = f.error(edit);
+  CHECK_THAT(error, Catch::Contains("plan.json"));
+  for (const std::string& part : parts) CHECK_THAT(error, Catch::Contains(part));
+}
+
+}  // namespace
+
+TEST_CASE("a plan resolves its paths, seeds and sweep grid") {
+  PlanFixture f;
+  nlohmann::json j = test::twelve_rollout_plan();
+  j["baseline"] = {{"controller", "base.json"}, {"label", "base only"}};
+  const EvalPlan plan = f.parse(j);
+  CHECK(plan.name == "twelve");
+  CHECK(plan.controller.path == f.dir.path() + "/base.json");
+  CHECK(plan.controller.modules == std::vector<std::string>{f.dir.path() + "/obstacle.json"});
+  REQUIRE(plan.controllers().size() == 2);
+  CHECK(plan.controllers()[1].label == "base only");
+  REQUIRE(plan.cases.size() == 2);
+  CHECK(plan.cases[0].seeds == std::vector<uint64_t>{101, 102, 103});
+  CHECK(plan.cases[0].points() == std::vector<SweepPoint>{{{"plate_height", 0.04}}, {{"plate_height", 0.06}}});
+  CHECK(plan.cases[1].without == std::vector<std::string>{"obstacle"});
+}
+
+TEST_CASE("lists in \"set\" make a grid; a single value is one point") {
+  EvalCase c;
+  c.sweep = {{"a", {1, 2}}, {"b", {10, 20, 30}}, {"c", {5}}};
+  const std::vector<SweepPoint> p = c.points();
+  REQUIRE(p.size() == 6);
+  CHECK(p[0] == SweepPoint{{"a", 1}, {"b", 10}, {"c", 5}});
+  CHECK(p[1] == SweepPoint{{"a", 1}, {"b", 20}, {"c", 5}});
+  CHECK(p[5] == SweepPoint{{"a", 2}, {"b", 30}, {"c", 5}});
+  CHECK(EvalCase{}.points() == std::vector<SweepPoint>{SweepPoint{}});
+}
+
+TEST_CASE("a bad plan names the file and the field") {
+  PlanFixture f;
+  using J = nlohmann::json;
+  check_error(f, [](J& j) { j["format"] = "locomod.job"; }, {"'format'"});
+  check_error(f, [](J& j) { j["colour"] = 1; }, {"'colour'", "unknown"});
+  check_error(f, [](J& j) { j["controller"] = "nope.json"; }, {"'controller'", "nope.json"});
+  check_error(f, [](J& j) { j["cases"] = J::array(); }, {"'cases'"});
+  check_error(f, [](J& j) { j["cases"][1]["seeds"] = {1, -2}; }, {"'cases[1].seeds[1]'"});
+  check_error(f, [](J& j) { j["cases"][0]["seeds"] = {1, 1}; }, {"'cases[0].seeds'", "twice"});
+  check_error(f, [](J& j) { j["cases"][0]["seeds"] = {{"from", 1}}; }, {"'cases[0].seeds.count'"});
+  check_error(f, [](J& j) { j["cases"][0]["set"]["plate_height"][1] = "high"; }, {"'cases[0].set.plate_height[1]'"});
+  check_error(f, [](J& j) { j["cases"][0]["set"] = {{"plate_colour", 1}}; }, {"'cases[0].set'", "plate_colour"});
+  check_error(f, [](J& j) { j["cases"][1]["scene"] = "moon"; }, {"'cases[1].scene'", "moon"});
+  check_error(f, [](J& j) { j["cases"][0]["seconds"] = 0; }, {"'cases[0].seconds'"});
+  check_error(f, [](J& j) { j["cases"][0]["plot"] = {"speed"}; }, {"'cases[0].plot[0]'"});
+  check_error(f, [](J& j) { j["cases"][0]["remove_at"] = {{"obstacle", -1}}; }, {"'cases[0].remove_at.obstacle'"});
+  check_error(f, [](J& j) { j["cases"][1]["name"] = "obstacle"; }, {"'cases[1].name'"});
+  check_error(f, [](J& j) { j["learning"] = {{{"label", "base"}, {"runs", {"."}}}}; }, {"'learning[0].runs[0]'", "log.csv"});
+  check_error(f, [](J& j) { j["baseline"] = {{"controller", "base.json"}, {"label", "controller"}}; }, {"'baseline'"});
+}
+
+TEST_CASE("read_eval_plan names the plan after its file") {
+  PlanFixture f;
+  nlohmann::json j = test::twelve_rollout_plan();
+  j.erase("name");
+  const EvalPlan plan = read_eval_plan(test::write_json(f.dir.path() + "/sweep-1.json", j));
+  CHECK(plan.name == "sweep-1");
+  CHECK(plan.path == f.dir.path() + "/sweep-1.json");
+}
+
+TEST_CASE("report metrics are the summary metrics and success_rate") {
+  CHECK(is_report_metric("success_rate"));
+  CHECK(is_report_metric("tilt_abs_mean_deg"));
+  CHECK_FALSE(is_report_metric("reached_goal"));
+  CHECK_FALSE(is_report_metric("speed"));
+}

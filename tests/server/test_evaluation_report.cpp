@@ -1,0 +1,56 @@
+#include "server/evaluation_report.h"
+
+#include <catch2/catch.hpp>
+
+using namespace locomod;
+
+namespace {
+
+EvalPlan two_case_plan() {
+  EvalPlan plan;
+  plan.path = "plan.json";
+  plan.name = "p";
+  plan.controller = {"with", "c.json", {}};
+  plan.baseline = EvalController{"without", "b.json", {}};
+  EvalCase a;
+  a.name = "a";
+  a.scene = "obstacle";
+  a.seeds = {1, 2};
+  a.sweep = {{"plate_height", {0.04, 0.05}}};
+  EvalCase b;
+  b.name = "b";
+  b.scene = "base";
+  b.seeds = {7};
+  plan.cases = {a, b};
+  return plan;
+}
+
+}  // namespace
+
+TEST_CASE("report.json carries every rollout and the summary, labelled") {
+  const EvalPlan plan = two_case_plan();
+  std::vector<EvalRollout> r;
+  r.push_back({0, 0, 1, 2, {}, ""});
+  r.back().metrics.reached_goal = 1;
+  r.push_back({1, 1, 0, 7, {}, "physics blew up"});
+  r.back().metrics.failed = 1;
+  const nlohmann::json j = report_json(plan, r, summarise(r), {});
+  CHECK(j["format"] == "locomod.eval-report");
+  CHECK(j["controllers"][1]["label"] == "without");
+  CHECK(j["cases"][0]["points"].size() == 2);
+  REQUIRE(j["rollouts"].size() == 2);
+  CHECK(j["rollouts"][0]["point"]["plate_height"] == 0.05);
+  CHECK(j["rollouts"][0]["success"] == true);
+  CHECK(j["rollouts"][1]["controller"] == "without");
+  CHECK(j["rollouts"][1]["case"] == "b");
+  CHECK(j["rollouts"][1]["failure"] == "physics blew up");
+  REQUIRE(j["summary"].size() == 2);
+  CHECK(j["summary"][0]["success_rate"] == 1.0);
+  CHECK(j["summary"][1]["failed"] == 1);
+  CHECK(j["summary"][1]["metrics"]["distance_m"]["mean"].is_null());  // NaN: no valid rollout
+}
+
+TEST_CASE("point labels list the swept values") {
+  CHECK(point_label({}) == "-");
+  CHECK(point_label({{"a", 0.05}, {"b", 2}}) == "a=0.05, b=2");
+}

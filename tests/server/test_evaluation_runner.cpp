@@ -1,0 +1,76 @@
+#include "server/evaluation_runner.h"
+
+#include <catch2/catch.hpp>
+
+#include "evaluation_test_support.h"
+#include "server/evaluation_csv.h"
+#include "server/evaluation_report.h"
+
+using namespace locomod;
+
+namespace {
+
+struct RunnerFixture {
+  test::TempDir dir{"runner"};
+  RunnerFixture() { test::write_weight_files(dir.path()); }
+  EvalPlan plan(const nlohmann::json& j) { return parse_eval_plan(j, "plan.json", dir.path()); }
+};
+
+}  // namespace
+
+TEST_CASE("two scenes x two sweep values x three seeds give 12 rollouts, in plan order") {
+  RunnerFixture f;
+  const EvalPlan plan = f.plan(test::twelve_rollout_plan());
+  ThreadPool pool(2);
+  size_t calls = 0;
+  const std::vector<EvalRollout> r = run_evaluation(plan, *test::plugins(), pool, [&](size_t done, size_t total, const EvalRollout&) {
+    ++calls;
+    CHECK(done == calls);
+    CHECK(total == 12);
+  });
+  REQUIRE(r.size() == 12);
+  CHECK(calls == 12);
+  for (size_t i = 0; i < r.size(); ++i) {
+    CHECK(r[i].case_index == i / 6);
+    CHECK(r[i].point == (i / 3) % 2);
+    CHECK(r[i].seed == 101 + i % 3);
+    CHECK(r[i].failure == "");
+    CHECK(r[i].metrics.steps == 60);  // 1 s at 60 Hz
+  }
+  const std::string csv = report_csv(plan, r);
+  CHECK(std::count(csv.begin(), csv.end(), '\n') == 13);  // header + 12 rows
+}
+
+TEST_CASE("the same plan twice gives identical report metrics, whatever the pool size") {
+  RunnerFixture f;
+  const EvalPlan plan = f.plan(test::twelve_rollout_plan());
+  ThreadPool one(1), two(2);
+  const std::vector<EvalRollout> a = run_evaluation(plan, *test::plugins(), one);
+  const std::vector<EvalRollout> b = run_evaluation(plan, *test::plugins(), two);
+  const nlohmann::json ja = report_json(plan, a, summarise(a), {}), jb = report_json(plan, b, summarise(b), {});
+  CHECK(ja["rollouts"] == jb["rollouts"]);
+  CHECK(ja["summary"] == jb["summary"]);
+  // Seeds matter: the two seeds of one point did not measure the same.
+  CHECK(ja["rollouts"][0]["metrics"] != ja["rollouts"][1]["metrics"]);
+}
+
+TEST_CASE("without and remove_at must name a module of the controller; a baseline may lack it") {
+  RunnerFixture f;
+  nlohmann::json j = test::twelve_rollout_plan();
+  j["cases"][1]["seeds"] = {1};
+  j["cases"].erase(0);
+  ThreadPool pool(2);
+
+  j["cases"][0]["without"] = {"posture"};
+  CHECK_THROWS_WITH(run_evaluation(f.plan(j), *test::plugins(), pool),
+                    Catch::Contains("plan.json") && Catch::Contains("cases[0].without[0]") && Catch::Contains("posture"));
+  j["cases"][0].erase("without");
+  j["cases"][0]["remove_at"] = {{"posture", 0.5}};
+  CHECK_THROWS_WITH(run_evaluation(f.plan(j), *test::plugins(), pool), Catch::Contains("cases[0].remove_at.posture"));
+
+  j["cases"][0]["remove_at"] = {{"obstacle", 0.5}};
+  j["baseline"] = "base.json";
+  const std::vector<EvalRollout> r = run_evaluation(f.plan(j), *test::plugins(), pool);
+  REQUIRE(r.size() == 4);  // 2 controllers x 2 points x 1 seed
+  for (const EvalRollout& x : r) CHECK(x.failure == "");
+}
