@@ -1,23 +1,12 @@
 #include "server/local_pool.h"
 
-#include <algorithm>
 #include <chrono>
+#include <condition_variable>
 
 namespace locomod {
 
-LocalPool::LocalPool(std::shared_ptr<const PluginRegistry> plugins, int threads) : plugins_(std::move(plugins)) {
-  if (threads <= 0) threads = std::max(1u, std::thread::hardware_concurrency());
-  for (int i = 0; i < threads; ++i) threads_.emplace_back([this] { work(); });
-}
-
-LocalPool::~LocalPool() {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    stopping_ = true;
-  }
-  wake_.notify_all();
-  for (std::thread& t : threads_) t.join();
-}
+LocalPool::LocalPool(std::shared_ptr<const PluginRegistry> plugins, int threads)
+    : plugins_(std::move(plugins)), pool_(threads) {}
 
 std::shared_ptr<const RolloutContext> LocalPool::context(const std::string& job_id, const TrainingJob& job) {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -39,30 +28,20 @@ std::vector<RolloutOutcome> LocalPool::run(const std::string& job_id, const Trai
   std::mutex done_mutex;
   std::condition_variable done;
   size_t remaining = tasks.size();
-  const void* const owner = &out;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    for (size_t i = 0; i < tasks.size(); ++i)
-      queue_.push_back({owner, [&, i] {
-                          RolloutOutcome o = ctx->run(tasks[i]);
-                          std::lock_guard<std::mutex> l(done_mutex);
-                          out[i] = std::move(o);
-                          ran[i] = true;
-                          if (--remaining == 0) done.notify_one();
-                        }});
-  }
-  wake_.notify_all();
+  const void* const owner = &out;  // so that an abandoned call withdraws only its own tasks
+  for (size_t i = 0; i < tasks.size(); ++i)
+    pool_.submit(owner, [&, i] {
+      RolloutOutcome o = ctx->run(tasks[i]);
+      std::lock_guard<std::mutex> l(done_mutex);
+      out[i] = std::move(o);
+      ran[i] = true;
+      if (--remaining == 0) done.notify_one();
+    });
   std::unique_lock<std::mutex> lock(done_mutex);
   while (!done.wait_for(lock, std::chrono::milliseconds(20), [&] { return remaining == 0; })) {
     if (!abandon || !abandon->load()) continue;
     lock.unlock();
-    size_t withdrawn = 0;
-    {
-      std::lock_guard<std::mutex> q(mutex_);
-      const auto mine = [owner](const Queued& t) { return t.owner == owner; };
-      withdrawn = std::count_if(queue_.begin(), queue_.end(), mine);
-      queue_.erase(std::remove_if(queue_.begin(), queue_.end(), mine), queue_.end());
-    }
+    const size_t withdrawn = pool_.withdraw(owner);
     lock.lock();
     remaining -= withdrawn;
     // The rollouts already running reference this frame: wait for them, then drop the rest.
@@ -73,20 +52,6 @@ std::vector<RolloutOutcome> LocalPool::run(const std::string& job_id, const Trai
     return finished;
   }
   return out;
-}
-
-void LocalPool::work() {
-  for (;;) {
-    std::function<void()> task;
-    {
-      std::unique_lock<std::mutex> lock(mutex_);
-      wake_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
-      if (queue_.empty()) return;
-      task = std::move(queue_.front().fn);
-      queue_.pop_front();
-    }
-    task();
-  }
 }
 
 }  // namespace locomod

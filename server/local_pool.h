@@ -1,15 +1,12 @@
 // The default executor: a fixed set of worker threads in this process.
 #pragma once
 
-#include <condition_variable>
-#include <deque>
-#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
-#include <thread>
 
 #include "server/executor.h"
+#include "server/thread_pool.h"
 
 namespace locomod {
 
@@ -19,31 +16,20 @@ class LocalPool : public Executor {
  public:
   /// threads <= 0 means one per core.
   LocalPool(std::shared_ptr<const PluginRegistry> plugins, int threads = 0);
-  ~LocalPool() override;
-  LocalPool(const LocalPool&) = delete;
-  LocalPool& operator=(const LocalPool&) = delete;
 
   std::vector<RolloutOutcome> run(const std::string& job_id, const TrainingJob& job,
                                   const std::vector<RolloutTask>& tasks,
                                   const std::atomic<bool>* abandon) override;
   void forget(const std::string& job_id) override;
-  int workers() const override { return static_cast<int>(threads_.size()); }
+  int workers() const override { return pool_.threads(); }
 
  private:
   std::shared_ptr<const RolloutContext> context(const std::string& job_id, const TrainingJob& job);
-  void work();
 
   std::shared_ptr<const PluginRegistry> plugins_;
-  std::vector<std::thread> threads_;
-  std::mutex mutex_;
-  std::condition_variable wake_;
-  struct Queued {
-    const void* owner;  // the run() call that queued it, so an abandoned call can withdraw it
-    std::function<void()> fn;
-  };
-  std::deque<Queued> queue_;
+  std::mutex mutex_;  // guards contexts_
   std::map<std::string, std::shared_ptr<const RolloutContext>> contexts_;
-  bool stopping_ = false;
+  ThreadPool pool_;   // last member: its threads stop before the contexts go
 };
 
 }  // namespace locomod
