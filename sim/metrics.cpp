@@ -26,7 +26,8 @@ void RunningStat::add(double x) {
 
 double RunningStat::std() const { return n_ ? std::sqrt(m2_ / n_) : 0.0; }
 
-MetricsAccumulator::MetricsAccumulator(const Observation& start, double ground_z, double settle_s, const SceneGoal& goal)
+MetricsAccumulator::MetricsAccumulator(const Observation& start, double ground_z, double settle_s,
+                                       const SceneGoal& goal)
     : start_xy_(start.frame.position[0], start.frame.position[1]),
       start_yaw_(start.frame.yaw),
       ground_z_(ground_z),

@@ -1,9 +1,8 @@
 // Records body and link poses of every control step of a rollout, for replay in a browser.
 #pragma once
 
-#include <vector>
-
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "core/types.h"
 

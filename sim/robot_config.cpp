@@ -65,8 +65,7 @@ RobotConfig read_robot_config(const std::string& path) {
   const auto ft = clamp_range(f, "ft_clamp_deg");
   const nlohmann::json& legs = f.at("legs");
   if (!legs.is_array() || legs.size() != kLegs) f.fail("legs", "expected 6 legs");
-  for (int i = 0; i < kLegs; ++i)
-    c.legs[i] = leg(JsonFields(legs[i], path, "legs[" + std::to_string(i) + "]"), cf, ft);
+  for (int i = 0; i < kLegs; ++i) c.legs[i] = leg(JsonFields(legs[i], path, "legs[" + std::to_string(i) + "]"), cf, ft);
   c.foot_collision = f.string("foot_collision");
 
   const JsonFields servo = f.object("servo");

@@ -22,11 +22,11 @@ struct LegConfig {
 
 /// Position servo limits and gains (Dynamixel XM430 in position mode).
 struct ServoConfig {
-  double max_torque = 4.0;     // N m
-  double max_speed = 1.8;      // rad/s
-  double kp = 60;              // N m/rad
-  double kd = 0.3;             // N m s/rad
-  double armature = 0.004;     // kg m^2: gearbox-reflected rotor inertia added about each joint axis
+  double max_torque = 4.0;  // N m
+  double max_speed = 1.8;   // rad/s
+  double kp = 60;           // N m/rad
+  double kd = 0.3;          // N m s/rad
+  double armature = 0.004;  // kg m^2: gearbox-reflected rotor inertia added about each joint axis
 };
 
 /// A sensor fixed to a link: position in the link frame.
@@ -57,8 +57,8 @@ struct PhysicsConfig {
 /// The parsed robots/<name>.json. Legs are in controller order (0..5).
 struct RobotConfig {
   std::string name;
-  std::string path;   // the JSON file, for error messages
-  std::string urdf;   // resolved path of the URDF
+  std::string path;  // the JSON file, for error messages
+  std::string urdf;  // resolved path of the URDF
   std::string base_link;
   std::array<LegConfig, kLegs> legs;
   std::string foot_collision;  // name of the foot's collision element on the foot link

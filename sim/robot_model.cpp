@@ -22,8 +22,7 @@ int link_or_fail(const RobotModel& m, const std::string& link, const std::string
 
 std::array<double, kJoints> RobotModel::to_sim(const JointTargets& targets) const {
   std::array<double, kJoints> q{};
-  for (int j = 0; j < kJoints; ++j)
-    q[j] = std::clamp(joint_sign[j] * targets[j], joint_clamp[j][0], joint_clamp[j][1]);
+  for (int j = 0; j < kJoints; ++j) q[j] = std::clamp(joint_sign[j] * targets[j], joint_clamp[j][0], joint_clamp[j][1]);
   return q;
 }
 
@@ -69,8 +68,7 @@ const RobotModel& robot_model(const std::string& name) {
   static std::map<std::string, std::unique_ptr<const RobotModel>> cache;
   std::lock_guard<std::mutex> lock(mutex);
   auto& slot = cache[name];
-  if (!slot)
-    slot = std::make_unique<const RobotModel>(load_robot_model(locomod_home() + "/robots/" + name + ".json"));
+  if (!slot) slot = std::make_unique<const RobotModel>(load_robot_model(locomod_home() + "/robots/" + name + ".json"));
   return *slot;
 }
 

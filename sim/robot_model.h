@@ -19,8 +19,8 @@ struct RobotModel {
   std::array<int, kJoints> joint_link{};
   std::array<double, kJoints> joint_sign{};
   std::array<std::array<double, 2>, kJoints> joint_clamp{};  // sim convention, rad
-  std::array<int, kLegs> foot_link{};   // link index of each leg's foot
-  std::array<int, kLegs> foot_shape{};  // index of the foot shape in that link's shapes
+  std::array<int, kLegs> foot_link{};                        // link index of each leg's foot
+  std::array<int, kLegs> foot_shape{};                       // index of the foot shape in that link's shapes
   int imu_link = 0;
   int optic_link = 0;
   double total_mass = 0;

@@ -1,12 +1,12 @@
 #include "sim/rollout.h"
 
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <btBulletDynamicsCommon.h>
+
 #include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
-
-#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
-#include <btBulletDynamicsCommon.h>
 
 #include "sim/metrics.h"
 #include "sim/recorder.h"
@@ -23,9 +23,9 @@ constexpr double kDropClearance = 0.002;
 // Ground probes start this high above z = 0 (below any bar the robot must pass under).
 constexpr double kProbeTop = 0.12;
 // Beyond these the physics has blown up (MORF walks at a few cm/s).
-constexpr double kMaxSpeed = 20.0;         // m/s, body
-constexpr double kMaxJointSpeed = 200.0;   // rad/s
-constexpr double kMaxTravel = 50.0;        // m from the start
+constexpr double kMaxSpeed = 20.0;        // m/s, body
+constexpr double kMaxJointSpeed = 200.0;  // rad/s
+constexpr double kMaxTravel = 50.0;       // m from the start
 
 // Height of whatever is below (x, y, top), 0 when nothing is.
 double ground_below(World& world, double x, double y, double top) {
@@ -64,10 +64,12 @@ std::string blow_up(const World& world, const Eigen::Vector3d& start) {
   const Eigen::Vector3d v = world.body_velocity();
   if (!p.allFinite() || !v.allFinite()) return "physics blew up: body state is not finite";
   if (v.norm() > kMaxSpeed) return "physics blew up: body speed " + std::to_string(v.norm()) + " m/s";
-  if ((p - start).norm() > kMaxTravel) return "physics blew up: body flung " + std::to_string((p - start).norm()) + " m";
+  if ((p - start).norm() > kMaxTravel)
+    return "physics blew up: body flung " + std::to_string((p - start).norm()) + " m";
   for (int j = 0; j < kJoints; ++j)
     if (!std::isfinite(world.joint_velocity(j)) || std::abs(world.joint_velocity(j)) > kMaxJointSpeed)
-      return "physics blew up: joint " + std::to_string(j) + " speed " + std::to_string(world.joint_velocity(j)) + " rad/s";
+      return "physics blew up: joint " + std::to_string(j) + " speed " + std::to_string(world.joint_velocity(j)) +
+             " rad/s";
   return "";
 }
 
@@ -97,7 +99,8 @@ void apply(const ModuleEvent& e, Controller& c, WaypointTracker& waypoints) {
 RolloutResult run_rollout(const RobotModel& robot, const Scene& scene, Controller& controller,
                           const RolloutOptions& options) {
   std::vector<ModuleEvent> events = options.events;
-  std::stable_sort(events.begin(), events.end(), [](const ModuleEvent& a, const ModuleEvent& b) { return a.time_s < b.time_s; });
+  std::stable_sort(events.begin(), events.end(),
+                   [](const ModuleEvent& a, const ModuleEvent& b) { return a.time_s < b.time_s; });
   for (const ModuleEvent& e : events)
     if (!controller.has_module(e.module))
       throw std::invalid_argument("module event at " + std::to_string(e.time_s) + " s: no module '" + e.module + "'");
@@ -119,6 +122,13 @@ RolloutResult run_rollout(const RobotModel& robot, const Scene& scene, Controlle
   const double control_dt = 1.0 / robot.config.physics.controller_rate_hz;
   const int steps = static_cast<int>(std::lround(options.seconds / control_dt));
 
+  size_t next_event = 0;
+  auto apply_due = [&](double t) {
+    while (next_event < events.size() && events[next_event].time_s <= t + 1e-9)
+      apply(events[next_event++], controller, waypoints);
+  };
+  apply_due(0.0);
+
   // The first targets decide the pose the robot is placed in, so the servos start on target.
   Eigen::Isometry3d start = drop_pose(world, scene, {});
   const SceneWaypoint* target = waypoints.update(0.0, start.translation().x(), start.translation().y(), controller);
@@ -132,12 +142,11 @@ RolloutResult run_rollout(const RobotModel& robot, const Scene& scene, Controlle
   MetricsAccumulator metrics(obs, ground_z, options.settle_s, scene.goal);
 
   RolloutResult result;
-  size_t next_event = 0;
   int step = 0;
   for (; step < steps; ++step) {
     const double t = step * control_dt;
     if (step > 0) {
-      while (next_event < events.size() && events[next_event].time_s <= t + 1e-9) apply(events[next_event++], controller, waypoints);
+      apply_due(t);
       target = waypoints.update(t, obs.frame.position[0], obs.frame.position[1], controller);
       obs = sensors.read(t, target);
       q = robot.to_sim(controller.step(obs.frame));
@@ -154,7 +163,11 @@ RolloutResult run_rollout(const RobotModel& robot, const Scene& scene, Controlle
     if (!result.failure.empty()) break;
   }
   const double end_t = (step + (result.failure.empty() ? 0 : 1)) * control_dt;
-  const Observation end = result.failure.empty() ? sensors.read(end_t, waypoints.update(end_t, obs.frame.position[0], obs.frame.position[1], controller)) : obs;
+  // After a blow-up the state is garbage: the last sane observation stands for the end.
+  const Observation end =
+      result.failure.empty()
+          ? sensors.read(end_t, waypoints.update(end_t, obs.frame.position[0], obs.frame.position[1], controller))
+          : obs;
   result.metrics = metrics.finish(end, step);
   result.metrics.duration_s = end_t;
   result.metrics.failed = result.failure.empty() ? 0 : 1;

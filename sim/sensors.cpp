@@ -1,10 +1,10 @@
 #include "sim/sensors.h"
 
-#include <algorithm>
-#include <cmath>
-
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <btBulletDynamicsCommon.h>
+
+#include <algorithm>
+#include <cmath>
 
 #include "sim/world.h"
 
@@ -76,7 +76,8 @@ void Sensors::read_optic(Observation& o) const {
   const OpticConfig& c = world_.robot().config.optic;
   const Eigen::Isometry3d mount = world_.link_pose(world_.robot().optic_link);
   const Eigen::Vector3d from = mount * Eigen::Vector3d(c.mount.xyz.data());
-  const Eigen::Vector3d dir = mount.rotation() * Eigen::Vector3d(std::sin(c.forward_of_down), 0, -std::cos(c.forward_of_down));
+  const Eigen::Vector3d dir =
+      mount.rotation() * Eigen::Vector3d(std::sin(c.forward_of_down), 0, -std::cos(c.forward_of_down));
   const Eigen::Vector3d to = from + c.cutoff * dir;
   btCollisionWorld::ClosestRayResultCallback ray(bt(from), bt(to));
   ray.m_collisionFilterMask = btBroadphaseProxy::AllFilter ^ World::kRobotGroup;  // never see itself

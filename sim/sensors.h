@@ -2,9 +2,8 @@
 // plus what the metrics need beyond that (tilt, link bounding box, leg-obstacle touches).
 #pragma once
 
-#include <array>
-
 #include <Eigen/Geometry>
+#include <array>
 
 #include "core/types.h"
 #include "sim/scene.h"
@@ -16,11 +15,11 @@ class World;
 /// One control step's readings: the controller's SensorFrame and the extras only metrics use.
 struct Observation {
   SensorFrame frame{};
-  double tilt = 0;              // rad, angle between body z and world z
-  double box_width = 0;         // m, lateral extent of all links in the body frame
-  double box_height = 0;        // m, vertical extent of all links in the body frame
+  double tilt = 0;        // rad, angle between body z and world z
+  double box_width = 0;   // m, lateral extent of all links in the body frame
+  double box_height = 0;  // m, vertical extent of all links in the body frame
   bool leg_obstacle_touch = false;
-  bool slipping = false;        // some foot in contact moves faster than the slip threshold
+  bool slipping = false;  // some foot in contact moves faster than the slip threshold
 };
 
 /// Reads a World's robot. Stateful: unwraps yaw and differentiates foot positions for slip,

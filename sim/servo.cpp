@@ -1,8 +1,8 @@
 #include "sim/servo.h"
 
-#include <algorithm>
-
 #include <BulletDynamics/Featherstone/btMultiBody.h>
+
+#include <algorithm>
 
 #include "sim/world.h"
 

@@ -1,15 +1,15 @@
 #include "sim/urdf_model.h"
 
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <filesystem>
 #include <mutex>
 #include <set>
 #include <sstream>
 #include <stdexcept>
-
-#include <Eigen/Eigenvalues>
-#include <console_bridge/console.h>
-#include <urdf_parser/urdf_parser.h>
 
 namespace locomod::sim {
 namespace {
@@ -29,8 +29,8 @@ std::mutex g_parse_mutex;
 
 // Attributes that hold numbers. urdfdom reads some of them leniently ("two" as a mass of 0),
 // so every one is checked before it parses.
-const std::set<std::string> kNumeric = {"value", "xyz", "rpy", "size", "radius", "length", "ixx", "ixy", "ixz",
-                                        "iyy", "iyz", "izz", "lower", "upper", "effort", "velocity"};
+const std::set<std::string> kNumeric = {"value", "xyz", "rpy", "size", "radius", "length", "ixx",    "ixy",
+                                        "ixz",   "iyy", "iyz", "izz",  "lower",  "upper",  "effort", "velocity"};
 
 bool all_numbers(const std::string& text) {
   std::istringstream in(text);
@@ -49,7 +49,8 @@ void check_numbers(const std::string& path, const TiXmlElement* e, const std::st
   for (; e; e = e->NextSiblingElement()) {
     std::string where = owner;
     const std::string tag = e->ValueStr();
-    if ((tag == "link" || tag == "joint") && e->Attribute("name")) where = tag + " '" + *e->Attribute(std::string("name")) + "'";
+    if ((tag == "link" || tag == "joint") && e->Attribute("name"))
+      where = tag + " '" + *e->Attribute(std::string("name")) + "'";
     for (const TiXmlAttribute* a = e->FirstAttribute(); a; a = a->Next())
       if (kNumeric.count(a->NameTStr()) && !all_numbers(a->ValueStr()))
         throw std::runtime_error(path + ": " + where + " <" + tag + "> " + a->NameTStr() + ": '" + a->ValueStr() +
@@ -100,7 +101,8 @@ void check_mesh(const Context& c, const std::string& where, const urdf::Geometry
   std::string file = static_cast<const urdf::Mesh&>(g).filename;
   for (const std::string prefix : {"file://", "package://"})
     if (file.rfind(prefix, 0) == 0) file = file.substr(prefix.size());
-  const std::filesystem::path p = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : c.folder / file;
+  const std::filesystem::path p =
+      std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : c.folder / file;
   if (!std::filesystem::is_regular_file(p)) c.fail(where, "mesh '" + file + "' not found");
 }
 

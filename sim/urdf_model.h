@@ -2,10 +2,9 @@
 // with inertias diagonalised. Nothing here knows Bullet.
 #pragma once
 
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 namespace locomod::sim {
 
@@ -13,7 +12,7 @@ namespace locomod::sim {
 struct UrdfShape {
   enum class Type { Box, Cylinder, Sphere };
   Type type = Type::Box;
-  std::string name;          // the collision element's name attribute ("" when unnamed)
+  std::string name;               // the collision element's name attribute ("" when unnamed)
   Eigen::Vector3d size{0, 0, 0};  // box: full extents; cylinder: radius, length, 0 (axis z); sphere: radius, 0, 0
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // in the link frame
 };
@@ -27,11 +26,11 @@ struct UrdfLink {
   Eigen::Isometry3d com = Eigen::Isometry3d::Identity();
   std::vector<UrdfShape> shapes;
 
-  int parent = -1;          // index into UrdfModel::links, -1 for the root
-  std::string joint;        // name of the joint to the parent
-  bool revolute = false;    // false: fixed
+  int parent = -1;                                                    // index into UrdfModel::links, -1 for the root
+  std::string joint;                                                  // name of the joint to the parent
+  bool revolute = false;                                              // false: fixed
   Eigen::Isometry3d parent_to_joint = Eigen::Isometry3d::Identity();  // parent link frame -> this link frame at q = 0
-  Eigen::Vector3d axis{0, 0, 1};  // in this link's frame
+  Eigen::Vector3d axis{0, 0, 1};                                      // in this link's frame
 };
 
 /// A robot's kinematic tree; links[0] is the root, every parent index is below its child's.

@@ -1,13 +1,13 @@
 #include "sim/world.h"
 
-#include <cmath>
-#include <stdexcept>
-
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 #include <btBulletDynamicsCommon.h>
+
+#include <cmath>
+#include <stdexcept>
 
 namespace locomod::sim {
 namespace {
@@ -69,7 +69,8 @@ World::World(const RobotModel& robot, const Scene& scene, const Eigen::Vector3d&
   dispatcher_ = std::make_unique<btCollisionDispatcher>(config_.get());
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   solver_ = std::make_unique<btMultiBodyConstraintSolver>();
-  world_ = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(), config_.get());
+  world_ =
+      std::make_unique<btMultiBodyDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(), config_.get());
   world_->setGravity(btVector3(0, 0, -9.81));
   btContactSolverInfo& info = world_->getSolverInfo();
   info.m_numIterations = p.solver_iterations;

@@ -2,11 +2,10 @@
 // static bodies, the solver settings of the robot's JSON (MuJoCo's mjData to RobotModel's mjModel).
 #pragma once
 
+#include <Eigen/Geometry>
 #include <array>
 #include <memory>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "core/types.h"
 #include "sim/robot_model.h"

@@ -93,11 +93,12 @@ void run(const BenchArgs& a) {
   const double cpu_single = a.seconds / single_cpu;
   const double cpu_parallel = a.seconds * a.threads / parallel_cpu;
   if (a.json) {
-    std::printf("{\"rtf_single\": %.2f, \"rtf_total\": %.2f, \"threads\": %d, \"physics_steps_per_s\": %.0f, "
-                "\"physics_rate_hz\": %.0f, \"seconds\": %.1f, \"peak_rss_mb\": %.1f, "
-                "\"sim_s_per_cpu_s_single\": %.2f, \"sim_s_per_cpu_s_threads\": %.2f}\n",
-                rtf_single, rtf_total, a.threads, steps_per_s, robot.config.physics.rate_hz, a.seconds, rss_mb,
-                cpu_single, cpu_parallel);
+    std::printf(
+        "{\"rtf_single\": %.2f, \"rtf_total\": %.2f, \"threads\": %d, \"physics_steps_per_s\": %.0f, "
+        "\"physics_rate_hz\": %.0f, \"seconds\": %.1f, \"peak_rss_mb\": %.1f, "
+        "\"sim_s_per_cpu_s_single\": %.2f, \"sim_s_per_cpu_s_threads\": %.2f}\n",
+        rtf_single, rtf_total, a.threads, steps_per_s, robot.config.physics.rate_hz, a.seconds, rss_mb, cpu_single,
+        cpu_parallel);
     return;
   }
   std::printf("weights: %s; %.0f s walking per thread at %.0f Hz physics\n", source.c_str(), a.seconds,

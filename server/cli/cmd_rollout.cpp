@@ -28,7 +28,8 @@ struct RolloutArgs {
 /// "obstacle@4.5" -> remove module obstacle at 4.5 s.
 sim::ModuleEvent parse_removal(const std::string& arg) {
   const size_t at = arg.rfind('@');
-  if (at == std::string::npos || at == 0) throw std::runtime_error("--remove-module '" + arg + "': expected NAME@SECONDS");
+  if (at == std::string::npos || at == 0)
+    throw std::runtime_error("--remove-module '" + arg + "': expected NAME@SECONDS");
   try {
     size_t used = 0;
     const double t = std::stod(arg.substr(at + 1), &used);
@@ -92,7 +93,8 @@ void run(const RolloutArgs& a) {
 void register_rollout(CLI::App& app) {
   auto args = std::make_shared<RolloutArgs>();
   CLI::App* cmd = app.add_subcommand("rollout", "Run one rollout of a controller in a scene and print its metrics");
-  cmd->add_option("--scene", args->scene, "Scene file, or a bare name looked up in environments/ (\"obstacle\")")->required();
+  cmd->add_option("--scene", args->scene, "Scene file, or a bare name looked up in environments/ (\"obstacle\")")
+      ->required();
   cmd->add_option("--controller", args->controller,
                   "Controller file, or one weight set used as the base (locomod format or an original RL_job_*.json)")
       ->required();
@@ -101,7 +103,8 @@ void register_rollout(CLI::App& app) {
   cmd->add_option("--seed", args->seed, "Seed of the CPG start phase and the centre-of-mass noise (default 0)");
   cmd->add_option("--set", args->sets, "Override a scene parameter, name=value; repeatable");
   cmd->add_option("--record", args->record, "Write body and link poses of every control step to this JSON file");
-  cmd->add_option("--remove-module", args->removals, "Remove a module at a time, NAME@SECONDS (a sensor fault); repeatable");
+  cmd->add_option("--remove-module", args->removals,
+                  "Remove a module at a time, NAME@SECONDS (a sensor fault); repeatable");
   cmd->add_flag("--json", args->json, "Print one JSON object with every metric");
   cmd->callback([args] { run(*args); });
 }

@@ -40,7 +40,8 @@ inline std::string text_of(const std::string& path) {
 }
 
 /// A copy of robots/morf.{json,urdf} with one edit in `file` ("json" or "urdf").
-inline std::string edited_robot(const std::string& tag, const std::string& file, const std::string& from, const std::string& to) {
+inline std::string edited_robot(const std::string& tag, const std::string& file, const std::string& from,
+                                const std::string& to) {
   const std::string home = locomod_home() + "/robots/morf.";
   const std::string dir = std::string(LOCOMOD_TEST_BINARY_DIR) + "/";
   for (const std::string ext : {"json", "urdf"}) {

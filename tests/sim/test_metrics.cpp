@@ -1,7 +1,7 @@
-#include "sim/metrics.h"
-
 #include <catch2/catch.hpp>
 #include <cmath>
+
+#include "sim/metrics.h"
 
 using namespace locomod;
 using namespace locomod::sim;

@@ -1,7 +1,6 @@
-#include "sim/recorder.h"
-
 #include <catch2/catch.hpp>
 
+#include "sim/recorder.h"
 #include "sim/robot_model.h"
 #include "sim/rollout.h"
 #include "sim_test_support.h"
@@ -25,4 +24,3 @@ TEST_CASE("a recorder gets one frame per control step with every link and the se
   CHECK(j["frames"][0]["sensors"]["foot_contact"].size() == 6);
   CHECK(j["links"][0]["shapes"][0]["type"] == "box");
 }
-

@@ -1,9 +1,8 @@
-#include "sim/robot_config.h"
-
 #include <catch2/catch.hpp>
 #include <cmath>
 
 #include "core/home.h"
+#include "sim/robot_config.h"
 #include "sim_test_support.h"
 
 using namespace locomod;
@@ -24,8 +23,10 @@ TEST_CASE("robots/morf.json reads legs, signs, clamps, servo and sensor settings
 
 TEST_CASE("a bad robot file fails naming the file and the field", "[robot_config]") {
   SECTION("bad number in the robot file") {
-    const std::string json = test::edited_robot("bad_torque", "json", "\"max_torque_nm\": 4.0", "\"max_torque_nm\": \"4\"");
-    CHECK_THROWS_WITH(read_robot_config(json), Catch::Contains("bad_torque.json") && Catch::Contains("servo.max_torque_nm"));
+    const std::string json =
+        test::edited_robot("bad_torque", "json", "\"max_torque_nm\": 4.0", "\"max_torque_nm\": \"4\"");
+    CHECK_THROWS_WITH(read_robot_config(json),
+                      Catch::Contains("bad_torque.json") && Catch::Contains("servo.max_torque_nm"));
   }
   SECTION("physics rate not a multiple of the control rate") {
     const std::string json = test::edited_robot("bad_rate", "json", "\"rate_hz\": 240", "\"rate_hz\": 250");

@@ -1,14 +1,12 @@
-#include "sim/robot_model.h"
-
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <fstream>
 
+#include "sim/robot_model.h"
 #include "sim_test_support.h"
 
 using namespace locomod;
 using namespace locomod::sim;
-
 
 TEST_CASE("MORF loads with 18 joints in controller order, mirrored BC on the right", "[robot]") {
   const RobotModel& m = robot_model("morf");
@@ -26,12 +24,12 @@ TEST_CASE("targets become sim joint positions: BC3-5 negated, then clamped", "[r
   const RobotModel& m = robot_model("morf");
   JointTargets t{};
   const double deg = M_PI / 180;
-  t[0] = -0.5;     // BC0 forward, inside [-110, 22]
-  t[3] = 0.5;      // BC1 beyond 22 deg
-  t[9] = -0.5;     // BC3: controller forward -> sim +0.5
-  t[12] = -0.5;    // BC4 -> +0.5, beyond 22 deg
-  t[1] = 3.0;      // CF beyond 130 deg
-  t[2] = 0.2;      // FT above 0
+  t[0] = -0.5;   // BC0 forward, inside [-110, 22]
+  t[3] = 0.5;    // BC1 beyond 22 deg
+  t[9] = -0.5;   // BC3: controller forward -> sim +0.5
+  t[12] = -0.5;  // BC4 -> +0.5, beyond 22 deg
+  t[1] = 3.0;    // CF beyond 130 deg
+  t[2] = 0.2;    // FT above 0
   const auto q = m.to_sim(t);
   CHECK(q[0] == Approx(-0.5));
   CHECK(q[3] == Approx(22 * deg));
@@ -48,7 +46,8 @@ TEST_CASE("a robot file naming a missing joint, link or collision fails naming b
                                                   Catch::Contains("legs[3].joints[2]"));
   }
   SECTION("missing foot link") {
-    const std::string json = test::edited_robot("no_foot", "json", "\"foot_link\": \"tibia4\"", "\"foot_link\": \"toe4\"");
+    const std::string json =
+        test::edited_robot("no_foot", "json", "\"foot_link\": \"tibia4\"", "\"foot_link\": \"toe4\"");
     CHECK_THROWS_WITH(load_robot_model(json), Catch::Contains("legs[4].foot_link") && Catch::Contains("toe4"));
   }
 }

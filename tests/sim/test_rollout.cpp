@@ -1,11 +1,10 @@
-#include "sim/rollout.h"
-
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
 #include <thread>
 
 #include "sim/robot_model.h"
+#include "sim/rollout.h"
 #include "sim_test_support.h"
 
 using namespace locomod;

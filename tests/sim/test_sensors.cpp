@@ -1,5 +1,3 @@
-#include "sim/sensors.h"
-
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -7,6 +5,7 @@
 #include "sim/robot_model.h"
 #include "sim/rollout.h"
 #include "sim/scene_loader.h"
+#include "sim/sensors.h"
 #include "sim/world.h"
 #include "sim_test_support.h"
 
@@ -50,8 +49,8 @@ TEST_CASE("the optic sensor fires just before the obstacle plate and never on fl
 
   const Scene obstacle = load_scene("obstacle");  // plate front edge at x = 0.21 + 0.3
   World world(robot, obstacle);
-  CHECK(read_at(world, 0, 0).frame.optic_hit == 0);        // plate 0.27 m ahead of the sensor
-  const Observation near = read_at(world, 0.25, 0);        // sensor 0.02 m before the edge
+  CHECK(read_at(world, 0, 0).frame.optic_hit == 0);  // plate 0.27 m ahead of the sensor
+  const Observation near = read_at(world, 0.25, 0);  // sensor 0.02 m before the edge
   CHECK(near.frame.optic_hit == 1);
   CHECK(near.frame.optic_distance < robot.config.optic.cutoff);
 }
@@ -62,7 +61,7 @@ TEST_CASE("heading error changes sign as the target crosses the body axis", "[se
   target.position = {2.0, 0.0};
   const double left = read_at(world, 0, 0.1, &target).frame.heading_error;
   const double right = read_at(world, 0, -0.1, &target).frame.heading_error;
-  CHECK(left == Approx(0.1).margin(1e-6));   // body turned left of the target: positive
+  CHECK(left == Approx(0.1).margin(1e-6));  // body turned left of the target: positive
   CHECK(right == Approx(-0.1).margin(1e-6));
   CHECK(read_at(world, 0, 0.1).frame.has_target == 0);
 }

@@ -1,10 +1,9 @@
-#include "sim/servo.h"
-
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 
 #include "sim/robot_model.h"
+#include "sim/servo.h"
 #include "sim/world.h"
 
 using namespace locomod;

@@ -1,10 +1,9 @@
-#include "sim/urdf_model.h"
-
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 
 #include "core/home.h"
+#include "sim/urdf_model.h"
 #include "sim_test_support.h"
 
 using namespace locomod::sim;
@@ -44,7 +43,9 @@ TEST_CASE("the MORF URDF reads as 19 links, parents first, 4.2 kg", "[urdf]") {
 }
 
 TEST_CASE("a broken URDF fails with an error naming the file and the element", "[urdf]") {
-  SECTION("missing file") { CHECK_THROWS_WITH(read_urdf("/nonexistent/morf.urdf"), Catch::Contains("/nonexistent/morf.urdf")); }
+  SECTION("missing file") {
+    CHECK_THROWS_WITH(read_urdf("/nonexistent/morf.urdf"), Catch::Contains("/nonexistent/morf.urdf"));
+  }
   SECTION("missing mesh") {
     const std::string path = edited("bad_mesh.urdf", "<sphere radius=\"0.012\"/>", "<mesh filename=\"foot.stl\"/>");
     CHECK_THROWS_WITH(read_urdf(path), Catch::Contains(path) && Catch::Contains("link 'tibia0'") &&

@@ -1,8 +1,7 @@
-#include "sim/waypoints.h"
-
 #include <catch2/catch.hpp>
 
 #include "core/controller.h"
+#include "sim/waypoints.h"
 
 using namespace locomod;
 using namespace locomod::sim;

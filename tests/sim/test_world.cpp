@@ -1,10 +1,9 @@
-#include "sim/world.h"
+#include <BulletDynamics/Featherstone/btMultiBody.h>
 
 #include <catch2/catch.hpp>
 
-#include <BulletDynamics/Featherstone/btMultiBody.h>
-
 #include "sim/robot_model.h"
+#include "sim/world.h"
 
 using namespace locomod;
 using namespace locomod::sim;
