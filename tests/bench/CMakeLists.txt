@@ -6,3 +6,11 @@ add_custom_target(bench_sim
   DEPENDS locomod
   USES_TERMINAL
   COMMENT "MORF walking on flat ground: simulated seconds per wall second, 1 and 2 threads")
+
+# Job server: per-iteration overhead (local pool, Redis) and worker scaling (docs/server.md).
+# `cmake --build <build> --target bench_server_run`; the Redis part needs LOCOMOD_TEST_REDIS_URL.
+add_executable(bench_server bench_server.cpp)
+target_link_libraries(bench_server PRIVATE locomod_server)
+target_compile_definitions(bench_server PRIVATE LOCOMOD_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(bench_server locomod locomod_plugins)
+add_custom_target(bench_server_run COMMAND $<TARGET_FILE:bench_server> DEPENDS bench_server USES_TERMINAL)

@@ -1,0 +1,161 @@
+// Benchmark of the job server (not a test: its numbers depend on the machine and its load).
+// Per-iteration overhead outside the rollouts (dispatch, collection, update, commit) with the
+// local pool and through Redis, and the rollout throughput of two workers against one.
+//   bench_server [--redis redis://127.0.0.1:6390] [--iterations 40]
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <numeric>
+
+#include <spdlog/spdlog.h>
+
+#include "../server/process_support.h"
+#include "../server/server_test_support.h"
+#include "server/job_service.h"
+#include "server/local_pool.h"
+#include "server/redis_executor.h"
+
+using namespace locomod;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+/// Times every run() of the executor it wraps.
+class TimingExecutor : public Executor {
+ public:
+  explicit TimingExecutor(std::shared_ptr<Executor> inner) : inner_(std::move(inner)) {}
+  std::vector<RolloutOutcome> run(const std::string& id, const TrainingJob& job, const std::vector<RolloutTask>& tasks,
+                                  const std::atomic<bool>* abandon) override {
+    const Clock::time_point start = Clock::now();
+    std::vector<RolloutOutcome> out = inner_->run(id, job, tasks, abandon);
+    run_seconds.push_back(seconds_since(start));
+    return out;
+  }
+  void forget(const std::string& id) override { inner_->forget(id); }
+  int workers() const override { return inner_->workers(); }
+  std::vector<double> run_seconds;
+
+ private:
+  std::shared_ptr<Executor> inner_;
+};
+
+std::string job_text(int iterations, int rollouts, double seconds) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, R"({"behaviour": "base", "iterations": %d, "rollouts": %d, "rollout_seconds": %g})",
+                iterations, rollouts, seconds);
+  return buf;
+}
+
+/// Mean seconds of executor.run() for K tasks that cost nothing: tasks without weights, which
+/// RolloutContext turns into a failed outcome at once. What is left is dispatch and collection.
+double dispatch_seconds(Executor& executor, const TrainingJob& job, int repeats) {
+  TrainingRun run("dispatch-" + std::to_string(std::rand()), job);
+  std::vector<RolloutTask> tasks = run.tasks();
+  for (RolloutTask& t : tasks) t.weights.clear();
+  executor.run(run.id(), job, tasks, nullptr);  // builds the job's context once
+  const Clock::time_point start = Clock::now();
+  for (int i = 0; i < repeats; ++i) {
+    for (RolloutTask& t : tasks) t.iteration = i + 1;  // fresh result keys every time
+    if (executor.run(run.id(), job, tasks, nullptr).size() != tasks.size()) throw std::runtime_error("lost tasks");
+  }
+  const double s = seconds_since(start) / repeats;
+  executor.forget(run.id());
+  return s;
+}
+
+struct Trained {
+  double wall = 0;                   // submit to done
+  std::vector<double> iteration_s;   // per iteration, from the job's curve
+  std::vector<double> executor_s;    // time inside executor.run per iteration
+};
+
+Trained train(const std::string& tag, std::shared_ptr<Executor> executor, const std::string& job) {
+  test::TempDir dir(tag);
+  auto timing = std::make_shared<TimingExecutor>(std::move(executor));
+  JobServiceOptions o;
+  o.data_dir = dir.path();
+  Trained t;
+  JobService service(o, test::plugins(), timing);
+  const Clock::time_point start = Clock::now();
+  const std::string id = service.submit(nlohmann::json::parse(job));
+  while (!is_final(service.get(id)->status)) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  t.wall = seconds_since(start);
+  if (service.get(id)->status != JobStatus::done) throw std::runtime_error(tag + ": job " + service.get(id)->error);
+  for (const auto& row : service.curve(id)) t.iteration_s.push_back(row["seconds"]);
+  t.executor_s = timing->run_seconds;
+  return t;
+}
+
+/// Mean over iterations 1.. (iteration 0 also builds the rollout context).
+double mean_after_first(const std::vector<double>& v) {
+  return std::accumulate(v.begin() + 1, v.end(), 0.0) / (v.size() - 1);
+}
+
+/// Overhead per iteration: dispatch + collection (zero-cost tasks) and ask/update/commit (the
+/// part of a real iteration outside executor.run, iteration 0 left out: it builds the context).
+void report_overhead(const char* what, Executor& executor, const std::shared_ptr<Executor>& shared,
+                     const TrainingJob& job, const std::string& job_text_, int repeats) {
+  const double dispatch = dispatch_seconds(executor, job, repeats);
+  const Trained t = train(std::string("bench-") + what, shared, job_text_);
+  const double outside = mean_after_first(t.iteration_s) - mean_after_first(t.executor_s);
+  std::printf("%s: dispatch+collection %.3f ms (mean of %d x %d zero-cost tasks) + ask/update/commit %.3f ms "
+              "(mean of %zu iterations) = overhead %.3f ms per iteration\n",
+              what, dispatch * 1e3, repeats, job.rollouts, outside * 1e3, t.iteration_s.size() - 1,
+              (dispatch + outside) * 1e3);
+}
+
+std::unique_ptr<test::Child> start_worker(const std::string& url, const std::string& name, const std::string& log) {
+  return std::make_unique<test::Child>(std::vector<std::string>{"worker", "--redis", url, "--name", name}, log);
+}
+
+void wait_for_workers(RedisExecutor& executor, int n) {
+  if (!test::eventually([&] { return executor.workers() >= n; }))
+    throw std::runtime_error("workers did not come up");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string redis = test::test_redis_url();
+  int iterations = 40;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--redis")) redis = argv[i + 1];
+    if (!std::strcmp(argv[i], "--iterations")) iterations = std::atoi(argv[i + 1]);
+  }
+  spdlog::set_level(spdlog::level::warn);
+  const int K = 8;
+  const std::string overhead_job = job_text(iterations, K, 0.25);
+  const TrainingJob parsed = parse_job(nlohmann::json::parse(overhead_job), "bench", *test::plugins(), {});
+  {
+    auto pool = std::make_shared<LocalPool>(test::plugins(), 1);
+    report_overhead("local pool", *pool, pool, parsed, overhead_job, 200);
+  }
+  const std::string throughput_job = job_text(4, K, 4.0);
+  const double local1 = train("bench-l1", std::make_shared<LocalPool>(test::plugins(), 1), throughput_job).wall;
+  const double local2 = train("bench-l2", std::make_shared<LocalPool>(test::plugins(), 2), throughput_job).wall;
+  std::printf("local pool throughput (4 iterations x %d rollouts x 4 s): 1 thread %.1f rollouts/s, 2 threads %.1f "
+              "rollouts/s -> %.2fx\n",
+              K, 4 * K / local1, 4 * K / local2, local1 / local2);
+
+  const std::string url = redis.empty() ? "" : redis + "/9";
+  if (url.empty()) {
+    std::printf("redis: skipped (pass --redis redis://HOST:PORT or set LOCOMOD_TEST_REDIS_URL)\n");
+    return 0;
+  }
+  RedisConnection(url).command({"FLUSHDB"});
+  test::TempDir logs("bench-logs");
+  auto executor = std::make_shared<RedisExecutor>(url);
+  const auto first = start_worker(url, "bench-1", logs.path() + "/w1.log");
+  wait_for_workers(*executor, 1);
+  report_overhead("redis, 1 worker", *executor, executor, parsed, overhead_job, 200);
+  const double r1 = train("bench-r1", executor, throughput_job).wall;
+  const auto second = start_worker(url, "bench-2", logs.path() + "/w2.log");
+  wait_for_workers(*executor, 2);
+  const double r2 = train("bench-r2", executor, throughput_job).wall;
+  std::printf("redis throughput (4 iterations x %d rollouts x 4 s): 1 worker %.1f rollouts/s, 2 workers %.1f "
+              "rollouts/s -> %.2fx\n",
+              K, 4 * K / r1, 4 * K / r2, r1 / r2);
+  return 0;
+}
