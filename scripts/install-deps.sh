@@ -10,6 +10,17 @@ packages=(
   libcpp-httplib-dev libsqlite3-dev libhiredis-dev redis-server
 )
 
+# The plotting library that `locomod eval` inlines into report.html. Optional: without it
+# reports have tables but no plots, so a failure here does not stop the build.
+web="$(dirname "$0")/../server/web"
+if [ -f "$web/node_modules/uplot/package.json" ] && [ "$web/node_modules/uplot/package.json" -nt "$web/package-lock.json" ]; then
+  :
+elif command -v npm >/dev/null; then
+  npm ci --prefix "$web" --no-audit --no-fund --loglevel=error || echo "install-deps: npm ci failed: eval reports will have no plots"
+else
+  echo "install-deps: npm not found: eval reports will have no plots"
+fi
+
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
