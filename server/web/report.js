@@ -30,6 +30,15 @@
       rows.map((r) => el('tr', {}, r.map((c) => (c instanceof Node ? el('td', {}, [c]) : el('td', { text: String(c) })))))));
   }
 
+  // The +-SD edges are series of their own only to carry a band; keep them out of the legend.
+  function plotWithBands(title, xLabel, yLabel, series, bands, data, box) {
+    const u = new uPlot({ title: title, width: 900, height: 320, series: series, bands: bands,
+      scales: { x: { time: false } }, axes: [{ label: xLabel }, { label: yLabel }] }, data, box);
+    const rows = u.root.querySelectorAll('.u-legend .u-series');
+    series.forEach((s, i) => { if (s.band && rows[i]) rows[i].style.display = 'none'; });
+    return u;
+  }
+
   // Header: what ran.
   root.appendChild(el('p', { class: 'muted', text:
     'plan ' + report.plan.path + ', robot ' + report.plan.robot + ', ' + report.rollouts.length + ' rollouts' }));
@@ -85,13 +94,12 @@
         const mean = data.length - 1;
         data.push(line.mean.map((m, i) => (m === null || line.sd[i] === null ? null : m + line.sd[i])));
         data.push(line.mean.map((m, i) => (m === null || line.sd[i] === null ? null : m - line.sd[i])));
-        series.push({ label: '+SD', stroke: colour + '55', width: 1, spanGaps: true });
-        series.push({ label: '−SD', stroke: colour + '55', width: 1, spanGaps: true });
+        series.push({ label: name + ' +SD', stroke: colour + '55', width: 1, spanGaps: true, band: true });
+        series.push({ label: name + ' −SD', stroke: colour + '55', width: 1, spanGaps: true, band: true });
         bands.push({ series: [mean + 1, mean + 2], fill: colour + '22' });
       }
     });
-    new uPlot({ title: metric + ' vs ' + spec.x + ' (' + spec.scene + ')', width: 900, height: 320, series: series,
-      bands: bands, scales: { x: { time: false } }, axes: [{ label: spec.x }, { label: metric }] }, data, box);
+    plotWithBands(metric + ' vs ' + spec.x + ' (' + spec.scene + ')', spec.x, metric, series, bands, data, box);
   }
 
   function drawLearning(box, curves) {
@@ -104,12 +112,11 @@
       data.push(pad(c.reward_mean.map((m, i) => m + c.reward_sd[i])));
       data.push(pad(c.reward_mean.map((m, i) => m - c.reward_sd[i])));
       series.push({ label: c.label + ' (mean of ' + c.runs.length + ')', stroke: colour, width: 2 });
-      series.push({ label: '+SD', stroke: colour + '55', width: 1 });
-      series.push({ label: '−SD', stroke: colour + '55', width: 1 });
+      series.push({ label: c.label + ' +SD', stroke: colour + '55', width: 1, band: true });
+      series.push({ label: c.label + ' −SD', stroke: colour + '55', width: 1, band: true });
       bands.push({ series: [data.length - 2, data.length - 1], fill: colour + '22' });
     });
-    new uPlot({ title: 'mean reward per iteration (± SD over runs)', width: 900, height: 320, series: series,
-      bands: bands, scales: { x: { time: false } }, axes: [{ label: 'iteration' }, { label: 'reward' }] }, data, box);
+    plotWithBands('mean reward per iteration (± SD over runs)', 'iteration', 'reward', series, bands, data, box);
   }
 
   if (Object.keys(sweepPlots).length) {
