@@ -19,6 +19,8 @@ class JsonFields {
  public:
   /// Throws unless j is an object.
   JsonFields(const nlohmann::json& j, std::string origin, std::string prefix = "");
+  /// It keeps a reference: a temporary would dangle, so name the JSON value first.
+  JsonFields(nlohmann::json&& j, std::string origin, std::string prefix = "") = delete;
 
   bool has(const std::string& field) const;
   const nlohmann::json& at(const std::string& field) const;  // required, any type

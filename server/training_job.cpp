@@ -53,12 +53,14 @@ class Checker {
   T integer(const std::string& f, T fallback, T lo, T hi) {
     if (!has(f)) return fallback;
     const nlohmann::json& v = j_[f];
-    const bool ok = v.is_number_unsigned() && v.get<uint64_t>() >= uint64_t(lo) && v.get<uint64_t>() <= uint64_t(hi);
-    if (!ok) {
+    // Parsed text holds positive integers as unsigned, JSON built in code as signed.
+    const bool non_negative = v.is_number_unsigned() || (v.is_number_integer() && v.get<int64_t>() >= 0);
+    const uint64_t x = non_negative ? v.get<uint64_t>() : 0;
+    if (!non_negative || x < uint64_t(lo) || x > uint64_t(hi)) {
       problem(f, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
       return fallback;
     }
-    return static_cast<T>(v.get<uint64_t>());
+    return static_cast<T>(x);
   }
 
   double number(const std::string& f, double fallback, double lo, double hi, bool open_lo) {
@@ -112,7 +114,8 @@ WeightSet load_weights(Checker& c, const std::string& field, const std::string& 
   try {
     if (hash == std::string::npos) return read_weight_set(file);
     const std::string key = spec.substr(hash + 1);
-    const JsonFields f(read_json_file(file), file);
+    const nlohmann::json doc = read_json_file(file);
+    const JsonFields f(doc, file);
     WeightSet w;
     w.behaviour = behaviour;
     const std::vector<double> v = f.numbers(key, kWeightsPerSet);

@@ -1,0 +1,81 @@
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+#include "server/training_job.h"
+
+using namespace locomod;
+
+namespace {
+const PluginRegistry& plugins() {
+  static const PluginRegistry r = PluginRegistry::load_default();
+  return r;
+}
+JobPaths home_paths(bool confined = false) { return {"", LOCOMOD_TEST_SOURCE_DIR, confined}; }
+std::vector<std::string> problems_of(const nlohmann::json& j, bool confined = false) {
+  try {
+    parse_job(j, "job.json", plugins(), home_paths(confined));
+  } catch (const JobError& e) {
+    return e.problems();
+  }
+  return {};
+}
+bool mentions(const std::vector<std::string>& problems, const std::string& field) {
+  for (const std::string& p : problems)
+    if (p.find("'" + field + "'") != std::string::npos) return true;
+  return false;
+}
+}  // namespace
+
+TEST_CASE("{\"behaviour\": \"base\"} alone is a complete job with the plugin's defaults") {
+  const TrainingJob job = parse_job({{"behaviour", "base"}}, "job.json", plugins(), home_paths());
+  const LocomodPlugin& base = plugins().get("base");
+  CHECK(job.robot == "morf");
+  CHECK(job.iterations == 100);
+  CHECK(job.rollouts == 8);
+  CHECK(job.noise == base.noise_sigma);
+  CHECK(job.rollout_seconds == base.rollout_seconds);
+  CHECK(job.scene == base.scene);
+  CHECK(job.params.size() == base.param_count);
+  CHECK(job.learns_base());
+}
+
+TEST_CASE("every bad field of a job is reported at once, each by name") {
+  const std::vector<std::string> p = problems_of({{"behaviour", "base"},
+                                                  {"iterations", -3},
+                                                  {"rollouts", "eight"},
+                                                  {"noise", 1e9},
+                                                  {"decay", 0},
+                                                  {"colour", "red"},
+                                                  {"params", {{"no_such_weight", 1}}}});
+  CHECK(mentions(p, "iterations"));
+  CHECK(mentions(p, "rollouts"));
+  CHECK(mentions(p, "noise"));
+  CHECK(mentions(p, "decay"));
+  CHECK(mentions(p, "colour"));
+  CHECK(mentions(p, "params"));
+  CHECK(p.size() == 6);
+}
+
+TEST_CASE("an unknown behaviour names the plugins that did load") {
+  const std::vector<std::string> p = problems_of({{"behaviour", "moonwalk"}});
+  REQUIRE(p.size() == 1);
+  CHECK_THAT(p[0], Catch::Contains("moonwalk") && Catch::Contains("obstacle"));
+}
+
+TEST_CASE("a confined job may not name absolute paths or leave home with ..") {
+  CHECK(mentions(problems_of({{"behaviour", "obstacle"}, {"base", "/etc/passwd"}}, true), "base"));
+  CHECK(mentions(problems_of({{"behaviour", "obstacle"}, {"base", "../../etc/passwd"}}, true), "base"));
+  CHECK(mentions(problems_of({{"behaviour", "base"}, {"initial", "weights/none.json"}}), "initial"));
+}
+
+TEST_CASE("the resolved job is self-contained and reads back identically") {
+  TrainingJob job = parse_job({{"behaviour", "base"}, {"seed", 7}, {"params", {{"w_slip", 0.5}}}}, "job.json",
+                              plugins(), home_paths());
+  job.initial.weights[3] = 0.125;
+  const TrainingJob back = training_job_from_json(nlohmann::json::parse(to_json(job).dump()), plugins());
+  CHECK(back.seed == 7);
+  CHECK(back.params == job.params);
+  CHECK(back.initial.weights == job.initial.weights);
+  CHECK(to_json(back) == to_json(job));
+}

@@ -1,0 +1,95 @@
+#include <catch2/catch.hpp>
+
+#include "server/training_run.h"
+
+using namespace locomod;
+
+namespace {
+TrainingJob small_job() {
+  TrainingJob job;
+  job.behaviour = "base";
+  job.name = "test";
+  job.iterations = 12;
+  job.rollouts = 4;
+  job.noise = 0.05;
+  job.seed = 3;
+  return job;
+}
+
+/// A made-up reward with its optimum at weights all 0.3: lets the loop be tested without physics.
+std::vector<RolloutOutcome> evaluate(const std::vector<RolloutTask>& tasks) {
+  std::vector<RolloutOutcome> out;
+  for (const RolloutTask& t : tasks) {
+    RolloutOutcome o;
+    o.iteration = t.iteration;
+    o.k = t.k;
+    double cost = 0;
+    for (double w : t.weights) cost += (w - 0.3) * (w - 0.3);
+    o.reward.total = -cost;
+    o.reward.terms = {{"cost", cost}};
+    out.push_back(o);
+  }
+  return out;
+}
+}  // namespace
+
+TEST_CASE("a training run improves a made-up reward and keeps its best weights") {
+  TrainingRun run("job-1", small_job());
+  std::vector<double> means;
+  while (!run.finished()) means.push_back(run.complete(evaluate(run.tasks())).mean);
+  CHECK(run.iteration() == 12);
+  CHECK(means.back() > means.front());
+  CHECK(run.best_mean().provenance.reward >= means.back());
+  CHECK(run.best_mean().provenance.job == "job-1");
+  CHECK(run.latest().behaviour == "base");
+}
+
+TEST_CASE("tasks carry seeds that depend only on job seed, iteration and rollout") {
+  TrainingRun a("a", small_job()), b("b", small_job());
+  const auto ta = a.tasks(), tb = b.tasks();
+  REQUIRE(ta.size() == 4);
+  for (size_t k = 0; k < ta.size(); ++k) {
+    CHECK(ta[k].seed == tb[k].seed);
+    CHECK(ta[k].seed == rollout_seed(3, 0, static_cast<int>(k)));
+    CHECK(ta[k].weights == tb[k].weights);
+  }
+  CHECK(rollout_seed(3, 0, 1) != rollout_seed(3, 1, 0));
+  CHECK(a.tasks()[2].weights == ta[2].weights);  // asking again gives the same candidates
+}
+
+TEST_CASE("a run resumed from its state ends bit-identical to an uninterrupted one") {
+  TrainingRun straight("j", small_job());
+  while (!straight.finished()) straight.complete(evaluate(straight.tasks()));
+
+  TrainingRun first("j", small_job());
+  for (int i = 0; i < 5; ++i) first.complete(evaluate(first.tasks()));
+  const nlohmann::json saved = nlohmann::json::parse(first.state().dump());
+  TrainingRun resumed = TrainingRun::resume("j", small_job(), saved);
+  CHECK(resumed.iteration() == 5);
+  while (!resumed.finished()) resumed.complete(evaluate(resumed.tasks()));
+  CHECK(resumed.latest().weights == straight.latest().weights);
+  CHECK(resumed.best_mean().weights == straight.best_mean().weights);
+  CHECK(resumed.best_max().weights == straight.best_max().weights);
+}
+
+TEST_CASE("failed rollouts rank with the worst sane one and are counted") {
+  TrainingRun run("j", small_job());
+  std::vector<RolloutOutcome> out = evaluate(run.tasks());
+  out[1].failure = "physics blew up";
+  out[1].reward.total = 1e9;  // whatever it says, it must not win
+  const IterationRecord r = run.complete(out);
+  CHECK(r.failures == 1);
+  CHECK(r.max < 1e9);
+  double worst = 1e300;
+  for (size_t k = 0; k < out.size(); ++k)
+    if (k != 1) worst = std::min(worst, out[k].reward.total);
+  CHECK(r.min == worst);
+  CHECK(r.term_names == std::vector<std::string>{"cost"});
+}
+
+TEST_CASE("complete() checks it gets one outcome per task") {
+  TrainingRun run("j", small_job());
+  std::vector<RolloutOutcome> out = evaluate(run.tasks());
+  out.pop_back();
+  CHECK_THROWS_AS(run.complete(out), std::invalid_argument);
+}
