@@ -56,7 +56,7 @@ void RedisReplyDeleter::operator()(redisReply* r) const { freeReplyObject(r); }
 RedisConnection::RedisConnection(const std::string& url, double timeout_s) : url_(url) {
   const RedisAddress a = parse_redis_url(url);
   ctx_ = redisConnectWithTimeout(a.host.c_str(), a.port, to_timeval(timeout_s));
-  if (!ctx_) throw std::runtime_error("redis " + url + ": cannot allocate a connection");
+  if (!ctx_) throw RedisIoError("redis " + url + ": cannot allocate a connection");
   if (ctx_->err) fail("cannot connect");
   if (redisSetTimeout(ctx_, to_timeval(timeout_s)) != REDIS_OK) fail("cannot set the timeout");
   if (a.db != 0) command({"SELECT", std::to_string(a.db)});
@@ -65,7 +65,7 @@ RedisConnection::RedisConnection(const std::string& url, double timeout_s) : url
 RedisConnection::~RedisConnection() { redisFree(ctx_); }
 
 void RedisConnection::fail(const std::string& what) const {
-  throw std::runtime_error("redis " + url_ + ": " + what + (ctx_ && ctx_->err ? std::string(": ") + ctx_->errstr : ""));
+  throw RedisIoError("redis " + url_ + ": " + what + (ctx_ && ctx_->err ? std::string(": ") + ctx_->errstr : ""));
 }
 
 void RedisConnection::append(const std::vector<std::string>& args) {

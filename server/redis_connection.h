@@ -2,6 +2,7 @@
 #pragma once
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -19,14 +20,20 @@ struct RedisAddress {
 /// Throws std::invalid_argument naming the URL and what is wrong with it.
 RedisAddress parse_redis_url(const std::string& url);
 
+/// The connection itself failed (refused, lost, timed out), as opposed to an error reply.
+class RedisIoError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// A reply owned by the caller; null pointer never escapes command().
 struct RedisReplyDeleter {
   void operator()(redisReply* r) const;
 };
 using RedisReply = std::unique_ptr<redisReply, RedisReplyDeleter>;
 
-/// Not thread-safe: one per thread. Throws std::runtime_error naming the server on I/O errors
-/// and on error replies, so a lost server is noticed at the next command.
+/// Not thread-safe: one per thread. Throws RedisIoError naming the server on I/O errors and
+/// std::runtime_error on error replies, so a lost server is noticed at the next command.
 class RedisConnection {
  public:
   /// `timeout_s` bounds connecting and every read, so it must exceed any BLOCK time used.

@@ -5,6 +5,9 @@
 #include <chrono>
 #include <map>
 #include <stdexcept>
+#include <thread>
+
+#include <spdlog/spdlog.h>
 
 #include "server/redis_connection.h"
 #include "server/redis_protocol.h"
@@ -20,7 +23,7 @@ void ensure_consumer_group(RedisConnection& redis) {
     throw std::runtime_error("redis " + redis.url() + ": cannot create consumer group: " + reply_text(r[0].get()));
 }
 
-RedisExecutor::RedisExecutor(std::string url) : url_(std::move(url)) {
+RedisExecutor::RedisExecutor(std::string url, double retry_s) : url_(std::move(url)), retry_s_(retry_s) {
   RedisConnection redis(url_);
   ensure_consumer_group(redis);
 }
@@ -28,9 +31,30 @@ RedisExecutor::RedisExecutor(std::string url) : url_(std::move(url)) {
 std::vector<RolloutOutcome> RedisExecutor::run(const std::string& job_id, const TrainingJob& job,
                                                const std::vector<RolloutTask>& tasks,
                                                const std::atomic<bool>* abandon) {
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::duration<double>(retry_s_);
+  for (;;) {
+    try {
+      return attempt(job_id, job, tasks, abandon);
+    } catch (const RedisIoError& e) {
+      // Starting over is safe: stored results are kept, tasks re-added at most run twice.
+      if (std::chrono::steady_clock::now() > give_up || (abandon && abandon->load())) throw;
+      spdlog::warn("job {}: {}; retrying", job_id, e.what());
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        published_.erase(job_id);  // a restarted Redis may have lost the job
+      }
+      std::this_thread::sleep_for(std::chrono::seconds(1));
+    }
+  }
+}
+
+std::vector<RolloutOutcome> RedisExecutor::attempt(const std::string& job_id, const TrainingJob& job,
+                                                   const std::vector<RolloutTask>& tasks,
+                                                   const std::atomic<bool>* abandon) {
   if (tasks.empty()) return {};
   const int iteration = tasks.front().iteration;
   RedisConnection redis(url_);
+  ensure_consumer_group(redis);  // a restarted Redis has lost it too
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!published_.count(job_id)) {

@@ -14,11 +14,13 @@ class RedisConnection;
 /// Publishes each job once (self-contained JSON under its key), adds an iteration's tasks to
 /// the task stream and collects the results keyed by (job, iteration, k). Results already
 /// there (from a run before a server crash, or a duplicate) are reused, never counted twice.
-/// Every run() uses its own connection, so jobs on several threads proceed independently.
+/// Every run() uses its own connection, so jobs on several threads proceed independently. A
+/// lost connection (Redis restarted) is retried for a while, re-adding the missing tasks.
 class RedisExecutor : public Executor {
  public:
   /// Connects once to check the URL and creates the consumer group; throws naming the URL.
-  explicit RedisExecutor(std::string url);
+  /// `retry_s`: how long run() keeps reconnecting before the job fails.
+  explicit RedisExecutor(std::string url, double retry_s = 60);
 
   std::vector<RolloutOutcome> run(const std::string& job_id, const TrainingJob& job,
                                   const std::vector<RolloutTask>& tasks,
@@ -29,7 +31,11 @@ class RedisExecutor : public Executor {
   int workers() const override;
 
  private:
+  std::vector<RolloutOutcome> attempt(const std::string& job_id, const TrainingJob& job,
+                                      const std::vector<RolloutTask>& tasks, const std::atomic<bool>* abandon);
+
   std::string url_;
+  double retry_s_;
   std::mutex mutex_;
   std::set<std::string> published_;
 };

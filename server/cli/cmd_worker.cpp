@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <memory>
 #include <thread>
 #include <vector>
@@ -42,35 +43,41 @@ void work(const WorkerOptions& o) {
   std::atomic<bool> stop{false};
   const std::string name = o.name.empty() ? default_name() : o.name;
   // Connect every thread first, so that a bad URL fails before anything runs.
+  std::vector<RedisWorkerOptions> options;
   std::vector<std::unique_ptr<RedisWorker>> workers;
   for (int i = 0; i < o.threads; ++i) {
     RedisWorkerOptions wo;
     wo.url = o.redis;
     wo.name = o.threads == 1 ? name : name + "-" + std::to_string(i + 1);
     wo.claim_after_ms = static_cast<int>(o.claim_after * 1000);
+    options.push_back(wo);
     workers.push_back(std::make_unique<RedisWorker>(wo, runner));
   }
   spdlog::info("locomod worker {}: {} thread(s) serving {}", name, o.threads, o.redis);
-  std::atomic<int> failed{0};
+  std::atomic<long> rollouts{0};
   std::vector<std::thread> threads;
-  for (auto& w : workers)
-    threads.emplace_back([&, worker = w.get()] {
-      try {
-        worker->serve(stop);
-      } catch (const std::exception& e) {
-        spdlog::error("locomod worker: {}", e.what());
-        ++failed;
-        kill(getpid(), SIGTERM);  // a lost Redis ends the whole worker, visibly
+  for (int i = 0; i < o.threads; ++i)
+    threads.emplace_back([&, i] {
+      std::unique_ptr<RedisWorker> worker = std::move(workers[i]);
+      while (!stop) {
+        try {
+          if (!worker) worker = std::make_unique<RedisWorker>(options[i], runner);
+          worker->serve(stop);
+        } catch (const std::exception& e) {
+          // Redis restarted or the network dropped: the server re-adds what was lost.
+          spdlog::warn("locomod worker {}: {}; reconnecting", options[i].name, e.what());
+          if (worker) rollouts += worker->rollouts();
+          worker.reset();
+          std::this_thread::sleep_for(std::chrono::seconds(1));
+        }
       }
+      if (worker) rollouts += worker->rollouts();
     });
   int sig = 0;
   sigwait(&signals, &sig);
   stop = true;
   for (std::thread& t : threads) t.join();
-  long rollouts = 0;
-  for (auto& w : workers) rollouts += w->rollouts();
-  spdlog::info("locomod worker {}: stopped after {} rollouts", name, rollouts);
-  if (failed) throw std::runtime_error("lost the connection to " + o.redis);
+  spdlog::info("locomod worker {}: stopped after {} rollouts", name, rollouts.load());
 }
 
 }  // namespace

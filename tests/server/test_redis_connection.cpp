@@ -27,6 +27,7 @@ TEST_CASE("redis url: host, port and database; bad ones named", "[redis_connecti
 TEST_CASE("redis connection: a server that is not there is named in the error", "[redis_connection]") {
   const std::string url = "redis://127.0.0.1:" + std::to_string(test::free_port());
   CHECK_THROWS_WITH(RedisConnection(url, 1.0), Catch::Contains(url));
+  CHECK_THROWS_AS(RedisConnection(url, 1.0), RedisIoError);  // retryable, unlike an error reply
 }
 
 TEST_CASE("redis connection: commands, pipelines and error replies", "[redis_connection]") {
