@@ -7,7 +7,7 @@
 using namespace locomod;
 using Action = sim::ModuleEvent::Action;
 
-TEST_CASE("a single weight set is the base; extra module files become always-active modules") {
+TEST_CASE("a single weight set is the base and extra module files become always-active modules") {
   test::TempDir dir("assembly");
   test::write_weight_files(dir.path());
   const ControllerSpec spec = read_controller_spec(dir.path() + "/base.json", {dir.path() + "/obstacle.json"});

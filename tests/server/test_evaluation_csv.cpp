@@ -16,7 +16,7 @@ std::vector<std::string> lines(const std::string& text) {
 
 }  // namespace
 
-TEST_CASE("one CSV row per rollout; swept parameters get columns, empty where not swept") {
+TEST_CASE("one CSV row per rollout with a column per swept parameter, empty where not swept") {
   EvalPlan plan;
   plan.controller = {"ctl", "c.json", {}};
   EvalCase swept, flat;

@@ -52,7 +52,7 @@ TEST_CASE("a plan resolves its paths, seeds and sweep grid") {
   CHECK(plan.cases[1].without == std::vector<std::string>{"obstacle"});
 }
 
-TEST_CASE("lists in \"set\" make a grid; a single value is one point") {
+TEST_CASE("lists in set make a grid and a single value is one point") {
   EvalCase c;
   c.sweep = {{"a", {1, 2}}, {"b", {10, 20, 30}}, {"c", {5}}};
   const std::vector<SweepPoint> p = c.points();

@@ -54,7 +54,7 @@ TEST_CASE("the same plan twice gives identical report metrics, whatever the pool
   CHECK(ja["rollouts"][0]["metrics"] != ja["rollouts"][1]["metrics"]);
 }
 
-TEST_CASE("without and remove_at must name a module of the controller; a baseline may lack it") {
+TEST_CASE("without and remove_at must name a module of the controller but a baseline may lack it") {
   RunnerFixture f;
   nlohmann::json j = test::twelve_rollout_plan();
   j["cases"][1]["seeds"] = {1};
