@@ -1,6 +1,5 @@
 #include "server/evaluation_runner.h"
 
-#include <memory>
 #include <mutex>
 #include <stdexcept>
 
@@ -14,8 +13,8 @@ namespace {
 
 /// What is fixed for the rollouts of one controller in one case.
 struct CaseSetup {
-  std::unique_ptr<AssembledController> prototype;  // copied by every rollout
-  std::vector<sim::Scene> scenes;                  // per sweep point
+  AssembledController prototype;  // copied by every rollout
+  std::vector<sim::Scene> scenes;  // per sweep point
 };
 
 [[noreturn]] void fail(const EvalPlan& plan, const std::string& field, const std::string& what) {
@@ -35,9 +34,8 @@ CaseSetup setup(const EvalPlan& plan, const EvalCase& c, ControllerSpec spec, bo
   for (const auto& [module, t] : c.remove_at)
     if (check(module, c.field + ".remove_at." + module)) removals.push_back({t, sim::ModuleEvent::Action::Remove, module});
 
-  CaseSetup s;
-  s.prototype = std::make_unique<AssembledController>(make_controller(spec, plugins));
-  s.prototype->events.insert(s.prototype->events.end(), removals.begin(), removals.end());
+  CaseSetup s{make_controller(spec, plugins), {}};
+  s.prototype.events.insert(s.prototype.events.end(), removals.begin(), removals.end());
   for (const SweepPoint& p : c.points()) s.scenes.push_back(sim::load_scene(c.scene, sim::SceneOverrides(p.begin(), p.end())));
   return s;
 }
@@ -46,8 +44,8 @@ void run_one(const EvalCase& c, const sim::RobotModel& robot, const CaseSetup& s
   sim::RolloutOptions options;
   options.seconds = c.seconds;
   options.seed = r.seed;
-  options.events = s.prototype->events;
-  Controller controller = s.prototype->controller;
+  options.events = s.prototype.events;
+  Controller controller = s.prototype.controller;
   try {
     const sim::RolloutResult result = sim::run_rollout(robot, s.scenes[r.point], controller, options);
     r.metrics = result.metrics;
