@@ -139,7 +139,7 @@ int main(int argc, char** argv) {
               "rollouts/s -> %.2fx\n",
               K, 4 * K / local1, 4 * K / local2, local1 / local2);
 
-  const std::string url = redis.empty() ? "" : redis + "/9";
+  const std::string url = redis.empty() ? "" : redis + "/15";
   if (url.empty()) {
     std::printf("redis: skipped (pass --redis redis://HOST:PORT or set LOCOMOD_TEST_REDIS_URL)\n");
     return 0;

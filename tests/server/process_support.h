@@ -128,8 +128,9 @@ inline std::string test_redis_url() {
 }
 
 /// The test Redis with database `db` selected and emptied, or "" (the caller then skips) when
-/// LOCOMOD_TEST_REDIS_URL is unset or nothing answers there. Each test uses its own database,
-/// so tests running at once never see each other's task streams.
+/// LOCOMOD_TEST_REDIS_URL is unset or nothing answers there. Each test case uses its own
+/// database (ctest runs cases in parallel), so no two see each other's task streams; in use:
+/// 1-8 and 10 by tests/server, 15 by bench_server.
 inline std::string redis_for_tests(int db) {
   const std::string base = test_redis_url();
   if (base.empty()) return "";

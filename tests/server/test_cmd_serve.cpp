@@ -38,7 +38,7 @@ std::vector<std::string> serve_args(int port, const std::string& data) {
 
 }  // namespace
 
-TEST_CASE("serve: SIGKILL at five random moments, each restart resumes; weights bit-identical to train",
+TEST_CASE("serve: SIGKILL at five random moments, each restart resumes - weights bit-identical to train",
           "[cmd_serve][e2e]") {
   test::TempDir dir("serve-kill");
   const std::string job_file = dir.path() + "/job.json";

@@ -27,9 +27,9 @@ long long pending_of(RedisConnection& redis, const std::string& consumer) {
 
 }  // namespace
 
-TEST_CASE("worker: two Redis workers, one killed holding a task; the job ends bit-identical to train",
+TEST_CASE("worker: two Redis workers, one killed holding a task - the job ends bit-identical to train",
           "[cmd_worker][e2e]") {
-  const std::string url = test::redis_for_tests(4);
+  const std::string url = test::redis_for_tests(10);
   LOCOMOD_SKIP_WITHOUT_REDIS(url);
   test::TempDir dir("workers");
   const std::string job_file = dir.path() + "/job.json";

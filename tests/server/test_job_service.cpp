@@ -103,7 +103,7 @@ TEST_CASE("job service: cancel stops a running job within a second, delete remov
   CHECK_FALSE(service.cancel(id));
 }
 
-TEST_CASE("job service: running jobs share the executor; extra jobs wait queued", "[job_service]") {
+TEST_CASE("job service: running jobs share the executor - extra jobs wait queued", "[job_service]") {
   test::TempDir dir("service");
   auto executor = std::make_shared<test::FakeExecutor>(2ms);
   JobService service(options(dir.path(), 2), test::plugins(), executor);

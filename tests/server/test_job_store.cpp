@@ -80,7 +80,7 @@ TEST_CASE("job store: an iteration committed twice is refused and changes nothin
   CHECK(store.rollouts("ghost", 0).empty());
 }
 
-TEST_CASE("job store: unfinished jobs in submission order; remove cascades", "[job_store]") {
+TEST_CASE("job store: unfinished jobs in submission order - remove cascades", "[job_store]") {
   test::TempDir dir("store");
   const std::string path = dir.path() + "/locomod.db";
   {

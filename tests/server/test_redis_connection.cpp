@@ -7,7 +7,7 @@
 
 using namespace locomod;
 
-TEST_CASE("redis url: host, port and database; bad ones named", "[redis_connection]") {
+TEST_CASE("redis url: host, port and database - bad ones named", "[redis_connection]") {
   const RedisAddress a = parse_redis_url("redis://10.0.0.5:6380/3");
   CHECK(a.host == "10.0.0.5");
   CHECK(a.port == 6380);

@@ -43,7 +43,7 @@ struct Workers {
 
 }  // namespace
 
-TEST_CASE("redis executor: workers run an iteration's tasks; outcomes come back in order", "[redis_executor]") {
+TEST_CASE("redis executor: workers run an iteration's tasks - outcomes come back in order", "[redis_executor]") {
   const std::string url = test::redis_for_tests(2);
   LOCOMOD_SKIP_WITHOUT_REDIS(url);
   RedisExecutor executor(url);
@@ -65,7 +65,7 @@ TEST_CASE("redis executor: workers run an iteration's tasks; outcomes come back 
 }
 
 TEST_CASE("redis executor: results already stored are reused, not run again", "[redis_executor]") {
-  const std::string url = test::redis_for_tests(2);
+  const std::string url = test::redis_for_tests(3);
   LOCOMOD_SKIP_WITHOUT_REDIS(url);
   RedisExecutor executor(url);
   TrainingRun run("job-b", job_named("b"));
@@ -80,8 +80,8 @@ TEST_CASE("redis executor: results already stored are reused, not run again", "[
   CHECK(workers.runner.runs == 4);
 }
 
-TEST_CASE("redis executor: abandon returns early; forgotten jobs' tasks are dropped by workers", "[redis_executor]") {
-  const std::string url = test::redis_for_tests(2);
+TEST_CASE("redis executor: abandon returns early - forgotten jobs' tasks are dropped by workers", "[redis_executor]") {
+  const std::string url = test::redis_for_tests(4);
   LOCOMOD_SKIP_WITHOUT_REDIS(url);
   RedisExecutor executor(url);
   TrainingRun run("job-c", job_named("c"));
@@ -102,7 +102,7 @@ TEST_CASE("redis executor: abandon returns early; forgotten jobs' tasks are drop
 }
 
 TEST_CASE("redis executor: a job no worker can build fails with the worker's reason", "[redis_executor]") {
-  const std::string url = test::redis_for_tests(2);
+  const std::string url = test::redis_for_tests(5);
   LOCOMOD_SKIP_WITHOUT_REDIS(url);
   RedisExecutor executor(url);
   Workers workers(url, 1);

@@ -5,7 +5,7 @@
 using namespace locomod;
 namespace rp = locomod::redis_protocol;
 
-TEST_CASE("redis protocol: results round-trip exactly; keys are per job and iteration", "[redis_protocol]") {
+TEST_CASE("redis protocol: results round-trip exactly - keys are per job and iteration", "[redis_protocol]") {
   rp::Result r;
   r.outcome.iteration = 4;
   r.outcome.k = 2;

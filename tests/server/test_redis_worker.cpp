@@ -36,7 +36,7 @@ RedisWorkerOptions options(const std::string& url, const std::string& name, int 
 }  // namespace
 
 TEST_CASE("redis worker: runs a task, stores its keyed result, acknowledges it", "[redis_worker]") {
-  const std::string url = test::redis_for_tests(3);
+  const std::string url = test::redis_for_tests(6);
   LOCOMOD_SKIP_WITHOUT_REDIS(url);
   RedisConnection redis(url);
   ensure_consumer_group(redis);
@@ -55,7 +55,7 @@ TEST_CASE("redis worker: runs a task, stores its keyed result, acknowledges it",
 }
 
 TEST_CASE("redis worker: a task left by a dead worker is re-claimed after the timeout", "[redis_worker]") {
-  const std::string url = test::redis_for_tests(3);
+  const std::string url = test::redis_for_tests(7);
   LOCOMOD_SKIP_WITHOUT_REDIS(url);
   RedisConnection redis(url);
   ensure_consumer_group(redis);
@@ -72,8 +72,8 @@ TEST_CASE("redis worker: a task left by a dead worker is re-claimed after the ti
   CHECK(redis.command({"XPENDING", rp::kTasks, rp::kGroup})->element[0]->integer == 0);
 }
 
-TEST_CASE("redis worker: done twice is harmless; ended jobs and malformed tasks are dropped", "[redis_worker]") {
-  const std::string url = test::redis_for_tests(3);
+TEST_CASE("redis worker: done twice is harmless - ended jobs and malformed tasks are dropped", "[redis_worker]") {
+  const std::string url = test::redis_for_tests(8);
   LOCOMOD_SKIP_WITHOUT_REDIS(url);
   RedisConnection redis(url);
   ensure_consumer_group(redis);

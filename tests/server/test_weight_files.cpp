@@ -40,7 +40,7 @@ TEST_CASE("weight files: written later in the background, newest version wins", 
     CHECK(e.path().extension() == ".json");  // no temporary file left behind
 }
 
-TEST_CASE("weight files: write_now is on disk on return; remove deletes the folder", "[weight_files]") {
+TEST_CASE("weight files: write_now is on disk on return - remove deletes the folder", "[weight_files]") {
   test::TempDir dir("weights");
   WeightFiles files(dir.path());
   const TrainingRun run = run_with_iterations("j2", 2);
