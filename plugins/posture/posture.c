@@ -1,6 +1,8 @@
 /* posture: body posture control (paper, "Learning the body posture controller"). The IMU's
- * lateral tilt, low-pass filtered, drives the legs of the side that is up: positive roll (left
- * side up) the left legs 0-2, negative roll the right legs 3-5. */
+ * lateral tilt, low-pass filtered, drives the legs of the side that is down. The tilt is the
+ * original's sign (positive when the left side goes down, i.e. minus our roll), so that its
+ * published posture weights mean here what they meant there: positive tilt drives the left legs
+ * 0-2, negative tilt the right legs 3-5, as the paper states. */
 #include "plugin_api.h"
 #include "../common/plugin_kit.h"
 
@@ -16,7 +18,7 @@ enum {
 };
 
 static const LocomodParam params[] = {
-    {"roll_gain", 5.0, "filter input per radian of roll"},
+    {"roll_gain", 5.0, "filter input per radian of tilt"},
     {"lpf_a", 0.96, "coefficient a of the low-pass filter"},
     {"w_distance", 2.0, "reward per metre walked along the initial heading"},
     /* No roll inside the instability: the tilt terms below weigh it far more. */
@@ -38,7 +40,8 @@ typedef struct {
 static void filter_step(void* state, const double* p, const LocomodSensorFrame* frame,
                         double activation, double signal[LOCOMOD_LEGS]) {
   State* s = (State*)state;
-  s->y = lk_lpf(s->y, p[P_ROLL_GAIN] * frame->roll, p[P_LPF_A]);
+  const double tilt = -frame->roll;
+  s->y = lk_lpf(s->y, p[P_ROLL_GAIN] * tilt, p[P_LPF_A]);
   const double left = s->y > 0.0 ? s->y : 0.0;
   const double right = s->y < 0.0 ? -s->y : 0.0;
   for (int leg = 0; leg < 3; ++leg) signal[leg] = activation * left;

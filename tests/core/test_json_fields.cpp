@@ -25,7 +25,8 @@ TEST_CASE("typed fields and their errors", "[json_fields]") {
   require_error([&] { f.object("sub").string("missing"); }, {"file.json", "'sub.missing'", "missing"});
   require_error([&] { f.object("name"); }, {"file.json", "'name'", "object"});
   require_error([&] { f.check_format("tag", 1); }, {"file.json", "'format'", "missing"});
-  require_error([] { JsonFields(nlohmann::json::array(), "a.json"); }, {"a.json", "object"});
+  const nlohmann::json array = nlohmann::json::array();
+  require_error([&] { JsonFields(array, "a.json"); }, {"a.json", "object"});
 }
 
 TEST_CASE("reading JSON files", "[json_fields]") {

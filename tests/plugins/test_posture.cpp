@@ -12,20 +12,20 @@ TEST_CASE("posture has the paper's defaults", "[posture]") {
   CHECK(p.noise_sigma == 0.1);
 }
 
-TEST_CASE("posture: positive roll drives only the left legs 0-2", "[posture]") {
+TEST_CASE("posture: left side down (negative roll) drives only the left legs 0-2", "[posture]") {
   SignalFilter filter = shipped_filter("posture");
   SensorFrame frame = frame_at(1.0);
-  frame.roll = 0.1;
+  frame.roll = -0.1;
   const double s1 = 0.04 * 5.0 * 0.1;  // 0.96*0 + 0.04*(5*0.1)
   CHECK(near(filter.step(frame), LegSignals{s1, s1, s1, 0, 0, 0}));
   const double s2 = 0.96 * s1 + 0.04 * 0.5;
   CHECK(filter.step(frame)[2] == Approx(s2));
 }
 
-TEST_CASE("posture: negative roll drives only the right legs 3-5 with its magnitude", "[posture]") {
+TEST_CASE("posture: right side down (positive roll) drives only the right legs 3-5 with its magnitude", "[posture]") {
   SignalFilter filter = shipped_filter("posture");
   SensorFrame frame = frame_at(1.0);
-  frame.roll = -0.2;
+  frame.roll = 0.2;
   const double s = 0.04 * 5.0 * 0.2;
   const LegSignals signal = filter.step(frame);
   CHECK(signal[0] == 0.0);
@@ -37,9 +37,9 @@ TEST_CASE("posture: negative roll drives only the right legs 3-5 with its magnit
 TEST_CASE("posture's filter smooths: one tilted step barely moves the signal", "[posture]") {
   SignalFilter filter = shipped_filter("posture");
   SensorFrame frame = frame_at(1.0);
-  frame.roll = 0.1;
-  for (int i = 0; i < 200; ++i) filter.step(frame);
   frame.roll = -0.1;
+  for (int i = 0; i < 200; ++i) filter.step(frame);
+  frame.roll = 0.1;
   const LegSignals after_flip = filter.step(frame);
   CHECK(after_flip[0] == Approx(0.5 * 0.92).epsilon(0.01));  // 0.96*0.5 + 0.04*(-0.5)
   CHECK(after_flip[3] == 0.0);
