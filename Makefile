@@ -12,9 +12,11 @@ build: deps
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
 	cmake --build $(BUILD) -j $(JOBS)
 
-# Main job: list the behaviours, then show the published-weight controller demo.
+# Main job: learn the base controller from the original's initial weights (100 PI^BB
+# iterations, about a minute on 2 cores), then evaluate it on seeds never used in training.
 run: build
-	$(LOCOMOD) plugins
+	$(LOCOMOD) train jobs/morf/base.json --out out/base
+	$(LOCOMOD) eval docs/plans/base.json --out out/eval/base
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

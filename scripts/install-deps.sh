@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
-  libbullet-dev libeigen3-dev liburdfdom-dev
+  libbullet-dev libeigen3-dev liburdfdom-dev libtinyxml-dev
   nlohmann-json3-dev libspdlog-dev libcli11-dev catch2
   libcpp-httplib-dev libsqlite3-dev libhiredis-dev redis-server
 )
