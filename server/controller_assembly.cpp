@@ -69,11 +69,9 @@ AssembledController make_controller(const ControllerSpec& spec, const PluginRegi
                                plugins.known_names() + ")");
     out.controller.add_module(m.name, plugin, m.weights);
     if (m.active_intervals_s.empty()) continue;
-    const auto starts_at_zero = [](const std::pair<double, double>& i) { return i.first <= 0; };
-    if (std::none_of(m.active_intervals_s.begin(), m.active_intervals_s.end(), starts_at_zero))
-      out.controller.set_activation(m.name, 0.0);
+    out.events.push_back({0.0, Action::Deactivate, m.name});  // the intervals' events follow, stable-sorted by time
     for (const auto& [from, to] : m.active_intervals_s) {
-      if (from > 0) out.events.push_back({from, Action::Activate, m.name});
+      out.events.push_back({from, Action::Activate, m.name});
       out.events.push_back({to, Action::Deactivate, m.name});
     }
   }

@@ -49,9 +49,10 @@ struct AssembledController {
 };
 
 /// Base plus every module with its plugin (default parameters). A scheduled module is
-/// active exactly within its intervals [t0, t1): it starts inactive unless an interval starts
-/// at 0, set directly because rollout events only apply from the second control step on.
-/// Throws std::runtime_error naming the weight file when its plugin is not loaded.
+/// active exactly within its intervals [t0, t1): a Deactivate event at 0 s, then Activate at
+/// each t0 and Deactivate at each t1 (run_rollout applies events of equal time in list order,
+/// and those at 0 s before the first control step). Throws std::runtime_error naming the
+/// weight file when its plugin is not loaded.
 AssembledController make_controller(const ControllerSpec& spec, const PluginRegistry& plugins);
 
 }  // namespace locomod

@@ -1,5 +1,6 @@
 #include "server/evaluation_runner.h"
 
+#include <algorithm>
 #include <mutex>
 #include <stdexcept>
 
@@ -35,7 +36,13 @@ CaseSetup setup(const EvalPlan& plan, const EvalCase& c, ControllerSpec spec, bo
     if (check(module, c.field + ".remove_at." + module)) removals.push_back({t, sim::ModuleEvent::Action::Remove, module});
 
   CaseSetup s{make_controller(spec, plugins), {}};
-  s.prototype.events.insert(s.prototype.events.end(), removals.begin(), removals.end());
+  // A removed module's later schedule events would name a module that is gone.
+  std::vector<sim::ModuleEvent>& events = s.prototype.events;
+  for (const sim::ModuleEvent& r : removals)
+    events.erase(std::remove_if(events.begin(), events.end(),
+                                [&](const sim::ModuleEvent& e) { return e.module == r.module && e.time_s > r.time_s; }),
+                 events.end());
+  events.insert(events.end(), removals.begin(), removals.end());
   for (const SweepPoint& p : c.points()) s.scenes.push_back(sim::load_scene(c.scene, sim::SceneOverrides(p.begin(), p.end())));
   return s;
 }

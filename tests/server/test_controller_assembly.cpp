@@ -1,6 +1,9 @@
 #include "server/controller_assembly.h"
 
 #include <catch2/catch.hpp>
+#include <cstring>
+
+#include "sim/robot_model.h"
 
 #include "evaluation_test_support.h"
 
@@ -32,22 +35,42 @@ TEST_CASE("a controller file's activation intervals become activation events") {
        {"modules", {{{"weights", "obstacle.json"}}, {{"weights", "high.json"}, {"active", {{2.0, 4.0}, {6.0, 7.5}}}}}}});
   const ControllerSpec spec = read_controller_spec(file);
   REQUIRE(spec.modules.size() == 2);
-  AssembledController a = make_controller(spec, *test::plugins());
-  REQUIRE(a.events.size() == 4);
-  CHECK((a.events[0].time_s == 2.0 && a.events[0].action == Action::Activate && a.events[0].module == "high"));
-  CHECK((a.events[1].time_s == 4.0 && a.events[1].action == Action::Deactivate));
-  CHECK((a.events[2].time_s == 6.0 && a.events[2].action == Action::Activate));
-  CHECK((a.events[3].time_s == 7.5 && a.events[3].action == Action::Deactivate));
+  const AssembledController a = make_controller(spec, *test::plugins());
+  REQUIRE(a.events.size() == 5);
+  CHECK((a.events[0].time_s == 0.0 && a.events[0].action == Action::Deactivate && a.events[0].module == "high"));
+  CHECK((a.events[1].time_s == 2.0 && a.events[1].action == Action::Activate));
+  CHECK((a.events[2].time_s == 4.0 && a.events[2].action == Action::Deactivate));
+  CHECK((a.events[3].time_s == 6.0 && a.events[3].action == Action::Activate));
+  CHECK((a.events[4].time_s == 7.5 && a.events[4].action == Action::Deactivate));
+}
 
-  // Scheduled to start at 2 s, the advanced module adds nothing at the first step; without the
-  // schedule it does.
-  ControllerSpec always = spec;
-  always.modules[1].active_intervals_s.clear();
-  AssembledController b = make_controller(always, *test::plugins());
-  a.controller.step(SensorFrame{});
-  b.controller.step(SensorFrame{});
-  CHECK(a.controller.contributions()[2].value == JointTargets{});
-  CHECK(b.controller.contributions()[2].value != JointTargets{});
+namespace {
+
+RolloutMetrics one_second(AssembledController a) {
+  sim::RolloutOptions o;
+  o.seconds = 1;
+  o.seed = 4;
+  o.events = a.events;
+  sim::Scene flat;
+  return sim::run_rollout(sim::robot_model("morf"), flat, a.controller, o).metrics;
+}
+
+bool same(const RolloutMetrics& x, const RolloutMetrics& y) { return std::memcmp(&x, &y, sizeof x) == 0; }
+
+}  // namespace
+
+TEST_CASE("before its first interval a scheduled advanced module changes nothing in a rollout") {
+  test::TempDir dir("assembly");
+  test::write_weight_files(dir.path());
+  write_weight_set(dir.path() + "/high.json", test::module_weights("high"));
+  ControllerSpec spec = read_controller_spec(dir.path() + "/base.json", {dir.path() + "/high.json"});
+  const RolloutMetrics always = one_second(make_controller(spec, *test::plugins()));
+  spec.modules[0].active_intervals_s = {{2.0, 4.0}};
+  const RolloutMetrics later = one_second(make_controller(spec, *test::plugins()));
+  spec.modules.clear();
+  const RolloutMetrics base_only = one_second(make_controller(spec, *test::plugins()));
+  CHECK(same(later, base_only));
+  CHECK_FALSE(same(always, base_only));
 }
 
 TEST_CASE("an interval starting at 0 leaves the module active from the first step") {
@@ -56,8 +79,10 @@ TEST_CASE("an interval starting at 0 leaves the module active from the first ste
   ControllerSpec spec = read_controller_spec(dir.path() + "/base.json", {dir.path() + "/posture.json"});
   spec.modules[0].active_intervals_s = {{0.0, 3.0}};
   const AssembledController a = make_controller(spec, *test::plugins());
-  REQUIRE(a.events.size() == 1);
-  CHECK((a.events[0].time_s == 3.0 && a.events[0].action == Action::Deactivate));
+  // Deactivate and Activate at 0 s, in that order, so the module runs from the first step.
+  REQUIRE(a.events.size() == 3);
+  CHECK((a.events[0].action == Action::Deactivate && a.events[1].action == Action::Activate && a.events[1].time_s == 0));
+  CHECK((a.events[2].time_s == 3.0 && a.events[2].action == Action::Deactivate));
 }
 
 TEST_CASE("assembly errors name the file") {

@@ -74,3 +74,22 @@ TEST_CASE("without and remove_at must name a module of the controller but a base
   REQUIRE(r.size() == 4);  // 2 controllers x 2 points x 1 seed
   for (const EvalRollout& x : r) CHECK(x.failure == "");
 }
+
+TEST_CASE("a module removed mid-run drops its later schedule instead of failing the rollout") {
+  RunnerFixture f;
+  write_weight_set(f.dir.path() + "/high.json", test::module_weights("high"));
+  test::write_json(f.dir.path() + "/controller.json",
+                   {{"format", "locomod.controller"},
+                    {"version", 1},
+                    {"base", "base.json"},
+                    {"modules", {{{"weights", "high.json"}, {"active", {{0.6, 0.8}}}}}}});
+  const nlohmann::json j = {
+      {"format", "locomod.eval"},
+      {"version", 1},
+      {"controller", "controller.json"},
+      {"cases", {{{"scene", "base"}, {"seconds", 1}, {"seeds", {1}}, {"remove_at", {{"high", 0.5}}}}}}};
+  ThreadPool pool(1);
+  const std::vector<EvalRollout> r = run_evaluation(f.plan(j), *test::plugins(), pool);
+  REQUIRE(r.size() == 1);
+  CHECK(r[0].failure == "");
+}
