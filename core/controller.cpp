@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <sstream>
 #include <stdexcept>
 
@@ -71,7 +70,6 @@ void Controller::add_module(const std::string& name, const LocomodPlugin* plugin
     throw std::invalid_argument("controller: module name '" + name + "' is empty, reserved or taken");
   check_weights(weights, "module '" + name + "'");
   Module m;
-  m.plugin = plugin;
   m.weights = weights.weights;
   if (plugin) {
     if (params.empty())
@@ -80,17 +78,13 @@ void Controller::add_module(const std::string& name, const LocomodPlugin* plugin
       throw std::invalid_argument("module '" + name + "': " + std::to_string(params.size()) +
                                   " parameter values for plugin '" + plugin->name + "', which has " +
                                   std::to_string(plugin->param_count));
-    const size_t units = (plugin->filter_state_size + sizeof(std::max_align_t) - 1) / sizeof(std::max_align_t);
-    m.filter_state.resize(units);
+    m.filter.emplace(*plugin, std::move(params));
   } else if (!params.empty()) {
     throw std::invalid_argument("module '" + name + "': parameter values given without a plugin");
   }
-  m.params = std::move(params);
   modules_.push_back(std::move(m));
   contributions_.push_back({name, {}});
   silenced_.push_back(0);
-  Module& added = modules_.back();
-  if (added.plugin && added.plugin->filter_reset) added.plugin->filter_reset(added.filter_state.data(), added.params.data());
   relink_inhibitions();
 }
 
@@ -106,8 +100,8 @@ void Controller::remove_module(const std::string& name) {
 void Controller::relink_inhibitions() {
   for (Module& m : modules_) {
     m.inhibits.clear();
-    if (!m.plugin || !m.plugin->inhibits) continue;
-    std::stringstream list(m.plugin->inhibits);
+    if (!m.filter || !m.filter->plugin().inhibits) continue;
+    std::stringstream list(m.filter->plugin().inhibits);
     std::string item;
     while (std::getline(list, item, ',')) {
       const auto b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
@@ -136,10 +130,9 @@ void Controller::reset(int warmup_steps) {
     history_[head_] = kernels_at(o_);
   }
   for (Module& m : modules_) {
-    if (!m.plugin) continue;  // plugin-less signals belong to the caller
+    if (!m.filter) continue;  // plugin-less signals belong to the caller
     m.signals = {};
-    std::memset(m.filter_state.data(), 0, m.filter_state.size() * sizeof(std::max_align_t));
-    if (m.plugin->filter_reset) m.plugin->filter_reset(m.filter_state.data(), m.params.data());
+    m.filter->reset();
   }
   for (Contribution& c : contributions_) c.value = {};
   targets_ = {};
@@ -156,8 +149,7 @@ const JointTargets& Controller::step(const SensorFrame& frame) {
   const size_t n = modules_.size();
   for (size_t i = 0; i < n; ++i) {
     Module& m = modules_[i];
-    if (m.plugin && m.plugin->filter_step)
-      m.plugin->filter_step(m.filter_state.data(), m.params.data(), &frame, m.activation, m.signals.data());
+    if (m.filter) m.signals = m.filter->step(frame, m.activation);
     silenced_[i] = !m.enabled;
   }
   for (const Module& m : modules_)

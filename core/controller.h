@@ -2,10 +2,12 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/cpg.h"
+#include "core/plugin_filter.h"
 #include "core/plugin_api.h"
 #include "core/types.h"
 #include "core/weight_set.h"
@@ -57,10 +59,8 @@ class Controller {
  private:
   using Kernels = std::array<double, kKernels>;
   struct Module {
-    const LocomodPlugin* plugin = nullptr;
+    std::optional<SignalFilter> filter;  // empty for plugin-less modules
     std::array<double, kWeightsPerSet> weights{};
-    std::vector<double> params;
-    std::vector<std::max_align_t> filter_state;
     std::vector<int> inhibits;  // indices into modules_, rebuilt whenever modules change
     LegSignals signals{};
     double activation = 1.0;
