@@ -24,7 +24,8 @@ nlohmann::json answer(const httplib::Result& res, const std::string& url, const 
 
 ApiClient::ApiClient(const std::string& server_url, std::string token, double timeout_s)
     : url_(server_url), token_(std::move(token)), client_(std::make_unique<httplib::Client>(server_url)) {
-  if (!client_->is_valid()) throw ApiError(0, server_url + ": not a server URL (expected http://host:port)");
+  const bool http = server_url.rfind("http://", 0) == 0 || server_url.rfind("https://", 0) == 0;
+  if (!http || !client_->is_valid()) throw ApiError(0, server_url + ": not a server URL (expected http://host:port)");
   const auto t = std::chrono::duration<double>(timeout_s);
   client_->set_connection_timeout(std::chrono::duration_cast<std::chrono::microseconds>(t));
   client_->set_read_timeout(std::chrono::duration_cast<std::chrono::microseconds>(t));

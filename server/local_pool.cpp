@@ -38,8 +38,12 @@ std::vector<RolloutOutcome> LocalPool::run(const std::string& job_id, const Trai
       if (--remaining == 0) done.notify_one();
     });
   std::unique_lock<std::mutex> lock(done_mutex);
-  while (!done.wait_for(lock, std::chrono::milliseconds(20), [&] { return remaining == 0; })) {
-    if (!abandon || !abandon->load()) continue;
+  // The flag is read before every wait, so a run abandoned from the start returns at once.
+  while (remaining != 0) {
+    if (!abandon || !abandon->load()) {
+      done.wait_for(lock, std::chrono::milliseconds(20));
+      continue;
+    }
     lock.unlock();
     const size_t withdrawn = pool_.withdraw(owner);
     lock.lock();
