@@ -5,7 +5,10 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <numeric>
+#include <sstream>
 
 #include <spdlog/spdlog.h>
 
@@ -65,23 +68,46 @@ double dispatch_seconds(Executor& executor, const TrainingJob& job, int repeats)
   return s;
 }
 
+/// CPU seconds (user + system) a process has used so far, from /proc/<pid>/stat.
+double cpu_seconds(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  std::istringstream fields(text.substr(text.rfind(')') + 2));  // after "pid (comm) "
+  std::string f;
+  double ticks = 0;
+  for (int i = 3; i <= 15 && fields >> f; ++i)
+    if (i >= 14) ticks += std::stod(f);  // utime, stime
+  return ticks / sysconf(_SC_CLK_TCK);
+}
+
+double cpu_of(const std::vector<pid_t>& pids) {
+  double s = 0;
+  for (pid_t p : pids) s += cpu_seconds(p);
+  return s;
+}
+
 struct Trained {
   double wall = 0;                   // submit to done
+  double cpu = 0;                    // CPU seconds of the rollout processes meanwhile
   std::vector<double> iteration_s;   // per iteration, from the job's curve
   std::vector<double> executor_s;    // time inside executor.run per iteration
 };
 
-Trained train(const std::string& tag, std::shared_ptr<Executor> executor, const std::string& job) {
+/// Trains `job` to the end; `cpu_pids` are the processes whose CPU time counts as rollout work.
+Trained train(const std::string& tag, std::shared_ptr<Executor> executor, const std::string& job,
+              const std::vector<pid_t>& cpu_pids = {getpid()}) {
   test::TempDir dir(tag);
   auto timing = std::make_shared<TimingExecutor>(std::move(executor));
   JobServiceOptions o;
   o.data_dir = dir.path();
   Trained t;
   JobService service(o, test::plugins(), timing);
+  const double cpu_start = cpu_of(cpu_pids);
   const Clock::time_point start = Clock::now();
   const std::string id = service.submit(nlohmann::json::parse(job));
   while (!is_final(service.get(id)->status)) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   t.wall = seconds_since(start);
+  t.cpu = cpu_of(cpu_pids) - cpu_start;
   if (service.get(id)->status != JobStatus::done) throw std::runtime_error(tag + ": job " + service.get(id)->error);
   for (const auto& row : service.curve(id)) t.iteration_s.push_back(row["seconds"]);
   t.executor_s = timing->run_seconds;
@@ -104,6 +130,16 @@ void report_overhead(const char* what, Executor& executor, const std::shared_ptr
               "(mean of %zu iterations) = overhead %.3f ms per iteration\n",
               what, dispatch * 1e3, repeats, job.rollouts, outside * 1e3, t.iteration_s.size() - 1,
               (dispatch + outside) * 1e3);
+}
+
+/// Wall throughput of two workers against one, and rollouts per CPU second of the workers: when
+/// the latter stays put, the workers do not get in each other's way and the wall ratio is set
+/// by how many cores are free.
+void report_throughput(const char* what, const char* unit, const Trained& one, const Trained& two, int rollouts) {
+  std::printf("%s throughput (%d rollouts of 4 s): 1 %s %.1f rollouts/s, 2 %ss %.1f rollouts/s -> %.2fx wall; "
+              "per CPU second %.1f and %.1f rollouts\n",
+              what, rollouts, unit, rollouts / one.wall, unit, rollouts / two.wall, one.wall / two.wall,
+              rollouts / one.cpu, rollouts / two.cpu);
 }
 
 std::unique_ptr<test::Child> start_worker(const std::string& url, const std::string& name, const std::string& log) {
@@ -132,12 +168,9 @@ int main(int argc, char** argv) {
     auto pool = std::make_shared<LocalPool>(test::plugins(), 1);
     report_overhead("local pool", *pool, pool, parsed, overhead_job, 200);
   }
-  const std::string throughput_job = job_text(4, K, 4.0);
-  const double local1 = train("bench-l1", std::make_shared<LocalPool>(test::plugins(), 1), throughput_job).wall;
-  const double local2 = train("bench-l2", std::make_shared<LocalPool>(test::plugins(), 2), throughput_job).wall;
-  std::printf("local pool throughput (4 iterations x %d rollouts x 4 s): 1 thread %.1f rollouts/s, 2 threads %.1f "
-              "rollouts/s -> %.2fx\n",
-              K, 4 * K / local1, 4 * K / local2, local1 / local2);
+  const std::string throughput_job = job_text(8, K, 4.0);
+  report_throughput("local pool", "thread", train("bench-l1", std::make_shared<LocalPool>(test::plugins(), 1), throughput_job),
+                    train("bench-l2", std::make_shared<LocalPool>(test::plugins(), 2), throughput_job), 8 * K);
 
   const std::string url = redis.empty() ? "" : redis + "/15";
   if (url.empty()) {
@@ -150,12 +183,10 @@ int main(int argc, char** argv) {
   const auto first = start_worker(url, "bench-1", logs.path() + "/w1.log");
   wait_for_workers(*executor, 1);
   report_overhead("redis, 1 worker", *executor, executor, parsed, overhead_job, 200);
-  const double r1 = train("bench-r1", executor, throughput_job).wall;
+  const Trained r1 = train("bench-r1", executor, throughput_job, {first->pid()});
   const auto second = start_worker(url, "bench-2", logs.path() + "/w2.log");
   wait_for_workers(*executor, 2);
-  const double r2 = train("bench-r2", executor, throughput_job).wall;
-  std::printf("redis throughput (4 iterations x %d rollouts x 4 s): 1 worker %.1f rollouts/s, 2 workers %.1f "
-              "rollouts/s -> %.2fx\n",
-              K, 4 * K / r1, 4 * K / r2, r1 / r2);
+  const Trained r2 = train("bench-r2", executor, throughput_job, {first->pid(), second->pid()});
+  report_throughput("redis", "worker", r1, r2, 8 * K);
   return 0;
 }
