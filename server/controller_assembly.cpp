@@ -29,9 +29,11 @@ bool ControllerSpec::has_module(const std::string& name) const {
 }
 
 void ControllerSpec::remove_module(const std::string& name) {
-  const auto it = std::find_if(modules.begin(), modules.end(), [&](const ControllerModuleSpec& m) { return m.name == name; });
+  const auto it =
+      std::find_if(modules.begin(), modules.end(), [&](const ControllerModuleSpec& m) { return m.name == name; });
   if (it == modules.end())
-    throw std::invalid_argument("no module '" + name + "' in the controller " + path + " (modules: " + module_names() + ")");
+    throw std::invalid_argument("no module '" + name + "' in the controller " + path + " (modules: " + module_names() +
+                                ")");
   modules.erase(it);
 }
 
@@ -65,8 +67,8 @@ AssembledController make_controller(const ControllerSpec& spec, const PluginRegi
   for (const ControllerModuleSpec& m : spec.modules) {
     const LocomodPlugin* plugin = plugins.find(m.name);
     if (!plugin)
-      throw std::runtime_error(m.path + ": behaviour '" + m.name + "' has no loaded plugin (loaded: " +
-                               plugins.known_names() + ")");
+      throw std::runtime_error(m.path + ": behaviour '" + m.name +
+                               "' has no loaded plugin (loaded: " + plugins.known_names() + ")");
     out.controller.add_module(m.name, plugin, m.weights);
     if (m.active_intervals_s.empty()) continue;
     out.events.push_back({0.0, Action::Deactivate, m.name});  // the intervals' events follow, stable-sorted by time

@@ -38,11 +38,20 @@ std::string html_escape(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -68,13 +77,12 @@ ReportAssets load_report_assets(const std::string& web_folder) {
 }
 
 std::string render_report_html(const nlohmann::json& report, const ReportAssets& assets) {
-  const std::map<std::string, std::string> values = {
-      {"TITLE", html_escape(report["plan"]["name"].get<std::string>())},
-      {"REPORT_DATA", script_safe(report.dump())},
-      {"REPORT_JS", script_safe(assets.script)},
-      {"LIBRARY_JS", script_safe(assets.library_js)},
-      {"LIBRARY_CSS", script_safe(assets.library_css)},
-      {"LIBRARY_NOTE", html_escape(assets.library_note)}};
+  const std::map<std::string, std::string> values = {{"TITLE", html_escape(report["plan"]["name"].get<std::string>())},
+                                                     {"REPORT_DATA", script_safe(report.dump())},
+                                                     {"REPORT_JS", script_safe(assets.script)},
+                                                     {"LIBRARY_JS", script_safe(assets.library_js)},
+                                                     {"LIBRARY_CSS", script_safe(assets.library_css)},
+                                                     {"LIBRARY_NOTE", html_escape(assets.library_note)}};
   std::string out;
   size_t at = 0;
   // Only the template is scanned, so placeholders inside inlined text stay as they are.

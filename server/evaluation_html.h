@@ -2,9 +2,8 @@
 // inlined) made from the template in server/web/.
 #pragma once
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace locomod {
 

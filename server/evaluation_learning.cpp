@@ -63,8 +63,8 @@ LearningCurves read_learning_curves(const LearningGroup& group) {
 nlohmann::json to_json(const LearningCurves& c) {
   nlohmann::json runs = nlohmann::json::array();
   for (size_t i = 0; i < c.runs.size(); ++i)
-    runs.push_back({{"folder", c.runs[i]}, {"iterations", c.curves[i].size()},
-                    {"iterations_to_90pct", c.iterations_to_90pct[i]}});
+    runs.push_back(
+        {{"folder", c.runs[i]}, {"iterations", c.curves[i].size()}, {"iterations_to_90pct", c.iterations_to_90pct[i]}});
   std::vector<int> sorted = c.iterations_to_90pct;
   std::sort(sorted.begin(), sorted.end());
   return {{"label", c.label},

@@ -1,10 +1,9 @@
 // Learning curves of repeated training runs, read back from their log.csv files.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "core/learning_curve.h"
 #include "server/evaluation_plan.h"

@@ -62,7 +62,8 @@ EvalController controller(const JsonFields& f, const std::string& field, const s
     c.path = resolve(f, field, v.get<std::string>(), folder);
     return c;
   }
-  if (!v.is_object()) f.fail(field, "expected a file name or {\"controller\": ..., \"modules\": [...], \"label\": ...}");
+  if (!v.is_object())
+    f.fail(field, "expected a file name or {\"controller\": ..., \"modules\": [...], \"label\": ...}");
   const JsonFields o = f.object(field);
   check_keys(v, o, {"controller", "modules", "label"});
   c.path = resolve(o, "controller", o.string("controller"), folder);
@@ -199,8 +200,8 @@ bool is_report_metric(const std::string& name) {
 
 EvalPlan parse_eval_plan(const nlohmann::json& j, const std::string& origin, const std::string& folder) {
   const JsonFields f(j, origin);
-  check_keys(j, f, {"format", "version", "name", "robot", "label", "controller", "modules", "baseline", "cases",
-                    "learning"});
+  check_keys(j, f,
+             {"format", "version", "name", "robot", "label", "controller", "modules", "baseline", "cases", "learning"});
   f.check_format(kFormat, kVersion);
   EvalPlan plan;
   plan.path = origin;
@@ -209,7 +210,8 @@ EvalPlan parse_eval_plan(const nlohmann::json& j, const std::string& origin, con
   if (f.has("robot")) plan.robot = f.string("robot");
   plan.controller = controller(f, "controller", f.has("label") ? f.string("label") : "controller", folder);
   if (f.has("modules"))
-    for (const std::string& m : strings(f, "modules")) plan.controller.modules.push_back(resolve(f, "modules", m, folder));
+    for (const std::string& m : strings(f, "modules"))
+      plan.controller.modules.push_back(resolve(f, "modules", m, folder));
   if (f.has("baseline")) {
     plan.baseline = controller(f, "baseline", "baseline", folder);
     if (plan.baseline->label == plan.controller.label) f.fail("baseline", "needs a label other than the controller's");
@@ -220,13 +222,14 @@ EvalPlan parse_eval_plan(const nlohmann::json& j, const std::string& origin, con
     plan.cases.push_back(eval_case(cases[i], origin, i));
     for (size_t k = 0; k < i; ++k)
       if (plan.cases[k].name == plan.cases[i].name)
-        f.fail("cases[" + std::to_string(i) + "].name", "'" + plan.cases[i].name + "' is used by cases[" +
-                                                            std::to_string(k) + "] too");
+        f.fail("cases[" + std::to_string(i) + "].name",
+               "'" + plan.cases[i].name + "' is used by cases[" + std::to_string(k) + "] too");
   }
   if (f.has("learning")) {
     const nlohmann::json& learning = f.at("learning");
     if (!learning.is_array()) f.fail("learning", "expected an array of {\"label\", \"runs\"}");
-    for (size_t i = 0; i < learning.size(); ++i) plan.learning.push_back(learning_group(learning[i], origin, i, folder));
+    for (size_t i = 0; i < learning.size(); ++i)
+      plan.learning.push_back(learning_group(learning[i], origin, i, folder));
   }
   return plan;
 }

@@ -1,9 +1,8 @@
 // report.json of `locomod eval`: the plan as run, the summary per group and every rollout.
 #pragma once
 
-#include <vector>
-
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "server/evaluation_learning.h"
 #include "server/evaluation_plan.h"

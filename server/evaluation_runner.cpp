@@ -14,7 +14,7 @@ namespace {
 
 /// What is fixed for the rollouts of one controller in one case.
 struct CaseSetup {
-  AssembledController prototype;  // copied by every rollout
+  AssembledController prototype;   // copied by every rollout
   std::vector<sim::Scene> scenes;  // per sweep point
 };
 
@@ -26,14 +26,16 @@ CaseSetup setup(const EvalPlan& plan, const EvalCase& c, ControllerSpec spec, bo
                 const PluginRegistry& plugins) {
   const auto check = [&](const std::string& module, const std::string& field) {
     if (spec.has_module(module)) return true;
-    if (strict) fail(plan, field, "no module '" + module + "' in " + spec.path + " (modules: " + spec.module_names() + ")");
+    if (strict)
+      fail(plan, field, "no module '" + module + "' in " + spec.path + " (modules: " + spec.module_names() + ")");
     return false;
   };
   for (size_t i = 0; i < c.without.size(); ++i)
     if (check(c.without[i], c.field + ".without[" + std::to_string(i) + "]")) spec.remove_module(c.without[i]);
   std::vector<sim::ModuleEvent> removals;
   for (const auto& [module, t] : c.remove_at)
-    if (check(module, c.field + ".remove_at." + module)) removals.push_back({t, sim::ModuleEvent::Action::Remove, module});
+    if (check(module, c.field + ".remove_at." + module))
+      removals.push_back({t, sim::ModuleEvent::Action::Remove, module});
 
   CaseSetup s{make_controller(spec, plugins), {}};
   // A removed module's later schedule events would name a module that is gone.
@@ -43,7 +45,8 @@ CaseSetup setup(const EvalPlan& plan, const EvalCase& c, ControllerSpec spec, bo
                                 [&](const sim::ModuleEvent& e) { return e.module == r.module && e.time_s > r.time_s; }),
                  events.end());
   events.insert(events.end(), removals.begin(), removals.end());
-  for (const SweepPoint& p : c.points()) s.scenes.push_back(sim::load_scene(c.scene, sim::SceneOverrides(p.begin(), p.end())));
+  for (const SweepPoint& p : c.points())
+    s.scenes.push_back(sim::load_scene(c.scene, sim::SceneOverrides(p.begin(), p.end())));
   return s;
 }
 

@@ -19,10 +19,10 @@ namespace locomod {
 struct EvalRollout {
   size_t controller = 0;  // index into plan.controllers()
   size_t case_index = 0;
-  size_t point = 0;       // index into plan.cases[case_index].points()
+  size_t point = 0;  // index into plan.cases[case_index].points()
   uint64_t seed = 0;
   RolloutMetrics metrics{};
-  std::string failure;    // empty unless physics blew up or the rollout threw
+  std::string failure;  // empty unless physics blew up or the rollout threw
 };
 
 /// Told after every finished rollout (calls are serialised; the order follows completion).

@@ -42,12 +42,14 @@ std::vector<EvalGroup> summarise(const std::vector<EvalRollout>& rollouts) {
       }
       const nlohmann::json m = to_json(r->metrics);
       std::vector<double>& row = rows.emplace_back();
-      for (const std::string& name : summary_metrics()) row.push_back(m[name].is_number() ? m[name].get<double>() : NAN);
+      for (const std::string& name : summary_metrics())
+        row.push_back(m[name].is_number() ? m[name].get<double>() : NAN);
     }
     g.success_rate = static_cast<double>(g.successes) / g.rollouts;
     const CurveBand band = mean_and_sd(rows);
     for (size_t i = 0; i < summary_metrics().size(); ++i)
-      g.metrics.emplace_back(summary_metrics()[i], rows.empty() ? MetricStats{NAN, NAN} : MetricStats{band.mean[i], band.sd[i]});
+      g.metrics.emplace_back(summary_metrics()[i],
+                             rows.empty() ? MetricStats{NAN, NAN} : MetricStats{band.mean[i], band.sd[i]});
     out.push_back(std::move(g));
   }
   return out;

@@ -27,7 +27,9 @@ void print_progress(const EvalPlan& plan, size_t done, size_t total, const EvalR
   std::fprintf(stderr, "eval %zu/%zu  %s  %s  %s  seed %llu: %s, distance %.3f m\n", done, total,
                plan.controllers()[r.controller].label.c_str(), c.name.c_str(), point_label(c.points()[r.point]).c_str(),
                static_cast<unsigned long long>(r.seed),
-               !r.failure.empty() ? r.failure.c_str() : rollout_succeeded(r.metrics) ? "success" : "no success",
+               !r.failure.empty()             ? r.failure.c_str()
+               : rollout_succeeded(r.metrics) ? "success"
+                                              : "no success",
                r.metrics.distance_m);
 }
 
@@ -40,8 +42,9 @@ void evaluate(const EvalArgs& a) {
 
   ThreadPool pool(a.workers);
   std::fprintf(stderr, "evaluating plan '%s' on %d workers -> %s\n", plan.name.c_str(), pool.threads(), out.c_str());
-  const std::vector<EvalRollout> rollouts = run_evaluation(
-      plan, plugins, pool, [&](size_t done, size_t total, const EvalRollout& r) { print_progress(plan, done, total, r); });
+  const std::vector<EvalRollout> rollouts =
+      run_evaluation(plan, plugins, pool,
+                     [&](size_t done, size_t total, const EvalRollout& r) { print_progress(plan, done, total, r); });
   const std::vector<EvalGroup> groups = summarise(rollouts);
   const nlohmann::json report = report_json(plan, rollouts, groups, learning);
 
@@ -67,7 +70,8 @@ void evaluate(const EvalArgs& a) {
 
 void register_eval(CLI::App& app) {
   auto a = std::make_shared<EvalArgs>();
-  CLI::App* cmd = app.add_subcommand("eval", "Evaluate a controller over scenes, seeds and parameter sweeps; write reports");
+  CLI::App* cmd =
+      app.add_subcommand("eval", "Evaluate a controller over scenes, seeds and parameter sweeps; write reports");
   cmd->add_option("plan", a->plan, "Evaluation plan (JSON, format locomod.eval); see docs/evaluation.md")
       ->required()
       ->check(CLI::ExistingFile);

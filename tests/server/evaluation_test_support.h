@@ -4,9 +4,8 @@
 
 #include <cmath>
 #include <fstream>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "core/weight_set_io.h"
 #include "server_test_support.h"
@@ -54,10 +53,17 @@ inline nlohmann::json twelve_rollout_plan() {
           {"controller", "base.json"},
           {"modules", {"obstacle.json"}},
           {"cases",
-           {{{"name", "obstacle"}, {"scene", "obstacle"}, {"seconds", 1}, {"seeds", {{"from", 101}, {"count", 3}}},
+           {{{"name", "obstacle"},
+             {"scene", "obstacle"},
+             {"seconds", 1},
+             {"seeds", {{"from", 101}, {"count", 3}}},
              {"set", {{"plate_height", {0.04, 0.06}}}}},
-            {{"name", "posture"}, {"scene", "posture"}, {"seconds", 1}, {"seeds", {101, 102, 103}},
-             {"set", {{"plate_height", {0.02, 0.05}}}}, {"without", {"obstacle"}}}}}};
+            {{"name", "posture"},
+             {"scene", "posture"},
+             {"seconds", 1},
+             {"seeds", {101, 102, 103}},
+             {"set", {{"plate_height", {0.02, 0.05}}}},
+             {"without", {"obstacle"}}}}}};
 }
 
 }  // namespace locomod::test

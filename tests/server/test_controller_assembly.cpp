@@ -1,11 +1,9 @@
-#include "server/controller_assembly.h"
-
 #include <catch2/catch.hpp>
 #include <cstring>
 
-#include "sim/robot_model.h"
-
 #include "evaluation_test_support.h"
+#include "server/controller_assembly.h"
+#include "sim/robot_model.h"
 
 using namespace locomod;
 using Action = sim::ModuleEvent::Action;
@@ -32,7 +30,8 @@ TEST_CASE("a controller file's activation intervals become activation events") {
       {{"format", "locomod.controller"},
        {"version", 1},
        {"base", "base.json"},
-       {"modules", {{{"weights", "obstacle.json"}}, {{"weights", "high.json"}, {"active", {{2.0, 4.0}, {6.0, 7.5}}}}}}});
+       {"modules",
+        {{{"weights", "obstacle.json"}}, {{"weights", "high.json"}, {"active", {{2.0, 4.0}, {6.0, 7.5}}}}}}});
   const ControllerSpec spec = read_controller_spec(file);
   REQUIRE(spec.modules.size() == 2);
   const AssembledController a = make_controller(spec, *test::plugins());
@@ -81,7 +80,8 @@ TEST_CASE("an interval starting at 0 leaves the module active from the first ste
   const AssembledController a = make_controller(spec, *test::plugins());
   // Deactivate and Activate at 0 s, in that order, so the module runs from the first step.
   REQUIRE(a.events.size() == 3);
-  CHECK((a.events[0].action == Action::Deactivate && a.events[1].action == Action::Activate && a.events[1].time_s == 0));
+  CHECK(
+      (a.events[0].action == Action::Deactivate && a.events[1].action == Action::Activate && a.events[1].time_s == 0));
   CHECK((a.events[2].time_s == 3.0 && a.events[2].action == Action::Deactivate));
 }
 
@@ -89,11 +89,13 @@ TEST_CASE("assembly errors name the file") {
   test::TempDir dir("assembly");
   test::write_weight_files(dir.path());
   const std::string base = dir.path() + "/base.json", obstacle = dir.path() + "/obstacle.json";
-  CHECK_THROWS_WITH(read_controller_spec(base, {obstacle, obstacle}), Catch::Contains(obstacle) && Catch::Contains("already"));
+  CHECK_THROWS_WITH(read_controller_spec(base, {obstacle, obstacle}),
+                    Catch::Contains(obstacle) && Catch::Contains("already"));
   CHECK_THROWS_WITH(read_controller_spec(dir.path() + "/missing.json"), Catch::Contains("missing.json"));
   write_weight_set(dir.path() + "/odd.json", test::module_weights("no_such_behaviour"));
   const ControllerSpec spec = read_controller_spec(base, {dir.path() + "/odd.json"});
-  CHECK_THROWS_WITH(make_controller(spec, *test::plugins()), Catch::Contains("odd.json") && Catch::Contains("no_such_behaviour"));
+  CHECK_THROWS_WITH(make_controller(spec, *test::plugins()),
+                    Catch::Contains("odd.json") && Catch::Contains("no_such_behaviour"));
   ControllerSpec s = read_controller_spec(base, {obstacle});
   CHECK_THROWS_WITH(s.remove_module("posture"), Catch::Contains("posture") && Catch::Contains("obstacle"));
   s.remove_module("obstacle");

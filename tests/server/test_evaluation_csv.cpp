@@ -1,7 +1,7 @@
-#include "server/evaluation_csv.h"
-
 #include <catch2/catch.hpp>
 #include <sstream>
+
+#include "server/evaluation_csv.h"
 
 using namespace locomod;
 

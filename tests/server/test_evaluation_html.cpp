@@ -1,25 +1,23 @@
-#include "server/evaluation_html.h"
-
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 
+#include "server/evaluation_html.h"
 #include "server_test_support.h"
 
 using namespace locomod;
 
 namespace {
 
-nlohmann::json tiny_report() {
-  return {{"plan", {{"name", "a<b>"}}}, {"rollouts", {{{"failure", "</script><p>"}}}}};
-}
+nlohmann::json tiny_report() { return {{"plan", {{"name", "a<b>"}}}, {"rollouts", {{{"failure", "</script><p>"}}}}}; }
 
 }  // namespace
 
 TEST_CASE("the page inlines data, script and library, and no inlined text closes a script") {
   ReportAssets a;
-  a.page = "<title>{{TITLE}}</title><style>{{LIBRARY_CSS}}</style><script>{{LIBRARY_JS}}</script>"
-           "<script>{{REPORT_DATA}}</script><script>{{REPORT_JS}}</script><p>{{LIBRARY_NOTE}}</p>";
+  a.page =
+      "<title>{{TITLE}}</title><style>{{LIBRARY_CSS}}</style><script>{{LIBRARY_JS}}</script>"
+      "<script>{{REPORT_DATA}}</script><script>{{REPORT_JS}}</script><p>{{LIBRARY_NOTE}}</p>";
   a.script = "draw('{{TITLE}}')";
   a.library_js = "var uPlot = 1;";
   a.library_css = ".u{}";

@@ -1,8 +1,7 @@
-#include "server/evaluation_learning.h"
-
 #include <catch2/catch.hpp>
 #include <fstream>
 
+#include "server/evaluation_learning.h"
 #include "server/run_directory.h"
 #include "server/training_loop.h"
 #include "server_test_support.h"
@@ -60,8 +59,8 @@ TEST_CASE("a broken log.csv is named with its line") {
   test::TempDir dir("learning");
   const std::string path = dir.path() + "/log.csv";
   std::ofstream(path) << "iteration,sigma,reward_max\n0,0.1,2\n";
-  CHECK_THROWS_WITH(read_reward_curve(path), Catch::Contains(path) && Catch::Contains("line 1") &&
-                                                 Catch::Contains("reward_mean"));
+  CHECK_THROWS_WITH(read_reward_curve(path),
+                    Catch::Contains(path) && Catch::Contains("line 1") && Catch::Contains("reward_mean"));
   std::ofstream(path) << "iteration,reward_mean\n0,1.5\n1,oops\n";
   CHECK_THROWS_WITH(read_reward_curve(path), Catch::Contains("line 3") && Catch::Contains("oops"));
   CHECK_THROWS_WITH(read_reward_curve(dir.path() + "/none.csv"), Catch::Contains("none.csv"));

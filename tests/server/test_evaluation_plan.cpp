@@ -1,9 +1,8 @@
-#include "server/evaluation_plan.h"
-
 #include <catch2/catch.hpp>
 #include <functional>
 
 #include "evaluation_test_support.h"
+#include "server/evaluation_plan.h"
 
 using namespace locomod;
 
@@ -28,7 +27,8 @@ struct PlanFixture {
 };
 
 /// The error of the edited plan names plan.json and contains every one of `parts`.
-void check_error(PlanFixture& f, const std::function<void(nlohmann::json&)>& edit, const std::vector<std::string>& parts) {
+void check_error(PlanFixture& f, const std::function<void(nlohmann::json&)>& edit,
+                 const std::vector<std::string>& parts) {
   const std::string error = f.error(edit);
   CHECK_THAT(error, Catch::Contains("plan.json"));
   for (const std::string& part : parts) CHECK_THAT(error, Catch::Contains(part));
@@ -80,7 +80,11 @@ TEST_CASE("a bad plan names the file and the field") {
   check_error(f, [](J& j) { j["cases"][0]["plot"] = {"speed"}; }, {"'cases[0].plot[0]'"});
   check_error(f, [](J& j) { j["cases"][0]["remove_at"] = {{"obstacle", -1}}; }, {"'cases[0].remove_at.obstacle'"});
   check_error(f, [](J& j) { j["cases"][1]["name"] = "obstacle"; }, {"'cases[1].name'"});
-  check_error(f, [](J& j) { j["learning"] = {{{"label", "base"}, {"runs", {"."}}}}; }, {"'learning[0].runs[0]'", "log.csv"});
+  check_error(f,
+              [](J& j) {
+                j["learning"] = {{{"label", "base"}, {"runs", {"."}}}};
+              },
+              {"'learning[0].runs[0]'", "log.csv"});
   check_error(f, [](J& j) { j["baseline"] = {{"controller", "base.json"}, {"label", "controller"}}; }, {"'baseline'"});
 }
 

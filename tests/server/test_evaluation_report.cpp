@@ -1,6 +1,6 @@
-#include "server/evaluation_report.h"
-
 #include <catch2/catch.hpp>
+
+#include "server/evaluation_report.h"
 
 using namespace locomod;
 

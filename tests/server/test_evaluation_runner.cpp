@@ -1,10 +1,9 @@
-#include "server/evaluation_runner.h"
-
 #include <catch2/catch.hpp>
 
 #include "evaluation_test_support.h"
 #include "server/evaluation_csv.h"
 #include "server/evaluation_report.h"
+#include "server/evaluation_runner.h"
 
 using namespace locomod;
 
@@ -23,11 +22,12 @@ TEST_CASE("two scenes x two sweep values x three seeds give 12 rollouts, in plan
   const EvalPlan plan = f.plan(test::twelve_rollout_plan());
   ThreadPool pool(2);
   size_t calls = 0;
-  const std::vector<EvalRollout> r = run_evaluation(plan, *test::plugins(), pool, [&](size_t done, size_t total, const EvalRollout&) {
-    ++calls;
-    CHECK(done == calls);
-    CHECK(total == 12);
-  });
+  const std::vector<EvalRollout> r =
+      run_evaluation(plan, *test::plugins(), pool, [&](size_t done, size_t total, const EvalRollout&) {
+        ++calls;
+        CHECK(done == calls);
+        CHECK(total == 12);
+      });
   REQUIRE(r.size() == 12);
   CHECK(calls == 12);
   for (size_t i = 0; i < r.size(); ++i) {
@@ -62,8 +62,9 @@ TEST_CASE("without and remove_at must name a module of the controller but a base
   ThreadPool pool(2);
 
   j["cases"][0]["without"] = {"posture"};
-  CHECK_THROWS_WITH(run_evaluation(f.plan(j), *test::plugins(), pool),
-                    Catch::Contains("plan.json") && Catch::Contains("cases[0].without[0]") && Catch::Contains("posture"));
+  CHECK_THROWS_WITH(run_evaluation(f.plan(j), *test::plugins(), pool), Catch::Contains("plan.json") &&
+                                                                           Catch::Contains("cases[0].without[0]") &&
+                                                                           Catch::Contains("posture"));
   j["cases"][0].erase("without");
   j["cases"][0]["remove_at"] = {{"posture", 0.5}};
   CHECK_THROWS_WITH(run_evaluation(f.plan(j), *test::plugins(), pool), Catch::Contains("cases[0].remove_at.posture"));

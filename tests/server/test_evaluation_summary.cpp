@@ -1,7 +1,7 @@
-#include "server/evaluation_summary.h"
-
 #include <catch2/catch.hpp>
 #include <cmath>
+
+#include "server/evaluation_summary.h"
 
 using namespace locomod;
 
@@ -34,9 +34,9 @@ TEST_CASE("success means goal reached, not fallen, physics sane") {
 }
 
 TEST_CASE("groups count successes and leave failed physics out of the statistics") {
-  const std::vector<EvalRollout> r = {
-      rollout(0, true, false, false, 0.4), rollout(0, true, true, false, 0.2), rollout(0, false, false, false, 0.3),
-      rollout(0, true, false, true, 99.0), rollout(1, true, false, false, 0.5), rollout(1, true, false, false, 0.7)};
+  const std::vector<EvalRollout> r = {rollout(0, true, false, false, 0.4),  rollout(0, true, true, false, 0.2),
+                                      rollout(0, false, false, false, 0.3), rollout(0, true, false, true, 99.0),
+                                      rollout(1, true, false, false, 0.5),  rollout(1, true, false, false, 0.7)};
   const std::vector<EvalGroup> g = summarise(r);
   REQUIRE(g.size() == 2);
   CHECK(g[0].rollouts == 4);

@@ -1,6 +1,6 @@
-#include "server/evaluation_table.h"
-
 #include <catch2/catch.hpp>
+
+#include "server/evaluation_table.h"
 
 using namespace locomod;
 

@@ -1,9 +1,9 @@
-#include "server/thread_pool.h"
-
 #include <atomic>
 #include <catch2/catch.hpp>
 #include <condition_variable>
 #include <stdexcept>
+
+#include "server/thread_pool.h"
 
 using namespace locomod;
 
@@ -46,7 +46,7 @@ TEST_CASE("withdraw drops only the caller's tasks that have not started") {
     release = true;
   }
   cv.notify_all();
-  pool.run_all({});  // an empty batch returns at once
+  pool.run_all({});       // an empty batch returns at once
   pool.run_all({[] {}});  // FIFO: this runs after the queued task of `them`
   CHECK(mine == 0);
   CHECK(other == 1);
