@@ -27,7 +27,7 @@ bool mentions(const std::vector<std::string>& problems, const std::string& field
 }
 }  // namespace
 
-TEST_CASE("{\"behaviour\": \"base\"} alone is a complete job with the plugin's defaults") {
+TEST_CASE("a job naming only the behaviour is complete, with the plugin's defaults") {
   const TrainingJob job = parse_job({{"behaviour", "base"}}, "job.json", plugins(), home_paths());
   const LocomodPlugin& base = plugins().get("base");
   CHECK(job.robot == "morf");

@@ -42,7 +42,7 @@ TEST_CASE("distance is along the start heading, lateral positive to the left", "
   CHECK(m.steps == 360);
 }
 
-TEST_CASE("means start at the settle time; heights are above the start ground", "[metrics]") {
+TEST_CASE("means start at the settle time, heights are above the start ground", "[metrics]") {
   MetricsAccumulator acc(at(0, 0, 0, 0.14, 0), 0.05, 1.3, SceneGoal{});
   acc.add(at(0.0, 0, 0, 0.5, 0));  // before settling: ignored
   Observation a = at(1.3, 0, 0, 0.13, 0);
@@ -64,7 +64,7 @@ TEST_CASE("means start at the settle time; heights are above the start ground", 
   CHECK(m.width_max_m == Approx(0.5));
 }
 
-TEST_CASE("the goal counts once reached; fell when the body ends upside down", "[metrics]") {
+TEST_CASE("the goal counts once reached, fell when the body ends upside down", "[metrics]") {
   SceneGoal goal;
   goal.defined = true;
   goal.min = {1, -1, 0};

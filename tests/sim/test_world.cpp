@@ -37,7 +37,7 @@ TEST_CASE("reset_pose places the body and joints, and the colliders follow", "[w
   CHECK(w.link_of(nullptr) == -1);
 }
 
-TEST_CASE("a held body stays where it is held; a released one falls", "[world]") {
+TEST_CASE("a held body stays where it is held, a released one falls", "[world]") {
   World w(robot_model("morf"), Scene{});
   const Eigen::Isometry3d up = pose(0, 0, 1.0, 0);
   w.reset_pose(up, {});
