@@ -15,7 +15,7 @@ using namespace std::chrono_literals;
 
 namespace {
 
-const char* const kJob = R"({"behaviour": "base", "iterations": 60, "rollouts": 4, "rollout_seconds": 1.5, "seed": 11})";
+const char* const kJob = R"({"behaviour": "base", "iterations": 80, "rollouts": 4, "rollout_seconds": 1.5, "seed": 11})";
 
 /// The reward_mean column of a `locomod train` log.csv.
 std::vector<double> train_log_means(const std::string& path) {
@@ -53,7 +53,9 @@ TEST_CASE("serve: SIGKILL at five random moments, each restart resumes - weights
   const std::string id = api.post("/jobs", kJob)["id"];
 
   std::mt19937 rng(std::random_device{}());
-  std::uniform_int_distribution<int> delay_ms(30, 400);
+  // At most 1.5 s in all: less than the job takes even on an idle machine (about 2 s of
+  // rollouts), so that every kill hits it while it trains.
+  std::uniform_int_distribution<int> delay_ms(30, 300);
   int kills_while_running = 0;
   std::vector<int> killed_at;  // iterations committed when each kill hit
   for (int kill = 0; kill < 5; ++kill) {
@@ -81,9 +83,9 @@ TEST_CASE("serve: SIGKILL at five random moments, each restart resumes - weights
   // Every iteration exactly once, each with the reward the uninterrupted run saw.
   const nlohmann::json curve = api.get("/jobs/" + id + "/curve")["curve"];
   const std::vector<double> ref_means = train_log_means(dir.path() + "/ref/log.csv");
-  REQUIRE(curve.size() == 60);
-  REQUIRE(ref_means.size() == 60);
-  for (int i = 0; i < 60; ++i) {
+  REQUIRE(curve.size() == 80);
+  REQUIRE(ref_means.size() == 80);
+  for (int i = 0; i < 80; ++i) {
     CHECK(curve[i]["iteration"] == i);
     CHECK(curve[i]["mean"].get<double>() == Approx(ref_means[i]).epsilon(1e-8));
   }
