@@ -81,10 +81,6 @@ void WeightFiles::work() {
     const std::string id = next->first;
     const Sets sets = std::move(next->second);
     pending_.erase(next);
-    if (writing_.count(id)) {
-      // write_now() of the same job is under way and newer than this version.
-      continue;
-    }
     writing_.insert(id);
     lock.unlock();
     try {
