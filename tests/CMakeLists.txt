@@ -16,3 +16,14 @@ endforeach()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
+
+# catch_discover_tests cuts a test name at ';' or '"' (and ctest reads a leading '-' as a flag);
+# the cut test then "passes" without running. Fail loudly instead.
+set(catch_executables)
+foreach(target test_core test_sim test_plugins test_server)
+  if(TARGET ${target})
+    list(APPEND catch_executables $<TARGET_FILE:${target}>)
+  endif()
+endforeach()
+add_test(NAME catch_test_names_are_ctest_safe
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_test_names.sh ${catch_executables})
