@@ -17,8 +17,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
   add_subdirectory(bench)
 endif()
 
-# catch_discover_tests cuts a test name at ';' or '"' (and ctest reads a leading '-' as a flag);
-# the cut test then "passes" without running. Fail loudly instead.
+# catch_discover_tests cuts a test name at ';' or '"', merges names around an unbalanced '[' or
+# ']' into one, and ctest reads a leading '-' as a flag; such tests then "pass" without running.
+# Fail loudly instead.
 set(catch_executables)
 foreach(target test_core test_sim test_plugins test_server)
   if(TARGET ${target})

@@ -34,7 +34,7 @@ Observation read_at(World& world, double x, double yaw, const SceneWaypoint* tar
 
 }  // namespace
 
-TEST_CASE("wrap_angle maps into (-pi, pi]", "[sensors]") {
+TEST_CASE("wrap_angle maps any angle into the half-open interval from -pi to pi", "[sensors]") {
   CHECK(wrap_angle(M_PI) == Approx(M_PI));
   CHECK(wrap_angle(-M_PI) == Approx(M_PI));
   CHECK(wrap_angle(3 * M_PI / 2) == Approx(-M_PI / 2));
