@@ -14,3 +14,11 @@ target_link_libraries(bench_server PRIVATE locomod_server)
 target_compile_definitions(bench_server PRIVATE LOCOMOD_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(bench_server locomod locomod_plugins)
 add_custom_target(bench_server_run COMMAND $<TARGET_FILE:bench_server> DEPENDS bench_server USES_TERMINAL)
+
+# One full base learning run (100 iterations x 8 rollouts x 6 s) against issue 4's 60 s wall
+# (docs/results.md). `cmake --build <build> --target bench_training`.
+add_custom_target(bench_training
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_training.sh $<TARGET_FILE:locomod>
+  DEPENDS locomod locomod_plugins
+  USES_TERMINAL
+  COMMENT "Base learning run: wall time and simulated seconds per wall second")
