@@ -1,5 +1,7 @@
 /* pipe: climbing along the top of a pipe (paper, "The pipe climb controller"). Steering and the
- * obstacle reflex destabilise the robot on the pipe, so it inhibits both. */
+ * obstacle reflex destabilise the robot on the pipe, so it inhibits both. It also inhibits
+ * posture: the paper combines the two, but here posture with pipe fell off the 0.7 m pipe in
+ * 5 of 5 seeds where pipe alone stayed on in 10 of 10 (docs/results-advanced.md). */
 #include "plugin_api.h"
 #include "../common/plugin_kit.h"
 
@@ -37,7 +39,7 @@ static const LocomodPlugin plugin = {
     .scene = "pipe.json",
     .rollout_seconds = 14.0,
     .noise_sigma = 0.06,
-    .inhibits = "direction,obstacle",
+    .inhibits = "direction,obstacle,posture",
     .params = params,
     .param_count = P_COUNT,
     .reward_terms = terms,
