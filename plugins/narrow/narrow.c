@@ -1,6 +1,7 @@
 /* narrow: walking with the legs close to the body (paper, "The narrow locomotion controller"),
- * to pass through narrow gaps. Its leg configuration is too far from the base's for the
- * primitive modules, so it inhibits all three. */
+ * to pass through narrow gaps. Its leg configuration is too far from the base's for posture
+ * and the obstacle reflex, so it inhibits both. It lets direction steer, as the paper's S2
+ * does: the narrow gait alone wanders by +-14 deg in 20 s (docs/results-advanced.md). */
 #include "plugin_api.h"
 #include "../common/plugin_kit.h"
 
@@ -42,7 +43,7 @@ static const LocomodPlugin plugin = {
     .scene = "narrow.json",
     .rollout_seconds = 6.0,
     .noise_sigma = 0.06,
-    .inhibits = "direction,posture,obstacle",
+    .inhibits = "posture,obstacle",
     .params = params,
     .param_count = P_COUNT,
     .reward_terms = terms,

@@ -6,7 +6,7 @@ using namespace locomod;
 using namespace locomod::test;
 
 TEST_CASE("narrow: defaults and activation signal", "[narrow]") {
-  check_advanced_module("narrow", 6.0, "direction,posture,obstacle");
+  check_advanced_module("narrow", 6.0, "posture,obstacle");
 }
 
 TEST_CASE("narrow reward matches a hand computation: a wide stance is punished", "[narrow]") {
