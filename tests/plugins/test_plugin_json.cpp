@@ -14,7 +14,7 @@ TEST_CASE("describe_plugin lists defaults, params with docs and reward terms", "
   CHECK(d["scene"] == "narrow.json");
   CHECK(d["rollout_seconds"] == 6.0);
   CHECK(d["noise_sigma"] == 0.06);
-  CHECK(d["inhibits"] == nlohmann::json{"direction", "posture", "obstacle"});
+  CHECK(d["inhibits"] == nlohmann::json{"posture", "obstacle"});
   CHECK(d["has_filter"] == true);
   CHECK(d["reward_terms"] == nlohmann::json{"distance", "stability", "width", "slip"});
   REQUIRE(d["params"].size() == shipped("narrow").param_count);
