@@ -21,8 +21,10 @@ run: build
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# Benchmarks (not tests): simulation speed on 1 and 2 threads, one full base learning run, and
+# the job server's per-iteration overhead and worker scaling (Redis part with LOCOMOD_TEST_REDIS_URL).
 bench: build
-	$(LOCOMOD) bench --threads 2
+	cmake --build $(BUILD) --target bench_sim bench_training bench_server_run
 
 clean:
 	rm -rf $(BUILD)
