@@ -1,7 +1,7 @@
 /* pipe: climbing along the top of a pipe (paper, "The pipe climb controller"). Steering and the
  * obstacle reflex destabilise the robot on the pipe, so it inhibits both. It also inhibits
  * posture: the paper combines the two, but here posture with pipe fell off the 0.7 m pipe in
- * 5 of 5 seeds where pipe alone stayed on in 10 of 10 (docs/results-advanced.md). */
+ * 9 of 10 seeds where pipe alone stayed on in 9 of 10 (docs/results-advanced.md). */
 #include "plugin_api.h"
 #include "../common/plugin_kit.h"
 
