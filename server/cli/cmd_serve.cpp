@@ -11,6 +11,7 @@
 #include <spdlog/spdlog.h>
 
 #include "server/cli/commands.h"
+#include "server/cli/stop_signals.h"
 #include "server/http_api.h"
 #include "server/local_pool.h"
 #include "server/redis_executor.h"
@@ -51,12 +52,7 @@ void serve(ServeOptions o) {
   int port = 0;
   split_listen(o.listen, host, port);
 
-  // Signals are taken by one thread with sigwait, so every other thread keeps them blocked.
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGINT);
-  sigaddset(&signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  const StopSignals signals;
 
   auto plugins = std::make_shared<const PluginRegistry>(PluginRegistry::load_default());
   std::shared_ptr<Executor> executor;
@@ -73,8 +69,7 @@ void serve(ServeOptions o) {
                o.redis.empty() ? "local pool of " + std::to_string(executor->workers()) + " workers" : "redis " + o.redis,
                o.token.empty() ? ", no token: loopback only" : ", bearer token required");
   std::thread waiter([&] {
-    int sig = 0;
-    sigwait(&signals, &sig);
+    const int sig = signals.wait();
     spdlog::info("locomod serve: signal {}, stopping (unfinished jobs resume on the next start)", sig);
     api.stop();
   });

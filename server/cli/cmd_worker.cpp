@@ -12,6 +12,7 @@
 #include <spdlog/spdlog.h>
 
 #include "server/cli/commands.h"
+#include "server/cli/stop_signals.h"
 #include "server/redis_worker.h"
 
 namespace locomod::cli {
@@ -32,11 +33,7 @@ std::string default_name() {
 }
 
 void work(const WorkerOptions& o) {
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGINT);
-  sigaddset(&signals, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  const StopSignals signals;
 
   auto plugins = std::make_shared<const PluginRegistry>(PluginRegistry::load_default());
   ContextRunner runner(plugins);
@@ -73,8 +70,7 @@ void work(const WorkerOptions& o) {
       }
       if (worker) rollouts += worker->rollouts();
     });
-  int sig = 0;
-  sigwait(&signals, &sig);
+  signals.wait();
   stop = true;
   for (std::thread& t : threads) t.join();
   spdlog::info("locomod worker {}: stopped after {} rollouts", name, rollouts.load());
