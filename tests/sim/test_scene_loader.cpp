@@ -129,8 +129,9 @@ TEST_CASE("the training scenes have the paper's geometry") {
   const Scene narrow = load_scene("narrow");
   const auto& left = box_named(narrow, "left_block");
   const auto& right = box_named(narrow, "right_block");
+  // 0.38 m: narrower than the learned base's stance (0.48 m) can pass, wider than the module's.
   CHECK((left.position[1] - left.size[1] / 2) - (right.position[1] + right.size[1] / 2) ==
-        Approx(0.42));
+        Approx(0.38));
 
   const Scene pipe = load_scene("pipe");
   REQUIRE(pipe.cylinders.size() == 1);
