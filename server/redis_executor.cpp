@@ -64,22 +64,31 @@ std::vector<RolloutOutcome> RedisExecutor::attempt(const std::string& job_id, co
   }
   const std::string results = rp::results_key(job_id, iteration), done = rp::done_key(job_id, iteration);
 
-  std::set<int> have;
+  // Results an earlier attempt got stored are kept; only the missing tasks are added.
+  std::set<int> wanted, stored;
+  for (const RolloutTask& t : tasks) wanted.insert(t.k);
   const RedisReply keys = redis.command({"HKEYS", results});
-  for (size_t i = 0; i < keys->elements; ++i) have.insert(std::stoi(reply_text(keys->element[i])));
+  for (size_t i = 0; i < keys->elements; ++i) stored.insert(std::stoi(reply_text(keys->element[i])));
   std::vector<std::vector<std::string>> adds;
   for (const RolloutTask& t : tasks)
-    if (!have.count(t.k)) adds.push_back({"XADD", rp::kTasks, "*", "task", to_json(t).dump()});
+    if (!stored.count(t.k)) adds.push_back({"XADD", rp::kTasks, "*", "task", to_json(t).dump()});
   for (const RedisReply& r : redis.pipeline(adds))
     if (is_error(r.get())) throw std::runtime_error("redis " + url_ + ": XADD: " + reply_text(r.get()));
 
-  // Block on the notification list rather than poll; the timeout bounds how late a cancel is seen.
-  for (;;) {
+  // Block on the notification list rather than poll: one round trip per result. The timeout
+  // bounds how late a cancel or a worker's error is seen, and recounts the stored results in
+  // case a notification was lost with a restarted Redis.
+  while (stored.size() < wanted.size()) {
+    if (abandon && abandon->load()) return {};
+    const RedisReply popped = redis.command({"BLPOP", done, "0.1"});
+    if (popped->type == REDIS_REPLY_ARRAY && popped->elements == 2) {
+      const int k = std::stoi(reply_text(popped->element[1]));
+      if (wanted.count(k)) stored.insert(k);
+      continue;
+    }
     const std::vector<RedisReply> progress = redis.pipeline({{"HLEN", results}, {"GET", rp::error_key(job_id)}});
     if (progress[1]->type == REDIS_REPLY_STRING) throw std::runtime_error(reply_text(progress[1].get()));
     if (progress[0]->integer >= static_cast<long long>(tasks.size())) break;
-    if (abandon && abandon->load()) return {};
-    redis.command({"BLPOP", done, "0.1"});
   }
 
   const RedisReply all = redis.command({"HGETALL", results});

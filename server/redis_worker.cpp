@@ -3,6 +3,8 @@
 #include <hiredis/hiredis.h>
 
 #include <chrono>
+#include <optional>
+#include <vector>
 
 #include <spdlog/spdlog.h>
 
@@ -21,20 +23,33 @@ long long now_ms() {
 }
 
 /// The first entry [id, [field, value, ...]] of a list of stream entries, if any.
-bool first_entry(const redisReply* entries, std::string& id, std::string& task) {
-  if (!entries || entries->type != REDIS_REPLY_ARRAY) return false;
+std::optional<RedisWorker::Entry> first_entry(const redisReply* entries) {
+  if (!entries || entries->type != REDIS_REPLY_ARRAY) return std::nullopt;
   for (size_t i = 0; i < entries->elements; ++i) {
     const redisReply* e = entries->element[i];
     // XAUTOCLAIM of Redis 6.2 lists entries deleted meanwhile as nil.
     if (e->type != REDIS_REPLY_ARRAY || e->elements != 2) continue;
-    id = reply_text(e->element[0]);
+    RedisWorker::Entry entry{reply_text(e->element[0]), ""};
     const redisReply* fields = e->element[1];
-    task.clear();
     for (size_t f = 0; fields && f + 1 < fields->elements; f += 2)
-      if (reply_text(fields->element[f]) == "task") task = reply_text(fields->element[f + 1]);
-    return true;
+      if (reply_text(fields->element[f]) == "task") entry.task = reply_text(fields->element[f + 1]);
+    return entry;
   }
-  return false;
+  return std::nullopt;
+}
+
+/// The entry of an XREADGROUP reply on the one task stream, if any (nil when it timed out).
+std::optional<RedisWorker::Entry> read_entry(const redisReply* read) {
+  if (!read || read->type != REDIS_REPLY_ARRAY || read->elements == 0 || read->element[0]->elements != 2)
+    return std::nullopt;
+  return first_entry(read->element[0]->element[1]);
+}
+
+std::vector<std::string> read_command(const std::string& consumer, int block_ms) {
+  std::vector<std::string> c = {"XREADGROUP", "GROUP", rp::kGroup, consumer, "COUNT", "1"};
+  if (block_ms > 0) c.insert(c.end(), {"BLOCK", std::to_string(block_ms)});
+  c.insert(c.end(), {"STREAMS", rp::kTasks, ">"});
+  return c;
 }
 
 }  // namespace
@@ -82,36 +97,45 @@ void RedisWorker::heartbeat() {
 
 long RedisWorker::serve(const std::atomic<bool>& stop) {
   while (!stop.load()) step();
+  if (next_) give_back(*next_);
+  next_.reset();
   redis_.command({"ZREM", rp::kWorkers, options_.name});
   return rollouts_;
 }
 
+void RedisWorker::give_back(const Entry& entry) {
+  // A copy at the end of the stream is served by the others at once, where the taken entry
+  // would wait claim_after_ms for XAUTOCLAIM; should both run, the keyed result makes it harmless.
+  redis_.pipeline({{"XADD", rp::kTasks, "*", "task", entry.task},
+                   {"XACK", rp::kTasks, rp::kGroup, entry.id},
+                   {"XDEL", rp::kTasks, entry.id}});
+}
+
 bool RedisWorker::step() {
   heartbeat();
-  std::string id, task;
-  // Tasks a dead worker left behind come first: they hold up an iteration already.
-  const RedisReply claimed = redis_.command({"XAUTOCLAIM", rp::kTasks, rp::kGroup, options_.name,
-                                             std::to_string(options_.claim_after_ms), "0-0", "COUNT", "1"});
-  bool got = claimed->elements >= 2 && first_entry(claimed->element[1], id, task);
-  if (!got) {
-    const RedisReply read = redis_.command({"XREADGROUP", "GROUP", rp::kGroup, options_.name, "COUNT", "1", "BLOCK",
-                                            std::to_string(options_.block_ms), "STREAMS", rp::kTasks, ">"});
-    got = read->type == REDIS_REPLY_ARRAY && read->elements > 0 && read->element[0]->elements == 2 &&
-          first_entry(read->element[0]->element[1], id, task);
+  std::optional<Entry> entry = std::move(next_);
+  next_.reset();
+  if (!entry) {
+    // With nothing in hand, tasks a dead worker left behind come first: they hold up an
+    // iteration already.
+    const RedisReply claimed = redis_.command({"XAUTOCLAIM", rp::kTasks, rp::kGroup, options_.name,
+                                               std::to_string(options_.claim_after_ms), "0-0", "COUNT", "1"});
+    if (claimed->elements >= 2) entry = first_entry(claimed->element[1]);
   }
-  if (!got) return false;
-  handle(id, task);
+  if (!entry) entry = read_entry(redis_.command(read_command(options_.name, options_.block_ms)).get());
+  if (!entry) return false;
+  handle(*entry);
   return true;
 }
 
-bool RedisWorker::handle(const std::string& entry_id, const std::string& task_json) {
-  const std::vector<std::string> ack = {"XACK", rp::kTasks, rp::kGroup, entry_id};
-  const std::vector<std::string> del = {"XDEL", rp::kTasks, entry_id};
+bool RedisWorker::handle(const Entry& entry) {
+  const std::vector<std::string> ack = {"XACK", rp::kTasks, rp::kGroup, entry.id};
+  const std::vector<std::string> del = {"XDEL", rp::kTasks, entry.id};
   RolloutTask task;
   try {
-    task = rollout_task_from_json(nlohmann::json::parse(task_json));
+    task = rollout_task_from_json(nlohmann::json::parse(entry.task));
   } catch (const std::exception& e) {
-    spdlog::warn("worker {}: dropping malformed task {}: {}", options_.name, entry_id, e.what());
+    spdlog::warn("worker {}: dropping malformed task {}: {}", options_.name, entry.id, e.what());
     redis_.pipeline({ack, del});
     return false;
   }
@@ -144,13 +168,16 @@ bool RedisWorker::handle(const std::string& entry_id, const std::string& task_js
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.worker = options_.name;
   const std::string done = rp::done_key(task.job_id, task.iteration), ttl = std::to_string(rp::kResultTtlS);
-  for (const RedisReply& r : redis_.pipeline({{"HSET", results, k, rp::encode(result)},
-                                              {"EXPIRE", results, ttl},
-                                              {"RPUSH", done, k},
-                                              {"EXPIRE", done, ttl},
-                                              ack,
-                                              del}))
+  const std::vector<RedisReply> stored = redis_.pipeline({{"HSET", results, k, rp::encode(result)},
+                                                          {"EXPIRE", results, ttl},
+                                                          {"RPUSH", done, k},
+                                                          {"EXPIRE", done, ttl},
+                                                          ack,
+                                                          del,
+                                                          read_command(options_.name, 0)});
+  for (const RedisReply& r : stored)
     if (is_error(r.get())) throw std::runtime_error("redis " + options_.url + ": storing a result: " + reply_text(r.get()));
+  next_ = read_entry(stored.back().get());
   ++rollouts_;
   return true;
 }

@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include "server/redis_connection.h"
@@ -45,11 +46,18 @@ struct RedisWorkerOptions {
 };
 
 /// One consumer of the task stream: reads a task (XREADGROUP, or XAUTOCLAIM of one a dead
-/// worker left idle), runs it, stores the result under (job, iteration, k), notifies, XACKs.
+/// worker left idle), runs it, stores the result under (job, iteration, k), notifies, XACKs,
+/// and takes the next task in that same round trip: on a machine whose cores the workers fill,
+/// every round trip waits for Redis to be scheduled, so they are kept to two per task.
 /// Tasks of jobs that ended (job key gone) or already done are acknowledged without running; a
 /// job this worker cannot build (missing plugin, bad scene) is reported under its error key.
 class RedisWorker {
  public:
+  /// An entry read from the stream: its id and its "task" field.
+  struct Entry {
+    std::string id, task;
+  };
+
   RedisWorker(RedisWorkerOptions options, TaskRunner& runner);
   /// Serves until `stop`; returns the number of rollouts it ran. Throws when Redis goes away.
   long serve(const std::atomic<bool>& stop);
@@ -58,14 +66,17 @@ class RedisWorker {
   long rollouts() const { return rollouts_; }
 
  private:
-  bool handle(const std::string& entry_id, const std::string& task_json);
+  bool handle(const Entry& entry);
   void heartbeat();
+  /// Hands a task taken but not started back to the stream, for a worker that is stopping.
+  void give_back(const Entry& entry);
 
   RedisWorkerOptions options_;
   TaskRunner& runner_;
   RedisConnection redis_;
   long rollouts_ = 0;
   long long last_beat_ms_ = 0;
+  std::optional<Entry> next_;  // taken with the previous result, not yet run
 };
 
 }  // namespace locomod

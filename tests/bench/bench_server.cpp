@@ -105,7 +105,8 @@ Trained train(const std::string& tag, std::shared_ptr<Executor> executor, const 
   const double cpu_start = cpu_of(cpu_pids);
   const Clock::time_point start = Clock::now();
   const std::string id = service.submit(nlohmann::json::parse(job));
-  while (!is_final(service.get(id)->status)) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  // Coarse polling: on a machine the workers fill, a tighter loop takes CPU from them.
+  while (!is_final(service.get(id)->status)) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   t.wall = seconds_since(start);
   t.cpu = cpu_of(cpu_pids) - cpu_start;
   if (service.get(id)->status != JobStatus::done) throw std::runtime_error(tag + ": job " + service.get(id)->error);
@@ -136,7 +137,7 @@ void report_overhead(const char* what, Executor& executor, const std::shared_ptr
 /// the latter stays put, the workers do not get in each other's way and the wall ratio is set
 /// by how many cores are free.
 void report_throughput(const char* what, const char* unit, const Trained& one, const Trained& two, int rollouts) {
-  std::printf("%s throughput (%d rollouts of 4 s): 1 %s %.1f rollouts/s, 2 %ss %.1f rollouts/s -> %.2fx wall; "
+  std::printf("%s throughput (%d rollouts of 6 s): 1 %s %.1f rollouts/s, 2 %ss %.1f rollouts/s -> %.2fx wall; "
               "per CPU second %.1f and %.1f rollouts\n",
               what, rollouts, unit, rollouts / one.wall, unit, rollouts / two.wall, one.wall / two.wall,
               rollouts / one.cpu, rollouts / two.cpu);
@@ -168,9 +169,13 @@ int main(int argc, char** argv) {
     auto pool = std::make_shared<LocalPool>(test::plugins(), 1);
     report_overhead("local pool", *pool, pool, parsed, overhead_job, 200);
   }
-  const std::string throughput_job = job_text(8, K, 4.0);
+  // The shape of the base job (K rollouts of 6 s), long enough that the first iteration, which
+  // also builds each worker's rollout context, does not dominate.
+  const int throughput_iterations = 20;
+  const std::string throughput_job = job_text(throughput_iterations, K, 6.0);
   report_throughput("local pool", "thread", train("bench-l1", std::make_shared<LocalPool>(test::plugins(), 1), throughput_job),
-                    train("bench-l2", std::make_shared<LocalPool>(test::plugins(), 2), throughput_job), 8 * K);
+                    train("bench-l2", std::make_shared<LocalPool>(test::plugins(), 2), throughput_job),
+                    throughput_iterations * K);
 
   const std::string url = redis.empty() ? "" : redis + "/15";
   if (url.empty()) {
@@ -187,6 +192,6 @@ int main(int argc, char** argv) {
   const auto second = start_worker(url, "bench-2", logs.path() + "/w2.log");
   wait_for_workers(*executor, 2);
   const Trained r2 = train("bench-r2", executor, throughput_job, {first->pid(), second->pid()});
-  report_throughput("redis", "worker", r1, r2, 8 * K);
+  report_throughput("redis", "worker", r1, r2, throughput_iterations * K);
   return 0;
 }

@@ -95,3 +95,26 @@ TEST_CASE("redis worker: done twice is harmless - ended jobs and malformed tasks
   CHECK(redis.command({"XLEN", rp::kTasks})->integer == 0);
   CHECK(redis.command({"XPENDING", rp::kTasks, rp::kGroup})->element[0]->integer == 0);
 }
+
+TEST_CASE("redis worker: takes the next task with the result and hands it back when stopped", "[redis_worker]") {
+  const std::string url = test::redis_for_tests(9);
+  LOCOMOD_SKIP_WITHOUT_REDIS(url);
+  RedisConnection redis(url);
+  ensure_consumer_group(redis);
+  publish(redis, "j4", 0);
+  publish(redis, "j4", 1);
+  test::FakeRunner first_runner, second_runner;
+  RedisWorker first(options(url, "first"), first_runner);
+  CHECK(first.step());
+  // The second task is in hand: pending on this worker, no longer readable by others.
+  CHECK(redis.command({"XPENDING", rp::kTasks, rp::kGroup})->element[0]->integer == 1);
+  const std::atomic<bool> stop{true};
+  CHECK(first.serve(stop) == 1);
+  // Handed back as a fresh entry: another worker runs it at once, not after claim_after_ms.
+  CHECK(redis.command({"XPENDING", rp::kTasks, rp::kGroup})->element[0]->integer == 0);
+  RedisWorker second(options(url, "second"), second_runner);
+  CHECK(second.step());
+  CHECK(second_runner.runs == 1);
+  CHECK(redis.command({"HLEN", rp::results_key("j4", 0)})->integer == 2);
+  CHECK(redis.command({"XLEN", rp::kTasks})->integer == 0);
+}
