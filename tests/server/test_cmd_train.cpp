@@ -1,0 +1,59 @@
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+#include "core/weight_set_io.h"
+#include "evaluation_test_support.h"
+#include "process_support.h"
+
+using namespace locomod;
+
+namespace {
+
+const char* const kTinyJob = R"({"behaviour": "base", "iterations": 3, "rollouts": 2, "rollout_seconds": 0.5, "seed": 4})";
+
+size_t line_count(const std::string& path) {
+  const std::string text = test::read_text(path);
+  return static_cast<size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+}  // namespace
+
+TEST_CASE("locomod train --runs 2 writes both runs, a summary and progress lines", "[cmd_train]") {
+  test::TempDir dir("cmd-train");
+  const std::string job = test::write_json(dir.path() + "/job.json", nlohmann::json::parse(kTinyJob));
+  const std::string out = dir.path() + "/out", log = dir.path() + "/train.log";
+  REQUIRE(test::run_locomod({"train", job, "--runs", "2", "--out", out}, log) == 0);
+  const std::string printed = test::read_text(log);
+  CHECK_THAT(printed, Catch::Contains("iteration   3/3") && Catch::Contains("summary: " + out + "/summary.csv"));
+  for (const char* run : {"/run_1", "/run_2"}) {
+    CHECK(line_count(out + run + "/log.csv") == 4);  // header + 3 iterations
+    CHECK(std::filesystem::exists(out + run + "/best_mean.json"));
+  }
+  CHECK(line_count(out + "/summary.csv") == 4);
+  const nlohmann::json summary = nlohmann::json::parse(test::read_text(out + "/summary.json"));
+  CHECK(summary["runs"][0]["seed"] == 4);  // run 1 keeps the job's seed, run 2 gets a derived one
+  CHECK(summary["runs"][1]["seed"] != 4);
+  CHECK(read_weight_set(out + "/run_1/latest.json").weights != read_weight_set(out + "/run_2/latest.json").weights);
+}
+
+TEST_CASE("locomod train gives the same weights on one worker and on two", "[cmd_train]") {
+  test::TempDir dir("cmd-train");
+  const std::string job = test::write_json(dir.path() + "/job.json", nlohmann::json::parse(kTinyJob));
+  REQUIRE(test::run_locomod({"train", job, "--workers", "1", "--out", dir.path() + "/one", "--quiet"},
+                            dir.path() + "/one.log") == 0);
+  REQUIRE(test::run_locomod({"train", job, "--workers", "2", "--out", dir.path() + "/two", "--quiet"},
+                            dir.path() + "/two.log") == 0);
+  CHECK(test::read_text(dir.path() + "/one/latest.json") == test::read_text(dir.path() + "/two/latest.json"));
+  CHECK(test::read_text(dir.path() + "/one/log.csv") == test::read_text(dir.path() + "/two/log.csv"));
+}
+
+TEST_CASE("locomod train refuses a bad job file, naming the file and every bad field", "[cmd_train]") {
+  test::TempDir dir("cmd-train");
+  const std::string job = test::write_json(dir.path() + "/job.json",
+                                           nlohmann::json::parse(R"({"behaviour": "base", "iterations": "many", "sede": 1})"));
+  const std::string out = dir.path() + "/out", log = dir.path() + "/train.log";
+  CHECK(test::run_locomod({"train", job, "--out", out}, log) != 0);
+  CHECK_THAT(test::read_text(log), Catch::Contains("job.json") && Catch::Contains("iterations") && Catch::Contains("sede"));
+  CHECK_FALSE(std::filesystem::exists(out));
+}

@@ -1,0 +1,63 @@
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/weight_set_io.h"
+#include "process_support.h"
+#include "server/run_directory.h"
+#include "server/training_loop.h"
+#include "server_test_support.h"
+
+using namespace locomod;
+
+namespace {
+
+std::vector<std::string> lines_of(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+}  // namespace
+
+TEST_CASE("run directory: job, one log row per iteration with every term, and the weight files", "[run_directory]") {
+  test::TempDir dir("run-dir");
+  const std::string folder = dir.path() + "/run";
+  std::filesystem::create_directories(folder);
+  std::ofstream(folder + "/log.csv") << "left over from an earlier run\n";
+
+  const TrainingJob job = parse_job(nlohmann::json::parse(R"({"behaviour": "base", "iterations": 3, "rollouts": 4})"),
+                                    "test", *test::plugins(), {});
+  TrainingRun run("run", job);
+  test::FakeExecutor executor;
+  RunDirectory out(folder, job);
+  REQUIRE(run_training(run, executor, out));
+
+  CHECK(nlohmann::json::parse(test::read_text(folder + "/job.json"))["behaviour"] == "base");
+  const std::vector<std::string> log = lines_of(folder + "/log.csv");
+  REQUIRE(log.size() == 4);  // the old content is gone: header + 3 iterations
+  CHECK(log[0] ==
+        "iteration,sigma,reward_mean,reward_max,reward_min,failures,cost_mean,cost_max,cost_min,"
+        "seed_bit_mean,seed_bit_max,seed_bit_min");
+  for (int i = 0; i < 3; ++i) CHECK(log[i + 1].rfind(std::to_string(i) + ",", 0) == 0);
+
+  CHECK(read_weight_set(folder + "/latest.json").weights == run.latest().weights);
+  CHECK(read_weight_set(folder + "/best_mean.json").weights == run.best_mean().weights);
+  CHECK(read_weight_set(folder + "/best_max.json").weights == run.best_max().weights);
+  CHECK(nlohmann::json::parse(test::read_text(folder + "/state.json")) == run.state());
+}
+
+TEST_CASE("run directory: a folder that cannot be made is an error naming it", "[run_directory]") {
+  test::TempDir dir("run-dir");
+  std::ofstream(dir.path() + "/file") << "not a folder\n";
+  const TrainingJob job = parse_job(nlohmann::json::parse(R"({"behaviour": "base"})"), "test", *test::plugins(), {});
+  try {
+    RunDirectory out(dir.path() + "/file/run", job);
+    FAIL("no error");
+  } catch (const std::exception& e) {
+    CHECK_THAT(e.what(), Catch::Contains("file/run"));
+  }
+}
