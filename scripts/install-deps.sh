@@ -10,10 +10,12 @@ packages=(
   libcpp-httplib-dev libsqlite3-dev libhiredis-dev redis-server
 )
 
-# The plotting library that `locomod eval` inlines into report.html. Optional: without it
-# reports have tables but no plots, so a failure here does not stop the build.
+# The libraries that `locomod eval` and `locomod view` inline into their pages (uPlot for the
+# plots, three.js for the 3-D replay). Optional: without them pages have tables but no plots
+# or no 3-D view, so a failure here does not stop the build.
 web="$(dirname "$0")/../server/web"
-if [ -f "$web/node_modules/uplot/package.json" ] && [ "$web/node_modules/uplot/package.json" -nt "$web/package-lock.json" ]; then
+installed() { [ -f "$web/node_modules/$1/package.json" ] && [ "$web/node_modules/$1/package.json" -nt "$web/package-lock.json" ]; }
+if installed uplot && installed three; then
   :
 elif command -v npm >/dev/null; then
   npm ci --prefix "$web" --no-audit --no-fund --loglevel=error || echo "install-deps: npm ci failed: eval reports will have no plots"

@@ -1,29 +1,51 @@
-// Records body and link poses of every control step of a rollout, for replay in a browser.
+// Records what a rollout did at every control step (poses, sensors, joint targets and
+// positions, module contributions), for plots and replay in a browser.
 #pragma once
 
 #include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
 #include <vector>
 
+#include "core/controller.h"
 #include "core/types.h"
 
 namespace locomod::sim {
 
+struct RobotModel;
+struct Scene;
 class World;
 
-/// Collects link poses and what the sensors read; to_json() gives {"format":
-/// "locomod.recording", "version": 1, "links": [{name, shapes: [{type, size, xyz, quat}]}],
-/// "frames": [{t, poses: [[x, y, z, qw, qx, qy, qz] per link], sensors: {roll, pitch, yaw,
-/// heading_error, has_target, optic_hit, optic_distance, foot_contact, foot_slip_speed}}]}. Shapes are in the
-/// link frame, poses are link frames.
+/// Collects one rollout; to_json() gives {"format": "locomod.recording", "version": 2,
+/// "scene": {name, ground, bodies: [{name, type, size, xyz, quat}]}, "joints": [18 names],
+/// "links": [{name, shapes: [{type, size, xyz, quat}]}], "modules": [base first, then every
+/// module seen], "frames": [{t, poses: [[x, y, z, qw, qx, qy, qz] per link], targets: [18],
+/// positions: [18], contributions: [[18] per entry of "modules", null while it is absent],
+/// sensors: {...}}]}. Shapes are in the link frame, poses are link frames; a cylinder's size
+/// is (radius, length, 0) with its axis along the shape's z (scene cylinders included).
+/// Targets are what the controller sent and positions what the joints measured at the same
+/// instant, both in controller convention (rad); contributions sum to the targets. Numbers
+/// are rounded to 1e-5, far finer than any plot or replay needs.
 class Recorder {
  public:
-  void record(const SensorFrame& frame, const World& world);
+  /// Starts a recording: forgets earlier frames, takes the robot's shapes and the scene's bodies.
+  void begin(const RobotModel& robot, const Scene& scene);
+  /// One control step: the sensed frame, the targets sent for it and what each module added.
+  void record(const SensorFrame& frame, const JointTargets& targets,
+              const std::vector<Controller::Contribution>& contributions, const World& world);
   nlohmann::json to_json() const;
 
  private:
-  nlohmann::json links_ = nlohmann::json::array();
-  std::vector<SensorFrame> frames_;
-  std::vector<std::vector<double>> poses_;  // per frame, 7 numbers per link
+  struct Frame {
+    SensorFrame sensed;
+    std::vector<double> poses;  // 7 numbers per link
+    JointTargets targets, positions;
+    std::vector<std::pair<size_t, JointTargets>> contributions;  // index into modules_
+  };
+
+  nlohmann::json header_ = nlohmann::json::object();
+  std::vector<std::string> modules_;  // every module seen, in order of appearance
+  std::vector<Frame> frames_;
 };
 
 }  // namespace locomod::sim

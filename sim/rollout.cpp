@@ -132,7 +132,9 @@ RolloutResult run_rollout(const RobotModel& robot, const Scene& scene, Controlle
   // The first targets decide the pose the robot is placed in, so the servos start on target.
   Eigen::Isometry3d start = drop_pose(world, scene, {});
   const SceneWaypoint* target = waypoints.update(0.0, start.translation().x(), start.translation().y(), controller);
-  std::array<double, kJoints> q = robot.to_sim(controller.step(Sensors(world).read(0.0, target).frame));
+  // The controller's own targets, kept for the recorder (it returns them by reference).
+  const JointTargets* sent = &controller.step(Sensors(world).read(0.0, target).frame);
+  std::array<double, kJoints> q = robot.to_sim(*sent);
   start = drop_pose(world, scene, q);
   world.reset_pose(start, q);
   world.hold_body(start);
@@ -140,6 +142,7 @@ RolloutResult run_rollout(const RobotModel& robot, const Scene& scene, Controlle
   Sensors sensors(world);
   Observation obs = sensors.read(0.0, target);
   MetricsAccumulator metrics(obs, ground_z, options.settle_s, scene.goal);
+  if (options.recorder) options.recorder->begin(robot, scene);
 
   RolloutResult result;
   int step = 0;
@@ -149,10 +152,11 @@ RolloutResult run_rollout(const RobotModel& robot, const Scene& scene, Controlle
       apply_due(t);
       target = waypoints.update(t, obs.frame.position[0], obs.frame.position[1], controller);
       obs = sensors.read(t, target);
-      q = robot.to_sim(controller.step(obs.frame));
+      sent = &controller.step(obs.frame);
+      q = robot.to_sim(*sent);
     }
     metrics.add(obs);
-    if (options.recorder) options.recorder->record(obs.frame, world);
+    if (options.recorder) options.recorder->record(obs.frame, *sent, controller.contributions(), world);
     servos.command(q);
     for (int k = 0; k < world.substeps(); ++k) {
       if (t + k * world.dt() >= options.hold_s) world.release_body();

@@ -31,7 +31,7 @@ struct RolloutOptions {
   double hold_s = 1.0;
   double settle_s = 1.3;
   std::vector<ModuleEvent> events;
-  Recorder* recorder = nullptr;
+  Recorder* recorder = nullptr;  // when set, records every control step (costs nothing when not)
 };
 
 /// Metrics, and why the rollout failed (empty when it did not; metrics.failed is then 0).

@@ -102,7 +102,7 @@ void register_rollout(CLI::App& app) {
   cmd->add_option("--seconds", args->seconds, "Simulated seconds (default 6)")->check(CLI::PositiveNumber);
   cmd->add_option("--seed", args->seed, "Seed of the CPG start phase and the centre-of-mass noise (default 0)");
   cmd->add_option("--set", args->sets, "Override a scene parameter, name=value; repeatable");
-  cmd->add_option("--record", args->record, "Write body and link poses of every control step to this JSON file");
+  cmd->add_option("--record", args->record, "Write every control step (poses, joint targets and positions, module contributions) to this JSON file; `locomod view` replays it");
   cmd->add_option("--remove-module", args->removals,
                   "Remove a module at a time, NAME@SECONDS (a sensor fault); repeatable");
   cmd->add_flag("--json", args->json, "Print one JSON object with every metric");

@@ -11,6 +11,7 @@ void register_rollout(CLI::App& app);
 void register_bench(CLI::App& app);
 void register_train(CLI::App& app);
 void register_eval(CLI::App& app);
+void register_view(CLI::App& app);
 void register_serve(CLI::App& app);
 void register_worker(CLI::App& app);
 void register_client(CLI::App& app);  // submit, jobs, status, cancel, weights

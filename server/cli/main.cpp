@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   locomod::cli::register_bench(app);
   locomod::cli::register_train(app);
   locomod::cli::register_eval(app);
+  locomod::cli::register_view(app);
   locomod::cli::register_serve(app);
   locomod::cli::register_worker(app);
   locomod::cli::register_client(app);

@@ -40,6 +40,7 @@ TEST_CASE("without the plotting library the assets say how to get it") {
   test::TempDir dir("html");
   std::ofstream(dir.path() + "/report_template.html") << "{{LIBRARY_NOTE}}";
   std::ofstream(dir.path() + "/report.js") << "";
+  std::ofstream(dir.path() + "/trace_plots.js") << "";
   const ReportAssets a = load_report_assets(dir.path());
   CHECK(a.library_js.empty());
   CHECK_THAT(a.library_note, Catch::Contains("npm ci"));
