@@ -8,6 +8,8 @@
 
 #include "core/home.h"
 #include "core/json_fields.h"
+#include "server/evaluation_recordings.h"
+#include "server/evaluation_report.h"
 #include "server/evaluation_summary.h"
 #include "sim/scene_loader.h"
 
@@ -100,6 +102,36 @@ std::vector<uint64_t> seeds(const JsonFields& f) {
   return out;
 }
 
+std::vector<uint64_t> recorded_seeds(const JsonFields& f, const std::vector<uint64_t>& seeds) {
+  const nlohmann::json& v = f.at("record");
+  if (!v.is_array()) f.fail("record", "expected an array of seeds to record, e.g. [101]");
+  std::vector<uint64_t> out;
+  for (size_t i = 0; i < v.size(); ++i) {
+    const std::string field = "record[" + std::to_string(i) + "]";
+    out.push_back(seed(f, field, v[i]));
+    if (!std::count(seeds.begin(), seeds.end(), out.back()))
+      f.fail(field, "seed " + std::to_string(out.back()) + " is not one of the case's seeds");
+    if (std::count(out.begin(), out.end(), out.back()) > 1) f.fail(field, "seed listed twice");
+  }
+  return out;
+}
+
+/// Recorded rollouts get file names from their case, point, controller and seed; names that
+/// differ only in characters the file name drops would overwrite each other.
+void check_recording_names(const EvalPlan& plan, const JsonFields& f) {
+  std::map<std::string, std::string> taken;  // file stem -> field that asked for it
+  for (size_t i = 0; i < plan.cases.size(); ++i) {
+    const EvalCase& c = plan.cases[i];
+    for (const EvalController& k : plan.controllers())
+      for (const SweepPoint& p : c.points())
+        for (uint64_t s : c.record) {
+          const std::string stem = recording_stem(c.name, point_label(p), k.label, s), field = c.field + ".record";
+          const auto [at, fresh] = taken.emplace(stem, field);
+          if (!fresh) f.fail(field, "recording " + stem + ".json would also be written by " + at->second);
+        }
+  }
+}
+
 std::map<std::string, std::vector<double>> sweep(const JsonFields& f) {
   std::map<std::string, std::vector<double>> out;
   const JsonFields s = f.object("set");
@@ -119,7 +151,7 @@ EvalCase eval_case(const nlohmann::json& j, const std::string& origin, size_t in
   EvalCase c;
   c.field = "cases[" + std::to_string(index) + "]";
   const JsonFields f(j, origin, c.field);
-  check_keys(j, f, {"name", "scene", "seconds", "seeds", "set", "without", "remove_at", "plot"});
+  check_keys(j, f, {"name", "scene", "seconds", "seeds", "set", "without", "remove_at", "plot", "record"});
   c.scene = f.string("scene");
   c.name = f.has("name") ? f.string("name") : c.scene;
   if (f.has("seconds")) c.seconds = f.number("seconds");
@@ -140,6 +172,7 @@ EvalCase eval_case(const nlohmann::json& j, const std::string& origin, size_t in
     for (size_t i = 0; i < c.plot.size(); ++i)
       if (!is_report_metric(c.plot[i])) f.fail("plot[" + std::to_string(i) + "]", "unknown metric '" + c.plot[i] + "'");
   }
+  if (f.has("record")) c.record = recorded_seeds(f, c.seeds);
   try {
     sim::load_scene(c.scene);
   } catch (const std::exception& e) {
@@ -187,6 +220,8 @@ std::vector<SweepPoint> EvalCase::points() const {
   return out;
 }
 
+bool EvalCase::records(uint64_t seed) const { return std::count(record.begin(), record.end(), seed) > 0; }
+
 std::vector<EvalController> EvalPlan::controllers() const {
   std::vector<EvalController> out{controller};
   if (baseline) out.push_back(*baseline);
@@ -225,6 +260,7 @@ EvalPlan parse_eval_plan(const nlohmann::json& j, const std::string& origin, con
         f.fail("cases[" + std::to_string(i) + "].name",
                "'" + plan.cases[i].name + "' is used by cases[" + std::to_string(k) + "] too");
   }
+  check_recording_names(plan, f);
   if (f.has("learning")) {
     const nlohmann::json& learning = f.at("learning");
     if (!learning.is_array()) f.fail("learning", "expected an array of {\"label\", \"runs\"}");

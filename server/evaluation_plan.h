@@ -34,9 +34,11 @@ struct EvalCase {
   std::vector<std::string> without;
   std::map<std::string, double> remove_at;  // module -> time (s)
   std::vector<std::string> plot;            // metrics the report plots first
+  std::vector<uint64_t> record;             // seeds whose rollouts are recorded (a subset of seeds)
 
   /// The grid of the sweep (one empty point when nothing is swept), last parameter fastest.
   std::vector<SweepPoint> points() const;
+  bool records(uint64_t seed) const;
 };
 
 /// Training runs whose learning curves (log.csv) the report shows as mean +- SD.

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "core/metrics_json.h"
+#include "server/evaluation_recordings.h"
 
 namespace locomod {
 
@@ -12,7 +13,8 @@ namespace {
 nlohmann::json case_json(const EvalCase& c) {
   return {{"name", c.name},       {"scene", c.scene},         {"seconds", c.seconds},
           {"seeds", c.seeds},     {"sweep", c.sweep},         {"points", c.points()},
-          {"without", c.without}, {"remove_at", c.remove_at}, {"plot", c.plot}};
+          {"without", c.without}, {"remove_at", c.remove_at}, {"plot", c.plot},
+          {"record", c.record}};
 }
 
 /// NaN (no valid rollout) as null, as the file will hold it, so that reports compare equal.
@@ -41,7 +43,8 @@ nlohmann::json report_json(const EvalPlan& plan, const std::vector<EvalRollout>&
                       {"cases", nlohmann::json::array()},
                       {"summary", nlohmann::json::array()},
                       {"rollouts", nlohmann::json::array()},
-                      {"learning", nlohmann::json::array()}};
+                      {"learning", nlohmann::json::array()},
+                      {"recordings", nlohmann::json::array()}};
   for (const EvalController& c : controllers)
     j["controllers"].push_back({{"label", c.label}, {"path", c.path}, {"modules", c.modules}});
   for (const EvalCase& c : plan.cases) {
@@ -69,6 +72,18 @@ nlohmann::json report_json(const EvalPlan& plan, const std::vector<EvalRollout>&
                              {"failure", r.failure},
                              {"metrics", to_json(r.metrics)}});
   for (const LearningCurves& l : learning) j["learning"].push_back(to_json(l));
+  for (const EvalRollout& r : rollouts) {
+    if (!r.recording) continue;
+    const EvalCase& c = plan.cases[r.case_index];
+    const std::string stem =
+        "recordings/" + recording_stem(c.name, point_label(points[r.case_index][r.point]), controllers[r.controller].label, r.seed);
+    j["recordings"].push_back({{"controller", controllers[r.controller].label},
+                               {"case", c.name},
+                               {"point", points[r.case_index][r.point]},
+                               {"seed", r.seed},
+                               {"file", stem + ".json"},
+                               {"replay", stem + ".html"}});
+  }
   return j;
 }
 

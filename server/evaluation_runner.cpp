@@ -56,10 +56,13 @@ void run_one(const EvalCase& c, const sim::RobotModel& robot, const CaseSetup& s
   options.seed = r.seed;
   options.events = s.prototype.events;
   Controller controller = s.prototype.controller;
+  std::shared_ptr<sim::Recorder> recorder;
+  if (c.records(r.seed)) options.recorder = (recorder = std::make_shared<sim::Recorder>()).get();
   try {
     const sim::RolloutResult result = sim::run_rollout(robot, s.scenes[r.point], controller, options);
     r.metrics = result.metrics;
     r.failure = result.failure;
+    r.recording = recorder;
   } catch (const std::exception& e) {
     r.metrics.failed = 1;
     r.failure = e.what();
@@ -86,7 +89,7 @@ std::vector<EvalRollout> run_evaluation(const EvalPlan& plan, const PluginRegist
       const EvalCase& c = plan.cases[ci];
       setups[k].push_back(setup(plan, c, spec, k == 0, plugins));
       for (size_t p = 0; p < setups[k][ci].scenes.size(); ++p)
-        for (uint64_t seed : c.seeds) rollouts.push_back({k, ci, p, seed, {}, {}});
+        for (uint64_t seed : c.seeds) rollouts.push_back({k, ci, p, seed, {}, {}, {}});
     }
   }
 

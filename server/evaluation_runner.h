@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "core/types.h"
 #include "server/evaluation_plan.h"
 #include "server/thread_pool.h"
+#include "sim/recorder.h"
 
 namespace locomod {
 
@@ -23,6 +25,7 @@ struct EvalRollout {
   uint64_t seed = 0;
   RolloutMetrics metrics{};
   std::string failure;  // empty unless physics blew up or the rollout threw
+  std::shared_ptr<const sim::Recorder> recording;  // set when the case records this seed
 };
 
 /// Told after every finished rollout (calls are serialised; the order follows completion).

@@ -1,5 +1,6 @@
 // Renders a locomod evaluation report (report.json inlined as #report-data): tables per case,
-// success-rate bars, metric-vs-sweep plots and learning curves. Plots use uPlot when the page
+// success-rate bars, metric-vs-sweep plots, learning curves and the plots of recorded rollouts
+// (trace_plots.js, their data added to "recordings" as "trace"). Plots use uPlot when the page
 // carries it; the tables need nothing.
 (function () {
   'use strict';
@@ -142,6 +143,26 @@
     const box = el('div', { class: 'plot' });
     root.appendChild(box);
     if (havePlots) drawLearning(box, report.learning);
+  }
+
+  // Recorded rollouts: controller and baseline of one case, point and seed share the plots
+  // ("with and without a module").
+  const recordings = report.recordings || [];
+  if (recordings.length) {
+    root.appendChild(el('h2', { text: 'Recorded rollouts' }));
+    const pairs = {};
+    recordings.forEach((r) => {
+      const key = r.case + ' · ' + (pointLabel(r.point) || '–') + ' · seed ' + r.seed;
+      (pairs[key] = pairs[key] || []).push(r);
+    });
+    Object.entries(pairs).forEach(([key, recs]) => {
+      root.appendChild(el('h3', { text: key }));
+      root.appendChild(el('p', {}, ['3-D replay: '].concat(recs.flatMap((r, i) =>
+        (i ? [', '] : []).concat([el('a', { href: r.replay, text: r.controller })])))));
+      const box = el('div');
+      root.appendChild(box);
+      if (havePlots) locomodTracePlots(box, recs.map((r) => r.trace));
+    });
   }
 
   // Every rollout, folded away.

@@ -44,3 +44,39 @@ TEST_CASE("locomod eval refuses a bad plan, naming the file and the field") {
   CHECK_THAT(test::read_text(log), Catch::Contains("plan.json") && Catch::Contains("cases[1].seconds"));
   CHECK_FALSE(std::filesystem::exists(dir.path() + "/out"));
 }
+
+TEST_CASE("locomod eval writes the recordings a plan asks for and plots them in report.html") {
+  test::TempDir dir("cmd-eval");
+  test::write_weight_files(dir.path());
+  nlohmann::json plan = test::twelve_rollout_plan();
+  plan["baseline"] = {{"controller", "base.json"}, {"label", "base alone"}};
+  plan["cases"][0]["set"]["plate_height"] = 0.05;
+  plan["cases"][0]["record"] = {103};
+  const std::string file = test::write_json(dir.path() + "/plan.json", plan);
+  const std::string out = dir.path() + "/out", log = dir.path() + "/eval.log";
+  REQUIRE(test::run_locomod({"eval", file, "--out", out, "--workers", "2"}, log) == 0);
+  CHECK_THAT(test::read_text(log), Catch::Contains("recordings: 2 in"));
+  const nlohmann::json report = nlohmann::json::parse(test::read_text(out + "/report.json"));
+  REQUIRE(report["recordings"].size() == 2);
+  const std::string stem = out + "/recordings/obstacle-plate_height_0.05-";
+  const nlohmann::json with = nlohmann::json::parse(test::read_text(stem + "controller-103.json"));
+  CHECK(with["modules"] == nlohmann::json({"base", "obstacle"}));
+  CHECK(with["frames"].size() == 60);
+  CHECK(nlohmann::json::parse(test::read_text(stem + "base_alone-103.json"))["modules"] == nlohmann::json({"base"}));
+  CHECK_THAT(test::read_text(stem + "controller-103.html"), Catch::Contains("id=\"replay-data\""));
+  CHECK(report.dump().find("\"trace\"") == std::string::npos);  // plot data only in the page
+
+  // report.html holds the plot data of both rollouts and links their replay pages.
+  const std::string html = test::read_text(out + "/report.html");
+  const std::string data_open = "<script type=\"application/json\" id=\"report-data\">";
+  const size_t from = html.find(data_open) + data_open.size();
+  const nlohmann::json page = nlohmann::json::parse(html.substr(from, html.find("</script>", from) - from));
+  REQUIRE(page["recordings"].size() == 2);
+  const nlohmann::json& trace = page["recordings"][0]["trace"];
+  CHECK(trace["label"] == "controller");
+  CHECK(trace["t"].size() == 20);
+  CHECK(trace["targets"][0][5].get<double>() == Approx(with["frames"][15]["targets"][0].get<double>()).margin(1e-4));
+  CHECK(trace["modules"] == nlohmann::json({"obstacle"}));
+  CHECK(page["recordings"][1]["trace"]["modules"].empty());
+  CHECK_THAT(html, Catch::Contains("recordings/obstacle-plate_height_0.05-controller-103.html"));
+}

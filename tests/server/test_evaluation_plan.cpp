@@ -103,3 +103,32 @@ TEST_CASE("report metrics are the summary metrics and success_rate") {
   CHECK_FALSE(is_report_metric("reached_goal"));
   CHECK_FALSE(is_report_metric("speed"));
 }
+
+TEST_CASE("a case may record some of its seeds, and only those") {
+  PlanFixture f;
+  nlohmann::json j = test::twelve_rollout_plan();
+  j["cases"][1]["record"] = {102};
+  const EvalPlan plan = f.parse(j);
+  CHECK(plan.cases[0].record.empty());
+  CHECK(plan.cases[1].record == std::vector<uint64_t>{102});
+  CHECK(plan.cases[1].records(102));
+  CHECK_FALSE(plan.cases[1].records(101));
+  check_error(f, [](nlohmann::json& p) { p["cases"][1]["record"] = {101, 999}; },
+              {"cases[1].record[1]", "seed 999 is not one of the case's seeds"});
+  check_error(f, [](nlohmann::json& p) { p["cases"][0]["record"] = {101, 101}; }, {"cases[0].record[1]", "twice"});
+  check_error(f, [](nlohmann::json& p) { p["cases"][0]["record"] = {-3}; }, {"cases[0].record[0]", "integer >= 0"});
+  check_error(f, [](nlohmann::json& p) { p["cases"][0]["record"] = 101; }, {"cases[0].record", "array of seeds"});
+}
+
+TEST_CASE("recordings whose file names would collide are refused") {
+  PlanFixture f;
+  // "posture?" and "posture!" differ only in a character the file name replaces.
+  check_error(f,
+              [](nlohmann::json& p) {
+                p["cases"][1]["record"] = {101};
+                p["cases"][1]["name"] = "posture?";
+                p["cases"].push_back(p["cases"][1]);
+                p["cases"][2]["name"] = "posture!";
+              },
+              {"cases[2].record", "posture_-plate_height_0.02-controller-101.json", "cases[1].record"});
+}

@@ -30,9 +30,9 @@ EvalPlan two_case_plan() {
 TEST_CASE("report.json carries every rollout and the summary, labelled") {
   const EvalPlan plan = two_case_plan();
   std::vector<EvalRollout> r;
-  r.push_back({0, 0, 1, 2, {}, ""});
+  r.push_back({0, 0, 1, 2, {}, "", {}});
   r.back().metrics.reached_goal = 1;
-  r.push_back({1, 1, 0, 7, {}, "physics blew up"});
+  r.push_back({1, 1, 0, 7, {}, "physics blew up", {}});
   r.back().metrics.failed = 1;
   const nlohmann::json j = report_json(plan, r, summarise(r), {});
   CHECK(j["format"] == "locomod.eval-report");
@@ -53,4 +53,22 @@ TEST_CASE("report.json carries every rollout and the summary, labelled") {
 TEST_CASE("point labels list the swept values") {
   CHECK(point_label({}) == "-");
   CHECK(point_label({{"a", 0.05}, {"b", 2}}) == "a=0.05, b=2");
+}
+
+TEST_CASE("report.json lists the recorded rollouts and their files") {
+  EvalPlan plan = two_case_plan();
+  plan.cases[0].record = {2};
+  std::vector<EvalRollout> r;
+  r.push_back({0, 0, 1, 2, {}, "", std::make_shared<sim::Recorder>()});
+  r.push_back({1, 0, 1, 2, {}, "", std::make_shared<sim::Recorder>()});
+  r.push_back({0, 1, 0, 7, {}, "", {}});
+  const nlohmann::json j = report_json(plan, r, summarise(r), {});
+  CHECK(j["cases"][0]["record"] == nlohmann::json({2}));
+  REQUIRE(j["recordings"].size() == 2);
+  CHECK(j["recordings"][0]["controller"] == "with");
+  CHECK(j["recordings"][1]["controller"] == "without");
+  CHECK(j["recordings"][0]["point"]["plate_height"] == 0.05);
+  CHECK(j["recordings"][0]["seed"] == 2);
+  CHECK(j["recordings"][0]["file"] == "recordings/a-plate_height_0.05-with-2.json");
+  CHECK(j["recordings"][1]["replay"] == "recordings/a-plate_height_0.05-without-2.html");
 }

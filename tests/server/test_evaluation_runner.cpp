@@ -94,3 +94,19 @@ TEST_CASE("a module removed mid-run drops its later schedule instead of failing 
   REQUIRE(r.size() == 1);
   CHECK(r[0].failure == "");
 }
+
+TEST_CASE("rollouts of recorded seeds carry their recording, the others none") {
+  RunnerFixture f;
+  nlohmann::json j = test::twelve_rollout_plan();
+  j["cases"][0]["record"] = {102};
+  ThreadPool pool(2);
+  const std::vector<EvalRollout> r = run_evaluation(f.plan(j), *test::plugins(), pool);
+  size_t recorded = 0;
+  for (const EvalRollout& x : r) {
+    CHECK(bool(x.recording) == (x.case_index == 0 && x.seed == 102));
+    if (!x.recording) continue;
+    ++recorded;
+    CHECK(x.recording->to_json()["frames"].size() == 60);
+  }
+  CHECK(recorded == 2);  // one per sweep point
+}
