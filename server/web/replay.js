@@ -72,7 +72,7 @@
       return m;
     }
     if (rec.scene.ground) {
-      const grid = new THREE.GridHelper(20, 80, 0x999999, 0xcccccc);
+      const grid = new THREE.GridHelper(40, 160, 0x888888, 0xbbbbbb);
       grid.rotateX(Math.PI / 2);  // three's grid lies in x-z; ours is the x-y ground
       scene.add(grid);
     }
@@ -113,5 +113,7 @@
 
   if (typeof uPlot !== 'undefined') locomodTracePlots(document.getElementById('plots'), [data.trace]);
   else document.getElementById('library-note').hidden = false;
-  show(0);
+  // "replay.html#t=12.5" opens at 12.5 s, so that a moment can be linked.
+  const start = /t=([0-9.]+)/.exec(location.hash);
+  show(start ? Math.round(Number(start[1]) / dt) : 0);
 })();
