@@ -12,6 +12,11 @@ names=("$@")
 [ ${#names[@]} -gt 0 ] || names=(base obstacle posture direction high low narrow pipe wall)
 for name in "${names[@]}"; do
   echo "train-weights: $name" >&2
+  # The wall job starts from the base gait scaled down (docs/results-advanced.md, "Wall"), so
+  # its starting point follows whichever base was just learned.
+  if [ "$name" = wall ]; then
+    python3 scripts/scaled-gait-module.py weights/morf/base.json jobs/morf/wall-initial.json 0.7 wall
+  fi
   "$locomod" train "jobs/morf/$name.json" --out "$out/$name" --quiet
   cp "$out/$name/best_mean.json" "weights/morf/$name.json"
 done
