@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "server/training_run.h"
+#include "server_test_support.h"
 
 using namespace locomod;
 
@@ -16,19 +17,10 @@ TrainingJob small_job() {
   return job;
 }
 
-/// A made-up reward with its optimum at weights all 0.3: lets the loop be tested without physics.
+/// test::fake_outcome for every task: lets the loop be tested without physics.
 std::vector<RolloutOutcome> evaluate(const std::vector<RolloutTask>& tasks) {
   std::vector<RolloutOutcome> out;
-  for (const RolloutTask& t : tasks) {
-    RolloutOutcome o;
-    o.iteration = t.iteration;
-    o.k = t.k;
-    double cost = 0;
-    for (double w : t.weights) cost += (w - 0.3) * (w - 0.3);
-    o.reward.total = -cost;
-    o.reward.terms = {{"cost", cost}};
-    out.push_back(o);
-  }
+  for (const RolloutTask& t : tasks) out.push_back(test::fake_outcome(t));
   return out;
 }
 }  // namespace
@@ -84,7 +76,7 @@ TEST_CASE("failed rollouts rank with the worst sane one and are counted") {
   for (size_t k = 0; k < out.size(); ++k)
     if (k != 1) worst = std::min(worst, out[k].reward.total);
   CHECK(r.min == worst);
-  CHECK(r.term_names == std::vector<std::string>{"cost"});
+  CHECK(r.term_names == std::vector<std::string>{"cost", "seed_bit"});
 }
 
 TEST_CASE("complete() checks it gets one outcome per task") {
