@@ -71,7 +71,8 @@ typedef struct LocomodRolloutMetrics {
   double final_position[3];
   int32_t reached_goal;           /* 1 when the body reached the scene's goal region */
   int32_t fell;                   /* 1 when the body ended upside down or on its back */
-  int32_t failed;                 /* 1 when physics blew up (NaN, body flung); metrics then invalid */
+  int32_t failed;                 /* 1 when the rollout ended early: physics blew up (NaN, body
+                                   * flung) or the robot fell off the scene; metrics then invalid */
 } LocomodRolloutMetrics;
 
 /* A named number with a default: reward weights, filter coefficients. The host passes the

@@ -23,7 +23,7 @@ struct IterationRecord {
   double mean = 0, max = 0, min = 0;     // of the total rewards
   std::vector<std::string> term_names;
   std::vector<double> term_mean, term_max, term_min;
-  int failures = 0;                      // rollouts whose physics blew up
+  int failures = 0;                      // rollouts that blew up or fell off the scene
   std::vector<double> theta;             // the learner's parameters after the update
 };
 

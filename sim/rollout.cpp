@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <stdexcept>
 
@@ -26,6 +27,8 @@ constexpr double kProbeTop = 0.12;
 constexpr double kMaxSpeed = 20.0;        // m/s, body
 constexpr double kMaxJointSpeed = 200.0;  // rad/s
 constexpr double kMaxTravel = 50.0;       // m from the start
+// A body this far below the scene's lowest surface has fallen off it: nothing will stop it.
+constexpr double kFallOffDepth = 1.0;  // m
 
 // Height of whatever is below (x, y, top), 0 when nothing is.
 double ground_below(World& world, double x, double y, double top) {
@@ -71,6 +74,17 @@ std::string blow_up(const World& world, const Eigen::Vector3d& start) {
       return "physics blew up: joint " + std::to_string(j) + " speed " + std::to_string(world.joint_velocity(j)) +
              " rad/s";
   return "";
+}
+
+std::string fell_off(const World& world) {
+  const Eigen::Vector3d p = world.link_pose(0).translation();
+  const double lowest = world.scene().lowest_z();
+  if (!(p.z() < lowest - kFallOffDepth)) return "";
+  if (std::isinf(lowest)) return "fell off the scene: it has no surface to stand on";
+  char where[160];
+  std::snprintf(where, sizeof where, "fell off the scene at x %.2f, y %.2f (body z %.2f m, its lowest surface %.2f m)",
+                p.x(), p.y(), p.z(), lowest);
+  return where;
 }
 
 void apply(const ModuleEvent& e, Controller& c, WaypointTracker& waypoints) {
@@ -164,6 +178,7 @@ RolloutResult run_rollout(const RobotModel& robot, const Scene& scene, Controlle
       world.step();
     }
     result.failure = blow_up(world, start.translation());
+    if (result.failure.empty()) result.failure = fell_off(world);
     if (!result.failure.empty()) break;
   }
   const double end_t = (step + (result.failure.empty() ? 0 : 1)) * control_dt;

@@ -3,6 +3,9 @@
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <btBulletDynamicsCommon.h>
 
+#include <algorithm>
+#include <limits>
+
 namespace locomod::sim {
 
 SceneBodies::SceneBodies(const Scene& scene, btMultiBodyDynamicsWorld& world) : world_(world) {
@@ -52,6 +55,18 @@ const SceneBodies::Piece* SceneBodies::find(const btCollisionObject* object) con
 bool SceneBodies::is_obstacle(const btCollisionObject* object) const {
   const Piece* piece = find(object);
   return piece && piece->obstacle;
+}
+
+double SceneBodies::lowest_z() const {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const Piece& piece : pieces_) {
+    // Nothing falls past an infinite plane.
+    if (piece.shape->getShapeType() == STATIC_PLANE_PROXYTYPE) return -std::numeric_limits<double>::infinity();
+    btVector3 min, max;
+    piece.body->getAabb(min, max);
+    lowest = std::min(lowest, double(min.z()));
+  }
+  return lowest;
 }
 
 bool SceneBodies::is_ground(const btCollisionObject* object) const {

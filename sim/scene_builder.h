@@ -30,6 +30,9 @@ class SceneBodies {
   bool is_ground(const btCollisionObject* object) const;
   /// Every object this scene added, in the order above.
   std::vector<const btCollisionObject*> objects() const;
+  /// Lowest point of any piece (-infinity with a ground plane): nothing can stand below it, so
+  /// a robot well below it has fallen off the scene.
+  double lowest_z() const;
 
  private:
   struct Piece {

@@ -120,6 +120,21 @@ TEST_CASE("a physics blow-up ends the rollout as failed, with a message", "[roll
   CHECK(r.metrics.steps < 120);
 }
 
+TEST_CASE("falling off a scene without a ground plane ends the rollout as failed, saying where", "[rollout]") {
+  Scene ledge;
+  ledge.name = "ledge";
+  ledge.ground = false;
+  ledge.boxes.push_back({"far_block", {1, 1, 0.2}, {5, 0, -0.1}, {0, 0, 0}, 1.0, false});
+  Controller c(WeightSet{});
+  RolloutOptions o;
+  o.seconds = 6;
+  const RolloutResult r = run_rollout(robot_model("morf"), ledge, c, o);
+  CHECK(r.metrics.failed == 1);
+  CHECK_THAT(r.failure, Catch::StartsWith("fell off the scene at x 0.00, y 0.00"));
+  // Released after the hold, the body falls the 1.2 m below the block's bottom in about 0.5 s.
+  CHECK(r.metrics.duration_s < o.hold_s + 1.0);
+}
+
 TEST_CASE("centre-of-mass noise is drawn from the seed", "[rollout]") {
   Scene noisy = test::flat_scene();
   noisy.com_noise_std = 0.01;

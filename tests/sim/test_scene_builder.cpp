@@ -1,6 +1,7 @@
 #include "sim/scene_builder.h"
 
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
@@ -176,4 +177,14 @@ TEST_CASE("every scene builds, and the destructor removes exactly what it added"
     }
     CHECK(w.world.getNumCollisionObjects() == 0);
   }
+}
+
+TEST_CASE("a scene's lowest point is its lowest body's, or minus infinity with a ground plane") {
+  World w;
+  CHECK(SceneBodies(load_scene("base"), w.world).lowest_z() == -std::numeric_limits<double>::infinity());
+  Scene blocks;
+  blocks.ground = false;
+  blocks.boxes.push_back({"high", {1, 1, 0.2}, {0, 0, 0.5}, {0, 0, 0}, 1.0, false});
+  blocks.boxes.push_back({"low", {1, 1, 0.2}, {3, 0, -0.4}, {0, 0, 0}, 1.0, false});
+  CHECK(SceneBodies(blocks, w.world).lowest_z() == Approx(-0.5).margin(1e-3));
 }
