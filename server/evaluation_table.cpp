@@ -36,17 +36,24 @@ std::string report_table(const EvalPlan& plan, const std::vector<EvalGroup>& gro
     size_t point_width = 8;
     for (const SweepPoint& p : points) point_width = std::max(point_width, point_label(p).size() + 2);
     out += "case " + c.name + " (" + c.scene + ", " + std::to_string(c.seeds.size()) + " seeds)\n  ";
-    out += pad("point", point_width) + pad("controller", label_width) + pad("success", 10);
+    out += pad("point", point_width) + pad("controller", label_width) + pad("success", 18);
     for (const std::string& m : metrics) out += pad(m, 22);
     out += "\n";
     for (const EvalGroup& g : groups) {
       if (g.case_index != ci) continue;
-      std::snprintf(buf, sizeof buf, "%d/%d", g.successes, g.rollouts);
+      // Failed rollouts are left out of the metric means, so say how many there were.
+      if (g.failed > 0)
+        std::snprintf(buf, sizeof buf, "%d/%d (%d failed)", g.successes, g.rollouts, g.failed);
+      else
+        std::snprintf(buf, sizeof buf, "%d/%d", g.successes, g.rollouts);
       out += "  " + pad(point_label(points[g.point]), point_width) + pad(controllers[g.controller].label, label_width) +
-             pad(buf, 10);
+             pad(buf, 18);
       for (const std::string& m : metrics) {
         const auto it = std::find_if(g.metrics.begin(), g.metrics.end(), [&](const auto& s) { return s.first == m; });
-        std::snprintf(buf, sizeof buf, "%.4g +- %.2g", it->second.mean, it->second.sd);
+        if (g.failed == g.rollouts)
+          std::snprintf(buf, sizeof buf, "-");
+        else
+          std::snprintf(buf, sizeof buf, "%.4g +- %.2g", it->second.mean, it->second.sd);
         out += pad(buf, 22);
       }
       out += "\n";

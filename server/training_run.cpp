@@ -59,8 +59,8 @@ IterationRecord TrainingRun::complete(std::vector<RolloutOutcome> outcomes) {
   rec.iteration = pibb_.iteration();
   rec.sigma = pibb_.sigma();
 
-  // A blown-up rollout has no meaningful reward: it ranks with the worst sane one, so it
-  // neither attracts the update nor poisons the normalisation.
+  // A failed rollout (blown up, fell off the scene) has no meaningful reward: it ranks with the
+  // worst sane one, so it neither attracts the update nor poisons the normalisation.
   double worst = 0;
   bool any_sane = false;
   for (const RolloutOutcome& o : outcomes)

@@ -1,6 +1,7 @@
 /* wall: climbing forwards between two walls without ground contact (paper, "The wall
- * locomotion controller"). Steering and the obstacle reflex cannot work between the walls, so
- * it inhibits both. */
+ * locomotion controller"). Steering and the obstacle reflex cannot work between the walls, and
+ * levelling the body pulls the feet off them (in the advanced course 0 of 5 rollouts crossed the
+ * wall gap with posture active, 4 of 5 without), so it inhibits all three. */
 #include "plugin_api.h"
 #include "../common/plugin_kit.h"
 
@@ -41,7 +42,7 @@ static const LocomodPlugin plugin = {
     .scene = "wall.json",
     .rollout_seconds = 12.0,
     .noise_sigma = 0.06,
-    .inhibits = "direction,obstacle",
+    .inhibits = "direction,obstacle,posture",
     .params = params,
     .param_count = P_COUNT,
     .reward_terms = terms,

@@ -27,3 +27,25 @@ TEST_CASE("the table has a block per case with its plotted metrics and success c
   CHECK_THAT(t, Catch::Contains("plate_height=0.06") && Catch::Contains("1/2"));
   CHECK_THAT(t, Catch::Contains("0.025 +-"));  // mean height gained at 0.06: (0.02 + 0.03) / 2
 }
+
+TEST_CASE("the table counts failed rollouts and shows no metric where every rollout failed") {
+  EvalPlan plan;
+  plan.controller = {"with module", "c.json", {}};
+  EvalCase c;
+  c.name = "course";
+  c.scene = "advanced_course";
+  c.seeds = {1, 2};
+  c.sweep = {{"gap_length", {0.3, 0.8}}};
+  plan.cases = {c};
+  std::vector<EvalRollout> r(4);
+  for (size_t i = 0; i < 4; ++i) {
+    r[i].point = i / 2;
+    r[i].metrics.distance_m = 2.0;
+    r[i].metrics.failed = i != 0;
+    if (i != 0) r[i].failure = "fell off the scene";
+  }
+  const std::string t = report_table(plan, summarise(r));
+  CHECK_THAT(t, Catch::Contains("0/2 (1 failed)") && Catch::Contains("0/2 (2 failed)"));
+  CHECK_THAT(t, Catch::Contains("2 +- "));  // the one sane rollout of gap 0.3
+  CHECK_THAT(t, !Catch::Contains("nan"));
+}
