@@ -17,8 +17,8 @@ PibbConfig pibb_config(const TrainingJob& job) {
   return c;
 }
 
-nlohmann::json best_json(const std::vector<double>& w, int iteration, double reward) {
-  return {{"weights", w}, {"iteration", iteration}, {"reward", reward}};
+nlohmann::json best_json(const std::vector<double>& w, int iteration, double reward, int failures) {
+  return {{"weights", w}, {"iteration", iteration}, {"reward", reward}, {"failures", failures}};
 }
 }  // namespace
 
@@ -33,6 +33,7 @@ TrainingRun TrainingRun::resume(std::string job_id, TrainingJob job, const nlohm
     b.weights = j.at("weights").get<std::vector<double>>();
     b.iteration = j.at("iteration").get<int>();
     b.reward = j.at("reward").get<double>();
+    b.failures = j.value("failures", 0);  // absent in states written before it was kept
   };
   read_best("best_mean", run.best_mean_);
   read_best("best_max", run.best_max_);
@@ -105,10 +106,14 @@ IterationRecord TrainingRun::complete(std::vector<RolloutOutcome> outcomes) {
   }
   for (double& m : rec.term_mean) m = sane ? m / sane : 0;
 
-  if (best_mean_.iteration < 0 || rec.mean > best_mean_.reward)
-    best_mean_ = {pibb_.theta(), rec.iteration, rec.mean};
+  // A failed rollout counts as the worst sane one, so an iteration where most rollouts failed can
+  // show a high mean (one sane rollout: the mean is its reward). best_mean therefore takes the
+  // fewest failures first and the mean second.
+  if (best_mean_.iteration < 0 || rec.failures < best_mean_.failures ||
+      (rec.failures == best_mean_.failures && rec.mean > best_mean_.reward))
+    best_mean_ = {pibb_.theta(), rec.iteration, rec.mean, rec.failures};
   if (any_sane && (best_max_.iteration < 0 || rec.max > best_max_.reward))
-    best_max_ = {pending_[best_k], rec.iteration, rec.max};
+    best_max_ = {pending_[best_k], rec.iteration, rec.max, rec.failures};
 
   last_mean_ = rec.mean;
   pibb_.tell(rewards);
@@ -120,8 +125,9 @@ IterationRecord TrainingRun::complete(std::vector<RolloutOutcome> outcomes) {
 
 nlohmann::json TrainingRun::state() const {
   return {{"pibb", pibb_.state()},
-          {"best_mean", best_json(best_mean_.weights, best_mean_.iteration, best_mean_.reward)},
-          {"best_max", best_json(best_max_.weights, best_max_.iteration, best_max_.reward)},
+          {"best_mean",
+           best_json(best_mean_.weights, best_mean_.iteration, best_mean_.reward, best_mean_.failures)},
+          {"best_max", best_json(best_max_.weights, best_max_.iteration, best_max_.reward, best_max_.failures)},
           {"last_mean", last_mean_}};
 }
 

@@ -49,7 +49,7 @@ class TrainingRun {
   nlohmann::json state() const;
 
   WeightSet latest() const;     // the learner's current parameters
-  WeightSet best_mean() const;  // parameters of the iteration with the best mean reward
+  WeightSet best_mean() const;  // the iteration with the fewest failed rollouts, then the best mean reward
   WeightSet best_max() const;   // the single best rollout's weights
 
  private:
@@ -63,6 +63,7 @@ class TrainingRun {
     std::vector<double> weights;
     int iteration = -1;
     double reward = 0;
+    int failures = 0;  // failed rollouts of that iteration (best_mean prefers fewer)
   } best_mean_, best_max_;
   double last_mean_ = 0;  // mean reward of the last finished iteration
 };

@@ -79,6 +79,28 @@ TEST_CASE("failed rollouts rank with the worst sane one and are counted") {
   CHECK(r.term_names == std::vector<std::string>{"cost", "seed_bit"});
 }
 
+TEST_CASE("best_mean takes the iteration with the fewest failed rollouts before the best mean") {
+  TrainingRun run("j", small_job());
+  // Iteration 0: nothing fails, every rollout scores 1.
+  std::vector<RolloutOutcome> out = evaluate(run.tasks());
+  for (RolloutOutcome& o : out) o.reward.total = 1.0;
+  run.complete(out);
+  // Iteration 1: all but one fail; the sane one scores 5, so the ranked mean is 5.
+  out = evaluate(run.tasks());
+  for (size_t k = 0; k < out.size(); ++k) {
+    out[k].reward.total = 5.0;
+    if (k > 0) out[k].failure = "fell off the scene";
+  }
+  CHECK(run.complete(out).mean == Approx(5.0));
+  CHECK(run.best_mean().provenance.iteration == 0);
+  // Iteration 2: no failures and a better mean than iteration 0 replace it.
+  out = evaluate(run.tasks());
+  for (RolloutOutcome& o : out) o.reward.total = 2.0;
+  run.complete(out);
+  CHECK(run.best_mean().provenance.iteration == 2);
+  CHECK(run.best_max().provenance.iteration == 1);  // best_max is the best sane rollout
+}
+
 TEST_CASE("complete() checks it gets one outcome per task") {
   TrainingRun run("j", small_job());
   std::vector<RolloutOutcome> out = evaluate(run.tasks());

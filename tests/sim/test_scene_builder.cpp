@@ -156,7 +156,7 @@ TEST_CASE("a rotated box follows its rpy") {
 TEST_CASE("every scene builds, and the destructor removes exactly what it added") {
   World w;
   for (const char* name : {"base", "obstacle", "posture", "direction", "high", "low", "narrow",
-                           "pipe", "wall", "primitive_course", "advanced_course"}) {
+                           "pipe", "pipe_entry", "wall", "primitive_course", "advanced_course"}) {
     INFO(name);
     const Scene scene = load_scene(name);
     {

@@ -72,7 +72,7 @@ TEST_CASE("every scene in environments/ loads with a goal and documented paramet
     CHECK(scene.path == entry.path().string());
     ++count;
   }
-  CHECK(count >= 11);
+  CHECK(count >= 12);
 }
 
 TEST_CASE("each behaviour's scene declares the parameter names the issue asks for") {
