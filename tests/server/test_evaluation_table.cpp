@@ -4,16 +4,25 @@
 
 using namespace locomod;
 
-TEST_CASE("the table has a block per case with its plotted metrics and success counts") {
+namespace {
+/// A plan of one case: seeds 1 and 2 at two values of one scene parameter (four rollouts).
+EvalPlan two_point_plan(const std::string& name, const std::string& scene, const std::string& param,
+                        std::vector<double> values) {
   EvalPlan plan;
   plan.controller = {"with module", "c.json", {}};
   EvalCase c;
-  c.name = "plates";
-  c.scene = "obstacle";
+  c.name = name;
+  c.scene = scene;
   c.seeds = {1, 2};
-  c.sweep = {{"plate_height", {0.04, 0.06}}};
-  c.plot = {"success_rate", "height_gained_m"};
+  c.sweep = {{param, std::move(values)}};
   plan.cases = {c};
+  return plan;
+}
+}  // namespace
+
+TEST_CASE("the table has a block per case with its plotted metrics and success counts") {
+  EvalPlan plan = two_point_plan("plates", "obstacle", "plate_height", {0.04, 0.06});
+  plan.cases[0].plot = {"success_rate", "height_gained_m"};
   std::vector<EvalRollout> r(4);
   for (size_t i = 0; i < 4; ++i) {
     r[i].point = i / 2;
@@ -29,14 +38,7 @@ TEST_CASE("the table has a block per case with its plotted metrics and success c
 }
 
 TEST_CASE("the table counts failed rollouts and shows no metric where every rollout failed") {
-  EvalPlan plan;
-  plan.controller = {"with module", "c.json", {}};
-  EvalCase c;
-  c.name = "course";
-  c.scene = "advanced_course";
-  c.seeds = {1, 2};
-  c.sweep = {{"gap_length", {0.3, 0.8}}};
-  plan.cases = {c};
+  const EvalPlan plan = two_point_plan("course", "advanced_course", "gap_length", {0.3, 0.8});
   std::vector<EvalRollout> r(4);
   for (size_t i = 0; i < 4; ++i) {
     r[i].point = i / 2;
