@@ -10,7 +10,8 @@ locomod="${1:-build/locomod}"
 out="${2:-out/weights}"
 shift $(( $# > 2 ? 2 : $# ))
 names=("$@")
-[ ${#names[@]} -gt 0 ] || names=(base obstacle posture direction high low narrow pipe-top pipe wall-hold wall)
+[ ${#names[@]} -gt 0 ] ||
+  names=(base obstacle posture direction high low narrow pipe-top pipe wall-hold wall)
 for name in "${names[@]}"; do
   echo "train-weights: $name" >&2
   # The wall module is learned in two stages (docs/results-advanced.md, "Wall"): wall-hold starts

@@ -24,7 +24,7 @@ struct EvalRollout {
   size_t point = 0;  // index into plan.cases[case_index].points()
   uint64_t seed = 0;
   RolloutMetrics metrics{};
-  std::string failure;  // empty unless physics blew up, the robot fell off the scene or the rollout threw
+  std::string failure;  // empty unless physics blew up, the robot fell off or the rollout threw
   std::shared_ptr<const sim::Recorder> recording;  // set when the case records this seed
 };
 

@@ -76,9 +76,9 @@ std::string blow_up(const World& world, const Eigen::Vector3d& start) {
   return "";
 }
 
-std::string fell_off(const World& world) {
+// `lowest` is the scene's lowest surface (SceneBodies::lowest_z), fixed for the whole rollout.
+std::string fell_off(const World& world, double lowest) {
   const Eigen::Vector3d p = world.link_pose(0).translation();
-  const double lowest = world.scene().lowest_z();
   if (!(p.z() < lowest - kFallOffDepth)) return "";
   if (std::isinf(lowest)) return "fell off the scene: it has no surface to stand on";
   char where[160];
@@ -158,6 +158,7 @@ RolloutResult run_rollout(const RobotModel& robot, const Scene& scene, Controlle
   MetricsAccumulator metrics(obs, ground_z, options.settle_s, scene.goal);
   if (options.recorder) options.recorder->begin(robot, scene);
 
+  const double lowest_surface = world.scene().lowest_z();
   RolloutResult result;
   int step = 0;
   for (; step < steps; ++step) {
@@ -178,7 +179,7 @@ RolloutResult run_rollout(const RobotModel& robot, const Scene& scene, Controlle
       world.step();
     }
     result.failure = blow_up(world, start.translation());
-    if (result.failure.empty()) result.failure = fell_off(world);
+    if (result.failure.empty()) result.failure = fell_off(world, lowest_surface);
     if (!result.failure.empty()) break;
   }
   const double end_t = (step + (result.failure.empty() ? 0 : 1)) * control_dt;
