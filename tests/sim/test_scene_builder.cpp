@@ -112,6 +112,21 @@ TEST_CASE("the pipe lies along x with its top at its diameter") {
   CHECK(down_z(w.world, 1.0, 0.5) == Approx(0.0).margin(1e-6));  // beside it: the ground
 }
 
+TEST_CASE("pipe_crossing: ground flush with the pipe top on both ends, the pit floored at its bottom") {
+  World w;
+  const Scene scene = load_scene("pipe_crossing", {{"pipe_length", 1.6}});
+  SceneBodies bodies(scene, w.world);
+  CHECK(bodies.is_ground(object_named(scene, bodies, "ground_before")));
+  CHECK(bodies.is_ground(object_named(scene, bodies, "ground_after")));
+  CHECK(bodies.is_ground(object_named(scene, bodies, "pit_floor")));
+  CHECK(bodies.is_obstacle(object_named(scene, bodies, "pipe")));
+  CHECK(down_z(w.world, -0.1, 0.0) == Approx(0.7).margin(1e-6));  // before the pipe
+  CHECK(down_z(w.world, 0.8, 0.0) == Approx(0.7).margin(1e-4));   // the pipe top
+  CHECK(down_z(w.world, 1.7, 0.0) == Approx(0.7).margin(1e-6));   // after it
+  CHECK(down_z(w.world, 0.8, 0.6) == Approx(0.0).margin(1e-6));   // beside it: the pit floor
+  CHECK(bodies.lowest_z() == Approx(-0.1).margin(1e-6));  // the pit floor's underside
+}
+
 TEST_CASE("the low bar hangs at its clearance") {
   World w;
   const Scene scene = load_scene("low", {{"bar_clearance", 0.15}});
@@ -156,7 +171,8 @@ TEST_CASE("a rotated box follows its rpy") {
 TEST_CASE("every scene builds, and the destructor removes exactly what it added") {
   World w;
   for (const char* name : {"base", "obstacle", "posture", "direction", "high", "low", "narrow",
-                           "pipe", "pipe_entry", "wall", "primitive_course", "advanced_course"}) {
+                           "pipe", "pipe_entry", "pipe_crossing", "wall", "primitive_course",
+                           "advanced_course"}) {
     INFO(name);
     const Scene scene = load_scene(name);
     {
