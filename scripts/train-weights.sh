@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Re-learns every committed weight set from scratch, in dependency order: the base first, then
-# each module on top of that base (pipe-top, pipe-entry, then pipe; wall-hold before wall), exactly as
-# weights/morf/*.json were made. Each run is `locomod train jobs/morf/<name>.json` (seeds in the
+# each module on top of that base (pipe-top, pipe-entry, then pipe; wall-hold before wall),
+# exactly as weights/morf/*.json were made. Each run is `locomod train jobs/morf/<name>.json` (seeds in the
 # job files); its best_mean.json becomes weights/morf/<name>.json.
 # Usage: scripts/train-weights.sh [LOCOMOD] [OUT] [name ...]
 set -euo pipefail

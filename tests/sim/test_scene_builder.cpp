@@ -1,6 +1,7 @@
 #include "sim/scene_builder.h"
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <memory>
 
@@ -170,11 +171,13 @@ TEST_CASE("a rotated box follows its rpy") {
 
 TEST_CASE("every scene builds, and the destructor removes exactly what it added") {
   World w;
-  for (const char* name : {"base", "obstacle", "posture", "direction", "high", "low", "narrow",
-                           "pipe", "pipe_entry", "pipe_crossing", "wall", "primitive_course",
-                           "advanced_course"}) {
-    INFO(name);
-    const Scene scene = load_scene(name);
+  int scenes = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(LOCOMOD_DEFAULT_HOME) + "/environments")) {
+    if (entry.path().extension() != ".json") continue;
+    INFO(entry.path());
+    const Scene scene = load_scene(entry.path().string());
+    ++scenes;
     {
       SceneBodies bodies(scene, w.world);
       const std::size_t expected =
@@ -193,6 +196,7 @@ TEST_CASE("every scene builds, and the destructor removes exactly what it added"
     }
     CHECK(w.world.getNumCollisionObjects() == 0);
   }
+  CHECK(scenes >= 13);  // the folder was found and read
 }
 
 TEST_CASE("a scene's lowest point is its lowest body's, or minus infinity with a ground plane") {
