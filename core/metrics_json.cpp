@@ -13,6 +13,7 @@ using M = RolloutMetrics;
 const std::pair<const char*, double M::*> kNumbers[] = {
     {"duration_s", &M::duration_s},
     {"distance_m", &M::distance_m},
+    {"distance_before_drop_m", &M::distance_before_drop_m},
     {"lateral_m", &M::lateral_m},
     {"heading_change_deg", &M::heading_change_deg},
     {"heading_abs_mean_deg", &M::heading_abs_mean_deg},

@@ -17,7 +17,7 @@
 extern "C" {
 #endif
 
-#define LOCOMOD_PLUGIN_ABI_VERSION 1u
+#define LOCOMOD_PLUGIN_ABI_VERSION 2u
 #define LOCOMOD_PLUGIN_ENTRY locomod_plugin_entry
 #define LOCOMOD_PLUGIN_ENTRY_NAME "locomod_plugin_entry"
 #define LOCOMOD_LEGS 6
@@ -45,6 +45,9 @@ typedef struct LocomodRolloutMetrics {
   double duration_s;
   int32_t steps;
   double distance_m;              /* displacement along the initial heading */
+  double distance_before_drop_m;  /* the largest distance_m reached before the body centre first
+                                   * dropped more than 0.25 m below the ground under the start
+                                   * (into a pit or off a ledge); how far a crossing got */
   double lateral_m;               /* displacement perpendicular to it, + = left */
   double heading_change_deg;      /* final yaw minus initial yaw */
   double heading_abs_mean_deg;    /* mean |yaw - initial yaw| */

@@ -7,6 +7,9 @@ namespace locomod::sim {
 namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
+// Deeper than any stance sinks (wedged between walls the body centre goes 0.2 m below the ground)
+// and shallower than any pit: below it the robot has fallen.
+constexpr double kDropM = 0.25;
 
 bool inside(const SceneGoal& g, const double* p) {
   for (int i = 0; i < 3; ++i)
@@ -34,9 +37,16 @@ MetricsAccumulator::MetricsAccumulator(const Observation& start, double ground_z
       settle_s_(settle_s),
       goal_(goal) {}
 
+double MetricsAccumulator::forward(const SensorFrame& f) const {
+  const Eigen::Vector2d d = Eigen::Vector2d(f.position[0], f.position[1]) - start_xy_;
+  return d.dot(Eigen::Vector2d(std::cos(start_yaw_), std::sin(start_yaw_)));
+}
+
 void MetricsAccumulator::add(const Observation& o) {
   const SensorFrame& f = o.frame;
   if (goal_.defined && inside(goal_, f.position)) reached_goal_ = true;
+  dropped_ = dropped_ || f.position[2] - ground_z_ < -kDropM;
+  if (!dropped_) distance_before_drop_ = std::max(distance_before_drop_, forward(f));
   if (f.time_s + 1e-9 < settle_s_) return;
   const double height = f.position[2] - ground_z_;
   if (!have_first_height_) {
@@ -65,7 +75,9 @@ RolloutMetrics MetricsAccumulator::finish(const Observation& end, int steps) con
   m.steps = steps;
   const Eigen::Vector2d d = Eigen::Vector2d(f.position[0], f.position[1]) - start_xy_;
   const Eigen::Vector2d ahead(std::cos(start_yaw_), std::sin(start_yaw_));
-  m.distance_m = d.dot(ahead);
+  m.distance_m = forward(f);
+  const bool dropped = dropped_ || f.position[2] - ground_z_ < -kDropM;
+  m.distance_before_drop_m = dropped ? distance_before_drop_ : std::max(distance_before_drop_, m.distance_m);
   m.lateral_m = ahead.x() * d.y() - ahead.y() * d.x();
   m.heading_change_deg = (f.yaw - start_yaw_) * kDeg;
   m.heading_abs_mean_deg = yaw_.abs_mean() * kDeg;

@@ -30,6 +30,7 @@ TEST_CASE("one CSV row per rollout with a column per swept parameter, empty wher
   r[0].point = 1;
   r[0].seed = 5;
   r[0].metrics.distance_m = 0.25;
+  r[0].metrics.distance_before_drop_m = 0.3;
   r[0].metrics.reached_goal = 1;
   r[0].metrics.final_position[1] = -0.5;
   r[1].seed = 6;
@@ -41,7 +42,8 @@ TEST_CASE("one CSV row per rollout with a column per swept parameter, empty wher
   REQUIRE(l.size() == 4);
   CHECK(l[0].rfind("controller,case,scene,plate_height,seed,success,failure,", 0) == 0);
   CHECK(l[0].find(",final_x,final_y,final_z,") != std::string::npos);
-  CHECK(l[1].rfind("ctl,swept,obstacle,0.05,5,1,,0.25,", 0) == 0);
+  CHECK(l[0].find(",failure,distance_before_drop_m,distance_m,") != std::string::npos);
+  CHECK(l[1].rfind("ctl,swept,obstacle,0.05,5,1,,0.3,0.25,", 0) == 0);
   CHECK(l[1].find(",0,-0.5,0,") != std::string::npos);  // final_x, final_y, final_z
   CHECK(l[2].rfind("ctl,swept,obstacle,0.04,6,0,,", 0) == 0);
   CHECK(l[3].rfind("ctl,\"flat, \"\"quoted\"\"\",base,,0,0,\"physics blew up, twice\",", 0) == 0);

@@ -42,6 +42,27 @@ TEST_CASE("distance is along the start heading, lateral positive to the left", "
   CHECK(m.steps == 360);
 }
 
+TEST_CASE("distance_before_drop stops at the first drop 0.25 m below the start ground", "[metrics]") {
+  // The start ground is at z 0.05. The robot sinks to 0.2 m below it and walks on (not a drop),
+  // reaches 1.2 m, drops into a pit and crawls on along its floor to 2.0 m.
+  const Observation start = at(0, 0, 0, 0.15, 0);
+  MetricsAccumulator acc(start, 0.05, 1.3, SceneGoal{});
+  acc.add(start);
+  acc.add(at(2, 0.8, 0, -0.15, 0));
+  acc.add(at(3, 1.2, 0, -0.18, 0));
+  acc.add(at(4, 1.1, 0, -0.5, 0));
+  acc.add(at(5, 2.0, 0, -0.5, 0));
+  const RolloutMetrics fallen = acc.finish(at(6, 2.0, 0, -0.5, 0), 360);
+  CHECK(fallen.distance_m == Approx(2.0));
+  CHECK(fallen.distance_before_drop_m == Approx(1.2));
+
+  MetricsAccumulator walked(start, 0.05, 1.3, SceneGoal{});
+  walked.add(start);
+  walked.add(at(3, 0.9, 0, 0.15, 0));
+  const RolloutMetrics back = walked.finish(at(6, 0.7, 0, 0.15, 0), 360);
+  CHECK(back.distance_before_drop_m == Approx(0.9));  // the furthest point, not the end
+}
+
 TEST_CASE("means start at the settle time, heights are above the start ground", "[metrics]") {
   MetricsAccumulator acc(at(0, 0, 0, 0.14, 0), 0.05, 1.3, SceneGoal{});
   acc.add(at(0.0, 0, 0, 0.5, 0));  // before settling: ignored
