@@ -33,11 +33,14 @@ struct SceneCylinder {
 };
 
 /// A heading target. It becomes active at spawn_time_s (or once the previous one is reached)
-/// and counts as reached within reach_radius_m (xy). Reaching it may switch advanced modules.
+/// and counts as reached within reach_radius_m (xy), or, for a gate, once the body has passed
+/// the line through it square to the way from the previous waypoint (the start for a path's
+/// first). Reaching it may switch advanced modules.
 struct SceneWaypoint {
   std::array<double, 2> position{};
   double spawn_time_s = 0.0;
   double reach_radius_m = 0.2;
+  bool gate = false;
   std::vector<std::string> activate;    // advanced modules switched on when reached
   std::vector<std::string> deactivate;  // ... and off
 };

@@ -259,7 +259,7 @@ class SceneReader {
       const std::string item_field = indexed(field, i);
       const json& item = object(list[i], item_field);
       check_keys(item, item_field,
-                 {"position", "spawn_time_s", "reach_radius_m", "activate", "deactivate"});
+                 {"position", "spawn_time_s", "reach_radius_m", "gate", "activate", "deactivate"});
       SceneWaypoint waypoint;
       waypoint.position = numbers<2>(member(item, "position", item_field), item_field + ".position");
       waypoint.spawn_time_s = number_or(item, "spawn_time_s", item_field, 0.0);
@@ -268,6 +268,7 @@ class SceneReader {
       waypoint.reach_radius_m = item.contains("reach_radius_m")
                                     ? positive(item, "reach_radius_m", item_field)
                                     : waypoint.reach_radius_m;
+      waypoint.gate = flag(item, "gate", item_field, false);
       waypoint.activate = names(item, "activate", item_field);
       waypoint.deactivate = names(item, "deactivate", item_field);
       out.push_back(waypoint);

@@ -28,11 +28,22 @@ void WaypointTracker::prime(Controller& controller) const {
   for (const auto& [module, path] : scene_.fallback_waypoints) prime_path(path);
 }
 
+bool WaypointTracker::reached(size_t i, double x, double y) const {
+  const SceneWaypoint& w = path_[i];
+  const double dx = x - w.position[0], dy = y - w.position[1];
+  if (std::hypot(dx, dy) <= w.reach_radius_m) return true;
+  if (!w.gate) return false;
+  const double from_x = i ? path_[i - 1].position[0] : scene_.start_position[0];
+  const double from_y = i ? path_[i - 1].position[1] : scene_.start_position[1];
+  const double way_x = w.position[0] - from_x, way_y = w.position[1] - from_y;
+  return (way_x != 0 || way_y != 0) && dx * way_x + dy * way_y >= 0;
+}
+
 const SceneWaypoint* WaypointTracker::update(double time_s, double x, double y, Controller& controller) {
   while (next_ < path_.size()) {
     const SceneWaypoint& w = path_[next_];
     if (time_s < w.spawn_time_s) return nullptr;
-    if (std::hypot(w.position[0] - x, w.position[1] - y) > w.reach_radius_m) return &w;
+    if (!reached(next_, x, y)) return &w;
     switch_modules(w, controller);
     ++next_;
   }

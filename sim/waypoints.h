@@ -28,6 +28,7 @@ class WaypointTracker {
   bool finished() const { return next_ >= path_.size(); }
 
  private:
+  bool reached(size_t i, double x, double y) const;
   const Scene& scene_;
   std::vector<SceneWaypoint> path_;
   size_t next_ = 0;

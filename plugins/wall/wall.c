@@ -1,7 +1,8 @@
 /* wall: climbing forwards between two walls without ground contact (paper, "The wall
- * locomotion controller"). Steering and the obstacle reflex cannot work between the walls, and
- * levelling the body pulls the feet off them (in the advanced course 0 of 5 rollouts crossed the
- * wall gap with posture active, 4 of 5 without), so it inhibits all three. */
+ * locomotion controller"). Steering and the obstacle reflex cannot work between the walls, so it
+ * inhibits both. Body posture stays on, as in the paper's S2: with it the body sinks less along
+ * the walls (a 1.2 m gap crossed in 7 of 10 seeds instead of 2, and three times the clearing
+ * distance with both walls at friction 0.8; docs/results-advanced.md, "Wall + posture"). */
 #include "plugin_api.h"
 #include "../common/plugin_kit.h"
 
@@ -42,7 +43,7 @@ static const LocomodPlugin plugin = {
     .scene = "wall.json",
     .rollout_seconds = 12.0,
     .noise_sigma = 0.06,
-    .inhibits = "direction,obstacle,posture",
+    .inhibits = "direction,obstacle",
     .params = params,
     .param_count = P_COUNT,
     .reward_terms = terms,

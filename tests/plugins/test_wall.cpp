@@ -6,7 +6,7 @@ using namespace locomod;
 using namespace locomod::test;
 
 TEST_CASE("wall: defaults and activation signal", "[wall]") {
-  check_advanced_module("wall", 12.0, "direction,obstacle,posture");
+  check_advanced_module("wall", 12.0, "direction,obstacle");
 }
 
 TEST_CASE("wall reward matches a hand computation: climbing is rewarded", "[wall]") {

@@ -163,6 +163,8 @@ TEST_CASE("the courses have waypoints, a fallback path and module switches") {
   const Scene advanced = load_scene("advanced_course");
   std::set<std::string> activated, deactivated;
   for (const auto& waypoint : advanced.waypoints) {
+    // A switch must not be missed by a robot that passes beside it (see docs/scenes.md).
+    CHECK(waypoint.gate == (!waypoint.activate.empty() || !waypoint.deactivate.empty()));
     activated.insert(waypoint.activate.begin(), waypoint.activate.end());
     deactivated.insert(waypoint.deactivate.begin(), waypoint.deactivate.end());
   }
@@ -245,6 +247,10 @@ TEST_CASE("bad scene files fail naming the file and the field") {
                s["waypoints"] = json::parse(R"([{"position": [1, 2], "activate": [3]}])");
              })),
              Catch::Contains(dir + "wp.json: waypoints[0].activate[0]: expected a module name"));
+  CHECK_THAT(load_error("gate.json", broken([](json& s) {
+               s["waypoints"] = json::parse(R"([{"position": [1, 2], "gate": 1}])");
+             })),
+             Catch::Contains(dir + "gate.json: waypoints[0].gate: expected true or false"));
   CHECK_THAT(load_error("pdef.json", broken([](json& s) { s["parameters"]["h"]["default"] = "1"; })),
              Catch::Contains(dir + "pdef.json: parameters.h.default: expected a number"));
   CHECK_THAT(load_error("root.json", "[1, 2]"),

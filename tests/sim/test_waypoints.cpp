@@ -56,6 +56,23 @@ TEST_CASE("waypoints become active at their spawn time and advance when reached"
   CHECK(t.finished());
 }
 
+TEST_CASE("a gate is reached once passed, however far beside it", "[waypoints]") {
+  Scene s;
+  s.start_position = {0, 0, 0};
+  SceneWaypoint gate = at(1, 0);
+  gate.gate = true;
+  SceneWaypoint plain = at(2, 1);
+  s.waypoints = {gate, plain, at(3, 1)};
+  WaypointTracker t(s);
+  Controller c(WeightSet{});
+  CHECK(t.update(0, 0.9, 0.5, c)->position[0] == 1);  // 0.5 m beside it, not yet across
+  const SceneWaypoint* after_gate = t.update(0, 1.05, 0.5, c);
+  REQUIRE(after_gate);
+  CHECK(after_gate->position[0] == 2);
+  // A plain waypoint passed 0.5 m beside stays the target.
+  CHECK(t.update(0, 2.5, 1.5, c)->position[0] == 2);
+}
+
 TEST_CASE("reaching a waypoint switches the advanced modules it names", "[waypoints]") {
   const LocomodPlugin plugin = echo_plugin();
   WeightSet module;
