@@ -42,10 +42,14 @@ double MetricsAccumulator::forward(const SensorFrame& f) const {
   return d.dot(Eigen::Vector2d(std::cos(start_yaw_), std::sin(start_yaw_)));
 }
 
+bool MetricsAccumulator::below_drop(const SensorFrame& f) const {
+  return f.position[2] - ground_z_ < -kDropM;
+}
+
 void MetricsAccumulator::add(const Observation& o) {
   const SensorFrame& f = o.frame;
   if (goal_.defined && inside(goal_, f.position)) reached_goal_ = true;
-  dropped_ = dropped_ || f.position[2] - ground_z_ < -kDropM;
+  dropped_ = dropped_ || below_drop(f);
   if (!dropped_) distance_before_drop_ = std::max(distance_before_drop_, forward(f));
   if (f.time_s + 1e-9 < settle_s_) return;
   const double height = f.position[2] - ground_z_;
@@ -76,8 +80,8 @@ RolloutMetrics MetricsAccumulator::finish(const Observation& end, int steps) con
   const Eigen::Vector2d d = Eigen::Vector2d(f.position[0], f.position[1]) - start_xy_;
   const Eigen::Vector2d ahead(std::cos(start_yaw_), std::sin(start_yaw_));
   m.distance_m = forward(f);
-  const bool dropped = dropped_ || f.position[2] - ground_z_ < -kDropM;
-  m.distance_before_drop_m = dropped ? distance_before_drop_ : std::max(distance_before_drop_, m.distance_m);
+  m.distance_before_drop_m =
+      dropped_ || below_drop(f) ? distance_before_drop_ : std::max(distance_before_drop_, m.distance_m);
   m.lateral_m = ahead.x() * d.y() - ahead.y() * d.x();
   m.heading_change_deg = (f.yaw - start_yaw_) * kDeg;
   m.heading_abs_mean_deg = yaw_.abs_mean() * kDeg;

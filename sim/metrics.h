@@ -34,6 +34,8 @@ class MetricsAccumulator {
   RolloutMetrics finish(const Observation& end, int steps) const;
 
  private:
+  double forward(const SensorFrame& f) const;  // displacement along the start heading
+  bool below_drop(const SensorFrame& f) const;
   Eigen::Vector2d start_xy_;
   double start_yaw_;
   double ground_z_;
@@ -42,7 +44,6 @@ class MetricsAccumulator {
   bool reached_goal_ = false;
   bool have_first_height_ = false;
   double first_height_ = 0;
-  double forward(const SensorFrame& f) const;
   RunningStat yaw_, heading_error_, height_, tilt_, roll_, pitch_, width_, box_height_;
   double width_max_ = 0, box_height_max_ = 0;
   bool dropped_ = false;
