@@ -33,13 +33,14 @@ MetricsAccumulator::MetricsAccumulator(const Observation& start, double ground_z
                                        const SceneGoal& goal)
     : start_xy_(start.frame.position[0], start.frame.position[1]),
       start_yaw_(start.frame.yaw),
+      ahead_(std::cos(start_yaw_), std::sin(start_yaw_)),
       ground_z_(ground_z),
       settle_s_(settle_s),
       goal_(goal) {}
 
 double MetricsAccumulator::forward(const SensorFrame& f) const {
   const Eigen::Vector2d d = Eigen::Vector2d(f.position[0], f.position[1]) - start_xy_;
-  return d.dot(Eigen::Vector2d(std::cos(start_yaw_), std::sin(start_yaw_)));
+  return d.dot(ahead_);
 }
 
 bool MetricsAccumulator::below_drop(const SensorFrame& f) const {
@@ -78,11 +79,10 @@ RolloutMetrics MetricsAccumulator::finish(const Observation& end, int steps) con
   m.duration_s = f.time_s;
   m.steps = steps;
   const Eigen::Vector2d d = Eigen::Vector2d(f.position[0], f.position[1]) - start_xy_;
-  const Eigen::Vector2d ahead(std::cos(start_yaw_), std::sin(start_yaw_));
   m.distance_m = forward(f);
   m.distance_before_drop_m =
       dropped_ || below_drop(f) ? distance_before_drop_ : std::max(distance_before_drop_, m.distance_m);
-  m.lateral_m = ahead.x() * d.y() - ahead.y() * d.x();
+  m.lateral_m = ahead_.x() * d.y() - ahead_.y() * d.x();
   m.heading_change_deg = (f.yaw - start_yaw_) * kDeg;
   m.heading_abs_mean_deg = yaw_.abs_mean() * kDeg;
   m.heading_std_deg = yaw_.std() * kDeg;

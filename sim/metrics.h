@@ -38,6 +38,7 @@ class MetricsAccumulator {
   bool below_drop(const SensorFrame& f) const;
   Eigen::Vector2d start_xy_;
   double start_yaw_;
+  Eigen::Vector2d ahead_;  // unit vector of the start heading
   double ground_z_;
   double settle_s_;
   SceneGoal goal_;
