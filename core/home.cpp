@@ -18,4 +18,17 @@ std::string resolve_data_file(const std::string& name_or_path, const std::string
   return p.string();
 }
 
+std::string find_in_folders(const std::string& path, const std::vector<std::string>& folders, bool want_folder) {
+  namespace fs = std::filesystem;
+  const fs::path p(path);
+  std::vector<fs::path> candidates;
+  if (p.is_absolute())
+    candidates.push_back(p);
+  else
+    for (const std::string& folder : folders) candidates.push_back(fs::path(folder) / p);
+  for (const fs::path& c : candidates)
+    if (want_folder ? fs::is_directory(c) : fs::is_regular_file(c)) return c.lexically_normal().string();
+  return "";
+}
+
 }  // namespace locomod

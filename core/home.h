@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace locomod {
 
@@ -12,5 +13,11 @@ std::string locomod_home();
 /// <home>/<folder>/<name_or_path>[.json]: lets commands take "obstacle" for
 /// environments/obstacle.json.
 std::string resolve_data_file(const std::string& name_or_path, const std::string& folder);
+
+/// Where a path written in a job, plan or other input file points: itself when absolute, else
+/// the first folder/path that exists, in the order given (lexically normalised). Returns ""
+/// when there is none. `want_folder` looks for a folder instead of a regular file.
+std::string find_in_folders(const std::string& path, const std::vector<std::string>& folders,
+                            bool want_folder = false);
 
 }  // namespace locomod

@@ -30,12 +30,9 @@ void check_keys(const nlohmann::json& j, const JsonFields& f, const std::set<std
 /// Plan folder, then the working directory, then LOCOMOD_HOME; `dir` asks for a folder.
 std::string resolve(const JsonFields& f, const std::string& field, const std::string& p, const std::string& folder,
                     bool dir = false) {
-  const fs::path path(p);
-  std::vector<fs::path> candidates{path};
-  if (!path.is_absolute()) candidates = {fs::path(folder) / path, path, fs::path(locomod_home()) / path};
-  for (const fs::path& c : candidates)
-    if (dir ? fs::is_directory(c) : fs::is_regular_file(c)) return c.lexically_normal().string();
-  f.fail(field, std::string("no such ") + (dir ? "folder" : "file") + ": " + p);
+  const std::string found = find_in_folders(p, {folder, ".", locomod_home()}, dir);
+  if (found.empty()) f.fail(field, std::string("no such ") + (dir ? "folder" : "file") + ": " + p);
+  return found;
 }
 
 std::vector<std::string> strings(const JsonFields& f, const std::string& field) {

@@ -106,7 +106,7 @@ std::string JobService::submit(const nlohmann::json& job_file) {
   const std::string origin = "submitted job";
   TrainingJob job;
   try {
-    job = parse_job(job_file, origin, *plugins_, JobPaths{"", locomod_home(), true});
+    job = parse_job(job_file, origin, *plugins_, JobPaths{{locomod_home()}, true});
     check_scene(job, origin);
   } catch (const JobError&) {
     throw;

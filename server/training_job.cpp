@@ -94,14 +94,9 @@ std::string resolve_path(Checker& c, const std::string& field, const std::string
         return "";
       }
   }
-  std::vector<fs::path> candidates;
-  if (path.is_absolute()) candidates.push_back(path);
-  if (!path.is_absolute() && !paths.job_dir.empty()) candidates.push_back(fs::path(paths.job_dir) / path);
-  if (!path.is_absolute()) candidates.push_back(fs::path(paths.home) / path);
-  for (const fs::path& cand : candidates)
-    if (fs::is_regular_file(cand)) return cand.lexically_normal().string();
-  c.problem(field, "no such file: " + p);
-  return "";
+  const std::string found = find_in_folders(p, paths.folders);
+  if (found.empty()) c.problem(field, "no such file: " + p);
+  return found;
 }
 
 /// Reads a weight set; "file.json#ParameterSet" takes that 60-number field of an original
@@ -216,7 +211,7 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
 }
 
 TrainingJob read_job_file(const std::string& path, const PluginRegistry& plugins) {
-  const JobPaths paths{fs::path(path).parent_path().string(), locomod_home(), false};
+  const JobPaths paths{{fs::path(path).parent_path().string(), ".", locomod_home()}, false};
   return parse_job(read_json_file(path), path, plugins, paths);
 }
 

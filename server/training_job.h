@@ -27,9 +27,10 @@ class JobError : public std::runtime_error {
 
 /// Where the relative paths of a job file point, and whether they may leave those folders.
 struct JobPaths {
-  std::string job_dir;    // folder of the job file ("" for a submitted job)
-  std::string home;       // LOCOMOD_HOME: weights/, environments/, robots/
-  bool confined = false;  // server: no absolute paths, no "..", only files under home
+  /// Searched in order. A job file: its folder, the working directory, LOCOMOD_HOME (as an eval
+  /// plan). A submitted job: LOCOMOD_HOME only.
+  std::vector<std::string> folders;
+  bool confined = false;  // server: no absolute paths, no ".."
 };
 
 /// A validated job with its weight sets loaded: self-contained, so that it serialises to one

@@ -1,6 +1,10 @@
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 
 #include "core/home.h"
 
@@ -14,4 +18,26 @@ TEST_CASE("bare names resolve under LOCOMOD_HOME, paths stay as given") {
   CHECK(resolve_data_file("my/scene.json", "environments") == "my/scene.json");
   unsetenv("LOCOMOD_HOME");
   CHECK(locomod_home() == LOCOMOD_DEFAULT_HOME);
+}
+
+TEST_CASE("a relative path is looked up in each folder in turn, an absolute one as it is") {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::temp_directory_path() / ("locomod_test_home_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root / "near" / "w");
+  fs::create_directories(root / "far" / "w");
+  std::ofstream(root / "far" / "w" / "only_far.json") << "{}";
+  std::ofstream(root / "near" / "w" / "both.json") << "{}";
+  std::ofstream(root / "far" / "w" / "both.json") << "{}";
+  const std::vector<std::string> folders{(root / "near").string(), (root / "far").string()};
+
+  CHECK(find_in_folders("w/only_far.json", folders) == (root / "far" / "w" / "only_far.json").string());
+  CHECK(find_in_folders("w/both.json", folders) == (root / "near" / "w" / "both.json").string());
+  CHECK(find_in_folders("w/../w/both.json", folders) == (root / "near" / "w" / "both.json").string());
+  CHECK(find_in_folders("w/missing.json", folders).empty());
+  CHECK(find_in_folders("w", folders).empty());  // a folder is not a file...
+  CHECK(find_in_folders("w", folders, true) == (root / "near" / "w").string());  // ...unless asked for
+  const std::string absolute = (root / "far" / "w" / "both.json").string();
+  CHECK(find_in_folders(absolute, {}) == absolute);
+  fs::remove_all(root);
 }

@@ -1,8 +1,11 @@
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 
+#include "core/weight_set_io.h"
 #include "server/training_job.h"
 
 using namespace locomod;
@@ -12,7 +15,7 @@ const PluginRegistry& plugins() {
   static const PluginRegistry r = PluginRegistry::load_default();
   return r;
 }
-JobPaths home_paths(bool confined = false) { return {"", LOCOMOD_TEST_SOURCE_DIR, confined}; }
+JobPaths home_paths(bool confined = false) { return {{LOCOMOD_TEST_SOURCE_DIR}, confined}; }
 std::vector<std::string> problems_of(const nlohmann::json& j, bool confined = false) {
   try {
     parse_job(j, "job.json", plugins(), home_paths(confined));
@@ -68,6 +71,23 @@ TEST_CASE("a confined job may not name absolute paths or leave home with ..") {
   CHECK(mentions(problems_of({{"behaviour", "obstacle"}, {"base", "/etc/passwd"}}, true), "base"));
   CHECK(mentions(problems_of({{"behaviour", "obstacle"}, {"base", "../../etc/passwd"}}, true), "base"));
   CHECK(mentions(problems_of({{"behaviour", "base"}, {"initial", "weights/none.json"}}), "initial"));
+}
+
+TEST_CASE("a job's relative paths are looked up in its folders in order, the first match winning") {
+  namespace fs = std::filesystem;
+  const fs::path near = fs::temp_directory_path() / ("locomod_test_job_paths_" + std::to_string(::getpid()));
+  fs::remove_all(near);
+  fs::create_directories(near / "weights" / "morf");
+  const JobPaths paths{{near.string(), LOCOMOD_TEST_SOURCE_DIR}, false};
+  const nlohmann::json j = {{"behaviour", "obstacle"}};  // base defaults to weights/morf/base.json
+  const WeightSet committed = read_weight_set(std::string(LOCOMOD_TEST_SOURCE_DIR) + "/weights/morf/base.json");
+  CHECK(parse_job(j, "job.json", plugins(), paths).base.weights == committed.weights);  // only the later folder has it
+
+  WeightSet mine = committed;
+  mine.weights[0] = 0.5;
+  write_weight_set((near / "weights" / "morf" / "base.json").string(), mine);
+  CHECK(parse_job(j, "job.json", plugins(), paths).base.weights == mine.weights);
+  fs::remove_all(near);
 }
 
 TEST_CASE("the resolved job is self-contained and reads back identically") {
