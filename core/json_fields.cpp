@@ -63,6 +63,12 @@ double JsonFields::number(const std::string& field) const {
   return v.get<double>();
 }
 
+bool JsonFields::boolean(const std::string& field) const {
+  const nlohmann::json& v = at(field);
+  if (!v.is_boolean()) fail(field, "expected true or false");
+  return v.get<bool>();
+}
+
 std::vector<double> JsonFields::numbers(const std::string& field, size_t n) const {
   const nlohmann::json& v = at(field);
   if (!v.is_array() || v.size() != n)

@@ -28,6 +28,7 @@ class JsonFields {
   int integer(const std::string& field) const;
   uint64_t unsigned64(const std::string& field) const;
   double number(const std::string& field) const;  // finite
+  bool boolean(const std::string& field) const;
   /// Exactly n finite numbers.
   std::vector<double> numbers(const std::string& field, size_t n) const;
   /// Checks "format" == tag and "version" == version.

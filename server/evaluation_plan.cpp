@@ -148,11 +148,12 @@ EvalCase eval_case(const nlohmann::json& j, const std::string& origin, size_t in
   EvalCase c;
   c.field = "cases[" + std::to_string(index) + "]";
   const JsonFields f(j, origin, c.field);
-  check_keys(j, f, {"name", "scene", "seconds", "seeds", "set", "without", "remove_at", "plot", "record"});
+  check_keys(j, f, {"name", "scene", "seconds", "stop_at_goal", "seeds", "set", "without", "remove_at", "plot", "record"});
   c.scene = f.string("scene");
   c.name = f.has("name") ? f.string("name") : c.scene;
   if (f.has("seconds")) c.seconds = f.number("seconds");
   if (!(c.seconds > 0 && c.seconds <= 3600)) f.fail("seconds", "expected 0 < seconds <= 3600");
+  if (f.has("stop_at_goal")) c.stop_at_goal = f.boolean("stop_at_goal");
   c.seeds = seeds(f);
   if (f.has("set")) c.sweep = sweep(f);
   if (f.has("without")) c.without = strings(f, "without");

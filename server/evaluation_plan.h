@@ -29,6 +29,7 @@ struct EvalCase {
   std::string field;  // "cases[2]", for errors found later
   std::string scene;
   double seconds = 6;
+  bool stop_at_goal = false;  // a rollout ends when the body reaches the scene's goal
   std::vector<uint64_t> seeds;
   std::map<std::string, std::vector<double>> sweep;  // parameter -> values
   std::vector<std::string> without;

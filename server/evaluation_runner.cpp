@@ -53,6 +53,7 @@ CaseSetup setup(const EvalPlan& plan, const EvalCase& c, ControllerSpec spec, bo
 void run_one(const EvalCase& c, const sim::RobotModel& robot, const CaseSetup& s, EvalRollout& r) {
   sim::RolloutOptions options;
   options.seconds = c.seconds;
+  options.stop_at_goal = c.stop_at_goal;
   options.seed = r.seed;
   options.events = s.prototype.events;
   Controller controller = s.prototype.controller;

@@ -32,6 +32,8 @@ class MetricsAccumulator {
   void add(const Observation& o);
   /// Metrics after the last observation `end` (the state when the rollout stopped).
   RolloutMetrics finish(const Observation& end, int steps) const;
+  /// Whether some observation so far had the body in the goal region.
+  bool reached_goal() const { return reached_goal_; }
 
  private:
   double forward(const SensorFrame& f) const;  // displacement along the start heading

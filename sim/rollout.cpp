@@ -171,6 +171,7 @@ RolloutResult run_rollout(const RobotModel& robot, const Scene& scene, Controlle
       q = robot.to_sim(*sent);
     }
     metrics.add(obs);
+    if (options.stop_at_goal && metrics.reached_goal()) break;
     if (options.recorder) options.recorder->record(obs.frame, *sent, controller.contributions(), world);
     servos.command(q);
     for (int k = 0; k < world.substeps(); ++k) {
@@ -183,9 +184,11 @@ RolloutResult run_rollout(const RobotModel& robot, const Scene& scene, Controlle
     if (!result.failure.empty()) break;
   }
   const double end_t = (step + (result.failure.empty() ? 0 : 1)) * control_dt;
-  // After a blow-up the state is garbage: the last sane observation stands for the end.
+  // After a blow-up the state is garbage: the last sane observation stands for the end; at the
+  // goal that observation is the end.
+  const bool at_goal = result.failure.empty() && step < steps;
   const Observation end =
-      result.failure.empty()
+      result.failure.empty() && !at_goal
           ? sensors.read(end_t, waypoints.update(end_t, obs.frame.position[0], obs.frame.position[1], controller))
           : obs;
   result.metrics = metrics.finish(end, step);

@@ -31,6 +31,7 @@ struct RolloutOptions {
   double hold_s = 1.0;
   double settle_s = 1.3;
   std::vector<ModuleEvent> events;
+  bool stop_at_goal = false;  // end once the body is in the scene's goal region: a course is done there
   Recorder* recorder = nullptr;  // when set, records every control step (costs nothing when not)
 };
 

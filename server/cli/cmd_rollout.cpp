@@ -22,6 +22,7 @@ struct RolloutArgs {
   std::vector<std::string> modules, sets, removals;
   double seconds = 6;
   uint64_t seed = 0;
+  bool stop_at_goal = false;
   bool json = false;
 };
 
@@ -66,6 +67,7 @@ void run(const RolloutArgs& a) {
   sim::RolloutOptions options;
   options.seconds = a.seconds;
   options.seed = a.seed;
+  options.stop_at_goal = a.stop_at_goal;
   options.events = assembled.events;
   for (const std::string& r : a.removals) options.events.push_back(parse_removal(r));
   sim::Recorder recorder;
@@ -105,6 +107,7 @@ void register_rollout(CLI::App& app) {
   cmd->add_option("--record", args->record, "Write every control step (poses, joint targets and positions, module contributions) to this JSON file; `locomod view` replays it");
   cmd->add_option("--remove-module", args->removals,
                   "Remove a module at a time, NAME@SECONDS (a sensor fault); repeatable");
+  cmd->add_flag("--stop-at-goal", args->stop_at_goal, "End the rollout when the body reaches the scene's goal region");
   cmd->add_flag("--json", args->json, "Print one JSON object with every metric");
   cmd->callback([args] { run(*args); });
 }

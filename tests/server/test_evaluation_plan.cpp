@@ -40,6 +40,7 @@ TEST_CASE("a plan resolves its paths, seeds and sweep grid") {
   PlanFixture f;
   nlohmann::json j = test::twelve_rollout_plan();
   j["baseline"] = {{"controller", "base.json"}, {"label", "base only"}};
+  j["cases"][0]["stop_at_goal"] = true;
   const EvalPlan plan = f.parse(j);
   CHECK(plan.name == "twelve");
   CHECK(plan.controller.path == f.dir.path() + "/base.json");
@@ -50,6 +51,8 @@ TEST_CASE("a plan resolves its paths, seeds and sweep grid") {
   CHECK(plan.cases[0].seeds == std::vector<uint64_t>{101, 102, 103});
   CHECK(plan.cases[0].points() == std::vector<SweepPoint>{{{"plate_height", 0.04}}, {{"plate_height", 0.06}}});
   CHECK(plan.cases[1].without == std::vector<std::string>{"obstacle"});
+  CHECK(plan.cases[0].stop_at_goal);
+  CHECK_FALSE(plan.cases[1].stop_at_goal);
 }
 
 TEST_CASE("lists in set make a grid and a single value is one point") {
@@ -77,6 +80,7 @@ TEST_CASE("a bad plan names the file and the field") {
   check_error(f, [](J& j) { j["cases"][0]["set"] = {{"plate_colour", 1}}; }, {"'cases[0].set'", "plate_colour"});
   check_error(f, [](J& j) { j["cases"][1]["scene"] = "moon"; }, {"'cases[1].scene'", "moon"});
   check_error(f, [](J& j) { j["cases"][0]["seconds"] = 0; }, {"'cases[0].seconds'"});
+  check_error(f, [](J& j) { j["cases"][0]["stop_at_goal"] = "yes"; }, {"'cases[0].stop_at_goal'", "true or false"});
   check_error(f, [](J& j) { j["cases"][0]["plot"] = {"speed"}; }, {"'cases[0].plot[0]'"});
   check_error(f, [](J& j) { j["cases"][0]["remove_at"] = {{"obstacle", -1}}; }, {"'cases[0].remove_at.obstacle'"});
   check_error(f, [](J& j) { j["cases"][1]["name"] = "obstacle"; }, {"'cases[1].name'"});

@@ -41,6 +41,27 @@ TEST_CASE("two scenes x two sweep values x three seeds give 12 rollouts, in plan
   CHECK(std::count(csv.begin(), csv.end(), '\n') == 13);  // header + 12 rows
 }
 
+TEST_CASE("a stop_at_goal case ends each rollout at the goal, the others run their seconds") {
+  RunnerFixture f;
+  nlohmann::json j = test::twelve_rollout_plan();
+  j["controller"] = "weights/morf/base.json";  // the test weights' stance puts the body below the goal's z range
+  j.erase("modules");
+  // The goal region starts behind the robot, so the body is in it from the first step.
+  const nlohmann::json at_start = {{"scene", "base"}, {"seconds", 1}, {"seeds", {1}}, {"set", {{"goal_distance", -0.5}}}};
+  j["cases"] = {at_start, at_start};
+  j["cases"][0]["name"] = "stops";
+  j["cases"][0]["stop_at_goal"] = true;
+  j["cases"][1]["name"] = "runs on";
+  ThreadPool pool(2);
+  const std::vector<EvalRollout> r = run_evaluation(f.plan(j), *test::plugins(), pool);
+  REQUIRE(r.size() == 2);
+  CHECK(r[0].metrics.steps == 0);
+  CHECK(r[0].metrics.reached_goal == 1);
+  CHECK(r[0].metrics.duration_s == 0);
+  CHECK(r[1].metrics.steps == 60);
+  CHECK(r[1].metrics.reached_goal == 1);
+}
+
 TEST_CASE("the same plan twice gives identical report metrics, whatever the pool size") {
   RunnerFixture f;
   const EvalPlan plan = f.plan(test::twelve_rollout_plan());

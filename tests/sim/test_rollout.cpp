@@ -3,6 +3,8 @@
 #include <cstring>
 #include <thread>
 
+#include "core/home.h"
+#include "core/weight_set_io.h"
 #include "sim/robot_model.h"
 #include "sim/rollout.h"
 #include "sim_test_support.h"
@@ -147,4 +149,27 @@ TEST_CASE("centre-of-mass noise is drawn from the seed", "[rollout]") {
   };
   CHECK(same(run(noisy, 3), run(noisy, 3)));
   CHECK_FALSE(same(run(noisy, 3), run(test::flat_scene(), 3)));
+}
+
+TEST_CASE("stop_at_goal ends the rollout when the body enters the goal region", "[rollout]") {
+  Scene s = test::flat_scene();
+  s.goal.defined = true;
+  s.goal.min = {0.2, -1, 0};
+  s.goal.max = {5, 1, 1};
+  const WeightSet base = read_weight_set(locomod_home() + "/weights/morf/base.json");
+  auto run = [&](bool stop) {
+    Controller c(base);
+    RolloutOptions o;
+    o.seed = 3;
+    o.stop_at_goal = stop;
+    return run_rollout(robot_model("morf"), s, c, o).metrics;
+  };
+  const RolloutMetrics full = run(false), stopped = run(true);
+  REQUIRE(full.reached_goal == 1);
+  CHECK(full.duration_s == Approx(6.0));
+  CHECK(stopped.reached_goal == 1);
+  CHECK(stopped.fell == 0);
+  CHECK(stopped.duration_s < 5.0);  // 0.2 m in: the walk covers 0.69 m in 6 s
+  CHECK(stopped.distance_m == Approx(0.2).margin(0.02));
+  CHECK(stopped.steps == static_cast<int>(std::lround(stopped.duration_s * 60)));
 }
