@@ -11,10 +11,17 @@ namespace locomod {
 namespace {
 
 nlohmann::json case_json(const EvalCase& c) {
-  return {{"name", c.name},       {"scene", c.scene},         {"seconds", c.seconds},
-          {"stop_at_goal", c.stop_at_goal}, {"seeds", c.seeds},  {"sweep", c.sweep},
-          {"points", c.points()}, {"without", c.without}, {"remove_at", c.remove_at},
-          {"plot", c.plot},       {"record", c.record}};
+  return {{"name", c.name},
+          {"scene", c.scene},
+          {"seconds", c.seconds},
+          {"stop_at_goal", c.stop_at_goal},
+          {"seeds", c.seeds},
+          {"sweep", c.sweep},
+          {"points", c.points()},
+          {"without", c.without},
+          {"remove_at", c.remove_at},
+          {"plot", c.plot},
+          {"record", c.record}};
 }
 
 /// NaN (no valid rollout) as null, as the file will hold it, so that reports compare equal.

@@ -184,13 +184,11 @@ RolloutResult run_rollout(const RobotModel& robot, const Scene& scene, Controlle
     if (!result.failure.empty()) break;
   }
   const double end_t = (step + (result.failure.empty() ? 0 : 1)) * control_dt;
-  // After a blow-up the state is garbage: the last sane observation stands for the end; at the
-  // goal that observation is the end.
-  const bool at_goal = result.failure.empty() && step < steps;
+  // Ended early, the last observation stands for the end: after a blow-up the state is garbage,
+  // and at the goal (stop_at_goal) that observation is the end.
   const Observation end =
-      result.failure.empty() && !at_goal
-          ? sensors.read(end_t, waypoints.update(end_t, obs.frame.position[0], obs.frame.position[1], controller))
-          : obs;
+      step < steps ? obs
+                   : sensors.read(end_t, waypoints.update(end_t, obs.frame.position[0], obs.frame.position[1], controller));
   result.metrics = metrics.finish(end, step);
   result.metrics.duration_s = end_t;
   result.metrics.failed = result.failure.empty() ? 0 : 1;
