@@ -99,13 +99,15 @@ std::string resolve_path(Checker& c, const std::string& field, const std::string
   return found;
 }
 
-/// Reads a weight set; "file.json#ParameterSet" takes that 60-number field of an original
-/// RL_job file (its module files carry the original's initial base weights there).
+/// Reads a weight set and records its file in job.sources; "file.json#ParameterSet" takes that
+/// 60-number field of an original RL_job file (its module files carry the original's initial
+/// base weights there).
 WeightSet load_weights(Checker& c, const std::string& field, const std::string& spec, const JobPaths& paths,
-                       const std::string& behaviour) {
+                       const std::string& behaviour, TrainingJob& job) {
   const size_t hash = spec.find('#');
   const std::string file = resolve_path(c, field, spec.substr(0, hash), paths);
   if (file.empty()) return {};
+  job.sources[field] = hash == std::string::npos ? file : file + spec.substr(hash);
   try {
     if (hash == std::string::npos) return read_weight_set(file);
     const std::string key = spec.substr(hash + 1);
@@ -172,7 +174,7 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
   if (base && c.has("base")) c.problem("base", "a base job learns the base itself; use 'initial' to start elsewhere");
   if (base && c.has("modules")) c.problem("modules", "a base job runs without modules");
   if (!base) {
-    job.base = load_weights(c, "base", c.string("base", "weights/morf/base.json"), paths, "base");
+    job.base = load_weights(c, "base", c.string("base", "weights/morf/base.json"), paths, "base", job);
     if (!job.base.behaviour.empty() && job.base.behaviour != "base")
       c.problem("base", "is a '" + job.base.behaviour + "' weight set, not a base");
   }
@@ -186,7 +188,7 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
           c.problem(field, "expected a path");
           continue;
         }
-        WeightSet w = load_weights(c, field, m[i].get<std::string>(), paths, "");
+        WeightSet w = load_weights(c, field, m[i].get<std::string>(), paths, "", job);
         if (w.behaviour.empty()) continue;
         if (!plugins.find(w.behaviour)) c.problem(field, "no plugin for behaviour '" + w.behaviour + "'");
         else if (w.behaviour == job.behaviour || w.behaviour == "base")
@@ -196,7 +198,7 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
   }
   job.initial.behaviour = job.behaviour;
   if (c.has("initial")) {
-    job.initial = load_weights(c, "initial", c.string("initial", ""), paths, job.behaviour);
+    job.initial = load_weights(c, "initial", c.string("initial", ""), paths, job.behaviour, job);
     job.initial.behaviour = job.behaviour;
   } else if (base) {
     // A neutral standing pose: femurs raised 20 deg, tibiae slightly open, no rhythm yet.
@@ -229,6 +231,7 @@ nlohmann::json to_json(const TrainingJob& job) {
           {"base", job.learns_base() ? nlohmann::json() : to_json(job.base)},
           {"modules", modules},
           {"initial", to_json(job.initial)},
+          {"sources", job.sources},
           {"iterations", job.iterations},
           {"rollouts", job.rollouts},
           {"noise", job.noise},
@@ -252,6 +255,8 @@ TrainingJob training_job_from_json(const nlohmann::json& j, const PluginRegistry
   if (!job.learns_base()) job.base = weight_set_from_json(f.at("base"), origin + ": base");
   for (const nlohmann::json& m : f.at("modules")) job.modules.push_back(weight_set_from_json(m, origin + ": modules"));
   job.initial = weight_set_from_json(f.at("initial"), origin + ": initial");
+  // Jobs stored before sources were recorded have none.
+  if (f.has("sources")) job.sources = f.at("sources").get<std::map<std::string, std::string>>();
   job.iterations = f.integer("iterations");
   job.rollouts = f.integer("rollouts");
   job.noise = f.number("noise");

@@ -46,6 +46,9 @@ struct TrainingJob {
   WeightSet base;                // frozen base controller (module jobs)
   std::vector<WeightSet> modules;  // already-learned modules that stay active
   WeightSet initial;             // where the learned weight set starts
+  /// The file each weight set was read from, by field ("base", "modules[0]", "initial"): what
+  /// a relative path resolved to, for the log and job.json. Empty for weights given inline.
+  std::map<std::string, std::string> sources;
   int iterations = 100;
   int rollouts = 8;
   double noise = 0;

@@ -89,6 +89,7 @@ void train(const TrainOptions& o) {
   std::fprintf(stderr, "training '%s' (%s): %d iterations x %d rollouts x %.1f s on %d workers -> %s\n",
                job.name.c_str(), job.behaviour.c_str(), job.iterations, job.rollouts, job.rollout_seconds,
                pool.workers(), out.c_str());
+  for (const auto& [field, file] : job.sources) std::fprintf(stderr, "  %s: %s\n", field.c_str(), file.c_str());
   std::vector<std::vector<double>> curves;
   std::vector<uint64_t> seeds;
   for (int r = 0; r < o.runs; ++r) {

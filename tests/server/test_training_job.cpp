@@ -81,21 +81,27 @@ TEST_CASE("a job's relative paths are looked up in its folders in order, the fir
   const JobPaths paths{{near.string(), LOCOMOD_TEST_SOURCE_DIR}, false};
   const nlohmann::json j = {{"behaviour", "obstacle"}};  // base defaults to weights/morf/base.json
   const WeightSet committed = read_weight_set(std::string(LOCOMOD_TEST_SOURCE_DIR) + "/weights/morf/base.json");
-  CHECK(parse_job(j, "job.json", plugins(), paths).base.weights == committed.weights);  // only the later folder has it
+  const TrainingJob from_home = parse_job(j, "job.json", plugins(), paths);
+  CHECK(from_home.base.weights == committed.weights);  // only the later folder has it
+  CHECK(from_home.sources.at("base") == std::string(LOCOMOD_TEST_SOURCE_DIR) + "/weights/morf/base.json");
 
   WeightSet mine = committed;
   mine.weights[0] = 0.5;
   write_weight_set((near / "weights" / "morf" / "base.json").string(), mine);
-  CHECK(parse_job(j, "job.json", plugins(), paths).base.weights == mine.weights);
+  const TrainingJob from_near = parse_job(j, "job.json", plugins(), paths);
+  CHECK(from_near.base.weights == mine.weights);
+  CHECK(from_near.sources.at("base") == (near / "weights" / "morf" / "base.json").string());
   fs::remove_all(near);
 }
 
 TEST_CASE("the resolved job is self-contained and reads back identically") {
-  TrainingJob job = parse_job({{"behaviour", "base"}, {"seed", 7}, {"params", {{"w_slip", 0.5}}}}, "job.json",
+  TrainingJob job = parse_job({{"behaviour", "obstacle"}, {"seed", 7}, {"params", {{"w_slip", 0.25}}}}, "job.json",
                               plugins(), home_paths());
   job.initial.weights[3] = 0.125;
   const TrainingJob back = training_job_from_json(nlohmann::json::parse(to_json(job).dump()), plugins());
   CHECK(back.seed == 7);
+  REQUIRE(job.sources.count("base") == 1);
+  CHECK(back.sources == job.sources);
   CHECK(back.params == job.params);
   CHECK(back.initial.weights == job.initial.weights);
   CHECK(to_json(back) == to_json(job));
