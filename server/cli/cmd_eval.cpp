@@ -86,6 +86,12 @@ void evaluate(const EvalArgs& a) {
 
   ThreadPool pool(a.workers);
   std::fprintf(stderr, "evaluating plan '%s' on %d workers -> %s\n", plan.name.c_str(), pool.threads(), out.c_str());
+  // The files as found (plan folder, working directory, LOCOMOD_HOME), so a run says what it ran.
+  for (const EvalController& c : plan.controllers()) {
+    std::string files = c.path;
+    for (const std::string& m : c.modules) files += " + " + m;
+    std::fprintf(stderr, "  %s: %s\n", c.label.c_str(), files.c_str());
+  }
   const std::vector<EvalRollout> rollouts =
       run_evaluation(plan, plugins, pool,
                      [&](size_t done, size_t total, const EvalRollout& r) { print_progress(plan, done, total, r); });

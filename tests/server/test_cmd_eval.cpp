@@ -17,6 +17,8 @@ TEST_CASE("locomod eval writes report.json, report.csv and report.html and print
   const std::string printed = test::read_text(log);
   CHECK_THAT(printed, Catch::Contains("case obstacle (obstacle, 3 seeds)") && Catch::Contains("height_gained_m"));
   CHECK_THAT(printed, Catch::Contains("eval 12/12"));
+  // Which files it ran, as resolved from the plan's folder.
+  CHECK_THAT(printed, Catch::Contains(dir.path() + "/base.json + " + dir.path() + "/obstacle.json"));
 
   const nlohmann::json report = nlohmann::json::parse(test::read_text(out + "/report.json"));
   CHECK(report["rollouts"].size() == 12);
