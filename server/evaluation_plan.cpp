@@ -148,7 +148,8 @@ EvalCase eval_case(const nlohmann::json& j, const std::string& origin, size_t in
   EvalCase c;
   c.field = "cases[" + std::to_string(index) + "]";
   const JsonFields f(j, origin, c.field);
-  check_keys(j, f, {"name", "scene", "seconds", "stop_at_goal", "seeds", "set", "without", "remove_at", "plot", "record"});
+  check_keys(j, f,
+             {"name", "scene", "seconds", "stop_at_goal", "seeds", "set", "without", "remove_at", "plot", "record"});
   c.scene = f.string("scene");
   c.name = f.has("name") ? f.string("name") : c.scene;
   if (f.has("seconds")) c.seconds = f.number("seconds");

@@ -187,8 +187,9 @@ RolloutResult run_rollout(const RobotModel& robot, const Scene& scene, Controlle
   // Ended early, the last observation stands for the end: after a blow-up the state is garbage,
   // and at the goal (stop_at_goal) that observation is the end.
   const Observation end =
-      step < steps ? obs
-                   : sensors.read(end_t, waypoints.update(end_t, obs.frame.position[0], obs.frame.position[1], controller));
+      step < steps
+          ? obs
+          : sensors.read(end_t, waypoints.update(end_t, obs.frame.position[0], obs.frame.position[1], controller));
   result.metrics = metrics.finish(end, step);
   result.metrics.duration_s = end_t;
   result.metrics.failed = result.failure.empty() ? 0 : 1;

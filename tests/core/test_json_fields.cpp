@@ -9,7 +9,9 @@ using namespace locomod;
 using locomod::test::require_error;
 
 TEST_CASE("typed fields and their errors", "[json_fields]") {
-  const nlohmann::json j = {{"name", "x"}, {"n", 3}, {"u", 5u}, {"v", 1.5}, {"xs", {1, 2.5}}, {"sub", {{"k", "v"}}}, {"b", true}};
+  const nlohmann::json j = {{"name", "x"}, {"n", 3},          {"u", 5u},
+                            {"v", 1.5},     {"xs", {1, 2.5}}, {"sub", {{"k", "v"}}},
+                            {"b", true}};
   const JsonFields f(j, "file.json");
   CHECK(f.string("name") == "x");
   CHECK(f.integer("n") == 3);

@@ -47,7 +47,8 @@ TEST_CASE("a stop_at_goal case ends each rollout at the goal, the others run the
   j["controller"] = "weights/morf/base.json";  // the test weights' stance puts the body below the goal's z range
   j.erase("modules");
   // The goal region starts behind the robot, so the body is in it from the first step.
-  const nlohmann::json at_start = {{"scene", "base"}, {"seconds", 1}, {"seeds", {1}}, {"set", {{"goal_distance", -0.5}}}};
+  const nlohmann::json at_start = {
+      {"scene", "base"}, {"seconds", 1}, {"seeds", {1}}, {"set", {{"goal_distance", -0.5}}}};
   j["cases"] = {at_start, at_start};
   j["cases"][0]["name"] = "stops";
   j["cases"][0]["stop_at_goal"] = true;
