@@ -43,6 +43,10 @@ std::vector<double> resolve_params(const LocomodPlugin& plugin, const nlohmann::
   return values;
 }
 
+std::vector<double> learned_params(const LocomodPlugin& plugin, const WeightSet& weights, const std::string& origin) {
+  return resolve_params(plugin, nlohmann::json(weights.params), origin + ": params");
+}
+
 nlohmann::json param_defaults(const LocomodPlugin& plugin) {
   nlohmann::json defaults = nlohmann::json::object();
   for (uint32_t i = 0; i < plugin.param_count; ++i) {

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/plugin_api.h"
+#include "core/weight_set.h"
 
 namespace locomod {
 
@@ -16,6 +17,11 @@ namespace locomod {
 /// non-number or a non-finite value.
 std::vector<double> resolve_params(const LocomodPlugin& plugin, const nlohmann::json& overrides,
                                    const std::string& origin);
+
+/// What a module learned as `weights` runs with: the defaults of `plugin` with the params the
+/// set records applied. Throws std::invalid_argument naming `origin` (the weight file) and the
+/// field for a parameter the plugin does not have.
+std::vector<double> learned_params(const LocomodPlugin& plugin, const WeightSet& weights, const std::string& origin);
 
 /// The defaults of `plugin` as a JSON object {"name": value, ...}.
 nlohmann::json param_defaults(const LocomodPlugin& plugin);

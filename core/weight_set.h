@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <string>
 
 #include "core/types.h"
@@ -26,6 +27,9 @@ struct WeightSet {
   int kernels = kKernels;
   std::string encoding = "indirect";
   std::array<double, kWeightsPerSet> weights{};
+  /// Plugin parameters the set was learned with where they differ from the plugin's defaults
+  /// (the training job's "params"). A module's filter must run with them when it is deployed.
+  std::map<std::string, double> params;
   Provenance provenance;
 };
 

@@ -36,16 +36,18 @@ WeightSet import_original(const nlohmann::json& j, const std::string& path) {
 
 nlohmann::json to_json(const WeightSet& w) {
   const Provenance& p = w.provenance;
-  return {{"format", kFormat},
-          {"version", kVersion},
-          {"behaviour", w.behaviour},
-          {"robot", w.robot},
-          {"kernels", w.kernels},
-          {"encoding", w.encoding},
-          {"weights", w.weights},
-          {"provenance",
-           {{"job", p.job}, {"iteration", p.iteration}, {"reward", p.reward}, {"seed", p.seed},
-            {"locomod_version", p.locomod_version}}}};
+  nlohmann::json j = {{"format", kFormat},
+                      {"version", kVersion},
+                      {"behaviour", w.behaviour},
+                      {"robot", w.robot},
+                      {"kernels", w.kernels},
+                      {"encoding", w.encoding},
+                      {"weights", w.weights},
+                      {"provenance",
+                       {{"job", p.job}, {"iteration", p.iteration}, {"reward", p.reward}, {"seed", p.seed},
+                        {"locomod_version", p.locomod_version}}}};
+  if (!w.params.empty()) j["params"] = w.params;
+  return j;
 }
 
 WeightSet weight_set_from_json(const nlohmann::json& j, const std::string& origin) {
@@ -61,6 +63,11 @@ WeightSet weight_set_from_json(const nlohmann::json& j, const std::string& origi
   if (w.encoding != "indirect") f.fail("encoding", "only \"indirect\" is supported");
   const auto values = f.numbers("weights", kWeightsPerSet);
   std::copy(values.begin(), values.end(), w.weights.begin());
+  // Which plugin parameters exist is the plugin's business; it is checked where the set is deployed.
+  if (f.has("params")) {
+    const JsonFields params = f.object("params");
+    for (const auto& [name, value] : j.at("params").items()) w.params[name] = params.number(name);
+  }
   // Provenance is optional so that hand-made weight files stay short.
   if (f.has("provenance")) {
     const JsonFields p = f.object("provenance");

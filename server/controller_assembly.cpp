@@ -5,6 +5,7 @@
 
 #include "core/controller_file.h"
 #include "core/json_fields.h"
+#include "core/plugin_params.h"
 #include "core/weight_set_io.h"
 
 namespace locomod {
@@ -69,7 +70,7 @@ AssembledController make_controller(const ControllerSpec& spec, const PluginRegi
     if (!plugin)
       throw std::runtime_error(m.path + ": behaviour '" + m.name +
                                "' has no loaded plugin (loaded: " + plugins.known_names() + ")");
-    out.controller.add_module(m.name, plugin, m.weights);
+    out.controller.add_module(m.name, plugin, m.weights, learned_params(*plugin, m.weights, m.path));
     if (m.active_intervals_s.empty()) continue;
     out.events.push_back({0.0, Action::Deactivate, m.name});  // the intervals' events follow, stable-sorted by time
     for (const auto& [from, to] : m.active_intervals_s) {

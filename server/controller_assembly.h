@@ -48,11 +48,13 @@ struct AssembledController {
   std::vector<sim::ModuleEvent> events;
 };
 
-/// Base plus every module with its plugin (default parameters). A scheduled module is
+/// Base plus every module with its plugin, run with the parameters its weight set was learned
+/// with (the plugin's defaults unless the set records others). A scheduled module is
 /// active exactly within its intervals [t0, t1): a Deactivate event at 0 s, then Activate at
 /// each t0 and Deactivate at each t1 (run_rollout applies events of equal time in list order,
 /// and those at 0 s before the first control step). Throws std::runtime_error naming the
-/// weight file when its plugin is not loaded.
+/// weight file when its plugin is not loaded, std::invalid_argument naming it when its
+/// params do not fit the plugin.
 AssembledController make_controller(const ControllerSpec& spec, const PluginRegistry& plugins);
 
 }  // namespace locomod

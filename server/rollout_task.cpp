@@ -5,6 +5,7 @@
 
 #include "core/controller.h"
 #include "core/metrics_json.h"
+#include "core/plugin_params.h"
 #include "core/plugin_reward.h"
 #include "sim/robot_model.h"
 #include "sim/rollout.h"
@@ -56,6 +57,7 @@ struct RolloutContext::World {
   sim::Scene scene;
   const LocomodPlugin* plugin;
   std::vector<const LocomodPlugin*> module_plugins;
+  std::vector<std::vector<double>> module_params;  // what each frozen module was learned with
 };
 
 RolloutContext::RolloutContext(TrainingJob job, std::shared_ptr<const PluginRegistry> plugins)
@@ -64,7 +66,10 @@ RolloutContext::RolloutContext(TrainingJob job, std::shared_ptr<const PluginRegi
   w->robot = &sim::robot_model(job_.robot);
   w->scene = sim::load_scene(job_.scene, job_.scene_params);
   w->plugin = &plugins_->get(job_.behaviour);
-  for (const WeightSet& m : job_.modules) w->module_plugins.push_back(&plugins_->get(m.behaviour));
+  for (const WeightSet& m : job_.modules) {
+    w->module_plugins.push_back(&plugins_->get(m.behaviour));
+    w->module_params.push_back(learned_params(*w->module_plugins.back(), m, "module '" + m.behaviour + "'"));
+  }
   world_ = std::move(w);
 }
 
@@ -83,7 +88,8 @@ RolloutOutcome RolloutContext::run(const RolloutTask& task) const {
     // The learned set is the base itself, or one more module on the frozen base.
     Controller controller(job_.learns_base() ? learned : job_.base);
     for (size_t i = 0; i < job_.modules.size(); ++i)
-      controller.add_module(job_.modules[i].behaviour, world_->module_plugins[i], job_.modules[i]);
+      controller.add_module(job_.modules[i].behaviour, world_->module_plugins[i], job_.modules[i],
+                            world_->module_params[i]);
     if (!job_.learns_base()) controller.add_module(job_.behaviour, world_->plugin, learned, job_.params);
 
     sim::RolloutOptions options;

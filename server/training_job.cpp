@@ -190,10 +190,16 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
         }
         WeightSet w = load_weights(c, field, m[i].get<std::string>(), paths, "", job);
         if (w.behaviour.empty()) continue;
-        if (!plugins.find(w.behaviour)) c.problem(field, "no plugin for behaviour '" + w.behaviour + "'");
+        const LocomodPlugin* plugin = plugins.find(w.behaviour);
+        if (!plugin) c.problem(field, "no plugin for behaviour '" + w.behaviour + "'");
         else if (w.behaviour == job.behaviour || w.behaviour == "base")
           c.problem(field, "'" + w.behaviour + "' cannot be a frozen module of this job");
-        else job.modules.push_back(std::move(w));
+        else try {
+            learned_params(*plugin, w, job.sources[field]);  // checked here so that no rollout fails on it
+            job.modules.push_back(std::move(w));
+          } catch (const std::invalid_argument& e) {
+            c.problem(field, e.what());
+          }
       }
   }
   job.initial.behaviour = job.behaviour;

@@ -136,6 +136,7 @@ WeightSet TrainingRun::weight_set(const std::vector<double>& w, int iteration, d
   out.behaviour = job_.behaviour;
   out.robot = job_.robot;
   if (w.size() == out.weights.size()) std::copy(w.begin(), w.end(), out.weights.begin());
+  for (const auto& [name, value] : job_.param_overrides.items()) out.params[name] = value.get<double>();
   out.provenance = {id_, iteration, reward, job_.seed, LOCOMOD_VERSION};
   return out;
 }

@@ -14,6 +14,7 @@ WeightSet sample() {
   WeightSet w;
   w.behaviour = "obstacle";
   for (int i = 0; i < kWeightsPerSet; ++i) w.weights[i] = std::sin(i + 0.1) / 3.0;
+  w.params = {{"lpf_a3", 0.9}, {"w_slip", 0.25}};
   w.provenance = {"job-17", 42, -3.25, 18446744073709551557ull, "0.1.0"};
   return w;
 }
@@ -24,6 +25,7 @@ void check_equal(const WeightSet& a, const WeightSet& b) {
   CHECK(a.kernels == b.kernels);
   CHECK(a.encoding == b.encoding);
   CHECK(a.weights == b.weights);
+  CHECK(a.params == b.params);
   CHECK(a.provenance.job == b.provenance.job);
   CHECK(a.provenance.iteration == b.provenance.iteration);
   CHECK(a.provenance.reward == b.provenance.reward);
@@ -38,6 +40,10 @@ TEST_CASE("weight sets round-trip through JSON and files", "[weight_set_io]") {
   CHECK(j["format"] == "locomod.weights");
   CHECK(j["version"] == 1);
   check_equal(weight_set_from_json(j, "memory"), w);
+  WeightSet plain = sample();
+  plain.params.clear();
+  CHECK_FALSE(to_json(plain).contains("params"));  // hand-made and default-parameter sets stay short
+  check_equal(weight_set_from_json(to_json(plain), "memory"), plain);
 
   const auto dir = test::scratch_dir("weight_set_io");
   const std::string path = (dir / "w.json").string();
@@ -103,6 +109,8 @@ TEST_CASE("broken weight files fail naming the file and the field", "[weight_set
   require_error([&] { read_weight_set(format); }, {format, "'format'"});
   const std::string kernels = write("kernels.json", with([](auto& j) { j["kernels"] = 10; }));
   require_error([&] { read_weight_set(kernels); }, {kernels, "'kernels'"});
+  const std::string params = write("params.json", with([](auto& j) { j["params"]["w_slip"] = "low"; }));
+  require_error([&] { read_weight_set(params); }, {params, "'params.w_slip'"});
   const std::string prov = write("prov.json", with([](auto& j) { j["provenance"]["seed"] = -1; }));
   require_error([&] { read_weight_set(prov); }, {prov, "'provenance.seed'"});
   const std::string original = write("RL_job_pipe.json", R"({"ParameterSet": [], "checked": "indirect", "iteration": 3})");

@@ -85,6 +85,22 @@ TEST_CASE("an interval starting at 0 leaves the module active from the first ste
   CHECK((a.events[2].time_s == 3.0 && a.events[2].action == Action::Deactivate));
 }
 
+TEST_CASE("a module runs with the parameters its weight set was learned with") {
+  test::TempDir dir("assembly");
+  test::write_weight_files(dir.path());
+  WeightSet muted = test::module_weights("posture");
+  muted.params = {{"roll_gain", 0.0}};  // the filter's input is then 0 whatever the tilt
+  write_weight_set(dir.path() + "/muted.json", muted);
+  const std::string base = dir.path() + "/base.json";
+  const RolloutMetrics base_only = one_second(make_controller(read_controller_spec(base), *test::plugins()));
+  const RolloutMetrics with_defaults =
+      one_second(make_controller(read_controller_spec(base, {dir.path() + "/posture.json"}), *test::plugins()));
+  const RolloutMetrics with_muted =
+      one_second(make_controller(read_controller_spec(base, {dir.path() + "/muted.json"}), *test::plugins()));
+  CHECK_FALSE(same(with_defaults, base_only));
+  CHECK(same(with_muted, base_only));
+}
+
 TEST_CASE("assembly errors name the file") {
   test::TempDir dir("assembly");
   test::write_weight_files(dir.path());
@@ -96,6 +112,11 @@ TEST_CASE("assembly errors name the file") {
   const ControllerSpec spec = read_controller_spec(base, {dir.path() + "/odd.json"});
   CHECK_THROWS_WITH(make_controller(spec, *test::plugins()),
                     Catch::Contains("odd.json") && Catch::Contains("no_such_behaviour"));
+  WeightSet stale = test::module_weights("posture");
+  stale.params = {{"no_such_param", 1.0}};
+  write_weight_set(dir.path() + "/stale.json", stale);
+  CHECK_THROWS_WITH(make_controller(read_controller_spec(base, {dir.path() + "/stale.json"}), *test::plugins()),
+                    Catch::Contains("stale.json") && Catch::Contains("params.no_such_param"));
   ControllerSpec s = read_controller_spec(base, {obstacle});
   CHECK_THROWS_WITH(s.remove_module("posture"), Catch::Contains("posture") && Catch::Contains("obstacle"));
   s.remove_module("obstacle");

@@ -67,6 +67,21 @@ TEST_CASE("an unknown behaviour names the plugins that did load") {
   CHECK_THAT(p[0], Catch::Contains("moonwalk") && Catch::Contains("obstacle"));
 }
 
+TEST_CASE("a frozen module whose recorded parameters its plugin lacks is refused with the job") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("locomod_test_job_params_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  WeightSet posture;
+  posture.behaviour = "posture";
+  posture.params = {{"no_such_param", 2.0}};
+  const std::string file = (dir / "posture.json").string();
+  write_weight_set(file, posture);
+  const std::vector<std::string> p = problems_of({{"behaviour", "obstacle"}, {"modules", {file}}});
+  REQUIRE(p.size() == 1);
+  CHECK_THAT(p[0], Catch::Contains("'modules[0]'") && Catch::Contains("posture.json: params.no_such_param"));
+  fs::remove_all(dir);
+}
+
 TEST_CASE("a confined job may not name absolute paths or leave home with ..") {
   CHECK(mentions(problems_of({{"behaviour", "obstacle"}, {"base", "/etc/passwd"}}, true), "base"));
   CHECK(mentions(problems_of({{"behaviour", "obstacle"}, {"base", "../../etc/passwd"}}, true), "base"));
@@ -129,6 +144,7 @@ TEST_CASE("every committed job file parses, and its weights are committed under 
     const nlohmann::json w = nlohmann::json::parse(std::ifstream(weights));
     CHECK(w.at("behaviour") == job.behaviour);
     CHECK(w.at("provenance").at("job") == job.name);
+    CHECK(w.value("params", nlohmann::json::object()) == job.param_overrides);  // made by this job as it is
     ++jobs;
   }
   CHECK(jobs >= (have_reference ? 12 : 11));

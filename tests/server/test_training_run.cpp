@@ -36,6 +36,17 @@ TEST_CASE("a training run improves a made-up reward and keeps its best weights")
   CHECK(run.latest().behaviour == "base");
 }
 
+TEST_CASE("learned weight sets record the parameters the job overrode") {
+  TrainingJob job = small_job();
+  job.param_overrides = {{"w_slip", 0.25}};
+  TrainingRun run("job-2", job);
+  run.complete(evaluate(run.tasks()));
+  const std::map<std::string, double> expected = {{"w_slip", 0.25}};
+  CHECK(run.best_mean().params == expected);
+  CHECK(run.latest().params == expected);
+  CHECK(TrainingRun("job-3", small_job()).latest().params.empty());
+}
+
 TEST_CASE("tasks carry seeds that depend only on job seed, iteration and rollout") {
   TrainingRun a("a", small_job()), b("b", small_job());
   const auto ta = a.tasks(), tb = b.tasks();
