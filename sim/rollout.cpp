@@ -39,8 +39,9 @@ double ground_below(World& world, double x, double y, double top) {
   return ray.hasHit() ? ray.m_hitPointWorld.z() : 0.0;
 }
 
-/// The body pose at which, with joints at q, the foot closest to the ground below it hangs
-/// just above it (feet may stand on different levels, e.g. on a plate).
+/// The body pose at which, with joints at q, the shape closest to the ground below it hangs
+/// just above it: a foot when the robot stands, the body or a shank with legs held up (feet
+/// may stand on different levels, e.g. on a plate).
 Eigen::Isometry3d drop_pose(World& world, const Scene& scene, const std::array<double, kJoints>& q) {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.translation() = Eigen::Vector3d(scene.start_position[0], scene.start_position[1], 0);
@@ -50,14 +51,14 @@ Eigen::Isometry3d drop_pose(World& world, const Scene& scene, const std::array<d
     pose.translation().z() = scene.start_position[2];
     return pose;
   }
-  const RobotModel& r = world.robot();
+  const std::vector<UrdfLink>& links = world.robot().urdf.links;
   double lift = -1e9;
-  for (int leg = 0; leg < kLegs; ++leg) {
-    const UrdfShape& foot = r.urdf.links[r.foot_link[leg]].shapes[r.foot_shape[leg]];
-    const Eigen::Vector3d p = (world.link_pose(r.foot_link[leg]) * foot.origin).translation();
-    // Probe from the body's level: overhead bars must not count as ground.
-    lift = std::max(lift, ground_below(world, p.x(), p.y(), kProbeTop) - (p.z() - foot.size[0]));
-  }
+  for (size_t link = 0; link < links.size(); ++link)
+    for (const UrdfShape& shape : links[link].shapes) {
+      const Eigen::Vector3d p = lowest_point(shape, world.link_pose(int(link)) * shape.origin);
+      // Probe from the body's level: overhead bars must not count as ground.
+      lift = std::max(lift, ground_below(world, p.x(), p.y(), kProbeTop) - p.z());
+    }
   pose.translation().z() = lift + kDropClearance;
   return pose;
 }

@@ -17,6 +17,10 @@ struct UrdfShape {
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // in the link frame
 };
 
+/// The lowest point (smallest world z) of `shape` placed at `shape_in_world` (the link's world
+/// pose times shape.origin). For a flat face or cap lying level, its centre.
+Eigen::Vector3d lowest_point(const UrdfShape& shape, const Eigen::Isometry3d& shape_in_world);
+
 /// One link and the joint that attaches it to its parent (none for the root).
 struct UrdfLink {
   std::string name;

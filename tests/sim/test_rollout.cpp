@@ -5,6 +5,7 @@
 
 #include "core/home.h"
 #include "core/weight_set_io.h"
+#include "sim/recorder.h"
 #include "sim/robot_model.h"
 #include "sim/rollout.h"
 #include "sim_test_support.h"
@@ -172,4 +173,36 @@ TEST_CASE("stop_at_goal ends the rollout when the body enters the goal region", 
   CHECK(stopped.duration_s < 5.0);  // 0.2 m in: the walk covers 0.69 m in 6 s
   CHECK(stopped.distance_m == Approx(0.2).margin(0.02));
   CHECK(stopped.steps == static_cast<int>(std::lround(stopped.duration_s * 60)));
+}
+
+TEST_CASE("a robot holding its legs above its body starts on its lowest shape, not inside the ground", "[rollout]") {
+  WeightSet legs_up;
+  for (int i = 0; i < kKernels; ++i) {  // the stance of walk() above: the feet end up above the body
+    legs_up.weights[kKernels + i] = 1.9;
+    legs_up.weights[2 * kKernels + i] = -0.5;
+  }
+  Controller c(legs_up);
+  Recorder recorder;
+  RolloutOptions o;
+  o.seconds = 0.1;
+  o.recorder = &recorder;
+  run_rollout(robot_model("morf"), test::flat_scene(), c, o);
+  const nlohmann::json poses = recorder.to_json()["frames"][0]["poses"];  // per link: x y z, qw qx qy qz
+  const RobotModel& morf = robot_model("morf");
+  double lowest = 1e9, lowest_foot = 1e9;
+  for (size_t link = 0; link < morf.urdf.links.size(); ++link) {
+    const auto& q = poses[link];
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translate(Eigen::Vector3d(q[0], q[1], q[2]));
+    pose.rotate(Eigen::Quaterniond(q[3], q[4], q[5], q[6]));
+    const auto& shapes = morf.urdf.links[link].shapes;
+    for (size_t k = 0; k < shapes.size(); ++k) {
+      const double z = lowest_point(shapes[k], pose * shapes[k].origin).z();
+      lowest = std::min(lowest, z);
+      for (int leg = 0; leg < kLegs; ++leg)
+        if (int(link) == morf.foot_link[leg] && int(k) == morf.foot_shape[leg]) lowest_foot = std::min(lowest_foot, z);
+    }
+  }
+  CHECK(lowest_foot > 0.1);                     // the stance this test is about: the feet are up
+  CHECK(lowest == Approx(0.002).margin(0.001));  // the drop clearance (recorded poses have 5 decimals)
 }

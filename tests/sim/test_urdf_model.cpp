@@ -60,3 +60,34 @@ TEST_CASE("a broken URDF fails with an error naming the file and the element", "
     CHECK_THROWS_WITH(read_urdf(path), Catch::Contains("link 'body' inertial mass"));
   }
 }
+
+TEST_CASE("the lowest point of a sphere, a box and a cylinder in any pose", "[urdf]") {
+  using Eigen::AngleAxisd;
+  using Eigen::Vector3d;
+  Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+  at.translation() = Vector3d(1, 2, 3);
+  UrdfShape sphere;
+  sphere.type = UrdfShape::Type::Sphere;
+  sphere.size = {0.5, 0, 0};
+  CHECK(lowest_point(sphere, at).isApprox(Vector3d(1, 2, 2.5)));
+
+  UrdfShape box;
+  box.size = {0.4, 0.2, 0.1};
+  CHECK(lowest_point(box, at).z() == Approx(2.95));
+  CHECK(lowest_point(box, at).head<2>().isApprox(Eigen::Vector2d(1, 2)));  // a level face: its centre
+  Eigen::Isometry3d tilted = at;
+  tilted.rotate(AngleAxisd(M_PI / 4, Vector3d::UnitY()));  // the 0.4 x 0.1 face stands on an edge
+  const double expected = 3 - (0.2 + 0.05) * std::sqrt(0.5);
+  CHECK(lowest_point(box, tilted).z() == Approx(expected));
+
+  UrdfShape cylinder;
+  cylinder.type = UrdfShape::Type::Cylinder;
+  cylinder.size = {0.1, 0.6, 0};  // radius, length; axis z
+  CHECK(lowest_point(cylinder, at).z() == Approx(2.7));
+  Eigen::Isometry3d lying = at;
+  lying.rotate(AngleAxisd(M_PI / 2, Vector3d::UnitX()));  // axis horizontal: rests on its side
+  CHECK(lowest_point(cylinder, lying).z() == Approx(2.9));
+  Eigen::Isometry3d leaning = at;
+  leaning.rotate(AngleAxisd(M_PI / 6, Vector3d::UnitX()));
+  CHECK(lowest_point(cylinder, leaning).z() == Approx(3 - 0.3 * std::cos(M_PI / 6) - 0.1 * std::sin(M_PI / 6)));
+}
