@@ -21,13 +21,18 @@ Pibb::Pibb(std::vector<double> theta0, const PibbConfig& cfg)
     : cfg_(cfg), theta_(std::move(theta0)), sigma_(cfg.sigma), normal_(cfg.seed) {
   check_config(cfg_);
   if (theta_.empty()) throw std::invalid_argument("PI^BB: empty parameter vector");
+  if (!cfg_.noise_scale.empty() && cfg_.noise_scale.size() != theta_.size())
+    throw std::invalid_argument("PI^BB: " + std::to_string(cfg_.noise_scale.size()) + " noise scales for " +
+                                std::to_string(theta_.size()) + " parameters");
 }
 
 std::vector<std::vector<double>> Pibb::ask() {
   if (eps_.empty()) {
     eps_.assign(cfg_.rollouts, std::vector<double>(theta_.size()));
+    // Every parameter draws its normal even when scaled to 0, so the stream does not depend on the scales.
     for (auto& e : eps_)
-      for (double& x : e) x = sigma_ * normal_();
+      for (size_t i = 0; i < e.size(); ++i)
+        e[i] = sigma_ * normal_() * (cfg_.noise_scale.empty() ? 1.0 : cfg_.noise_scale[i]);
   }
   std::vector<std::vector<double>> out = eps_;
   for (auto& v : out)
@@ -71,7 +76,7 @@ nlohmann::json Pibb::state() const {
           {"version", kStateVersion},
           {"config",
            {{"rollouts", cfg_.rollouts}, {"sigma", cfg_.sigma}, {"decay", cfg_.decay}, {"h", cfg_.h},
-            {"seed", cfg_.seed}}},
+            {"seed", cfg_.seed}, {"noise_scale", cfg_.noise_scale}}},
           {"theta", theta_},
           {"sigma", sigma_},
           {"iteration", iteration_},
@@ -90,6 +95,7 @@ Pibb Pibb::from_state(const nlohmann::json& j) {
     cfg.decay = c.at("decay").get<double>();
     cfg.h = c.at("h").get<double>();
     cfg.seed = c.at("seed").get<uint64_t>();
+    if (c.contains("noise_scale")) cfg.noise_scale = c.at("noise_scale").get<std::vector<double>>();  // newer states
     Pibb p(j.at("theta").get<std::vector<double>>(), cfg);
     p.sigma_ = j.at("sigma").get<double>();
     p.iteration_ = j.at("iteration").get<int>();

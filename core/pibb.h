@@ -17,6 +17,8 @@ struct PibbConfig {
   double decay = 0.995; // gamma, sigma *= gamma per iteration
   double h = 10.0;      // eliteness
   uint64_t seed = 1;
+  /// Per parameter, multiplies sigma (0 keeps that parameter where it starts); empty: 1 for all.
+  std::vector<double> noise_scale;
 };
 
 /// PI^BB black-box policy improvement (paper Algorithm S1) with an ask/tell interface.

@@ -12,7 +12,9 @@
 namespace locomod {
 
 constexpr int kLegs = LOCOMOD_LEGS;
-constexpr int kJointGroups = 3;  // BC, CF, FT
+constexpr int kJointGroups = 3;
+/// The joint groups in the order of their weight blocks and of a leg's joints.
+constexpr const char* kJointGroupNames[kJointGroups] = {"BC", "CF", "FT"};
 constexpr int kJoints = kLegs * kJointGroups;
 constexpr int kKernels = 20;
 constexpr int kWeightsPerSet = kKernels * kJointGroups;  // 60, "indirect" tripod encoding

@@ -1,5 +1,6 @@
 #include "server/training_job.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -25,7 +26,7 @@ namespace {
 
 const std::set<std::string> kKeys = {"name",    "behaviour", "robot",      "base",   "modules",
                                      "initial", "scene",     "scene_params", "params", "iterations",
-                                     "rollouts", "noise",    "decay",      "rollout_seconds", "seed"};
+                                     "rollouts", "noise",    "decay",      "rollout_seconds", "seed", "learn"};
 
 /// Collects the problems of one job file instead of stopping at the first.
 class Checker {
@@ -133,7 +134,7 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
   Checker c(j);
   for (const auto& [key, value] : j.items())
     if (!kKeys.count(key)) c.problem(key, "unknown key (known: behaviour, name, robot, base, modules, initial, scene, "
-                                          "scene_params, params, iterations, rollouts, noise, decay, rollout_seconds, seed)");
+                                          "scene_params, params, iterations, rollouts, noise, decay, rollout_seconds, seed, learn)");
   TrainingJob job;
   job.behaviour = c.string("behaviour", "");
   if (!c.has("behaviour")) c.problem("behaviour", "missing");
@@ -151,6 +152,16 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
   job.noise = c.number("noise", plugin ? plugin->noise_sigma : 0.02, 0.0, 10.0, true);
   job.rollout_seconds = c.number("rollout_seconds", plugin ? plugin->rollout_seconds : 6.0, 0.0, 600.0, true);
   job.scene = c.string("scene", plugin && plugin->scene ? plugin->scene : "");
+  if (c.has("learn")) {
+    const nlohmann::json& l = j["learn"];
+    std::set<std::string> groups;
+    for (const nlohmann::json& g : l.is_array() ? l : nlohmann::json::array())
+      if (g.is_string() && std::count(std::begin(kJointGroupNames), std::end(kJointGroupNames), g.get<std::string>()))
+        groups.insert(g.get<std::string>());
+    if (!l.is_array() || l.empty() || groups.size() != l.size())
+      c.problem("learn", "expected a list of distinct joint groups out of BC, CF, FT");
+    else job.learn = l.get<std::vector<std::string>>();
+  }
 
   if (c.has("scene_params")) {
     const nlohmann::json& sp = j["scene_params"];
@@ -243,7 +254,8 @@ nlohmann::json to_json(const TrainingJob& job) {
           {"noise", job.noise},
           {"decay", job.decay},
           {"rollout_seconds", job.rollout_seconds},
-          {"seed", job.seed}};
+          {"seed", job.seed},
+          {"learn", job.learn}};
 }
 
 TrainingJob training_job_from_json(const nlohmann::json& j, const PluginRegistry& plugins) {
@@ -269,6 +281,7 @@ TrainingJob training_job_from_json(const nlohmann::json& j, const PluginRegistry
   job.decay = f.number("decay");
   job.rollout_seconds = f.number("rollout_seconds");
   job.seed = f.unsigned64("seed");
+  if (f.has("learn")) job.learn = f.at("learn").get<std::vector<std::string>>();  // jobs stored before it: all
   return job;
 }
 

@@ -55,6 +55,9 @@ struct TrainingJob {
   double decay = 0.995;
   double rollout_seconds = 0;
   uint64_t seed = 1;
+  /// Joint groups whose weights PI^BB explores ("BC", "CF", "FT"); the others keep their
+  /// initial values.
+  std::vector<std::string> learn = {"BC", "CF", "FT"};
 
   bool learns_base() const { return behaviour == "base"; }
 };

@@ -14,6 +14,12 @@ PibbConfig pibb_config(const TrainingJob& job) {
   c.sigma = job.noise;
   c.decay = job.decay;
   c.seed = job.seed;
+  if (job.learn.size() < kJointGroups) {
+    c.noise_scale.assign(kWeightsPerSet, 0.0);
+    for (int g = 0; g < kJointGroups; ++g)
+      if (std::count(job.learn.begin(), job.learn.end(), kJointGroupNames[g]))
+        std::fill_n(c.noise_scale.begin() + g * kKernels, kKernels, 1.0);
+  }
   return c;
 }
 

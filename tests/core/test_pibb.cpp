@@ -94,6 +94,28 @@ TEST_CASE("a resumed run continues bit-identically", "[pibb]") {
   CHECK(Pibb::from_state(nlohmann::json::parse(asked.state().dump())).ask() == candidates);
 }
 
+TEST_CASE("a parameter with noise scale 0 stays where it starts, the others draw as without scales", "[pibb]") {
+  PibbConfig plain;
+  plain.seed = 9;
+  PibbConfig scaled = plain;
+  scaled.noise_scale = {1.0, 0.0, 1.0};
+  Pibb a(std::vector<double>(3, 0.0), plain), b(std::vector<double>(3, 0.0), scaled);
+  const auto ca = a.ask(), cb = b.ask();
+  for (size_t k = 0; k < ca.size(); ++k) {
+    CHECK(cb[k][0] == ca[k][0]);
+    CHECK(cb[k][1] == 0.0);
+    CHECK(cb[k][2] == ca[k][2]);
+  }
+  for (int it = 0; it < 20; ++it) iterate(b);
+  CHECK(b.theta()[1] == 0.0);
+  CHECK(b.theta()[0] != 0.0);
+  Pibb resumed = Pibb::from_state(nlohmann::json::parse(b.state().dump()));
+  iterate(resumed);
+  CHECK(resumed.theta()[1] == 0.0);
+  scaled.noise_scale = {1.0, 0.0};
+  CHECK_THROWS_WITH(Pibb(std::vector<double>(3, 0.0), scaled), Catch::Contains("2 noise scales for 3"));
+}
+
 TEST_CASE("PI^BB rejects misuse", "[pibb]") {
   Pibb p({0.0}, PibbConfig{});
   CHECK_THROWS_AS(p.tell(std::vector<double>(8, 0.0)), std::logic_error);

@@ -61,6 +61,18 @@ TEST_CASE("every bad field of a job is reported at once, each by name") {
   CHECK(p.size() == 6);
 }
 
+TEST_CASE("a job may learn only some joint groups, by default all three") {
+  CHECK(parse_job({{"behaviour", "direction"}}, "job.json", plugins(), home_paths()).learn ==
+        std::vector<std::string>{"BC", "CF", "FT"});
+  const TrainingJob bc =
+      parse_job({{"behaviour", "direction"}, {"learn", {"BC"}}}, "job.json", plugins(), home_paths());
+  CHECK(bc.learn == std::vector<std::string>{"BC"});
+  CHECK(training_job_from_json(nlohmann::json::parse(to_json(bc).dump()), plugins()).learn == bc.learn);
+  for (const nlohmann::json& bad : {nlohmann::json::array(), nlohmann::json{"BC", "BC"}, nlohmann::json{"knee"},
+                                    nlohmann::json("BC"), nlohmann::json{1}})
+    CHECK(mentions(problems_of({{"behaviour", "direction"}, {"learn", bad}}), "learn"));
+}
+
 TEST_CASE("an unknown behaviour names the plugins that did load") {
   const std::vector<std::string> p = problems_of({{"behaviour", "moonwalk"}});
   REQUIRE(p.size() == 1);

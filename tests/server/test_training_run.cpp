@@ -47,6 +47,21 @@ TEST_CASE("learned weight sets record the parameters the job overrode") {
   CHECK(TrainingRun("job-3", small_job()).latest().params.empty());
 }
 
+TEST_CASE("a job learning only BC leaves the CF and FT weights where they start") {
+  TrainingJob job = small_job();
+  job.initial.weights.fill(0.25);
+  job.learn = {"BC"};
+  TrainingRun run("job-4", job);
+  while (!run.finished()) run.complete(evaluate(run.tasks()));
+  const WeightSet w = run.latest();
+  for (int i = 0; i < kKernels; ++i) {
+    INFO("kernel " << i);
+    CHECK(w.weights[i] != 0.25);
+    CHECK(w.weights[kKernels + i] == 0.25);
+    CHECK(w.weights[2 * kKernels + i] == 0.25);
+  }
+}
+
 TEST_CASE("tasks carry seeds that depend only on job seed, iteration and rollout") {
   TrainingRun a("a", small_job()), b("b", small_job());
   const auto ta = a.tasks(), tb = b.tasks();
