@@ -133,8 +133,9 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
   if (!j.is_object()) throw JobError(origin, {"top level: expected a JSON object"});
   Checker c(j);
   for (const auto& [key, value] : j.items())
-    if (!kKeys.count(key)) c.problem(key, "unknown key (known: behaviour, name, robot, base, modules, initial, scene, "
-                                          "scene_params, params, iterations, rollouts, noise, decay, rollout_seconds, seed, learn)");
+    if (!kKeys.count(key))
+      c.problem(key, "unknown key (known: behaviour, name, robot, base, modules, initial, scene, scene_params, params, "
+                     "iterations, rollouts, noise, decay, rollout_seconds, seed, learn)");
   TrainingJob job;
   job.behaviour = c.string("behaviour", "");
   if (!c.has("behaviour")) c.problem("behaviour", "missing");
@@ -206,7 +207,7 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
         else if (w.behaviour == job.behaviour || w.behaviour == "base")
           c.problem(field, "'" + w.behaviour + "' cannot be a frozen module of this job");
         else try {
-            learned_params(*plugin, w, job.sources[field]);  // checked here so that no rollout fails on it
+            learned_params(*plugin, w, job.sources.at(field));  // checked here so that no rollout fails on it
             job.modules.push_back(std::move(w));
           } catch (const std::invalid_argument& e) {
             c.problem(field, e.what());
