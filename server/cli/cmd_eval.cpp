@@ -9,6 +9,7 @@
 #include "core/atomic_file.h"
 #include "core/plugin_registry.h"
 #include "server/cli/commands.h"
+#include "server/controller_assembly.h"
 #include "server/evaluation_csv.h"
 #include "server/evaluation_html.h"
 #include "server/evaluation_recordings.h"
@@ -91,6 +92,12 @@ void evaluate(const EvalArgs& a) {
     std::string files = c.path;
     for (const std::string& m : c.modules) files += " + " + m;
     std::fprintf(stderr, "  %s: %s\n", c.label.c_str(), files.c_str());
+    // A module learned with other constants runs with them (docs/controller.md): say which.
+    for (const ControllerModuleSpec& m : read_controller_spec(c.path, c.modules).modules) {
+      std::string params;
+      for (const auto& [name, value] : m.weights.params) params += " " + name + "=" + nlohmann::json(value).dump();
+      if (!params.empty()) std::fprintf(stderr, "    %s runs with%s\n", m.name.c_str(), params.c_str());
+    }
   }
   const std::vector<EvalRollout> rollouts =
       run_evaluation(plan, plugins, pool,

@@ -19,6 +19,7 @@ TEST_CASE("locomod eval writes report.json, report.csv and report.html and print
   CHECK_THAT(printed, Catch::Contains("eval 12/12"));
   // Which files it ran, as resolved from the plan's folder.
   CHECK_THAT(printed, Catch::Contains(dir.path() + "/base.json + " + dir.path() + "/obstacle.json"));
+  CHECK_THAT(printed, !Catch::Contains("runs with"));  // default parameters: nothing more to say
 
   const nlohmann::json report = nlohmann::json::parse(test::read_text(out + "/report.json"));
   CHECK(report["rollouts"].size() == 12);
@@ -34,6 +35,21 @@ TEST_CASE("locomod eval writes report.json, report.csv and report.html and print
   const std::string text = test::read_text(json_log);
   const nlohmann::json printed_json = nlohmann::json::parse(text.substr(text.rfind("{\"out\"")));
   CHECK(printed_json["summary"] == report["summary"]);
+}
+
+TEST_CASE("locomod eval says with which parameters a module learned with others runs") {
+  test::TempDir dir("cmd-eval");
+  test::write_weight_files(dir.path());
+  WeightSet obstacle = test::module_weights("obstacle");
+  obstacle.params = {{"lpf_a3", 0.9}, {"w_slip", 0.25}};
+  write_weight_set(dir.path() + "/obstacle.json", obstacle);
+  nlohmann::json plan = test::twelve_rollout_plan();
+  plan["cases"] = nlohmann::json::array({plan["cases"][0]});
+  plan["cases"][0]["seeds"] = nlohmann::json::array({101});
+  const std::string file = test::write_json(dir.path() + "/plan.json", plan);
+  const std::string log = dir.path() + "/eval.log";
+  REQUIRE(test::run_locomod({"eval", file, "--out", dir.path() + "/out"}, log) == 0);
+  CHECK_THAT(test::read_text(log), Catch::Contains("obstacle runs with lpf_a3=0.9 w_slip=0.25"));
 }
 
 TEST_CASE("locomod eval refuses a bad plan, naming the file and the field") {
