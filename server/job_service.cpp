@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include "core/home.h"
+#include "server/rollout_task.h"
 #include "server/training_loop.h"
 #include "sim/scene_loader.h"
 
@@ -49,7 +50,7 @@ void check_scene(const TrainingJob& job, const std::string& origin) {
     throw JobError(origin, {"field 'scene': expected a scene name from environments/ (no paths here), got '" +
                                 job.scene + "'"});
   try {
-    sim::load_scene(job.scene, job.scene_params);
+    sim::load_scene(job.scene, rollout_scene_params(job, 0));
   } catch (const std::exception& e) {
     throw JobError(origin, {std::string("field 'scene': ") + e.what()});
   }

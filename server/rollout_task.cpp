@@ -1,6 +1,7 @@
 #include "server/rollout_task.h"
 
 #include <exception>
+#include <optional>
 #include <stdexcept>
 
 #include "core/controller.h"
@@ -23,6 +24,17 @@ uint64_t rollout_seed(uint64_t job_seed, int iteration, int k) {
     x ^= x >> 31;
   }
   return x;
+}
+
+std::map<std::string, double> rollout_scene_params(const TrainingJob& job, uint64_t seed) {
+  // A stream of its own (k = -1 is no rollout's), so the draws leave the CPG's start phase as it was.
+  std::map<std::string, double> params = job.scene_params;
+  int i = 0;
+  for (const auto& [name, range] : job.scene_ranges) {
+    const double u = double(rollout_seed(seed, i++, -1) >> 11) * 0x1.0p-53;  // uniform in [0, 1)
+    params[name] = range.first + u * (range.second - range.first);
+  }
+  return params;
 }
 
 nlohmann::json to_json(const RolloutTask& t) {
@@ -64,7 +76,8 @@ RolloutContext::RolloutContext(TrainingJob job, std::shared_ptr<const PluginRegi
     : job_(std::move(job)), plugins_(std::move(plugins)) {
   auto w = std::make_unique<World>();
   w->robot = &sim::robot_model(job_.robot);
-  w->scene = sim::load_scene(job_.scene, job_.scene_params);
+  // Also checks the randomised parameters' names before any rollout runs.
+  w->scene = sim::load_scene(job_.scene, rollout_scene_params(job_, 0));
   w->plugin = &plugins_->get(job_.behaviour);
   for (const WeightSet& m : job_.modules) {
     w->module_plugins.push_back(&plugins_->get(m.behaviour));
@@ -95,7 +108,9 @@ RolloutOutcome RolloutContext::run(const RolloutTask& task) const {
     sim::RolloutOptions options;
     options.seconds = job_.rollout_seconds;
     options.seed = task.seed;
-    const sim::RolloutResult r = sim::run_rollout(*world_->robot, world_->scene, controller, options);
+    std::optional<sim::Scene> drawn;
+    if (!job_.scene_ranges.empty()) drawn = sim::load_scene(job_.scene, rollout_scene_params(job_, task.seed));
+    const sim::RolloutResult r = sim::run_rollout(*world_->robot, drawn ? *drawn : world_->scene, controller, options);
     out.metrics = r.metrics;
     out.failure = r.failure;
     if (r.failure.empty()) out.reward = evaluate_reward(*world_->plugin, r.metrics, job_.params);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -39,6 +40,10 @@ RolloutOutcome rollout_outcome_from_json(const nlohmann::json& j);
 /// The seed of rollout k of an iteration: a pure function of (job seed, iteration, k), so a
 /// result does not depend on which worker ran it or how often.
 uint64_t rollout_seed(uint64_t job_seed, int iteration, int k);
+
+/// The scene parameters of one rollout: the job's fixed scene_params, and each of its
+/// scene_ranges drawn from the rollout's seed (the same draw on every machine).
+std::map<std::string, double> rollout_scene_params(const TrainingJob& job, uint64_t rollout_seed);
 
 /// Everything fixed for the rollouts of one job (robot, scene, plugins, frozen weights),
 /// built once per job and worker, then shared read-only by its threads.

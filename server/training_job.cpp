@@ -25,7 +25,7 @@ JobError::JobError(const std::string& origin, std::vector<std::string> problems)
 namespace {
 
 const std::set<std::string> kKeys = {"name",    "behaviour", "robot",      "base",   "modules",
-                                     "initial", "scene",     "scene_params", "params", "iterations",
+                                     "initial", "scene",     "scene_params", "scene_ranges", "params", "iterations",
                                      "rollouts", "noise",    "decay",      "rollout_seconds", "seed", "learn"};
 
 /// Collects the problems of one job file instead of stopping at the first.
@@ -134,8 +134,8 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
   Checker c(j);
   for (const auto& [key, value] : j.items())
     if (!kKeys.count(key))
-      c.problem(key, "unknown key (known: behaviour, name, robot, base, modules, initial, scene, scene_params, params, "
-                     "iterations, rollouts, noise, decay, rollout_seconds, seed, learn)");
+      c.problem(key, "unknown key (known: behaviour, name, robot, base, modules, initial, scene, scene_params, "
+                     "scene_ranges, params, iterations, rollouts, noise, decay, rollout_seconds, seed, learn)");
   TrainingJob job;
   job.behaviour = c.string("behaviour", "");
   if (!c.has("behaviour")) c.problem("behaviour", "missing");
@@ -171,6 +171,20 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
       for (const auto& [k, v] : sp.items()) {
         if (!v.is_number() || !std::isfinite(v.get<double>())) c.problem("scene_params." + k, "expected a finite number");
         else job.scene_params[k] = v.get<double>();
+      }
+  }
+  if (c.has("scene_ranges")) {
+    const nlohmann::json& sr = j["scene_ranges"];
+    if (!sr.is_object()) c.problem("scene_ranges", "expected an object {name: [lo, hi]}");
+    else
+      for (const auto& [k, v] : sr.items()) {
+        const bool pair = v.is_array() && v.size() == 2 && v[0].is_number() && v[1].is_number() &&
+                          std::isfinite(v[0].get<double>()) && std::isfinite(v[1].get<double>());
+        if (!pair || v[0].get<double>() > v[1].get<double>())
+          c.problem("scene_ranges." + k, "expected [lo, hi], two finite numbers with lo <= hi");
+        else if (job.scene_params.count(k))
+          c.problem("scene_ranges." + k, "is also fixed in scene_params; give it in one of them");
+        else job.scene_ranges[k] = {v[0].get<double>(), v[1].get<double>()};
       }
   }
   if (c.has("params")) job.param_overrides = j["params"];
@@ -245,6 +259,7 @@ nlohmann::json to_json(const TrainingJob& job) {
           {"robot", job.robot},
           {"scene", job.scene},
           {"scene_params", job.scene_params},
+          {"scene_ranges", job.scene_ranges},
           {"params", job.param_overrides},
           {"base", job.learns_base() ? nlohmann::json() : to_json(job.base)},
           {"modules", modules},
@@ -269,6 +284,9 @@ TrainingJob training_job_from_json(const nlohmann::json& j, const PluginRegistry
   job.robot = f.string("robot");
   job.scene = f.string("scene");
   job.scene_params = f.at("scene_params").get<std::map<std::string, double>>();
+  // Jobs stored before scene ranges existed have none.
+  if (f.has("scene_ranges"))
+    job.scene_ranges = f.at("scene_ranges").get<std::map<std::string, std::pair<double, double>>>();
   job.param_overrides = f.at("params");
   job.params = resolve_params(plugins.get(job.behaviour), job.param_overrides, origin + ": params");
   if (!job.learns_base()) job.base = weight_set_from_json(f.at("base"), origin + ": base");

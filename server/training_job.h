@@ -41,6 +41,9 @@ struct TrainingJob {
   std::string robot = "morf";
   std::string scene;             // scene name or path
   std::map<std::string, double> scene_params;
+  /// Scene parameters drawn anew for every rollout, uniformly from [lo, hi] (domain
+  /// randomisation, e.g. of the start pose), so the learned gait must cope with all of them.
+  std::map<std::string, std::pair<double, double>> scene_ranges;
   nlohmann::json param_overrides = nlohmann::json::object();  // the job's "params"
   std::vector<double> params;    // the plugin's parameter values, overrides applied
   WeightSet base;                // frozen base controller (module jobs)

@@ -98,6 +98,7 @@ TEST_CASE("http api: 100 malformed submissions get 4xx with a message, nothing i
                    "\"weights/morf/missing.json#ParameterSet\""}},
       {"scene", {"5", "\"\"", "[]"}},
       {"scene_params", {"5", "{\"h\": \"tall\"}", "[]"}},
+      {"scene_ranges", {"5", "{\"h\": [1]}", "{\"h\": [2, 1]}", "{\"no_such_parameter\": [0, 1]}"}},
       {"params", {"5", "{\"no_such_param\": 1}", "[1,2]"}},
       {"robot", {"\"spot\"", "7"}},
       {"modules", {"\"obstacle\"", "[5]", "[\"/etc/passwd\"]"}},

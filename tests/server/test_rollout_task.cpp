@@ -58,6 +58,48 @@ TEST_CASE("rollout seeds differ for every iteration and rollout and never change
   CHECK(rollout_seed(1, 2, 3) != rollout_seed(1, 3, 2));
 }
 
+TEST_CASE("a rollout's scene parameters: the fixed ones, and each range drawn from its seed within the range",
+          "[rollout_task]") {
+  TrainingJob job;
+  job.scene_params = {{"friction", 0.8}};
+  job.scene_ranges = {{"start_y", {-0.1, 0.1}}, {"start_yaw", {5, 5}}};
+  std::set<double> ys;
+  for (uint64_t seed = 0; seed < 200; ++seed) {
+    const std::map<std::string, double> p = rollout_scene_params(job, seed);
+    REQUIRE(p.size() == 3);
+    CHECK(p.at("friction") == 0.8);
+    CHECK(p.at("start_yaw") == 5);
+    CHECK(p.at("start_y") >= -0.1);
+    CHECK(p.at("start_y") < 0.1);
+    ys.insert(p.at("start_y"));
+  }
+  CHECK(ys.size() == 200);
+  CHECK(*ys.begin() < -0.09);  // spread over the whole range, not one end of it
+  CHECK(*ys.rbegin() > 0.09);
+  CHECK(rollout_scene_params(job, 42) == rollout_scene_params(job, 42));
+}
+
+TEST_CASE("a rollout context draws a ranged scene parameter per rollout and refuses an unknown one", "[rollout_task]") {
+  TrainingJob job = parse_job(nlohmann::json::parse(R"({"behaviour": "base", "iterations": 1, "rollouts": 2,
+      "rollout_seconds": 2, "scene": "posture", "scene_ranges": {"plate_height": [0.02, 0.06]}})"),
+                              "test", *test::plugins(), {});
+  const RolloutContext context(job, test::plugins());
+  TrainingRun run("ranges", job);
+  // Same weights, same seed, so only the drawn start differs from the fixed scene's.
+  const RolloutTask task = run.tasks()[0];
+  const RolloutOutcome drawn = context.run(task);
+  REQUIRE(drawn.failure.empty());
+  TrainingJob fixed = job;
+  fixed.scene_ranges.clear();
+  fixed.scene_params["plate_height"] = rollout_scene_params(job, task.seed).at("plate_height");
+  CHECK(RolloutContext(fixed, test::plugins()).run(task).metrics.tilt_abs_mean_deg == drawn.metrics.tilt_abs_mean_deg);
+  fixed.scene_params["plate_height"] = 0.04;
+  CHECK(RolloutContext(fixed, test::plugins()).run(task).metrics.tilt_abs_mean_deg != drawn.metrics.tilt_abs_mean_deg);
+
+  job.scene_ranges = {{"no_such_parameter", {0, 1}}};
+  CHECK_THROWS_WITH(RolloutContext(job, test::plugins()), Catch::Contains("no_such_parameter"));
+}
+
 TEST_CASE("a rollout context runs the same task to the same outcome - bad weights fail the rollout, not the call",
           "[rollout_task]") {
   const TrainingJob job = short_base_job();

@@ -61,6 +61,27 @@ TEST_CASE("every bad field of a job is reported at once, each by name") {
   CHECK(p.size() == 6);
 }
 
+TEST_CASE("scene ranges are [lo, hi] pairs, each bad one named, none also fixed in scene_params") {
+  const TrainingJob job = parse_job({{"behaviour", "pipe"}, {"scene_ranges", {{"start_yaw", {-10, 10}}}}}, "job.json",
+                                    plugins(), home_paths());
+  REQUIRE(job.scene_ranges.count("start_yaw") == 1);
+  CHECK(job.scene_ranges.at("start_yaw") == std::pair<double, double>(-10, 10));
+
+  const std::vector<std::string> p = problems_of({{"behaviour", "pipe"},
+                                                  {"scene_params", {{"start_y", 0.1}}},
+                                                  {"scene_ranges",
+                                                   {{"start_y", {-0.1, 0.1}},
+                                                    {"start_yaw", {10, -10}},
+                                                    {"approach", {0.1}},
+                                                    {"friction", "low"}}}});
+  CHECK(mentions(p, "scene_ranges.start_y"));
+  CHECK(mentions(p, "scene_ranges.start_yaw"));
+  CHECK(mentions(p, "scene_ranges.approach"));
+  CHECK(mentions(p, "scene_ranges.friction"));
+  CHECK(p.size() == 4);
+  CHECK(mentions(problems_of({{"behaviour", "pipe"}, {"scene_ranges", {-1, 1}}}), "scene_ranges"));
+}
+
 TEST_CASE("a job may learn only some joint groups, by default all three") {
   CHECK(parse_job({{"behaviour", "direction"}}, "job.json", plugins(), home_paths()).learn ==
         std::vector<std::string>{"BC", "CF", "FT"});
@@ -122,14 +143,18 @@ TEST_CASE("a job's relative paths are looked up in its folders in order, the fir
 }
 
 TEST_CASE("the resolved job is self-contained and reads back identically") {
-  TrainingJob job = parse_job({{"behaviour", "obstacle"}, {"seed", 7}, {"params", {{"w_slip", 0.25}}}}, "job.json",
-                              plugins(), home_paths());
+  TrainingJob job = parse_job({{"behaviour", "obstacle"},
+                               {"seed", 7},
+                               {"params", {{"w_slip", 0.25}}},
+                               {"scene_ranges", {{"plate_height", {0.03, 0.05}}}}},
+                              "job.json", plugins(), home_paths());
   job.initial.weights[3] = 0.125;
   const TrainingJob back = training_job_from_json(nlohmann::json::parse(to_json(job).dump()), plugins());
   CHECK(back.seed == 7);
   REQUIRE(job.sources.count("base") == 1);
   CHECK(back.sources == job.sources);
   CHECK(back.params == job.params);
+  CHECK(back.scene_ranges == job.scene_ranges);
   CHECK(back.initial.weights == job.initial.weights);
   CHECK(to_json(back) == to_json(job));
 }
