@@ -61,7 +61,7 @@ TEST_CASE("every bad field of a job is reported at once, each by name") {
   CHECK(p.size() == 6);
 }
 
-TEST_CASE("scene ranges are [lo, hi] pairs, each bad one named, none also fixed in scene_params") {
+TEST_CASE("scene ranges are lo-hi pairs, each bad one named, none also fixed in scene_params") {
   const TrainingJob job = parse_job({{"behaviour", "pipe"}, {"scene_ranges", {{"start_yaw", {-10, 10}}}}}, "job.json",
                                     plugins(), home_paths());
   REQUIRE(job.scene_ranges.count("start_yaw") == 1);
