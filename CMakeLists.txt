@@ -15,7 +15,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(nlohmann_json REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(PkgConfig REQUIRED)
-# Debian's BulletConfig.cmake carries broken relative paths (bullet-notes.md, trap 9).
+# Debian's BulletConfig.cmake carries broken relative paths.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 

@@ -18,7 +18,7 @@ struct CpgConfig {
 /// Two CPG outputs (o0, o1).
 using CpgOutput = std::array<double, 2>;
 
-/// The initial CPG state of the original implementation (spec section 1).
+/// The initial CPG state of the original implementation.
 constexpr CpgOutput kCpgInitial{0.2012, 0.0};
 
 /// One step of o(t+1) = tanh(W o(t)), W = alpha [[cos phi, sin phi], [-sin phi, cos phi]].

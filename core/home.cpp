@@ -10,6 +10,19 @@ std::string locomod_home() {
   return env && *env ? std::string(env) : std::string(LOCOMOD_DEFAULT_HOME);
 }
 
+std::string without_folder(std::string message, const std::string& folder) {
+  std::error_code ec;
+  const std::string given = std::filesystem::path(folder).lexically_normal().string();
+  const std::string canonical = std::filesystem::canonical(folder, ec).string();
+  for (std::string home : {given, canonical}) {
+    if (home.empty()) continue;
+    if (home.back() != '/') home += '/';
+    for (size_t at = message.find(home); at != std::string::npos; at = message.find(home, at))
+      message.erase(at, home.size());
+  }
+  return message;
+}
+
 std::string resolve_data_file(const std::string& name_or_path, const std::string& folder) {
   namespace fs = std::filesystem;
   if (fs::exists(name_or_path) || name_or_path.find('/') != std::string::npos) return name_or_path;

@@ -9,6 +9,10 @@ namespace locomod {
 /// LOCOMOD_HOME when set, else the source tree this binary was built from.
 std::string locomod_home();
 
+/// `message` with every "<folder>/" (as given and with links resolved) removed, so that what a
+/// server answers names files as its tree does, not where this machine keeps that tree.
+std::string without_folder(std::string message, const std::string& folder);
+
 /// `name_or_path` itself when it names an existing file or contains a '/', else
 /// <home>/<folder>/<name_or_path>[.json]: lets commands take "obstacle" for
 /// environments/obstacle.json.

@@ -1,20 +1,9 @@
 #include "core/json_fields.h"
 
 #include <cmath>
-#include <fstream>
 #include <stdexcept>
 
 namespace locomod {
-
-nlohmann::json read_json_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open file");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw std::runtime_error(path + ": not valid JSON (" + e.what() + ")");
-  }
-}
 
 JsonFields::JsonFields(const nlohmann::json& j, std::string origin, std::string prefix)
     : j_(j), origin_(std::move(origin)), prefix_(std::move(prefix)) {

@@ -7,10 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
-namespace locomod {
+#include "core/json_intake.h"
 
-/// Parses a JSON file; throws std::runtime_error "<path>: ..." when it cannot be read or parsed.
-nlohmann::json read_json_file(const std::string& path);
+namespace locomod {
 
 /// Typed access to the fields of one JSON object. `origin` (a file path) and the field path
 /// ("modules[2].weights") appear in every error, a std::runtime_error. Holds a reference: the

@@ -37,7 +37,8 @@ std::vector<double> resolve_params(const LocomodPlugin& plugin, const nlohmann::
     }
     if (!value.is_number()) throw std::invalid_argument(field + ": must be a number");
     const double number = value.get<double>();
-    if (!std::isfinite(number)) throw std::invalid_argument(field + ": must be finite");
+    if (!std::isfinite(number) || std::abs(number) > kMaxParamMagnitude)
+      throw std::invalid_argument(field + ": must be a number in [-1e6, 1e6]");
     values[index] = number;
   }
   return values;

@@ -11,10 +11,14 @@
 
 namespace locomod {
 
+/// The largest magnitude a parameter may take. The shipped ones stay below 1e3; a reward weight
+/// near 1e308 overflows the reward, so PI^BB's update turns every weight into NaN.
+inline constexpr double kMaxParamMagnitude = 1e6;
+
 /// The defaults of `plugin` in declaration order, with `overrides` (a JSON object
 /// {"name": number, ...}, or null for none) applied. Throws std::invalid_argument naming
 /// `origin` (e.g. "job.json: params") and the field for a non-object, an unknown name, a
-/// non-number or a non-finite value.
+/// non-number, or a value that is not finite or beyond kMaxParamMagnitude.
 std::vector<double> resolve_params(const LocomodPlugin& plugin, const nlohmann::json& overrides,
                                    const std::string& origin);
 

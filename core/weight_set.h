@@ -30,6 +30,9 @@ struct WeightSet {
   /// Plugin parameters the set was learned with where they differ from the plugin's defaults
   /// (the training job's "params"). A module's filter must run with them when it is deployed.
   std::map<std::string, double> params;
+  /// Modules: weight_fingerprint() of the base they were learned on, so that a job can refuse
+  /// to stack them on another base. Empty for a base and for sets made before it was recorded.
+  std::string learned_on;
   Provenance provenance;
 };
 

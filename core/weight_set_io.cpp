@@ -1,6 +1,7 @@
 #include "core/weight_set_io.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
@@ -13,7 +14,15 @@ namespace {
 constexpr const char* kFormat = "locomod.weights";
 constexpr int kVersion = 1;
 
-// The original implementation's data/RL_job_<module>.json (reference spec section 7): the base
+void copy_weights(const JsonFields& f, const std::string& field, WeightSet& w) {
+  const auto values = f.numbers(field, kWeightsPerSet);
+  for (size_t i = 0; i < values.size(); ++i)
+    if (std::abs(values[i]) > kMaxWeightMagnitude)
+      f.fail(field + "[" + std::to_string(i) + "]", "expected a weight in [-1000, 1000]");
+  std::copy(values.begin(), values.end(), w.weights.begin());
+}
+
+// The original implementation's data/RL_job_<module>.json: the base
 // behaviour is its ParameterSet, a module its SensorParameterSet; "tilt" is our "posture".
 WeightSet import_original(const nlohmann::json& j, const std::string& path) {
   const std::string stem = std::filesystem::path(path).stem().string();
@@ -26,8 +35,7 @@ WeightSet import_original(const nlohmann::json& j, const std::string& path) {
   w.behaviour = stem.substr(prefix.size());
   if (w.behaviour == "tilt") w.behaviour = "posture";
   if (f.string("checked") != "indirect") f.fail("checked", "only the \"indirect\" encoding is supported");
-  const auto values = f.numbers(w.behaviour == "base" ? "ParameterSet" : "SensorParameterSet", kWeightsPerSet);
-  std::copy(values.begin(), values.end(), w.weights.begin());
+  copy_weights(f, w.behaviour == "base" ? "ParameterSet" : "SensorParameterSet", w);
   w.provenance.job = "original:" + stem;
   w.provenance.iteration = f.integer("iteration");
   return w;
@@ -47,6 +55,7 @@ nlohmann::json to_json(const WeightSet& w) {
                        {{"job", p.job}, {"iteration", p.iteration}, {"reward", p.reward}, {"seed", p.seed},
                         {"locomod_version", p.locomod_version}}}};
   if (!w.params.empty()) j["params"] = w.params;
+  if (!w.learned_on.empty()) j["learned_on"] = w.learned_on;
   return j;
 }
 
@@ -61,13 +70,13 @@ WeightSet weight_set_from_json(const nlohmann::json& j, const std::string& origi
   if (w.kernels != kKernels) f.fail("kernels", "only " + std::to_string(kKernels) + " kernels are supported");
   w.encoding = f.string("encoding");
   if (w.encoding != "indirect") f.fail("encoding", "only \"indirect\" is supported");
-  const auto values = f.numbers("weights", kWeightsPerSet);
-  std::copy(values.begin(), values.end(), w.weights.begin());
+  copy_weights(f, "weights", w);
   // Which plugin parameters exist is the plugin's business; it is checked where the set is deployed.
   if (f.has("params")) {
     const JsonFields params = f.object("params");
     for (const auto& [name, value] : j.at("params").items()) w.params[name] = params.number(name);
   }
+  if (f.has("learned_on")) w.learned_on = f.string("learned_on");
   // Provenance is optional so that hand-made weight files stay short.
   if (f.has("provenance")) {
     const JsonFields p = f.object("provenance");
@@ -93,6 +102,14 @@ void write_weight_set(const std::string& path, const WeightSet& w) {
       throw std::runtime_error(path + ": field 'weights[" + std::to_string(i) + "]': not finite, not written");
   const std::string text = to_json(w).dump(2) + "\n";
   write_file_atomically(path, text);
+}
+
+std::string weight_fingerprint(const WeightSet& w) {
+  uint64_t h = 14695981039346656037ull;
+  for (const unsigned char c : nlohmann::json(w.weights).dump()) h = (h ^ c) * 1099511628211ull;
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
 }
 
 }  // namespace locomod

@@ -19,6 +19,14 @@ nlohmann::json to_json(const WeightSet& w);
 /// Parses the locomod JSON form; `origin` (usually the file path) is named in every error.
 WeightSet weight_set_from_json(const nlohmann::json& j, const std::string& origin);
 
+/// A short, stable name of the 60 weights (FNV-1a over their JSON text, as 16 hex digits): equal
+/// for equal weights on any machine, different for a base that was re-learned.
+std::string weight_fingerprint(const WeightSet& w);
+
+/// The largest magnitude a stored weight may have. Learned weights stay within a few units; a
+/// huge one would overflow the motor layer's sums into NaN joint targets.
+inline constexpr double kMaxWeightMagnitude = 1e3;
+
 /// Writes atomically (temporary file in the same folder, then rename) so that a reader never
 /// sees half a file.
 void write_weight_set(const std::string& path, const WeightSet& w);

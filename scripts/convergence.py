@@ -4,9 +4,9 @@
 The measure is core/learning_curve.h's iterations_to_fraction (final = mean of the last 5
 values), applied to the mean-reward column of reference/learning-logs/<module>_t<k>.tsv, so that
 these numbers compare directly with the summary.json of `locomod train --runs 5`.
-reference/README.md's table used a 10-iteration tail (`--tail 10` reproduces it).
+The reference data's own summary used a 10-iteration tail (`--tail 10` reproduces it).
 
-    scripts/convergence.py [--tail N] /work/shared/reference/learning-logs locomotion tilt ...
+    scripts/convergence.py [--tail N] REFERENCE/learning-logs locomotion tilt ...
 """
 import csv
 import os

@@ -2,17 +2,21 @@
 
 #include <httplib.h>
 
+#include "core/json_intake.h"
+
 namespace locomod {
 
 namespace {
 
 nlohmann::json answer(const httplib::Result& res, const std::string& url, const std::string& what) {
   if (!res) throw ApiError(0, url + ": " + what + ": " + httplib::to_string(res.error()));
-  const nlohmann::json body = nlohmann::json::parse(res->body, nullptr, false);
-  if (res->status >= 200 && res->status < 300) {
-    if (body.is_discarded()) throw ApiError(res->status, url + ": " + what + ": answer is not JSON");
-    return body;
+  nlohmann::json body;
+  try {
+    body = parse_json_text(res->body, "answer");
+  } catch (const std::runtime_error&) {
+    if (res->status >= 200 && res->status < 300) throw ApiError(res->status, url + ": " + what + ": answer is not JSON");
   }
+  if (res->status >= 200 && res->status < 300) return body;
   std::string msg = url + ": " + what + ": HTTP " + std::to_string(res->status);
   if (body.is_object() && body.contains("error")) msg += ": " + body["error"].get<std::string>();
   if (body.is_object() && body.contains("problems"))

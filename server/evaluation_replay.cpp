@@ -154,7 +154,7 @@ void check_recording(const nlohmann::json& j, const std::string& origin) {
 }
 
 nlohmann::json read_recording(const std::string& path) {
-  nlohmann::json j = read_json_file(path);
+  nlohmann::json j = read_json_file(path, kRecordingLimits);
   check_recording(j, path);
   return j;
 }

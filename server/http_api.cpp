@@ -6,6 +6,7 @@
 #include <httplib.h>
 #include <spdlog/spdlog.h>
 
+#include "core/json_intake.h"
 #include "core/plugin_json.h"
 
 namespace locomod {
@@ -114,8 +115,12 @@ void HttpApi::routes() {
     reply(res, 200, describe_registry(service_.plugins()));
   });
   s.Post("/jobs", [this](const httplib::Request& req, httplib::Response& res) {
-    const nlohmann::json body = nlohmann::json::parse(req.body, nullptr, false);
-    if (body.is_discarded()) return error(res, 400, "request body is not valid JSON");
+    nlohmann::json body;
+    try {
+      body = parse_json_text(req.body, "request body", {kMaxBody, JsonLimits{}.max_depth});
+    } catch (const std::runtime_error& e) {
+      return error(res, 400, e.what());
+    }
     try {
       reply(res, 201, {{"id", service_.submit(body)}});
     } catch (const JobError& e) {

@@ -8,6 +8,8 @@
 
 #include <spdlog/spdlog.h>
 
+#include "core/json_intake.h"
+
 #include "core/home.h"
 #include "server/rollout_task.h"
 #include "server/training_loop.h"
@@ -48,11 +50,11 @@ void check_scene(const TrainingJob& job, const std::string& origin) {
                      job.scene.find("..") == std::string::npos;
   if (!plain)
     throw JobError(origin, {"field 'scene': expected a scene name from environments/ (no paths here), got '" +
-                                job.scene + "'"});
+                                printable(job.scene) + "'"});
   try {
     sim::load_scene(job.scene, rollout_scene_params(job, 0));
   } catch (const std::exception& e) {
-    throw JobError(origin, {std::string("field 'scene': ") + e.what()});
+    throw JobError(origin, {"field 'scene': " + without_folder(e.what(), locomod_home())});
   }
 }
 
@@ -107,7 +109,7 @@ std::string JobService::submit(const nlohmann::json& job_file) {
   const std::string origin = "submitted job";
   TrainingJob job;
   try {
-    job = parse_job(job_file, origin, *plugins_, JobPaths{{locomod_home()}, true});
+    job = parse_job(job_file, origin, *plugins_, JobPaths{{locomod_home()}, true, options_.data_dir});
     check_scene(job, origin);
   } catch (const JobError&) {
     throw;

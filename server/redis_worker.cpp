@@ -8,6 +8,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "core/json_intake.h"
 #include "server/redis_executor.h"
 #include "server/redis_protocol.h"
 
@@ -64,7 +65,7 @@ RolloutOutcome ContextRunner::run(const std::string& job_id, const std::string& 
   if (!ctx) {
     // Built outside the lock: other threads keep running rollouts of other jobs meanwhile.
     auto built = std::make_shared<const RolloutContext>(
-        training_job_from_json(nlohmann::json::parse(job_json), *plugins_), plugins_);
+        training_job_from_json(parse_json_text(job_json, "job " + job_id), *plugins_), plugins_);
     std::lock_guard<std::mutex> lock(mutex_);
     ctx = contexts_.emplace(job_id, std::move(built)).first->second;
   }
@@ -133,7 +134,7 @@ bool RedisWorker::handle(const Entry& entry) {
   const std::vector<std::string> del = {"XDEL", rp::kTasks, entry.id};
   RolloutTask task;
   try {
-    task = rollout_task_from_json(nlohmann::json::parse(entry.task));
+    task = rollout_task_from_json(parse_json_text(entry.task, "task " + entry.id));
   } catch (const std::exception& e) {
     spdlog::warn("worker {}: dropping malformed task {}: {}", options_.name, entry.id, e.what());
     redis_.pipeline({ack, del});

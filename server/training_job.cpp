@@ -7,6 +7,7 @@
 
 #include "core/home.h"
 #include "core/json_fields.h"
+#include "core/json_intake.h"
 #include "core/plugin_params.h"
 #include "core/weight_set_io.h"
 
@@ -27,6 +28,8 @@ namespace {
 const std::set<std::string> kKeys = {"name",    "behaviour", "robot",      "base",   "modules",
                                      "initial", "scene",     "scene_params", "scene_ranges", "params", "iterations",
                                      "rollouts", "noise",    "decay",      "rollout_seconds", "seed", "learn"};
+
+constexpr size_t kMaxNameLength = 200;  // a label for logs and folders, not a document
 
 /// Collects the problems of one job file instead of stopping at the first.
 class Checker {
@@ -81,22 +84,41 @@ class Checker {
   std::vector<std::string> problems_;
 };
 
+bool inside(const fs::path& path, const fs::path& folder) {
+  const auto [f, p] = std::mismatch(folder.begin(), folder.end(), path.begin(), path.end());
+  return f == folder.end();
+}
+
+/// The file a submitted job's path names, or "" when it is absent or outside what it may read.
+std::string confined_file(const std::string& p, const JobPaths& paths) {
+  const fs::path path(p);
+  if (p.empty() || path.is_absolute() || paths.folders.empty()) return "";
+  for (const auto& part : path)
+    if (part == ".." || part == ".") return "";
+  if (std::find(kConfinedFolders.begin(), kConfinedFolders.end(), path.begin()->string()) == kConfinedFolders.end())
+    return "";
+  std::error_code ec;
+  const fs::path root = fs::canonical(fs::path(paths.folders.front()) / *path.begin(), ec);
+  if (ec) return "";
+  const fs::path file = fs::canonical(fs::path(paths.folders.front()) / path, ec);
+  if (ec || !fs::is_regular_file(file) || !inside(file, root)) return "";
+  if (!paths.hidden.empty()) {
+    const fs::path hidden = fs::weakly_canonical(paths.hidden, ec);
+    if (!ec && inside(file, hidden)) return "";
+  }
+  return file.string();
+}
+
 /// Resolves a path of a job file; returns "" (and records why) when it is not allowed or absent.
 std::string resolve_path(Checker& c, const std::string& field, const std::string& p, const JobPaths& paths) {
-  const fs::path path(p);
-  if (paths.confined) {
-    if (path.is_absolute()) {
-      c.problem(field, "absolute paths are not accepted here");
-      return "";
-    }
-    for (const auto& part : path)
-      if (part == "..") {
-        c.problem(field, "'..' is not accepted here");
-        return "";
-      }
+  if (!paths.confined) {
+    const std::string found = find_in_folders(p, paths.folders);
+    if (found.empty()) c.problem(field, "no such file: " + p);
+    return found;
   }
-  const std::string found = find_in_folders(p, paths.folders);
-  if (found.empty()) c.problem(field, "no such file: " + p);
+  const std::string found = confined_file(p, paths);
+  if (found.empty())
+    c.problem(field, "no file '" + printable(p) + "' under the server tree's weights/, jobs/ or environments/");
   return found;
 }
 
@@ -121,7 +143,7 @@ WeightSet load_weights(Checker& c, const std::string& field, const std::string& 
     w.provenance.job = spec;
     return w;
   } catch (const std::exception& e) {
-    c.problem(field, e.what());
+    c.problem(field, paths.confined ? without_folder(e.what(), paths.folders.front()) : e.what());
     return {};
   }
 }
@@ -143,6 +165,8 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
   if (!job.behaviour.empty() && !plugin)
     c.problem("behaviour", "unknown behaviour '" + job.behaviour + "' (loaded: " + plugins.known_names() + ")");
   job.name = c.string("name", job.behaviour);
+  if (job.name.size() > kMaxNameLength)
+    c.problem("name", "expected at most " + std::to_string(kMaxNameLength) + " characters");
   job.robot = c.string("robot", "morf");
   if (job.robot != "morf") c.problem("robot", "only 'morf' is available");
 
@@ -203,10 +227,16 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
     job.base = load_weights(c, "base", c.string("base", "weights/morf/base.json"), paths, "base", job);
     if (!job.base.behaviour.empty() && job.base.behaviour != "base")
       c.problem("base", "is a '" + job.base.behaviour + "' weight set, not a base");
+    else if (!job.base.behaviour.empty() && job.base.robot != job.robot)
+      c.problem("base", "was learned on robot '" + job.base.robot + "', not '" + job.robot + "'");
   }
   if (c.has("modules")) {
     const nlohmann::json& m = j["modules"];
+    std::map<std::string, std::string> taken;  // behaviour -> the field that brought it
     if (!m.is_array()) c.problem("modules", "expected an array of weight-set paths");
+    else if (m.size() + 2 > plugins.plugins().size())
+      c.problem("modules", "expected at most " + std::to_string(plugins.plugins().size() - 2) +
+                               " modules: one per loaded behaviour other than the base and this job's");
     else
       for (size_t i = 0; i < m.size(); ++i) {
         const std::string field = "modules[" + std::to_string(i) + "]";
@@ -220,8 +250,16 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
         if (!plugin) c.problem(field, "no plugin for behaviour '" + w.behaviour + "'");
         else if (w.behaviour == job.behaviour || w.behaviour == "base")
           c.problem(field, "'" + w.behaviour + "' cannot be a frozen module of this job");
+        else if (taken.count(w.behaviour))
+          c.problem(field, "a second '" + w.behaviour + "' module (the first is " + taken[w.behaviour] + ")");
+        else if (w.robot != job.robot)
+          c.problem(field, "was learned on robot '" + w.robot + "', not '" + job.robot + "'");
+        else if (!w.learned_on.empty() && !job.base.behaviour.empty() && w.learned_on != weight_fingerprint(job.base))
+          c.problem(field, "was learned on another base (" + w.learned_on + "), not on this job's base (" +
+                               weight_fingerprint(job.base) + ")");
         else try {
             learned_params(*plugin, w, job.sources.at(field));  // checked here so that no rollout fails on it
+            taken[w.behaviour] = field;
             job.modules.push_back(std::move(w));
           } catch (const std::invalid_argument& e) {
             c.problem(field, e.what());
@@ -245,7 +283,7 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
 }
 
 TrainingJob read_job_file(const std::string& path, const PluginRegistry& plugins) {
-  const JobPaths paths{{fs::path(path).parent_path().string(), ".", locomod_home()}, false};
+  const JobPaths paths{{fs::path(path).parent_path().string(), ".", locomod_home()}, false, ""};
   return parse_job(read_json_file(path), path, plugins, paths);
 }
 

@@ -30,8 +30,15 @@ struct JobPaths {
   /// Searched in order. A job file: its folder, the working directory, LOCOMOD_HOME (as an eval
   /// plan). A submitted job: LOCOMOD_HOME only.
   std::vector<std::string> folders;
-  bool confined = false;  // server: no absolute paths, no ".."
+  /// A submitted job: relative paths that stay inside the kConfinedFolders of folders[0] (also
+  /// after following links) and outside `hidden` (the server's data folder). A path that breaks
+  /// this is answered as if it did not exist, so answers tell nothing about other files.
+  bool confined = false;
+  std::string hidden;
 };
+
+/// The folders of the tree a submitted job may read from.
+inline const std::vector<std::string> kConfinedFolders = {"weights", "jobs", "environments"};
 
 /// A validated job with its weight sets loaded: self-contained, so that it serialises to one
 /// JSON document that any worker can run without the job's files.

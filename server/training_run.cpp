@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "core/weight_set_io.h"
+
 namespace locomod {
 
 namespace {
@@ -143,6 +145,7 @@ WeightSet TrainingRun::weight_set(const std::vector<double>& w, int iteration, d
   out.robot = job_.robot;
   if (w.size() == out.weights.size()) std::copy(w.begin(), w.end(), out.weights.begin());
   for (const auto& [name, value] : job_.param_overrides.items()) out.params[name] = value.get<double>();
+  if (!job_.learns_base()) out.learned_on = weight_fingerprint(job_.base);
   out.provenance = {id_, iteration, reward, job_.seed, LOCOMOD_VERSION};
   return out;
 }

@@ -1,4 +1,4 @@
-// Accumulates a rollout's observations into RolloutMetrics (spec section 4, without the
+// Accumulates a rollout's observations into RolloutMetrics (the original implementation's terms, without the
 // original's quirks: see docs/simulation.md, "Metrics").
 #pragma once
 

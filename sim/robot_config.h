@@ -42,7 +42,7 @@ struct OpticConfig {
   double cutoff = 0.115;       // m
 };
 
-/// Physics settings of the world (bullet-notes.md: the stable ones).
+/// Physics settings of the world (the settings found stable for a position-controlled hexapod).
 struct PhysicsConfig {
   double rate_hz = 240;
   double controller_rate_hz = 60;

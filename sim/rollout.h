@@ -23,7 +23,7 @@ struct ModuleEvent {
   std::string module;
 };
 
-/// How to run a rollout. Timing follows the original (spec section 0): the body hangs fixed
+/// How to run a rollout. Timing follows the original implementation: the body hangs fixed
 /// for hold_s while the legs already move; means and spreads start at settle_s.
 struct RolloutOptions {
   double seconds = 6;

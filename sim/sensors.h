@@ -26,7 +26,7 @@ struct Observation {
 /// so use one per rollout and call read() once per control step.
 class Sensors {
  public:
-  /// Horizontal foot speed above which a foot in contact slips (spec section 4).
+  /// Horizontal foot speed above which a foot in contact slips (the original's threshold).
   static constexpr double kSlipSpeed = 0.025;
 
   explicit Sensors(World& world);

@@ -99,7 +99,7 @@ void World::build_robot(const Eigen::Vector3d& com_offset) {
   body_ = std::make_unique<btMultiBody>(n, links[0].mass, bt(links[0].inertia), false, false);
   for (int i = 1; i <= n; ++i) {
     const UrdfLink& l = links[i];
-    // Bullet's multibody links live in centre-of-mass frames (bullet-notes.md, trap 5).
+    // Bullet's multibody links live in centre-of-mass frames.
     const Eigen::Isometry3d in_parent = com_[l.parent].inverse() * l.parent_to_joint;
     const Eigen::Isometry3d in_child = com_[i].inverse();
     const Eigen::Quaterniond rot_parent_to_this(in_child.rotation() * in_parent.rotation().transpose());
@@ -128,7 +128,7 @@ void World::build_robot(const Eigen::Vector3d& com_offset) {
     auto collider = std::make_unique<btMultiBodyLinkCollider>(body_.get(), i - 1);
     collider->setCollisionShape(compound.get());
     collider->setFriction(robot_.config.physics.friction);
-    // Without anchors a standing robot creeps (bullet-notes.md).
+    // Without anchors a standing robot creeps.
     collider->setCollisionFlags(collider->getCollisionFlags() | btCollisionObject::CF_HAS_FRICTION_ANCHOR);
     shapes_.push_back(std::move(compound));
     world_->addCollisionObject(collider.get(), kRobotGroup, btBroadphaseProxy::AllFilter ^ kRobotGroup);
@@ -151,7 +151,7 @@ void World::reset_pose(const Eigen::Isometry3d& body, const std::array<double, k
     body_->setJointVel(i, 0);
   }
   for (int j = 0; j < kJoints; ++j) body_->setJointPos(robot_.joint_link[j] - 1, joints[j]);
-  // Moving the multibody does not move its colliders (bullet-notes.md, trap 6).
+  // Moving the multibody does not move its colliders.
   btAlignedObjectArray<btQuaternion> rot;
   btAlignedObjectArray<btVector3> pos;
   body_->forwardKinematics(rot, pos);
@@ -171,7 +171,7 @@ void World::step() {
     body_->setBaseVel(btVector3(0, 0, 0));
     body_->setBaseOmega(btVector3(0, 0, 0));
   }
-  // With default arguments Bullet steps a fixed 1/60 s (bullet-notes.md, trap 1).
+  // With default arguments Bullet steps a fixed 1/60 s.
   world_->stepSimulation(dt_, 0, dt_);
 }
 

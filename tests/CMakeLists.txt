@@ -28,3 +28,8 @@ foreach(target test_core test_sim test_plugins test_server)
 endforeach()
 add_test(NAME catch_test_names_are_ctest_safe
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_test_names.sh ${catch_executables})
+
+# The README's commands run as written (tests/docs/readme_commands.sh says how long ones are cut).
+add_test(NAME readme_commands_run_as_written
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_commands.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(readme_commands_run_as_written PROPERTIES TIMEOUT 900)

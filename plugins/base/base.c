@@ -16,7 +16,7 @@ static const LocomodParam params[] = {
     {"w_distance", 3.0, "reward per metre walked along the initial heading"},
     LK_STABILITY_PARAMS(1.0, 120.0, 3.0, 4.0, 4.0),
     {"w_height_error", 3.0, "weight of the body-height error xi"},
-    /* The original's 0.025 m was measured in another frame (morf-notes.md): as a body-centre
+    /* The original's 0.025 m was measured in another frame: as a body-centre
      * height it means the belly on the floor. 0.07 m sits below the 0.094 m this model stands
      * at (docs/simulation.md), so the term only fires when a gait sinks toward the belly. */
     {"desired_height_m", 0.07, "desired body-centre height above the ground (m)"},

@@ -37,7 +37,7 @@ static inline double lk_height_error(double height_mean_m, double desired_height
   return 1.0 - height_mean_m / desired_height_m;
 }
 
-/* The instability sub-reward gamma, the same shape in every behaviour (spec section 4): a
+/* The instability sub-reward gamma, the same shape in every behaviour (as in the original implementation): a
  * weighted sum of body-height spread (m) and mean absolute heading change, roll and pitch (in
  * radians), times w_stability, capped at stability_max. The six parameters are declared with
  * LK_STABILITY_PARAMS, consecutively, in this order. */

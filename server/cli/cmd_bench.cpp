@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <functional>
 #include <thread>
 #include <utility>
@@ -15,6 +14,7 @@
 #include "core/home.h"
 #include "core/weight_set_io.h"
 #include "server/cli/commands.h"
+#include "server/cli/option_checks.h"
 #include "sim/robot_model.h"
 #include "sim/rollout.h"
 
@@ -26,25 +26,6 @@ struct BenchArgs {
   double seconds = 60;
   bool json = false;
 };
-
-/// The original's published base weights when the reference data is next to the source tree,
-/// else a plain tripod gait (BC swing, CF lift, FT fixed) on the same kernels.
-WeightSet bench_weights(std::string& source) {
-  const std::string published = locomod_home() + "/../shared/reference/weights/RL_job_base.json";
-  if (std::filesystem::is_regular_file(published)) {
-    source = published;
-    return read_weight_set(published);
-  }
-  source = "built-in tripod";
-  WeightSet w;
-  for (int i = 0; i < kKernels; ++i) {
-    const double phase = 2 * M_PI * i / kKernels;
-    w.weights[i] = 0.35 * std::cos(phase);
-    w.weights[kKernels + i] = 1.9 + 0.25 * std::sin(phase);
-    w.weights[2 * kKernels + i] = -0.5;
-  }
-  return w;
-}
 
 /// Simulated seconds of walking on flat ground, split into 6 s rollouts as training runs them.
 void walk(const WeightSet& w, double seconds, uint64_t seed) {
@@ -75,8 +56,9 @@ std::pair<double, double> timed(const std::function<void()>& f) {
 }
 
 void run(const BenchArgs& a) {
-  std::string source;
-  const WeightSet w = bench_weights(source);
+  // The committed base: what training and evaluation walk with, so the speed is theirs.
+  const std::string source = locomod_home() + "/weights/morf/base.json";
+  const WeightSet w = read_weight_set(source);
   const sim::RobotModel& robot = sim::robot_model("morf");  // load before timing
   const auto [single, single_cpu] = timed([&] { walk(w, a.seconds, 1); });
   const auto [parallel, parallel_cpu] = timed([&] {
@@ -101,7 +83,7 @@ void run(const BenchArgs& a) {
         cpu_parallel);
     return;
   }
-  std::printf("weights: %s; %.0f s walking per thread at %.0f Hz physics\n", source.c_str(), a.seconds,
+  std::printf("weights: %s; %.0f s walking per thread at %.0f Hz physics\n", without_folder(source, locomod_home()).c_str(), a.seconds,
               robot.config.physics.rate_hz);
   std::printf("1 thread: %.1f simulated s per wall s (%.0f physics steps/s)\n", rtf_single, steps_per_s);
   std::printf("%d threads: %.1f simulated s per wall s in total (%.2fx one thread)\n", a.threads, rtf_total,
@@ -116,8 +98,8 @@ void register_bench(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();
   CLI::App* cmd = app.add_subcommand("bench", "Measure simulation speed: MORF walking a tripod gait on flat ground");
   cmd->add_option("--threads", args->threads, "Threads run together in the second measurement (default 2)")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--seconds", args->seconds, "Simulated seconds per thread (default 60)")->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 256));
+  cmd->add_option("--seconds", args->seconds, "Simulated seconds per thread (default 60)")->check(positive_up_to(3600));
   cmd->add_flag("--json", args->json, "Print rtf_single, rtf_total, threads, physics_steps_per_s, peak_rss_mb as JSON");
   cmd->callback([args] { run(*args); });
 }

@@ -1,4 +1,4 @@
-// `locomod submit|jobs|status|cancel|weights --server URL`: the job server's API from the shell.
+// `locomod submit|jobs|status|cancel|weights|delete --server URL`: the job server's API from the shell.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -118,11 +118,15 @@ void register_client(CLI::App& app) {
 
   CLI::App* w = command(app, "weights", "Fetch a weight set of a job", o);
   w->add_option("id", o->id, "Job id")->required();
-  w->add_option("--kind", o->kind, "latest, best_mean or best_max")
+  w->add_option("kind,--kind", o->kind, "latest, best_mean or best_max")
       ->check(CLI::IsMember({"latest", "best_mean", "best_max"}))
       ->capture_default_str();
   w->add_option("--out", o->out, "Write to this file (atomically) instead of stdout");
   w->callback([o] { weights(*o); });
+
+  CLI::App* del = command(app, "delete", "Delete a job with its weight files (a running job is cancelled first)", o);
+  del->add_option("id", o->id, "Job id")->required();
+  del->callback([o] { std::printf("deleted %s\n", connect(*o).del("/jobs/" + o->id)["deleted"].get<std::string>().c_str()); });
 }
 
 }  // namespace locomod::cli

@@ -8,6 +8,7 @@
 #include "core/metrics_json.h"
 #include "core/plugin_registry.h"
 #include "server/cli/commands.h"
+#include "server/cli/option_checks.h"
 #include "server/controller_assembly.h"
 #include "sim/recorder.h"
 #include "sim/robot_model.h"
@@ -16,6 +17,8 @@
 
 namespace locomod::cli {
 namespace {
+
+constexpr double kMaxSeconds = 3600;  // an hour of simulated time: longer is a typo
 
 struct RolloutArgs {
   std::string scene, controller, record;
@@ -31,14 +34,8 @@ sim::ModuleEvent parse_removal(const std::string& arg) {
   const size_t at = arg.rfind('@');
   if (at == std::string::npos || at == 0)
     throw std::runtime_error("--remove-module '" + arg + "': expected NAME@SECONDS");
-  try {
-    size_t used = 0;
-    const double t = std::stod(arg.substr(at + 1), &used);
-    if (used != arg.size() - at - 1 || t < 0) throw std::invalid_argument("");
-    return {t, sim::ModuleEvent::Action::Remove, arg.substr(0, at)};
-  } catch (const std::exception&) {
-    throw std::runtime_error("--remove-module '" + arg + "': '" + arg.substr(at + 1) + "' is not a time in seconds");
-  }
+  const double t = parse_finite(arg.substr(at + 1), 0.0, kMaxSeconds, "--remove-module '" + arg + "'");
+  return {t, sim::ModuleEvent::Action::Remove, arg.substr(0, at)};
 }
 
 void print_human(const sim::Scene& scene, const sim::RolloutResult& r) {
@@ -101,8 +98,9 @@ void register_rollout(CLI::App& app) {
                   "Controller file, or one weight set used as the base (locomod format or an original RL_job_*.json)")
       ->required();
   cmd->add_option("--module", args->modules, "Add a module weight set (its behaviour names the plugin); repeatable");
-  cmd->add_option("--seconds", args->seconds, "Simulated seconds (default 6)")->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", args->seed, "Seed of the CPG start phase and the centre-of-mass noise (default 0)");
+  cmd->add_option("--seconds", args->seconds, "Simulated seconds (default 6)")->check(positive_up_to(kMaxSeconds));
+  cmd->add_option("--seed", args->seed, "Seed of the CPG start phase and the centre-of-mass noise (default 0)")
+      ->check(seed_value());
   cmd->add_option("--set", args->sets, "Override a scene parameter, name=value; repeatable");
   cmd->add_option("--record", args->record, "Write every control step (poses, joint targets and positions, module contributions) to this JSON file; `locomod view` replays it");
   cmd->add_option("--remove-module", args->removals,

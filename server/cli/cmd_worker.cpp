@@ -12,6 +12,7 @@
 #include <spdlog/spdlog.h>
 
 #include "server/cli/commands.h"
+#include "server/cli/option_checks.h"
 #include "server/cli/stop_signals.h"
 #include "server/redis_worker.h"
 
@@ -89,7 +90,7 @@ void register_worker(CLI::App& app) {
   cmd->add_option("--name", o->name, "Consumer name (default: HOST-PID); unique per worker");
   cmd->add_option("--claim-after", o->claim_after,
                   "Seconds a task may stay unacknowledged on another worker before this one takes it over")
-      ->check(CLI::Range(0.1, 86400.0))
+      ->check(finite_in(0.1, 86400.0))
       ->capture_default_str();
   cmd->callback([o] { work(*o); });
 }

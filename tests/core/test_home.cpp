@@ -41,3 +41,10 @@ TEST_CASE("a relative path is looked up in each folder in turn, an absolute one 
   CHECK(find_in_folders(absolute, {}) == absolute);
   fs::remove_all(root);
 }
+
+TEST_CASE("messages can name files relative to a folder") {
+  CHECK(without_folder("/some/home/weights/a.json: field 'x': bad; /some/home/b", "/some/home/") ==
+        "weights/a.json: field 'x': bad; b");
+  CHECK(without_folder("/some/home/a.json", "/some/./home") == "a.json");
+  CHECK(without_folder("/other/home/a.json", "/some/home") == "/other/home/a.json");
+}

@@ -32,11 +32,3 @@ TEST_CASE("typed fields and their errors", "[json_fields]") {
   const nlohmann::json array = nlohmann::json::array();
   require_error([&] { JsonFields(array, "a.json"); }, {"a.json", "object"});
 }
-
-TEST_CASE("reading JSON files", "[json_fields]") {
-  const auto dir = test::scratch_dir("json_fields");
-  test::write_text(dir / "ok.json", R"({"a": 1})");
-  CHECK(read_json_file((dir / "ok.json").string())["a"] == 1);
-  test::write_text(dir / "bad.json", R"({"a": NaN})");
-  require_error([&] { read_json_file((dir / "bad.json").string()); }, {"bad.json", "not valid JSON"});
-}

@@ -15,6 +15,7 @@ WeightSet sample() {
   w.behaviour = "obstacle";
   for (int i = 0; i < kWeightsPerSet; ++i) w.weights[i] = std::sin(i + 0.1) / 3.0;
   w.params = {{"lpf_a3", 0.9}, {"w_slip", 0.25}};
+  w.learned_on = "0123456789abcdef";
   w.provenance = {"job-17", 42, -3.25, 18446744073709551557ull, "0.1.0"};
   return w;
 }
@@ -26,6 +27,7 @@ void check_equal(const WeightSet& a, const WeightSet& b) {
   CHECK(a.encoding == b.encoding);
   CHECK(a.weights == b.weights);
   CHECK(a.params == b.params);
+  CHECK(a.learned_on == b.learned_on);
   CHECK(a.provenance.job == b.provenance.job);
   CHECK(a.provenance.iteration == b.provenance.iteration);
   CHECK(a.provenance.reward == b.provenance.reward);
@@ -111,6 +113,10 @@ TEST_CASE("broken weight files fail naming the file and the field", "[weight_set
   require_error([&] { read_weight_set(kernels); }, {kernels, "'kernels'"});
   const std::string params = write("params.json", with([](auto& j) { j["params"]["w_slip"] = "low"; }));
   require_error([&] { read_weight_set(params); }, {params, "'params.w_slip'"});
+  const std::string huge = write("huge.json", with([](auto& j) { j["weights"][9] = 1e300; }));
+  require_error([&] { read_weight_set(huge); }, {huge, "'weights[9]'", "[-1000, 1000]"});
+  const std::string on = write("on.json", with([](auto& j) { j["learned_on"] = 3; }));
+  require_error([&] { read_weight_set(on); }, {on, "'learned_on'"});
   const std::string prov = write("prov.json", with([](auto& j) { j["provenance"]["seed"] = -1; }));
   require_error([&] { read_weight_set(prov); }, {prov, "'provenance.seed'"});
   const std::string original = write("RL_job_pipe.json", R"({"ParameterSet": [], "checked": "indirect", "iteration": 3})");
@@ -124,4 +130,19 @@ TEST_CASE("broken weight files fail naming the file and the field", "[weight_set
   const std::string out = (dir / "inf.json").string();
   require_error([&] { write_weight_set(out, w); }, {out, "'weights[5]'"});
   CHECK_FALSE(std::filesystem::exists(out));
+}
+
+TEST_CASE("a weight set's fingerprint names its weights, and only them", "[weight_set_io]") {
+  const WeightSet a = sample();
+  WeightSet b = a;
+  b.behaviour = "posture";
+  b.provenance = {};
+  CHECK(weight_fingerprint(a) == weight_fingerprint(b));
+  CHECK(weight_fingerprint(a).size() == 16);
+  b.weights[59] = std::nextafter(b.weights[59], 1.0);
+  CHECK(weight_fingerprint(a) != weight_fingerprint(b));
+  CHECK(weight_fingerprint(WeightSet{}) == weight_fingerprint(WeightSet{}));
+  // FNV-1a of the 60 zeros as nlohmann dumps them ("[0.0,0.0,...]"), computed independently: stable
+  // across builds and machines, since module files record it and jobs check it later.
+  CHECK(weight_fingerprint(WeightSet{}) == "64f3c8b12a2738fd");
 }

@@ -42,12 +42,17 @@ TEST_CASE("resolve_params rejects an unknown name, naming origin, field and the 
                     "(known: w_distance, w_slip)");
 }
 
-TEST_CASE("resolve_params rejects values that are not finite numbers", "[plugin_params]") {
+TEST_CASE("resolve_params rejects values that are not finite numbers of a sane size", "[plugin_params]") {
   const LocomodPlugin p = plugin_with_params();
   CHECK_THROWS_WITH(resolve_params(p, json{{"w_slip", "1"}}, "j"), "j.w_slip: must be a number");
   CHECK_THROWS_WITH(resolve_params(p, json{{"w_slip", true}}, "j"), "j.w_slip: must be a number");
-  CHECK_THROWS_WITH(resolve_params(p, json{{"w_slip", NAN}}, "j"), "j.w_slip: must be finite");
-  CHECK_THROWS_WITH(resolve_params(p, json{{"w_slip", INFINITY}}, "j"), "j.w_slip: must be finite");
+  const std::string range = "j.w_slip: must be a number in [-1e6, 1e6]";
+  CHECK_THROWS_WITH(resolve_params(p, json{{"w_slip", NAN}}, "j"), range);
+  CHECK_THROWS_WITH(resolve_params(p, json{{"w_slip", INFINITY}}, "j"), range);
+  // Finite, but the reward overflows and every rollout of the job then fails.
+  CHECK_THROWS_WITH(resolve_params(p, json{{"w_slip", 1e308}}, "j"), range);
+  CHECK_THROWS_WITH(resolve_params(p, json{{"w_slip", -2e6}}, "j"), range);
+  CHECK(resolve_params(p, json{{"w_slip", -1e6}}, "j")[1] == -1e6);
   CHECK_THROWS_WITH(resolve_params(p, json::array({1.0}), "j"),
                     "j: must be an object of parameter values for plugin 'probe'");
 }

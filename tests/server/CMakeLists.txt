@@ -1,6 +1,7 @@
 # Every tests/server/test_*.cpp tests one source file of server/.
 file(GLOB server_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-add_executable(test_server ${server_test_sources})
+# The command line's helpers live in the locomod executable, not in a library.
+add_executable(test_server ${server_test_sources} ${CMAKE_SOURCE_DIR}/server/cli/option_checks.cpp)
 target_link_libraries(test_server PRIVATE locomod_server locomod_test_main)
 target_compile_definitions(test_server PRIVATE LOCOMOD_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # The end-to-end tests start the locomod executable (serve, worker, client commands).

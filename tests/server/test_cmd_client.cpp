@@ -38,6 +38,9 @@ TEST_CASE("client commands: submit --wait, jobs, status, weights, cancel, over a
   CHECK(test::read_text(dir.path() + "/status.log").find("\"iteration\": 3") != std::string::npos);
   REQUIRE(cmd({"weights", id, "--kind", "latest", "--out", dir.path() + "/w.json"}, "weights.log") == 0);
   CHECK(read_weight_set(dir.path() + "/w.json").provenance.iteration == 3);
+  // As the README writes it: the kind after the id.
+  REQUIRE(cmd({"weights", id, "best_mean", "--out", dir.path() + "/b.json"}, "weights.log") == 0);
+  CHECK(read_weight_set(dir.path() + "/b.json").behaviour == "base");
 
   CHECK(cmd({"submit", bad}, "bad.log") == 1);
   CHECK(test::read_text(dir.path() + "/bad.log").find("iterations") != std::string::npos);
@@ -46,6 +49,11 @@ TEST_CASE("client commands: submit --wait, jobs, status, weights, cancel, over a
   const std::string long_id = test::read_text(dir.path() + "/big.log").substr(0, 16);
   REQUIRE(cmd({"cancel", long_id}, "cancel.log") == 0);
   CHECK(test::read_text(dir.path() + "/cancel.log").find("cancelled") != std::string::npos);
+
+  REQUIRE(cmd({"delete", id}, "delete.log") == 0);
+  CHECK(test::read_text(dir.path() + "/delete.log").find("deleted " + id) != std::string::npos);
+  CHECK(cmd({"status", id}, "gone.log") == 1);
+  CHECK(test::read_text(dir.path() + "/gone.log").find("404") != std::string::npos);
 
   // Without the token the server refuses, and the client says so.
   CHECK(test::run_locomod({"jobs", "--server", remote[1]}, dir.path() + "/anon.log") == 1);

@@ -41,3 +41,30 @@ TEST_CASE("locomod rollout names what is wrong with its input", "[cmd_rollout]")
   CHECK(test::run_locomod({"rollout", "--scene", "obstacle", "--controller", base, "--remove-module", "posture@1"}, log) != 0);
   CHECK_THAT(test::read_text(log), Catch::Contains("posture"));
 }
+
+TEST_CASE("locomod rollout takes only finite durations and non-negative seeds, with readable bounds", "[cmd_rollout]") {
+  test::TempDir dir("cmd-rollout");
+  test::write_weight_files(dir.path());
+  const std::string log = dir.path() + "/r.log";
+  const auto refused = [&](std::vector<std::string> extra, const std::string& says) {
+    std::vector<std::string> args = {"rollout", "--scene", "base", "--controller", dir.path() + "/base.json"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    INFO(extra.back());
+    CHECK(test::run_locomod(args, log) != 0);
+    const std::string text = test::read_text(log);
+    CHECK_THAT(text, Catch::Contains(says));
+    CHECK(text.find("179769313486231") == std::string::npos);  // DBL_MAX written out in 309 digits
+  };
+  // Each ran before: `--seconds nan` as 0 steps, `--seed -1` as 18446744073709551615.
+  refused({"--seconds", "nan"}, "(0, 3600]");
+  refused({"--seconds", "inf"}, "(0, 3600]");
+  refused({"--seconds", "-1"}, "(0, 3600]");
+  refused({"--seconds", "1e9"}, "(0, 3600]");
+  refused({"--seed", "-1"}, "not a seed");
+  refused({"--seed", "1e3"}, "not a seed");
+  refused({"--seed", "18446744073709551616"}, "not a seed");
+  refused({"--remove-module", "obstacle@nan"}, "[0, 3600]");
+  CHECK(test::run_locomod({"rollout", "--scene", "base", "--controller", dir.path() + "/base.json", "--seconds", "0.1",
+                           "--seed", "18446744073709551615"},
+                          log) == 0);
+}

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "core/home.h"
 #include "core/weight_set_io.h"
 #include "server/job_service.h"
 #include "server_test_support.h"
@@ -62,6 +63,41 @@ TEST_CASE("job service: an invalid job is refused with every problem and stores 
   }
   CHECK_THROWS_AS(service.submit(nlohmann::json::array()), JobError);
   CHECK(service.list().empty());
+}
+
+TEST_CASE("job service: a job that cannot run is refused at submission; answers show no server paths", "[job_service]") {
+  namespace fs = std::filesystem;
+  test::TempDir dir("service");
+  JobService service(options(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>());
+  const std::string id = service.submit(kJob);
+  REQUIRE(reaches(service, id, JobStatus::done));
+  const std::string home = locomod_home();
+  const std::string data = fs::relative(fs::absolute(dir.path()), home).string();  // inside the tree
+  const auto problems = [&](const nlohmann::json& job) {
+    try {
+      service.submit(job);
+    } catch (const JobError& e) {
+      std::string all;
+      for (const std::string& p : e.problems()) all += p + "\n";
+      return all;
+    }
+    FAIL("accepted " << job.dump());
+    return std::string();
+  };
+  const std::string absent = problems({{"behaviour", "base"}, {"initial", "weights/morf/no_such.json"}});
+  CHECK_THAT(absent, Catch::Contains("'initial'") && Catch::Contains("no file"));
+  // The database and another job's weights: answered exactly as a file that does not exist.
+  for (const std::string& file : {data + "/locomod.db", data + "/weights/" + id + "/latest.json", std::string("CMakeLists.txt")}) {
+    std::string p = problems({{"behaviour", "base"}, {"initial", file}});
+    CHECK(p.replace(p.find(file), file.size(), "weights/morf/no_such.json") == absent);
+  }
+  const std::string posture = "weights/morf/posture.json";
+  CHECK_THAT(problems({{"behaviour", "obstacle"}, {"modules", {posture, posture}}}), Catch::Contains("a second 'posture'"));
+  CHECK_THAT(problems({{"behaviour", "base"}, {"params", {{"w_slip", 1e308}}}}), Catch::Contains("params.w_slip"));
+  const std::string scene = problems({{"behaviour", "base"}, {"scene", "no_such_scene"}});
+  CHECK_THAT(scene, Catch::Contains("no_such_scene"));
+  CHECK(scene.find(home) == std::string::npos);
+  CHECK(service.list().size() == 1);  // nothing of the refused ones stored
 }
 
 TEST_CASE("job service: a restarted service resumes and ends bit-identical", "[job_service]") {

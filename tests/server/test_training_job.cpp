@@ -15,7 +15,7 @@ const PluginRegistry& plugins() {
   static const PluginRegistry r = PluginRegistry::load_default();
   return r;
 }
-JobPaths home_paths(bool confined = false) { return {{LOCOMOD_TEST_SOURCE_DIR}, confined}; }
+JobPaths home_paths(bool confined = false) { return {{LOCOMOD_TEST_SOURCE_DIR}, confined, ""}; }
 std::vector<std::string> problems_of(const nlohmann::json& j, bool confined = false) {
   try {
     parse_job(j, "job.json", plugins(), home_paths(confined));
@@ -115,10 +115,108 @@ TEST_CASE("a frozen module whose recorded parameters its plugin lacks is refused
   fs::remove_all(dir);
 }
 
-TEST_CASE("a confined job may not name absolute paths or leave home with ..") {
-  CHECK(mentions(problems_of({{"behaviour", "obstacle"}, {"base", "/etc/passwd"}}, true), "base"));
-  CHECK(mentions(problems_of({{"behaviour", "obstacle"}, {"base", "../../etc/passwd"}}, true), "base"));
+TEST_CASE("a confined job reads only the tree's weights, jobs and environments, and tells nothing else") {
+  namespace fs = std::filesystem;
+  const std::string absent = "no file 'x' under the server tree's weights/, jobs/ or environments/";
+  const auto only_problem = [](const nlohmann::json& j, const JobPaths& paths) {
+    try {
+      parse_job(j, "job.json", plugins(), paths);
+    } catch (const JobError& e) {
+      REQUIRE(e.problems().size() == 1);
+      return e.problems()[0];
+    }
+    FAIL("accepted");
+    return std::string();
+  };
+  const auto base_at = [&](const std::string& path, const JobPaths& paths) {
+    std::string p = only_problem({{"behaviour", "obstacle"}, {"base", path}}, paths);
+    const size_t quote = p.find("no file '");
+    REQUIRE(quote != std::string::npos);
+    return p.replace(quote + 9, p.find("' under") - quote - 9, "x");  // the path as given, then the same words
+  };
+  const JobPaths home = home_paths(true);
+  // Existing or not, outside the allowed folders or not: the same answer.
+  for (const char* path : {"/etc/passwd", "../../etc/passwd", "weights/../CMakeLists.txt", "CMakeLists.txt",
+                                 "core/types.h", "weights/none.json", "./weights/morf/base.json", "weights"}) {
+    INFO(path);
+    CHECK_THAT(base_at(path, home), Catch::Contains("field 'base': " + absent));
+  }
   CHECK(mentions(problems_of({{"behaviour", "base"}, {"initial", "weights/none.json"}}), "initial"));
+
+  // A tree whose data folder (the database, other jobs' weights) and a link out live inside it.
+  const fs::path tree = fs::temp_directory_path() / ("locomod_test_confined_" + std::to_string(::getpid()));
+  fs::remove_all(tree);
+  fs::create_directories(tree / "weights" / "data" / "weights" / "j1");
+  fs::create_directories(tree / "environments");
+  const std::string committed = std::string(LOCOMOD_TEST_SOURCE_DIR) + "/weights/morf/base.json";
+  fs::copy_file(committed, tree / "weights" / "base.json");
+  fs::copy_file(committed, tree / "weights" / "data" / "weights" / "j1" / "latest.json");
+  fs::create_symlink(LOCOMOD_TEST_SOURCE_DIR "/weights/morf/base.json", tree / "environments" / "linked.json");
+  const JobPaths own{{tree.string()}, true, (tree / "weights" / "data").string()};
+  CHECK(parse_job({{"behaviour", "obstacle"}, {"base", "weights/base.json"}}, "job.json", plugins(), own)
+            .base.behaviour == "base");
+  CHECK_THAT(base_at("weights/data/weights/j1/latest.json", own), Catch::Contains(absent));
+  CHECK_THAT(base_at("environments/linked.json", own), Catch::Contains(absent));
+  // An error about a file it may read names it as the tree does, not by its absolute path.
+  std::ofstream(tree / "weights" / "broken.json") << "{";
+  const std::string broken = only_problem({{"behaviour", "obstacle"}, {"base", "weights/broken.json"}}, own);
+  CHECK_THAT(broken, Catch::Contains("not valid JSON"));
+  CHECK(broken.find(tree.string()) == std::string::npos);
+  fs::remove_all(tree);
+}
+
+TEST_CASE("a job whose modules cannot run together is refused, each problem named") {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("locomod_test_job_modules_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const WeightSet base = read_weight_set(std::string(LOCOMOD_TEST_SOURCE_DIR) + "/weights/morf/base.json");
+  WeightSet posture;
+  posture.behaviour = "posture";
+  posture.learned_on = weight_fingerprint(base);
+  const std::string on_base = (dir / "posture.json").string();
+  write_weight_set(on_base, posture);
+
+  // Twice the same module: every rollout failed on the taken name, the job ended 'done' with 0.
+  std::vector<std::string> p = problems_of({{"behaviour", "obstacle"}, {"modules", {on_base, on_base}}});
+  REQUIRE(p.size() == 1);
+  CHECK_THAT(p[0], Catch::Contains("'modules[1]'") && Catch::Contains("a second 'posture' module") &&
+                       Catch::Contains("modules[0]"));
+  p = problems_of({{"behaviour", "obstacle"}, {"modules", std::vector<std::string>(2000, on_base)}});
+  REQUIRE(p.size() == 1);
+  CHECK_THAT(p[0], Catch::Contains("'modules'") && Catch::Contains("at most"));
+
+  WeightSet elsewhere = posture;
+  WeightSet other_base = base;
+  other_base.weights[0] += 0.01;
+  elsewhere.learned_on = weight_fingerprint(other_base);
+  write_weight_set((dir / "elsewhere.json").string(), elsewhere);
+  p = problems_of({{"behaviour", "obstacle"}, {"modules", {(dir / "elsewhere.json").string()}}});
+  REQUIRE(p.size() == 1);
+  CHECK_THAT(p[0], Catch::Contains("'modules[0]'") && Catch::Contains("learned on another base"));
+
+  WeightSet hexapod = posture;
+  hexapod.robot = "other";
+  write_weight_set((dir / "robot.json").string(), hexapod);
+  p = problems_of({{"behaviour", "obstacle"}, {"modules", {(dir / "robot.json").string()}}});
+  REQUIRE(p.size() == 1);
+  CHECK_THAT(p[0], Catch::Contains("'modules[0]'") && Catch::Contains("robot 'other'"));
+
+  WeightSet foreign_base = base;
+  foreign_base.robot = "other";
+  write_weight_set((dir / "base.json").string(), foreign_base);
+  CHECK(mentions(problems_of({{"behaviour", "obstacle"}, {"base", (dir / "base.json").string()}}), "base"));
+
+  // The same module with the base it was learned on: accepted.
+  CHECK(problems_of({{"behaviour", "obstacle"}, {"modules", {on_base}}}).empty());
+  fs::remove_all(dir);
+}
+
+TEST_CASE("parameters and names a job cannot run with are refused at parsing") {
+  // 1e308 is finite, but the reward overflows: every rollout failed and the job ended empty.
+  CHECK(mentions(problems_of({{"behaviour", "base"}, {"params", {{"w_slip", 1e308}, {"w_distance", 1e308}}}}), "params"));
+  CHECK(mentions(problems_of({{"behaviour", "base"}, {"name", std::string(201, 'n')}}), "name"));
+  CHECK(problems_of({{"behaviour", "base"}, {"name", std::string(200, 'n')}}).empty());
 }
 
 TEST_CASE("a job's relative paths are looked up in its folders in order, the first match winning") {
@@ -126,7 +224,7 @@ TEST_CASE("a job's relative paths are looked up in its folders in order, the fir
   const fs::path near = fs::temp_directory_path() / ("locomod_test_job_paths_" + std::to_string(::getpid()));
   fs::remove_all(near);
   fs::create_directories(near / "weights" / "morf");
-  const JobPaths paths{{near.string(), LOCOMOD_TEST_SOURCE_DIR}, false};
+  const JobPaths paths{{near.string(), LOCOMOD_TEST_SOURCE_DIR}, false, ""};
   const nlohmann::json j = {{"behaviour", "obstacle"}};  // base defaults to weights/morf/base.json
   const WeightSet committed = read_weight_set(std::string(LOCOMOD_TEST_SOURCE_DIR) + "/weights/morf/base.json");
   const TrainingJob from_home = parse_job(j, "job.json", plugins(), paths);

@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# Runs every command of the README's sh blocks as written, from a scratch folder that sees the
+# tree's jobs, weights, docs and build: a README example that does not run fails the suite.
+# Learning runs are long, so a `train` line passes once it has finished its first iteration
+# (then it is stopped); every other command must end with status 0. The server blocks run
+# against a test server: its port for 8080, the suite's Redis for 10.0.0.5 (skipped, with a
+# message, without LOCOMOD_TEST_REDIS_URL). Usage: readme_commands.sh SOURCE_DIR BUILD_DIR
+set -uo pipefail
+src="$1"
+build="$2"
+scratch="$(mktemp -d)"
+trap 'kill $(jobs -p) 2>/dev/null; wait 2>/dev/null; rm -rf "$scratch"' EXIT
+cd "$scratch" || exit 1
+for d in jobs weights docs environments robots; do ln -s "$src/$d" "$d"; done
+ln -s "$build" build
+export LOCOMOD_HOME="$src"
+port=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+redis="${LOCOMOD_TEST_REDIS_URL:-}"
+failures=0
+ran=0
+
+fail() { echo "FAIL: $1"; sed 's/^/    /' "$2" | tail -20; failures=$((failures + 1)); }
+
+# The commands of every ```sh block but the front door's (make run / make test is CI itself),
+# continuation lines joined, comments dropped.
+commands() {
+  awk '/^```sh$/ {inside = 1; next} /^```$/ {inside = 0; next}
+       inside { sub(/[[:space:]]+#.*$/, ""); if ($0 ~ /\\$/) { sub(/\\$/, ""); line = line $0; next }
+                print line $0; line = "" }' "$src/README.md" | sed 's/[[:space:]]\+/ /g' | grep -v '^make '
+}
+
+job_id=""
+server_pid=""
+run_one() {
+  local cmd="$1" log="$scratch/log"
+  cmd="${cmd//127.0.0.1:8080/127.0.0.1:$port}"
+  cmd="${cmd//0.0.0.0:8080/127.0.0.1:$port}"
+  cmd="${cmd//JOB_ID/$job_id}"
+  case "$cmd" in
+    *redis://10.0.0.5:6379*)
+      if [ -z "$redis" ]; then echo "skipped (no LOCOMOD_TEST_REDIS_URL): $cmd"; return; fi
+      cmd="${cmd//redis:\/\/10.0.0.5:6379/$redis}"
+      cmd="${cmd//\"\$T\"/readme-token}" ;;
+  esac
+  ran=$((ran + 1))
+  echo "run: $cmd"
+  case "$cmd" in
+    "build/locomod serve "*)
+      # Long-lived: started here (after the block before it stopped its server) and used by the
+      # commands after it; stopped when the script ends.
+      [ -z "$server_pid" ] || { kill "$server_pid"; wait "$server_pid"; }
+      [[ "$cmd" == *--listen* ]] || cmd="$cmd --listen 127.0.0.1:$port"
+      eval "$cmd" >"$scratch/bg.$ran.log" 2>&1 &
+      server_pid=$!
+      for _ in $(seq 100); do
+        build/locomod jobs --server "http://127.0.0.1:$port" --token readme-token >/dev/null 2>&1 && return
+        sleep 0.1
+      done
+      fail "$cmd: the server did not answer" "$scratch/bg.$ran.log" ;;
+    "build/locomod worker "*)
+      eval "$cmd" >"$scratch/bg.$ran.log" 2>&1 &
+      sleep 2
+      kill -0 $! 2>/dev/null || fail "$cmd: the worker stopped" "$scratch/bg.$ran.log" ;;
+    "build/locomod train "*)
+      timeout -s INT 120 bash -c "$cmd" >"$log" 2>&1 &
+      local pid=$!
+      for _ in $(seq 1200); do grep -q " iteration   1/" "$log" && break; kill -0 $pid 2>/dev/null || break; sleep 0.1; done
+      kill -INT $pid 2>/dev/null; wait $pid
+      grep -q " iteration   1/" "$log" || fail "$cmd: no iteration finished" "$log"
+      ! grep -qi "error" "$log" || fail "$cmd: printed an error" "$log" ;;
+    *)
+      if ! timeout 300 bash -c "$cmd" >"$log" 2>&1; then fail "$cmd: exit status $?" "$log"; return; fi
+      if [[ "$cmd" == *" submit "* ]]; then
+        job_id=$(head -1 "$log")
+        # `weights` needs a finished iteration.
+        for _ in $(seq 600); do
+          build/locomod status "$job_id" --json --server "http://127.0.0.1:$port" | grep -q '"iteration": [1-9]' && break
+          sleep 0.2
+        done
+      fi ;;
+  esac
+}
+
+while IFS= read -r c; do run_one "$c"; done < <(commands)
+echo "readme commands: $ran run, $failures failed"
+[ "$ran" -gt 0 ] && [ "$failures" -eq 0 ]
