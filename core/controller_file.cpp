@@ -43,7 +43,14 @@ ControllerFile read_controller_file(const std::string& path) {
   ControllerFile c;
   c.base_path = resolve(folder, f.string("base"));
   // Read every referenced weight set now, so that a bad controller fails here, naming its file.
-  read_weight_set(c.base_path);
+  const auto read_referenced = [&](const JsonFields& fields, const std::string& field, const std::string& file) {
+    try {
+      return read_weight_set(file);
+    } catch (const std::runtime_error& e) {
+      fields.fail(field, e.what());
+    }
+  };
+  read_referenced(f, "base", c.base_path);
 
   const nlohmann::json& modules = f.at("modules");
   if (!modules.is_array()) f.fail("modules", "expected an array");
@@ -53,7 +60,7 @@ ControllerFile read_controller_file(const std::string& path) {
     const JsonFields m(modules[i], path, at);
     ModuleEntry e;
     e.weights_path = resolve(folder, m.string("weights"));
-    const WeightSet w = read_weight_set(e.weights_path);
+    const WeightSet w = read_referenced(m, "weights", e.weights_path);
     e.behaviour = m.has("behaviour") ? m.string("behaviour") : w.behaviour;
     if (m.has("active")) e.active_intervals_s = read_intervals(m.at("active"), m, "active");
     for (const ModuleEntry& other : c.modules)

@@ -25,7 +25,8 @@ std::string without_folder(std::string message, const std::string& folder) {
 
 std::string resolve_data_file(const std::string& name_or_path, const std::string& folder) {
   namespace fs = std::filesystem;
-  if (fs::exists(name_or_path) || name_or_path.find('/') != std::string::npos) return name_or_path;
+  std::error_code ec;  // a name the file system refuses (too long, say) is simply not there
+  if (fs::exists(name_or_path, ec) || name_or_path.find('/') != std::string::npos) return name_or_path;
   fs::path p = fs::path(locomod_home()) / folder / name_or_path;
   if (p.extension() != ".json") p += ".json";
   return p.string();
@@ -39,8 +40,9 @@ std::string find_in_folders(const std::string& path, const std::vector<std::stri
     candidates.push_back(p);
   else
     for (const std::string& folder : folders) candidates.push_back(fs::path(folder) / p);
+  std::error_code ec;  // a name the file system refuses (too long, say) is simply not there
   for (const fs::path& c : candidates)
-    if (want_folder ? fs::is_directory(c) : fs::is_regular_file(c)) return c.lexically_normal().string();
+    if (want_folder ? fs::is_directory(c, ec) : fs::is_regular_file(c, ec)) return c.lexically_normal().string();
   return "";
 }
 

@@ -14,7 +14,7 @@ namespace {
 
 bool is_controller_file(const std::string& path) {
   const nlohmann::json j = read_json_file(path);
-  return j.is_object() && j.value("format", "") == "locomod.controller";
+  return j.is_object() && j.contains("format") && j["format"] == "locomod.controller";
 }
 
 void add(ControllerSpec& spec, ControllerModuleSpec m) {
@@ -66,11 +66,13 @@ AssembledController make_controller(const ControllerSpec& spec, const PluginRegi
   AssembledController out{Controller(spec.base), {}};
   using Action = sim::ModuleEvent::Action;
   for (const ControllerModuleSpec& m : spec.modules) {
+    // Named by the controller and the module's own file: either may be the one to fix.
+    const std::string where = (spec.path == m.path ? "" : spec.path + ": ") + m.path;
     const LocomodPlugin* plugin = plugins.find(m.name);
     if (!plugin)
-      throw std::runtime_error(m.path + ": behaviour '" + m.name +
-                               "' has no loaded plugin (loaded: " + plugins.known_names() + ")");
-    out.controller.add_module(m.name, plugin, m.weights, learned_params(*plugin, m.weights, m.path));
+      throw std::runtime_error(where + ": behaviour '" + m.name + "' has no loaded plugin (loaded: " +
+                               plugins.known_names() + ")");
+    out.controller.add_module(m.name, plugin, m.weights, learned_params(*plugin, m.weights, where));
     if (m.active_intervals_s.empty()) continue;
     out.events.push_back({0.0, Action::Deactivate, m.name});  // the intervals' events follow, stable-sorted by time
     for (const auto& [from, to] : m.active_intervals_s) {

@@ -8,7 +8,7 @@ target_compile_definitions(locomod_test_main PUBLIC
   LOCOMOD_TEST_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
   LOCOMOD_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}")
 
-foreach(layer core sim plugins server)
+foreach(layer core sim plugins server fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()
@@ -21,7 +21,7 @@ endif()
 # ']' into one, and ctest reads a leading '-' as a flag; such tests then "pass" without running.
 # Fail loudly instead.
 set(catch_executables)
-foreach(target test_core test_sim test_plugins test_server)
+foreach(target test_core test_sim test_plugins test_server test_fuzz)
   if(TARGET ${target})
     list(APPEND catch_executables $<TARGET_FILE:${target}>)
   endif()

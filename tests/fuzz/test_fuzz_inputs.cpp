@@ -1,0 +1,233 @@
+// Bounded, seeded fuzzing of everything locomod reads from outside: thousands of mutated job
+// files, evaluation plans, scenes, robot files, weight sets, controller files and recordings
+// through their parsers, and mutated HTTP requests at a job server on loopback. Each case must
+// end in success or a clear error (an exception naming the file; a 4xx answer), never a crash,
+// a hang or a 5xx. LOCOMOD_FUZZ_SEED and LOCOMOD_FUZZ_SCALE explore beyond the suite's cases.
+#include <catch2/catch.hpp>
+
+#include <sys/socket.h>
+#include <sys/time.h>
+#include <netinet/in.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <thread>
+
+#include "../server/recording_test_support.h"
+#include "../server/server_test_support.h"
+#include "core/home.h"
+#include "core/json_intake.h"
+#include "core/weight_set_io.h"
+#include "json_mutator.h"
+#include "server/controller_assembly.h"
+#include "server/evaluation_plan.h"
+#include "server/evaluation_replay.h"
+#include "server/http_api.h"
+#include "server/training_job.h"
+#include "sim/robot_config.h"
+#include "sim/scene_loader.h"
+
+using namespace locomod;
+namespace fs = std::filesystem;
+
+namespace {
+
+uint64_t env_number(const char* name, uint64_t fallback) {
+  const char* v = std::getenv(name);
+  return v && *v ? std::strtoull(v, nullptr, 10) : fallback;
+}
+
+const uint64_t kSeed = env_number("LOCOMOD_FUZZ_SEED", 20261216);
+const uint64_t kScale = env_number("LOCOMOD_FUZZ_SCALE", 1);
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+/// The committed files of one kind: the seeds every mutant starts from.
+std::vector<std::string> corpus(const std::string& folder, const std::string& must_contain = "") {
+  std::vector<std::string> texts;
+  for (const auto& e : fs::directory_iterator(fs::path(LOCOMOD_TEST_SOURCE_DIR) / folder))
+    if (e.path().extension() == ".json") {
+      std::string t = read_text(e.path());
+      if (t.find(must_contain) != std::string::npos) texts.push_back(std::move(t));
+    }
+  REQUIRE_FALSE(texts.empty());
+  return texts;
+}
+
+struct Tally {
+  int cases = 0, accepted = 0, refused = 0;
+};
+
+/// Feeds `cases` mutants of the corpus, each written to `file`, to `parse`; a refusal must be
+/// a std::exception whose message names the file, and no case may take more than 2 s.
+Tally fuzz_parser(const std::string& kind, const std::vector<std::string>& seeds, const fs::path& file, int cases,
+                  const std::function<void(const std::string&)>& parse) {
+  fuzz::JsonMutator mutator(kSeed ^ std::hash<std::string>{}(kind));
+  Tally t;
+  for (int i = 0; i < cases; ++i) {
+    const std::string text = mutator.mutate(seeds[mutator.pick(seeds.size())]);
+    std::ofstream(file, std::ios::binary | std::ios::trunc) << text;
+    const auto start = std::chrono::steady_clock::now();
+    ++t.cases;
+    try {
+      parse(file.string());
+      ++t.accepted;
+    } catch (const std::exception& e) {
+      ++t.refused;
+      const std::string msg = e.what();
+      if (msg.find(file.filename().string()) == std::string::npos) {
+        INFO(kind << " case " << i << " (seed " << kSeed << "): " << printable(text, 400));
+        FAIL_CHECK("an error that does not name the file: " << printable(msg, 400));
+      }
+    }
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (s > 2.0) FAIL_CHECK(kind << " case " << i << " took " << s << " s");
+  }
+  std::printf("fuzz %s: %d cases (seed %llu): %d accepted, %d refused\n", kind.c_str(), t.cases,
+              static_cast<unsigned long long>(kSeed), t.accepted, t.refused);
+  return t;
+}
+
+}  // namespace
+
+TEST_CASE("fuzz: mutated input files end in success or an error naming the file", "[fuzz]") {
+  const test::TempDir dir("fuzz");
+  const PluginRegistry& plugins = *test::plugins();
+  const int n = int(600 * kScale);
+  const fs::path d = dir.path();
+  // What the mutants name beside themselves: the robot's URDF, the controller files' weight sets.
+  const fs::path src = LOCOMOD_TEST_SOURCE_DIR;
+  fs::copy_file(src / "robots" / "morf.urdf", d / "morf.urdf");
+  for (const auto& e : fs::directory_iterator(src / "weights" / "morf")) fs::copy_file(e.path(), d / e.path().filename());
+  int total = 0;
+  const auto run = [&](const std::string& kind, const std::vector<std::string>& seeds, const std::string& name,
+                       const std::function<void(const std::string&)>& parse) {
+    const Tally t = fuzz_parser(kind, seeds, d / name, n, parse);
+    CHECK(t.refused > 0);  // the mutants do reach the checks
+    total += t.cases;
+  };
+  run("job", corpus("jobs/morf", "behaviour"), "job.json", [&](const std::string& p) { read_job_file(p, plugins); });
+  run("plan", corpus("docs/plans"), "plan.json", [](const std::string& p) { read_eval_plan(p); });
+  run("scene", corpus("environments"), "scene.json", [](const std::string& p) { sim::load_scene(p); });
+  run("robot", corpus("robots"), "robot.json", [](const std::string& p) { sim::read_robot_config(p); });
+  run("weights", corpus("weights/morf", "locomod.weights"), "weights.json",
+      [](const std::string& p) { read_weight_set(p); });
+  run("controller", corpus("weights/morf", "locomod.controller"), "controller.json",
+      [&](const std::string& p) { make_controller(read_controller_spec(p), plugins); });
+  run("recording", {test::short_recording(0.2).dump()}, "recording.json",
+      [](const std::string& p) { read_recording(p); });
+  std::printf("fuzz files: %d cases in all (seed %llu)\n", total, static_cast<unsigned long long>(kSeed));
+}
+
+namespace {
+
+/// Sends `request` on a fresh loopback connection and returns the answer's status (0 when the
+/// server closed without one, -1 when it did not answer in 5 s). An incomplete request is
+/// followed by closing the sending side, so that the server sees its end instead of waiting.
+/// (httplib answers nothing to a client that closed its side, so complete ones keep it open.)
+int raw_status(int port, const std::string& request, bool complete = true) {
+  const int s = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = htons(uint16_t(port));
+  timeval tv{5, 0};
+  setsockopt(s, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  if (connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
+    close(s);
+    return -2;
+  }
+  (void)!send(s, request.data(), request.size(), MSG_NOSIGNAL);
+  if (!complete) shutdown(s, SHUT_WR);
+  std::string answer;
+  char buf[4096];
+  for (;;) {
+    const ssize_t got = recv(s, buf, sizeof buf, 0);
+    if (got > 0) answer.append(buf, size_t(got));
+    if (got == 0) break;
+    if (got < 0) {
+      close(s);
+      return answer.empty() ? -1 : std::atoi(answer.c_str() + 9);
+    }
+  }
+  close(s);
+  return answer.rfind("HTTP/1.", 0) == 0 && answer.size() > 12 ? std::atoi(answer.c_str() + 9) : 0;
+}
+
+std::string request_line(fuzz::JsonMutator& m) {
+  static const std::vector<std::string> methods = {"GET", "POST", "DELETE", "PUT", "HEAD", "OPTIONS", "G\xffT", ""};
+  static const std::vector<std::string> paths = {
+      "/health", "/plugins", "/jobs", "/jobs/0123456789abcdef", "/jobs/%ff", "/jobs/%c0%af/curve",
+      "/jobs/%ed%a0%80/weights/latest", "/jobs/x/weights/%80", "/jobs/%ff/cancel", "/jobs/" + std::string(5000, 'a'),
+      "/jobs/../../etc/passwd", "/jobs/%00", "/%", "*", "/jobs?x=%ff", "/jobs/\xff\xfe"};
+  return methods[m.pick(methods.size())] + " " + paths[m.pick(paths.size())] + " HTTP/1.1\r\n";
+}
+
+}  // namespace
+
+TEST_CASE("fuzz: mutated HTTP requests get an answer below 500 and leave the server serving", "[fuzz]") {
+  const test::TempDir dir("fuzz-http");
+  JobServiceOptions options;
+  options.data_dir = dir.path() + "/data";
+  JobService service(options, test::plugins(), std::make_shared<test::FakeExecutor>());
+  HttpApi api(service, "");
+  const int port = api.bind("127.0.0.1", 0);
+  std::thread server([&] { api.serve(); });
+  REQUIRE(test::eventually([&] { return raw_status(port, "GET /health HTTP/1.1\r\nHost: x\r\n\r\n") == 200; }));
+
+  fuzz::JsonMutator m(kSeed);
+  const std::vector<std::string> jobs = corpus("jobs/morf", "behaviour");
+  const int n = int(1500 * kScale);
+  int answered = 0, closed = 0;
+  for (int i = 0; i < n; ++i) {
+    std::string body = m.pick(4) ? m.mutate(jobs[m.pick(jobs.size())]) : std::string(m.pick(3000), '[');
+    std::string req = m.pick(5) ? request_line(m) : m.mutate("POST /jobs HTTP/1.1\r\n");
+    req += "Host: 127.0.0.1\r\nConnection: close\r\n";
+    bool complete = true;
+    switch (m.pick(5)) {
+      case 0: {
+        const bool short_chunk = m.pick(4) == 0;  // a chunk longer than what follows
+        complete = !short_chunk;
+        char size[32];
+        std::snprintf(size, sizeof size, "%zx\r\n", body.size() + (short_chunk ? 7 : 0));
+        req += "Transfer-Encoding: chunked\r\n\r\n" + (size + body + "\r\n0\r\n\r\n");
+        break;
+      }
+      case 1: {
+        const size_t declared = body.size() * m.pick(3);
+        complete = declared <= body.size();
+        req += "Content-Length: " + std::to_string(declared) + "\r\n\r\n" + body;
+        break;
+      }
+      case 2: req += "Content-Length: -1\r\n\r\n" + body; break;
+      case 3: req += m.mutate("Content-Type: application/json\r\nContent-Length: 2\r\n\r\n{}"); complete = false; break;
+      default: req += "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body; break;
+    }
+    if (m.pick(6) == 0) {  // cut anywhere
+      req.resize(m.pick(req.size() + 1));
+      complete = false;
+    }
+    const int status = raw_status(port, req, complete);
+    if (status == -1 || status >= 500) {
+      INFO("case " << i << " (seed " << kSeed << "): " << printable(req, 600));
+      FAIL_CHECK((status == -1 ? std::string("no answer within 5 s") : "answered " + std::to_string(status)));
+    }
+    (status > 0 ? answered : closed)++;
+  }
+  std::printf("fuzz http: %d requests (seed %llu): %d answered, %d closed without an answer\n", n,
+              static_cast<unsigned long long>(kSeed), answered, closed);
+  CHECK(answered > n / 2);
+  CHECK(raw_status(port, "GET /health HTTP/1.1\r\nHost: x\r\n\r\n") == 200);
+  // Whatever was accepted is a job that parses and trains; nothing else was stored.
+  for (const JobSummary& j : service.list()) CHECK_FALSE(j.behaviour.empty());
+  api.stop();
+  server.join();
+}
