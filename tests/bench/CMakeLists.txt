@@ -22,3 +22,11 @@ add_custom_target(bench_training
   DEPENDS locomod locomod_plugins
   USES_TERMINAL
   COMMENT "Base learning run: wall time and simulated seconds per wall second")
+
+# HTTP API: GET /health latency while 64 connections hang half-open (docs/server.md, "Limits").
+# `cmake --build <build> --target bench_http_run`.
+add_executable(bench_http bench_http.cpp)
+target_link_libraries(bench_http PRIVATE locomod_server)
+target_compile_definitions(bench_http PRIVATE LOCOMOD_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(bench_http locomod_plugins)
+add_custom_target(bench_http_run COMMAND $<TARGET_FILE:bench_http> DEPENDS bench_http USES_TERMINAL)
