@@ -1,7 +1,9 @@
 #include "server/http_api.h"
 
+#include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <optional>
 
 #include <httplib.h>
 #include <spdlog/spdlog.h>
@@ -16,11 +18,40 @@ constexpr size_t kMaxBody = 1 << 20;  // a job file with inline paths is a few k
 
 void reply(httplib::Response& res, int status, const nlohmann::json& body) {
   res.status = status;
-  res.set_content(body.dump() + "\n", "application/json");
+  // Strings in an answer may hold bytes nobody checked (a worker's error message); replacing
+  // invalid UTF-8 rather than throwing keeps every answer valid JSON.
+  res.set_content(body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n", "application/json");
 }
 
 void error(httplib::Response& res, int status, const std::string& message) {
   reply(res, status, {{"error", message}});
+}
+
+void no_job(httplib::Response& res, const std::string& id) { error(res, 404, "no job '" + id + "'"); }
+
+/// The job id in the path, or nothing after a 404. A segment that no job id can be is answered
+/// without being echoed: it holds whatever bytes the client chose.
+std::optional<std::string> job_id(const httplib::Request& req, httplib::Response& res) {
+  const std::string id = req.matches[1];
+  if (is_job_id(id)) return id;
+  error(res, 404, "no such job: job ids are 16 hex digits");
+  return std::nullopt;
+}
+
+/// At most 200 bytes of `s`, bytes outside printable ASCII as \xNN: a path from a client could
+/// otherwise forge log lines with a newline or garble the terminal.
+std::string loggable(const std::string& s) {
+  std::string out;
+  for (const unsigned char c : s.substr(0, 200)) {
+    if (c >= 0x20 && c < 0x7f) {
+      out += char(c);
+    } else {
+      char hex[5];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    }
+  }
+  return out;
 }
 
 /// Constant time in the token's length, so that response timing does not reveal a prefix.
@@ -96,8 +127,9 @@ void HttpApi::routes() {
       what = e.what();
     } catch (...) {
     }
-    spdlog::error("{} {}: {}", req.method, req.path, what);
-    error(res, 500, what);
+    spdlog::error("{} {}: {}", req.method, loggable(req.path), what);
+    // The details (file names, SQL) belong in the log: they tell a client nothing it can act on.
+    error(res, 500, "internal error");
   });
   // Fills in a message for the statuses httplib answers itself (404 no route, 413 too large).
   s.set_error_handler([](const httplib::Request&, httplib::Response& res) {
@@ -128,34 +160,43 @@ void HttpApi::routes() {
     reply(res, 200, {{"jobs", jobs}});
   });
   s.Get("/jobs/([^/]+)", [this](const httplib::Request& req, httplib::Response& res) {
-    const auto job = service_.get(req.matches[1]);
-    if (!job) return error(res, 404, "no job '" + std::string(req.matches[1]) + "'");
+    const auto id = job_id(req, res);
+    if (!id) return;
+    const auto job = service_.get(*id);
+    if (!job) return no_job(res, *id);
     reply(res, 200, to_json(*job));
   });
   s.Get("/jobs/([^/]+)/curve", [this](const httplib::Request& req, httplib::Response& res) {
-    const std::string id = req.matches[1];
-    if (!service_.get(id)) return error(res, 404, "no job '" + id + "'");
-    reply(res, 200, {{"id", id}, {"curve", service_.curve(id)}});
+    const auto id = job_id(req, res);
+    if (!id) return;
+    if (!service_.get(*id)) return no_job(res, *id);
+    reply(res, 200, {{"id", *id}, {"curve", service_.curve(*id)}});
   });
   s.Get("/jobs/([^/]+)/weights/([^/]+)", [this](const httplib::Request& req, httplib::Response& res) {
-    const std::string id = req.matches[1], kind = req.matches[2];
+    const auto id = job_id(req, res);
+    if (!id) return;
+    const std::string kind = req.matches[2];
     if (kind != "latest" && kind != "best_mean" && kind != "best_max")
-      return error(res, 404, "no weight set '" + kind + "' (known: latest, best_mean, best_max)");
-    if (!service_.get(id)) return error(res, 404, "no job '" + id + "'");
-    const auto file = service_.weights_file(id, kind);
-    if (!file) return error(res, 404, "job '" + id + "' has no finished iteration yet");
+      return error(res, 404, "no such weight set (known: latest, best_mean, best_max)");
+    if (!service_.get(*id)) return no_job(res, *id);
+    const auto file = service_.weights_file(*id, kind);
+    if (!file) return error(res, 404, "job '" + *id + "' has no finished iteration yet");
     std::ifstream in(*file, std::ios::binary);
     res.set_content(std::string(std::istreambuf_iterator<char>(in), {}), "application/json");
   });
   s.Post("/jobs/([^/]+)/cancel", [this](const httplib::Request& req, httplib::Response& res) {
-    const std::string id = req.matches[1];
-    if (!service_.cancel(id)) return error(res, 404, "no job '" + id + "'");
-    reply(res, 200, to_json(*service_.get(id)));
+    const auto id = job_id(req, res);
+    if (!id) return;
+    if (!service_.cancel(*id)) return no_job(res, *id);
+    const auto job = service_.get(*id);
+    if (!job) return no_job(res, *id);  // deleted meanwhile
+    reply(res, 200, to_json(*job));
   });
   s.Delete("/jobs/([^/]+)", [this](const httplib::Request& req, httplib::Response& res) {
-    const std::string id = req.matches[1];
-    if (!service_.remove(id)) return error(res, 404, "no job '" + id + "'");
-    reply(res, 200, {{"deleted", id}});
+    const auto id = job_id(req, res);
+    if (!id) return;
+    if (!service_.remove(*id)) return no_job(res, *id);
+    reply(res, 200, {{"deleted", *id}});
   });
 }
 

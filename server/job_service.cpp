@@ -95,8 +95,14 @@ JobService::~JobService() {
   for (std::thread& t : runners_) t.join();
 }
 
+bool is_job_id(const std::string& s) {
+  const auto hex = [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); };
+  return s.size() == 16 && std::all_of(s.begin(), s.end(), hex);
+}
+
 std::string JobService::new_id() {
-  // Random, not sequential: ids also name Redis keys, which outlive a data folder.
+  // Random, not sequential: ids also name Redis keys, which outlive a data folder. The format
+  // is the one is_job_id() accepts.
   static thread_local std::mt19937_64 rng(std::random_device{}());
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(rng()));

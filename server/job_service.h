@@ -25,6 +25,10 @@ struct JobServiceOptions {
   bool durable = false;                   // sync each commit to disk (see JobStore)
 };
 
+/// Whether `s` has the form of the ids JobService gives jobs (16 lowercase hex digits): nothing
+/// else can name a job, so a caller may refuse it before using it anywhere.
+bool is_job_id(const std::string& s);
+
 /// Owns the job store and a few runner threads. Each runner takes the oldest queued job and
 /// drives run_training() on it with an observer that commits every finished iteration in one
 /// transaction. Jobs left queued or running by an earlier process are resumed from their last

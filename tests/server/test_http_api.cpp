@@ -13,8 +13,9 @@ namespace {
 
 /// A service on a fake executor behind an API on a free loopback port, served by a thread.
 struct Fixture {
-  explicit Fixture(const std::string& token = "")
-      : dir("http"), service(opts(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>()), api(service, token) {
+  explicit Fixture(const std::string& token = "",
+                   std::shared_ptr<Executor> executor = std::make_shared<test::FakeExecutor>())
+      : dir("http"), service(opts(dir.path()), test::plugins(), std::move(executor)), api(service, token) {
     port = api.bind("127.0.0.1", 0);
     thread = std::thread([this] { api.serve(); });
     client = std::make_unique<httplib::Client>("127.0.0.1", port);
@@ -40,6 +41,23 @@ struct Fixture {
 };
 
 const std::string kJob = R"({"behaviour": "base", "iterations": 5, "rollouts": 3, "seed": 4})";
+
+/// Fails every job with a message that is not UTF-8, like an OS error naming a Latin-1 file.
+class FailingExecutor : public Executor {
+ public:
+  std::vector<RolloutOutcome> run(const std::string&, const TrainingJob&, const std::vector<RolloutTask>&,
+                                  const std::atomic<bool>*) override {
+    throw std::runtime_error("cannot open /tmp/sc\xe8ne.json");
+  }
+  void forget(const std::string&) override {}
+  int workers() const override { return 1; }
+};
+
+/// The answer is a JSON object with a non-empty "error" string (parsed strictly: valid UTF-8).
+bool is_json_error(const std::string& body) {
+  const nlohmann::json j = nlohmann::json::parse(body, nullptr, false);
+  return j.is_object() && j.contains("error") && j["error"].is_string() && !j["error"].get<std::string>().empty();
+}
 
 }  // namespace
 
@@ -165,4 +183,77 @@ TEST_CASE("http api: without a token only loopback addresses are accepted", "[ht
   CHECK(is_loopback("localhost"));
   CHECK(is_loopback("::1"));
   CHECK_FALSE(is_loopback("128.0.0.1"));
+}
+
+TEST_CASE("http api: ids and weight kinds that are not UTF-8 get a JSON 404 that does not echo them", "[http_api]") {
+  Fixture f;
+  const std::string id = f.body(f.client->Post("/jobs", kJob, "application/json"))["id"];
+  REQUIRE(test::eventually([&] { return f.body(f.client->Get(("/jobs/" + id).c_str()))["state"] == "done"; }));
+  const std::vector<std::pair<std::string, std::string>> segments = {
+      {"%ff", "\xff"}, {"%80", "\x80"}, {"%c0%af", "\xc0\xaf"}, {"%ed%a0%80", "\xed\xa0\x80"}};
+  for (const auto& [encoded, raw] : segments) {
+    const std::vector<std::pair<std::string, std::string>> requests = {
+        {"GET", "/jobs/" + encoded},
+        {"GET", "/jobs/" + encoded + "/curve"},
+        {"GET", "/jobs/" + encoded + "/weights/latest"},
+        {"GET", "/jobs/x/weights/" + encoded},
+        {"GET", "/jobs/" + id + "/weights/" + encoded},
+        {"POST", "/jobs/" + encoded + "/cancel"},
+        {"DELETE", "/jobs/" + encoded}};
+    for (const auto& [method, path] : requests) {
+      INFO(method << " " << path);
+      const httplib::Result r = method == "GET"    ? f.client->Get(path.c_str())
+                                : method == "POST" ? f.client->Post(path.c_str(), "", "application/json")
+                                                   : f.client->Delete(path.c_str());
+      REQUIRE(r);
+      CHECK(r->status == 404);
+      CHECK(is_json_error(r->body));
+      CHECK(r->body.find(raw) == std::string::npos);
+    }
+  }
+  // Ids outside the id alphabet are refused before use and not echoed either; a long one stays
+  // a short answer, one longer than httplib's request line limit a JSON 414.
+  for (const std::string& other : {std::string("nope"), std::string(8000, 'a'), id + "0", "%00" + id.substr(1)}) {
+    INFO(other.substr(0, 40));
+    const httplib::Result r = f.client->Get(("/jobs/" + other).c_str());
+    REQUIRE(r);
+    CHECK(r->status == 404);
+    CHECK(is_json_error(r->body));
+    CHECK(r->body.size() < 200);
+  }
+  const httplib::Result huge = f.client->Get(("/jobs/" + std::string(9000, 'a')).c_str());
+  REQUIRE(huge);
+  CHECK(huge->status == 414);
+  CHECK(is_json_error(huge->body));
+  CHECK(f.client->Get(("/jobs/" + id).c_str())->status == 200);  // a good id still works
+}
+
+TEST_CASE("http api: a job error that is not UTF-8 is reported, not turned into a 500", "[http_api]") {
+  Fixture f("", std::make_shared<FailingExecutor>());
+  const std::string id = f.body(f.client->Post("/jobs", kJob, "application/json"))["id"];
+  REQUIRE(test::eventually([&] { return f.service.get(id)->status == JobStatus::failed; }));
+  const httplib::Result job = f.client->Get(("/jobs/" + id).c_str());
+  REQUIRE(job);
+  CHECK(job->status == 200);
+  CHECK(f.body(job)["error"].get<std::string>().find("cannot open /tmp/sc") == 0);
+  const httplib::Result all = f.client->Get("/jobs");
+  REQUIRE(all);
+  CHECK(all->status == 200);
+}
+
+TEST_CASE("http api: a server-side failure answers a JSON 500 without details or file names", "[http_api]") {
+  Fixture f;
+  const std::string id = f.body(f.client->Post("/jobs", kJob, "application/json"))["id"];
+  REQUIRE(test::eventually([&] { return f.body(f.client->Get(("/jobs/" + id).c_str()))["state"] == "done"; }));
+  // A symlink loop where the job's weight folder was: the file check throws, naming the path.
+  const std::string folder = f.dir.path() + "/weights/" + id;
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directory_symlink(folder, folder);
+  const httplib::Result r = f.client->Get(("/jobs/" + id + "/weights/latest").c_str());
+  REQUIRE(r);
+  CHECK(r->status == 500);
+  REQUIRE(is_json_error(r->body));
+  CHECK(f.body(r)["error"] == "internal error");
+  CHECK(r->body.find(f.dir.path()) == std::string::npos);
+  CHECK(r->body.find("weights") == std::string::npos);
 }

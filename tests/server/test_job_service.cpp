@@ -120,3 +120,14 @@ TEST_CASE("job service: running jobs share the executor - extra jobs wait queued
   CHECK(first_b < last_a);
   CHECK(service.get(c)->status == JobStatus::cancelled);
 }
+
+TEST_CASE("job service: ids are 16 lowercase hex digits and is_job_id accepts only those", "[job_service]") {
+  test::TempDir dir("service");
+  JobService service(options(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>());
+  for (int i = 0; i < 20; ++i) CHECK(is_job_id(service.submit(kJob)));
+  CHECK(is_job_id("0123456789abcdef"));
+  const std::vector<std::string> bad = {"", "0123456789abcde", "0123456789abcdef0", "0123456789ABCDEF",
+                                       "0123456789abcdeg", "../../etc/passwd", "0123456789abcde\xff",
+                                       std::string("0123456789abcde\0", 16)};
+  for (const std::string& b : bad) CHECK_FALSE(is_job_id(b));
+}
