@@ -15,6 +15,9 @@ namespace locomod {
 namespace {
 
 constexpr size_t kMaxBody = 1 << 20;  // a job file with inline paths is a few kB
+// Past kMaxBody a body is still read and thrown away, so that the connection stays in step for
+// its next request, but only this far: a client sending more is not worth the time.
+constexpr size_t kMaxDrain = 64 << 20;
 
 void reply(httplib::Response& res, int status, const nlohmann::json& body) {
   res.status = status;
@@ -25,6 +28,35 @@ void reply(httplib::Response& res, int status, const nlohmann::json& body) {
 
 void error(httplib::Response& res, int status, const std::string& message) {
   reply(res, status, {{"error", message}});
+}
+
+void too_large(httplib::Response& res) {
+  error(res, 413, "request body larger than " + std::to_string(kMaxBody) + " bytes");
+}
+
+/// The body, at most kMaxBody bytes as delivered (after any decompression; a multipart upload
+/// gives its parts' contents), or nothing after a 413 or 400. httplib holds only a Content-Length
+/// to payload_max_length: it would read a chunked, unsized or compressed body whole.
+std::optional<std::string> read_body(const httplib::Request& req, const httplib::ContentReader& read,
+                                     httplib::Response& res) {
+  std::string body;
+  size_t seen = 0;
+  const auto keep = [&](const char* data, size_t n) {
+    seen += n;
+    if (seen <= kMaxBody) body.append(data, n);
+    return seen <= kMaxDrain;
+  };
+  const bool complete =
+      req.is_multipart_form_data() ? read([](const httplib::MultipartFormData&) { return true; }, keep) : read(keep);
+  if (seen > kMaxBody || res.status == 413) {  // 413: httplib refused the Content-Length
+    too_large(res);
+    return std::nullopt;
+  }
+  if (!complete) {
+    error(res, 400, "request body could not be read");
+    return std::nullopt;
+  }
+  return body;
 }
 
 void no_job(httplib::Response& res, const std::string& id) { error(res, 404, "no job '" + id + "'"); }
@@ -113,11 +145,19 @@ void HttpApi::routes() {
   httplib::Server& s = *server_;
   s.set_payload_max_length(kMaxBody);
   s.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
-    if (token_.empty() || same_token(req.get_header_value("Authorization"), "Bearer " + token_))
-      return httplib::Server::HandlerResponse::Unhandled;
-    res.set_header("WWW-Authenticate", "Bearer");
-    error(res, 401, "missing or wrong bearer token");
-    return httplib::Server::HandlerResponse::Handled;
+    if (!token_.empty() && !same_token(req.get_header_value("Authorization"), "Bearer " + token_)) {
+      res.set_header("WWW-Authenticate", "Bearer");
+      error(res, 401, "missing or wrong bearer token");
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    // httplib reads the body of a PUT, PATCH or PRI whole before it looks for a route, and none
+    // has one: refuse them before their body is read.
+    if (req.method != "GET" && req.method != "HEAD" && req.method != "POST" && req.method != "DELETE") {
+      res.set_header("Allow", "GET, HEAD, POST, DELETE");
+      error(res, 405, "method not allowed");
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    return httplib::Server::HandlerResponse::Unhandled;
   });
   s.set_exception_handler([](const httplib::Request& req, httplib::Response& res, std::exception_ptr ep) {
     std::string what = "unknown error";
@@ -135,7 +175,7 @@ void HttpApi::routes() {
   s.set_error_handler([](const httplib::Request&, httplib::Response& res) {
     if (!res.body.empty()) return;
     if (res.status == 404) error(res, 404, "no such route");
-    else if (res.status == 413) error(res, 413, "request body larger than " + std::to_string(kMaxBody) + " bytes");
+    else if (res.status == 413) too_large(res);
     else error(res, res.status, "HTTP error " + std::to_string(res.status));
   });
 
@@ -145,8 +185,11 @@ void HttpApi::routes() {
   s.Get("/plugins", [this](const httplib::Request&, httplib::Response& res) {
     reply(res, 200, describe_registry(service_.plugins()));
   });
-  s.Post("/jobs", [this](const httplib::Request& req, httplib::Response& res) {
-    const nlohmann::json body = nlohmann::json::parse(req.body, nullptr, false);
+  // Every POST route takes a ContentReader: httplib calls those before it reads a body itself.
+  s.Post("/jobs", [this](const httplib::Request& req, httplib::Response& res, const httplib::ContentReader& read) {
+    const std::optional<std::string> text = read_body(req, read, res);
+    if (!text) return;
+    const nlohmann::json body = nlohmann::json::parse(*text, nullptr, false);
     if (body.is_discarded()) return error(res, 400, "request body is not valid JSON");
     try {
       reply(res, 201, {{"id", service_.submit(body)}});
@@ -184,7 +227,9 @@ void HttpApi::routes() {
     std::ifstream in(*file, std::ios::binary);
     res.set_content(std::string(std::istreambuf_iterator<char>(in), {}), "application/json");
   });
-  s.Post("/jobs/([^/]+)/cancel", [this](const httplib::Request& req, httplib::Response& res) {
+  s.Post("/jobs/([^/]+)/cancel", [this](const httplib::Request& req, httplib::Response& res,
+                                        const httplib::ContentReader& read) {
+    if (!read_body(req, read, res)) return;  // unused, but read within the limit like any other
     const auto id = job_id(req, res);
     if (!id) return;
     if (!service_.cancel(*id)) return no_job(res, *id);
@@ -197,6 +242,9 @@ void HttpApi::routes() {
     if (!id) return;
     if (!service_.remove(*id)) return no_job(res, *id);
     reply(res, 200, {{"deleted", *id}});
+  });
+  s.Post(".*", [](const httplib::Request& req, httplib::Response& res, const httplib::ContentReader& read) {
+    if (read_body(req, read, res)) error(res, 404, "no such route");
   });
 }
 

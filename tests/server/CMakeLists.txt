@@ -1,7 +1,9 @@
 # Every tests/server/test_*.cpp tests one source file of server/.
 file(GLOB server_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(test_server ${server_test_sources})
-target_link_libraries(test_server PRIVATE locomod_server locomod_test_main)
+# zlib: test_http_api.cpp sends gzip bodies (httplib inflates them before the size check).
+find_package(ZLIB REQUIRED)
+target_link_libraries(test_server PRIVATE locomod_server locomod_test_main ZLIB::ZLIB)
 target_compile_definitions(test_server PRIVATE LOCOMOD_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # The end-to-end tests start the locomod executable (serve, worker, client commands).
 add_dependencies(test_server locomod_plugins locomod)

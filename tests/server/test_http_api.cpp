@@ -1,9 +1,12 @@
 #include <catch2/catch.hpp>
 
+#include <zlib.h>
+
 #include <filesystem>
 
 #include <httplib.h>
 
+#include "raw_http_support.h"
 #include "server/http_api.h"
 #include "server_test_support.h"
 
@@ -42,6 +45,11 @@ struct Fixture {
 
 const std::string kJob = R"({"behaviour": "base", "iterations": 5, "rollouts": 3, "seed": 4})";
 
+/// A valid job file of about `bytes` bytes: kJob with a long name.
+std::string big_job(size_t bytes) {
+  return R"({"behaviour": "base", "iterations": 5, "rollouts": 3, "name": ")" + std::string(bytes, 'x') + "\"}";
+}
+
 /// Fails every job with a message that is not UTF-8, like an OS error naming a Latin-1 file.
 class FailingExecutor : public Executor {
  public:
@@ -52,6 +60,20 @@ class FailingExecutor : public Executor {
   void forget(const std::string&) override {}
   int workers() const override { return 1; }
 };
+
+std::string gzip(const std::string& data) {
+  z_stream z{};
+  deflateInit2(&z, Z_BEST_COMPRESSION, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY);  // +16: gzip framing
+  std::string out(deflateBound(&z, data.size()), '\0');
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data()));
+  z.avail_in = uInt(data.size());
+  z.next_out = reinterpret_cast<Bytef*>(out.data());
+  z.avail_out = uInt(out.size());
+  deflate(&z, Z_FINISH);
+  out.resize(z.total_out);
+  deflateEnd(&z);
+  return out;
+}
 
 /// The answer is a JSON object with a non-empty "error" string (parsed strictly: valid UTF-8).
 bool is_json_error(const std::string& body) {
@@ -256,4 +278,65 @@ TEST_CASE("http api: a server-side failure answers a JSON 500 without details or
   CHECK(f.body(r)["error"] == "internal error");
   CHECK(r->body.find(f.dir.path()) == std::string::npos);
   CHECK(r->body.find("weights") == std::string::npos);
+}
+
+TEST_CASE("http api: bodies over 1 MiB get 413 however they are framed, and nothing is stored", "[http_api]") {
+  Fixture f;
+  SECTION("chunked: 5 MB, and the connection stays usable") {
+    test::RawConnection c(f.port);
+    REQUIRE(c.send(test::chunked_post("/jobs", big_job(5'000'000))));
+    const test::RawAnswer a = c.read_answer(std::chrono::seconds(20));
+    CHECK(a.status == 413);
+    CHECK(is_json_error(a.body));
+    REQUIRE(c.send("GET /health HTTP/1.1\r\nHost: x\r\n\r\n"));
+    CHECK(c.read_answer(std::chrono::seconds(10)).status == 200);
+  }
+  SECTION("chunked: 40 MB, to POST /jobs and to a cancel") {
+    for (const std::string path : {"/jobs", "/jobs/0123456789abcdef/cancel", "/no/such/route"}) {
+      INFO(path);
+      test::RawConnection c(f.port);
+      c.send(test::chunked_post(path, big_job(40'000'000), 1 << 20));
+      const test::RawAnswer a = c.read_answer(std::chrono::seconds(30));
+      CHECK(a.status == 413);
+      CHECK(is_json_error(a.body));
+    }
+  }
+  SECTION("no length, the client then shutting down its sending side") {
+    test::RawConnection c(f.port);
+    REQUIRE(c.send("POST /jobs HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n\r\n" + big_job(3'000'000)));
+    c.finish_sending();
+    // httplib takes a half-closed client for gone and answers nothing; the connection's end
+    // shows that the request is over, what is stored whether it was refused.
+    c.read_answer(std::chrono::seconds(20));
+    CHECK(f.body(f.client->Get("/jobs"))["jobs"].empty());
+  }
+  SECTION("gzip: 50 kB that inflate to 50 MB") {
+    const std::string bomb = gzip(big_job(50'000'000));
+    REQUIRE(bomb.size() < 100'000);
+    const httplib::Result r = f.client->Post("/jobs", {{"Content-Encoding", "gzip"}}, bomb, "application/json");
+    REQUIRE(r);
+    CHECK(r->status == 413);
+    CHECK(is_json_error(r->body));
+  }
+  CHECK(f.body(f.client->Get("/jobs"))["jobs"].empty());
+  CHECK(std::filesystem::is_empty(f.dir.path() + "/weights"));
+  // Within the limit every framing is still accepted.
+  test::RawConnection c(f.port);
+  REQUIRE(c.send(test::chunked_post("/jobs", big_job(500'000), 4096)));
+  CHECK(c.read_answer(std::chrono::seconds(10)).status == 201);
+  CHECK(f.client->Post("/jobs", {{"Content-Encoding", "gzip"}}, gzip(kJob), "application/json")->status == 201);
+}
+
+TEST_CASE("http api: methods without a route get 405 at once, their body unread", "[http_api]") {
+  Fixture f;
+  for (const std::string method : {"PUT", "PATCH", "PRI", "OPTIONS"}) {
+    INFO(method);
+    test::RawConnection c(f.port);
+    // The first chunk of a body that never ends: reading it would wait for the read timeout.
+    REQUIRE(c.send(method + " /jobs HTTP/1.1\r\nHost: x\r\nTransfer-Encoding: chunked\r\n\r\n1000\r\n" +
+                   std::string(4096, 'x') + "\r\n"));
+    const test::RawAnswer a = c.read_answer(std::chrono::seconds(2));
+    CHECK(a.status == 405);
+    CHECK(is_json_error(a.body));
+  }
 }
