@@ -1,5 +1,7 @@
 #include "server/http_api.h"
 
+#include <sys/socket.h>
+
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -18,6 +20,13 @@ constexpr size_t kMaxBody = 1 << 20;  // a job file with inline paths is a few k
 // Past kMaxBody a body is still read and thrown away, so that the connection stays in step for
 // its next request, but only this far: a client sending more is not worth the time.
 constexpr size_t kMaxDrain = 64 << 20;
+// httplib's timeouts bound each read and the wait for a connection's next request, not a request
+// as a whole: a client that stalls holds a connection thread until they pass (5 s each by default).
+constexpr time_t kReadTimeoutSeconds = 3;
+constexpr time_t kKeepAliveSeconds = 2;
+// httplib's default is 8 threads here, which 8 stalled clients take; with this many a few dozen
+// leave plenty for everyone else.
+constexpr size_t kConnectionThreads = 256;
 
 void reply(httplib::Response& res, int status, const nlohmann::json& body) {
   res.status = status;
@@ -57,6 +66,14 @@ std::optional<std::string> read_body(const httplib::Request& req, const httplib:
     return std::nullopt;
   }
   return body;
+}
+
+/// Timeouts and connection threads for clients that stall or hold connections open.
+void set_limits(httplib::Server& s) {
+  s.set_payload_max_length(kMaxBody);
+  s.set_read_timeout(kReadTimeoutSeconds);
+  s.set_keep_alive_timeout(kKeepAliveSeconds);
+  s.new_task_queue = [] { return new httplib::ThreadPool(kConnectionThreads); };
 }
 
 void no_job(httplib::Response& res, const std::string& id) { error(res, 404, "no job '" + id + "'"); }
@@ -122,8 +139,17 @@ nlohmann::json to_json(const JobSummary& j) {
           {"updated", j.updated}};
 }
 
+/// httplib 0.11.4 listens with a backlog of 5: while its accept loop catches up with a burst of
+/// connections, the next client's SYN is dropped and sent again only a second later.
+class HttpApi::Server : public httplib::Server {
+ public:
+  /// Enlarges the queue of the bound socket; listening again on it changes nothing else.
+  void widen_backlog() { ::listen(svr_sock_, SOMAXCONN); }
+};
+
 HttpApi::HttpApi(JobService& service, std::string token)
-    : service_(service), token_(std::move(token)), server_(std::make_unique<httplib::Server>()) {
+    : service_(service), token_(std::move(token)), server_(std::make_unique<Server>()) {
+  set_limits(*server_);
   routes();
 }
 
@@ -135,6 +161,7 @@ int HttpApi::bind(const std::string& host, int port) {
                              " without a token: pass --token or set LOCOMOD_TOKEN, or listen on 127.0.0.1");
   const int bound = port == 0 ? server_->bind_to_any_port(host) : (server_->bind_to_port(host, port) ? port : -1);
   if (bound <= 0) throw std::runtime_error("cannot listen on " + host + ":" + std::to_string(port));
+  server_->widen_backlog();
   return bound;
 }
 
@@ -143,7 +170,6 @@ void HttpApi::stop() { server_->stop(); }
 
 void HttpApi::routes() {
   httplib::Server& s = *server_;
-  s.set_payload_max_length(kMaxBody);
   s.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
     if (!token_.empty() && !same_token(req.get_header_value("Authorization"), "Bearer " + token_)) {
       res.set_header("WWW-Authenticate", "Bearer");

@@ -8,10 +8,6 @@
 
 #include "server/job_service.h"
 
-namespace httplib {
-class Server;
-}
-
 namespace locomod {
 
 /// 127.0.0.0/8, ::1 or "localhost": the only addresses a server without a token may listen on.
@@ -39,10 +35,11 @@ class HttpApi {
   void stop();
 
  private:
+  class Server;  // httplib's, with room to queue a burst of connections
   void routes();
   JobService& service_;
   std::string token_;
-  std::unique_ptr<httplib::Server> server_;
+  std::unique_ptr<Server> server_;
 };
 
 }  // namespace locomod

@@ -11,6 +11,7 @@
 #include "server_test_support.h"
 
 using namespace locomod;
+using namespace std::chrono_literals;
 
 namespace {
 
@@ -339,4 +340,32 @@ TEST_CASE("http api: methods without a route get 405 at once, their body unread"
     CHECK(a.status == 405);
     CHECK(is_json_error(a.body));
   }
+}
+
+TEST_CASE("http api: a burst of connections is queued until the server accepts them", "[http_api]") {
+  test::TempDir dir("http");
+  JobService service(Fixture::opts(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>());
+  HttpApi api(service, "");
+  const int port = api.bind("127.0.0.1", 0);  // bound, not serving: nothing accepts
+  // With a short queue a connect blocks while the kernel drops its SYN: this one gives up at 2 s.
+  std::vector<std::unique_ptr<test::RawConnection>> queued;
+  for (int i = 0; i < 64; ++i) REQUIRE_NOTHROW(queued.push_back(std::make_unique<test::RawConnection>(port, 2s)));
+}
+
+TEST_CASE("http api: 64 half-open connections leave /health answering within a second", "[http_api]") {
+  Fixture f;
+  std::vector<std::unique_ptr<test::RawConnection>> stalled;
+  for (int i = 0; i < 64; ++i) {
+    stalled.push_back(std::make_unique<test::RawConnection>(f.port));
+    REQUIRE(stalled.back()->send(test::kHalfOpenRequest));
+  }
+  httplib::Client fresh("127.0.0.1", f.port);
+  fresh.set_connection_timeout(std::chrono::seconds(5));
+  fresh.set_read_timeout(std::chrono::seconds(5));
+  const auto start = std::chrono::steady_clock::now();
+  const httplib::Result r = fresh.Get("/health");
+  const auto took = std::chrono::steady_clock::now() - start;
+  REQUIRE(r);
+  CHECK(r->status == 200);
+  CHECK(took < std::chrono::seconds(1));  // normally a few ms
 }
