@@ -369,3 +369,17 @@ TEST_CASE("http api: 64 half-open connections leave /health answering within a s
   CHECK(r->status == 200);
   CHECK(took < std::chrono::seconds(1));  // normally a few ms
 }
+
+TEST_CASE("http api: Range headers are ignored, the answer is the whole JSON", "[http_api]") {
+  Fixture f;
+  const std::string plugins = f.client->Get("/plugins")->body;
+  std::string many = "bytes=0-";
+  for (int i = 0; i < 100; ++i) many += ",0-";
+  for (const std::string& range : {many, std::string("bytes=1000-2000"), std::string("bytes=-5")}) {
+    INFO(range.substr(0, 20));
+    const httplib::Result r = f.client->Get("/plugins", {{"Range", range}});
+    REQUIRE(r);
+    CHECK(r->status == 200);
+    CHECK(r->body == plugins);
+  }
+}
