@@ -102,9 +102,10 @@ class RawConnection {
 };
 
 /// A POST of `body` to `path` in chunks of `chunk` bytes (Transfer-Encoding: chunked).
-inline std::string chunked_post(const std::string& path, const std::string& body, size_t chunk = 65536) {
-  std::string out = "POST " + path + " HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
-                    "Transfer-Encoding: chunked\r\n\r\n";
+inline std::string chunked_post(const std::string& path, const std::string& body, size_t chunk = 65536,
+                                const std::string& content_type = "application/json") {
+  std::string out = "POST " + path + " HTTP/1.1\r\nHost: x\r\nContent-Type: " + content_type +
+                    "\r\nTransfer-Encoding: chunked\r\n\r\n";
   char size[32];
   for (size_t at = 0; at < body.size(); at += chunk) {
     const size_t n = std::min(chunk, body.size() - at);

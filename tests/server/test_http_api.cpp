@@ -319,6 +319,15 @@ TEST_CASE("http api: bodies over 1 MiB get 413 however they are framed, and noth
     CHECK(r->status == 413);
     CHECK(is_json_error(r->body));
   }
+  SECTION("multipart, chunked: a 2 MB part") {
+    test::RawConnection c(f.port);
+    const std::string body = "--b\r\nContent-Disposition: form-data; name=\"job\"\r\n\r\n" + big_job(2'000'000) +
+                             "\r\n--b--\r\n";
+    REQUIRE(c.send(test::chunked_post("/jobs", body, 65536, "multipart/form-data; boundary=b")));
+    const test::RawAnswer a = c.read_answer(std::chrono::seconds(20));
+    CHECK(a.status == 413);
+    CHECK(is_json_error(a.body));
+  }
   CHECK(f.body(f.client->Get("/jobs"))["jobs"].empty());
   CHECK(std::filesystem::is_empty(f.dir.path() + "/weights"));
   // Within the limit every framing is still accepted.
@@ -326,6 +335,8 @@ TEST_CASE("http api: bodies over 1 MiB get 413 however they are framed, and noth
   REQUIRE(c.send(test::chunked_post("/jobs", big_job(500'000), 4096)));
   CHECK(c.read_answer(std::chrono::seconds(10)).status == 201);
   CHECK(f.client->Post("/jobs", {{"Content-Encoding", "gzip"}}, gzip(kJob), "application/json")->status == 201);
+  const httplib::MultipartFormDataItems upload = {{"job", kJob, "job.json", "application/json"}};
+  CHECK(f.client->Post("/jobs", upload)->status == 201);  // a one-part upload is its part
 }
 
 TEST_CASE("http api: methods without a route get 405 at once, their body unread", "[http_api]") {
