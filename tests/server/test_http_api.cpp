@@ -46,7 +46,7 @@ struct Fixture {
 
 const std::string kJob = R"({"behaviour": "base", "iterations": 5, "rollouts": 3, "seed": 4})";
 
-/// A valid job file of about `bytes` bytes: kJob with a long name.
+/// A valid base job file of about `bytes` bytes, most of them its name.
 std::string big_job(size_t bytes) {
   return R"({"behaviour": "base", "iterations": 5, "rollouts": 3, "name": ")" + std::string(bytes, 'x') + "\"}";
 }
@@ -62,6 +62,7 @@ class FailingExecutor : public Executor {
   int workers() const override { return 1; }
 };
 
+/// `data` gzip-compressed, for Content-Encoding: gzip.
 std::string gzip(const std::string& data) {
   z_stream z{};
   deflateInit2(&z, Z_BEST_COMPRESSION, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY);  // +16: gzip framing
@@ -292,7 +293,7 @@ TEST_CASE("http api: bodies over 1 MiB get 413 however they are framed, and noth
     REQUIRE(c.send("GET /health HTTP/1.1\r\nHost: x\r\n\r\n"));
     CHECK(c.read_answer(std::chrono::seconds(10)).status == 200);
   }
-  SECTION("chunked: 40 MB, to POST /jobs and to a cancel") {
+  SECTION("chunked: 40 MB, to POST /jobs, to a cancel and to no route") {
     for (const std::string path : {"/jobs", "/jobs/0123456789abcdef/cancel", "/no/such/route"}) {
       INFO(path);
       test::RawConnection c(f.port);
