@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config
   libbullet-dev libeigen3-dev liburdfdom-dev libtinyxml-dev
   nlohmann-json3-dev libspdlog-dev libcli11-dev catch2
-  libcpp-httplib-dev libsqlite3-dev libhiredis-dev redis-server
+  libcpp-httplib-dev libsqlite3-dev libhiredis-dev redis-server zlib1g-dev
 )
 
 # The libraries that `locomod eval` and `locomod view` inline into their pages (uPlot for the

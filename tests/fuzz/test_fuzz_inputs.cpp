@@ -5,10 +5,6 @@
 // a hang or a 5xx. LOCOMOD_FUZZ_SEED and LOCOMOD_FUZZ_SCALE explore beyond the suite's cases.
 #include <catch2/catch.hpp>
 
-#include <sys/socket.h>
-#include <sys/time.h>
-#include <netinet/in.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
@@ -18,6 +14,7 @@
 #include <functional>
 #include <thread>
 
+#include "../server/raw_http_support.h"
 #include "../server/recording_test_support.h"
 #include "../server/server_test_support.h"
 #include "core/home.h"
@@ -101,7 +98,7 @@ Tally fuzz_parser(const std::string& kind, const std::vector<std::string>& seeds
 TEST_CASE("fuzz: mutated input files end in success or an error naming the file", "[fuzz]") {
   const test::TempDir dir("fuzz");
   const PluginRegistry& plugins = *test::plugins();
-  const int n = int(600 * kScale);
+  const int n = int(1500 * kScale);
   const fs::path d = dir.path();
   // What the mutants name beside themselves: the robot's URDF, the controller files' weight sets.
   const fs::path src = LOCOMOD_TEST_SOURCE_DIR;
@@ -129,37 +126,18 @@ TEST_CASE("fuzz: mutated input files end in success or an error naming the file"
 
 namespace {
 
-/// Sends `request` on a fresh loopback connection and returns the answer's status (0 when the
-/// server closed without one, -1 when it did not answer in 5 s). An incomplete request is
-/// followed by closing the sending side, so that the server sees its end instead of waiting.
-/// (httplib answers nothing to a client that closed its side, so complete ones keep it open.)
+/// Sends `request` on a fresh loopback connection and returns the answer's status: 0 when the
+/// server closed without one, -1 when it did not answer in 5 s. An incomplete request is
+/// followed by closing the sending side, so that the server sees its end instead of waiting
+/// (httplib answers nothing to a client that closed its side, so complete ones keep it open).
 int raw_status(int port, const std::string& request, bool complete = true) {
-  const int s = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  a.sin_port = htons(uint16_t(port));
-  timeval tv{5, 0};
-  setsockopt(s, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
-  if (connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
-    close(s);
-    return -2;
-  }
-  (void)!send(s, request.data(), request.size(), MSG_NOSIGNAL);
-  if (!complete) shutdown(s, SHUT_WR);
-  std::string answer;
-  char buf[4096];
-  for (;;) {
-    const ssize_t got = recv(s, buf, sizeof buf, 0);
-    if (got > 0) answer.append(buf, size_t(got));
-    if (got == 0) break;
-    if (got < 0) {
-      close(s);
-      return answer.empty() ? -1 : std::atoi(answer.c_str() + 9);
-    }
-  }
-  close(s);
-  return answer.rfind("HTTP/1.", 0) == 0 && answer.size() > 12 ? std::atoi(answer.c_str() + 9) : 0;
+  test::RawConnection c(port);
+  c.send(request);
+  if (!complete) c.finish_sending();
+  const auto start = std::chrono::steady_clock::now();
+  const test::RawAnswer a = c.read_answer(std::chrono::seconds(5));
+  if (a.status == 0 && std::chrono::steady_clock::now() - start >= std::chrono::seconds(5)) return -1;
+  return a.status;
 }
 
 std::string request_line(fuzz::JsonMutator& m) {

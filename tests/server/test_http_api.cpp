@@ -1,20 +1,25 @@
 #include <catch2/catch.hpp>
 
+#include <zlib.h>
+
 #include <filesystem>
 
 #include <httplib.h>
 
+#include "raw_http_support.h"
 #include "server/http_api.h"
 #include "server_test_support.h"
 
 using namespace locomod;
+using namespace std::chrono_literals;
 
 namespace {
 
 /// A service on a fake executor behind an API on a free loopback port, served by a thread.
 struct Fixture {
-  explicit Fixture(const std::string& token = "")
-      : dir("http"), service(opts(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>()), api(service, token) {
+  explicit Fixture(const std::string& token = "",
+                   std::shared_ptr<Executor> executor = std::make_shared<test::FakeExecutor>())
+      : dir("http"), service(opts(dir.path()), test::plugins(), std::move(executor)), api(service, token) {
     port = api.bind("127.0.0.1", 0);
     thread = std::thread([this] { api.serve(); });
     client = std::make_unique<httplib::Client>("127.0.0.1", port);
@@ -40,6 +45,44 @@ struct Fixture {
 };
 
 const std::string kJob = R"({"behaviour": "base", "iterations": 5, "rollouts": 3, "seed": 4})";
+
+/// A valid base job file of about `bytes` bytes, most of them its name.
+/// A valid job of about `bytes` bytes: the padding is white space, which JSON allows anywhere.
+std::string big_job(size_t bytes) {
+  return R"({"behaviour": "base", "iterations": 5, "rollouts": 3,)" + std::string(bytes, ' ') + R"("name": "big"})";
+}
+
+/// Fails every job with a message that is not UTF-8, like an OS error naming a Latin-1 file.
+class FailingExecutor : public Executor {
+ public:
+  std::vector<RolloutOutcome> run(const std::string&, const TrainingJob&, const std::vector<RolloutTask>&,
+                                  const std::atomic<bool>*) override {
+    throw std::runtime_error("cannot open /tmp/sc\xe8ne.json");
+  }
+  void forget(const std::string&) override {}
+  int workers() const override { return 1; }
+};
+
+/// `data` gzip-compressed, for Content-Encoding: gzip.
+std::string gzip(const std::string& data) {
+  z_stream z{};
+  deflateInit2(&z, Z_BEST_COMPRESSION, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY);  // +16: gzip framing
+  std::string out(deflateBound(&z, data.size()), '\0');
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data()));
+  z.avail_in = uInt(data.size());
+  z.next_out = reinterpret_cast<Bytef*>(out.data());
+  z.avail_out = uInt(out.size());
+  deflate(&z, Z_FINISH);
+  out.resize(z.total_out);
+  deflateEnd(&z);
+  return out;
+}
+
+/// The answer is a JSON object with a non-empty "error" string (parsed strictly: valid UTF-8).
+bool is_json_error(const std::string& body) {
+  const nlohmann::json j = nlohmann::json::parse(body, nullptr, false);
+  return j.is_object() && j.contains("error") && j["error"].is_string() && !j["error"].get<std::string>().empty();
+}
 
 }  // namespace
 
@@ -127,6 +170,27 @@ TEST_CASE("http api: 100 malformed submissions get 4xx with a message, nothing i
   CHECK(f.client->Post("/jobs", kJob, "application/json")->status == 201);  // still serving
 }
 
+TEST_CASE("http api: deep or framed-wrong bodies get a quick 400 and the server keeps serving", "[http_api]") {
+  Fixture f;
+  // 100,000 nested brackets in params killed the server (a recursive copy of the parsed body).
+  const std::string deep = "{\"behaviour\": \"base\", \"params\": " + std::string(100000, '[') +
+                           std::string(100000, ']') + "}";
+  auto r = f.client->Post("/jobs", deep, "application/json");
+  REQUIRE(r);
+  CHECK(r->status == 400);
+  CHECK_THAT(f.body(r)["error"].get<std::string>(), Catch::Contains("nested deeper than 64"));
+  // httplib took "-1" for a huge length and waited 3 s for the body before a 413.
+  for (const std::string length : {"-1", "1e9", "12abc", ""}) {
+    test::RawConnection c(f.port);
+    c.send("POST /jobs HTTP/1.1\r\nHost: x\r\nContent-Length: " + length + "\r\n\r\n{}");
+    const auto start = std::chrono::steady_clock::now();
+    CHECK(c.read_answer(std::chrono::seconds(5)).status == 400);
+    CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(1));
+  }
+  CHECK(f.body(f.client->Get("/jobs"))["jobs"].empty());
+  CHECK(f.client->Get("/health")->status == 200);
+}
+
 TEST_CASE("http api: a 400 lists every bad field", "[http_api]") {
   Fixture f;
   auto r = f.client->Post("/jobs", R"({"behaviour": "base", "iterations": 0, "noise": -1, "colour": "red"})",
@@ -165,4 +229,191 @@ TEST_CASE("http api: without a token only loopback addresses are accepted", "[ht
   CHECK(is_loopback("localhost"));
   CHECK(is_loopback("::1"));
   CHECK_FALSE(is_loopback("128.0.0.1"));
+}
+
+TEST_CASE("http api: ids and weight kinds that are not UTF-8 get a JSON 404 that does not echo them", "[http_api]") {
+  Fixture f;
+  const std::string id = f.body(f.client->Post("/jobs", kJob, "application/json"))["id"];
+  REQUIRE(test::eventually([&] { return f.body(f.client->Get(("/jobs/" + id).c_str()))["state"] == "done"; }));
+  const std::vector<std::pair<std::string, std::string>> segments = {
+      {"%ff", "\xff"}, {"%80", "\x80"}, {"%c0%af", "\xc0\xaf"}, {"%ed%a0%80", "\xed\xa0\x80"}};
+  for (const auto& [encoded, raw] : segments) {
+    const std::vector<std::pair<std::string, std::string>> requests = {
+        {"GET", "/jobs/" + encoded},
+        {"GET", "/jobs/" + encoded + "/curve"},
+        {"GET", "/jobs/" + encoded + "/weights/latest"},
+        {"GET", "/jobs/x/weights/" + encoded},
+        {"GET", "/jobs/" + id + "/weights/" + encoded},
+        {"POST", "/jobs/" + encoded + "/cancel"},
+        {"DELETE", "/jobs/" + encoded}};
+    for (const auto& [method, path] : requests) {
+      INFO(method << " " << path);
+      const httplib::Result r = method == "GET"    ? f.client->Get(path.c_str())
+                                : method == "POST" ? f.client->Post(path.c_str(), "", "application/json")
+                                                   : f.client->Delete(path.c_str());
+      REQUIRE(r);
+      CHECK(r->status == 404);
+      CHECK(is_json_error(r->body));
+      CHECK(r->body.find(raw) == std::string::npos);
+    }
+  }
+  // Ids outside the id alphabet are refused before use and not echoed either; a long one stays
+  // a short answer, one longer than httplib's request line limit a JSON 414.
+  for (const std::string& other : {std::string("nope"), std::string(8000, 'a'), id + "0", "%00" + id.substr(1)}) {
+    INFO(other.substr(0, 40));
+    const httplib::Result r = f.client->Get(("/jobs/" + other).c_str());
+    REQUIRE(r);
+    CHECK(r->status == 404);
+    CHECK(is_json_error(r->body));
+    CHECK(r->body.size() < 200);
+  }
+  const httplib::Result huge = f.client->Get(("/jobs/" + std::string(9000, 'a')).c_str());
+  REQUIRE(huge);
+  CHECK(huge->status == 414);
+  CHECK(is_json_error(huge->body));
+  CHECK(f.client->Get(("/jobs/" + id).c_str())->status == 200);  // a good id still works
+}
+
+TEST_CASE("http api: a job error that is not UTF-8 is reported, not turned into a 500", "[http_api]") {
+  Fixture f("", std::make_shared<FailingExecutor>());
+  const std::string id = f.body(f.client->Post("/jobs", kJob, "application/json"))["id"];
+  REQUIRE(test::eventually([&] { return f.service.get(id)->status == JobStatus::failed; }));
+  const httplib::Result job = f.client->Get(("/jobs/" + id).c_str());
+  REQUIRE(job);
+  CHECK(job->status == 200);
+  CHECK(f.body(job)["error"].get<std::string>().find("cannot open /tmp/sc") == 0);
+  const httplib::Result all = f.client->Get("/jobs");
+  REQUIRE(all);
+  CHECK(all->status == 200);
+}
+
+TEST_CASE("http api: a server-side failure answers a JSON 500 without details or file names", "[http_api]") {
+  Fixture f;
+  const std::string id = f.body(f.client->Post("/jobs", kJob, "application/json"))["id"];
+  REQUIRE(test::eventually([&] { return f.body(f.client->Get(("/jobs/" + id).c_str()))["state"] == "done"; }));
+  // A symlink loop where the job's weight folder was: the file check throws, naming the path.
+  const std::string folder = f.dir.path() + "/weights/" + id;
+  std::filesystem::remove_all(folder);
+  std::filesystem::create_directory_symlink(folder, folder);
+  const httplib::Result r = f.client->Get(("/jobs/" + id + "/weights/latest").c_str());
+  REQUIRE(r);
+  CHECK(r->status == 500);
+  REQUIRE(is_json_error(r->body));
+  CHECK(f.body(r)["error"] == "internal error");
+  CHECK(r->body.find(f.dir.path()) == std::string::npos);
+  CHECK(r->body.find("weights") == std::string::npos);
+}
+
+TEST_CASE("http api: bodies over 1 MiB get 413 however they are framed, and nothing is stored", "[http_api]") {
+  Fixture f;
+  SECTION("chunked: 5 MB, and the connection stays usable") {
+    test::RawConnection c(f.port);
+    REQUIRE(c.send(test::chunked_post("/jobs", big_job(5'000'000))));
+    const test::RawAnswer a = c.read_answer(std::chrono::seconds(20));
+    CHECK(a.status == 413);
+    CHECK(is_json_error(a.body));
+    REQUIRE(c.send("GET /health HTTP/1.1\r\nHost: x\r\n\r\n"));
+    CHECK(c.read_answer(std::chrono::seconds(10)).status == 200);
+  }
+  SECTION("chunked: 40 MB, to POST /jobs, to a cancel and to no route") {
+    for (const std::string path : {"/jobs", "/jobs/0123456789abcdef/cancel", "/no/such/route"}) {
+      INFO(path);
+      test::RawConnection c(f.port);
+      c.send(test::chunked_post(path, big_job(40'000'000), 1 << 20));
+      const test::RawAnswer a = c.read_answer(std::chrono::seconds(30));
+      CHECK(a.status == 413);
+      CHECK(is_json_error(a.body));
+    }
+  }
+  SECTION("no length, the client then shutting down its sending side") {
+    test::RawConnection c(f.port);
+    REQUIRE(c.send("POST /jobs HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n\r\n" + big_job(3'000'000)));
+    c.finish_sending();
+    // httplib takes a half-closed client for gone and answers nothing; the connection's end
+    // shows that the request is over, what is stored whether it was refused.
+    c.read_answer(std::chrono::seconds(20));
+    CHECK(f.body(f.client->Get("/jobs"))["jobs"].empty());
+  }
+  SECTION("gzip: 50 kB that inflate to 50 MB") {
+    const std::string bomb = gzip(big_job(50'000'000));
+    REQUIRE(bomb.size() < 100'000);
+    const httplib::Result r = f.client->Post("/jobs", {{"Content-Encoding", "gzip"}}, bomb, "application/json");
+    REQUIRE(r);
+    CHECK(r->status == 413);
+    CHECK(is_json_error(r->body));
+  }
+  SECTION("multipart, chunked: a 2 MB part") {
+    test::RawConnection c(f.port);
+    const std::string body = "--b\r\nContent-Disposition: form-data; name=\"job\"\r\n\r\n" + big_job(2'000'000) +
+                             "\r\n--b--\r\n";
+    REQUIRE(c.send(test::chunked_post("/jobs", body, 65536, "multipart/form-data; boundary=b")));
+    const test::RawAnswer a = c.read_answer(std::chrono::seconds(20));
+    CHECK(a.status == 413);
+    CHECK(is_json_error(a.body));
+  }
+  CHECK(f.body(f.client->Get("/jobs"))["jobs"].empty());
+  CHECK(std::filesystem::is_empty(f.dir.path() + "/weights"));
+  // Within the limit every framing is still accepted.
+  test::RawConnection c(f.port);
+  REQUIRE(c.send(test::chunked_post("/jobs", big_job(500'000), 4096)));
+  CHECK(c.read_answer(std::chrono::seconds(10)).status == 201);
+  CHECK(f.client->Post("/jobs", {{"Content-Encoding", "gzip"}}, gzip(kJob), "application/json")->status == 201);
+  const httplib::MultipartFormDataItems upload = {{"job", kJob, "job.json", "application/json"}};
+  CHECK(f.client->Post("/jobs", upload)->status == 201);  // a one-part upload is its part
+}
+
+TEST_CASE("http api: methods without a route get 405 at once, their body unread", "[http_api]") {
+  Fixture f;
+  for (const std::string method : {"PUT", "PATCH", "PRI", "OPTIONS"}) {
+    INFO(method);
+    test::RawConnection c(f.port);
+    // The first chunk of a body that never ends: reading it would wait for the read timeout.
+    REQUIRE(c.send(method + " /jobs HTTP/1.1\r\nHost: x\r\nTransfer-Encoding: chunked\r\n\r\n1000\r\n" +
+                   std::string(4096, 'x') + "\r\n"));
+    const test::RawAnswer a = c.read_answer(std::chrono::seconds(2));
+    CHECK(a.status == 405);
+    CHECK(is_json_error(a.body));
+  }
+}
+
+TEST_CASE("http api: a burst of connections is queued until the server accepts them", "[http_api]") {
+  test::TempDir dir("http");
+  JobService service(Fixture::opts(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>());
+  HttpApi api(service, "");
+  const int port = api.bind("127.0.0.1", 0);  // bound, not serving: nothing accepts
+  // With a short queue a connect blocks while the kernel drops its SYN: this one gives up at 2 s.
+  std::vector<std::unique_ptr<test::RawConnection>> queued;
+  for (int i = 0; i < 64; ++i) REQUIRE_NOTHROW(queued.push_back(std::make_unique<test::RawConnection>(port, 2s)));
+}
+
+TEST_CASE("http api: 64 half-open connections leave /health answering within a second", "[http_api]") {
+  Fixture f;
+  std::vector<std::unique_ptr<test::RawConnection>> stalled;
+  for (int i = 0; i < 64; ++i) {
+    stalled.push_back(std::make_unique<test::RawConnection>(f.port));
+    REQUIRE(stalled.back()->send(test::kHalfOpenRequest));
+  }
+  httplib::Client fresh("127.0.0.1", f.port);
+  fresh.set_connection_timeout(std::chrono::seconds(5));
+  fresh.set_read_timeout(std::chrono::seconds(5));
+  const auto start = std::chrono::steady_clock::now();
+  const httplib::Result r = fresh.Get("/health");
+  const auto took = std::chrono::steady_clock::now() - start;
+  REQUIRE(r);
+  CHECK(r->status == 200);
+  CHECK(took < std::chrono::seconds(1));  // normally a few ms
+}
+
+TEST_CASE("http api: Range headers are ignored, the answer is the whole JSON", "[http_api]") {
+  Fixture f;
+  const std::string plugins = f.client->Get("/plugins")->body;
+  std::string many = "bytes=0-";
+  for (int i = 0; i < 100; ++i) many += ",0-";
+  for (const std::string& range : {many, std::string("bytes=1000-2000"), std::string("bytes=-5")}) {
+    INFO(range.substr(0, 20));
+    const httplib::Result r = f.client->Get("/plugins", {{"Range", range}});
+    REQUIRE(r);
+    CHECK(r->status == 200);
+    CHECK(r->body == plugins);
+  }
 }
