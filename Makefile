@@ -12,10 +12,10 @@ build: deps
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
 	cmake --build $(BUILD) -j $(JOBS)
 
-# Main job: learn the base controller from the original's initial weights (100 PI^BB
-# iterations, about a minute on 2 cores), then evaluate it on seeds never used in training.
+# Main job: learn a base controller from locomod's neutral stance (100 PI^BB iterations, about
+# a minute on 2 cores), then evaluate it on seeds never used in training.
 run: build
-	$(LOCOMOD) train jobs/morf/base.json --out out/base
+	$(LOCOMOD) train jobs/morf/base-from-stance.json --out out/base
 	$(LOCOMOD) eval docs/plans/base.json --out out/eval/base
 
 test: build

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Benchmark, not a test: one full base learning run (jobs/morf/base.json: 100 iterations x 8
+# Benchmark, not a test: one full base learning run (jobs/morf/base-from-stance.json: 100 iterations x 8
 # rollouts x 6 s) timed end to end, the way a user runs it. Issue 4 asks for <= 60 s wall on the
 # 2-core machine; the machine is shared, so the load average is printed with the result.
 #
@@ -8,7 +8,7 @@ set -euo pipefail
 home=$(cd "$(dirname "$0")/../.." && pwd)
 locomod=${1:-$home/build/locomod}
 workers=${2:-0}
-job=$home/jobs/morf/base.json
+job=$home/jobs/morf/base-from-stance.json
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 

@@ -260,17 +260,11 @@ TEST_CASE("the resolved job is self-contained and reads back identically") {
 TEST_CASE("every committed job file parses, and its weights are committed under its name") {
   namespace fs = std::filesystem;
   const fs::path home = LOCOMOD_TEST_SOURCE_DIR;
-  const bool have_reference = fs::is_directory(home / ".." / "shared" / "reference");
   int jobs = 0;
   for (const auto& entry : fs::directory_iterator(home / "jobs" / "morf")) {
     const nlohmann::json j = nlohmann::json::parse(std::ifstream(entry.path()));
     if (j.value("format", "") == "locomod.weights") continue;  // a starting point, not a job
     INFO(entry.path());
-    const std::string initial = j.value("initial", "");
-    if (!have_reference && initial.find("shared/reference") != std::string::npos) {
-      WARN("skipped: " << initial << " needs ../shared/reference, which is absent");
-      continue;
-    }
     const TrainingJob job = read_job_file(entry.path().string(), plugins());
     CHECK(job.name == entry.path().stem().string());
     // scripts/train-weights.sh copies run `name`'s best_mean.json to weights/morf/<name>.json.
@@ -282,5 +276,5 @@ TEST_CASE("every committed job file parses, and its weights are committed under 
     CHECK(w.value("params", nlohmann::json::object()) == job.param_overrides);  // made by this job as it is
     ++jobs;
   }
-  CHECK(jobs >= (have_reference ? 12 : 11));
+  CHECK(jobs >= 12);
 }
