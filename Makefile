@@ -22,9 +22,10 @@ test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 # Benchmarks (not tests): simulation speed on 1 and 2 threads, one full base learning run, and
-# the job server's per-iteration overhead and worker scaling (Redis part with LOCOMOD_TEST_REDIS_URL).
+# the job server's per-iteration overhead and worker scaling (Redis part with LOCOMOD_TEST_REDIS_URL),
+# and /health's latency while 64 connections hang half-open.
 bench: build
-	cmake --build $(BUILD) --target bench_sim bench_training bench_server_run
+	cmake --build $(BUILD) --target bench_sim bench_training bench_server_run bench_http_run
 
 clean:
 	rm -rf $(BUILD)

@@ -57,3 +57,21 @@ TEST_CASE("locomod train refuses a bad job file, naming the file and every bad f
   CHECK_THAT(test::read_text(log), Catch::Contains("job.json") && Catch::Contains("iterations") && Catch::Contains("sede"));
   CHECK_FALSE(std::filesystem::exists(out));
 }
+
+TEST_CASE("locomod train refuses jobs that crashed it or could only fail, before any rollout", "[cmd_train]") {
+  test::TempDir dir("cmd-train");
+  const std::string out = dir.path() + "/out", log = dir.path() + "/train.log";
+  const auto refused = [&](const std::string& text, const std::string& says) {
+    const std::string job = dir.path() + "/job.json";
+    std::ofstream(job) << text;
+    CHECK(test::run_locomod({"train", job, "--out", out}, log) == 1);  // 139 (SIGSEGV) for the deep one
+    CHECK_THAT(test::read_text(log), Catch::Contains("job.json") && Catch::Contains(says));
+    CHECK_FALSE(std::filesystem::exists(out));
+  };
+  refused(R"({"behaviour": "base", "params": )" + std::string(100000, '[') + std::string(100000, ']') + "}",
+          "nested deeper than 64");
+  // It stopped after iteration 0: every rollout failed on NaN weights.
+  refused(R"({"behaviour": "base", "params": {"w_slip": 1e308, "w_distance": 1e308}})", "[-1e6, 1e6]");
+  refused(R"({"behaviour": "obstacle", "modules": ["weights/morf/posture.json", "weights/morf/posture.json"]})",
+          "a second 'posture' module");
+}
