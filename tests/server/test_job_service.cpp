@@ -65,7 +65,7 @@ TEST_CASE("job service: an invalid job is refused with every problem and stores 
   CHECK(service.list().empty());
 }
 
-TEST_CASE("job service: a job that cannot run is refused at submission; answers show no server paths", "[job_service]") {
+TEST_CASE("job service: a job that cannot run is refused at submission, and answers show no server paths", "[job_service]") {
   namespace fs = std::filesystem;
   test::TempDir dir("service");
   JobService service(options(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>());
