@@ -69,7 +69,9 @@ run_one() {
       grep -q " iteration   1/" "$log" || fail "$cmd: no iteration finished" "$log"
       ! grep -qi "error" "$log" || fail "$cmd: printed an error" "$log" ;;
     *)
-      if ! timeout 300 bash -c "$cmd" >"$log" 2>&1; then fail "$cmd: exit status $?" "$log"; return; fi
+      timeout 300 bash -c "$cmd" >"$log" 2>&1
+      local status=$?
+      if [ "$status" -ne 0 ]; then fail "$cmd: exit status $status" "$log"; return; fi
       if [[ "$cmd" == *" submit "* ]]; then
         job_id=$(head -1 "$log")
         # `weights` needs a finished iteration.
