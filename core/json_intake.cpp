@@ -1,5 +1,6 @@
 #include "core/json_intake.h"
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -23,7 +24,15 @@ std::string parse_error_message(const nlohmann::json::exception& e) {
 
 std::string printable(std::string_view text, size_t max) {
   std::string out;
-  for (const char c : text.substr(0, max)) out += c >= 0x20 && c < 0x7f ? c : '?';
+  for (const unsigned char c : text.substr(0, max)) {
+    if (c >= 0x20 && c < 0x7f) {
+      out += char(c);
+    } else {
+      char hex[5];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    }
+  }
   if (text.size() > max) out += "...";
   return out;
 }

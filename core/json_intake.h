@@ -28,8 +28,8 @@ nlohmann::json parse_json_text(std::string_view text, const std::string& origin,
 /// Reads and parses a file under the same rules; `path` names it in every error.
 nlohmann::json read_json_file(const std::string& path, JsonLimits limits = {});
 
-/// `text` with every byte that is not printable ASCII replaced by '?', cut to `max` bytes: what
-/// may be quoted from untrusted input in a message.
+/// `text` cut to `max` bytes, every byte outside printable ASCII written as \xNN: what may be
+/// quoted from untrusted input in a message or a log line (no forged lines, no garbled terminal).
 std::string printable(std::string_view text, size_t max = 80);
 
 }  // namespace locomod

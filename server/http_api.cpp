@@ -91,22 +91,6 @@ std::optional<std::string> job_id(const httplib::Request& req, httplib::Response
   return std::nullopt;
 }
 
-/// At most 200 bytes of `s`, bytes outside printable ASCII as \xNN: a path from a client could
-/// otherwise forge log lines with a newline or garble the terminal.
-std::string loggable(const std::string& s) {
-  std::string out;
-  for (const unsigned char c : s.substr(0, 200)) {
-    if (c >= 0x20 && c < 0x7f) {
-      out += char(c);
-    } else {
-      char hex[5];
-      std::snprintf(hex, sizeof hex, "\\x%02x", c);
-      out += hex;
-    }
-  }
-  return out;
-}
-
 /// Constant time in the token's length, so that response timing does not reveal a prefix.
 bool same_token(const std::string& given, const std::string& token) {
   unsigned char diff = given.size() != token.size();
@@ -210,7 +194,7 @@ void HttpApi::routes() {
       what = e.what();
     } catch (...) {
     }
-    spdlog::error("{} {}: {}", req.method, loggable(req.path), what);
+    spdlog::error("{} {}: {}", req.method, printable(req.path, 200), what);
     // The details (file names, SQL) belong in the log: they tell a client nothing it can act on.
     error(res, 500, "internal error");
   });

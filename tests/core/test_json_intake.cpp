@@ -54,7 +54,7 @@ TEST_CASE("json intake: messages never echo raw bytes", "[json_intake]") {
     CHECK(msg.find("not valid JSON") != std::string::npos);
     CHECK(all_printable_ascii(msg));
   }
-  CHECK(printable("a\xff\nb") == "a??b");
+  CHECK(printable("a\xff\nb") == "a\\xff\\x0ab");
   CHECK(printable(std::string(100, 'x'), 10) == "xxxxxxxxxx...");
 }
 

@@ -48,6 +48,8 @@ const std::string kJob = R"({"behaviour": "base", "iterations": 5, "rollouts": 3
 
 /// A valid base job file of about `bytes` bytes, most of them its name.
 /// A valid job of about `bytes` bytes: the padding is white space, which JSON allows anywhere.
+/// Build big requests before connecting: on a loaded machine building 40 MB can outlast the
+/// server's 3 s read timeout, which then closes the idle connection.
 std::string big_job(size_t bytes) {
   return R"({"behaviour": "base", "iterations": 5, "rollouts": 3,)" + std::string(bytes, ' ') + R"("name": "big"})";
 }
@@ -307,8 +309,9 @@ TEST_CASE("http api: a server-side failure answers a JSON 500 without details or
 TEST_CASE("http api: bodies over 1 MiB get 413 however they are framed, and nothing is stored", "[http_api]") {
   Fixture f;
   SECTION("chunked: 5 MB, and the connection stays usable") {
+    const std::string request = test::chunked_post("/jobs", big_job(5'000'000));
     test::RawConnection c(f.port);
-    REQUIRE(c.send(test::chunked_post("/jobs", big_job(5'000'000))));
+    REQUIRE(c.send(request));
     const test::RawAnswer a = c.read_answer(std::chrono::seconds(20));
     CHECK(a.status == 413);
     CHECK(is_json_error(a.body));
@@ -318,16 +321,19 @@ TEST_CASE("http api: bodies over 1 MiB get 413 however they are framed, and noth
   SECTION("chunked: 40 MB, to POST /jobs, to a cancel and to no route") {
     for (const std::string path : {"/jobs", "/jobs/0123456789abcdef/cancel", "/no/such/route"}) {
       INFO(path);
+      const std::string request = test::chunked_post(path, big_job(40'000'000), 1 << 20);
       test::RawConnection c(f.port);
-      c.send(test::chunked_post(path, big_job(40'000'000), 1 << 20));
+      c.send(request);
       const test::RawAnswer a = c.read_answer(std::chrono::seconds(30));
       CHECK(a.status == 413);
       CHECK(is_json_error(a.body));
     }
   }
   SECTION("no length, the client then shutting down its sending side") {
+    const std::string request =
+        "POST /jobs HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n\r\n" + big_job(3'000'000);
     test::RawConnection c(f.port);
-    REQUIRE(c.send("POST /jobs HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n\r\n" + big_job(3'000'000)));
+    REQUIRE(c.send(request));
     c.finish_sending();
     // httplib takes a half-closed client for gone and answers nothing; the connection's end
     // shows that the request is over, what is stored whether it was refused.
@@ -343,10 +349,11 @@ TEST_CASE("http api: bodies over 1 MiB get 413 however they are framed, and noth
     CHECK(is_json_error(r->body));
   }
   SECTION("multipart, chunked: a 2 MB part") {
-    test::RawConnection c(f.port);
     const std::string body = "--b\r\nContent-Disposition: form-data; name=\"job\"\r\n\r\n" + big_job(2'000'000) +
                              "\r\n--b--\r\n";
-    REQUIRE(c.send(test::chunked_post("/jobs", body, 65536, "multipart/form-data; boundary=b")));
+    const std::string request = test::chunked_post("/jobs", body, 65536, "multipart/form-data; boundary=b");
+    test::RawConnection c(f.port);
+    REQUIRE(c.send(request));
     const test::RawAnswer a = c.read_answer(std::chrono::seconds(20));
     CHECK(a.status == 413);
     CHECK(is_json_error(a.body));
@@ -354,8 +361,9 @@ TEST_CASE("http api: bodies over 1 MiB get 413 however they are framed, and noth
   CHECK(f.body(f.client->Get("/jobs"))["jobs"].empty());
   CHECK(std::filesystem::is_empty(f.dir.path() + "/weights"));
   // Within the limit every framing is still accepted.
+  const std::string request = test::chunked_post("/jobs", big_job(500'000), 4096);
   test::RawConnection c(f.port);
-  REQUIRE(c.send(test::chunked_post("/jobs", big_job(500'000), 4096)));
+  REQUIRE(c.send(request));
   CHECK(c.read_answer(std::chrono::seconds(10)).status == 201);
   CHECK(f.client->Post("/jobs", {{"Content-Encoding", "gzip"}}, gzip(kJob), "application/json")->status == 201);
   const httplib::MultipartFormDataItems upload = {{"job", kJob, "job.json", "application/json"}};
