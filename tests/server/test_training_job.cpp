@@ -186,21 +186,23 @@ TEST_CASE("a job whose modules cannot run together is refused, each problem name
   REQUIRE(p.size() == 1);
   CHECK_THAT(p[0], Catch::Contains("'modules'") && Catch::Contains("at most"));
 
+  // The one problem of a job with `module` as its only frozen module.
+  const auto module_problem = [&](const WeightSet& module) {
+    const std::string file = (dir / "module.json").string();
+    write_weight_set(file, module);
+    const std::vector<std::string> all = problems_of({{"behaviour", "obstacle"}, {"modules", {file}}});
+    REQUIRE(all.size() == 1);
+    CHECK_THAT(all[0], Catch::Contains("'modules[0]'"));
+    return all[0];
+  };
   WeightSet elsewhere = posture;
   WeightSet other_base = base;
   other_base.weights[0] += 0.01;
   elsewhere.learned_on = weight_fingerprint(other_base);
-  write_weight_set((dir / "elsewhere.json").string(), elsewhere);
-  p = problems_of({{"behaviour", "obstacle"}, {"modules", {(dir / "elsewhere.json").string()}}});
-  REQUIRE(p.size() == 1);
-  CHECK_THAT(p[0], Catch::Contains("'modules[0]'") && Catch::Contains("learned on another base"));
-
+  CHECK_THAT(module_problem(elsewhere), Catch::Contains("learned on another base"));
   WeightSet hexapod = posture;
   hexapod.robot = "other";
-  write_weight_set((dir / "robot.json").string(), hexapod);
-  p = problems_of({{"behaviour", "obstacle"}, {"modules", {(dir / "robot.json").string()}}});
-  REQUIRE(p.size() == 1);
-  CHECK_THAT(p[0], Catch::Contains("'modules[0]'") && Catch::Contains("robot 'other'"));
+  CHECK_THAT(module_problem(hexapod), Catch::Contains("robot 'other'"));
 
   WeightSet foreign_base = base;
   foreign_base.robot = "other";
