@@ -50,15 +50,17 @@ run_one() {
       # commands after it; stopped when the script ends.
       [ -z "$server_pid" ] || { kill "$server_pid"; wait "$server_pid"; }
       [[ "$cmd" == *--listen* ]] || cmd="$cmd --listen 127.0.0.1:$port"
-      eval "$cmd" >"$scratch/bg.$ran.log" 2>&1 &
+      # exec: $! is then the server itself, so that killing it stops it (not just a subshell).
+      eval "exec $cmd" >"$scratch/bg.$ran.log" 2>&1 &
       server_pid=$!
       for _ in $(seq 100); do
-        build/locomod jobs --server "http://127.0.0.1:$port" --token readme-token >/dev/null 2>&1 && return
+        build/locomod jobs --server "http://127.0.0.1:$port" --token readme-token >/dev/null 2>&1 &&
+          kill -0 "$server_pid" 2>/dev/null && return
         sleep 0.1
       done
       fail "$cmd: the server did not answer" "$scratch/bg.$ran.log" ;;
     "build/locomod worker "*)
-      eval "$cmd" >"$scratch/bg.$ran.log" 2>&1 &
+      eval "exec $cmd" >"$scratch/bg.$ran.log" 2>&1 &
       sleep 2
       kill -0 $! 2>/dev/null || fail "$cmd: the worker stopped" "$scratch/bg.$ran.log" ;;
     "build/locomod train "*)
