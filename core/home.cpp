@@ -14,11 +14,11 @@ std::string without_folder(std::string message, const std::string& folder) {
   std::error_code ec;
   const std::string given = std::filesystem::path(folder).lexically_normal().string();
   const std::string canonical = std::filesystem::canonical(folder, ec).string();
-  for (std::string home : {given, canonical}) {
-    if (home.empty()) continue;
-    if (home.back() != '/') home += '/';
-    for (size_t at = message.find(home); at != std::string::npos; at = message.find(home, at))
-      message.erase(at, home.size());
+  for (std::string prefix : {given, canonical}) {
+    if (prefix.empty()) continue;
+    if (prefix.back() != '/') prefix += '/';
+    for (size_t at = message.find(prefix); at != std::string::npos; at = message.find(prefix, at))
+      message.erase(at, prefix.size());
   }
   return message;
 }

@@ -233,6 +233,7 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
   if (c.has("modules")) {
     const nlohmann::json& m = j["modules"];
     std::map<std::string, std::string> taken;  // behaviour -> the field that brought it
+    const std::string base_id = job.base.behaviour.empty() ? "" : weight_fingerprint(job.base);
     if (!m.is_array()) c.problem("modules", "expected an array of weight-set paths");
     else if (m.size() + 2 > plugins.plugins().size())
       c.problem("modules", "expected at most " + std::to_string(plugins.plugins().size() - 2) +
@@ -254,9 +255,8 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
           c.problem(field, "a second '" + w.behaviour + "' module (the first is " + taken[w.behaviour] + ")");
         else if (w.robot != job.robot)
           c.problem(field, "was learned on robot '" + w.robot + "', not '" + job.robot + "'");
-        else if (!w.learned_on.empty() && !job.base.behaviour.empty() && w.learned_on != weight_fingerprint(job.base))
-          c.problem(field, "was learned on another base (" + w.learned_on + "), not on this job's base (" +
-                               weight_fingerprint(job.base) + ")");
+        else if (!w.learned_on.empty() && !base_id.empty() && w.learned_on != base_id)
+          c.problem(field, "was learned on another base (" + w.learned_on + "), not on this job's base (" + base_id + ")");
         else try {
             learned_params(*plugin, w, job.sources.at(field));  // checked here so that no rollout fails on it
             taken[w.behaviour] = field;
