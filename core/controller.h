@@ -1,7 +1,9 @@
 // The modular CPG-RBF network of one robot (paper, Methods: CPG, premotor network, encoding).
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -9,16 +11,23 @@
 #include "core/cpg.h"
 #include "core/plugin_filter.h"
 #include "core/plugin_api.h"
+#include "core/robot_layout.h"
 #include "core/types.h"
 #include "core/weight_set.h"
 
 namespace locomod {
 
+/// The mean over one CPG period of the kernels' sum: a joint whose weights all hold w stands at
+/// about w times this (with the default CPG, 6.24).
+double mean_kernel_sum(const CpgConfig& cfg = {});
+
 /// The modular CPG-RBF network of one robot: base weights plus behaviour modules, stepped at
-/// 60 Hz. Fixed parts (centres, delay) are computed at construction; step() allocates nothing.
+/// 60 Hz. Each leg runs the shared weights on kernels delayed by its gait phase. Fixed parts
+/// (centres, delays) are computed at construction; step() allocates nothing.
 class Controller {
  public:
-  explicit Controller(const WeightSet& base, const CpgConfig& cfg = {});
+  /// Throws std::invalid_argument when the layout is unusable or the base does not fit it.
+  Controller(const WeightSet& base, const RobotLayout& layout, const CpgConfig& cfg = {});
 
   /// Adds a module. plugin supplies the signal filter, its parameter values are `params`
   /// (plugin defaults when empty); plugin may be nullptr, then set_signals() drives it.
@@ -38,7 +47,8 @@ class Controller {
   /// Back to the initial CPG state, then warmup_steps oscillator steps (random start phase
   /// when the caller draws warmup_steps from a seed); resets every filter.
   void reset(int warmup_steps);
-  /// One control step: filters read the frame, returns 18 targets (controller convention).
+  /// One control step: filters read the frame, returns one target per joint (controller
+  /// convention, layout order).
   const JointTargets& step(const SensorFrame& frame);
 
   /// Per module (base first) and per joint, what it added to the last step's targets.
@@ -48,11 +58,13 @@ class Controller {
   };
   const std::vector<Contribution>& contributions() const;
 
-  int period_steps() const;  // oscillator period used for the tripod delay
-  int delay_steps() const;   // how far legs 1, 3, 5 lag: round(period / 2)
+  int period_steps() const;  // oscillator period the gait phases are fractions of
+  /// How many control steps `leg` lags: round(phase x period).
+  int delay_steps(int leg) const;
+  const RobotLayout& layout() const { return layout_; }
   /// RBF centres mu_h (one period of the orbit sampled uniformly in phase).
   const std::array<CpgOutput, kKernels>& centres() const;
-  /// The last step's CPG output and kernel activations of legs 0, 2, 4 (for plots and tests).
+  /// The last step's CPG output and the kernel activations of a leg of phase 0 (plots, tests).
   const CpgOutput& cpg_output() const;
   const std::array<double, kKernels>& kernels() const;
 
@@ -60,7 +72,7 @@ class Controller {
   using Kernels = std::array<double, kKernels>;
   struct Module {
     std::optional<SignalFilter> filter;  // empty for plugin-less modules
-    std::array<double, kWeightsPerSet> weights{};
+    std::vector<double> weights;
     std::vector<int> inhibits;  // indices into modules_, rebuilt whenever modules change
     LegSignals signals{};
     double activation = 1.0;
@@ -72,14 +84,23 @@ class Controller {
   void relink_inhibitions();
   Kernels kernels_at(const CpgOutput& o) const;
 
+  void check_weights(const WeightSet& w, const std::string& what) const;
+  /// targets[j] (+)= scale(leg) x the weights' output for joint j, leg by leg.
+  void drive(const std::vector<double>& weights, const LegSignals* signals, JointTargets& out);
+
+  RobotLayout layout_;
+  std::shared_ptr<const RobotView> view_;  // shared with the filters, which may outlive a copy
   So2Oscillator osc_;
   int period_steps_ = 0;
-  int delay_ = 0;
+  std::vector<int> leg_delay_;     // per leg, control steps
+  std::vector<int> delays_;        // the distinct values of leg_delay_
+  std::vector<int> leg_delay_at_;  // per leg, index into delays_
   std::array<CpgOutput, kKernels> centres_{};
-  std::array<double, kWeightsPerSet> base_{};
+  std::vector<double> base_;
+  std::vector<double> dots_;       // scratch of drive(): per distinct delay and joint group
 
   CpgOutput o_ = kCpgInitial;
-  std::vector<Kernels> history_;  // ring of the last delay_ + 1 kernel vectors
+  std::vector<Kernels> history_;  // ring of the last (largest delay + 1) kernel vectors
   int head_ = 0;
 
   std::vector<Module> modules_;

@@ -72,11 +72,43 @@ std::vector<double> JsonFields::numbers(const std::string& field, size_t n) cons
   return out;
 }
 
+std::vector<double> JsonFields::numbers(const std::string& field) const {
+  const nlohmann::json& v = at(field);
+  if (!v.is_array() || v.empty()) fail(field, "expected a non-empty array of numbers");
+  return numbers(field, v.size());
+}
+
+std::vector<std::string> JsonFields::strings(const std::string& field) const {
+  const nlohmann::json& v = at(field);
+  if (!v.is_array() || v.empty()) fail(field, "expected a non-empty array of strings");
+  std::vector<std::string> out;
+  for (size_t i = 0; i < v.size(); ++i) {
+    if (!v[i].is_string() || v[i].get<std::string>().empty())
+      fail(field + "[" + std::to_string(i) + "]", "expected a non-empty string");
+    out.push_back(v[i].get<std::string>());
+  }
+  return out;
+}
+
+void JsonFields::check_keys(std::initializer_list<const char*> allowed) const {
+  for (const auto& item : j_.items()) {
+    bool known = false;
+    for (const char* key : allowed) known = known || item.key() == key;
+    if (!known) fail(printable(item.key(), 64), "unknown key");
+  }
+}
+
 void JsonFields::check_format(const std::string& tag, int version) const {
   if (string("format") != tag) fail("format", "expected \"" + tag + "\", got \"" + string("format") + "\"");
   if (integer("version") != version)
     fail("version", "unsupported version " + std::to_string(integer("version")) + " (this build reads " +
                         std::to_string(version) + ")");
+}
+
+JsonFields JsonFields::element(const std::string& field, size_t i) const {
+  const nlohmann::json& v = at(field);
+  if (!v.is_array() || i >= v.size()) fail(field, "expected an array of at least " + std::to_string(i + 1) + " elements");
+  return JsonFields(v[i], origin_, path(field) + "[" + std::to_string(i) + "]");
 }
 
 JsonFields JsonFields::object(const std::string& field) const {

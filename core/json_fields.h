@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -30,11 +31,19 @@ class JsonFields {
   bool boolean(const std::string& field) const;
   /// Exactly n finite numbers.
   std::vector<double> numbers(const std::string& field, size_t n) const;
+  /// A non-empty array of finite numbers, of any length.
+  std::vector<double> numbers(const std::string& field) const;
+  /// A non-empty array of non-empty strings.
+  std::vector<std::string> strings(const std::string& field) const;
+  /// Fails on the first key of the object that is not in `allowed`.
+  void check_keys(std::initializer_list<const char*> allowed) const;
   /// Checks "format" == tag and "version" == version.
   void check_format(const std::string& tag, int version) const;
 
   /// The fields of a nested object, errors prefixed with its path.
   JsonFields object(const std::string& field) const;
+  /// The fields of the object at field[i] of an array, errors prefixed with "field[i]".
+  JsonFields element(const std::string& field, size_t i) const;
   /// The path of a field, for errors raised by the caller.
   std::string path(const std::string& field) const;
   [[noreturn]] void fail(const std::string& field, const std::string& what) const;

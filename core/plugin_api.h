@@ -17,10 +17,39 @@
 extern "C" {
 #endif
 
-#define LOCOMOD_PLUGIN_ABI_VERSION 2u
+#define LOCOMOD_PLUGIN_ABI_VERSION 3u
 #define LOCOMOD_PLUGIN_ENTRY locomod_plugin_entry
 #define LOCOMOD_PLUGIN_ENTRY_NAME "locomod_plugin_entry"
-#define LOCOMOD_LEGS 6
+/* The most legs a robot may have: the capacity of the sensor frame's per-leg arrays, so that a
+ * frame stays a plain value. A robot uses the first LocomodRobot::leg_count entries. */
+#define LOCOMOD_MAX_LEGS 16
+
+/* Where a leg sits along the body, from the robot file's tags. */
+typedef enum LocomodLegPosition {
+  LOCOMOD_LEG_FRONT = 0,
+  LOCOMOD_LEG_MIDDLE = 1,
+  LOCOMOD_LEG_HIND = 2
+} LocomodLegPosition;
+
+/* One leg as a plugin sees it: its tags and its place in the gait. A plugin addresses legs by
+ * these ("the front legs", "the left side"), never by index, so that it runs on any robot. */
+typedef struct LocomodLeg {
+  int32_t side;      /* +1 left of the body's x axis, -1 right */
+  int32_t position;  /* a LocomodLegPosition */
+  double hip_x_m;    /* the leg's first joint along the body's x axis (+ forward) */
+  double phase;      /* how far the leg lags in the gait, fraction of the CPG period, [0, 1) */
+} LocomodLeg;
+
+/* The robot a plugin runs on: its legs in controller order and the sizes that rewards measure
+ * against, so that a default means the same on a robot twice MORF's size. Fixed for a rollout. */
+typedef struct LocomodRobot {
+  uint32_t leg_count;
+  const LocomodLeg* legs;
+  double walk_height_m;  /* desired body-centre height above the ground while walking */
+  double width_m;        /* reference lateral extent of the walking robot */
+  double height_m;       /* reference vertical extent of the walking robot */
+  double leg_length_m;   /* hip to foot along the leg's links, fully stretched */
+} LocomodRobot;
 
 /* What the robot senses at one control step (60 Hz), filled by the simulator (or a real robot).
  * Angles in radians, lengths in metres, world frame z up; the body frame has x forward. */
@@ -35,8 +64,9 @@ typedef struct LocomodSensorFrame {
   double heading_error;    /* yaw minus the direction to the target, wrapped to (-pi, pi]; 0 without target */
   double optic_distance;   /* range of the head's optic distance sensor; the cut-off when nothing is seen */
   int32_t optic_hit;       /* 1 when the optic sensor sees something within its cut-off */
-  int32_t foot_contact[LOCOMOD_LEGS];    /* 1 when the foot touches anything */
-  double foot_slip_speed[LOCOMOD_LEGS];  /* horizontal foot speed while in contact, else 0 */
+  uint32_t leg_count;                        /* legs of the robot, entries used below */
+  int32_t foot_contact[LOCOMOD_MAX_LEGS];    /* 1 when the foot touches anything */
+  double foot_slip_speed[LOCOMOD_MAX_LEGS];  /* horizontal foot speed while in contact, else 0 */
 } LocomodSensorFrame;
 
 /* What a whole rollout measured: every term the rewards of the paper use. Angles in degrees.
@@ -105,13 +135,14 @@ typedef struct LocomodPlugin {
   /* Signal filter. The host allocates filter_state_size zeroed bytes per rollout, calls
    * filter_reset once, then filter_step every control step. activation is the module's
    * high-level command (advanced modules: 0 or 1 from the schedule; others: 1). The filter
-   * writes the six per-leg signals S_n. May be NULL for the base behaviour. */
+   * writes one signal S_n per leg, robot->leg_count of them. May be NULL for the base. */
   uint32_t filter_state_size;
-  void (*filter_reset)(void* state, const double* params);
-  void (*filter_step)(void* state, const double* params, const LocomodSensorFrame* frame,
-                      double activation, double signal[LOCOMOD_LEGS]);
-  /* Reward of one rollout; writes reward_term_count terms (may be NULL when there are none). */
-  double (*reward)(const LocomodRolloutMetrics* metrics, const double* params, double* terms);
+  void (*filter_reset)(void* state, const double* params, const LocomodRobot* robot);
+  void (*filter_step)(void* state, const double* params, const LocomodRobot* robot,
+                      const LocomodSensorFrame* frame, double activation, double* signal);
+  /* Reward of one rollout on `robot`; writes reward_term_count terms. */
+  double (*reward)(const LocomodRolloutMetrics* metrics, const double* params,
+                   const LocomodRobot* robot, double* terms);
 } LocomodPlugin;
 
 typedef const LocomodPlugin* (*LocomodPluginEntryFn)(void);

@@ -75,6 +75,13 @@ std::string filter_problem(const LocomodPlugin& p) {
 }  // namespace
 
 std::string descriptor_problem(const LocomodPlugin& p) {
+  if (p.abi_version == 2) {
+    return "abi_version: plugin was built for ABI 2, this locomod speaks ABI 3, in which a plugin runs "
+           "on any legged robot: filter_reset, filter_step and reward receive the robot (its leg count, "
+           "each leg's side, position and phase, its sizes), filter_step writes one signal per leg "
+           "(robot->leg_count, no longer 6) and the sensor frame's foot arrays hold leg_count entries. "
+           "Address legs by their tags, not their index, and rebuild against this core/plugin_api.h";
+  }
   if (p.abi_version != LOCOMOD_PLUGIN_ABI_VERSION) {
     return "abi_version: plugin was built for ABI " + std::to_string(p.abi_version) +
            ", this locomod speaks ABI " + std::to_string(LOCOMOD_PLUGIN_ABI_VERSION) +

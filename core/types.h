@@ -2,7 +2,6 @@
 // measures and what a reward returns.
 #pragma once
 
-#include <array>
 #include <string>
 #include <utility>
 #include <vector>
@@ -11,25 +10,21 @@
 
 namespace locomod {
 
-constexpr int kLegs = LOCOMOD_LEGS;
-constexpr int kJointGroups = 3;
-/// The joint groups in the order of their weight blocks and of a leg's joints.
-constexpr const char* kJointGroupNames[kJointGroups] = {"BC", "CF", "FT"};
-constexpr int kJoints = kLegs * kJointGroups;
+/// RBF kernels of the premotor network; a weight set has kKernels weights per joint of a leg.
 constexpr int kKernels = 20;
-constexpr int kWeightsPerSet = kKernels * kJointGroups;  // 60, "indirect" tripod encoding
 
 /// Sensor readings of one control step (see LocomodSensorFrame).
 using SensorFrame = LocomodSensorFrame;
 /// Everything a rollout measured (see LocomodRolloutMetrics).
 using RolloutMetrics = LocomodRolloutMetrics;
 
-/// Joint position targets of one control step in controller convention, ordered
-/// BC0, CF0, FT0, BC1, ..., FT5 (radians; the robot layer applies signs and clamps).
-using JointTargets = std::array<double, kJoints>;
+/// Joint position targets of one control step in controller convention, leg by leg and within
+/// a leg in the robot's joint-group order (radians; the robot layer applies signs, zeros and
+/// clamps). Sized by the robot: legs x joints per leg.
+using JointTargets = std::vector<double>;
 
-/// Per-leg input signals S_n of one module (the paper's B_n neuron inputs).
-using LegSignals = std::array<double, kLegs>;
+/// Per-leg input signals S_n of one module (the paper's B_n neuron inputs), one per leg.
+using LegSignals = std::vector<double>;
 
 /// A reward and the named terms it was made of.
 struct RewardBreakdown {

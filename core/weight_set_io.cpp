@@ -14,12 +14,16 @@ namespace {
 constexpr const char* kFormat = "locomod.weights";
 constexpr int kVersion = 1;
 
-void copy_weights(const JsonFields& f, const std::string& field, WeightSet& w) {
-  const auto values = f.numbers(field, kWeightsPerSet);
+// `joints`: joints per leg the set must have, 0 when any whole number will do.
+void copy_weights(const JsonFields& f, const std::string& field, WeightSet& w, size_t joints) {
+  const auto values = joints ? f.numbers(field, joints * kKernels) : f.numbers(field);
+  if (values.size() % kKernels)
+    f.fail(field, std::to_string(values.size()) + " weights, expected " + std::to_string(kKernels) +
+                      " per joint of a leg");
   for (size_t i = 0; i < values.size(); ++i)
     if (std::abs(values[i]) > kMaxWeightMagnitude)
       f.fail(field + "[" + std::to_string(i) + "]", "expected a weight in [-1000, 1000]");
-  std::copy(values.begin(), values.end(), w.weights.begin());
+  w.weights = values;
 }
 
 // The original implementation's data/RL_job_<module>.json: the base
@@ -34,8 +38,11 @@ WeightSet import_original(const nlohmann::json& j, const std::string& path) {
   WeightSet w;
   w.behaviour = stem.substr(prefix.size());
   if (w.behaviour == "tilt") w.behaviour = "posture";
+  // The original ran MORF only.
+  w.robot = "morf";
+  w.joint_groups = {"BC", "CF", "FT"};
   if (f.string("checked") != "indirect") f.fail("checked", "only the \"indirect\" encoding is supported");
-  copy_weights(f, w.behaviour == "base" ? "ParameterSet" : "SensorParameterSet", w);
+  copy_weights(f, w.behaviour == "base" ? "ParameterSet" : "SensorParameterSet", w, w.joint_groups.size());
   w.provenance.job = "original:" + stem;
   w.provenance.iteration = f.integer("iteration");
   return w;
@@ -56,6 +63,7 @@ nlohmann::json to_json(const WeightSet& w) {
                         {"locomod_version", p.locomod_version}}}};
   if (!w.params.empty()) j["params"] = w.params;
   if (!w.learned_on.empty()) j["learned_on"] = w.learned_on;
+  if (!w.joint_groups.empty()) j["joint_groups"] = w.joint_groups;
   return j;
 }
 
@@ -70,7 +78,8 @@ WeightSet weight_set_from_json(const nlohmann::json& j, const std::string& origi
   if (w.kernels != kKernels) f.fail("kernels", "only " + std::to_string(kKernels) + " kernels are supported");
   w.encoding = f.string("encoding");
   if (w.encoding != "indirect") f.fail("encoding", "only \"indirect\" is supported");
-  copy_weights(f, "weights", w);
+  if (f.has("joint_groups")) w.joint_groups = f.strings("joint_groups");
+  copy_weights(f, "weights", w, w.joint_groups.size());
   // Which plugin parameters exist is the plugin's business; it is checked where the set is deployed.
   if (f.has("params")) {
     const JsonFields params = f.object("params");
@@ -102,6 +111,24 @@ void write_weight_set(const std::string& path, const WeightSet& w) {
       throw std::runtime_error(path + ": field 'weights[" + std::to_string(i) + "]': not finite, not written");
   const std::string text = to_json(w).dump(2) + "\n";
   write_file_atomically(path, text);
+}
+
+std::string layout_mismatch(const WeightSet& w, const RobotLayout& layout) {
+  const auto joints = [](size_t n) { return std::to_string(n) + (n == 1 ? " joint" : " joints"); };
+  const auto names = [](const std::vector<std::string>& v) {
+    std::string out;
+    for (const std::string& s : v) out += (out.empty() ? "" : ", ") + s;
+    return "[" + out + "]";
+  };
+  const std::string set = "the " + w.behaviour + " set (robot '" + w.robot + "')";
+  if (!w.joint_groups.empty() && w.joint_groups != layout.joint_groups)
+    return set + " drives legs of joints " + names(w.joint_groups) + ", robot '" + layout.robot + "' has " +
+           names(layout.joint_groups);
+  if (static_cast<int>(w.weights.size()) != layout.weights_per_set())
+    return set + " has " + std::to_string(w.weights.size()) + " weights, for legs of " +
+           joints(w.weights.size() / kKernels) + "; robot '" + layout.robot + "' has legs of " +
+           joints(layout.joints_per_leg());
+  return "";
 }
 
 std::string weight_fingerprint(const WeightSet& w) {

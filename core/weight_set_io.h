@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/robot_layout.h"
 #include "core/weight_set.h"
 
 namespace locomod {
@@ -22,6 +23,11 @@ WeightSet weight_set_from_json(const nlohmann::json& j, const std::string& origi
 /// A short, stable name of the 60 weights (FNV-1a over their JSON text, as 16 hex digits): equal
 /// for equal weights on any machine, different for a base that was re-learned.
 std::string weight_fingerprint(const WeightSet& w);
+
+/// Why `w` cannot drive `layout`'s legs (other joint names, another joint count), or "" when it
+/// can. Which robot a set was learned on is for the caller to judge: a set may be tried on a
+/// robot of the same joints.
+std::string layout_mismatch(const WeightSet& w, const RobotLayout& layout);
 
 /// The largest magnitude a stored weight may have. Learned weights stay within a few units; a
 /// huge one would overflow the motor layer's sums into NaN joint targets.

@@ -1,6 +1,7 @@
 #include "server/controller_assembly.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <stdexcept>
 
 #include "core/controller_file.h"
@@ -62,8 +63,25 @@ ControllerSpec read_controller_spec(const std::string& path, const std::vector<s
   return spec;
 }
 
-AssembledController make_controller(const ControllerSpec& spec, const PluginRegistry& plugins) {
-  AssembledController out{Controller(spec.base), {}};
+void warn_other_robot(const ControllerSpec& spec, const std::string& robot) {
+  const auto warn = [&](const WeightSet& w, const std::string& file) {
+    if (!w.robot.empty() && w.robot != robot)
+      std::fprintf(stderr, "note: %s was learned on robot '%s', it runs here on '%s'\n", file.c_str(), w.robot.c_str(),
+                   robot.c_str());
+  };
+  warn(spec.base, spec.path);
+  for (const ControllerModuleSpec& m : spec.modules) warn(m.weights, m.path);
+}
+
+AssembledController make_controller(const ControllerSpec& spec, const PluginRegistry& plugins,
+                                    const RobotLayout& robot) {
+  const auto fit = [&](const WeightSet& w, const std::string& file) {
+    const std::string why = layout_mismatch(w, robot);
+    if (!why.empty()) throw std::runtime_error(file + ": " + why);
+  };
+  fit(spec.base, spec.path);
+  for (const ControllerModuleSpec& m : spec.modules) fit(m.weights, (spec.path == m.path ? "" : spec.path + ": ") + m.path);
+  AssembledController out{Controller(spec.base, robot), {}};
   using Action = sim::ModuleEvent::Action;
   for (const ControllerModuleSpec& m : spec.modules) {
     // Named by the controller and the module's own file: either may be the one to fix.

@@ -8,6 +8,7 @@
 
 #include "core/controller.h"
 #include "core/plugin_registry.h"
+#include "core/robot_layout.h"
 #include "core/weight_set.h"
 #include "sim/rollout.h"
 
@@ -42,6 +43,10 @@ struct ControllerSpec {
 /// std::runtime_error naming the file and the field, also for a module listed twice.
 ControllerSpec read_controller_spec(const std::string& path, const std::vector<std::string>& module_paths = {});
 
+/// Tells stderr when a weight set of `spec` was learned on another robot than `robot`: it may
+/// still fit the robot's legs (make_controller() checks that), but it was not made for it.
+void warn_other_robot(const ControllerSpec& spec, const std::string& robot);
+
 /// A Controller ready for run_rollout, and the events its activation schedules imply.
 struct AssembledController {
   Controller controller;
@@ -53,8 +58,9 @@ struct AssembledController {
 /// active exactly within its intervals [t0, t1): a Deactivate event at 0 s, then Activate at
 /// each t0 and Deactivate at each t1 (run_rollout applies events of equal time in list order,
 /// and those at 0 s before the first control step). Throws std::runtime_error naming the
-/// weight file when its plugin is not loaded, std::invalid_argument naming it when its
-/// params do not fit the plugin.
-AssembledController make_controller(const ControllerSpec& spec, const PluginRegistry& plugins);
+/// weight file when its plugin is not loaded or its set does not fit the robot's legs,
+/// std::invalid_argument naming it when its params do not fit the plugin.
+AssembledController make_controller(const ControllerSpec& spec, const PluginRegistry& plugins,
+                                    const RobotLayout& robot);
 
 }  // namespace locomod

@@ -11,6 +11,7 @@
 #include "server/evaluation_recordings.h"
 #include "server/evaluation_report.h"
 #include "server/evaluation_summary.h"
+#include "sim/robot_model.h"
 #include "sim/scene_loader.h"
 
 namespace locomod {
@@ -144,7 +145,7 @@ std::map<std::string, std::vector<double>> sweep(const JsonFields& f) {
   return out;
 }
 
-EvalCase eval_case(const nlohmann::json& j, const std::string& origin, size_t index) {
+EvalCase eval_case(const nlohmann::json& j, const std::string& origin, size_t index, const sim::SceneRobot& robot) {
   EvalCase c;
   c.field = "cases[" + std::to_string(index) + "]";
   const JsonFields f(j, origin, c.field);
@@ -173,13 +174,13 @@ EvalCase eval_case(const nlohmann::json& j, const std::string& origin, size_t in
   }
   if (f.has("record")) c.record = recorded_seeds(f, c.seeds);
   try {
-    sim::load_scene(c.scene);
+    sim::load_scene(c.scene, {}, robot);
   } catch (const std::exception& e) {
     f.fail("scene", e.what());
   }
   for (const SweepPoint& p : c.points()) {
     try {
-      sim::load_scene(c.scene, sim::SceneOverrides(p.begin(), p.end()));
+      sim::load_scene(c.scene, sim::SceneOverrides(p.begin(), p.end()), robot);
     } catch (const std::exception& e) {
       f.fail("set", e.what());
     }
@@ -242,6 +243,12 @@ EvalPlan parse_eval_plan(const nlohmann::json& j, const std::string& origin, con
   plan.name = f.has("name") ? f.string("name") : fs::path(origin).stem().string();
   if (plan.name.empty() || plan.name.find('/') != std::string::npos) f.fail("name", "expected a name without '/'");
   if (f.has("robot")) plan.robot = f.string("robot");
+  sim::SceneRobot robot;
+  try {
+    robot = sim::robot_model(plan.robot).scene_variables();
+  } catch (const std::exception& e) {
+    f.fail("robot", e.what());
+  }
   plan.controller = controller(f, "controller", f.has("label") ? f.string("label") : "controller", folder);
   if (f.has("modules"))
     for (const std::string& m : strings(f, "modules"))
@@ -253,7 +260,7 @@ EvalPlan parse_eval_plan(const nlohmann::json& j, const std::string& origin, con
   const nlohmann::json& cases = f.at("cases");
   if (!cases.is_array() || cases.empty()) f.fail("cases", "expected a non-empty array of cases");
   for (size_t i = 0; i < cases.size(); ++i) {
-    plan.cases.push_back(eval_case(cases[i], origin, i));
+    plan.cases.push_back(eval_case(cases[i], origin, i, robot));
     for (size_t k = 0; k < i; ++k)
       if (plan.cases[k].name == plan.cases[i].name)
         f.fail("cases[" + std::to_string(i) + "].name",

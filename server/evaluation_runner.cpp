@@ -23,7 +23,7 @@ struct CaseSetup {
 }
 
 CaseSetup setup(const EvalPlan& plan, const EvalCase& c, ControllerSpec spec, bool strict,
-                const PluginRegistry& plugins) {
+                const PluginRegistry& plugins, const sim::RobotModel& robot) {
   const auto check = [&](const std::string& module, const std::string& field) {
     if (spec.has_module(module)) return true;
     if (strict)
@@ -37,7 +37,7 @@ CaseSetup setup(const EvalPlan& plan, const EvalCase& c, ControllerSpec spec, bo
     if (check(module, c.field + ".remove_at." + module))
       removals.push_back({t, sim::ModuleEvent::Action::Remove, module});
 
-  CaseSetup s{make_controller(spec, plugins), {}};
+  CaseSetup s{make_controller(spec, plugins, robot.layout), {}};
   // A removed module's later schedule events would name a module that is gone.
   std::vector<sim::ModuleEvent>& events = s.prototype.events;
   for (const sim::ModuleEvent& r : removals)
@@ -46,7 +46,7 @@ CaseSetup setup(const EvalPlan& plan, const EvalCase& c, ControllerSpec spec, bo
                  events.end());
   events.insert(events.end(), removals.begin(), removals.end());
   for (const SweepPoint& p : c.points())
-    s.scenes.push_back(sim::load_scene(c.scene, sim::SceneOverrides(p.begin(), p.end())));
+    s.scenes.push_back(sim::load_scene(c.scene, sim::SceneOverrides(p.begin(), p.end()), robot.scene_variables()));
   return s;
 }
 
@@ -88,7 +88,7 @@ std::vector<EvalRollout> run_evaluation(const EvalPlan& plan, const PluginRegist
     const ControllerSpec spec = read_controller_spec(controllers[k].path, controllers[k].modules);
     for (size_t ci = 0; ci < plan.cases.size(); ++ci) {
       const EvalCase& c = plan.cases[ci];
-      setups[k].push_back(setup(plan, c, spec, k == 0, plugins));
+      setups[k].push_back(setup(plan, c, spec, k == 0, plugins, *robot));
       for (size_t p = 0; p < setups[k][ci].scenes.size(); ++p)
         for (uint64_t seed : c.seeds) rollouts.push_back({k, ci, p, seed, {}, {}, {}});
     }

@@ -13,6 +13,7 @@
 #include "core/home.h"
 #include "server/rollout_task.h"
 #include "server/training_loop.h"
+#include "sim/robot_model.h"
 #include "sim/scene_loader.h"
 
 namespace locomod {
@@ -52,7 +53,7 @@ void check_scene(const TrainingJob& job, const std::string& origin) {
     throw JobError(origin, {"field 'scene': expected a scene name from environments/ (no paths here), got '" +
                                 printable(job.scene) + "'"});
   try {
-    sim::load_scene(job.scene, rollout_scene_params(job, 0));
+    sim::load_scene(job.scene, rollout_scene_params(job, 0), sim::robot_model(job.robot).scene_variables());
   } catch (const std::exception& e) {
     throw JobError(origin, {"field 'scene': " + without_folder(e.what(), locomod_home())});
   }

@@ -66,6 +66,7 @@ RolloutOutcome rollout_outcome_from_json(const nlohmann::json& j) {
 
 struct RolloutContext::World {
   const sim::RobotModel* robot;
+  std::unique_ptr<RobotView> view;  // what the reward is told of the robot
   sim::Scene scene;
   const LocomodPlugin* plugin;
   std::vector<const LocomodPlugin*> module_plugins;
@@ -76,8 +77,9 @@ RolloutContext::RolloutContext(TrainingJob job, std::shared_ptr<const PluginRegi
     : job_(std::move(job)), plugins_(std::move(plugins)) {
   auto w = std::make_unique<World>();
   w->robot = &sim::robot_model(job_.robot);
+  w->view = std::make_unique<RobotView>(w->robot->layout);
   // Also checks the randomised parameters' names before any rollout runs.
-  w->scene = sim::load_scene(job_.scene, rollout_scene_params(job_, 0));
+  w->scene = sim::load_scene(job_.scene, rollout_scene_params(job_, 0), w->robot->scene_variables());
   w->plugin = &plugins_->get(job_.behaviour);
   for (const WeightSet& m : job_.modules) {
     w->module_plugins.push_back(&plugins_->get(m.behaviour));
@@ -99,7 +101,7 @@ RolloutOutcome RolloutContext::run(const RolloutTask& task) const {
                                   std::to_string(learned.weights.size()));
     std::copy(task.weights.begin(), task.weights.end(), learned.weights.begin());
     // The learned set is the base itself, or one more module on the frozen base.
-    Controller controller(job_.learns_base() ? learned : job_.base);
+    Controller controller(job_.learns_base() ? learned : job_.base, world_->robot->layout);
     for (size_t i = 0; i < job_.modules.size(); ++i)
       controller.add_module(job_.modules[i].behaviour, world_->module_plugins[i], job_.modules[i],
                             world_->module_params[i]);
@@ -109,11 +111,11 @@ RolloutOutcome RolloutContext::run(const RolloutTask& task) const {
     options.seconds = job_.rollout_seconds;
     options.seed = task.seed;
     std::optional<sim::Scene> drawn;
-    if (!job_.scene_ranges.empty()) drawn = sim::load_scene(job_.scene, rollout_scene_params(job_, task.seed));
+    if (!job_.scene_ranges.empty()) drawn = sim::load_scene(job_.scene, rollout_scene_params(job_, task.seed), world_->robot->scene_variables());
     const sim::RolloutResult r = sim::run_rollout(*world_->robot, drawn ? *drawn : world_->scene, controller, options);
     out.metrics = r.metrics;
     out.failure = r.failure;
-    if (r.failure.empty()) out.reward = evaluate_reward(*world_->plugin, r.metrics, job_.params);
+    if (r.failure.empty()) out.reward = evaluate_reward(*world_->plugin, r.metrics, job_.params, *world_->view);
   } catch (const std::exception& e) {
     out.failure = e.what();
   }

@@ -10,6 +10,7 @@
 #include "core/json_intake.h"
 #include "core/plugin_params.h"
 #include "core/weight_set_io.h"
+#include "sim/robot_model.h"
 
 namespace locomod {
 
@@ -123,8 +124,8 @@ std::string resolve_path(Checker& c, const std::string& field, const std::string
 }
 
 /// Reads a weight set and records its file in job.sources; "file.json#ParameterSet" takes that
-/// 60-number field of an original RL_job file (its module files carry the original's initial
-/// base weights there).
+/// field of weights from a JSON file (the original's RL_job files carry initial base weights
+/// there).
 WeightSet load_weights(Checker& c, const std::string& field, const std::string& spec, const JobPaths& paths,
                        const std::string& behaviour, TrainingJob& job) {
   const size_t hash = spec.find('#');
@@ -138,8 +139,7 @@ WeightSet load_weights(Checker& c, const std::string& field, const std::string& 
     const JsonFields f(doc, file);
     WeightSet w;
     w.behaviour = behaviour;
-    const std::vector<double> v = f.numbers(key, kWeightsPerSet);
-    std::copy(v.begin(), v.end(), w.weights.begin());
+    w.weights = f.numbers(key);
     w.provenance.job = spec;
     return w;
   } catch (const std::exception& e) {
@@ -168,7 +168,27 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
   if (job.name.size() > kMaxNameLength)
     c.problem("name", "expected at most " + std::to_string(kMaxNameLength) + " characters");
   job.robot = c.string("robot", "morf");
-  if (job.robot != "morf") c.problem("robot", "only 'morf' is available");
+  const RobotLayout* layout = nullptr;
+  const bool robot_name = !job.robot.empty() && job.robot.size() <= 64 &&
+                          job.robot.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") ==
+                              std::string::npos;
+  if (paths.confined && !robot_name) {
+    c.problem("robot", "expected the name of a robot under the server tree's robots/ (letters, digits, '_', '-')");
+  } else {
+    try {
+      layout = &sim::robot_model(job.robot).layout;
+    } catch (const std::exception& e) {
+      c.problem("robot", paths.confined ? without_folder(e.what(), paths.folders.front()) : e.what());
+    }
+  }
+  // A set fits when it drives legs like this robot's and was learned on it.
+  const auto misfit = [&](const WeightSet& w) -> std::string {
+    if (!layout) return "";
+    const std::string why = layout_mismatch(w, *layout);
+    if (!why.empty()) return why;
+    if (w.robot != layout->robot) return "was learned on robot '" + w.robot + "', not '" + layout->robot + "'";
+    return "";
+  };
 
   job.iterations = c.integer<int>("iterations", 100, 1, 10000);
   job.rollouts = c.integer<int>("rollouts", 8, 2, 256);
@@ -180,12 +200,17 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
   if (c.has("learn")) {
     const nlohmann::json& l = j["learn"];
     std::set<std::string> groups;
+    const std::vector<std::string> known = layout ? layout->joint_groups : std::vector<std::string>{};
+    std::string names;
+    for (const std::string& g : known) names += (names.empty() ? "" : ", ") + g;
     for (const nlohmann::json& g : l.is_array() ? l : nlohmann::json::array())
-      if (g.is_string() && std::count(std::begin(kJointGroupNames), std::end(kJointGroupNames), g.get<std::string>()))
+      if (g.is_string() && std::count(known.begin(), known.end(), g.get<std::string>()))
         groups.insert(g.get<std::string>());
     if (!l.is_array() || l.empty() || groups.size() != l.size())
-      c.problem("learn", "expected a list of distinct joint groups out of BC, CF, FT");
+      c.problem("learn", "expected a list of distinct joint groups out of the robot's " + names);
     else job.learn = l.get<std::vector<std::string>>();
+  } else if (layout) {
+    job.learn = layout->joint_groups;
   }
 
   if (c.has("scene_params")) {
@@ -224,11 +249,12 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
   if (base && c.has("base")) c.problem("base", "a base job learns the base itself; use 'initial' to start elsewhere");
   if (base && c.has("modules")) c.problem("modules", "a base job runs without modules");
   if (!base) {
-    job.base = load_weights(c, "base", c.string("base", "weights/morf/base.json"), paths, "base", job);
+    const std::string default_base = "weights/" + (layout ? layout->robot : job.robot) + "/base.json";
+    job.base = load_weights(c, "base", c.string("base", default_base), paths, "base", job);
     if (!job.base.behaviour.empty() && job.base.behaviour != "base")
       c.problem("base", "is a '" + job.base.behaviour + "' weight set, not a base");
-    else if (!job.base.behaviour.empty() && job.base.robot != job.robot)
-      c.problem("base", "was learned on robot '" + job.base.robot + "', not '" + job.robot + "'");
+    else if (!job.base.behaviour.empty() && !misfit(job.base).empty())
+      c.problem("base", misfit(job.base));
   }
   if (c.has("modules")) {
     const nlohmann::json& m = j["modules"];
@@ -253,8 +279,8 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
           c.problem(field, "'" + w.behaviour + "' cannot be a frozen module of this job");
         else if (taken.count(w.behaviour))
           c.problem(field, "a second '" + w.behaviour + "' module (the first is " + taken[w.behaviour] + ")");
-        else if (w.robot != job.robot)
-          c.problem(field, "was learned on robot '" + w.robot + "', not '" + job.robot + "'");
+        else if (!misfit(w).empty())
+          c.problem(field, misfit(w));
         else if (!w.learned_on.empty() && !base_id.empty() && w.learned_on != base_id)
           c.problem(field, "was learned on another base (" + w.learned_on + "), not on this job's base (" + base_id + ")");
         else try {
@@ -266,16 +292,20 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
           }
       }
   }
-  job.initial.behaviour = job.behaviour;
   if (c.has("initial")) {
     job.initial = load_weights(c, "initial", c.string("initial", ""), paths, job.behaviour, job);
-    job.initial.behaviour = job.behaviour;
-  } else if (base) {
-    // A neutral standing pose: femurs raised 20 deg, tibiae slightly open, no rhythm yet.
-    for (int h = 0; h < kKernels; ++h) {
-      job.initial.weights[kKernels + h] = 0.35;
-      job.initial.weights[2 * kKernels + h] = -0.04;
-    }
+    if (layout && !job.initial.weights.empty() && !layout_mismatch(job.initial, *layout).empty())
+      c.problem("initial", layout_mismatch(job.initial, *layout));
+  } else if (layout) {
+    // A base starts from the robot's neutral stance (every kernel of a joint group at its stance
+    // weight), no rhythm yet; a module from nothing.
+    for (int g = 0; g < layout->joints_per_leg(); ++g)
+      job.initial.weights.insert(job.initial.weights.end(), kKernels, base ? layout->stance[g] : 0.0);
+  }
+  job.initial.behaviour = job.behaviour;
+  if (layout) {
+    job.initial.robot = layout->robot;
+    job.initial.joint_groups = layout->joint_groups;
   }
   job.initial.provenance = {};
   if (!c.problems().empty()) throw JobError(origin, c.problems());
@@ -330,6 +360,8 @@ TrainingJob training_job_from_json(const nlohmann::json& j, const PluginRegistry
   if (!job.learns_base()) job.base = weight_set_from_json(f.at("base"), origin + ": base");
   for (const nlohmann::json& m : f.at("modules")) job.modules.push_back(weight_set_from_json(m, origin + ": modules"));
   job.initial = weight_set_from_json(f.at("initial"), origin + ": initial");
+  // Jobs stored before weight sets recorded their joints: the robot's.
+  if (job.initial.joint_groups.empty()) job.initial.joint_groups = sim::robot_model(job.robot).layout.joint_groups;
   // Jobs stored before sources were recorded have none.
   if (f.has("sources")) job.sources = f.at("sources").get<std::map<std::string, std::string>>();
   job.iterations = f.integer("iterations");

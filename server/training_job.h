@@ -45,7 +45,7 @@ inline const std::vector<std::string> kConfinedFolders = {"weights", "jobs", "en
 struct TrainingJob {
   std::string name;              // for logs; defaults to the behaviour
   std::string behaviour;
-  std::string robot = "morf";
+  std::string robot = "morf";    // robot name, or (job files run locally) a robot file's path
   std::string scene;             // scene name or path
   std::map<std::string, double> scene_params;
   /// Scene parameters drawn anew for every rollout, uniformly from [lo, hi] (domain
@@ -65,9 +65,9 @@ struct TrainingJob {
   double decay = 0.995;
   double rollout_seconds = 0;
   uint64_t seed = 1;
-  /// Joint groups whose weights PI^BB explores ("BC", "CF", "FT"); the others keep their
-  /// initial values.
-  std::vector<std::string> learn = {"BC", "CF", "FT"};
+  /// Joint groups whose weights PI^BB explores (names of the robot's joint_groups, all by
+  /// default); the others keep their initial values.
+  std::vector<std::string> learn;
 
   bool learns_base() const { return behaviour == "base"; }
 };

@@ -16,10 +16,11 @@ PibbConfig pibb_config(const TrainingJob& job) {
   c.sigma = job.noise;
   c.decay = job.decay;
   c.seed = job.seed;
-  if (job.learn.size() < kJointGroups) {
-    c.noise_scale.assign(kWeightsPerSet, 0.0);
-    for (int g = 0; g < kJointGroups; ++g)
-      if (std::count(job.learn.begin(), job.learn.end(), kJointGroupNames[g]))
+  const std::vector<std::string>& groups = job.initial.joint_groups;
+  if (job.learn.size() < groups.size()) {
+    c.noise_scale.assign(job.initial.weights.size(), 0.0);
+    for (size_t g = 0; g < groups.size(); ++g)
+      if (std::count(job.learn.begin(), job.learn.end(), groups[g]))
         std::fill_n(c.noise_scale.begin() + g * kKernels, kKernels, 1.0);
   }
   return c;

@@ -76,8 +76,8 @@ nlohmann::json sensors_json(const SensorFrame& f) {
           {"has_target", f.has_target != 0},
           {"optic_hit", f.optic_hit != 0},
           {"optic_distance", rounded(f.optic_distance)},
-          {"foot_contact", std::vector<int>(f.foot_contact, f.foot_contact + kLegs)},
-          {"foot_slip_speed", numbers(std::vector<double>(f.foot_slip_speed, f.foot_slip_speed + kLegs))}};
+          {"foot_contact", std::vector<int>(f.foot_contact, f.foot_contact + f.leg_count)},
+          {"foot_slip_speed", numbers(std::vector<double>(f.foot_slip_speed, f.foot_slip_speed + f.leg_count))}};
 }
 
 }  // namespace
@@ -85,7 +85,7 @@ nlohmann::json sensors_json(const SensorFrame& f) {
 void Recorder::begin(const RobotModel& robot, const Scene& scene) {
   nlohmann::json joints = nlohmann::json::array();
   for (const LegConfig& leg : robot.config.legs)
-    for (const std::string& joint : leg.joints) joints.push_back(joint);
+    for (const JointConfig& joint : leg.joints) joints.push_back(joint.urdf);
   header_ = {{"scene", scene_json(scene)}, {"joints", joints}, {"links", links_json(robot.urdf)}};
   modules_.clear();
   frames_.clear();
@@ -94,13 +94,12 @@ void Recorder::begin(const RobotModel& robot, const Scene& scene) {
 void Recorder::record(const SensorFrame& sensed, const JointTargets& targets,
                       const std::vector<Controller::Contribution>& contributions, const World& world) {
   const RobotModel& robot = world.robot();
-  Frame f{sensed, {}, targets, {}, {}};
+  Frame f{sensed, {}, targets, JointTargets(robot.joint_count()), {}};
   for (size_t i = 0; i < robot.urdf.links.size(); ++i) {
     const std::array<double, 7> p = pose7(world.link_pose(static_cast<int>(i)));
     f.poses.insert(f.poses.end(), p.begin(), p.end());
   }
-  // Signs are +-1: the same factor turns sim convention back into controller convention.
-  for (int j = 0; j < kJoints; ++j) f.positions[j] = robot.joint_sign[j] * world.joint_position(j);
+  for (int j = 0; j < robot.joint_count(); ++j) f.positions[j] = robot.to_controller(j, world.joint_position(j));
   for (const Controller::Contribution& c : contributions) {
     const auto it = std::find(modules_.begin(), modules_.end(), c.name);
     f.contributions.emplace_back(it - modules_.begin(), c.value);

@@ -17,10 +17,10 @@ struct Scene;
 class World;
 
 /// Collects one rollout; to_json() gives {"format": "locomod.recording", "version": 2,
-/// "scene": {name, ground, bodies: [{name, type, size, xyz, quat}]}, "joints": [18 names],
+/// "scene": {name, ground, bodies: [{name, type, size, xyz, quat}]}, "joints": [URDF names],
 /// "links": [{name, shapes: [{type, size, xyz, quat}]}], "modules": [base first, then every
-/// module seen], "frames": [{t, poses: [[x, y, z, qw, qx, qy, qz] per link], targets: [18],
-/// positions: [18], contributions: [[18] per entry of "modules", null while it is absent],
+/// module seen], "frames": [{t, poses: [[x, y, z, qw, qx, qy, qz] per link], targets: [one per
+/// joint], positions: [same], contributions: [[same] per entry of "modules", null while absent],
 /// sensors: {...}}]}. Shapes are in the link frame, poses are link frames; a cylinder's size
 /// is (radius, length, 0) with its axis along the shape's z (scene cylinders included).
 /// Targets are what the controller sent and positions what the joints measured at the same

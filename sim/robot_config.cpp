@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 
 #include "core/json_fields.h"
@@ -23,6 +24,11 @@ double positive(const JsonFields& f, const std::string& field) {
   return v;
 }
 
+std::optional<double> optional_positive(const JsonFields& f, const std::string& field) {
+  if (!f.has(field)) return std::nullopt;
+  return positive(f, field);
+}
+
 SensorMount mount(const JsonFields& f) {
   SensorMount m;
   m.link = f.string("link");
@@ -31,71 +37,170 @@ SensorMount mount(const JsonFields& f) {
   return m;
 }
 
-LegConfig leg(const JsonFields& f, const std::array<double, 2>& cf, const std::array<double, 2>& ft) {
-  LegConfig l;
-  l.name = f.string("name");
-  const nlohmann::json& joints = f.at("joints");
-  if (!joints.is_array() || joints.size() != kJointGroups) f.fail("joints", "expected 3 joint names");
-  for (int g = 0; g < kJointGroups; ++g) {
-    if (!joints[g].is_string()) f.fail("joints[" + std::to_string(g) + "]", "expected a string");
-    l.joints[g] = joints[g].get<std::string>();
+JointConfig joint(const JsonFields& f) {
+  f.check_keys({"urdf", "sign", "zero_deg", "clamp_deg"});
+  JointConfig j;
+  j.urdf = f.string("urdf");
+  j.sign = f.number("sign");
+  if (j.sign != 1.0 && j.sign != -1.0) f.fail("sign", "must be 1 or -1");
+  j.zero = f.has("zero_deg") ? f.number("zero_deg") * kDeg : 0.0;
+  j.clamp = clamp_range(f, "clamp_deg");
+  return j;
+}
+
+LocomodLegPosition position_tag(const JsonFields& f) {
+  const std::string p = f.string("position");
+  if (p == "front") return LOCOMOD_LEG_FRONT;
+  if (p == "middle") return LOCOMOD_LEG_MIDDLE;
+  if (p == "hind") return LOCOMOD_LEG_HIND;
+  f.fail("position", "expected \"front\", \"middle\" or \"hind\", got \"" + printable(p, 40) + "\"");
+}
+
+int side_tag(const JsonFields& f) {
+  const std::string s = f.string("side");
+  if (s == "left") return 1;
+  if (s == "right") return -1;
+  f.fail("side", "expected \"left\" or \"right\", got \"" + printable(s, 40) + "\"");
+}
+
+// Reads one part of the file; a problem is kept and the next part read, so that one check
+// lists every problem of a broken file.
+void part(std::vector<std::string>& problems, const std::function<void()>& read) {
+  try {
+    read();
+  } catch (const std::exception& e) {
+    problems.push_back(e.what());
   }
-  const std::vector<double> signs = f.numbers("signs", kJointGroups);
-  for (int g = 0; g < kJointGroups; ++g) {
-    if (signs[g] != 1.0 && signs[g] != -1.0) f.fail("signs[" + std::to_string(g) + "]", "must be 1 or -1");
-    l.signs[g] = signs[g];
-  }
-  l.clamps = {clamp_range(f, "bc_clamp_deg"), cf, ft};
-  l.foot_link = f.string("foot_link");
-  return l;
+}
+
+void read_leg(const JsonFields& f, size_t groups, std::vector<std::string>& problems, LegConfig& l) {
+  part(problems, [&] {
+    f.check_keys({"name", "side", "position", "joints", "foot"});
+    l.name = f.string("name");
+  });
+  part(problems, [&] { l.side = side_tag(f); });
+  part(problems, [&] { l.position = position_tag(f); });
+  part(problems, [&] {
+    const nlohmann::json& joints = f.at("joints");
+    if (!joints.is_array() || joints.size() != groups)
+      f.fail("joints", "expected " + std::to_string(groups) + " joints, one per entry of joint_groups, got " +
+                           (joints.is_array() ? std::to_string(joints.size()) : std::string(joints.type_name())));
+    l.joints.resize(groups);
+    for (size_t g = 0; g < groups; ++g) part(problems, [&] { l.joints[g] = joint(f.element("joints", g)); });
+  });
+  part(problems, [&] {
+    const JsonFields foot = f.object("foot");
+    foot.check_keys({"link", "collision"});
+    l.foot.link = foot.string("link");
+    if (foot.has("collision")) l.foot.collision = foot.string("collision");
+  });
 }
 
 }  // namespace
 
+namespace {
+std::string joined(const std::vector<std::string>& lines) {
+  std::string out;
+  for (const std::string& l : lines) out += (out.empty() ? "" : "\n") + l;
+  return out;
+}
+}  // namespace
+
+RobotFileError::RobotFileError(std::vector<std::string> problems)
+    : std::runtime_error(joined(problems)), problems_(std::move(problems)) {}
+
 RobotConfig read_robot_config(const std::string& path) {
   const nlohmann::json j = read_json_file(path);
   const JsonFields f(j, path);
-  f.check_format("locomod.robot", 1);
+  f.check_format("locomod.robot", 2);
   RobotConfig c;
   c.path = path;
-  c.name = f.string("name");
-  c.urdf = (std::filesystem::path(path).parent_path() / f.string("urdf")).string();
-  c.base_link = f.string("base_link");
-  const auto cf = clamp_range(f, "cf_clamp_deg");
-  const auto ft = clamp_range(f, "ft_clamp_deg");
-  const nlohmann::json& legs = f.at("legs");
-  if (!legs.is_array() || legs.size() != kLegs) f.fail("legs", "expected 6 legs");
-  for (int i = 0; i < kLegs; ++i) c.legs[i] = leg(JsonFields(legs[i], path, "legs[" + std::to_string(i) + "]"), cf, ft);
-  c.foot_collision = f.string("foot_collision");
-
-  const JsonFields servo = f.object("servo");
-  c.servo.max_torque = positive(servo, "max_torque_nm");
-  c.servo.max_speed = positive(servo, "max_speed_rad_s");
-  c.servo.kp = positive(servo, "kp_nm_per_rad");
-  c.servo.kd = positive(servo, "kd_nm_s_per_rad");
-  c.servo.armature = servo.number("armature_kg_m2");
-  if (c.servo.armature < 0) servo.fail("armature_kg_m2", "must not be negative");
-
-  const JsonFields sensors = f.object("sensors");
-  c.imu = mount(sensors.object("imu"));
-  const JsonFields optic = sensors.object("optic");
-  c.optic.mount = mount(optic);
-  c.optic.forward_of_down = optic.number("forward_of_down_deg") * kDeg;
-  c.optic.cutoff = positive(optic, "cutoff_m");
-
-  const JsonFields physics = f.object("physics");
-  c.physics.rate_hz = positive(physics, "rate_hz");
-  c.physics.controller_rate_hz = positive(physics, "controller_rate_hz");
-  const double substeps = c.physics.rate_hz / c.physics.controller_rate_hz;
-  if (std::abs(substeps - std::round(substeps)) > 1e-9)
-    physics.fail("rate_hz", "must be a whole multiple of controller_rate_hz");
-  c.physics.solver_iterations = physics.integer("solver_iterations");
-  if (c.physics.solver_iterations < 1) physics.fail("solver_iterations", "must be at least 1");
-  c.physics.friction = positive(physics, "friction");
-  c.physics.link_damping = physics.number("link_damping");
-  c.physics.erp2 = positive(physics, "erp2");
-  c.physics.linear_slop = positive(physics, "linear_slop");
-  c.physics.least_squares_residual = positive(physics, "least_squares_residual");
+  std::vector<std::string> problems;
+  part(problems, [&] {
+    f.check_keys({"format", "version", "name", "description", "urdf", "base_link", "joint_groups", "gait", "stance_weights",
+                  "legs", "sizes", "servo", "sensors", "physics"});
+  });
+  part(problems, [&] { c.name = f.string("name"); });
+  part(problems, [&] { c.description = f.has("description") ? f.string("description") : ""; });
+  part(problems, [&] { c.urdf = (std::filesystem::path(path).parent_path() / f.string("urdf")).string(); });
+  part(problems, [&] { c.base_link = f.string("base_link"); });
+  part(problems, [&] { c.joint_groups = f.strings("joint_groups"); });
+  part(problems, [&] {
+    c.stance = f.numbers("stance_weights", c.joint_groups.size());
+  });
+  std::vector<double> phases;
+  part(problems, [&] {
+    const JsonFields gait = f.object("gait");
+    gait.check_keys({"name", "phases"});
+    c.gait = gait.string("name");
+    phases = gait.numbers("phases");
+    for (size_t i = 0; i < phases.size(); ++i)
+      if (!(phases[i] >= 0 && phases[i] < 1)) gait.fail("phases[" + std::to_string(i) + "]", "must be in [0, 1)");
+  });
+  part(problems, [&] {
+    const nlohmann::json& legs = f.at("legs");
+    if (!legs.is_array() || legs.empty() || legs.size() > LOCOMOD_MAX_LEGS)
+      f.fail("legs", "expected an array of 1 to " + std::to_string(LOCOMOD_MAX_LEGS) + " legs");
+    c.legs.resize(legs.size());
+    for (size_t i = 0; i < legs.size(); ++i) {
+      part(problems, [&] { read_leg(f.element("legs", i), c.joint_groups.size(), problems, c.legs[i]); });
+    }
+    if (!phases.empty() && phases.size() != legs.size())
+      f.fail("gait.phases", std::to_string(phases.size()) + " phases for " + std::to_string(legs.size()) +
+                                " legs: give one phase per leg");
+    for (size_t i = 0; i < c.legs.size() && i < phases.size(); ++i) c.legs[i].phase = phases[i];
+  });
+  part(problems, [&] {
+    if (!f.has("sizes")) return;
+    const JsonFields sizes = f.object("sizes");
+    sizes.check_keys({"walk_height_m", "width_m", "height_m", "head_x_m"});
+    c.sizes.walk_height = optional_positive(sizes, "walk_height_m");
+    c.sizes.width = optional_positive(sizes, "width_m");
+    c.sizes.height = optional_positive(sizes, "height_m");
+    if (sizes.has("head_x_m")) c.sizes.head_x = sizes.number("head_x_m");
+  });
+  part(problems, [&] {
+    const JsonFields servo = f.object("servo");
+    servo.check_keys({"max_torque_nm", "max_speed_rad_s", "kp_nm_per_rad", "kd_nm_s_per_rad", "armature_kg_m2"});
+    c.servo.max_torque = positive(servo, "max_torque_nm");
+    c.servo.max_speed = positive(servo, "max_speed_rad_s");
+    c.servo.kp = positive(servo, "kp_nm_per_rad");
+    c.servo.kd = positive(servo, "kd_nm_s_per_rad");
+    c.servo.armature = servo.number("armature_kg_m2");
+    if (c.servo.armature < 0) servo.fail("armature_kg_m2", "must not be negative");
+  });
+  part(problems, [&] {
+    const JsonFields sensors = f.object("sensors");
+    sensors.check_keys({"imu", "optic"});
+    const JsonFields imu = sensors.object("imu");
+    imu.check_keys({"link", "xyz"});
+    c.imu = mount(imu);
+    const JsonFields optic = sensors.object("optic");
+    optic.check_keys({"link", "xyz", "forward_of_down_deg", "cutoff_m"});
+    c.optic.mount = mount(optic);
+    c.optic.forward_of_down = optic.number("forward_of_down_deg") * kDeg;
+    if (!(std::abs(c.optic.forward_of_down) < M_PI / 2))
+      optic.fail("forward_of_down_deg", "must be within (-90, 90): the ray must point down");
+    c.optic.cutoff = optional_positive(optic, "cutoff_m");
+  });
+  part(problems, [&] {
+    const JsonFields physics = f.object("physics");
+    physics.check_keys({"rate_hz", "controller_rate_hz", "solver_iterations", "friction", "link_damping", "erp2",
+                        "linear_slop", "least_squares_residual"});
+    c.physics.rate_hz = positive(physics, "rate_hz");
+    c.physics.controller_rate_hz = positive(physics, "controller_rate_hz");
+    const double substeps = c.physics.rate_hz / c.physics.controller_rate_hz;
+    if (std::abs(substeps - std::round(substeps)) > 1e-9)
+      physics.fail("rate_hz", "must be a whole multiple of controller_rate_hz");
+    c.physics.solver_iterations = physics.integer("solver_iterations");
+    if (c.physics.solver_iterations < 1) physics.fail("solver_iterations", "must be at least 1");
+    c.physics.friction = positive(physics, "friction");
+    c.physics.link_damping = physics.number("link_damping");
+    c.physics.erp2 = positive(physics, "erp2");
+    c.physics.linear_slop = positive(physics, "linear_slop");
+    c.physics.least_squares_residual = positive(physics, "least_squares_residual");
+  });
+  if (!problems.empty()) throw RobotFileError(problems);
   return c;
 }
 

@@ -1,26 +1,45 @@
-// What robots/<name>.json says about a robot beyond its URDF: legs, signs, clamps, servo
-// limits, sensor mounts and the physics settings it was tuned with.
+// What robots/<name>.json says about a robot beyond its URDF: legs with their tags, gait phases
+// and joints (sign, zero, clamp), the foot, the neutral stance, servo limits, sensor mounts and
+// the physics settings it was tuned with. Format "locomod.robot" version 2 (docs/robots.md).
 #pragma once
 
 #include <array>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "core/types.h"
+#include "core/plugin_api.h"
 
 namespace locomod::sim {
 
-/// One leg: its three joints (BC, CF, FT), the sign from controller to sim convention per
-/// joint, the joint clamps in sim convention (radians) and the link that carries the foot.
-struct LegConfig {
-  std::string name;
-  std::array<std::string, kJointGroups> joints;
-  std::array<double, kJointGroups> signs{};
-  std::array<std::array<double, 2>, kJointGroups> clamps{};
-  std::string foot_link;
+/// One joint of a leg. The URDF angle is sign x controller angle + zero, then clamped.
+struct JointConfig {
+  std::string urdf;  // the URDF joint's name
+  double sign = 1;
+  double zero = 0;                // rad
+  std::array<double, 2> clamp{};  // URDF convention, rad
 };
 
-/// Position servo limits and gains (Dynamixel XM430 in position mode).
+/// The link that carries a leg's foot, and which of its collision shapes is the foot: the one
+/// named `collision`, or when that is empty the link's lowest shape in the neutral stance.
+struct FootConfig {
+  std::string link;
+  std::string collision;
+};
+
+/// One leg in controller order: its name, tags (+1 left / -1 right; front, middle or hind),
+/// gait phase and joints (one per joint group).
+struct LegConfig {
+  std::string name;
+  int side = 1;
+  LocomodLegPosition position = LOCOMOD_LEG_FRONT;
+  double phase = 0;
+  std::vector<JointConfig> joints;
+  FootConfig foot;
+};
+
+/// Position servo limits and gains (MORF: Dynamixel XM430 in position mode).
 struct ServoConfig {
   double max_torque = 4.0;  // N m
   double max_speed = 1.8;   // rad/s
@@ -35,11 +54,18 @@ struct SensorMount {
   std::array<double, 3> xyz{};
 };
 
-/// The head's optic distance sensor: a ray tilted forward from straight down.
+/// The head's optic distance sensor: a ray tilted forward from straight down. Without a
+/// declared cut-off the robot model derives one from the stance.
 struct OpticConfig {
   SensorMount mount;
   double forward_of_down = 0;  // rad
-  double cutoff = 0.115;       // m
+  std::optional<double> cutoff;  // m
+};
+
+/// Sizes a robot file may declare instead of having them measured from the stance (MORF
+/// declares the values its rewards and scenes were tuned with).
+struct DeclaredSizes {
+  std::optional<double> walk_height, width, height, head_x;  // m
 };
 
 /// Physics settings of the world (the settings found stable for a position-controlled hexapod).
@@ -54,22 +80,39 @@ struct PhysicsConfig {
   double least_squares_residual = 1e-7;
 };
 
-/// The parsed robots/<name>.json. Legs are in controller order (0..5).
+/// The parsed robots/<name>.json.
 struct RobotConfig {
   std::string name;
+  std::string description;
   std::string path;  // the JSON file, for error messages
   std::string urdf;  // resolved path of the URDF
   std::string base_link;
-  std::array<LegConfig, kLegs> legs;
-  std::string foot_collision;  // name of the foot's collision element on the foot link
+  std::vector<std::string> joint_groups;
+  std::string gait;  // the gait's name ("tripod", "trot", ...): a label, the phases are the data
+  std::vector<LegConfig> legs;
+  /// The neutral stance as the base's weight per kernel for each joint group: a joint stands at
+  /// about mean_kernel_sum() (6.24) times it, in controller convention (rad).
+  std::vector<double> stance;
+  DeclaredSizes sizes;
   ServoConfig servo;
   SensorMount imu;
   OpticConfig optic;
   PhysicsConfig physics;
 };
 
+/// Every problem found in a robot file or its URDF, one line each ("<file>: field '...': ...").
+class RobotFileError : public std::runtime_error {
+ public:
+  explicit RobotFileError(std::vector<std::string> problems);
+  const std::vector<std::string>& problems() const { return problems_; }
+
+ private:
+  std::vector<std::string> problems_;
+};
+
 /// Reads a robot JSON file; the URDF path is resolved against its folder. Throws
-/// std::runtime_error naming the file and the field.
+/// RobotFileError listing every problem, each naming the file and the field; unknown keys are
+/// refused.
 RobotConfig read_robot_config(const std::string& path);
 
 }  // namespace locomod::sim

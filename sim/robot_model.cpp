@@ -1,74 +1,193 @@
 #include "sim/robot_model.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
 
+#include "core/controller.h"
 #include "core/home.h"
+#include "sim/stance.h"
 
 namespace locomod::sim {
 namespace {
 
-int link_or_fail(const RobotModel& m, const std::string& link, const std::string& field) {
+// Without a declared cut-off the optic sensor fires for what stands this far above the ground
+// along its ray: MORF's 0.115 m is 0.77 of its 0.149 m range, a little under 3 cm of plate.
+constexpr double kOpticCutoffOfRange = 0.77;
+// Without a declared walk height, the body may sink this far below its standing height before
+// the height error counts (MORF: 0.07 of 0.094 m).
+constexpr double kWalkHeightOfStanding = 0.75;
+
+std::string field_error(const RobotModel& m, const std::string& field, const std::string& what) {
+  return m.config.path + ": field '" + field + "': " + what;
+}
+
+// The joints' URDF positions in the neutral stance, one per link.
+std::vector<double> stance_positions(const RobotModel& m) {
+  std::vector<double> q(m.urdf.links.size(), 0.0);
+  const int groups = m.layout.joints_per_leg();
+  const double gain = mean_kernel_sum();
+  for (int j = 0; j < m.joint_count(); ++j)
+    q[m.joint_link[j]] = std::clamp(m.joint_sign[j] * gain * m.config.stance[j % groups] + m.joint_zero[j],
+                                    m.joint_clamp[j][0], m.joint_clamp[j][1]);
+  return q;
+}
+
+// Hip to foot along the leg's joints, fully stretched: the distances between consecutive joint
+// origins plus the last joint to the foot shape's far end.
+double leg_length(const RobotModel& m, const std::vector<Eigen::Isometry3d>& poses, int leg) {
+  const int groups = m.layout.joints_per_leg();
+  double length = 0;
+  for (int g = 1; g < groups; ++g)
+    length += (poses[m.joint_link[leg * groups + g]].translation() -
+               poses[m.joint_link[leg * groups + g - 1]].translation()).norm();
+  const int foot = m.foot_link[leg];
+  const UrdfShape& shape = m.urdf.links[foot].shapes[m.foot_shape[leg]];
+  const Eigen::Isometry3d at = poses[foot] * shape.origin;
+  const Eigen::Vector3d last = poses[m.joint_link[leg * groups + groups - 1]].translation();
+  const Eigen::Vector3d out = (at.translation() - last).normalized();
+  return length + (farthest_point(shape, at, out) - last).norm();
+}
+
+void resolve_leg(RobotModel& m, int leg, std::vector<std::string>& problems) {
+  const LegConfig& l = m.config.legs[leg];
+  const std::string prefix = "legs[" + std::to_string(leg) + "]";
+  for (size_t g = 0; g < l.joints.size(); ++g) {
+    const JointConfig& jc = l.joints[g];
+    const std::string field = prefix + ".joints[" + std::to_string(g) + "].urdf";
+    int link = m.urdf.joint_link_index(jc.urdf);
+    if (link < 0)
+      problems.push_back(field_error(m, field, "joint '" + jc.urdf + "' not in " + m.urdf.path));
+    else if (!m.urdf.links[link].revolute)
+      problems.push_back(field_error(m, field, "joint '" + jc.urdf + "' is not revolute in " + m.urdf.path));
+    else if (std::count(m.joint_link.begin(), m.joint_link.end(), link))
+      problems.push_back(field_error(m, field, "joint '" + jc.urdf + "' is already used by another leg or joint"));
+    m.joint_link.push_back(link);
+    m.joint_sign.push_back(jc.sign);
+    m.joint_zero.push_back(jc.zero);
+    m.joint_clamp.push_back(jc.clamp);
+  }
+  const int foot = m.urdf.link_index(l.foot.link);
+  m.foot_link.push_back(foot);
+  m.foot_shape.push_back(-1);
+  if (foot < 0)
+    problems.push_back(field_error(m, prefix + ".foot.link", "link '" + l.foot.link + "' not in " + m.urdf.path));
+  else if (m.urdf.links[foot].shapes.empty())
+    problems.push_back(field_error(m, prefix + ".foot.link", "link '" + l.foot.link + "' has no collision shape"));
+}
+
+// The foot shapes: named ones now, the lowest in the stance for the others.
+void find_feet(RobotModel& m, const std::vector<Eigen::Isometry3d>& poses, std::vector<std::string>& problems) {
+  for (int leg = 0; leg < m.leg_count(); ++leg) {
+    const FootConfig& f = m.config.legs[leg].foot;
+    const int link = m.foot_link[leg];
+    if (f.collision.empty()) {
+      m.foot_shape[leg] = lowest_shape(m.urdf, poses, link);
+      continue;
+    }
+    const auto& shapes = m.urdf.links[link].shapes;
+    const auto it = std::find_if(shapes.begin(), shapes.end(), [&](const UrdfShape& s) { return s.name == f.collision; });
+    if (it == shapes.end())
+      problems.push_back(field_error(m, "legs[" + std::to_string(leg) + "].foot.collision",
+                                     "link '" + f.link + "' has no collision named '" + f.collision + "' in " +
+                                         m.urdf.path));
+    else
+      m.foot_shape[leg] = static_cast<int>(it - shapes.begin());
+  }
+}
+
+int link_or_problem(const RobotModel& m, const std::string& link, const std::string& field,
+                    std::vector<std::string>& problems) {
   const int i = m.urdf.link_index(link);
-  if (i < 0)
-    throw std::runtime_error(m.config.path + ": field '" + field + "': link '" + link + "' not in " + m.urdf.path);
-  return i;
+  if (i < 0) problems.push_back(field_error(m, field, "link '" + link + "' not in " + m.urdf.path));
+  return std::max(i, 0);
+}
+
+void measure_stance(RobotModel& m) {
+  const std::vector<Eigen::Isometry3d> poses = link_poses(m.urdf, stance_positions(m));
+  const BodyExtent e = body_extent(m.urdf, poses);
+  StanceMeasure& s = m.stance;
+  s.standing_height = e.standing_height();
+  s.width = e.width();
+  s.height = e.height();
+  s.head_x = -1e300;
+  for (const UrdfShape& shape : m.urdf.links[0].shapes)
+    s.head_x = std::max(s.head_x, farthest_point(shape, shape.origin, Eigen::Vector3d::UnitX()).x());
+  const Eigen::Vector3d optic = poses[m.optic_link] * Eigen::Vector3d(m.config.optic.mount.xyz.data());
+  s.optic_range = (optic.z() - e.min.z()) / std::cos(m.config.optic.forward_of_down);
+
+  const DeclaredSizes& d = m.config.sizes;
+  RobotLayout& l = m.layout;
+  l.walk_height_m = d.walk_height.value_or(kWalkHeightOfStanding * s.standing_height);
+  l.width_m = d.width.value_or(s.width);
+  l.height_m = d.height.value_or(s.height);
+  l.leg_length_m = 0;
+  for (int leg = 0; leg < m.leg_count(); ++leg) {
+    l.legs[leg].tags.hip_x_m = poses[m.joint_link[leg * l.joints_per_leg()]].translation().x();
+    l.leg_length_m += leg_length(m, poses, leg) / m.leg_count();
+  }
+  m.head_x = d.head_x.value_or(s.head_x);
+  m.optic_cutoff = m.config.optic.cutoff.value_or(kOpticCutoffOfRange * s.optic_range);
 }
 
 }  // namespace
 
-std::array<double, kJoints> RobotModel::to_sim(const JointTargets& targets) const {
-  std::array<double, kJoints> q{};
-  for (int j = 0; j < kJoints; ++j) q[j] = std::clamp(joint_sign[j] * targets[j], joint_clamp[j][0], joint_clamp[j][1]);
-  return q;
+std::map<std::string, double> RobotModel::scene_variables() const {
+  return {{"robot_head_x", head_x},
+          {"robot_leg_length", layout.leg_length_m},
+          {"robot_standing_height", stance.standing_height},
+          {"robot_walk_height", layout.walk_height_m},
+          {"robot_width", layout.width_m},
+          {"robot_height", layout.height_m}};
+}
+
+void RobotModel::to_sim(const JointTargets& targets, std::vector<double>& q) const {
+  q.resize(joint_link.size());
+  for (size_t j = 0; j < q.size(); ++j)
+    q[j] = std::clamp(joint_sign[j] * targets[j] + joint_zero[j], joint_clamp[j][0], joint_clamp[j][1]);
 }
 
 RobotModel load_robot_model(const std::string& json_path) {
   RobotModel m;
   m.config = read_robot_config(json_path);
   m.urdf = read_urdf(m.config.urdf);
+  std::vector<std::string> problems;
   if (m.urdf.links[0].name != m.config.base_link)
-    throw std::runtime_error(json_path + ": field 'base_link': '" + m.config.base_link + "' is not the root of " +
-                             m.urdf.path + " (root: '" + m.urdf.links[0].name + "')");
-  for (int leg = 0; leg < kLegs; ++leg) {
+    problems.push_back(field_error(m, "base_link", "'" + m.config.base_link + "' is not the root of " + m.urdf.path +
+                                                       " (root: '" + m.urdf.links[0].name + "')"));
+  m.layout.robot = m.config.name;
+  m.layout.joint_groups = m.config.joint_groups;
+  m.layout.stance = m.config.stance;
+  for (int leg = 0; leg < static_cast<int>(m.config.legs.size()); ++leg) {
     const LegConfig& l = m.config.legs[leg];
-    const std::string prefix = "legs[" + std::to_string(leg) + "]";
-    for (int g = 0; g < kJointGroups; ++g) {
-      const int j = leg * kJointGroups + g;
-      const int link = m.urdf.joint_link_index(l.joints[g]);
-      if (link < 0)
-        throw std::runtime_error(m.urdf.path + ": joint '" + l.joints[g] + "' (named in " + json_path + " field '" +
-                                 prefix + ".joints[" + std::to_string(g) + "]') not found");
-      if (!m.urdf.links[link].revolute)
-        throw std::runtime_error(m.urdf.path + ": joint '" + l.joints[g] + "': must be revolute");
-      m.joint_link[j] = link;
-      m.joint_sign[j] = l.signs[g];
-      m.joint_clamp[j] = l.clamps[g];
-    }
-    m.foot_link[leg] = link_or_fail(m, l.foot_link, prefix + ".foot_link");
-    const auto& shapes = m.urdf.links[m.foot_link[leg]].shapes;
-    const auto it = std::find_if(shapes.begin(), shapes.end(),
-                                 [&](const UrdfShape& s) { return s.name == m.config.foot_collision; });
-    if (it == shapes.end())
-      throw std::runtime_error(m.urdf.path + ": link '" + l.foot_link + "': no collision named '" +
-                               m.config.foot_collision + "' (field 'foot_collision' of " + json_path + ")");
-    m.foot_shape[leg] = static_cast<int>(it - shapes.begin());
+    m.layout.legs.push_back({l.name, {l.side, l.position, 0.0, l.phase}});
+    resolve_leg(m, leg, problems);
   }
-  m.imu_link = link_or_fail(m, m.config.imu.link, "sensors.imu.link");
-  m.optic_link = link_or_fail(m, m.config.optic.mount.link, "sensors.optic.link");
+  m.imu_link = link_or_problem(m, m.config.imu.link, "sensors.imu.link", problems);
+  m.optic_link = link_or_problem(m, m.config.optic.mount.link, "sensors.optic.link", problems);
+  if (!problems.empty()) throw RobotFileError(problems);
+  find_feet(m, link_poses(m.urdf, stance_positions(m)), problems);
+  if (!problems.empty()) throw RobotFileError(problems);
+  measure_stance(m);
   for (const UrdfLink& link : m.urdf.links) m.total_mass += link.mass;
   return m;
 }
 
-const RobotModel& robot_model(const std::string& name) {
+std::string robot_file(const std::string& name_or_path) {
+  const bool path = name_or_path.find('/') != std::string::npos ||
+                    (name_or_path.size() > 5 && name_or_path.compare(name_or_path.size() - 5, 5, ".json") == 0);
+  return path ? name_or_path : locomod_home() + "/robots/" + name_or_path + ".json";
+}
+
+const RobotModel& robot_model(const std::string& name_or_path) {
   static std::mutex mutex;
   static std::map<std::string, std::unique_ptr<const RobotModel>> cache;
   std::lock_guard<std::mutex> lock(mutex);
-  auto& slot = cache[name];
-  if (!slot) slot = std::make_unique<const RobotModel>(load_robot_model(locomod_home() + "/robots/" + name + ".json"));
+  auto& slot = cache[name_or_path];
+  if (!slot) slot = std::make_unique<const RobotModel>(load_robot_model(robot_file(name_or_path)));
   return *slot;
 }
 

@@ -3,38 +3,67 @@
 #pragma once
 
 #include <array>
+#include <map>
 #include <string>
+#include <vector>
 
+#include "core/robot_layout.h"
 #include "core/types.h"
 #include "sim/robot_config.h"
 #include "sim/urdf_model.h"
 
 namespace locomod::sim {
 
-/// The immutable description of a robot. Joint j (controller order BC0, CF0, FT0, ..., FT5)
-/// moves urdf.links[joint_link[j]]; in the btMultiBody that link has index joint_link[j] - 1.
+/// What the neutral stance measures (sim/stance.h), whether or not the robot file declares sizes.
+struct StanceMeasure {
+  double standing_height = 0;  // body link frame above the lowest point, m
+  double width = 0;            // lateral extent, m
+  double height = 0;           // vertical extent, m
+  double head_x = 0;           // the front of the body link's shapes, body frame, m
+  double optic_range = 0;      // from the optic sensor along its ray to the ground, m
+};
+
+/// The immutable description of a robot. Joint j (controller order: leg by leg, a leg's joints
+/// in joint-group order) moves urdf.links[joint_link[j]]; in the btMultiBody that link has
+/// index joint_link[j] - 1.
 struct RobotModel {
   RobotConfig config;
   UrdfModel urdf;
-  std::array<int, kJoints> joint_link{};
-  std::array<double, kJoints> joint_sign{};
-  std::array<std::array<double, 2>, kJoints> joint_clamp{};  // sim convention, rad
-  std::array<int, kLegs> foot_link{};                        // link index of each leg's foot
-  std::array<int, kLegs> foot_shape{};                       // index of the foot shape in that link's shapes
+  /// Legs, tags, phases and the sizes rewards use: declared in the file, else from the stance.
+  RobotLayout layout;
+  StanceMeasure stance;
+  std::vector<int> joint_link;
+  std::vector<double> joint_sign;
+  std::vector<double> joint_zero;                   // rad
+  std::vector<std::array<double, 2>> joint_clamp;   // URDF convention, rad
+  std::vector<int> foot_link;                       // link index of each leg's foot
+  std::vector<int> foot_shape;                      // index of the foot shape in that link's shapes
   int imu_link = 0;
   int optic_link = 0;
+  double optic_cutoff = 0;  // m: declared, else 0.77 of the optic range in the stance
+  double head_x = 0;        // m: declared, else stance.head_x; where scenes measure from
   double total_mass = 0;
 
-  /// Controller-convention targets -> clamped sim-convention joint positions.
-  std::array<double, kJoints> to_sim(const JointTargets& targets) const;
+  /// What scenes may use of this robot: robot_head_x, robot_leg_length, robot_standing_height,
+  /// robot_walk_height, robot_width and robot_height (m).
+  std::map<std::string, double> scene_variables() const;
+  int joint_count() const { return static_cast<int>(joint_link.size()); }
+  int leg_count() const { return static_cast<int>(foot_link.size()); }
+  /// Controller-convention targets -> clamped URDF-convention joint positions, into q.
+  void to_sim(const JointTargets& targets, std::vector<double>& q) const;
+  /// A URDF-convention joint position in controller convention (unclamped).
+  double to_controller(int joint, double q) const { return joint_sign[joint] * (q - joint_zero[joint]); }
 };
 
-/// Reads robots/<name>.json and the URDF it names; checks that every joint, link and shape
-/// the JSON names exists. Throws std::runtime_error naming the file and the field.
+/// Reads a robot JSON file and the URDF it names; checks that every joint, link and shape the
+/// JSON names exists. Throws RobotFileError listing every problem, each naming file and field.
 RobotModel load_robot_model(const std::string& json_path);
 
-/// The robot called `name` from <LOCOMOD_HOME>/robots/<name>.json, loaded on first use and
-/// cached for the life of the process (thread-safe).
-const RobotModel& robot_model(const std::string& name);
+/// A robot by name (<LOCOMOD_HOME>/robots/<name>.json) or by path (anything with a '/' or
+/// ending in .json), loaded on first use and cached for the life of the process (thread-safe).
+const RobotModel& robot_model(const std::string& name_or_path);
+
+/// The robot file robot_model() reads for `name_or_path`.
+std::string robot_file(const std::string& name_or_path);
 
 }  // namespace locomod::sim

@@ -42,7 +42,7 @@ double ground_below(World& world, double x, double y, double top) {
 /// The body pose at which, with joints at q, the shape closest to the ground below it hangs
 /// just above it: a foot when the robot stands, the body or a shank with legs held up (feet
 /// may stand on different levels, e.g. on a plate).
-Eigen::Isometry3d drop_pose(World& world, const Scene& scene, const std::array<double, kJoints>& q) {
+Eigen::Isometry3d drop_pose(World& world, const Scene& scene, const std::vector<double>& q) {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.translation() = Eigen::Vector3d(scene.start_position[0], scene.start_position[1], 0);
   pose.rotate(Eigen::AngleAxisd(scene.start_yaw, Eigen::Vector3d::UnitZ()));
@@ -70,7 +70,7 @@ std::string blow_up(const World& world, const Eigen::Vector3d& start) {
   if (v.norm() > kMaxSpeed) return "physics blew up: body speed " + std::to_string(v.norm()) + " m/s";
   if ((p - start).norm() > kMaxTravel)
     return "physics blew up: body flung " + std::to_string((p - start).norm()) + " m";
-  for (int j = 0; j < kJoints; ++j)
+  for (int j = 0; j < world.robot().joint_count(); ++j)
     if (!std::isfinite(world.joint_velocity(j)) || std::abs(world.joint_velocity(j)) > kMaxJointSpeed)
       return "physics blew up: joint " + std::to_string(j) + " speed " + std::to_string(world.joint_velocity(j)) +
              " rad/s";
@@ -113,6 +113,12 @@ void apply(const ModuleEvent& e, Controller& c, WaypointTracker& waypoints) {
 
 RolloutResult run_rollout(const RobotModel& robot, const Scene& scene, Controller& controller,
                           const RolloutOptions& options) {
+  if (controller.layout().leg_count() != robot.leg_count() ||
+      controller.layout().joint_count() != robot.joint_count())
+    throw std::invalid_argument("rollout: the controller drives " + std::to_string(controller.layout().leg_count()) +
+                                " legs of " + std::to_string(controller.layout().joints_per_leg()) +
+                                " joints, robot '" + robot.config.name + "' has " + std::to_string(robot.leg_count()) +
+                                " legs and " + std::to_string(robot.joint_count()) + " joints");
   std::vector<ModuleEvent> events = options.events;
   std::stable_sort(events.begin(), events.end(),
                    [](const ModuleEvent& a, const ModuleEvent& b) { return a.time_s < b.time_s; });
@@ -149,7 +155,8 @@ RolloutResult run_rollout(const RobotModel& robot, const Scene& scene, Controlle
   const SceneWaypoint* target = waypoints.update(0.0, start.translation().x(), start.translation().y(), controller);
   // The controller's own targets, kept for the recorder (it returns them by reference).
   const JointTargets* sent = &controller.step(Sensors(world).read(0.0, target).frame);
-  std::array<double, kJoints> q = robot.to_sim(*sent);
+  std::vector<double> q;
+  robot.to_sim(*sent, q);
   start = drop_pose(world, scene, q);
   world.reset_pose(start, q);
   world.hold_body(start);
@@ -169,7 +176,7 @@ RolloutResult run_rollout(const RobotModel& robot, const Scene& scene, Controlle
       target = waypoints.update(t, obs.frame.position[0], obs.frame.position[1], controller);
       obs = sensors.read(t, target);
       sent = &controller.step(obs.frame);
-      q = robot.to_sim(*sent);
+      robot.to_sim(*sent, q);
     }
     metrics.add(obs);
     if (options.stop_at_goal && metrics.reached_goal()) break;

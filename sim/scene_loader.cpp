@@ -37,8 +37,8 @@ std::string member_field(const std::string& field, const std::string& key) {
 // error can say exactly where it is ("bodies[2].size[1]").
 class SceneReader {
  public:
-  SceneReader(std::string file, const SceneOverrides& overrides)
-      : file_(std::move(file)), overrides_(overrides) {}
+  SceneReader(std::string file, const SceneOverrides& overrides, const SceneRobot& robot)
+      : file_(std::move(file)), overrides_(overrides), robot_(robot) {}
 
   Scene read(const json& root) {
     if (!root.is_object()) fail("", "expected a JSON object");
@@ -52,6 +52,8 @@ class SceneReader {
     if (root.contains("description")) text(root, "description", "");
     read_parameters(root);
     scene.parameters = parameters_;
+    variables_ = parameters_;
+    variables_.insert(robot_.begin(), robot_.end());
     read_ground(root, scene);
     if (root.contains("bodies")) read_bodies(array(root["bodies"], "bodies"), scene);
     if (root.contains("waypoints"))
@@ -115,9 +117,10 @@ class SceneReader {
     if (value.is_number()) return value.get<double>();
     if (!value.is_string()) fail(field, "expected a number or an expression string");
     try {
-      return evaluate_expression(value.get<std::string>(), parameters_);
+      return evaluate_expression(value.get<std::string>(), variables_);
     } catch (const ExpressionError& e) {
-      fail(field, e.what());
+      const bool needs_robot = robot_.empty() && value.get<std::string>().find("robot_") != std::string::npos;
+      fail(field, std::string(e.what()) + (needs_robot ? " (robot_ quantities exist only where a robot is given)" : ""));
     }
   }
 
@@ -172,8 +175,8 @@ class SceneReader {
       const json& params = object(root["parameters"], "parameters");
       for (const auto& item : params.items()) {
         const std::string field = "parameters." + item.key();
-        if (!is_identifier(item.key()) || item.key() == "pi")
-          fail(field, "parameter names are identifiers other than pi");
+        if (!is_identifier(item.key()) || item.key() == "pi" || item.key().rfind("robot_", 0) == 0)
+          fail(field, "parameter names are identifiers other than pi, not starting with robot_");
         const json& spec = object(item.value(), field);
         check_keys(spec, field, {"default", "doc"});
         const json& value = member(spec, "default", field);
@@ -308,14 +311,16 @@ class SceneReader {
 
   std::string file_;
   const SceneOverrides& overrides_;
+  const SceneRobot& robot_;
   std::map<std::string, double> parameters_;
+  std::map<std::string, double> variables_;  // parameters_ and robot_, what expressions see
 };
 
 }  // namespace
 
-Scene load_scene(const std::string& name_or_path, const SceneOverrides& overrides) {
+Scene load_scene(const std::string& name_or_path, const SceneOverrides& overrides, const SceneRobot& robot) {
   const std::string file = resolve_data_file(name_or_path, "environments");
-  return SceneReader(file, overrides).read(read_json_file(file));
+  return SceneReader(file, overrides, robot).read(read_json_file(file));
 }
 
 std::pair<std::string, double> parse_scene_override(const std::string& assignment) {

@@ -59,7 +59,10 @@ Observation Sensors::read(double time_s, const SceneWaypoint* target) {
   read_box(body, o);
 
   const double dt = time_s - last_time_;
-  for (int leg = 0; leg < kLegs; ++leg) {
+  const int legs = world_.robot().leg_count();
+  f.leg_count = static_cast<uint32_t>(legs);
+  last_foot_.resize(legs);
+  for (int leg = 0; leg < legs; ++leg) {
     const Eigen::Vector3d foot = foot_position(leg);
     if (!first_ && dt > 0 && f.foot_contact[leg]) {
       f.foot_slip_speed[leg] = (foot - last_foot_[leg]).head<2>().norm() / dt;
@@ -74,16 +77,17 @@ Observation Sensors::read(double time_s, const SceneWaypoint* target) {
 
 void Sensors::read_optic(Observation& o) const {
   const OpticConfig& c = world_.robot().config.optic;
+  const double cutoff = world_.robot().optic_cutoff;
   const Eigen::Isometry3d mount = world_.link_pose(world_.robot().optic_link);
   const Eigen::Vector3d from = mount * Eigen::Vector3d(c.mount.xyz.data());
   const Eigen::Vector3d dir =
       mount.rotation() * Eigen::Vector3d(std::sin(c.forward_of_down), 0, -std::cos(c.forward_of_down));
-  const Eigen::Vector3d to = from + c.cutoff * dir;
+  const Eigen::Vector3d to = from + cutoff * dir;
   btCollisionWorld::ClosestRayResultCallback ray(bt(from), bt(to));
   ray.m_collisionFilterMask = btBroadphaseProxy::AllFilter ^ World::kRobotGroup;  // never see itself
   world_.bullet().rayTest(bt(from), bt(to), ray);
   o.frame.optic_hit = ray.hasHit() ? 1 : 0;
-  o.frame.optic_distance = ray.hasHit() ? ray.m_closestHitFraction * c.cutoff : c.cutoff;
+  o.frame.optic_distance = ray.hasHit() ? ray.m_closestHitFraction * cutoff : cutoff;
 }
 
 void Sensors::read_contacts(Observation& o) const {
@@ -100,7 +104,7 @@ void Sensors::read_contacts(Observation& o) const {
         const btManifoldPoint& pt = mf->getContactPoint(c);
         if (pt.getDistance() > kTouchDistance) continue;
         const int child = side == 0 ? pt.m_index0 : pt.m_index1;
-        for (int leg = 0; leg < kLegs; ++leg)
+        for (int leg = 0; leg < r.leg_count(); ++leg)
           if (r.foot_link[leg] == link && r.foot_shape[leg] == child) o.frame.foot_contact[leg] = 1;
         if (link != 0 && world_.scene().is_obstacle(other)) o.leg_obstacle_touch = true;
       }

@@ -3,7 +3,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
-#include <array>
+#include <vector>
 
 #include "core/types.h"
 #include "sim/scene.h"
@@ -43,7 +43,7 @@ class Sensors {
   bool first_ = true;
   double yaw_ = 0;
   double last_time_ = 0;
-  std::array<Eigen::Vector3d, kLegs> last_foot_{};
+  std::vector<Eigen::Vector3d> last_foot_;
 };
 
 /// (-pi, pi].

@@ -8,17 +8,20 @@
 
 namespace locomod::sim {
 
-JointServos::JointServos(World& world) : world_(world) { sync(); }
+JointServos::JointServos(World& world)
+    : world_(world), targets_(world.robot().joint_count()), setpoints_(world.robot().joint_count()) {
+  sync();
+}
 
 void JointServos::sync() {
-  for (int j = 0; j < kJoints; ++j) setpoints_[j] = targets_[j] = world_.joint_position(j);
+  for (size_t j = 0; j < targets_.size(); ++j) setpoints_[j] = targets_[j] = world_.joint_position(int(j));
 }
 
 void JointServos::apply() {
   const ServoConfig& s = world_.robot().config.servo;
   btMultiBody& body = world_.multibody();
   const double max_move = s.max_speed * world_.dt();
-  for (int j = 0; j < kJoints; ++j) {
+  for (int j = 0; j < static_cast<int>(targets_.size()); ++j) {
     setpoints_[j] += std::clamp(targets_[j] - setpoints_[j], -max_move, max_move);
     const double torque = s.kp * (setpoints_[j] - world_.joint_position(j)) - s.kd * world_.joint_velocity(j);
     body.addJointTorque(world_.robot().joint_link[j] - 1, std::clamp(torque, -s.max_torque, s.max_torque));

@@ -3,7 +3,7 @@
 // PD torque, limited to the stall torque, tracks the set-point.
 #pragma once
 
-#include <array>
+#include <vector>
 
 #include "core/types.h"
 
@@ -11,7 +11,7 @@ namespace locomod::sim {
 
 class World;
 
-/// The 18 joint servos of one world. A torque servo, not a Bullet motor constraint: each
+/// The joint servos of one world. A torque servo, not a Bullet motor constraint: each
 /// motor row costs a full articulated-body pass per physics step, and at this robot's size
 /// they made the solver several times slower (docs/simulation.md, "Speed").
 class JointServos {
@@ -20,8 +20,8 @@ class JointServos {
   explicit JointServos(World& world);
 
   /// New position targets (sim convention, rad, already clamped), held until the next call.
-  void command(const std::array<double, kJoints>& targets) { targets_ = targets; }
-  const std::array<double, kJoints>& targets() const { return targets_; }
+  void command(const std::vector<double>& targets) { targets_ = targets; }
+  const std::vector<double>& targets() const { return targets_; }
   /// Puts the set-points at the current joint positions (after World::reset_pose).
   void sync();
   /// Applies this physics step's torques; call before every World::step() (Bullet clears
@@ -30,8 +30,8 @@ class JointServos {
 
  private:
   World& world_;
-  std::array<double, kJoints> targets_{};
-  std::array<double, kJoints> setpoints_{};
+  std::vector<double> targets_;
+  std::vector<double> setpoints_;
 };
 
 }  // namespace locomod::sim

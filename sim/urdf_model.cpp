@@ -213,29 +213,34 @@ UrdfModel read_urdf(const std::string& path) {
   return m;
 }
 
-Eigen::Vector3d lowest_point(const UrdfShape& shape, const Eigen::Isometry3d& shape_in_world) {
+Eigen::Vector3d farthest_point(const UrdfShape& shape, const Eigen::Isometry3d& shape_in_world,
+                               const Eigen::Vector3d& direction) {
   const Eigen::Matrix3d& R = shape_in_world.linear();
   const Eigen::Vector3d centre = shape_in_world.translation();
-  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
-  // A level face has a zero z component: any point of it is as low, and sign(0) = 0 picks its centre.
+  // A face square to the direction has a zero component: any point of it is as far, and
+  // sign(0) = 0 picks its centre.
   const auto sign = [](double v) { return double((v > 0) - (v < 0)); };
   switch (shape.type) {
     case UrdfShape::Type::Sphere:
-      return centre - shape.size[0] * up;
+      return centre + shape.size[0] * direction;
     case UrdfShape::Type::Box: {
       Eigen::Vector3d p = centre;
-      for (int i = 0; i < 3; ++i) p -= sign(R(2, i)) * 0.5 * shape.size[i] * R.col(i);
+      for (int i = 0; i < 3; ++i) p += sign(R.col(i).dot(direction)) * 0.5 * shape.size[i] * R.col(i);
       return p;
     }
     case UrdfShape::Type::Cylinder: {
       const Eigen::Vector3d axis = R.col(2);
-      const Eigen::Vector3d cap = centre - sign(axis.z()) * 0.5 * shape.size[1] * axis;
-      const Eigen::Vector3d across = up - up.dot(axis) * axis;  // the rim's highest direction
+      const Eigen::Vector3d cap = centre + sign(axis.dot(direction)) * 0.5 * shape.size[1] * axis;
+      const Eigen::Vector3d across = direction - direction.dot(axis) * axis;  // toward the rim's farthest point
       if (across.norm() < 1e-12) return cap;
-      return cap - shape.size[0] * across.normalized();
+      return cap + shape.size[0] * across.normalized();
     }
   }
   return centre;
+}
+
+Eigen::Vector3d lowest_point(const UrdfShape& shape, const Eigen::Isometry3d& shape_in_world) {
+  return farthest_point(shape, shape_in_world, -Eigen::Vector3d::UnitZ());
 }
 
 }  // namespace locomod::sim

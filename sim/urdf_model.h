@@ -17,8 +17,11 @@ struct UrdfShape {
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // in the link frame
 };
 
-/// The lowest point (smallest world z) of `shape` placed at `shape_in_world` (the link's world
-/// pose times shape.origin). For a flat face or cap lying level, its centre.
+/// The point of `shape` placed at `shape_in_world` (the link's world pose times shape.origin)
+/// farthest along the unit vector `direction`. For a face square to it, the face's centre.
+Eigen::Vector3d farthest_point(const UrdfShape& shape, const Eigen::Isometry3d& shape_in_world,
+                               const Eigen::Vector3d& direction);
+/// The lowest point (smallest world z): farthest_point() straight down.
 Eigen::Vector3d lowest_point(const UrdfShape& shape, const Eigen::Isometry3d& shape_in_world);
 
 /// One link and the joint that attaches it to its parent (none for the root).

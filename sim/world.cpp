@@ -141,7 +141,7 @@ void World::build_robot(const Eigen::Vector3d& com_offset) {
   reset_pose(Eigen::Isometry3d::Identity(), {});
 }
 
-void World::reset_pose(const Eigen::Isometry3d& body, const std::array<double, kJoints>& joints) {
+void World::reset_pose(const Eigen::Isometry3d& body, const std::vector<double>& joints) {
   body_->setBaseWorldTransform(bt(body * com_[0]));
   body_->setBaseVel(btVector3(0, 0, 0));
   body_->setBaseOmega(btVector3(0, 0, 0));
@@ -150,7 +150,7 @@ void World::reset_pose(const Eigen::Isometry3d& body, const std::array<double, k
     body_->setJointPos(i, 0);
     body_->setJointVel(i, 0);
   }
-  for (int j = 0; j < kJoints; ++j) body_->setJointPos(robot_.joint_link[j] - 1, joints[j]);
+  for (size_t j = 0; j < joints.size(); ++j) body_->setJointPos(robot_.joint_link[j] - 1, joints[j]);
   // Moving the multibody does not move its colliders.
   btAlignedObjectArray<btQuaternion> rot;
   btAlignedObjectArray<btVector3> pos;

@@ -36,7 +36,8 @@ class World {
 
   /// Places the body (link frame of the URDF root) and sets the joints (sim convention, rad)
   /// with all velocities zero.
-  void reset_pose(const Eigen::Isometry3d& body, const std::array<double, kJoints>& joints);
+  /// An empty `joints` puts every joint at 0.
+  void reset_pose(const Eigen::Isometry3d& body, const std::vector<double>& joints);
   /// While held, every physics step puts the body back at `pose` and zeroes its velocity;
   /// the legs move freely (the original hangs the body for its first second).
   void hold_body(const Eigen::Isometry3d& pose);

@@ -19,7 +19,7 @@ static const LocomodParam params[] = {
     /* The original's 0.025 m was measured in another frame: as a body-centre
      * height it means the belly on the floor. 0.07 m sits below the 0.094 m this model stands
      * at (docs/simulation.md), so the term only fires when a gait sinks toward the belly. */
-    {"desired_height_m", 0.07, "desired body-centre height above the ground (m)"},
+    {"desired_height", 1.0, "desired body-centre height, a fraction of the robot's walk height"},
     {"w_slip", 0.75, "weight of the slip fraction"},
 };
 _Static_assert(LK_COUNT(params) == P_COUNT, "params out of step with their indices");
@@ -28,10 +28,11 @@ enum { T_DISTANCE, T_STABILITY, T_HEIGHT_ERROR, T_SLIP, T_COUNT };
 static const char* const terms[] = {"distance", "stability", "height_error", "slip"};
 _Static_assert(LK_COUNT(terms) == T_COUNT, "terms out of step with their indices");
 
-static double reward(const LocomodRolloutMetrics* m, const double* p, double* t) {
+static double reward(const LocomodRolloutMetrics* m, const double* p, const LocomodRobot* robot,
+                     double* t) {
   t[T_DISTANCE] = p[P_W_DISTANCE] * m->distance_m;
   t[T_STABILITY] = -lk_stability(m, p + P_STABILITY);
-  t[T_HEIGHT_ERROR] = -p[P_W_HEIGHT_ERROR] * lk_height_error(m->height_mean_m, p[P_DESIRED_HEIGHT]);
+  t[T_HEIGHT_ERROR] = -p[P_W_HEIGHT_ERROR] * lk_height_error(m->height_mean_m, p[P_DESIRED_HEIGHT] * robot->walk_height_m);
   t[T_SLIP] = -p[P_W_SLIP] * m->slip;
   return lk_sum(t, T_COUNT);
 }

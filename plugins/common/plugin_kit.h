@@ -56,14 +56,14 @@ static inline double lk_stability(const LocomodRolloutMetrics* m, const double* 
   return lk_min(p[0] * raw, p[5]);
 }
 
-/* Filter of every advanced module: its activation command, unchanged, on all six legs. */
-static inline void lk_activation_step(void* state, const double* params,
+/* Filter of every advanced module: its activation command, unchanged, on every leg. */
+static inline void lk_activation_step(void* state, const double* params, const LocomodRobot* robot,
                                       const LocomodSensorFrame* frame, double activation,
-                                      double signal[LOCOMOD_LEGS]) {
+                                      double* signal) {
   (void)state;
   (void)params;
   (void)frame;
-  for (int leg = 0; leg < LOCOMOD_LEGS; ++leg) signal[leg] = activation;
+  for (uint32_t leg = 0; leg < robot->leg_count; ++leg) signal[leg] = activation;
 }
 
 #endif

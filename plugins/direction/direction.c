@@ -30,7 +30,7 @@ static const LocomodParam params[] = {
     LK_STABILITY_PARAMS(1.0, 30.0, 0.0, 10.0, 10.0),
     {"w_heading", 6.0, "weight of the final |heading error| to the target in radians (delta)"},
     {"w_height_error", 3.0, "weight of the body-height error xi"},
-    {"desired_height_m", 0.07, "desired body-centre height above the ground (m), as in base"},
+    {"desired_height", 1.0, "desired body-centre height, a fraction of the robot's walk height (as in base)"},
     {"w_slip", 1.0, "weight of the slip fraction"},
 };
 _Static_assert(LK_COUNT(params) == P_COUNT, "params out of step with their indices");
@@ -43,25 +43,26 @@ typedef struct {
   double y;
 } State;
 
-static void filter_step(void* state, const double* p, const LocomodSensorFrame* frame,
-                        double activation, double signal[LOCOMOD_LEGS]) {
+static void filter_step(void* state, const double* p, const LocomodRobot* robot,
+                        const LocomodSensorFrame* frame, double activation, double* signal) {
   State* s = (State*)state;
   if (frame->time_s < p[P_START_TIME]) {
-    for (int leg = 0; leg < LOCOMOD_LEGS; ++leg) signal[leg] = 0.0;
+    for (uint32_t leg = 0; leg < robot->leg_count; ++leg) signal[leg] = 0.0;
     return;
   }
   const double error = frame->has_target ? frame->heading_error : 0.0;
   s->y = lk_lpf(s->y, p[P_ERROR_GAIN] * error, p[P_LPF_A]);
   const double limit = p[P_SIGNAL_LIMIT];
-  for (int leg = 0; leg < 3; ++leg) signal[leg] = activation * lk_clip(-s->y, -limit, limit);
-  for (int leg = 3; leg < LOCOMOD_LEGS; ++leg) signal[leg] = activation * lk_clip(s->y, -limit, limit);
+  for (uint32_t leg = 0; leg < robot->leg_count; ++leg)
+    signal[leg] = activation * lk_clip(robot->legs[leg].side > 0 ? -s->y : s->y, -limit, limit);
 }
 
-static double reward(const LocomodRolloutMetrics* m, const double* p, double* t) {
+static double reward(const LocomodRolloutMetrics* m, const double* p, const LocomodRobot* robot,
+                     double* t) {
   t[T_DISTANCE] = p[P_W_DISTANCE] * m->distance_m;
   t[T_STABILITY] = -lk_stability(m, p + P_STABILITY);
   t[T_HEADING] = -p[P_W_HEADING] * lk_rad(m->heading_error_deg);
-  t[T_HEIGHT_ERROR] = -p[P_W_HEIGHT_ERROR] * lk_height_error(m->height_mean_m, p[P_DESIRED_HEIGHT]);
+  t[T_HEIGHT_ERROR] = -p[P_W_HEIGHT_ERROR] * lk_height_error(m->height_mean_m, p[P_DESIRED_HEIGHT] * robot->walk_height_m);
   t[T_SLIP] = -p[P_W_SLIP] * m->slip;
   return lk_sum(t, T_COUNT);
 }

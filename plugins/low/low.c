@@ -16,8 +16,8 @@ enum {
 static const LocomodParam params[] = {
     {"w_distance", 3.0, "reward per metre walked along the initial heading"},
     LK_STABILITY_PARAMS(10.0, 10.0, 3.0, 4.0, 4.0),
-    {"w_height", 60.0, "weight of the largest vertical extent beyond height_ref_m (lambda_z, m)"},
-    {"height_ref_m", 0.16, "reference height (m); shifts the reward, does not change rankings"},
+    {"w_height", 60.0, "weight of the largest vertical extent beyond the reference height (lambda_z, m)"},
+    {"height_ref", 1.0, "reference height, a fraction of the robot's height; shifts the reward, keeps rankings"},
     {"w_slip", 1.0, "weight of the slip fraction"},
 };
 _Static_assert(LK_COUNT(params) == P_COUNT, "params out of step with their indices");
@@ -26,10 +26,11 @@ enum { T_DISTANCE, T_STABILITY, T_HEIGHT, T_SLIP, T_COUNT };
 static const char* const terms[] = {"distance", "stability", "height", "slip"};
 _Static_assert(LK_COUNT(terms) == T_COUNT, "terms out of step with their indices");
 
-static double reward(const LocomodRolloutMetrics* m, const double* p, double* t) {
+static double reward(const LocomodRolloutMetrics* m, const double* p, const LocomodRobot* robot,
+                     double* t) {
   t[T_DISTANCE] = p[P_W_DISTANCE] * m->distance_m;
   t[T_STABILITY] = -lk_stability(m, p + P_STABILITY);
-  t[T_HEIGHT] = -p[P_W_HEIGHT] * (m->height_max_m - p[P_HEIGHT_REF]);
+  t[T_HEIGHT] = -p[P_W_HEIGHT] * (m->height_max_m - p[P_HEIGHT_REF] * robot->height_m);
   t[T_SLIP] = -p[P_W_SLIP] * m->slip;
   return lk_sum(t, T_COUNT);
 }

@@ -17,8 +17,8 @@ enum {
 static const LocomodParam params[] = {
     {"w_distance", 3.0, "reward per metre walked along the initial heading"},
     LK_STABILITY_PARAMS(10.0, 10.0, 3.0, 4.0, 4.0),
-    {"w_width", 60.0, "weight of the largest lateral extent beyond width_ref_m (lambda_y, m)"},
-    {"width_ref_m", 0.37, "reference width (m); shifts the reward, does not change rankings"},
+    {"w_width", 60.0, "weight of the largest lateral extent beyond the reference width (lambda_y, m)"},
+    {"width_ref", 1.0, "reference width, a fraction of the robot's width; shifts the reward, keeps rankings"},
     {"w_slip", 1.0, "weight of the slip fraction"},
 };
 _Static_assert(LK_COUNT(params) == P_COUNT, "params out of step with their indices");
@@ -27,10 +27,11 @@ enum { T_DISTANCE, T_STABILITY, T_WIDTH, T_SLIP, T_COUNT };
 static const char* const terms[] = {"distance", "stability", "width", "slip"};
 _Static_assert(LK_COUNT(terms) == T_COUNT, "terms out of step with their indices");
 
-static double reward(const LocomodRolloutMetrics* m, const double* p, double* t) {
+static double reward(const LocomodRolloutMetrics* m, const double* p, const LocomodRobot* robot,
+                     double* t) {
   t[T_DISTANCE] = p[P_W_DISTANCE] * m->distance_m;
   t[T_STABILITY] = -lk_stability(m, p + P_STABILITY);
-  t[T_WIDTH] = -p[P_W_WIDTH] * (m->width_max_m - p[P_WIDTH_REF]);
+  t[T_WIDTH] = -p[P_W_WIDTH] * (m->width_max_m - p[P_WIDTH_REF] * robot->width_m);
   t[T_SLIP] = -p[P_W_SLIP] * m->slip;
   return lk_sum(t, T_COUNT);
 }

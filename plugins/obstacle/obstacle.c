@@ -1,5 +1,5 @@
 /* obstacle: the obstacle reflex (paper, "Learning the obstacle reflex controller"). The binary
- * optic distance sensor on the head drives the two front legs through three low-pass filters in
+ * optic distance sensor on the head drives the front legs through three low-pass filters in
  * series, which keep the reflex going for a while after the obstacle leaves the sensor's view. */
 #include "plugin_api.h"
 #include "../common/plugin_kit.h"
@@ -38,18 +38,20 @@ typedef struct {
   double y[3];
 } State;
 
-static void filter_step(void* state, const double* p, const LocomodSensorFrame* frame,
-                        double activation, double signal[LOCOMOD_LEGS]) {
+static void filter_step(void* state, const double* p, const LocomodRobot* robot,
+                        const LocomodSensorFrame* frame, double activation, double* signal) {
   State* s = (State*)state;
   const double x = frame->optic_hit ? p[P_HIT_VALUE] : 0.0;
   s->y[0] = lk_lpf(s->y[0], x, p[P_LPF_A1]);
   s->y[1] = lk_lpf(s->y[1], s->y[0], p[P_LPF_A2]);
   s->y[2] = lk_lpf(s->y[2], s->y[1], p[P_LPF_A3]);
-  for (int leg = 0; leg < LOCOMOD_LEGS; ++leg) signal[leg] = 0.0;
-  signal[0] = signal[3] = activation * s->y[2];  /* the two front legs */
+  for (uint32_t leg = 0; leg < robot->leg_count; ++leg)
+    signal[leg] = robot->legs[leg].position == LOCOMOD_LEG_FRONT ? activation * s->y[2] : 0.0;
 }
 
-static double reward(const LocomodRolloutMetrics* m, const double* p, double* t) {
+static double reward(const LocomodRolloutMetrics* m, const double* p, const LocomodRobot* robot,
+                     double* t) {
+  (void)robot;
   t[T_DISTANCE] = p[P_W_DISTANCE] * m->distance_m;
   t[T_STABILITY] = -lk_stability(m, p + P_STABILITY);
   t[T_COLLISION] = -p[P_W_COLLISION] * m->optic_hit_fraction;

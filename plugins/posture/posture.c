@@ -1,8 +1,8 @@
 /* posture: body posture control (paper, "Learning the body posture controller"). The IMU's
  * lateral tilt, low-pass filtered, drives the legs of the side that is down. The tilt is the
  * original's sign (positive when the left side goes down, i.e. minus our roll), so that its
- * published posture weights mean here what they meant there: positive tilt drives the left legs
- * 0-2, negative tilt the right legs 3-5, as the paper states. */
+ * published posture weights mean here what they meant there: positive tilt drives the left legs,
+ * negative tilt the right legs, as the paper states. */
 #include "plugin_api.h"
 #include "../common/plugin_kit.h"
 
@@ -37,18 +37,20 @@ typedef struct {
   double y;
 } State;
 
-static void filter_step(void* state, const double* p, const LocomodSensorFrame* frame,
-                        double activation, double signal[LOCOMOD_LEGS]) {
+static void filter_step(void* state, const double* p, const LocomodRobot* robot,
+                        const LocomodSensorFrame* frame, double activation, double* signal) {
   State* s = (State*)state;
   const double tilt = -frame->roll;
   s->y = lk_lpf(s->y, p[P_ROLL_GAIN] * tilt, p[P_LPF_A]);
   const double left = s->y > 0.0 ? s->y : 0.0;
   const double right = s->y < 0.0 ? -s->y : 0.0;
-  for (int leg = 0; leg < 3; ++leg) signal[leg] = activation * left;
-  for (int leg = 3; leg < LOCOMOD_LEGS; ++leg) signal[leg] = activation * right;
+  for (uint32_t leg = 0; leg < robot->leg_count; ++leg)
+    signal[leg] = activation * (robot->legs[leg].side > 0 ? left : right);
 }
 
-static double reward(const LocomodRolloutMetrics* m, const double* p, double* t) {
+static double reward(const LocomodRolloutMetrics* m, const double* p, const LocomodRobot* robot,
+                     double* t) {
+  (void)robot;
   t[T_DISTANCE] = p[P_W_DISTANCE] * m->distance_m;
   t[T_STABILITY] = -lk_stability(m, p + P_STABILITY);
   t[T_TILT_MEAN] = -p[P_W_TILT_MEAN] * lk_rad(m->roll_abs_mean_deg);

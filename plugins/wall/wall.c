@@ -27,7 +27,9 @@ enum { T_DISTANCE, T_CLIMB, T_STABILITY, T_SLIP, T_COUNT };
 static const char* const terms[] = {"distance", "climb", "stability", "slip"};
 _Static_assert(LK_COUNT(terms) == T_COUNT, "terms out of step with their indices");
 
-static double reward(const LocomodRolloutMetrics* m, const double* p, double* t) {
+static double reward(const LocomodRolloutMetrics* m, const double* p, const LocomodRobot* robot,
+                     double* t) {
+  (void)robot;
   t[T_DISTANCE] = p[P_W_DISTANCE] * m->distance_m;
   t[T_CLIMB] = -p[P_W_CLIMB] * m->height_gained_m;
   t[T_STABILITY] = -lk_stability(m, p + P_STABILITY);

@@ -22,17 +22,18 @@ namespace locomod::cli {
 namespace {
 
 struct BenchArgs {
+  std::string robot = "morf";
+  std::string weights;  // default: weights/<robot>/base.json
   int threads = 2;
   double seconds = 60;
   bool json = false;
 };
 
 /// Simulated seconds of walking on flat ground, split into 6 s rollouts as training runs them.
-void walk(const WeightSet& w, double seconds, uint64_t seed) {
-  const sim::RobotModel& robot = sim::robot_model("morf");
+void walk(const sim::RobotModel& robot, const WeightSet& w, double seconds, uint64_t seed) {
   const sim::Scene flat;
   for (double done = 0; done < seconds; done += 6, ++seed) {
-    Controller c(w);
+    Controller c(w, robot.layout);
     sim::RolloutOptions o;
     o.seconds = std::min(6.0, seconds - done);
     o.seed = seed;
@@ -56,14 +57,17 @@ std::pair<double, double> timed(const std::function<void()>& f) {
 }
 
 void run(const BenchArgs& a) {
+  const sim::RobotModel& robot = sim::robot_model(a.robot);  // load before timing
   // The committed base: what training and evaluation walk with, so the speed is theirs.
-  const std::string source = locomod_home() + "/weights/morf/base.json";
+  const std::string source =
+      a.weights.empty() ? locomod_home() + "/weights/" + robot.config.name + "/base.json" : a.weights;
   const WeightSet w = read_weight_set(source);
-  const sim::RobotModel& robot = sim::robot_model("morf");  // load before timing
-  const auto [single, single_cpu] = timed([&] { walk(w, a.seconds, 1); });
+  const std::string misfit = layout_mismatch(w, robot.layout);
+  if (!misfit.empty()) throw std::runtime_error(source + ": " + misfit);
+  const auto [single, single_cpu] = timed([&] { walk(robot, w, a.seconds, 1); });
   const auto [parallel, parallel_cpu] = timed([&] {
     std::vector<std::thread> pool;
-    for (int t = 0; t < a.threads; ++t) pool.emplace_back([&, t] { walk(w, a.seconds, 1 + 1000 * t); });
+    for (int t = 0; t < a.threads; ++t) pool.emplace_back([&, t] { walk(robot, w, a.seconds, 1 + 1000 * t); });
     for (std::thread& t : pool) t.join();
   });
   rusage usage{};
@@ -83,8 +87,8 @@ void run(const BenchArgs& a) {
         cpu_parallel);
     return;
   }
-  std::printf("weights: %s; %.0f s walking per thread at %.0f Hz physics\n", without_folder(source, locomod_home()).c_str(), a.seconds,
-              robot.config.physics.rate_hz);
+  std::printf("robot %s, weights: %s; %.0f s walking per thread at %.0f Hz physics\n", robot.config.name.c_str(),
+              without_folder(source, locomod_home()).c_str(), a.seconds, robot.config.physics.rate_hz);
   std::printf("1 thread: %.1f simulated s per wall s (%.0f physics steps/s)\n", rtf_single, steps_per_s);
   std::printf("%d threads: %.1f simulated s per wall s in total (%.2fx one thread)\n", a.threads, rtf_total,
               rtf_total / rtf_single);
@@ -96,7 +100,9 @@ void run(const BenchArgs& a) {
 
 void register_bench(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();
-  CLI::App* cmd = app.add_subcommand("bench", "Measure simulation speed: MORF walking a tripod gait on flat ground");
+  CLI::App* cmd = app.add_subcommand("bench", "Measure simulation speed: a robot walking its learned base on flat ground");
+  cmd->add_option("--robot", args->robot, "Robot name (robots/NAME.json) or robot file (default morf)");
+  cmd->add_option("--weights", args->weights, "Base weight set to walk with (default weights/ROBOT/base.json)");
   cmd->add_option("--threads", args->threads, "Threads run together in the second measurement (default 2)")
       ->check(CLI::Range(1, 256));
   cmd->add_option("--seconds", args->seconds, "Simulated seconds per thread (default 60)")->check(positive_up_to(3600));

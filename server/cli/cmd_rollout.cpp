@@ -21,6 +21,7 @@ namespace {
 constexpr double kMaxSeconds = 3600;  // an hour of simulated time: longer is a typo
 
 struct RolloutArgs {
+  std::string robot = "morf";
   std::string scene, controller, record;
   std::vector<std::string> modules, sets, removals;
   double seconds = 6;
@@ -55,11 +56,14 @@ void print_human(const sim::Scene& scene, const sim::RolloutResult& r) {
 }
 
 void run(const RolloutArgs& a) {
+  const sim::RobotModel& robot = sim::robot_model(a.robot);
   sim::SceneOverrides overrides;
   for (const std::string& s : a.sets) overrides.insert(sim::parse_scene_override(s));
-  const sim::Scene scene = sim::load_scene(a.scene, overrides);
+  const sim::Scene scene = sim::load_scene(a.scene, overrides, robot.scene_variables());
   const PluginRegistry plugins = PluginRegistry::load_default();
-  AssembledController assembled = make_controller(read_controller_spec(a.controller, a.modules), plugins);
+  const ControllerSpec spec = read_controller_spec(a.controller, a.modules);
+  warn_other_robot(spec, robot.config.name);
+  AssembledController assembled = make_controller(spec, plugins, robot.layout);
   Controller& controller = assembled.controller;
   sim::RolloutOptions options;
   options.seconds = a.seconds;
@@ -70,7 +74,7 @@ void run(const RolloutArgs& a) {
   sim::Recorder recorder;
   if (!a.record.empty()) options.recorder = &recorder;
 
-  const sim::RolloutResult r = sim::run_rollout(sim::robot_model("morf"), scene, controller, options);
+  const sim::RolloutResult r = sim::run_rollout(robot, scene, controller, options);
   if (!a.record.empty()) {
     std::ofstream out(a.record);
     out << recorder.to_json().dump() << "\n";
@@ -92,6 +96,7 @@ void run(const RolloutArgs& a) {
 void register_rollout(CLI::App& app) {
   auto args = std::make_shared<RolloutArgs>();
   CLI::App* cmd = app.add_subcommand("rollout", "Run one rollout of a controller in a scene and print its metrics");
+  cmd->add_option("--robot", args->robot, "Robot name (robots/NAME.json) or robot file (default morf)");
   cmd->add_option("--scene", args->scene, "Scene file, or a bare name looked up in environments/ (\"obstacle\")")
       ->required();
   cmd->add_option("--controller", args->controller,
