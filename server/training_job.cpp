@@ -312,9 +312,11 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
   return job;
 }
 
-TrainingJob read_job_file(const std::string& path, const PluginRegistry& plugins) {
+TrainingJob read_job_file(const std::string& path, const PluginRegistry& plugins, const std::string& robot) {
   const JobPaths paths{{fs::path(path).parent_path().string(), ".", locomod_home()}, false, ""};
-  return parse_job(read_json_file(path), path, plugins, paths);
+  nlohmann::json j = read_json_file(path);
+  if (!robot.empty() && j.is_object()) j["robot"] = robot;
+  return parse_job(j, path, plugins, paths);
 }
 
 nlohmann::json to_json(const TrainingJob& job) {

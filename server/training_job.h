@@ -77,7 +77,8 @@ struct TrainingJob {
 TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const PluginRegistry& plugins,
                       const JobPaths& paths);
 /// Reads and parses a job file; relative paths resolve against its folder, then LOCOMOD_HOME.
-TrainingJob read_job_file(const std::string& path, const PluginRegistry& plugins);
+/// A non-empty `robot` (name or robot file) replaces the job's "robot".
+TrainingJob read_job_file(const std::string& path, const PluginRegistry& plugins, const std::string& robot = "");
 
 /// The resolved, self-contained form (weights inline) and back.
 nlohmann::json to_json(const TrainingJob& job);

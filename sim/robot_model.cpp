@@ -14,12 +14,12 @@
 namespace locomod::sim {
 namespace {
 
-// Without a declared cut-off the optic sensor fires for what stands this far above the ground
-// along its ray: MORF's 0.115 m is 0.77 of its 0.149 m range, a little under 3 cm of plate.
-constexpr double kOpticCutoffOfRange = 0.77;
-// Without a declared walk height, the body may sink this far below its standing height before
-// the height error counts (MORF: 0.07 of 0.094 m).
-constexpr double kWalkHeightOfStanding = 0.75;
+// Without declared sizes, MORF's ratios: a learned gait carries the body higher than the neutral
+// stance does, and MORF's desired walking height, 0.07 m, is 1.2 times its 0.059 m stance
+// height; its optic cut-off, 0.115 m, is 0.95 of the ray's range to the ground with the body
+// at that walking height (0.121 m).
+constexpr double kWalkHeightOfStanding = 1.2;
+constexpr double kOpticCutoffOfRange = 0.95;
 
 std::string field_error(const RobotModel& m, const std::string& field, const std::string& what) {
   return m.config.path + ": field '" + field + "': " + what;
@@ -116,12 +116,12 @@ void measure_stance(RobotModel& m) {
   s.head_x = -1e300;
   for (const UrdfShape& shape : m.urdf.links[0].shapes)
     s.head_x = std::max(s.head_x, farthest_point(shape, shape.origin, Eigen::Vector3d::UnitX()).x());
-  const Eigen::Vector3d optic = poses[m.optic_link] * Eigen::Vector3d(m.config.optic.mount.xyz.data());
-  s.optic_range = (optic.z() - e.min.z()) / std::cos(m.config.optic.forward_of_down);
-
   const DeclaredSizes& d = m.config.sizes;
   RobotLayout& l = m.layout;
   l.walk_height_m = d.walk_height.value_or(kWalkHeightOfStanding * s.standing_height);
+  const Eigen::Vector3d optic = poses[m.optic_link] * Eigen::Vector3d(m.config.optic.mount.xyz.data());
+  s.optic_range = (l.walk_height_m + optic.z()) / std::cos(m.config.optic.forward_of_down);
+
   l.width_m = d.width.value_or(s.width);
   l.height_m = d.height.value_or(s.height);
   l.leg_length_m = 0;

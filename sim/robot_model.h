@@ -20,7 +20,7 @@ struct StanceMeasure {
   double width = 0;            // lateral extent, m
   double height = 0;           // vertical extent, m
   double head_x = 0;           // the front of the body link's shapes, body frame, m
-  double optic_range = 0;      // from the optic sensor along its ray to the ground, m
+  double optic_range = 0;      // optic sensor to the ground along its ray, body at the walk height, m
 };
 
 /// The immutable description of a robot. Joint j (controller order: leg by leg, a leg's joints
@@ -40,7 +40,7 @@ struct RobotModel {
   std::vector<int> foot_shape;                      // index of the foot shape in that link's shapes
   int imu_link = 0;
   int optic_link = 0;
-  double optic_cutoff = 0;  // m: declared, else 0.77 of the optic range in the stance
+  double optic_cutoff = 0;  // m: declared, else 0.95 of stance.optic_range
   double head_x = 0;        // m: declared, else stance.head_x; where scenes measure from
   double total_mass = 0;
 

@@ -180,9 +180,12 @@ void add_link(const Context& c, const urdf::Link& link, int parent, UrdfModel& m
       c.fail(where + " type", "only revolute, continuous and fixed joints are supported");
     out.parent_to_joint = pose(j->parent_to_joint_origin_transform);
     if (!out.parent_to_joint.matrix().allFinite()) c.fail(where + " origin", "not a finite pose");
-    out.axis = {j->axis.x, j->axis.y, j->axis.z};
-    if (!out.axis.allFinite() || out.axis.norm() < 1e-9) c.fail(where + " axis", "not a unit vector");
-    out.axis.normalize();
+    // urdfdom gives a fixed joint no axis; it needs none.
+    if (out.revolute) {
+      out.axis = {j->axis.x, j->axis.y, j->axis.z};
+      if (!out.axis.allFinite() || out.axis.norm() < 1e-9) c.fail(where + " axis", "not a unit vector");
+      out.axis.normalize();
+    }
   }
   const int index = static_cast<int>(m.links.size());
   m.links.push_back(std::move(out));

@@ -19,6 +19,7 @@ namespace {
 
 struct TrainOptions {
   std::string job_file;
+  std::string robot;  // replaces the job's robot when given
   int runs = 1;
   int workers = 0;
   std::string out;
@@ -83,7 +84,7 @@ void write_summary(const std::string& out, const std::vector<std::vector<double>
 
 void train(const TrainOptions& o) {
   auto plugins = std::make_shared<const PluginRegistry>(PluginRegistry::load_default());
-  const TrainingJob job = read_job_file(o.job_file, *plugins);
+  const TrainingJob job = read_job_file(o.job_file, *plugins, o.robot);
   const std::string out = o.out.empty() ? "out/" + job.name : o.out;
   LocalPool pool(plugins, o.workers);
   std::fprintf(stderr, "training '%s' (%s): %d iterations x %d rollouts x %.1f s on %d workers -> %s\n",
@@ -121,6 +122,7 @@ void register_train(CLI::App& app) {
       ->check(CLI::Range(1, 1000));
   cmd->add_option("--workers", o->workers, "Worker threads (default: one per core)")->check(CLI::Range(0, 1024));
   cmd->add_option("--out", o->out, "Output folder (default: out/<job name>)");
+  cmd->add_option("--robot", o->robot, "Robot name (robots/NAME.json) or robot file, instead of the job's \"robot\"");
   cmd->add_flag("--quiet", o->quiet, "No progress lines");
   cmd->callback([o] { train(*o); });
 }

@@ -14,6 +14,7 @@ void register_eval(CLI::App& app);
 void register_view(CLI::App& app);
 void register_serve(CLI::App& app);
 void register_worker(CLI::App& app);
+void register_robot(CLI::App& app);   // robot check
 void register_client(CLI::App& app);  // submit, jobs, status, cancel, weights, delete
 
 }  // namespace locomod::cli

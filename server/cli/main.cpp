@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   locomod::cli::register_view(app);
   locomod::cli::register_serve(app);
   locomod::cli::register_worker(app);
+  locomod::cli::register_robot(app);
   locomod::cli::register_client(app);
   try {
     app.parse(argc, argv);

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "core/controller.h"
+#include "layout_support.h"
 
 using namespace locomod;
 
@@ -24,17 +25,19 @@ void operator delete(void* p) noexcept { release(p); }
 void operator delete(void* p, std::size_t) noexcept { release(p); }
 
 namespace {
-WeightSet random_weights(std::mt19937_64& rng, const std::string& behaviour) {
+const RobotLayout kHexapod = test::hexapod();
+constexpr int kLegs = 6, kJointGroups = 3, kJoints = 18;
+
+WeightSet random_weights(std::mt19937_64& rng, const std::string& behaviour, const RobotLayout& l = kHexapod) {
   std::uniform_real_distribution<double> u(-0.5, 0.5);
-  WeightSet w;
-  w.behaviour = behaviour;
+  WeightSet w = test::weights_for(l, behaviour);
   for (double& x : w.weights) x = u(rng);
   return w;
 }
 
 LegSignals random_signals(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  LegSignals s;
+  LegSignals s(kLegs);
   for (double& x : s) x = u(rng);
   return s;
 }
@@ -57,16 +60,16 @@ struct CounterState {
   int steps;
   double gain;
 };
-void counter_reset(void* state, const double* params) {
+void counter_reset(void* state, const double* params, const LocomodRobot*) {
   auto* s = static_cast<CounterState*>(state);
   s->steps = 0;
   s->gain = params[0];
 }
-void counter_step(void* state, const double*, const LocomodSensorFrame* frame, double activation,
-                  double signal[LOCOMOD_LEGS]) {
+void counter_step(void* state, const double*, const LocomodRobot* robot, const LocomodSensorFrame* frame,
+                  double activation, double* signal) {
   auto* s = static_cast<CounterState*>(state);
   ++s->steps;
-  for (int l = 0; l < LOCOMOD_LEGS; ++l) signal[l] = s->gain * activation * frame->roll + 0.001 * s->steps;
+  for (uint32_t l = 0; l < robot->leg_count; ++l) signal[l] = s->gain * activation * frame->roll + 0.001 * s->steps;
 }
 const LocomodParam kGain[] = {{"gain", 2.0, "signal per radian of roll"}};
 
@@ -89,7 +92,7 @@ double angle(const CpgOutput& o) { return std::atan2(o[1], o[0]); }
 }  // namespace
 
 TEST_CASE("RBF centres lie on the orbit, uniformly spaced in phase", "[controller]") {
-  Controller c(WeightSet{});
+  Controller c(test::weights_for(kHexapod, "base"), kHexapod);
   const auto& mu = c.centres();
   const double period = measure_cycle(CpgConfig{}).period;
   // A long record of the limit cycle: (unwrapped clockwise angle, radius, step).
@@ -128,7 +131,7 @@ TEST_CASE("RBF centres lie on the orbit, uniformly spaced in phase", "[controlle
 }
 
 TEST_CASE("the kernel sum along the orbit never drops to zero", "[controller]") {
-  Controller c(WeightSet{});
+  Controller c(test::weights_for(kHexapod, "base"), kHexapod);
   c.reset(500);
   double lowest = 1e9, highest = 0;
   for (int t = 0; t < 2 * c.period_steps(); ++t) {
@@ -144,7 +147,7 @@ TEST_CASE("the kernel sum along the orbit never drops to zero", "[controller]") 
 
 TEST_CASE("legs 1, 3, 5 lag legs 0, 2, 4 by half a period in every joint group", "[controller]") {
   std::mt19937_64 rng(7);
-  Controller c(random_weights(rng, "base"));
+  Controller c(random_weights(rng, "base"), kHexapod);
   const double period = measure_cycle(CpgConfig{}).period;
   CHECK(c.period_steps() == static_cast<int>(std::lround(period)));
   c.reset(400);
@@ -171,7 +174,7 @@ TEST_CASE("motor outputs equal a direct evaluation of the formula", "[controller
   std::mt19937_64 rng(11);
   const WeightSet w0 = random_weights(rng, "base");
   const WeightSet w1 = random_weights(rng, "obstacle"), w2 = random_weights(rng, "direction");
-  Controller c(w0);
+  Controller c(w0, kHexapod);
   c.add_module("obstacle", nullptr, w1);
   c.add_module("direction", nullptr, w2);
   c.reset(0);
@@ -183,7 +186,7 @@ TEST_CASE("motor outputs equal a direct evaluation of the formula", "[controller
     const JointTargets out = c.step(SensorFrame{});
     cpg.push_back(c.cpg_output());
     // Before the delay line fills, legs 1, 3, 5 read the initial state.
-    const CpgOutput late = t >= c.delay_steps() ? cpg[t - c.delay_steps()] : kCpgInitial;
+    const CpgOutput late = t >= c.delay_steps(1) ? cpg[t - c.delay_steps(1)] : kCpgInitial;
     for (int leg = 0; leg < kLegs; ++leg) {
       const CpgOutput& o = leg % 2 ? late : cpg[t];
       for (int g = 0; g < kJointGroups; ++g) {
@@ -204,7 +207,7 @@ TEST_CASE("motor outputs equal a direct evaluation of the formula", "[controller
 
 TEST_CASE("disabling a module removes exactly its reported contribution", "[controller]") {
   std::mt19937_64 rng(3);
-  Controller a(random_weights(rng, "base"));
+  Controller a(random_weights(rng, "base"), kHexapod);
   a.add_module("obstacle", nullptr, random_weights(rng, "obstacle"));
   a.add_module("posture", nullptr, random_weights(rng, "posture"));
   a.set_signals("obstacle", random_signals(rng));
@@ -230,7 +233,7 @@ TEST_CASE("disabling a module removes exactly its reported contribution", "[cont
 TEST_CASE("plugin filters drive their module and are reset with the controller", "[controller]") {
   std::mt19937_64 rng(5);
   const LocomodPlugin posture = test_plugin("posture", "primitive", "");
-  Controller c(random_weights(rng, "base"));
+  Controller c(random_weights(rng, "base"), kHexapod);
   c.add_module("posture", &posture, random_weights(rng, "posture"));
   SensorFrame frame{};
   frame.roll = 0.1;
@@ -241,7 +244,7 @@ TEST_CASE("plugin filters drive their module and are reset with the controller",
   CHECK(c.step(frame) == first);  // step counter back at 0, CPG back at the same phase
 
   // Explicit parameters replace the plugin's defaults: gain 0 leaves only the step count.
-  Controller zero_gain(random_weights(rng, "base"));
+  Controller zero_gain(random_weights(rng, "base"), kHexapod);
   zero_gain.add_module("posture", &posture, random_weights(rng, "posture"), {0.0});
   CHECK(zero_gain.step(frame) != c.step(frame));
   CHECK_THROWS_AS(zero_gain.add_module("other", &posture, random_weights(rng, "x"), {1.0, 2.0}), std::invalid_argument);
@@ -252,7 +255,7 @@ TEST_CASE("an active advanced module silences the modules it inhibits", "[contro
   std::mt19937_64 rng(9);
   const LocomodPlugin high = test_plugin("high", "advanced", " obstacle ,absent");
   const LocomodPlugin obstacle = test_plugin("obstacle", "primitive", "");
-  Controller c(random_weights(rng, "base"));
+  Controller c(random_weights(rng, "base"), kHexapod);
   c.add_module("obstacle", &obstacle, random_weights(rng, "obstacle"));
   c.add_module("high", &high, random_weights(rng, "high"));
   SensorFrame frame{};
@@ -277,8 +280,8 @@ TEST_CASE("an active advanced module silences the modules it inhibits", "[contro
 }
 
 TEST_CASE("module bookkeeping", "[controller]") {
-  Controller c(WeightSet{});
-  WeightSet w;
+  Controller c(test::weights_for(kHexapod, "base"), kHexapod);
+  const WeightSet w = test::weights_for(kHexapod, "obstacle");
   c.add_module("obstacle", nullptr, w);
   CHECK(c.has_module("obstacle"));
   CHECK_THROWS_AS(c.add_module("obstacle", nullptr, w), std::invalid_argument);
@@ -288,15 +291,20 @@ TEST_CASE("module bookkeeping", "[controller]") {
   CHECK_FALSE(c.has_module("obstacle"));
   CHECK(c.contributions().size() == 1);
   CHECK_THROWS_AS(c.remove_module("obstacle"), std::invalid_argument);
-  WeightSet direct;
+  WeightSet direct = test::weights_for(kHexapod, "base");
   direct.encoding = "direct";
-  CHECK_THROWS_AS(Controller(direct), std::invalid_argument);
+  CHECK_THROWS_AS(Controller(direct, kHexapod), std::invalid_argument);
+  // A set for legs of two joints cannot drive legs of three.
+  WeightSet short_legs = test::weights_for(kHexapod, "base");
+  short_legs.weights.resize(2 * kKernels);
+  CHECK_THROWS_WITH(Controller(short_legs, kHexapod), Catch::Contains("40 weights") && Catch::Contains("needs 60"));
+  CHECK_THROWS_AS(c.set_signals("nothing", LegSignals(kLegs)), std::invalid_argument);
 }
 
 TEST_CASE("a control step allocates nothing", "[controller]") {
   std::mt19937_64 rng(13);
   const LocomodPlugin high = test_plugin("high", "advanced", "obstacle");
-  Controller c(random_weights(rng, "base"));
+  Controller c(random_weights(rng, "base"), kHexapod);
   c.add_module("obstacle", nullptr, random_weights(rng, "obstacle"));
   c.add_module("high", &high, random_weights(rng, "high"));
   c.set_signals("obstacle", random_signals(rng));
@@ -314,4 +322,39 @@ TEST_CASE("a control step allocates nothing", "[controller]") {
   { const std::vector<int> v(100); }
   CHECK(g_allocations > before);  // the counter does see allocations
   CHECK(std::isfinite(sink));
+}
+
+TEST_CASE("every leg lags by its gait phase: a trot and a wave gait are data", "[controller]") {
+  const RobotLayout trot = test::quadruped();
+  const RobotLayout wave = test::layout("wave", {0, 1.0 / 6, 2.0 / 6, 3.0 / 6, 4.0 / 6, 5.0 / 6}, {1, 1, 1, -1, -1, -1},
+                                        std::vector<LocomodLegPosition>(6, LOCOMOD_LEG_MIDDLE));
+  for (const RobotLayout* l : {&trot, &wave}) {
+    std::mt19937_64 rng(17);
+    Controller c(random_weights(rng, "base", *l), *l);
+    c.reset(400);
+    std::vector<JointTargets> run;
+    for (int t = 0; t < 3 * c.period_steps(); ++t) run.push_back(c.step(SensorFrame{}));
+    CHECK(run.back().size() == static_cast<size_t>(l->joint_count()));
+    for (int leg = 1; leg < l->leg_count(); ++leg) {
+      const int want = static_cast<int>(std::lround(l->legs[leg].tags.phase * measure_cycle(CpgConfig{}).period));
+      INFO(l->robot << " leg " << leg);
+      CHECK(c.delay_steps(leg) == want);
+      // Leg `leg` now shows what leg 0 showed `want` steps ago.
+      for (size_t t = c.period_steps(); t < run.size(); ++t)
+        REQUIRE(run[t][leg * 3 + 1] == run[t - want][1]);
+    }
+  }
+}
+
+TEST_CASE("a layout the controller cannot drive is refused", "[controller]") {
+  RobotLayout none = test::hexapod();
+  none.legs.clear();
+  CHECK_THROWS_WITH(Controller(test::weights_for(kHexapod, "base"), none), Catch::Contains("0 legs"));
+  RobotLayout bad_phase = test::hexapod();
+  bad_phase.legs[2].tags.phase = 1.0;
+  CHECK_THROWS_WITH(Controller(test::weights_for(kHexapod, "base"), bad_phase), Catch::Contains("phase"));
+}
+
+TEST_CASE("the kernels of the default CPG sum to about 6.24 on average", "[controller]") {
+  CHECK(mean_kernel_sum() == Approx(6.24).margin(0.02));
 }

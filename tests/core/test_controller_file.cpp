@@ -15,7 +15,7 @@ std::filesystem::path weights_folder(const std::string& name) {
   for (const std::string b : {"base", "obstacle", "high"}) {
     WeightSet w;
     w.behaviour = b;
-    w.weights.fill(0.01);
+    w.weights.assign(3 * kKernels, 0.01);
     write_weight_set((b == "base" ? dir / "base.json" : dir / "modules" / (b + ".json")).string(), w);
   }
   return dir;

@@ -13,7 +13,9 @@ namespace {
 WeightSet sample() {
   WeightSet w;
   w.behaviour = "obstacle";
-  for (int i = 0; i < kWeightsPerSet; ++i) w.weights[i] = std::sin(i + 0.1) / 3.0;
+  w.robot = "morf";
+  w.joint_groups = {"BC", "CF", "FT"};
+  for (int i = 0; i < 3 * kKernels; ++i) w.weights.push_back(std::sin(i + 0.1) / 3.0);
   w.params = {{"lpf_a3", 0.9}, {"w_slip", 0.25}};
   w.learned_on = "0123456789abcdef";
   w.provenance = {"job-17", 42, -3.25, 18446744073709551557ull, "0.1.0"};
@@ -23,6 +25,7 @@ WeightSet sample() {
 void check_equal(const WeightSet& a, const WeightSet& b) {
   CHECK(a.behaviour == b.behaviour);
   CHECK(a.robot == b.robot);
+  CHECK(a.joint_groups == b.joint_groups);
   CHECK(a.kernels == b.kernels);
   CHECK(a.encoding == b.encoding);
   CHECK(a.weights == b.weights);
@@ -109,6 +112,10 @@ TEST_CASE("broken weight files fail naming the file and the field", "[weight_set
   require_error([&] { read_weight_set(version); }, {version, "'version'", "2"});
   const std::string format = write("format.json", with([](auto& j) { j["format"] = "other"; }));
   require_error([&] { read_weight_set(format); }, {format, "'format'"});
+  const std::string odd = write("odd.json", with([](auto& j) { j.erase("joint_groups"); j["weights"].erase(0); }));
+  require_error([&] { read_weight_set(odd); }, {odd, "'weights'", "59 weights", "20 per joint"});
+  const std::string groups = write("groups.json", with([](auto& j) { j["joint_groups"] = {"BC", ""}; }));
+  require_error([&] { read_weight_set(groups); }, {groups, "'joint_groups[1]'"});
   const std::string kernels = write("kernels.json", with([](auto& j) { j["kernels"] = 10; }));
   require_error([&] { read_weight_set(kernels); }, {kernels, "'kernels'"});
   const std::string params = write("params.json", with([](auto& j) { j["params"]["w_slip"] = "low"; }));
@@ -132,6 +139,31 @@ TEST_CASE("broken weight files fail naming the file and the field", "[weight_set
   CHECK_FALSE(std::filesystem::exists(out));
 }
 
+TEST_CASE("a set made before joint groups were recorded is read by its weight count", "[weight_set_io]") {
+  nlohmann::json j = to_json(sample());
+  j.erase("joint_groups");
+  for (int i = 0; i < kKernels; ++i) j["weights"].push_back(0.0);  // legs of four joints
+  const WeightSet w = weight_set_from_json(j, "memory");
+  CHECK(w.joint_groups.empty());
+  CHECK(w.weights.size() == 80);
+}
+
+TEST_CASE("layout_mismatch says why a set cannot drive a robot's legs", "[weight_set_io]") {
+  RobotLayout morf_like;
+  morf_like.robot = "hexapod";
+  morf_like.joint_groups = {"BC", "CF", "FT"};
+  CHECK(layout_mismatch(sample(), morf_like).empty());
+  RobotLayout renamed = morf_like;
+  renamed.joint_groups = {"hip", "knee", "ankle"};
+  CHECK_THAT(layout_mismatch(sample(), renamed), Catch::Contains("[BC, CF, FT]") && Catch::Contains("[hip, knee, ankle]"));
+  RobotLayout two = morf_like;
+  two.joint_groups = {"BC", "CF"};
+  WeightSet unnamed = sample();
+  unnamed.joint_groups.clear();
+  CHECK_THAT(layout_mismatch(unnamed, two), Catch::Contains("60 weights") && Catch::Contains("legs of 2 joints"));
+  CHECK(layout_mismatch(unnamed, morf_like).empty());
+}
+
 TEST_CASE("a weight set's fingerprint names its weights, and only them", "[weight_set_io]") {
   const WeightSet a = sample();
   WeightSet b = a;
@@ -141,8 +173,10 @@ TEST_CASE("a weight set's fingerprint names its weights, and only them", "[weigh
   CHECK(weight_fingerprint(a).size() == 16);
   b.weights[59] = std::nextafter(b.weights[59], 1.0);
   CHECK(weight_fingerprint(a) != weight_fingerprint(b));
-  CHECK(weight_fingerprint(WeightSet{}) == weight_fingerprint(WeightSet{}));
+  WeightSet zeros;
+  zeros.weights.assign(60, 0.0);
+  CHECK(weight_fingerprint(zeros) == weight_fingerprint(zeros));
   // FNV-1a of the 60 zeros as nlohmann dumps them ("[0.0,0.0,...]"), computed independently: stable
   // across builds and machines, since module files record it and jobs check it later.
-  CHECK(weight_fingerprint(WeightSet{}) == "64f3c8b12a2738fd");
+  CHECK(weight_fingerprint(zeros) == "64f3c8b12a2738fd");
 }

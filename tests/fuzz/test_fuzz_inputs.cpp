@@ -113,12 +113,12 @@ TEST_CASE("fuzz: mutated input files end in success or an error naming the file"
   };
   run("job", corpus("jobs/morf", "behaviour"), "job.json", [&](const std::string& p) { read_job_file(p, plugins); });
   run("plan", corpus("docs/plans"), "plan.json", [](const std::string& p) { read_eval_plan(p); });
-  run("scene", corpus("environments"), "scene.json", [](const std::string& p) { sim::load_scene(p); });
+  run("scene", corpus("environments"), "scene.json", [](const std::string& p) { sim::load_scene(p, {}, sim::robot_model("morf").scene_variables()); });
   run("robot", corpus("robots"), "robot.json", [](const std::string& p) { sim::read_robot_config(p); });
   run("weights", corpus("weights/morf", "locomod.weights"), "weights.json",
       [](const std::string& p) { read_weight_set(p); });
   run("controller", corpus("weights/morf", "locomod.controller"), "controller.json",
-      [&](const std::string& p) { make_controller(read_controller_spec(p), plugins); });
+      [&](const std::string& p) { make_controller(read_controller_spec(p), plugins, sim::robot_model("morf").layout); });
   run("recording", {test::short_recording(0.2).dump()}, "recording.json",
       [](const std::string& p) { read_recording(p); });
   std::printf("fuzz files: %d cases in all (seed %llu)\n", total, static_cast<unsigned long long>(kSeed));

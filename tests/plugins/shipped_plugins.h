@@ -12,6 +12,7 @@
 #include "core/plugin_params.h"
 #include "core/plugin_registry.h"
 #include "core/plugin_reward.h"
+#include "tests/core/layout_support.h"
 
 namespace locomod::test {
 
@@ -22,6 +23,17 @@ inline const PluginRegistry& shipped_plugins() {
 }
 
 inline const LocomodPlugin& shipped(const std::string& name) { return shipped_plugins().get(name); }
+
+/// The body plan the plugin tests run on unless they say otherwise: MORF's legs and sizes.
+inline std::shared_ptr<const RobotView> hexapod_view() {
+  static const RobotLayout layout = hexapod();
+  static const auto view = std::make_shared<const RobotView>(layout);
+  return view;
+}
+
+inline std::shared_ptr<const RobotView> view_of(const RobotLayout& layout) {
+  return std::make_shared<const RobotView>(layout);
+}
 
 inline double rad(double deg) { return deg * M_PI / 180.0; }
 
@@ -52,9 +64,10 @@ inline RolloutMetrics sample_metrics() {
 
 /// The reward of shipped plugin `name` with its defaults overridden by `overrides`.
 inline RewardBreakdown shipped_reward(const std::string& name, const RolloutMetrics& metrics,
-                                      const nlohmann::json& overrides = nullptr) {
+                                      const nlohmann::json& overrides = nullptr,
+                                      std::shared_ptr<const RobotView> robot = hexapod_view()) {
   const LocomodPlugin& plugin = shipped(name);
-  return evaluate_reward(plugin, metrics, resolve_params(plugin, overrides, "test"));
+  return evaluate_reward(plugin, metrics, resolve_params(plugin, overrides, "test"), *robot);
 }
 
 inline double term(const RewardBreakdown& reward, const std::string& name) {
@@ -72,19 +85,21 @@ inline SensorFrame frame_at(double time_s) {
 
 /// Leg signals equal up to rounding.
 inline bool near(const LegSignals& a, const LegSignals& b) {
-  for (int leg = 0; leg < kLegs; ++leg) {
+  if (a.size() != b.size()) return false;
+  for (size_t leg = 0; leg < a.size(); ++leg) {
     if (std::abs(a[leg] - b[leg]) > 1e-12) return false;
   }
   return true;
 }
 
-inline SignalFilter shipped_filter(const std::string& name, const nlohmann::json& overrides = nullptr) {
+inline SignalFilter shipped_filter(const std::string& name, const nlohmann::json& overrides = nullptr,
+                                   std::shared_ptr<const RobotView> robot = hexapod_view()) {
   const LocomodPlugin& plugin = shipped(name);
-  return SignalFilter(plugin, resolve_params(plugin, overrides, "test"));
+  return SignalFilter(plugin, resolve_params(plugin, overrides, "test"), std::move(robot));
 }
 
 /// What every advanced module shares: kind, the paper's noise 0.06, its rollout length and
-/// inhibitions, and the activation command unchanged on all six legs.
+/// inhibitions, and the activation command unchanged on every leg.
 inline void check_advanced_module(const std::string& name, double rollout_seconds,
                                   const std::string& inhibits) {
   const LocomodPlugin& p = shipped(name);
@@ -99,7 +114,7 @@ inline void check_advanced_module(const std::string& name, double rollout_second
   frame.has_target = 1;
   frame.heading_error = 0.4;
   CHECK(filter.step(frame, 1.0) == LegSignals{1, 1, 1, 1, 1, 1});
-  CHECK(filter.step(frame, 0.0) == LegSignals{});
+  CHECK(filter.step(frame, 0.0) == LegSignals(6, 0.0));
 }
 
 }  // namespace locomod::test

@@ -13,9 +13,9 @@ TEST_CASE("base has the paper's defaults and no filter", "[base]") {
   CHECK(std::string(p.inhibits).empty());
   CHECK(p.filter_step == nullptr);
   CHECK(p.filter_state_size == 0);
-  CHECK(param_defaults(p)["desired_height_m"] == 0.07);
+  CHECK(param_defaults(p)["desired_height"] == 1.0);  // the robot's walk height
   SignalFilter filter = shipped_filter("base");
-  CHECK(filter.step(frame_at(2.0)) == LegSignals{});
+  CHECK(filter.step(frame_at(2.0)) == LegSignals(6, 0.0));
 }
 
 TEST_CASE("base reward matches a hand computation", "[base]") {
@@ -33,6 +33,14 @@ TEST_CASE("base height error is zero at the desired height and follows an overri
   RolloutMetrics m = sample_metrics();
   m.height_mean_m = 0.07;
   CHECK(term(shipped_reward("base", m), "height_error") == 0.0);
-  CHECK(term(shipped_reward("base", m, {{"desired_height_m", 0.1}}), "height_error") ==
+  CHECK(term(shipped_reward("base", m, {{"desired_height", 0.1 / 0.07}}), "height_error") ==
         Approx(-3.0 * 0.3));
+}
+
+TEST_CASE("base's desired height is the robot's: on a robot twice MORF's size it is twice as high", "[base]") {
+  RobotLayout big = hexapod();
+  big.walk_height_m = 0.14;
+  RolloutMetrics m = sample_metrics();
+  m.height_mean_m = 0.07;  // MORF's walk height, half this robot's
+  CHECK(term(shipped_reward("base", m, nullptr, view_of(big)), "height_error") == Approx(-3.0 * 0.5));
 }

@@ -39,7 +39,7 @@ TEST_CASE("direction clips each leg's signal to 0.5", "[direction]") {
 
 TEST_CASE("direction is silent and frozen before start_time_s", "[direction]") {
   SignalFilter filter = shipped_filter("direction");
-  for (double t = 0.0; t < 1.45; t += 1.0 / 60) CHECK(filter.step(towards(0.2, t)) == LegSignals{});
+  for (double t = 0.0; t < 1.45; t += 1.0 / 60) CHECK(filter.step(towards(0.2, t)) == LegSignals(6, 0.0));
   // The first step after the start sees an untouched filter.
   CHECK(filter.step(towards(0.2, 1.5))[3] == Approx(0.625 * 1.2 * 0.2));
 

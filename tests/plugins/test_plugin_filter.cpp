@@ -5,8 +5,11 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "tests/plugins/shipped_plugins.h"
+
 using locomod::LegSignals;
 using locomod::SignalFilter;
+using locomod::test::hexapod_view;
 
 namespace {
 
@@ -16,17 +19,17 @@ struct Counter {
   double garbage_check;
 };
 
-void counter_reset(void* state, const double* p) {
+void counter_reset(void* state, const double* p, const LocomodRobot*) {
   auto* s = static_cast<Counter*>(state);
   s->count = p[0];
 }
 
-void counter_step(void* state, const double*, const LocomodSensorFrame* frame, double activation,
-                  double signal[LOCOMOD_LEGS]) {
+void counter_step(void* state, const double*, const LocomodRobot* robot, const LocomodSensorFrame* frame,
+                  double activation, double* signal) {
   auto* s = static_cast<Counter*>(state);
   s->count += 1.0;
-  for (int leg = 0; leg < LOCOMOD_LEGS; ++leg) signal[leg] = s->count * activation + s->garbage_check;
-  signal[5] = frame->roll;
+  for (uint32_t leg = 0; leg < robot->leg_count; ++leg) signal[leg] = s->count * activation + s->garbage_check;
+  signal[robot->leg_count - 1] = frame->roll;
 }
 
 const LocomodParam kParams[] = {{"start", 10.0, "doc"}};
@@ -46,7 +49,7 @@ LocomodPlugin counter() {
 
 TEST_CASE("the filter state is zeroed, reset with the params, and stepped", "[plugin_filter]") {
   const LocomodPlugin plugin = counter();
-  SignalFilter filter(plugin, {10.0});
+  SignalFilter filter(plugin, {10.0}, hexapod_view());
   LocomodSensorFrame frame{};
   frame.roll = 0.25;
   CHECK(filter.step(frame, 1.0) == LegSignals{11, 11, 11, 11, 11, 0.25});
@@ -57,7 +60,7 @@ TEST_CASE("the filter state is zeroed, reset with the params, and stepped", "[pl
 
 TEST_CASE("a copied filter carries on from the same state independently", "[plugin_filter]") {
   const LocomodPlugin plugin = counter();
-  SignalFilter filter(plugin, {0.0});
+  SignalFilter filter(plugin, {0.0}, hexapod_view());
   filter.step(LocomodSensorFrame{});
   SignalFilter fork = filter;
   CHECK(fork.step(LocomodSensorFrame{})[0] == 2.0);
@@ -65,14 +68,23 @@ TEST_CASE("a copied filter carries on from the same state independently", "[plug
   CHECK(filter.step(LocomodSensorFrame{})[0] == 2.0);
 }
 
+TEST_CASE("a filter writes one signal per leg of its robot", "[plugin_filter]") {
+  const LocomodPlugin plugin = counter();
+  SignalFilter filter(plugin, {0.0}, locomod::test::view_of(locomod::test::quadruped()));
+  LocomodSensorFrame frame{};
+  frame.roll = 0.5;
+  CHECK(filter.step(frame, 1.0) == LegSignals{1, 1, 1, 0.5});
+}
+
 TEST_CASE("a plugin without a filter yields zero signals", "[plugin_filter]") {
   LocomodPlugin plugin{};
   plugin.name = "none";
-  SignalFilter filter(plugin, {});
-  CHECK(filter.step(LocomodSensorFrame{}, 1.0) == LegSignals{});
+  SignalFilter filter(plugin, {}, hexapod_view());
+  CHECK(filter.step(LocomodSensorFrame{}, 1.0) == LegSignals(6, 0.0));
 }
 
 TEST_CASE("a filter rejects a parameter count that does not match", "[plugin_filter]") {
   const LocomodPlugin plugin = counter();
-  CHECK_THROWS_AS(SignalFilter(plugin, {}), std::invalid_argument);
+  CHECK_THROWS_AS(SignalFilter(plugin, {}, hexapod_view()), std::invalid_argument);
+  CHECK_THROWS_AS(SignalFilter(plugin, {1.0}, nullptr), std::invalid_argument);
 }

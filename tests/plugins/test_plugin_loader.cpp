@@ -22,8 +22,8 @@ std::string load_error(const std::string& file) {
   return "";
 }
 
-double reward_stub(const LocomodRolloutMetrics*, const double*, double*) { return 0.0; }
-void filter_stub(void*, const double*, const LocomodSensorFrame*, double, double*) {}
+double reward_stub(const LocomodRolloutMetrics*, const double*, const LocomodRobot*, double*) { return 0.0; }
+void filter_stub(void*, const double*, const LocomodRobot*, const LocomodSensorFrame*, double, double*) {}
 
 const LocomodParam kParams[] = {{"a", 1.0, "doc"}, {"b", 2.0, "doc"}};
 const char* const kTerms[] = {"distance"};

@@ -12,10 +12,13 @@
 
 namespace locomod::test {
 
-/// A tripod-like gait made up for tests (not the published weights, which tests may not have).
+/// A tripod-like gait for MORF made up for tests (not the published weights, which tests may not have).
 inline WeightSet walking_weights() {
   WeightSet w;
   w.behaviour = "base";
+  w.robot = "morf";
+  w.joint_groups = {"BC", "CF", "FT"};
+  w.weights.resize(3 * kKernels);
   for (int i = 0; i < kKernels; ++i) {
     const double phase = 2 * M_PI * i / kKernels;
     w.weights[i] = 0.3 * std::sin(phase);
@@ -29,7 +32,9 @@ inline WeightSet walking_weights() {
 inline WeightSet module_weights(const std::string& behaviour) {
   WeightSet w;
   w.behaviour = behaviour;
-  for (int i = 0; i < kWeightsPerSet; ++i) w.weights[i] = 0.05 * ((i % 3) - 1);
+  w.robot = "morf";
+  w.joint_groups = {"BC", "CF", "FT"};
+  for (int i = 0; i < 3 * kKernels; ++i) w.weights.push_back(0.05 * ((i % 3) - 1));
   return w;
 }
 

@@ -13,14 +13,15 @@ namespace locomod::test {
 
 /// `seconds` of the test gait plus one module with fixed signals, in the obstacle scene.
 inline nlohmann::json short_recording(double seconds = 0.5) {
-  Controller c(walking_weights());
+  const sim::RobotModel& morf = sim::robot_model("morf");
+  Controller c(walking_weights(), morf.layout);
   c.add_module("obstacle", nullptr, module_weights("obstacle"));
   c.set_signals("obstacle", {1, 1, 1, 1, 1, 1});
   sim::Recorder rec;
   sim::RolloutOptions o;
   o.seconds = seconds;
   o.recorder = &rec;
-  sim::run_rollout(sim::robot_model("morf"), sim::load_scene("obstacle"), c, o);
+  sim::run_rollout(morf, sim::load_scene("obstacle", {}, morf.scene_variables()), c, o);
   return rec.to_json();
 }
 

@@ -16,7 +16,7 @@ TEST_CASE("a single weight set is the base and extra module files become always-
   REQUIRE(spec.modules.size() == 1);
   CHECK(spec.modules[0].name == "obstacle");
   CHECK(spec.module_names() == "obstacle");
-  AssembledController a = make_controller(spec, *test::plugins());
+  AssembledController a = make_controller(spec, *test::plugins(), sim::robot_model("morf").layout);
   CHECK(a.controller.has_module("obstacle"));
   CHECK(a.events.empty());
 }
@@ -34,7 +34,7 @@ TEST_CASE("a controller file's activation intervals become activation events") {
         {{{"weights", "obstacle.json"}}, {{"weights", "high.json"}, {"active", {{2.0, 4.0}, {6.0, 7.5}}}}}}});
   const ControllerSpec spec = read_controller_spec(file);
   REQUIRE(spec.modules.size() == 2);
-  const AssembledController a = make_controller(spec, *test::plugins());
+  const AssembledController a = make_controller(spec, *test::plugins(), sim::robot_model("morf").layout);
   REQUIRE(a.events.size() == 5);
   CHECK((a.events[0].time_s == 0.0 && a.events[0].action == Action::Deactivate && a.events[0].module == "high"));
   CHECK((a.events[1].time_s == 2.0 && a.events[1].action == Action::Activate));
@@ -63,11 +63,11 @@ TEST_CASE("before its first interval a scheduled advanced module changes nothing
   test::write_weight_files(dir.path());
   write_weight_set(dir.path() + "/high.json", test::module_weights("high"));
   ControllerSpec spec = read_controller_spec(dir.path() + "/base.json", {dir.path() + "/high.json"});
-  const RolloutMetrics always = one_second(make_controller(spec, *test::plugins()));
+  const RolloutMetrics always = one_second(make_controller(spec, *test::plugins(), sim::robot_model("morf").layout));
   spec.modules[0].active_intervals_s = {{2.0, 4.0}};
-  const RolloutMetrics later = one_second(make_controller(spec, *test::plugins()));
+  const RolloutMetrics later = one_second(make_controller(spec, *test::plugins(), sim::robot_model("morf").layout));
   spec.modules.clear();
-  const RolloutMetrics base_only = one_second(make_controller(spec, *test::plugins()));
+  const RolloutMetrics base_only = one_second(make_controller(spec, *test::plugins(), sim::robot_model("morf").layout));
   CHECK(same(later, base_only));
   CHECK_FALSE(same(always, base_only));
 }
@@ -77,7 +77,7 @@ TEST_CASE("an interval starting at 0 leaves the module active from the first ste
   test::write_weight_files(dir.path());
   ControllerSpec spec = read_controller_spec(dir.path() + "/base.json", {dir.path() + "/posture.json"});
   spec.modules[0].active_intervals_s = {{0.0, 3.0}};
-  const AssembledController a = make_controller(spec, *test::plugins());
+  const AssembledController a = make_controller(spec, *test::plugins(), sim::robot_model("morf").layout);
   // Deactivate and Activate at 0 s, in that order, so the module runs from the first step.
   REQUIRE(a.events.size() == 3);
   CHECK(
@@ -92,11 +92,11 @@ TEST_CASE("a module runs with the parameters its weight set was learned with") {
   muted.params = {{"roll_gain", 0.0}};  // the filter's input is then 0 whatever the tilt
   write_weight_set(dir.path() + "/muted.json", muted);
   const std::string base = dir.path() + "/base.json";
-  const RolloutMetrics base_only = one_second(make_controller(read_controller_spec(base), *test::plugins()));
+  const RolloutMetrics base_only = one_second(make_controller(read_controller_spec(base), *test::plugins(), sim::robot_model("morf").layout));
   const RolloutMetrics with_defaults =
-      one_second(make_controller(read_controller_spec(base, {dir.path() + "/posture.json"}), *test::plugins()));
+      one_second(make_controller(read_controller_spec(base, {dir.path() + "/posture.json"}), *test::plugins(), sim::robot_model("morf").layout));
   const RolloutMetrics with_muted =
-      one_second(make_controller(read_controller_spec(base, {dir.path() + "/muted.json"}), *test::plugins()));
+      one_second(make_controller(read_controller_spec(base, {dir.path() + "/muted.json"}), *test::plugins(), sim::robot_model("morf").layout));
   CHECK_FALSE(same(with_defaults, base_only));
   CHECK(same(with_muted, base_only));
 }
@@ -110,12 +110,12 @@ TEST_CASE("assembly errors name the file") {
   CHECK_THROWS_WITH(read_controller_spec(dir.path() + "/missing.json"), Catch::Contains("missing.json"));
   write_weight_set(dir.path() + "/odd.json", test::module_weights("no_such_behaviour"));
   const ControllerSpec spec = read_controller_spec(base, {dir.path() + "/odd.json"});
-  CHECK_THROWS_WITH(make_controller(spec, *test::plugins()),
+  CHECK_THROWS_WITH(make_controller(spec, *test::plugins(), sim::robot_model("morf").layout),
                     Catch::Contains("odd.json") && Catch::Contains("no_such_behaviour"));
   WeightSet stale = test::module_weights("posture");
   stale.params = {{"no_such_param", 1.0}};
   write_weight_set(dir.path() + "/stale.json", stale);
-  CHECK_THROWS_WITH(make_controller(read_controller_spec(base, {dir.path() + "/stale.json"}), *test::plugins()),
+  CHECK_THROWS_WITH(make_controller(read_controller_spec(base, {dir.path() + "/stale.json"}), *test::plugins(), sim::robot_model("morf").layout),
                     Catch::Contains("stale.json") && Catch::Contains("params.no_such_param"));
   ControllerSpec s = read_controller_spec(base, {obstacle});
   CHECK_THROWS_WITH(s.remove_module("posture"), Catch::Contains("posture") && Catch::Contains("obstacle"));

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 #include <fstream>
 
+#include "evaluation_test_support.h"
 #include "server/evaluation_learning.h"
 #include "server/run_directory.h"
 #include "server/training_loop.h"
@@ -20,6 +21,7 @@ std::vector<double> train_into(const std::string& folder, uint64_t seed) {
   job.rollouts = 4;
   job.noise = 0.05;
   job.seed = seed;
+  job.initial = test::walking_weights();
   struct Curve : TrainingObserver {
     RunDirectory dir;
     std::vector<double> means;

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "core/weight_set_io.h"
+#include "evaluation_test_support.h"
 #include "server/training_job.h"
 
 using namespace locomod;
@@ -42,6 +43,34 @@ TEST_CASE("a job naming only the behaviour is complete, with the plugin's defaul
   CHECK(job.scene == base.scene);
   CHECK(job.params.size() == base.param_count);
   CHECK(job.learns_base());
+}
+
+TEST_CASE("a job on another robot starts from its stance, on its base, with its joints") {
+  const TrainingJob base = parse_job({{"behaviour", "base"}, {"robot", "quad"}}, "job.json", plugins(), home_paths());
+  CHECK(base.initial.robot == "quad");
+  CHECK(base.initial.joint_groups == std::vector<std::string>{"BC", "CF", "FT"});
+  REQUIRE(base.initial.weights.size() == 60);
+  CHECK(base.initial.weights[0] == 0.0);
+  CHECK(base.initial.weights[20] == 0.35);  // quad.json's stance weights
+  CHECK(base.initial.weights[59] == -0.04);
+  CHECK(base.learn == base.initial.joint_groups);
+  const TrainingJob module = parse_job({{"behaviour", "posture"}, {"robot", "quad"}}, "job.json", plugins(), home_paths());
+  CHECK(module.sources.at("base") == std::string(LOCOMOD_TEST_SOURCE_DIR) + "/weights/quad/base.json");
+  CHECK(module.base.robot == "quad");
+  CHECK(module.initial.weights == std::vector<double>(60, 0.0));
+}
+
+TEST_CASE("a job's robot must exist, be a name when submitted, and fit its weight sets") {
+  CHECK_THAT(problems_of({{"behaviour", "base"}, {"robot", "nope"}})[0],
+             Catch::Contains("'robot'") && Catch::Contains("nope.json"));
+  CHECK_THAT(problems_of({{"behaviour", "base"}, {"robot", "../robots/morf.json"}}, true)[0],
+             Catch::Contains("'robot'") && Catch::Contains("name of a robot"));
+  const std::vector<std::string> p =
+      problems_of({{"behaviour", "posture"}, {"robot", "quad"}, {"base", "weights/hexa/base.json"}});
+  REQUIRE(p.size() == 1);
+  CHECK_THAT(p[0], Catch::Contains("'base'") && Catch::Contains("robot 'hexa', not 'quad'"));
+  CHECK_THAT(problems_of({{"behaviour", "base"}, {"robot", "quad"}, {"learn", {"hip"}}})[0],
+             Catch::Contains("'learn'") && Catch::Contains("BC, CF, FT"));
 }
 
 TEST_CASE("every bad field of a job is reported at once, each by name") {
@@ -104,8 +133,7 @@ TEST_CASE("a frozen module whose recorded parameters its plugin lacks is refused
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / ("locomod_test_job_params_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  WeightSet posture;
-  posture.behaviour = "posture";
+  WeightSet posture = test::module_weights("posture");
   posture.params = {{"no_such_param", 2.0}};
   const std::string file = (dir / "posture.json").string();
   write_weight_set(file, posture);
@@ -171,8 +199,7 @@ TEST_CASE("a job whose modules cannot run together is refused, each problem name
   fs::remove_all(dir);
   fs::create_directories(dir);
   const WeightSet base = read_weight_set(std::string(LOCOMOD_TEST_SOURCE_DIR) + "/weights/morf/base.json");
-  WeightSet posture;
-  posture.behaviour = "posture";
+  WeightSet posture = test::module_weights("posture");
   posture.learned_on = weight_fingerprint(base);
   const std::string on_base = (dir / "posture.json").string();
   write_weight_set(on_base, posture);

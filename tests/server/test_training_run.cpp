@@ -14,6 +14,10 @@ TrainingJob small_job() {
   job.rollouts = 4;
   job.noise = 0.05;
   job.seed = 3;
+  job.initial.robot = "morf";
+  job.initial.joint_groups = {"BC", "CF", "FT"};
+  job.initial.weights.assign(3 * kKernels, 0.0);
+  job.learn = job.initial.joint_groups;
   return job;
 }
 
@@ -49,7 +53,7 @@ TEST_CASE("learned weight sets record the parameters the job overrode") {
 
 TEST_CASE("a job learning only BC leaves the CF and FT weights where they start") {
   TrainingJob job = small_job();
-  job.initial.weights.fill(0.25);
+  job.initial.weights.assign(3 * kKernels, 0.25);
   job.learn = {"BC"};
   TrainingRun run("job-4", job);
   while (!run.finished()) run.complete(evaluate(run.tasks()));

@@ -12,9 +12,9 @@ namespace {
 
 /// The committed base controller plus one plugin-less module whose signals are fixed.
 Controller walking_controller() {
-  WeightSet module;
-  for (int i = 0; i < kWeightsPerSet; ++i) module.weights[i] = 0.02 * ((i % 3) - 1);
-  Controller c(read_weight_set(locomod_home() + "/weights/morf/base.json"));
+  WeightSet module = test::flat_set(test::morf(), "push");
+  for (int i = 0; i < 60; ++i) module.weights[i] = 0.02 * ((i % 3) - 1);
+  Controller c(read_weight_set(locomod_home() + "/weights/morf/base.json"), test::morf().layout);
   c.add_module("push", nullptr, module);
   c.set_signals("push", {1, 1, 1, 1, 1, 1});
   return c;
@@ -49,7 +49,7 @@ nlohmann::json record(Controller& c, const Scene& scene, double seconds, std::ve
 }  // namespace
 
 TEST_CASE("a recorder gets one frame per control step with every link and the sensors", "[recorder]") {
-  Controller c(WeightSet{});
+  Controller c = test::idle_controller();
   const nlohmann::json j = record(c, test::flat_scene(), 0.5);
   CHECK(j["format"] == "locomod.recording");
   CHECK(j["version"] == 2);
@@ -73,17 +73,18 @@ TEST_CASE("every frame holds 18 targets, 18 positions and 18 values per module t
   double largest_push = 0, largest_error = 0;
   for (const nlohmann::json& f : j["frames"]) {
     // What the servos were asked for: the targets clamped to the joint ranges.
-    const std::array<double, kJoints> commanded = robot.to_sim(f["targets"].get<JointTargets>());
-    REQUIRE(f["targets"].size() == kJoints);
-    REQUIRE(f["positions"].size() == kJoints);
+    std::vector<double> commanded;
+    robot.to_sim(f["targets"].get<JointTargets>(), commanded);
+    REQUIRE(f["targets"].size() == 18);
+    REQUIRE(f["positions"].size() == 18);
     REQUIRE(f["contributions"].size() == 2);
-    for (int k = 0; k < kJoints; ++k) {
+    for (int k = 0; k < 18; ++k) {
       const double sum = f["contributions"][0][k].get<double>() + f["contributions"][1][k].get<double>();
       // The controller forms a target as base plus each module's share (core/controller.cpp).
       CHECK(sum == Approx(f["targets"][k].get<double>()).margin(3e-5));
       largest_push = std::max(largest_push, std::abs(f["contributions"][1][k].get<double>()));
       largest_error =
-          std::max(largest_error, std::abs(f["positions"][k].get<double>() - robot.joint_sign[k] * commanded[k]));
+          std::max(largest_error, std::abs(f["positions"][k].get<double>() - robot.to_controller(k, commanded[k])));
     }
   }
   CHECK(largest_push > 0.01);  // the module did contribute
@@ -98,12 +99,12 @@ TEST_CASE("a module removed in the middle of a rollout has no contribution after
   const nlohmann::json& frames = j["frames"];
   CHECK(frames[29]["contributions"][1].is_array());
   CHECK(frames[30]["contributions"][1].is_null());
-  for (int k = 0; k < kJoints; ++k)
+  for (int k = 0; k < 18; ++k)
     CHECK(frames[30]["contributions"][0][k].get<double>() == Approx(frames[30]["targets"][k].get<double>()).margin(1e-5));
 }
 
 TEST_CASE("the recording holds the scene's bodies, cylinders turned to stand along their z", "[recorder]") {
-  Controller c(WeightSet{});
+  Controller c = test::idle_controller();
   const nlohmann::json scene = record(c, scene_with_bodies(), 0.1)["scene"];
   CHECK(scene["ground"] == true);
   REQUIRE(scene["bodies"].size() == 2);

@@ -18,7 +18,7 @@ TEST_CASE("the published base weights walk MORF forward, upright and straight", 
     WARN("skipped: " << test::reference_dir() << " is absent");
     return;
   }
-  Controller c(test::published_base());
+  Controller c(test::published_base(), test::morf().layout);
   RolloutOptions o;
   o.seed = 1;
   const RolloutResult r = run_rollout(robot_model("morf"), test::flat_scene(), c, o);
@@ -37,7 +37,7 @@ TEST_CASE("a constant stance stands still", "[rollout]") {
     WARN("skipped: " << test::reference_dir() << " is absent");
     return;
   }
-  Controller c(test::constant_stance(test::published_base()));
+  Controller c(test::constant_stance(test::published_base()), test::morf().layout);
   RolloutOptions o;
   o.seconds = 11.3;  // 10 s after settling
   const RolloutResult r = run_rollout(robot_model("morf"), test::flat_scene(), c, o);
@@ -52,14 +52,14 @@ TEST_CASE("a constant stance stands still", "[rollout]") {
 namespace {
 
 RolloutMetrics walk(uint64_t seed) {
-  WeightSet w;
+  WeightSet w = test::flat_set(test::morf());
   for (int i = 0; i < kKernels; ++i) {
     const double phase = 2 * M_PI * i / kKernels;
     w.weights[i] = 0.35 * std::cos(phase);
     w.weights[kKernels + i] = 1.9 + 0.25 * std::sin(phase);
     w.weights[2 * kKernels + i] = -0.5;
   }
-  Controller c(w);
+  Controller c(w, test::morf().layout);
   RolloutOptions o;
   o.seconds = 3;
   o.seed = seed;
@@ -84,16 +84,15 @@ TEST_CASE("rollouts are deterministic: same seed twice and on two threads at onc
 }
 
 TEST_CASE("an event naming a missing module is refused", "[rollout]") {
-  Controller c(WeightSet{});
+  Controller c = test::idle_controller();
   RolloutOptions o;
   o.events.push_back({1.0, ModuleEvent::Action::Remove, "obstacle"});
   CHECK_THROWS_WITH(run_rollout(robot_model("morf"), test::flat_scene(), c, o), Catch::Contains("obstacle"));
 }
 
 TEST_CASE("module events take effect during the rollout", "[rollout]") {
-  WeightSet module;
-  module.weights.fill(0.05);
-  Controller c(WeightSet{});
+  const WeightSet module = test::flat_set(test::morf(), "module", 0.05);
+  Controller c = test::idle_controller();
   c.add_module("posture", nullptr, module);
   c.add_module("obstacle", nullptr, module);
   RolloutOptions o;
@@ -114,7 +113,7 @@ TEST_CASE("a physics blow-up ends the rollout as failed, with a message", "[roll
   wild.config.servo.max_torque = 1e9;
   wild.config.servo.kp = 1e9;
   wild.config.servo.kd = 1e6;
-  Controller c(WeightSet{});
+  Controller c = test::idle_controller();
   RolloutOptions o;
   o.seconds = 2;
   const RolloutResult r = run_rollout(wild, test::flat_scene(), c, o);
@@ -128,7 +127,7 @@ TEST_CASE("falling off a scene without a ground plane ends the rollout as failed
   ledge.name = "ledge";
   ledge.ground = false;
   ledge.boxes.push_back({"far_block", {1, 1, 0.2}, {5, 0, -0.1}, {0, 0, 0}, 1.0, false});
-  Controller c(WeightSet{});
+  Controller c = test::idle_controller();
   RolloutOptions o;
   o.seconds = 6;
   const RolloutResult r = run_rollout(robot_model("morf"), ledge, c, o);
@@ -142,7 +141,7 @@ TEST_CASE("centre-of-mass noise is drawn from the seed", "[rollout]") {
   Scene noisy = test::flat_scene();
   noisy.com_noise_std = 0.01;
   auto run = [](const Scene& s, uint64_t seed) {
-    Controller c(WeightSet{});
+    Controller c = test::idle_controller();
     RolloutOptions o;
     o.seconds = 2;
     o.seed = seed;
@@ -159,7 +158,7 @@ TEST_CASE("stop_at_goal ends the rollout when the body enters the goal region", 
   s.goal.max = {5, 1, 1};
   const WeightSet base = read_weight_set(locomod_home() + "/weights/morf/base.json");
   auto run = [&](bool stop) {
-    Controller c(base);
+    Controller c(base, test::morf().layout);
     RolloutOptions o;
     o.seed = 3;
     o.stop_at_goal = stop;
@@ -176,12 +175,12 @@ TEST_CASE("stop_at_goal ends the rollout when the body enters the goal region", 
 }
 
 TEST_CASE("a robot holding its legs above its body starts on its lowest shape, not inside the ground", "[rollout]") {
-  WeightSet legs_up;
+  WeightSet legs_up = test::flat_set(test::morf());
   for (int i = 0; i < kKernels; ++i) {  // the stance of walk() above: the feet end up above the body
     legs_up.weights[kKernels + i] = 1.9;
     legs_up.weights[2 * kKernels + i] = -0.5;
   }
-  Controller c(legs_up);
+  Controller c(legs_up, test::morf().layout);
   Recorder recorder;
   RolloutOptions o;
   o.seconds = 0.1;
@@ -199,7 +198,7 @@ TEST_CASE("a robot holding its legs above its body starts on its lowest shape, n
     for (size_t k = 0; k < shapes.size(); ++k) {
       const double z = lowest_point(shapes[k], pose * shapes[k].origin).z();
       lowest = std::min(lowest, z);
-      for (int leg = 0; leg < kLegs; ++leg)
+      for (int leg = 0; leg < morf.leg_count(); ++leg)
         if (int(link) == morf.foot_link[leg] && int(k) == morf.foot_shape[leg]) lowest_foot = std::min(lowest_foot, z);
     }
   }

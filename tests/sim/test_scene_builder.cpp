@@ -12,10 +12,12 @@
 #include <catch2/catch.hpp>
 
 #include "sim/scene_loader.h"
+#include "sim_test_support.h"
 
 using locomod::sim::load_scene;
 using locomod::sim::Scene;
 using locomod::sim::SceneBodies;
+namespace test = locomod::sim::test;
 
 namespace {
 
@@ -61,7 +63,7 @@ const btCollisionObject* object_named(const Scene& scene, const SceneBodies& bod
 
 TEST_CASE("flat ground is one static plane at z = 0 with the scene's friction") {
   World w;
-  const Scene scene = load_scene("base", {{"friction", 0.6}});
+  const Scene scene = load_scene("base", {{"friction", 0.6}}, test::morf_vars());
   SceneBodies bodies(scene, w.world);
   REQUIRE(bodies.objects().size() == 1);
   const btCollisionObject* ground = bodies.objects()[0];
@@ -76,7 +78,7 @@ TEST_CASE("flat ground is one static plane at z = 0 with the scene's friction") 
 
 TEST_CASE("the obstacle plate stands where the scene says, at the overridden height") {
   World w;
-  const Scene scene = load_scene("obstacle", {{"plate_height", 0.07}});
+  const Scene scene = load_scene("obstacle", {{"plate_height", 0.07}}, test::morf_vars());
   SceneBodies bodies(scene, w.world);
   REQUIRE(bodies.objects().size() == 2);
   const btCollisionObject* plate = object_named(scene, bodies, "plate");
@@ -90,7 +92,7 @@ TEST_CASE("the obstacle plate stands where the scene says, at the overridden hei
 
 TEST_CASE("objects that are not the scene's are neither ground nor obstacle") {
   World w;
-  const Scene scene = load_scene("obstacle");
+  const Scene scene = load_scene("obstacle", {}, test::morf_vars());
   SceneBodies bodies(scene, w.world);
   btCollisionObject stranger;
   CHECK_FALSE(bodies.is_obstacle(&stranger));
@@ -100,7 +102,7 @@ TEST_CASE("objects that are not the scene's are neither ground nor obstacle") {
 
 TEST_CASE("the pipe lies along x with its top at its diameter") {
   World w;
-  const Scene scene = load_scene("pipe", {{"friction", 0.3}});
+  const Scene scene = load_scene("pipe", {{"friction", 0.3}}, test::morf_vars());
   SceneBodies bodies(scene, w.world);
   REQUIRE(bodies.objects().size() == 2);
   const btCollisionObject* pipe = object_named(scene, bodies, "pipe");
@@ -115,7 +117,7 @@ TEST_CASE("the pipe lies along x with its top at its diameter") {
 
 TEST_CASE("pipe_crossing: ground flush with the pipe top on both ends, the pit floored at its bottom") {
   World w;
-  const Scene scene = load_scene("pipe_crossing", {{"pipe_length", 1.6}});
+  const Scene scene = load_scene("pipe_crossing", {{"pipe_length", 1.6}}, test::morf_vars());
   SceneBodies bodies(scene, w.world);
   CHECK(bodies.is_ground(object_named(scene, bodies, "ground_before")));
   CHECK(bodies.is_ground(object_named(scene, bodies, "ground_after")));
@@ -130,14 +132,14 @@ TEST_CASE("pipe_crossing: ground flush with the pipe top on both ends, the pit f
 
 TEST_CASE("the low bar hangs at its clearance") {
   World w;
-  const Scene scene = load_scene("low", {{"bar_clearance", 0.15}});
+  const Scene scene = load_scene("low", {{"bar_clearance", 0.15}}, test::morf_vars());
   SceneBodies bodies(scene, w.world);
   CHECK(ray_z(w.world, 0.335, 0.0, 0.01, 1.0) == Approx(0.15).margin(1e-6));
 }
 
 TEST_CASE("the wall scene has no plane: ground blocks, a pit and two walls with their friction") {
   World w;
-  const Scene scene = load_scene("wall", {{"friction", 0.8}, {"right_friction_scale", 0.5}});
+  const Scene scene = load_scene("wall", {{"friction", 0.8}, {"right_friction_scale", 0.5}}, test::morf_vars());
   SceneBodies bodies(scene, w.world);
   REQUIRE(bodies.objects().size() == 5);
   CHECK(w.world.getNumCollisionObjects() == 5);
@@ -176,7 +178,7 @@ TEST_CASE("every scene builds, and the destructor removes exactly what it added"
        std::filesystem::directory_iterator(std::string(LOCOMOD_DEFAULT_HOME) + "/environments")) {
     if (entry.path().extension() != ".json") continue;
     INFO(entry.path());
-    const Scene scene = load_scene(entry.path().string());
+    const Scene scene = load_scene(entry.path().string(), {}, test::morf_vars());
     ++scenes;
     {
       SceneBodies bodies(scene, w.world);
@@ -201,7 +203,7 @@ TEST_CASE("every scene builds, and the destructor removes exactly what it added"
 
 TEST_CASE("a scene's lowest point is its lowest body's, or minus infinity with a ground plane") {
   World w;
-  CHECK(SceneBodies(load_scene("base"), w.world).lowest_z() == -std::numeric_limits<double>::infinity());
+  CHECK(SceneBodies(load_scene("base", {}, test::morf_vars()), w.world).lowest_z() == -std::numeric_limits<double>::infinity());
   Scene blocks;
   blocks.ground = false;
   blocks.boxes.push_back({"high", {1, 1, 0.2}, {0, 0, 0.5}, {0, 0, 0}, 1.0, false});

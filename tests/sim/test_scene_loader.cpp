@@ -1,4 +1,5 @@
 #include "sim/scene_loader.h"
+#include "sim_test_support.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -14,6 +15,7 @@ using locomod::sim::load_scene;
 using locomod::sim::parse_scene_override;
 using locomod::sim::Scene;
 using nlohmann::json;
+namespace test = locomod::sim::test;
 
 namespace {
 
@@ -45,7 +47,7 @@ std::string load_error(const std::string& name, const std::string& text,
                        const locomod::sim::SceneOverrides& overrides = {}) {
   const std::string path = write_file(name, text);
   try {
-    load_scene(path, overrides);
+    load_scene(path, overrides, test::morf_vars());
   } catch (const std::runtime_error& e) {
     return e.what();
   }
@@ -66,7 +68,7 @@ TEST_CASE("every scene in environments/ loads with a goal and documented paramet
   for (const auto& entry : fs::directory_iterator(kEnvironments)) {
     if (entry.path().extension() != ".json") continue;
     INFO(entry.path());
-    const Scene scene = load_scene(entry.path().string());
+    const Scene scene = load_scene(entry.path().string(), {}, test::morf_vars());
     CHECK(scene.name == entry.path().stem().string());
     CHECK(scene.goal.defined);
     CHECK(scene.path == entry.path().string());
@@ -83,7 +85,7 @@ TEST_CASE("each behaviour's scene declares the parameter names the issue asks fo
       {"pipe", {"pipe_diameter", "friction"}},
       {"wall", {"wall_spacing", "gap_length", "friction"}}};
   for (const auto& [name, params] : wanted) {
-    const Scene scene = load_scene(name);
+    const Scene scene = load_scene(name, {}, test::morf_vars());
     for (const auto& param : params) {
       INFO(name << ": " << param);
       CHECK(scene.parameters.count(param) == 1);
@@ -91,54 +93,74 @@ TEST_CASE("each behaviour's scene declares the parameter names the issue asks fo
   }
 }
 
+TEST_CASE("scenes measure from the robot they are loaded for") {
+  json scene = minimal_scene();
+  scene["bodies"] = {{{"type", "box"}, {"name", "plate"}, {"size", {0.1, 0.1, "robot_leg_length / 4"}},
+                      {"position", {"robot_head_x + 0.3", 0, 0}}}};
+  const std::string path = write_file("robot_vars.json", scene.dump());
+  const locomod::sim::SceneRobot big = {{"robot_head_x", 0.4}, {"robot_leg_length", 0.8}};
+  const Scene s = load_scene(path, {}, big);
+  CHECK(s.boxes[0].position[0] == Approx(0.7));
+  CHECK(s.boxes[0].size[2] == Approx(0.2));
+  try {
+    load_scene(path);
+    FAIL("a robot quantity without a robot");
+  } catch (const std::runtime_error& e) {
+    CHECK_THAT(e.what(), Catch::Contains("robot_") && Catch::Contains("only where a robot is given"));
+  }
+  json reserved = minimal_scene();
+  reserved["parameters"] = {{"robot_height", {{"default", 1}}}};
+  CHECK_THAT(load_error("reserved.json", reserved.dump()), Catch::Contains("parameters.robot_height"));
+}
+
 TEST_CASE("a bare scene name loads from LOCOMOD_HOME/environments") {
-  CHECK(load_scene("obstacle").path == kEnvironments + "/obstacle.json");
-  CHECK(load_scene("obstacle.json").path == kEnvironments + "/obstacle.json");
+  CHECK(load_scene("obstacle", {}, test::morf_vars()).path == kEnvironments + "/obstacle.json");
+  CHECK(load_scene("obstacle.json", {}, test::morf_vars()).path == kEnvironments + "/obstacle.json");
 
   const fs::path home = scratch_dir() / "home";
   fs::create_directories(home / "environments");
   std::ofstream(home / "environments" / "mine.json") << minimal_scene().dump();
   setenv("LOCOMOD_HOME", home.c_str(), 1);
-  const Scene scene = load_scene("mine");
+  const Scene scene = load_scene("mine", {}, test::morf_vars());
   unsetenv("LOCOMOD_HOME");
   CHECK(scene.path == (home / "environments" / "mine.json").string());
   CHECK(scene.boxes.size() == 1);
 }
 
 TEST_CASE("the training scenes have the paper's geometry") {
-  const Scene obstacle = load_scene("obstacle");
+  const Scene obstacle = load_scene("obstacle", {}, test::morf_vars());
   const auto& plate = box_named(obstacle, "plate");
   CHECK(plate.size[2] == Approx(0.04));
   CHECK(plate.position[0] - plate.size[0] / 2 == Approx(0.51));  // 0.3 m ahead of the head
   CHECK(plate.position[0] + plate.size[0] / 2 > 2.0);            // still on it after 14 s
 
-  const Scene posture = load_scene("posture");
+  const Scene posture = load_scene("posture", {}, test::morf_vars());
   const auto& tilt = box_named(posture, "tilt_plate");
   CHECK(tilt.position[1] + tilt.size[1] / 2 == Approx(-0.15));
   CHECK(tilt.position[1] - tilt.size[1] / 2 == Approx(-0.6));
   CHECK(tilt.position[0] - tilt.size[0] / 2 < -0.3);  // already under the hind legs
   CHECK_FALSE(tilt.obstacle);
 
-  const Scene direction = load_scene("direction");
+  const Scene direction = load_scene("direction", {}, test::morf_vars());
   REQUIRE(direction.waypoints.size() == 1);
   const auto& target = direction.waypoints[0];
   CHECK(target.position[0] == Approx(1.8 * std::cos(M_PI / 4)));
   CHECK(target.position[1] == Approx(-1.8 * std::sin(M_PI / 4)));  // 45 deg to the right
   CHECK(target.spawn_time_s == Approx(2.0));
 
-  const Scene narrow = load_scene("narrow");
+  const Scene narrow = load_scene("narrow", {}, test::morf_vars());
   const auto& left = box_named(narrow, "left_block");
   const auto& right = box_named(narrow, "right_block");
   // 0.38 m: narrower than the learned base's stance (0.48 m) can pass, wider than the module's.
   CHECK((left.position[1] - left.size[1] / 2) - (right.position[1] + right.size[1] / 2) ==
         Approx(0.38));
 
-  const Scene pipe = load_scene("pipe");
+  const Scene pipe = load_scene("pipe", {}, test::morf_vars());
   REQUIRE(pipe.cylinders.size() == 1);
   CHECK(pipe.cylinders[0].radius == Approx(0.35));
   CHECK(pipe.start_position[2] == Approx(0.8));  // 0.1 m above the pipe top
 
-  const Scene wall = load_scene("wall");
+  const Scene wall = load_scene("wall", {}, test::morf_vars());
   CHECK_FALSE(wall.ground);
   const auto& lwall = box_named(wall, "left_wall");
   const auto& rwall = box_named(wall, "right_wall");
@@ -151,7 +173,7 @@ TEST_CASE("the training scenes have the paper's geometry") {
 }
 
 TEST_CASE("the courses have waypoints, a fallback path and module switches") {
-  const Scene primitive = load_scene("primitive_course");
+  const Scene primitive = load_scene("primitive_course", {}, test::morf_vars());
   REQUIRE(primitive.fallback_waypoints.count("obstacle") == 1);
   const auto in_goal = [&](const std::array<double, 2>& p) {
     return p[0] >= primitive.goal.min[0] && p[0] <= primitive.goal.max[0] &&
@@ -160,7 +182,7 @@ TEST_CASE("the courses have waypoints, a fallback path and module switches") {
   CHECK(in_goal(primitive.waypoints.back().position));
   CHECK(in_goal(primitive.fallback_waypoints.at("obstacle").back().position));
 
-  const Scene advanced = load_scene("advanced_course");
+  const Scene advanced = load_scene("advanced_course", {}, test::morf_vars());
   std::set<std::string> activated, deactivated;
   for (const auto& waypoint : advanced.waypoints) {
     // A switch must not be missed by a robot that passes beside it (see docs/scenes.md).
@@ -174,25 +196,25 @@ TEST_CASE("the courses have waypoints, a fallback path and module switches") {
 }
 
 TEST_CASE("overrides (--set) change the geometry") {
-  const Scene obstacle = load_scene("obstacle", {{"plate_height", 0.07}});
+  const Scene obstacle = load_scene("obstacle", {{"plate_height", 0.07}}, test::morf_vars());
   CHECK(box_named(obstacle, "plate").size[2] == Approx(0.07));
   CHECK(box_named(obstacle, "plate").position[2] == Approx(0.035));
   CHECK(obstacle.parameters.at("plate_height") == 0.07);
 
-  const Scene direction = load_scene("direction", {{"target_angle_deg", -90}});
+  const Scene direction = load_scene("direction", {{"target_angle_deg", -90}}, test::morf_vars());
   CHECK(direction.waypoints[0].position[0] == Approx(0.0).margin(1e-12));
   CHECK(direction.waypoints[0].position[1] == Approx(1.8));  // -90 = to the left (+y)
 
-  const Scene pipe = load_scene("pipe", {{"pipe_diameter", 0.6}, {"friction", 0.05}});
+  const Scene pipe = load_scene("pipe", {{"pipe_diameter", 0.6}, {"friction", 0.05}}, test::morf_vars());
   CHECK(pipe.cylinders[0].radius == Approx(0.3));
   CHECK(pipe.cylinders[0].friction == Approx(0.05));
 
-  const Scene narrow = load_scene("narrow", {{"gap_width", 0.5}});
+  const Scene narrow = load_scene("narrow", {{"gap_width", 0.5}}, test::morf_vars());
   CHECK(box_named(narrow, "left_block").position[1] - 0.5 == Approx(0.25));
 }
 
 TEST_CASE("defaults of omitted fields") {
-  const Scene scene = load_scene(write_file("defaults.json", minimal_scene().dump()));
+  const Scene scene = load_scene(write_file("defaults.json", minimal_scene().dump()), {}, test::morf_vars());
   CHECK(scene.ground);
   CHECK(scene.ground_friction == 1.0);
   CHECK(scene.boxes[0].friction == 1.0);
@@ -257,7 +279,7 @@ TEST_CASE("bad scene files fail naming the file and the field") {
              Catch::Contains(dir + "root.json: expected a JSON object"));
 
   try {
-    load_scene(dir + "does_not_exist.json");
+    load_scene(dir + "does_not_exist.json", {}, test::morf_vars());
     FAIL("no error for a missing file");
   } catch (const std::runtime_error& e) {
     CHECK_THAT(e.what(), Catch::StartsWith(dir + "does_not_exist.json: cannot open"));

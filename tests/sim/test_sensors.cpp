@@ -15,9 +15,9 @@ using namespace locomod::sim;
 namespace {
 
 // Legs in a standing pose (CF up 19 deg, tibia down and out), body at its stance height.
-std::array<double, kJoints> stance() {
-  std::array<double, kJoints> q{};
-  for (int leg = 0; leg < kLegs; ++leg) {
+std::vector<double> stance() {
+  std::vector<double> q(18, 0.0);
+  for (int leg = 0; leg < 6; ++leg) {
     q[3 * leg + 1] = 1.9;
     q[3 * leg + 2] = -0.5;
   }
@@ -45,14 +45,14 @@ TEST_CASE("the optic sensor fires just before the obstacle plate and never on fl
   const RobotModel& robot = robot_model("morf");
   World flat(robot, test::flat_scene());
   CHECK(read_at(flat, 0, 0).frame.optic_hit == 0);
-  CHECK(read_at(flat, 0, 0).frame.optic_distance == Approx(robot.config.optic.cutoff));
+  CHECK(read_at(flat, 0, 0).frame.optic_distance == Approx(robot.optic_cutoff));
 
-  const Scene obstacle = load_scene("obstacle");  // plate front edge at x = 0.21 + 0.3
+  const Scene obstacle = load_scene("obstacle", {}, robot.scene_variables());  // plate front edge at x = 0.21 + 0.3
   World world(robot, obstacle);
   CHECK(read_at(world, 0, 0).frame.optic_hit == 0);  // plate 0.27 m ahead of the sensor
   const Observation near = read_at(world, 0.25, 0);  // sensor 0.02 m before the edge
   CHECK(near.frame.optic_hit == 1);
-  CHECK(near.frame.optic_distance < robot.config.optic.cutoff);
+  CHECK(near.frame.optic_distance < robot.optic_cutoff);
 }
 
 TEST_CASE("heading error changes sign as the target crosses the body axis", "[sensors]") {
@@ -72,7 +72,7 @@ TEST_CASE("roll reads the plate's tilt when the right legs stand on it", "[senso
     return;
   }
   auto final_roll = [](const Scene& scene) {
-    Controller c(test::constant_stance(test::published_base()));
+    Controller c(test::constant_stance(test::published_base()), test::morf().layout);
     Recorder rec;
     RolloutOptions o;
     o.seconds = 3;
@@ -81,7 +81,7 @@ TEST_CASE("roll reads the plate's tilt when the right legs stand on it", "[senso
     return rec.to_json()["frames"].back()["sensors"]["roll"].get<double>();
   };
   const double flat = final_roll(test::flat_scene());
-  const double tilted = final_roll(load_scene("posture"));
+  const double tilted = final_roll(load_scene("posture", {}, test::morf().scene_variables()));
   // 0.04 m under feet about 0.5 m apart: right side up by about 4.6 deg, i.e. negative roll.
   INFO("flat " << flat * 180 / M_PI << " deg, posture " << tilted * 180 / M_PI << " deg");
   CHECK(std::abs(flat) < 0.5 * M_PI / 180);
@@ -93,12 +93,13 @@ TEST_CASE("feet report contact when standing and slip speed only while in contac
     WARN("skipped: " << test::reference_dir() << " is absent");
     return;
   }
-  Controller c(test::constant_stance(test::published_base()));
+  Controller c(test::constant_stance(test::published_base()), test::morf().layout);
   Recorder rec;
   RolloutOptions o;
   o.seconds = 2;
   o.recorder = &rec;
   run_rollout(robot_model("morf"), test::flat_scene(), c, o);
   const auto contacts = rec.to_json()["frames"].back()["sensors"]["foot_contact"];
-  for (int leg = 0; leg < kLegs; ++leg) CHECK(contacts[leg].get<int>() == 1);
+  REQUIRE(contacts.size() == 6);
+  for (int leg = 0; leg < 6; ++leg) CHECK(contacts[leg].get<int>() == 1);
 }

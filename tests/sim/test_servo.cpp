@@ -26,15 +26,15 @@ struct Hanging {
     for (int i = 0; i < std::lround(seconds / world.dt()); ++i) {
       servos.apply();
       world.step();
-      for (int j = 0; j < kJoints; ++j) max_speed = std::max(max_speed, std::abs(world.joint_velocity(j)));
+      for (int j = 0; j < 18; ++j) max_speed = std::max(max_speed, std::abs(world.joint_velocity(j)));
     }
     return seconds;
   }
 };
 
-std::array<double, kJoints> stance() {
-  std::array<double, kJoints> q{};
-  for (int leg = 0; leg < kLegs; ++leg) {
+std::vector<double> stance() {
+  std::vector<double> q(18, 0.0);
+  for (int leg = 0; leg < 6; ++leg) {
     q[3 * leg] = leg < 3 ? -0.3 : 0.3;
     q[3 * leg + 1] = 1.9;
     q[3 * leg + 2] = -0.5;
@@ -49,7 +49,7 @@ TEST_CASE("servos reach their targets in the air and then hold still, without ch
   h.servos.command(stance());
   double max_speed = 0;
   h.run(1.5, max_speed);
-  for (int j = 0; j < kJoints; ++j) CHECK(h.world.joint_position(j) == Approx(stance()[j]).margin(0.02));
+  for (int j = 0; j < 18; ++j) CHECK(h.world.joint_position(j) == Approx(stance()[j]).margin(0.02));
   // A PD that chatters at the step frequency keeps several rad/s at rest.
   h.run(0.5, max_speed);
   CHECK(max_speed < 0.05);

@@ -2,6 +2,7 @@
 
 #include "core/controller.h"
 #include "sim/waypoints.h"
+#include "sim_test_support.h"
 
 using namespace locomod;
 using namespace locomod::sim;
@@ -9,8 +10,9 @@ using namespace locomod::sim;
 namespace {
 
 // A module whose signal is its activation: its contribution shows whether it is switched on.
-void echo_activation(void*, const double*, const LocomodSensorFrame*, double activation, double signal[LOCOMOD_LEGS]) {
-  for (int leg = 0; leg < LOCOMOD_LEGS; ++leg) signal[leg] = activation;
+void echo_activation(void*, const double*, const LocomodRobot* robot, const LocomodSensorFrame*, double activation,
+                     double* signal) {
+  for (uint32_t leg = 0; leg < robot->leg_count; ++leg) signal[leg] = activation;
 }
 
 LocomodPlugin echo_plugin() {
@@ -44,7 +46,7 @@ TEST_CASE("waypoints become active at their spawn time and advance when reached"
   Scene s;
   s.waypoints = {at(1, 0, 2.0), at(2, 0)};
   WaypointTracker t(s);
-  Controller c(WeightSet{});
+  Controller c = test::idle_controller();
   CHECK(t.update(1.0, 0, 0, c) == nullptr);  // not spawned yet
   const SceneWaypoint* first = t.update(2.0, 0, 0, c);
   REQUIRE(first);
@@ -64,7 +66,7 @@ TEST_CASE("a gate is reached once passed, however far beside it", "[waypoints]")
   SceneWaypoint plain = at(2, 1);
   s.waypoints = {gate, plain, at(3, 1)};
   WaypointTracker t(s);
-  Controller c(WeightSet{});
+  Controller c = test::idle_controller();
   CHECK(t.update(0, 0.9, 0.5, c)->position[0] == 1);  // 0.5 m beside it, not yet across
   const SceneWaypoint* after_gate = t.update(0, 1.05, 0.5, c);
   REQUIRE(after_gate);
@@ -75,9 +77,8 @@ TEST_CASE("a gate is reached once passed, however far beside it", "[waypoints]")
 
 TEST_CASE("reaching a waypoint switches the advanced modules it names", "[waypoints]") {
   const LocomodPlugin plugin = echo_plugin();
-  WeightSet module;
-  module.weights.fill(0.1);
-  Controller c(WeightSet{});
+  const WeightSet module = test::flat_set(test::morf(), "module", 0.1);
+  Controller c = test::idle_controller();
   c.add_module("high", &plugin, module);
   c.reset(300);
 
@@ -99,7 +100,7 @@ TEST_CASE("removing a module with a fallback path switches to that path", "[wayp
   s.waypoints = {at(1, 0)};
   s.fallback_waypoints["obstacle"] = {at(0.5, 1), at(1, 2)};
   WaypointTracker t(s);
-  Controller c(WeightSet{});
+  Controller c = test::idle_controller();
   CHECK_FALSE(t.on_module_removed("posture"));
   CHECK(t.update(0, 0, 0, c)->position[1] == 0);
   CHECK(t.on_module_removed("obstacle"));

@@ -24,7 +24,7 @@ TEST_CASE("reset_pose places the body and joints, and the colliders follow", "[w
   World w(robot, Scene{});
   CHECK(w.substeps() == 4);
   CHECK(w.dt() == Approx(1.0 / 240));
-  std::array<double, kJoints> q{};
+  std::vector<double> q(18, 0.0);
   q[1] = 1.5;
   w.reset_pose(pose(0.3, -0.2, 0.5, 0.7), q);
   CHECK(w.link_pose(0).isApprox(pose(0.3, -0.2, 0.5, 0.7), 1e-6));
