@@ -58,11 +58,20 @@ nlohmann::json scene_json(const Scene& scene) {
 }
 
 nlohmann::json links_json(const UrdfModel& urdf) {
-  static const char* const kTypes[] = {"box", "cylinder", "sphere"};
+  // A hull is drawn as its bounding box: the viewer draws primitives.
+  static const char* const kTypes[] = {"box", "cylinder", "sphere", "box"};
   nlohmann::json links = nlohmann::json::array();
   for (const UrdfLink& l : urdf.links) {
     nlohmann::json shapes = nlohmann::json::array();
-    for (const UrdfShape& s : l.shapes) shapes.push_back(shape_json("", kTypes[static_cast<int>(s.type)], s.size, s.origin));
+    for (const UrdfShape& s : l.shapes) {
+      Eigen::Isometry3d origin = s.origin;
+      if (s.type == UrdfShape::Type::Hull) {
+        Eigen::Vector3d lo = s.points[0], hi = s.points[0];
+        for (const Eigen::Vector3d& p : s.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+        origin.translate((lo + hi) / 2);
+      }
+      shapes.push_back(shape_json("", kTypes[static_cast<int>(s.type)], s.size, origin));
+    }
     links.push_back({{"name", l.name}, {"shapes", shapes}});
   }
   return links;

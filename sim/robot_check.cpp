@@ -19,7 +19,7 @@ std::string format(const char* fmt, double a = 0, double b = 0, double c = 0, do
 std::string shape_label(const RobotModel& r, int leg) {
   const UrdfLink& link = r.urdf.links[r.foot_link[leg]];
   const UrdfShape& s = link.shapes[r.foot_shape[leg]];
-  static const char* const types[] = {"box", "cylinder", "sphere"};
+  static const char* const types[] = {"box", "cylinder", "sphere", "mesh hull"};
   const std::string name = s.name.empty() ? "unnamed " + std::string(types[int(s.type)]) : "'" + s.name + "'";
   const bool chosen = r.config.legs[leg].foot.collision.empty();
   return link.name + " collision " + std::to_string(r.foot_shape[leg]) + " (" + name + (chosen ? ", the lowest" : "") + ")";
@@ -66,11 +66,13 @@ std::string describe_robot(const RobotModel& r, const StandTest& stand) {
                        jc.clamp[0] * 180 / M_PI, jc.clamp[1] * 180 / M_PI) +
                 format(", stance %.1f deg\n", q * 180 / M_PI);
     }
-    out += joints + "    foot: " + shape_label(r, leg) + "\n";
+    const Eigen::Vector3d& at = r.stance.feet[leg];
+    out += joints + "    foot: " + shape_label(r, leg) + format(", in the stance at x %+.3f, y %+.3f m\n", at.x(), at.y());
   }
   const StanceMeasure& s = r.stance;
   out += format("  stance (measured): standing height %.3f m, width %.3f m, height %.3f m, head x %.3f m\n",
-                s.standing_height, s.width, s.height, s.head_x);
+                s.standing_height, s.width, s.height, s.head_x) +
+         format("  body length %.3f m\n", s.body_length);
   out += format("  sizes used: walk height %.3f m, width %.3f m, height %.3f m, leg length %.3f m\n", l.walk_height_m,
                 l.width_m, l.height_m, l.leg_length_m);
   out += format("  head x %.3f m, optic cut-off %.3f m (range to the ground at the walk height %.3f m)\n", r.head_x,

@@ -114,8 +114,16 @@ void measure_stance(RobotModel& m) {
   s.width = e.width();
   s.height = e.height();
   s.head_x = -1e300;
-  for (const UrdfShape& shape : m.urdf.links[0].shapes)
+  double tail_x = 1e300;
+  for (const UrdfShape& shape : m.urdf.links[0].shapes) {
     s.head_x = std::max(s.head_x, farthest_point(shape, shape.origin, Eigen::Vector3d::UnitX()).x());
+    tail_x = std::min(tail_x, farthest_point(shape, shape.origin, -Eigen::Vector3d::UnitX()).x());
+  }
+  s.body_length = s.head_x - tail_x;
+  for (int leg = 0; leg < m.leg_count(); ++leg) {
+    const UrdfShape& foot = m.urdf.links[m.foot_link[leg]].shapes[m.foot_shape[leg]];
+    s.feet.push_back(lowest_point(foot, poses[m.foot_link[leg]] * foot.origin));
+  }
   const DeclaredSizes& d = m.config.sizes;
   RobotLayout& l = m.layout;
   l.walk_height_m = d.walk_height.value_or(kWalkHeightOfStanding * s.standing_height);

@@ -2,6 +2,7 @@
 // immutable, shared by every rollout and thread (MuJoCo's mjModel; the world is the mjData).
 #pragma once
 
+#include <Eigen/Geometry>
 #include <array>
 #include <map>
 #include <string>
@@ -21,6 +22,8 @@ struct StanceMeasure {
   double height = 0;           // vertical extent, m
   double head_x = 0;           // the front of the body link's shapes, body frame, m
   double optic_range = 0;      // optic sensor to the ground along its ray, body at the walk height, m
+  double body_length = 0;      // extent of the body link's shapes along x, m
+  std::vector<Eigen::Vector3d> feet;  // each foot shape's lowest point, body frame, m
 };
 
 /// The immutable description of a robot. Joint j (controller order: leg by leg, a leg's joints

@@ -1,5 +1,7 @@
 #include "sim/urdf_model.h"
 
+#include "sim/stl_mesh.h"
+
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -96,19 +98,30 @@ struct Context {
   }
 };
 
-void check_mesh(const Context& c, const std::string& where, const urdf::Geometry& g) {
-  if (g.type != urdf::Geometry::MESH) return;
-  std::string file = static_cast<const urdf::Mesh&>(g).filename;
-  for (const std::string prefix : {"file://", "package://"})
-    if (file.rfind(prefix, 0) == 0) file = file.substr(prefix.size());
-  const std::filesystem::path p =
-      std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : c.folder / file;
-  if (!std::filesystem::is_regular_file(p)) c.fail(where, "mesh '" + file + "' not found");
+// A mesh file named by a URDF: absolute, relative to the URDF, or package://PKG/PATH, where PKG is
+// the URDF's folder or one of its ancestors (or a folder of that name beside one of them), as
+// ROS lays packages out. Empty when not found.
+std::filesystem::path mesh_file(const Context& c, const std::string& uri) {
+  namespace fs = std::filesystem;
+  std::string file = uri;
+  if (file.rfind("file://", 0) == 0) file = file.substr(7);
+  if (file.rfind("package://", 0) != 0) {
+    const fs::path p = fs::path(file).is_absolute() ? fs::path(file) : c.folder / file;
+    return fs::is_regular_file(p) ? p : fs::path();
+  }
+  file = file.substr(10);
+  const size_t slash = file.find('/');
+  const std::string package = file.substr(0, slash), rest = slash == std::string::npos ? "" : file.substr(slash + 1);
+  for (fs::path d = fs::absolute(c.folder); !d.empty(); d = d.parent_path()) {
+    for (const fs::path& root : {d, d / package})
+      if (root.filename() == package && fs::is_regular_file(root / rest)) return root / rest;
+    if (d == d.parent_path()) break;
+  }
+  return fs::path();
 }
 
 UrdfShape shape(const Context& c, const std::string& where, const urdf::Collision& col) {
   if (!col.geometry) c.fail(where, "no geometry");
-  check_mesh(c, where, *col.geometry);
   UrdfShape s;
   s.name = col.name;
   s.origin = pose(col.origin);
@@ -129,8 +142,27 @@ UrdfShape shape(const Context& c, const std::string& where, const urdf::Collisio
       s.type = UrdfShape::Type::Sphere;
       s.size = {static_cast<const urdf::Sphere&>(*col.geometry).radius, 0, 0};
       break;
+    case urdf::Geometry::MESH: {
+      const auto& mesh = static_cast<const urdf::Mesh&>(*col.geometry);
+      const std::filesystem::path file = mesh_file(c, mesh.filename);
+      if (file.empty()) c.fail(where, "mesh '" + mesh.filename + "' not found");
+      std::string ext = file.extension().string();
+      std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return std::tolower(ch); });
+      if (ext != ".stl") c.fail(where, "mesh '" + mesh.filename + "': only STL meshes are supported (as convex hulls)");
+      try {
+        for (const Eigen::Vector3d& v : read_stl_vertices(file.string()))
+          s.points.push_back(v.cwiseProduct(Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z)));
+      } catch (const std::runtime_error& e) {
+        c.fail(where, e.what());
+      }
+      s.type = UrdfShape::Type::Hull;
+      Eigen::Vector3d lo = s.points[0], hi = s.points[0];
+      for (const Eigen::Vector3d& p : s.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+      s.size = hi - lo;
+      break;
+    }
     default:
-      c.fail(where, "mesh collision shapes are not supported; use box, cylinder or sphere");
+      c.fail(where, "unsupported collision geometry; use box, cylinder, sphere or an STL mesh");
   }
   for (int i = 0; i < 3; ++i) c.finite(where + " geometry", s.size[i]);
   if (s.size[0] <= 0) c.fail(where + " geometry", "size must be positive");
@@ -138,9 +170,20 @@ UrdfShape shape(const Context& c, const std::string& where, const urdf::Collisio
   return s;
 }
 
+// A frame link (base_footprint, a sensor frame) may have no inertial when nothing moves it: it
+// gets this much, negligible next to any real link, so that the multibody stays well posed.
+constexpr double kFrameMass = 1e-4;        // kg
+constexpr double kFrameInertia = 1e-9;     // kg m^2
+
 void inertial(const Context& c, const urdf::Link& link, UrdfLink& out) {
   const std::string where = "link '" + link.name + "' inertial";
-  if (!link.inertial) c.fail(where, "missing (every link needs a mass)");
+  if (!link.inertial) {
+    const bool frame = !link.parent_joint || link.parent_joint->type == urdf::Joint::FIXED;
+    if (!frame) c.fail(where, "missing (a link moved by a joint needs a mass)");
+    out.mass = kFrameMass;
+    out.inertia = Eigen::Vector3d::Constant(kFrameInertia);
+    return;
+  }
   const urdf::Inertial& in = *link.inertial;
   for (double v : {in.mass, in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz}) c.finite(where, v);
   if (in.mass <= 0) c.fail(where + " mass", "must be positive");
@@ -163,9 +206,7 @@ void add_link(const Context& c, const urdf::Link& link, int parent, UrdfModel& m
   out.name = link.name;
   out.parent = parent;
   inertial(c, link, out);
-  for (size_t i = 0; i < link.visual_array.size(); ++i)
-    if (link.visual_array[i]->geometry)
-      check_mesh(c, "link '" + link.name + "' visual " + std::to_string(i), *link.visual_array[i]->geometry);
+  // Visuals are not read: the physics and the viewer draw the collision shapes.
   for (size_t i = 0; i < link.collision_array.size(); ++i) {
     const urdf::Collision& col = *link.collision_array[i];
     const std::string label = col.name.empty() ? std::to_string(i) : "'" + col.name + "'";
@@ -230,6 +271,12 @@ Eigen::Vector3d farthest_point(const UrdfShape& shape, const Eigen::Isometry3d& 
       Eigen::Vector3d p = centre;
       for (int i = 0; i < 3; ++i) p += sign(R.col(i).dot(direction)) * 0.5 * shape.size[i] * R.col(i);
       return p;
+    }
+    case UrdfShape::Type::Hull: {
+      Eigen::Vector3d best = shape_in_world * shape.points[0];
+      for (const Eigen::Vector3d& p : shape.points)
+        if ((shape_in_world * p).dot(direction) > best.dot(direction)) best = shape_in_world * p;
+      return best;
     }
     case UrdfShape::Type::Cylinder: {
       const Eigen::Vector3d axis = R.col(2);

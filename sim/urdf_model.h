@@ -8,12 +8,15 @@
 
 namespace locomod::sim {
 
-/// One primitive collision shape of a link (urdfdom has no capsule; meshes are refused).
+/// One collision shape of a link: a primitive, or an STL mesh taken as its convex hull (urdfdom
+/// has no capsule; other mesh formats are refused).
 struct UrdfShape {
-  enum class Type { Box, Cylinder, Sphere };
+  enum class Type { Box, Cylinder, Sphere, Hull };
   Type type = Type::Box;
   std::string name;               // the collision element's name attribute ("" when unnamed)
-  Eigen::Vector3d size{0, 0, 0};  // box: full extents; cylinder: radius, length, 0 (axis z); sphere: radius, 0, 0
+  Eigen::Vector3d size{0, 0, 0};  // box: full extents; cylinder: radius, length, 0 (axis z); sphere: radius, 0, 0;
+                                  // hull: the extents of its points' bounding box
+  std::vector<Eigen::Vector3d> points;  // hull: the mesh's vertices, scaled, in the shape frame
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // in the link frame
 };
 

@@ -39,6 +39,13 @@ std::unique_ptr<btCollisionShape> primitive(const UrdfShape& s) {
       break;
     case UrdfShape::Type::Sphere:
       return std::make_unique<btSphereShape>(s.size[0]);  // a sphere's margin is its radius
+    case UrdfShape::Type::Hull: {
+      auto hull = std::make_unique<btConvexHullShape>();
+      for (const Eigen::Vector3d& p : s.points) hull->addPoint(bt(p), false);
+      hull->recalcLocalAabb();
+      shape = std::move(hull);
+      break;
+    }
   }
   shape->setMargin(kMargin);
   return shape;

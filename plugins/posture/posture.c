@@ -14,6 +14,7 @@ enum {
   P_W_TILT_MEAN = P_STABILITY + LK_STABILITY_PARAM_COUNT,
   P_W_TILT_STD,
   P_W_SLIP,
+  P_COUNTER_GAIN,
   P_COUNT
 };
 
@@ -26,6 +27,10 @@ static const LocomodParam params[] = {
     {"w_tilt_mean", 40.0, "weight of the mean |roll| in radians (tau_mu)"},
     {"w_tilt_std", 10.0, "weight of the roll spread in radians (tau_sigma)"},
     {"w_slip", 0.5, "weight of the slip fraction"},
+    /* 0 is the paper's filter. A trot stands on diagonal pairs, so extending only the low side's
+     * leg of a pair tips the body about the diagonal: roll turns into pitch. Driving the high side
+     * the other way as well levels it about its long axis. */
+    {"counter_gain", 0.0, "the high side's legs get minus this times the low side's signal"},
 };
 _Static_assert(LK_COUNT(params) == P_COUNT, "params out of step with their indices");
 
@@ -42,8 +47,10 @@ static void filter_step(void* state, const double* p, const LocomodRobot* robot,
   State* s = (State*)state;
   const double tilt = -frame->roll;
   s->y = lk_lpf(s->y, p[P_ROLL_GAIN] * tilt, p[P_LPF_A]);
-  const double left = s->y > 0.0 ? s->y : 0.0;
-  const double right = s->y < 0.0 ? -s->y : 0.0;
+  const double down_left = s->y > 0.0 ? s->y : 0.0;
+  const double down_right = s->y < 0.0 ? -s->y : 0.0;
+  const double left = down_left - p[P_COUNTER_GAIN] * down_right;
+  const double right = down_right - p[P_COUNTER_GAIN] * down_left;
   for (uint32_t leg = 0; leg < robot->leg_count; ++leg)
     signal[leg] = activation * (robot->legs[leg].side > 0 ? left : right);
 }

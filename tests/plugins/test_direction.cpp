@@ -66,3 +66,9 @@ TEST_CASE("direction reward matches a hand computation", "[direction]") {
   CHECK(term(r, "slip") == Approx(-0.6));
   CHECK(r.total == Approx(0.04 - stability - 6 * rad(5.0) - 3 * height_error - 0.6));
 }
+
+TEST_CASE("direction steers by side tags, on a quadruped too", "[direction]") {
+  const double f = 0.625 * 1.2 * 0.2;
+  SignalFilter filter = shipped_filter("direction", nullptr, view_of(quadruped()));
+  CHECK(near(filter.step(towards(0.2)), LegSignals{-f, f, -f, f}));
+}

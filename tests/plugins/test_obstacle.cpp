@@ -59,3 +59,16 @@ TEST_CASE("obstacle reward matches a hand computation", "[obstacle]") {
   CHECK(term(r, "slip") == Approx(-0.3));
   CHECK(r.total == Approx(0.2 - stability - 0.25 - 0.3));
 }
+
+TEST_CASE("obstacle drives whichever legs are tagged front, on any robot", "[obstacle]") {
+  // A quadruped's front legs are 0 and 1; with the legs listed in another order, wherever they are.
+  const RobotLayout quad = quadruped();
+  SensorFrame hit = frame_at(1.0);
+  hit.optic_hit = 1;
+  SignalFilter on_quad = shipped_filter("obstacle", nullptr, view_of(quad));
+  CHECK(near(on_quad.step(hit), LegSignals{0.125, 0.125, 0, 0}));
+  RobotLayout front_last = quad;
+  std::swap(front_last.legs[0], front_last.legs[3]);
+  SignalFilter reordered = shipped_filter("obstacle", nullptr, view_of(front_last));
+  CHECK(near(reordered.step(hit), LegSignals{0, 0.125, 0, 0.125}));
+}

@@ -55,3 +55,23 @@ TEST_CASE("posture reward matches a hand computation", "[posture]") {
   CHECK(term(r, "slip") == Approx(-0.3));
   CHECK(r.total == Approx(0.8 - stability - 40 * rad(1.5) - 10 * rad(0.8) - 0.3));
 }
+
+TEST_CASE("posture drives the legs tagged with the low side, whatever their order", "[posture]") {
+  const RobotLayout quad = quadruped();  // left, right, left, right
+  SignalFilter filter = shipped_filter("posture", nullptr, view_of(quad));
+  SensorFrame frame = frame_at(1.0);
+  frame.roll = -0.1;  // left side down
+  const double s = 0.04 * 5.0 * 0.1;
+  CHECK(near(filter.step(frame), LegSignals{s, 0, s, 0}));
+}
+
+TEST_CASE("posture's counter_gain drives the high side the other way; 0 is the paper's filter", "[posture]") {
+  SensorFrame frame = frame_at(1.0);
+  frame.roll = -0.1;  // left side down
+  const double s = 0.04 * 5.0 * 0.1;
+  CHECK(param_defaults(shipped("posture"))["counter_gain"] == 0.0);
+  SignalFilter both = shipped_filter("posture", {{"counter_gain", 1.0}}, view_of(quadruped()));
+  CHECK(near(both.step(frame), LegSignals{s, -s, s, -s}));
+  SignalFilter half = shipped_filter("posture", {{"counter_gain", 0.5}});
+  CHECK(near(half.step(frame), LegSignals{s, s, s, -s / 2, -s / 2, -s / 2}));
+}

@@ -42,6 +42,47 @@ TEST_CASE("the MORF URDF reads as 19 links, parents first, 4.2 kg", "[urdf]") {
   CHECK(m.joint_link_index("nope") == -1);
 }
 
+TEST_CASE("an STL collision mesh becomes a convex hull, found through package:// as ROS lays it out", "[urdf]") {
+  namespace fs = std::filesystem;
+  const fs::path pkg = fs::path(LOCOMOD_TEST_BINARY_DIR) / "hull_pkg";
+  fs::create_directories(pkg / "urdf");
+  fs::create_directories(pkg / "meshes");
+  // A tetrahedron 2 cm high, its tip down at z = -0.02 (metres after a scale of 0.01).
+  std::ofstream(pkg / "meshes" / "toe.stl") << "solid toe\n facet normal 0 0 0\n outer loop\n vertex -1 -1 0\n"
+                                              " vertex 1 -1 0\n vertex 0 1 0\n endloop\n endfacet\n"
+                                              " facet normal 0 0 0\n outer loop\n vertex -1 -1 0\n vertex 1 -1 0\n"
+                                              " vertex 0 0 -2\n endloop\n endfacet\nendsolid toe\n";
+  std::string text = test::text_of(morf_urdf());
+  const std::string sphere = "<sphere radius=\"0.012\"/>";
+  text.replace(text.find(sphere), sphere.size(), "<mesh filename=\"package://hull_pkg/meshes/toe.stl\" scale=\"0.01 0.01 0.01\"/>");
+  const std::string path = (pkg / "urdf" / "robot.urdf").string();
+  std::ofstream(path) << text;
+  const UrdfModel m = read_urdf(path);
+  const UrdfShape& toe = m.links[m.link_index("tibia0")].shapes[1];
+  REQUIRE(toe.type == UrdfShape::Type::Hull);
+  CHECK(toe.points.size() == 4);
+  CHECK(toe.size.z() == Approx(0.02));
+  CHECK(lowest_point(toe, Eigen::Isometry3d::Identity()).z() == Approx(-0.02));
+  text.replace(text.find("toe.stl"), 7, "toe.obj");
+  std::ofstream(path) << text;
+  CHECK_THROWS_WITH(read_urdf(path), Catch::Contains("toe.obj") && Catch::Contains("not found"));
+}
+
+TEST_CASE("a frame link without an inertial is fine on a fixed joint, not on a moving one", "[urdf]") {
+  const std::string fixed = edited("frame_link.urdf", "</robot>",
+                                   "<link name=\"camera\"/><joint name=\"camera_j\" type=\"fixed\"><parent link=\"body\"/>"
+                                   "<child link=\"camera\"/><origin xyz=\"0.2 0 0.05\"/></joint></robot>");
+  const UrdfModel m = read_urdf(fixed);
+  REQUIRE(m.links.size() == 20);
+  CHECK(m.links[m.link_index("camera")].mass < 1e-3);
+  CHECK_FALSE(m.links[m.link_index("camera")].revolute);
+  const std::string moving = edited("moving_frame.urdf", "</robot>",
+                                    "<link name=\"camera\"/><joint name=\"camera_j\" type=\"revolute\"><parent link=\"body\"/>"
+                                    "<child link=\"camera\"/><axis xyz=\"0 0 1\"/>"
+                                    "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint></robot>");
+  CHECK_THROWS_WITH(read_urdf(moving), Catch::Contains("link 'camera' inertial") && Catch::Contains("needs a mass"));
+}
+
 TEST_CASE("a broken URDF fails with an error naming the file and the element", "[urdf]") {
   SECTION("missing file") {
     CHECK_THROWS_WITH(read_urdf("/nonexistent/morf.urdf"), Catch::Contains("/nonexistent/morf.urdf"));
