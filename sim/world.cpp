@@ -52,17 +52,19 @@ std::unique_ptr<btCollisionShape> primitive(const UrdfShape& s) {
 }
 
 // Bullet has no joint-space armature; adding it to the link's moment about the joint axis
-// gives the same joint inertia (the rotor's effect on whole-body rotation is neglected).
+// gives the same joint inertia (the rotor's effect on whole-body rotation is neglected). An axis
+// off the principal axes (a CAD inertia) shares it among the moments by the axis' components
+// squared: the diagonal of armature * axis axis^T, whose off-diagonal part is dropped.
 Eigen::Vector3d with_armature(const UrdfLink& l, const Eigen::Vector3d& axis_in_com, double armature) {
   Eigen::Vector3d inertia = l.inertia;
   if (armature == 0) return inertia;
   int k = 0;
   axis_in_com.cwiseAbs().maxCoeff(&k);
-  if (std::abs(axis_in_com[k]) < 1 - 1e-6)
-    throw std::runtime_error("joint '" + l.joint + "': axis is not a principal axis of link '" + l.name +
-                             "', so the servo armature cannot be added");
-  inertia[k] += armature;
-  return inertia;
+  if (std::abs(axis_in_com[k]) >= 1 - 1e-6) {
+    inertia[k] += armature;
+    return inertia;
+  }
+  return inertia + armature * axis_in_com.normalized().cwiseAbs2();
 }
 
 }  // namespace

@@ -65,7 +65,7 @@ TEST_CASE("posture drives the legs tagged with the low side, whatever their orde
   CHECK(near(filter.step(frame), LegSignals{s, 0, s, 0}));
 }
 
-TEST_CASE("posture's counter_gain drives the high side the other way; 0 is the paper's filter", "[posture]") {
+TEST_CASE("posture's counter_gain drives the high side the other way, and 0 is the paper's filter", "[posture]") {
   SensorFrame frame = frame_at(1.0);
   frame.roll = -0.1;  // left side down
   const double s = 0.04 * 5.0 * 0.1;
