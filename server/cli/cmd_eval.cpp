@@ -23,6 +23,7 @@ namespace {
 
 struct EvalArgs {
   std::string plan, out;
+  std::string robot;  // replaces the plan's robot when given
   int workers = 0;
   bool json = false;
 };
@@ -79,7 +80,8 @@ nlohmann::json write_recordings(const std::string& out, const nlohmann::json& li
 }
 
 void evaluate(const EvalArgs& a) {
-  const EvalPlan plan = read_eval_plan(a.plan);
+  EvalPlan plan = read_eval_plan(a.plan);
+  if (!a.robot.empty()) plan.robot = a.robot;
   const std::string out = a.out.empty() ? "out/eval/" + plan.name : a.out;
   const PluginRegistry plugins = PluginRegistry::load_default();
   std::vector<LearningCurves> learning;
@@ -138,6 +140,7 @@ void register_eval(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", a->out, "Output folder (default: out/eval/<plan name>)");
+  cmd->add_option("--robot", a->robot, "Robot name (robots/NAME.json) or robot file, instead of the plan's \"robot\"");
   cmd->add_option("--workers", a->workers, "Worker threads (default: one per core)")->check(CLI::Range(0, 1024));
   cmd->add_flag("--json", a->json, "Print the summary as one JSON object instead of the table");
   cmd->callback([a] { evaluate(*a); });

@@ -68,3 +68,23 @@ TEST_CASE("locomod rollout takes only finite durations and non-negative seeds, w
                            "--seed", "18446744073709551615"},
                           log) == 0);
 }
+
+TEST_CASE("locomod rollout --robot runs another robot, and names a robot it cannot find", "[cmd_rollout]") {
+  test::TempDir dir("cmd-rollout-robot");
+  const std::string log = dir.path() + "/r.log", weights = std::string(LOCOMOD_TEST_SOURCE_DIR) + "/weights/";
+  REQUIRE(test::run_locomod({"rollout", "--robot", "quad", "--scene", "base", "--controller", weights + "quad/base.json",
+                             "--seconds", "1", "--json"},
+                            log) == 0);
+  CHECK(printed_json(log)["duration_s"].get<double>() == Approx(1.0).margin(0.02));
+  // MORF's base fits the quadruped's legs (three joints of the same names): it runs, with a note.
+  REQUIRE(test::run_locomod({"rollout", "--robot", "quad", "--scene", "base", "--controller", weights + "morf/base.json",
+                             "--seconds", "1"},
+                            log) == 0);
+  CHECK_THAT(test::read_text(log), Catch::Contains("learned on robot 'morf'") && Catch::Contains("'quad'"));
+  CHECK(test::run_locomod({"rollout", "--robot", "nope", "--scene", "base", "--controller", weights + "quad/base.json"}, log) != 0);
+  CHECK_THAT(test::read_text(log), Catch::Contains("nope.json"));
+  CHECK(test::run_locomod({"eval", std::string(LOCOMOD_TEST_SOURCE_DIR) + "/docs/plans/robots/quad_base.json", "--robot",
+                           "nope", "--out", dir.path() + "/eval"},
+                          log) != 0);
+  CHECK_THAT(test::read_text(log), Catch::Contains("nope.json"));
+}
