@@ -110,15 +110,26 @@ void measure_stance(RobotModel& m) {
   const std::vector<Eigen::Isometry3d> poses = link_poses(m.urdf, stance_positions(m));
   const BodyExtent e = body_extent(m.urdf, poses);
   StanceMeasure& s = m.stance;
-  s.standing_height = e.standing_height();
+  // Heights are the IMU's, as the metrics measure them (a root such as base_footprint may sit
+  // anywhere); the body is the root and every link fixed to it.
+  const Eigen::Vector3d imu = poses[m.imu_link] * Eigen::Vector3d(m.config.imu.xyz.data());
+  s.standing_height = imu.z() - e.min.z();
   s.width = e.width();
   s.height = e.height();
   s.head_x = -1e300;
   double tail_x = 1e300;
-  for (const UrdfShape& shape : m.urdf.links[0].shapes) {
-    s.head_x = std::max(s.head_x, farthest_point(shape, shape.origin, Eigen::Vector3d::UnitX()).x());
-    tail_x = std::min(tail_x, farthest_point(shape, shape.origin, -Eigen::Vector3d::UnitX()).x());
+  std::vector<bool> body(m.urdf.links.size(), false);
+  for (size_t i = 0; i < m.urdf.links.size(); ++i) {
+    const UrdfLink& link = m.urdf.links[i];
+    body[i] = i == 0 || (!link.revolute && body[link.parent]);
+    if (!body[i]) continue;
+    for (const UrdfShape& shape : link.shapes) {
+      const Eigen::Isometry3d at = poses[i] * shape.origin;
+      s.head_x = std::max(s.head_x, farthest_point(shape, at, Eigen::Vector3d::UnitX()).x());
+      tail_x = std::min(tail_x, farthest_point(shape, at, -Eigen::Vector3d::UnitX()).x());
+    }
   }
+  if (tail_x > s.head_x) s.head_x = tail_x = imu.x();  // a body without shapes: its IMU
   s.body_length = s.head_x - tail_x;
   for (int leg = 0; leg < m.leg_count(); ++leg) {
     const UrdfShape& foot = m.urdf.links[m.foot_link[leg]].shapes[m.foot_shape[leg]];
@@ -128,7 +139,7 @@ void measure_stance(RobotModel& m) {
   RobotLayout& l = m.layout;
   l.walk_height_m = d.walk_height.value_or(kWalkHeightOfStanding * s.standing_height);
   const Eigen::Vector3d optic = poses[m.optic_link] * Eigen::Vector3d(m.config.optic.mount.xyz.data());
-  s.optic_range = (l.walk_height_m + optic.z()) / std::cos(m.config.optic.forward_of_down);
+  s.optic_range = (l.walk_height_m + optic.z() - imu.z()) / std::cos(m.config.optic.forward_of_down);
 
   l.width_m = d.width.value_or(s.width);
   l.height_m = d.height.value_or(s.height);

@@ -17,12 +17,12 @@ namespace locomod::sim {
 
 /// What the neutral stance measures (sim/stance.h), whether or not the robot file declares sizes.
 struct StanceMeasure {
-  double standing_height = 0;  // body link frame above the lowest point, m
+  double standing_height = 0;  // the IMU above the lowest point, m
   double width = 0;            // lateral extent, m
   double height = 0;           // vertical extent, m
-  double head_x = 0;           // the front of the body link's shapes, body frame, m
+  double head_x = 0;           // the front of the body's shapes (root and links fixed to it), root frame, m
   double optic_range = 0;      // optic sensor to the ground along its ray, body at the walk height, m
-  double body_length = 0;      // extent of the body link's shapes along x, m
+  double body_length = 0;      // extent of the body's shapes along x, m
   std::vector<Eigen::Vector3d> feet;  // each foot shape's lowest point, body frame, m
 };
 

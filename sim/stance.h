@@ -17,7 +17,6 @@ std::vector<Eigen::Isometry3d> link_poses(const UrdfModel& urdf, const std::vect
 /// The robot's extent in a pose, with the root link frame at the origin.
 struct BodyExtent {
   Eigen::Vector3d min{0, 0, 0}, max{0, 0, 0};  // over every collision shape
-  double standing_height() const { return -min.z(); }  // root frame above the lowest point
   double width() const { return max.y() - min.y(); }
   double height() const { return max.z() - min.z(); }
 };

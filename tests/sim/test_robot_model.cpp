@@ -112,3 +112,20 @@ TEST_CASE("a robot file naming a missing joint, link or collision fails naming b
     CHECK_THROWS_WITH(load_robot_model(json), Catch::Contains("legs[4].joints[1].urdf") && Catch::Contains("already used"));
   }
 }
+
+TEST_CASE("a frame root (base_footprint) changes none of the sizes measured from the stance", "[robot]") {
+  const std::string json = test::edited_robot(
+      "footprint",
+      {test::RobotEdit{"urdf", "<link name=\"torso\">",
+                       "<link name=\"base_footprint\"/><joint name=\"fp\" type=\"fixed\"><parent link=\"base_footprint\"/>"
+                       "<child link=\"torso\"/><origin xyz=\"0 0 0.1\"/></joint><link name=\"torso\">"},
+       test::RobotEdit{"json", "\"base_link\": \"torso\"", "\"base_link\": \"base_footprint\""}},
+      "hexa");
+  const RobotModel framed = load_robot_model(json);
+  const RobotModel& hexa = robot_model("hexa");
+  CHECK(framed.stance.standing_height == Approx(hexa.stance.standing_height).margin(1e-9));
+  CHECK(framed.stance.head_x == Approx(hexa.stance.head_x).margin(1e-9));
+  CHECK(framed.stance.body_length == Approx(hexa.stance.body_length).margin(1e-9));
+  CHECK(framed.optic_cutoff == Approx(hexa.optic_cutoff).margin(1e-9));
+  CHECK(framed.layout.walk_height_m == Approx(hexa.layout.walk_height_m).margin(1e-9));
+}
