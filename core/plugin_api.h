@@ -7,7 +7,8 @@
  * so that a plugin needs nothing else from locomod.
  *
  * Bump LOCOMOD_PLUGIN_ABI_VERSION on any change of a struct below; the loader rejects a plugin
- * built against another version. */
+ * built against another version. ABI 3 made plugins robot-independent: every callback receives
+ * the LocomodRobot it runs on, signals are one per leg, and legs are known by their tags. */
 #ifndef LOCOMOD_CORE_PLUGIN_API_H
 #define LOCOMOD_CORE_PLUGIN_API_H
 
