@@ -65,6 +65,7 @@ TEST_CASE("a job's robot must exist, be a name when submitted, and fit its weigh
              Catch::Contains("'robot'") && Catch::Contains("nope.json"));
   CHECK_THAT(problems_of({{"behaviour", "base"}, {"robot", "../robots/morf.json"}}, true)[0],
              Catch::Contains("'robot'") && Catch::Contains("name of a robot"));
+  CHECK(problems_of({{"behaviour", "posture"}, {"robot", "quad"}}, true).empty());  // as a server takes it
   const std::vector<std::string> p =
       problems_of({{"behaviour", "posture"}, {"robot", "quad"}, {"base", "weights/hexa/base.json"}});
   REQUIRE(p.size() == 1);
