@@ -5,7 +5,7 @@ find_package(SQLite3 REQUIRED)
 pkg_check_modules(HIREDIS REQUIRED IMPORTED_TARGET hiredis)
 # Debian builds cpp-httplib as a shared library; its .pc carries the matching defines.
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-target_link_libraries(locomod_server PUBLIC locomod_sim locomod_core SQLite::SQLite3 PkgConfig::HIREDIS
+target_link_libraries(locomod_server PUBLIC locomod_sim locomod_core spdlog::spdlog SQLite::SQLite3 PkgConfig::HIREDIS
                       PkgConfig::HTTPLIB Threads::Threads)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
