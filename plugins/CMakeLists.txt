@@ -7,6 +7,7 @@ function(locomod_add_plugin name)
     LIBRARY_OUTPUT_DIRECTORY ${LOCOMOD_PLUGIN_DIR}
     C_VISIBILITY_PRESET hidden CXX_VISIBILITY_PRESET hidden)
   add_dependencies(locomod_plugins locomod_plugin_${name})
+  set_property(GLOBAL APPEND PROPERTY LOCOMOD_PLUGIN_NAMES ${name})  # the tests discover them here
 endfunction()
 
 add_custom_target(locomod_plugins)

@@ -1,4 +1,5 @@
-# Tests of the plugin loader (core/plugin_*) and of the nine shipped behaviour plugins.
+# Tests of the plugin loader (core/plugin_*) and of the shipped behaviour plugins, whichever
+# plugins/ holds (locomod_add_plugin records their names).
 
 # Fixture plugins, one source built with different defines. fixtures/mixed holds one good
 # plugin next to one broken in each way the loader must survive; fixtures/path holds one good
@@ -45,7 +46,12 @@ file(WRITE ${fixture_root}/mixed/libfixture_not_elf.so "this is not an ELF file\
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(test_plugins ${test_sources})
 target_link_libraries(test_plugins PRIVATE locomod_core locomod_test_main)
-target_compile_definitions(test_plugins PRIVATE LOCOMOD_TEST_FIXTURE_DIR="${fixture_root}")
+get_property(shipped_plugins GLOBAL PROPERTY LOCOMOD_PLUGIN_NAMES)
+list(LENGTH shipped_plugins shipped_count)
+math(EXPR with_fixture "${shipped_count} + 1")
+list(JOIN shipped_plugins "," shipped_names)
+target_compile_definitions(test_plugins PRIVATE LOCOMOD_TEST_FIXTURE_DIR="${fixture_root}"
+                           LOCOMOD_SHIPPED_PLUGINS="${shipped_names}")
 add_dependencies(test_plugins locomod_plugins ${fixture_targets})
 catch_discover_tests(test_plugins)
 
@@ -58,5 +64,5 @@ if(TARGET locomod)
   add_test(NAME cli_plugins_text_lists_fixture COMMAND locomod plugins)
   set_tests_properties(cli_plugins_text_lists_fixture PROPERTIES
     ENVIRONMENT "LOCOMOD_PLUGIN_PATH=${fixture_root}/mixed"
-    PASS_REGULAR_EXPRESSION "10 behaviour plugins loaded.*fixture \\(advanced\\): Test fixture")
+    PASS_REGULAR_EXPRESSION "${with_fixture} behaviour plugins loaded.*fixture \\(advanced\\): Test fixture")
 endif()

@@ -2,8 +2,10 @@
 #pragma once
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
@@ -16,7 +18,15 @@
 
 namespace locomod::test {
 
-/// The nine plugins of plugins/, loaded through dlopen from the build's plugin folder.
+/// The names of the plugins of plugins/, as the build found them (tests/plugins/CMakeLists.txt).
+inline std::vector<std::string> shipped_names() {
+  std::vector<std::string> names;
+  std::stringstream list(LOCOMOD_SHIPPED_PLUGINS);
+  for (std::string name; std::getline(list, name, ',');) names.push_back(name);
+  return names;
+}
+
+/// The plugins of plugins/, loaded through dlopen from the build's plugin folder.
 inline const PluginRegistry& shipped_plugins() {
   static const PluginRegistry registry = PluginRegistry::load_from({LOCOMOD_BUILD_PLUGIN_DIR});
   return registry;

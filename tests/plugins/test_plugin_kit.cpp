@@ -1,4 +1,4 @@
-// plugins/common/plugin_kit.h, through the nine plugins built with it.
+// plugins/common/plugin_kit.h, through the plugins built with it.
 #include <catch2/catch.hpp>
 
 #include <string>
@@ -8,17 +8,11 @@
 using namespace locomod;
 using namespace locomod::test;
 
-namespace {
-
-const char* const kShipped[] = {"base", "obstacle", "posture", "direction", "high",
-                                "low",  "narrow",   "pipe",    "wall"};
-
-}  // namespace
-
-TEST_CASE("all nine shipped plugins load cleanly with their scene file", "[plugin_kit]") {
+TEST_CASE("every shipped plugin loads cleanly with its scene file", "[plugin_kit]") {
   CHECK(shipped_plugins().diagnostics().empty());
-  CHECK(shipped_plugins().plugins().size() == 9);
-  for (const std::string name : kShipped) {
+  CHECK(shipped_plugins().plugins().size() == shipped_names().size());
+  CHECK(shipped_names().size() >= 9);  // the paper's nine at least
+  for (const std::string& name : shipped_names()) {
     INFO(name);
     REQUIRE(shipped_plugins().find(name) != nullptr);
     CHECK(std::string(shipped(name).scene) == name + ".json");
@@ -26,15 +20,17 @@ TEST_CASE("all nine shipped plugins load cleanly with their scene file", "[plugi
 }
 
 TEST_CASE("every shipped reward is the sum of its signed terms", "[plugin_kit]") {
-  for (const std::string name : kShipped) {
+  for (const std::string& name : shipped_names()) {
     INFO(name);
     const RewardBreakdown r = shipped_reward(name, sample_metrics());
     double sum = 0.0;
     for (const auto& term : r.terms) sum += term.second;
     CHECK(r.total == Approx(sum).margin(1e-12));
-    CHECK(term(r, "distance") > 0.0);
-    CHECK(term(r, "stability") < 0.0);
-    CHECK(term(r, "slip") < 0.0);
+    // The kit's terms keep their signs wherever a plugin uses them.
+    for (const auto& [key, value] : r.terms) {
+      if (key == "distance") CHECK(value > 0.0);
+      if (key == "stability" || key == "slip") CHECK(value < 0.0);
+    }
   }
 }
 
@@ -42,7 +38,8 @@ TEST_CASE("every shipped instability is capped at stability_max", "[plugin_kit]"
   RolloutMetrics wobbly = sample_metrics();
   wobbly.height_std_m = 100.0;
   wobbly.roll_abs_mean_deg = wobbly.pitch_abs_mean_deg = 180.0;
-  for (const std::string name : kShipped) {
+  for (const std::string& name : shipped_names()) {
+    if (!param_defaults(shipped(name)).contains("stability_max")) continue;  // not the kit's instability
     INFO(name);
     CHECK(term(shipped_reward(name, wobbly), "stability") == Approx(-8.0));
     CHECK(term(shipped_reward(name, wobbly, {{"stability_max", 20.0}}), "stability") ==

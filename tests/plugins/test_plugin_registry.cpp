@@ -7,7 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "tests/plugins/shipped_plugins.h"
+
 using locomod::PluginRegistry;
+using locomod::test::shipped_names;
 
 namespace {
 
@@ -37,7 +40,7 @@ TEST_CASE("broken libraries each give a diagnostic and the good ones still load"
 
   REQUIRE(registry.find("fixture") != nullptr);
   CHECK(registry.file_of("fixture") == kMixed + "/libfixture_good.so");
-  CHECK(registry.plugins().size() == 10);  // nine shipped + the good fixture
+  CHECK(registry.plugins().size() == shipped_names().size() + 1);  // the shipped ones + the good fixture
   CHECK(registry.diagnostics().size() == 4);
 
   CHECK(diagnostic_for(registry, "libfixture_wrong_abi.so").find("abi_version") != std::string::npos);
