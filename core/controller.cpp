@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/weight_set_io.h"
+
 namespace locomod {
 
 namespace {
@@ -39,10 +41,8 @@ void Controller::check_weights(const WeightSet& w, const std::string& what) cons
   if (w.kernels != kKernels || w.encoding != "indirect")
     throw std::invalid_argument(what + ": only " + std::to_string(kKernels) +
                                 "-kernel \"indirect\" weight sets are supported");
-  if (static_cast<int>(w.weights.size()) != layout_.weights_per_set())
-    throw std::invalid_argument(what + ": " + std::to_string(w.weights.size()) + " weights, but robot '" +
-                                layout_.robot + "' needs " + std::to_string(layout_.weights_per_set()) + " (" +
-                                std::to_string(kKernels) + " per joint of a leg)");
+  const std::string misfit = layout_mismatch(w, layout_);
+  if (!misfit.empty()) throw std::invalid_argument(what + ": " + misfit);
   for (double v : w.weights)
     if (!std::isfinite(v)) throw std::invalid_argument(what + ": weights must be finite");
 }

@@ -113,6 +113,15 @@ void write_weight_set(const std::string& path, const WeightSet& w) {
   write_file_atomically(path, text);
 }
 
+WeightSet stance_set(const RobotLayout& layout) {
+  WeightSet w;
+  w.behaviour = "base";
+  w.robot = layout.robot;
+  w.joint_groups = layout.joint_groups;
+  for (double stance : layout.stance) w.weights.insert(w.weights.end(), kKernels, stance);
+  return w;
+}
+
 std::string layout_mismatch(const WeightSet& w, const RobotLayout& layout) {
   const auto joints = [](size_t n) { return std::to_string(n) + (n == 1 ? " joint" : " joints"); };
   const auto names = [](const std::vector<std::string>& v) {

@@ -24,6 +24,10 @@ WeightSet weight_set_from_json(const nlohmann::json& j, const std::string& origi
 /// for equal weights on any machine, different for a base that was re-learned.
 std::string weight_fingerprint(const WeightSet& w);
 
+/// A base set of `layout`'s robot in its neutral stance: every kernel of a joint group at the
+/// group's stance weight, no rhythm yet (where a base's learning starts).
+WeightSet stance_set(const RobotLayout& layout);
+
 /// Why `w` cannot drive `layout`'s legs (other joint names, another joint count), or "" when it
 /// can. Which robot a set was learned on is for the caller to judge: a set may be tried on a
 /// robot of the same joints.

@@ -253,8 +253,8 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
     job.base = load_weights(c, "base", c.string("base", default_base), paths, "base", job);
     if (!job.base.behaviour.empty() && job.base.behaviour != "base")
       c.problem("base", "is a '" + job.base.behaviour + "' weight set, not a base");
-    else if (!job.base.behaviour.empty() && !misfit(job.base).empty())
-      c.problem("base", misfit(job.base));
+    else if (const std::string why = job.base.behaviour.empty() ? "" : misfit(job.base); !why.empty())
+      c.problem("base", why);
   }
   if (c.has("modules")) {
     const nlohmann::json& m = j["modules"];
@@ -279,8 +279,8 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
           c.problem(field, "'" + w.behaviour + "' cannot be a frozen module of this job");
         else if (taken.count(w.behaviour))
           c.problem(field, "a second '" + w.behaviour + "' module (the first is " + taken[w.behaviour] + ")");
-        else if (!misfit(w).empty())
-          c.problem(field, misfit(w));
+        else if (const std::string why = misfit(w); !why.empty())
+          c.problem(field, why);
         else if (!w.learned_on.empty() && !base_id.empty() && w.learned_on != base_id)
           c.problem(field, "was learned on another base (" + w.learned_on + "), not on this job's base (" + base_id + ")");
         else try {
@@ -294,13 +294,11 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
   }
   if (c.has("initial")) {
     job.initial = load_weights(c, "initial", c.string("initial", ""), paths, job.behaviour, job);
-    if (layout && !job.initial.weights.empty() && !layout_mismatch(job.initial, *layout).empty())
-      c.problem("initial", layout_mismatch(job.initial, *layout));
+    const std::string why = layout && !job.initial.weights.empty() ? layout_mismatch(job.initial, *layout) : "";
+    if (!why.empty()) c.problem("initial", why);
   } else if (layout) {
-    // A base starts from the robot's neutral stance (every kernel of a joint group at its stance
-    // weight), no rhythm yet; a module from nothing.
-    for (int g = 0; g < layout->joints_per_leg(); ++g)
-      job.initial.weights.insert(job.initial.weights.end(), kKernels, base ? layout->stance[g] : 0.0);
+    // A base starts from the robot's neutral stance, a module from nothing.
+    job.initial.weights = base ? stance_set(*layout).weights : std::vector<double>(layout->weights_per_set(), 0.0);
   }
   job.initial.behaviour = job.behaviour;
   if (layout) {

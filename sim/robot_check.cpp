@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "core/controller.h"
+#include "core/weight_set_io.h"
 
 namespace locomod::sim {
 namespace {
@@ -28,12 +29,7 @@ std::string shape_label(const RobotModel& r, int leg) {
 }  // namespace
 
 StandTest stand_test(const RobotModel& robot, double seconds) {
-  WeightSet stance;
-  stance.behaviour = "base";
-  stance.robot = robot.config.name;
-  stance.joint_groups = robot.layout.joint_groups;
-  for (double w : robot.layout.stance) stance.weights.insert(stance.weights.end(), kKernels, w);
-  Controller controller(stance, robot.layout);
+  Controller controller(stance_set(robot.layout), robot.layout);
   RolloutOptions options;
   options.seconds = seconds;
   StandTest t;
@@ -50,7 +46,6 @@ std::string describe_robot(const RobotModel& r, const StandTest& stand) {
   if (!r.config.description.empty()) out += "  " + r.config.description + "\n";
   out += format("  %.0f legs of %.0f joints, %.0f weights per set, gait ", l.leg_count(), l.joints_per_leg(),
                 l.weights_per_set()) + r.config.gait + format(", mass %.2f kg\n", r.total_mass);
-  const double gain = mean_kernel_sum();
   for (int leg = 0; leg < l.leg_count(); ++leg) {
     const LocomodLeg& t = l.legs[leg].tags;
     out += "  leg " + std::to_string(leg) + " " + l.legs[leg].name + ": " + (t.side > 0 ? "left" : "right") + ", " +
@@ -59,8 +54,7 @@ std::string describe_robot(const RobotModel& r, const StandTest& stand) {
     for (int g = 0; g < l.joints_per_leg(); ++g) {
       const int j = leg * l.joints_per_leg() + g;
       const JointConfig& jc = r.config.legs[leg].joints[g];
-      const double q = std::clamp(r.joint_sign[j] * gain * l.stance[g] + r.joint_zero[j], r.joint_clamp[j][0],
-                                  r.joint_clamp[j][1]);
+      const double q = r.stance.joints[j];
       joints += "    " + l.joint_groups[g] + " = " + jc.urdf +
                 format(": sign %+.0f, zero %.1f deg, clamp [%.1f, %.1f] deg", jc.sign, jc.zero * 180 / M_PI,
                        jc.clamp[0] * 180 / M_PI, jc.clamp[1] * 180 / M_PI) +

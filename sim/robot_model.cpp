@@ -106,8 +106,7 @@ int link_or_problem(const RobotModel& m, const std::string& link, const std::str
   return std::max(i, 0);
 }
 
-void measure_stance(RobotModel& m) {
-  const std::vector<Eigen::Isometry3d> poses = link_poses(m.urdf, stance_positions(m));
+void measure_stance(RobotModel& m, const std::vector<Eigen::Isometry3d>& poses) {
   const BodyExtent e = body_extent(m.urdf, poses);
   StanceMeasure& s = m.stance;
   // Heights are the IMU's, as the metrics measure them (a root such as base_footprint may sit
@@ -188,9 +187,12 @@ RobotModel load_robot_model(const std::string& json_path) {
   m.imu_link = link_or_problem(m, m.config.imu.link, "sensors.imu.link", problems);
   m.optic_link = link_or_problem(m, m.config.optic.mount.link, "sensors.optic.link", problems);
   if (!problems.empty()) throw RobotFileError(problems);
-  find_feet(m, link_poses(m.urdf, stance_positions(m)), problems);
+  const std::vector<double> q = stance_positions(m);
+  for (int j = 0; j < m.joint_count(); ++j) m.stance.joints.push_back(q[m.joint_link[j]]);
+  const std::vector<Eigen::Isometry3d> poses = link_poses(m.urdf, q);
+  find_feet(m, poses, problems);
   if (!problems.empty()) throw RobotFileError(problems);
-  measure_stance(m);
+  measure_stance(m, poses);
   for (const UrdfLink& link : m.urdf.links) m.total_mass += link.mass;
   return m;
 }

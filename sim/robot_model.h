@@ -24,6 +24,7 @@ struct StanceMeasure {
   double optic_range = 0;      // optic sensor to the ground along its ray, body at the walk height, m
   double body_length = 0;      // extent of the body's shapes along x, m
   std::vector<Eigen::Vector3d> feet;  // each foot shape's lowest point, body frame, m
+  std::vector<double> joints;         // each joint's position (controller order, URDF convention, rad)
 };
 
 /// The immutable description of a robot. Joint j (controller order: leg by leg, a leg's joints

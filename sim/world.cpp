@@ -60,6 +60,8 @@ Eigen::Vector3d with_armature(const UrdfLink& l, const Eigen::Vector3d& axis_in_
   if (armature == 0) return inertia;
   int k = 0;
   axis_in_com.cwiseAbs().maxCoeff(&k);
+  // On a principal axis the whole armature goes to that moment, exactly (the shared form below
+  // would move a rounding error into it, and every MORF rollout with it).
   if (std::abs(axis_in_com[k]) >= 1 - 1e-6) {
     inertia[k] += armature;
     return inertia;

@@ -297,7 +297,7 @@ TEST_CASE("module bookkeeping", "[controller]") {
   // A set for legs of two joints cannot drive legs of three.
   WeightSet short_legs = test::weights_for(kHexapod, "base");
   short_legs.weights.resize(2 * kKernels);
-  CHECK_THROWS_WITH(Controller(short_legs, kHexapod), Catch::Contains("40 weights") && Catch::Contains("needs 60"));
+  CHECK_THROWS_WITH(Controller(short_legs, kHexapod), Catch::Contains("40 weights") && Catch::Contains("legs of 3 joints"));
   CHECK_THROWS_AS(c.set_signals("nothing", LegSignals(kLegs)), std::invalid_argument);
 }
 

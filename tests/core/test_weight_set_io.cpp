@@ -148,6 +148,21 @@ TEST_CASE("a set made before joint groups were recorded is read by its weight co
   CHECK(w.weights.size() == 80);
 }
 
+TEST_CASE("stance_set puts every kernel of a joint group at its stance weight", "[weight_set_io]") {
+  RobotLayout l;
+  l.robot = "biped";
+  l.joint_groups = {"hip", "knee"};
+  l.stance = {0.1, -0.2};
+  const WeightSet w = stance_set(l);
+  CHECK(w.behaviour == "base");
+  CHECK(w.robot == "biped");
+  CHECK(w.joint_groups == l.joint_groups);
+  REQUIRE(w.weights.size() == 2 * kKernels);
+  CHECK(w.weights[kKernels - 1] == 0.1);
+  CHECK(w.weights[kKernels] == -0.2);
+  CHECK(layout_mismatch(w, l).empty());
+}
+
 TEST_CASE("layout_mismatch says why a set cannot drive a robot's legs", "[weight_set_io]") {
   RobotLayout morf_like;
   morf_like.robot = "hexapod";
