@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
 #include "core/weight_set_io.h"
@@ -88,7 +87,7 @@ Controller::Module& Controller::module(const std::string& name) {
   return modules_[i];
 }
 
-void Controller::add_module(const std::string& name, const LocomodPlugin* plugin,
+void Controller::add_module(const std::string& name, const Behaviour* behaviour,
                             const WeightSet& weights, std::vector<double> params) {
   if (name.empty() || name == "base" || index_of(name) >= 0)
     throw std::invalid_argument("controller: module name '" + name + "' is empty, reserved or taken");
@@ -96,16 +95,16 @@ void Controller::add_module(const std::string& name, const LocomodPlugin* plugin
   Module m;
   m.weights = weights.weights;
   m.signals.assign(layout_.leg_count(), 0.0);
-  if (plugin) {
+  if (behaviour) {
     if (params.empty())
-      for (uint32_t i = 0; i < plugin->param_count; ++i) params.push_back(plugin->params[i].value);
-    if (params.size() != plugin->param_count)
+      for (const BehaviourParam& p : behaviour->params) params.push_back(p.value);
+    if (params.size() != behaviour->params.size())
       throw std::invalid_argument("module '" + name + "': " + std::to_string(params.size()) +
-                                  " parameter values for plugin '" + plugin->name + "', which has " +
-                                  std::to_string(plugin->param_count));
-    m.filter.emplace(*plugin, std::move(params), view_);
+                                  " parameter values for behaviour '" + behaviour->name + "', which has " +
+                                  std::to_string(behaviour->params.size()));
+    m.filter.emplace(*behaviour, std::move(params), view_);
   } else if (!params.empty()) {
-    throw std::invalid_argument("module '" + name + "': parameter values given without a plugin");
+    throw std::invalid_argument("module '" + name + "': parameter values given without a behaviour");
   }
   modules_.push_back(std::move(m));
   contributions_.push_back({name, JointTargets(layout_.joint_count())});
@@ -125,14 +124,10 @@ void Controller::remove_module(const std::string& name) {
 void Controller::relink_inhibitions() {
   for (Module& m : modules_) {
     m.inhibits.clear();
-    if (!m.filter || !m.filter->plugin().inhibits) continue;
-    std::stringstream list(m.filter->plugin().inhibits);
-    std::string item;
-    while (std::getline(list, item, ',')) {
-      const auto b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
-      if (b == std::string::npos) continue;
+    if (!m.filter) continue;
+    for (const std::string& name : m.filter->behaviour().inhibits) {
       // Modules that are not loaded are simply not there to silence.
-      const int k = index_of(item.substr(b, e - b + 1));
+      const int k = index_of(name);
       if (k >= 0) m.inhibits.push_back(k);
     }
   }

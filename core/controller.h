@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "core/cpg.h"
+#include "core/behaviour.h"
 #include "core/plugin_filter.h"
-#include "core/plugin_api.h"
 #include "core/robot_layout.h"
 #include "core/types.h"
 #include "core/weight_set.h"
@@ -29,16 +29,16 @@ class Controller {
   /// Throws std::invalid_argument when the layout is unusable or the base does not fit it.
   Controller(const WeightSet& base, const RobotLayout& layout, const CpgConfig& cfg = {});
 
-  /// Adds a module. plugin supplies the signal filter, its parameter values are `params`
-  /// (plugin defaults when empty); plugin may be nullptr, then set_signals() drives it.
+  /// Adds a module. behaviour supplies the signal filter, its parameter values are `params`
+  /// (its defaults when empty); behaviour may be nullptr, then set_signals() drives it.
   /// Throws std::invalid_argument on a duplicate name or a wrong parameter count.
-  void add_module(const std::string& name, const LocomodPlugin* plugin, const WeightSet& weights,
+  void add_module(const std::string& name, const Behaviour* behaviour, const WeightSet& weights,
                   std::vector<double> params = {});
   void remove_module(const std::string& name);
   /// A disabled module's filter keeps running; it only stops contributing.
   void set_enabled(const std::string& name, bool enabled);
   /// Advanced modules' high-level command (default 1), passed to the filter; while > 0.5 the
-  /// module silences the modules its plugin's `inhibits` list names.
+  /// module silences the modules its behaviour's `inhibits` list names.
   void set_activation(const std::string& name, double activation);
   /// Signals of a plugin-less module, held until the next call.
   void set_signals(const std::string& name, const LegSignals& s);

@@ -42,6 +42,15 @@ const std::pair<const char*, int32_t M::*> kFlags[] = {
     {"reached_goal", &M::reached_goal}, {"fell", &M::fell}, {"failed", &M::failed}};
 }  // namespace
 
+std::vector<std::pair<std::string, double>> metric_values(const RolloutMetrics& m) {
+  std::vector<std::pair<std::string, double>> values;
+  for (const auto& [name, field] : kNumbers) values.emplace_back(name, m.*field);
+  for (const auto& [name, field] : kFlags) values.emplace_back(name, m.*field);
+  values.emplace_back("steps", m.steps);
+  for (int i = 0; i < 3; ++i) values.emplace_back(std::string("final_") + "xyz"[i], m.final_position[i]);
+  return values;
+}
+
 nlohmann::json to_json(const RolloutMetrics& m) {
   nlohmann::json j;
   // A blown-up rollout may hold NaN, which JSON cannot: it travels as null.

@@ -1,14 +1,17 @@
 /* locomod behaviour plugin ABI.
  *
- * A behaviour plugin is a shared library exporting one C entry point, LOCOMOD_PLUGIN_ENTRY, that
- * returns a pointer to a static LocomodPlugin descriptor (MuJoCo's mjpPlugin idea: a plain,
- * versioned struct of callbacks). A plugin sees read-only sensor data and returns numbers; it
- * never reaches into the simulator (Gazebo's narrow system interfaces). This header is plain C
- * so that a plugin needs nothing else from locomod.
+ * A behaviour is a folder: manifest.json (its data: name, kind, training defaults, parameters,
+ * reward terms as formulas over the rollout metrics below) and, only where it needs code, a
+ * shared library exporting one C entry point, LOCOMOD_PLUGIN_ENTRY, that returns a pointer to a
+ * static LocomodPlugin (MuJoCo's mjpPlugin idea: a plain, versioned struct of callbacks). Code
+ * sees read-only sensor data and returns numbers; it never reaches into the simulator (Gazebo's
+ * narrow system interfaces). This header is plain C so that a plugin needs nothing else.
  *
  * Bump LOCOMOD_PLUGIN_ABI_VERSION on any change of a struct below; the loader rejects a plugin
- * built against another version. ABI 3 made plugins robot-independent: every callback receives
- * the LocomodRobot it runs on, signals are one per leg, and legs are known by their tags. */
+ * built against another version. ABI 3 made plugins robot-independent (the robot is passed to
+ * every callback, signals are one per leg, legs are known by their tags); ABI 4 moved every
+ * number and name into the manifest, so the descriptor holds code only and parameters are read
+ * by name. */
 #ifndef LOCOMOD_CORE_PLUGIN_API_H
 #define LOCOMOD_CORE_PLUGIN_API_H
 
@@ -18,7 +21,7 @@
 extern "C" {
 #endif
 
-#define LOCOMOD_PLUGIN_ABI_VERSION 3u
+#define LOCOMOD_PLUGIN_ABI_VERSION 4u
 #define LOCOMOD_PLUGIN_ENTRY locomod_plugin_entry
 #define LOCOMOD_PLUGIN_ENTRY_NAME "locomod_plugin_entry"
 /* The most legs a robot may have: the capacity of the sensor frame's per-leg arrays, so that a
@@ -109,41 +112,37 @@ typedef struct LocomodRolloutMetrics {
                                    * flung) or the robot fell off the scene; metrics then invalid */
 } LocomodRolloutMetrics;
 
-/* A named number with a default: reward weights, filter coefficients. The host passes the
- * values (defaults overridden by a job file) as an array in the order declared. */
-typedef struct LocomodParam {
-  const char* name;
-  double value;
-  const char* doc;
-} LocomodParam;
+/* A behaviour's parameter values for one rollout: its manifest's defaults with a job file's
+ * overrides applied. Read them by name with locomod_param(), once in filter_reset (keep what you
+ * need in the state): the host checks at load time that every name the code reads is declared. */
+typedef struct LocomodParams {
+  const void* host;
+  double (*value)(const struct LocomodParams* params, const char* name);
+} LocomodParams;
 
+static inline double locomod_param(const LocomodParams* params, const char* name) {
+  return params->value(params, name);
+}
+
+/* The code half of a behaviour. The manifest beside the library (manifest.json: name, kind,
+ * training defaults, inhibits, parameters, reward terms) says everything else; a behaviour whose
+ * filter and reward the host provides has no library at all. */
 typedef struct LocomodPlugin {
-  uint32_t abi_version;          /* LOCOMOD_PLUGIN_ABI_VERSION */
-  const char* name;              /* unique: "base", "obstacle", ... */
-  const char* kind;              /* "base" | "primitive" | "advanced" */
-  const char* description;       /* one sentence */
-  /* Training defaults. */
-  const char* scene;             /* scene file under environments/, e.g. "obstacle.json" */
-  double rollout_seconds;
-  double noise_sigma;            /* initial exploration noise (std dev) of PI^BB */
-  const char* inhibits;          /* comma-separated module names silenced while this one is active; "" */
-  /* Parameters: reward weights and filter constants. */
-  const LocomodParam* params;
-  uint32_t param_count;
-  /* Named reward terms written by reward(); the total is its return value. */
-  const char* const* reward_terms;
-  uint32_t reward_term_count;
-  /* Signal filter. The host allocates filter_state_size zeroed bytes per rollout, calls
-   * filter_reset once, then filter_step every control step. activation is the module's
-   * high-level command (advanced modules: 0 or 1 from the schedule; others: 1). The filter
-   * writes one signal S_n per leg, robot->leg_count of them. May be NULL for the base. */
+  uint32_t abi_version;  /* LOCOMOD_PLUGIN_ABI_VERSION */
+  const char* name;      /* the manifest's name */
+  /* Signal filter, used when the manifest's "filter" is "code". The host allocates
+   * filter_state_size zeroed bytes per rollout, calls filter_reset (may be NULL) once, then
+   * filter_step every control step. activation is the module's high-level command (advanced
+   * modules: 0 or 1 from the schedule; others: 1). The filter writes one signal S_n per leg,
+   * robot->leg_count of them, which the host passes zeroed. */
   uint32_t filter_state_size;
-  void (*filter_reset)(void* state, const double* params, const LocomodRobot* robot);
-  void (*filter_step)(void* state, const double* params, const LocomodRobot* robot,
-                      const LocomodSensorFrame* frame, double activation, double* signal);
-  /* Reward of one rollout on `robot`; writes reward_term_count terms. */
-  double (*reward)(const LocomodRolloutMetrics* metrics, const double* params,
-                   const LocomodRobot* robot, double* terms);
+  void (*filter_reset)(void* state, const LocomodParams* params, const LocomodRobot* robot);
+  void (*filter_step)(void* state, const LocomodRobot* robot, const LocomodSensorFrame* frame,
+                      double activation, double* signal);
+  /* Reward terms the manifest marks "code": the signed contribution of `term` to the reward of
+   * one rollout on `robot`. May be NULL when the manifest writes every term as a formula. */
+  double (*reward_term)(const char* term, const LocomodRolloutMetrics* metrics,
+                        const LocomodParams* params, const LocomodRobot* robot);
 } LocomodPlugin;
 
 typedef const LocomodPlugin* (*LocomodPluginEntryFn)(void);

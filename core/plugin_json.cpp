@@ -1,50 +1,43 @@
 #include "core/plugin_json.h"
 
-#include <sstream>
+#include "core/plugin_reward.h"
 
 namespace locomod {
 
-namespace {
-
-nlohmann::json split_names(const std::string& list) {
-  nlohmann::json names = nlohmann::json::array();
-  std::stringstream stream(list);
-  std::string name;
-  while (std::getline(stream, name, ',')) names.push_back(name);
-  return names;
-}
-
-}  // namespace
-
-nlohmann::json describe_plugin(const LocomodPlugin& plugin) {
+nlohmann::json describe_plugin(const Behaviour& b) {
   nlohmann::json params = nlohmann::json::array();
-  for (uint32_t i = 0; i < plugin.param_count; ++i) {
-    const LocomodParam& p = plugin.params[i];
-    params.push_back({{"name", p.name}, {"default", p.value}, {"doc", p.doc ? p.doc : ""}});
-  }
+  for (const BehaviourParam& p : b.params) params.push_back({{"name", p.name}, {"default", p.value}, {"doc", p.doc}});
   nlohmann::json terms = nlohmann::json::array();
-  for (uint32_t i = 0; i < plugin.reward_term_count; ++i) terms.push_back(plugin.reward_terms[i]);
-  return {{"name", plugin.name},
-          {"kind", plugin.kind},
-          {"description", plugin.description},
-          {"scene", plugin.scene},
-          {"rollout_seconds", plugin.rollout_seconds},
-          {"noise_sigma", plugin.noise_sigma},
-          {"inhibits", split_names(plugin.inhibits)},
-          {"has_filter", plugin.filter_step != nullptr},
+  for (const RewardTerm& t : b.reward) {
+    nlohmann::json term = {{"term", t.name}, {"doc", t.doc}};
+    if (t.code) term["code"] = true;
+    else term["formula"] = t.formula;
+    terms.push_back(term);
+  }
+  const char* filters[] = {"none", "activation", "code"};
+  return {{"name", b.name},
+          {"kind", b.kind},
+          {"description", b.description},
+          {"notes", b.notes},
+          {"scene", b.scene},
+          {"rollout_seconds", b.rollout_seconds},
+          {"noise_sigma", b.noise_sigma},
+          {"inhibits", b.inhibits},
+          {"filter", filters[static_cast<int>(b.filter)]},
           {"params", params},
-          {"reward_terms", terms}};
+          {"reward", terms},
+          {"manifest", b.manifest_file},
+          {"library", b.library_file.empty() ? nlohmann::json() : nlohmann::json(b.library_file)}};
 }
 
 nlohmann::json describe_registry(const PluginRegistry& registry) {
   nlohmann::json plugins = nlohmann::json::array();
-  for (const PluginLibrary& library : registry.plugins()) {
-    nlohmann::json entry = describe_plugin(library.descriptor());
-    entry["file"] = library.file();
-    plugins.push_back(entry);
-  }
+  for (const Behaviour& b : registry.behaviours()) plugins.push_back(describe_plugin(b));
+  nlohmann::json common = nlohmann::json::object();
+  for (const auto& [name, formula] : common_reward_quantities()) common[name] = formula;
   return {{"folders", registry.folders()},
           {"plugins", plugins},
+          {"common_quantities", common},
           {"diagnostics", registry.diagnostics()}};
 }
 

@@ -1,4 +1,4 @@
-// Opening one behaviour plugin library and checking its descriptor against the ABI.
+// Opening the library of a behaviour plugin and checking its descriptor against the ABI.
 #pragma once
 
 #include <memory>
@@ -37,8 +37,9 @@ class PluginLibrary {
   std::string file_;
 };
 
-/// Checks a descriptor against the ABI: version, required fields, kind, names, finite
-/// defaults. Returns an empty string when it is usable, else what is wrong with it.
+/// Checks a descriptor against the ABI: its version and name. What it must provide depends on
+/// its manifest, which the registry checks. Returns an empty string when it is usable, else
+/// what is wrong with it.
 std::string descriptor_problem(const LocomodPlugin& plugin);
 
 }  // namespace locomod

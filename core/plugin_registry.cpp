@@ -6,16 +6,43 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/behaviour_manifest.h"
+#include "core/plugin_filter.h"
+#include "core/plugin_reward.h"
+
 namespace locomod {
 
 namespace fs = std::filesystem;
 
 namespace {
 
-bool is_plugin_file(const fs::directory_entry& entry) {
-  const std::string name = entry.path().filename().string();
-  return entry.is_regular_file() && name.rfind("lib", 0) == 0 && name.size() > 6 &&
-         name.compare(name.size() - 3, 3, ".so") == 0;
+bool holds_manifest(const fs::path& folder) {
+  std::error_code error;
+  return fs::is_regular_file(folder / "manifest.json", error);
+}
+
+bool needs_code(const Behaviour& b) {
+  return b.filter == FilterSource::Code ||
+         std::any_of(b.reward.begin(), b.reward.end(), [](const RewardTerm& t) { return t.code; });
+}
+
+// Code is checked against its manifest on a small robot of four legs, two a side, so that a
+// filter or term that reads an undeclared parameter is caught at load, not mid-training.
+const RobotView& probe_robot() {
+  static const RobotView view([] {
+    RobotLayout layout;
+    layout.robot = "probe";
+    layout.joint_groups = {"hip", "knee"};
+    for (int i = 0; i < 4; ++i) {
+      LegLayout leg;
+      leg.name = "leg" + std::to_string(i);
+      leg.tags = {i < 2 ? 1 : -1, i % 2 == 0 ? LOCOMOD_LEG_FRONT : LOCOMOD_LEG_HIND, i % 2 == 0 ? 0.1 : -0.1, 0.5 * ((i + i / 2) % 2)};
+      layout.legs.push_back(leg);
+    }
+    layout.walk_height_m = layout.width_m = layout.height_m = layout.leg_length_m = 0.1;
+    return layout;
+  }());
+  return view;
 }
 
 }  // namespace
@@ -42,70 +69,83 @@ PluginRegistry PluginRegistry::load_from(const std::vector<std::string>& folders
 }
 
 void PluginRegistry::load_folder(const std::string& folder) {
+  if (holds_manifest(folder)) return add(folder);
   std::error_code error;
   fs::directory_iterator it(folder, error);
   if (error) {
     diagnostics_.push_back(folder + ": plugin folder not readable: " + error.message());
     return;
   }
-  std::vector<std::string> files;
+  std::vector<std::string> children;
   for (const fs::directory_entry& entry : it) {
-    if (is_plugin_file(entry)) files.push_back(entry.path().string());
+    if (entry.is_directory() && holds_manifest(entry.path())) children.push_back(entry.path().string());
   }
-  std::sort(files.begin(), files.end());
-  for (const std::string& file : files) add(file);
+  std::sort(children.begin(), children.end());
+  for (const std::string& child : children) add(child);
 }
 
-void PluginRegistry::add(const std::string& file) {
+Behaviour PluginRegistry::load(const std::string& folder) {
+  Behaviour b = read_manifest((fs::path(folder) / "manifest.json").string());
+  const fs::path library = fs::path(folder) / ("lib" + b.name + ".so");
+  std::error_code error;
+  if (fs::exists(library, error)) {
+    libraries_.push_back(PluginLibrary::open(library.string()));
+    b.code = &libraries_.back().descriptor();
+    b.library_file = library.string();
+    if (b.name != b.code->name)
+      throw PluginLoadError(b.library_file + ": name: '" + b.code->name + "', its manifest says '" + b.name + "'");
+  } else if (needs_code(b)) {
+    throw PluginLoadError(b.manifest_file + ": asks for code (a \"code\" filter or term), but " + library.string() +
+                          " does not exist");
+  }
+  if (b.filter == FilterSource::Code && !b.code->filter_step)
+    throw PluginLoadError(b.library_file + ": filter_step: NULL, but the manifest's filter is \"code\"");
+  std::vector<std::string> problems = reward_problems(b, probe_robot());
+  for (const std::string& name : undeclared_filter_params(b, probe_robot()))
+    problems.push_back("filter: the library's filter_reset reads parameter '" + name + "', which the manifest does not declare");
+  if (!problems.empty()) throw PluginLoadError(b.manifest_file + ": " + problems.front() +
+                                               (problems.size() > 1 ? " (and " + std::to_string(problems.size() - 1) + " more)" : ""));
+  return b;
+}
+
+void PluginRegistry::add(const std::string& folder) {
   // The same folder may be listed twice (build folder also on LOCOMOD_PLUGIN_PATH): not a clash.
   std::error_code error;
-  const std::string canonical = fs::weakly_canonical(file, error).string();
-  const std::string key = error ? file : canonical;
-  if (std::find(seen_files_.begin(), seen_files_.end(), key) != seen_files_.end()) return;
-  seen_files_.push_back(key);
+  const std::string canonical = fs::weakly_canonical(folder, error).string();
+  const std::string key = error ? folder : canonical;
+  if (std::find(seen_folders_.begin(), seen_folders_.end(), key) != seen_folders_.end()) return;
+  seen_folders_.push_back(key);
+  const size_t libraries = libraries_.size();
+  const auto close_new = [&] { libraries_.erase(libraries_.begin() + libraries, libraries_.end()); };
   try {
-    PluginLibrary library = PluginLibrary::open(file);
-    const std::string name = library.descriptor().name;
-    if (find(name) != nullptr) {
-      diagnostics_.push_back(file + ": duplicate plugin name '" + name + "', already loaded from " +
-                             file_of(name) + "; ignored");
-      return;
+    Behaviour b = load(folder);
+    if (const Behaviour* earlier = find(b.name)) {
+      diagnostics_.push_back(b.manifest_file + ": duplicate behaviour name '" + b.name + "', already loaded from " +
+                             earlier->manifest_file + "; ignored");
+      return close_new();
     }
-    plugins_.push_back(std::move(library));
-  } catch (const PluginLoadError& e) {
+    behaviours_.push_back(std::move(b));
+  } catch (const std::exception& e) {
     diagnostics_.push_back(e.what());
+    close_new();
   }
 }
 
-const PluginLibrary& PluginRegistry::library(const std::string& name) const {
-  for (const PluginLibrary& library : plugins_) {
-    if (name == library.descriptor().name) return library;
-  }
-  throw std::invalid_argument("unknown behaviour plugin '" + name + "' (loaded: " + known_names() +
-                              ")");
-}
-
-const LocomodPlugin* PluginRegistry::find(const std::string& name) const {
-  for (const PluginLibrary& library : plugins_) {
-    if (name == library.descriptor().name) return &library.descriptor();
+const Behaviour* PluginRegistry::find(const std::string& name) const {
+  for (const Behaviour& b : behaviours_) {
+    if (name == b.name) return &b;
   }
   return nullptr;
 }
 
-const LocomodPlugin& PluginRegistry::get(const std::string& name) const {
-  return library(name).descriptor();
-}
-
-const std::string& PluginRegistry::file_of(const std::string& name) const {
-  return library(name).file();
+const Behaviour& PluginRegistry::get(const std::string& name) const {
+  if (const Behaviour* b = find(name)) return *b;
+  throw std::invalid_argument("unknown behaviour plugin '" + name + "' (loaded: " + known_names() + ")");
 }
 
 std::string PluginRegistry::known_names() const {
   std::string names;
-  for (const PluginLibrary& library : plugins_) {
-    if (!names.empty()) names += ", ";
-    names += library.descriptor().name;
-  }
+  for (const Behaviour& b : behaviours_) names += (names.empty() ? "" : ", ") + b.name;
   return names.empty() ? "none" : names;
 }
 

@@ -86,7 +86,7 @@ AssembledController make_controller(const ControllerSpec& spec, const PluginRegi
   for (const ControllerModuleSpec& m : spec.modules) {
     // Named by the controller and the module's own file: either may be the one to fix.
     const std::string where = (spec.path == m.path ? "" : spec.path + ": ") + m.path;
-    const LocomodPlugin* plugin = plugins.find(m.name);
+    const Behaviour* plugin = plugins.find(m.name);
     if (!plugin)
       throw std::runtime_error(where + ": behaviour '" + m.name + "' has no loaded plugin (loaded: " +
                                plugins.known_names() + ")");

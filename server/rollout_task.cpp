@@ -68,8 +68,8 @@ struct RolloutContext::World {
   const sim::RobotModel* robot;
   std::unique_ptr<RobotView> view;  // what the reward is told of the robot
   sim::Scene scene;
-  const LocomodPlugin* plugin;
-  std::vector<const LocomodPlugin*> module_plugins;
+  const Behaviour* plugin;
+  std::vector<const Behaviour*> module_plugins;
   std::vector<std::vector<double>> module_params;  // what each frozen module was learned with
 };
 

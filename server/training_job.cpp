@@ -161,7 +161,8 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
   TrainingJob job;
   job.behaviour = c.string("behaviour", "");
   if (!c.has("behaviour")) c.problem("behaviour", "missing");
-  const LocomodPlugin* plugin = job.behaviour.empty() ? nullptr : plugins.find(job.behaviour);
+  const Behaviour* plugin = job.behaviour.empty() ? nullptr : plugins.find(job.behaviour);
+  if (plugin) job.kind = plugin->kind;
   if (!job.behaviour.empty() && !plugin)
     c.problem("behaviour", "unknown behaviour '" + job.behaviour + "' (loaded: " + plugins.known_names() + ")");
   job.name = c.string("name", job.behaviour);
@@ -196,7 +197,7 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
   job.decay = c.number("decay", 0.995, 0.0, 1.0, true);
   job.noise = c.number("noise", plugin ? plugin->noise_sigma : 0.02, 0.0, 10.0, true);
   job.rollout_seconds = c.number("rollout_seconds", plugin ? plugin->rollout_seconds : 6.0, 0.0, 600.0, true);
-  job.scene = c.string("scene", plugin && plugin->scene ? plugin->scene : "");
+  job.scene = c.string("scene", plugin ? plugin->scene : "");
   if (c.has("learn")) {
     const nlohmann::json& l = j["learn"];
     std::set<std::string> groups;
@@ -245,13 +246,14 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
     }
   }
 
-  const bool base = job.behaviour == "base";
+  const bool base = job.learns_base();
   if (base && c.has("base")) c.problem("base", "a base job learns the base itself; use 'initial' to start elsewhere");
   if (base && c.has("modules")) c.problem("modules", "a base job runs without modules");
   if (!base) {
     const std::string default_base = "weights/" + (layout ? layout->robot : job.robot) + "/base.json";
     job.base = load_weights(c, "base", c.string("base", default_base), paths, "base", job);
-    if (!job.base.behaviour.empty() && job.base.behaviour != "base")
+    const Behaviour* base_behaviour = plugins.find(job.base.behaviour);
+    if (!job.base.behaviour.empty() && !(base_behaviour && base_behaviour->is_base()))
       c.problem("base", "is a '" + job.base.behaviour + "' weight set, not a base");
     else if (const std::string why = job.base.behaviour.empty() ? "" : misfit(job.base); !why.empty())
       c.problem("base", why);
@@ -261,8 +263,8 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
     std::map<std::string, std::string> taken;  // behaviour -> the field that brought it
     const std::string base_id = job.base.behaviour.empty() ? "" : weight_fingerprint(job.base);
     if (!m.is_array()) c.problem("modules", "expected an array of weight-set paths");
-    else if (m.size() + 2 > plugins.plugins().size())
-      c.problem("modules", "expected at most " + std::to_string(plugins.plugins().size() - 2) +
+    else if (m.size() + 2 > plugins.behaviours().size())
+      c.problem("modules", "expected at most " + std::to_string(plugins.behaviours().size() - 2) +
                                " modules: one per loaded behaviour other than the base and this job's");
     else
       for (size_t i = 0; i < m.size(); ++i) {
@@ -273,9 +275,9 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
         }
         WeightSet w = load_weights(c, field, m[i].get<std::string>(), paths, "", job);
         if (w.behaviour.empty()) continue;
-        const LocomodPlugin* plugin = plugins.find(w.behaviour);
+        const Behaviour* plugin = plugins.find(w.behaviour);
         if (!plugin) c.problem(field, "no plugin for behaviour '" + w.behaviour + "'");
-        else if (w.behaviour == job.behaviour || w.behaviour == "base")
+        else if (w.behaviour == job.behaviour || plugin->is_base())
           c.problem(field, "'" + w.behaviour + "' cannot be a frozen module of this job");
         else if (taken.count(w.behaviour))
           c.problem(field, "a second '" + w.behaviour + "' module (the first is " + taken[w.behaviour] + ")");
@@ -356,7 +358,9 @@ TrainingJob training_job_from_json(const nlohmann::json& j, const PluginRegistry
   if (f.has("scene_ranges"))
     job.scene_ranges = f.at("scene_ranges").get<std::map<std::string, std::pair<double, double>>>();
   job.param_overrides = f.at("params");
-  job.params = resolve_params(plugins.get(job.behaviour), job.param_overrides, origin + ": params");
+  const Behaviour& behaviour = plugins.get(job.behaviour);
+  job.kind = behaviour.kind;
+  job.params = resolve_params(behaviour, job.param_overrides, origin + ": params");
   if (!job.learns_base()) job.base = weight_set_from_json(f.at("base"), origin + ": base");
   for (const nlohmann::json& m : f.at("modules")) job.modules.push_back(weight_set_from_json(m, origin + ": modules"));
   job.initial = weight_set_from_json(f.at("initial"), origin + ": initial");

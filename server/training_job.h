@@ -45,6 +45,7 @@ inline const std::vector<std::string> kConfinedFolders = {"weights", "jobs", "en
 struct TrainingJob {
   std::string name;              // for logs; defaults to the behaviour
   std::string behaviour;
+  std::string kind;  // the behaviour's: "base" | "primitive" | "advanced"
   std::string robot = "morf";    // robot name, or (job files run locally) a robot file's path
   std::string scene;             // scene name or path
   std::map<std::string, double> scene_params;
@@ -69,7 +70,7 @@ struct TrainingJob {
   /// default); the others keep their initial values.
   std::vector<std::string> learn;
 
-  bool learns_base() const { return behaviour == "base"; }
+  bool learns_base() const { return kind == "base"; }
 };
 
 /// Validates a job file's JSON against the loaded plugins and loads its weight sets.

@@ -10,7 +10,7 @@
 
 #include "core/home.h"
 #include "core/json_fields.h"
-#include "sim/scene_expression.h"
+#include "core/expression.h"
 
 namespace locomod::sim {
 namespace {

@@ -14,10 +14,14 @@ void print_plugin(const nlohmann::json& p) {
   std::string inhibits;
   for (const auto& name : p["inhibits"]) inhibits += (inhibits.empty() ? "" : ",") + name.get<std::string>();
   std::string terms;
-  for (const auto& term : p["reward_terms"]) terms += (terms.empty() ? "" : ", ") + term.get<std::string>();
+  for (const auto& term : p["reward"])
+    terms += (terms.empty() ? "" : "\n            ") + term["term"].get<std::string>() + " = " +
+             (term.contains("code") ? "(code)" : term["formula"].get<std::string>());
   std::printf("%s (%s): %s\n", p["name"].get<std::string>().c_str(),
               p["kind"].get<std::string>().c_str(), p["description"].get<std::string>().c_str());
-  std::printf("  file      %s\n", p["file"].get<std::string>().c_str());
+  std::printf("  manifest  %s\n", p["manifest"].get<std::string>().c_str());
+  if (p["library"].is_string()) std::printf("  library   %s\n", p["library"].get<std::string>().c_str());
+  std::printf("  filter    %s\n", p["filter"].get<std::string>().c_str());
   std::printf("  training  scene %s, rollout %g s, noise sigma %g, inhibits %s\n",
               p["scene"].get<std::string>().c_str(), p["rollout_seconds"].get<double>(),
               p["noise_sigma"].get<double>(), inhibits.empty() ? "none" : inhibits.c_str());

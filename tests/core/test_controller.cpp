@@ -60,31 +60,29 @@ struct CounterState {
   int steps;
   double gain;
 };
-void counter_reset(void* state, const double* params, const LocomodRobot*) {
+void counter_reset(void* state, const LocomodParams* params, const LocomodRobot*) {
   auto* s = static_cast<CounterState*>(state);
   s->steps = 0;
-  s->gain = params[0];
+  s->gain = locomod_param(params, "gain");
 }
-void counter_step(void* state, const double*, const LocomodRobot* robot, const LocomodSensorFrame* frame,
-                  double activation, double* signal) {
+void counter_step(void* state, const LocomodRobot* robot, const LocomodSensorFrame* frame, double activation,
+                  double* signal) {
   auto* s = static_cast<CounterState*>(state);
   ++s->steps;
   for (uint32_t l = 0; l < robot->leg_count; ++l) signal[l] = s->gain * activation * frame->roll + 0.001 * s->steps;
 }
-const LocomodParam kGain[] = {{"gain", 2.0, "signal per radian of roll"}};
+const LocomodPlugin kCounterCode = {LOCOMOD_PLUGIN_ABI_VERSION, "counter", sizeof(CounterState), counter_reset,
+                                    counter_step, nullptr};
 
-LocomodPlugin test_plugin(const char* name, const char* kind, const char* inhibits) {
-  LocomodPlugin p{};
-  p.abi_version = LOCOMOD_PLUGIN_ABI_VERSION;
-  p.name = name;
-  p.kind = kind;
-  p.inhibits = inhibits;
-  p.params = kGain;
-  p.param_count = 1;
-  p.filter_state_size = sizeof(CounterState);
-  p.filter_reset = counter_reset;
-  p.filter_step = counter_step;
-  return p;
+Behaviour test_plugin(const char* name, const char* kind, std::vector<std::string> inhibits) {
+  Behaviour b;
+  b.name = name;
+  b.kind = kind;
+  b.inhibits = std::move(inhibits);
+  b.params = {{"gain", 2.0, "signal per radian of roll"}};
+  b.filter = FilterSource::Code;
+  b.code = &kCounterCode;
+  return b;
 }
 
 // Angle of a CPG output; the oscillator turns clockwise, so time runs with decreasing angle.
@@ -232,7 +230,7 @@ TEST_CASE("disabling a module removes exactly its reported contribution", "[cont
 
 TEST_CASE("plugin filters drive their module and are reset with the controller", "[controller]") {
   std::mt19937_64 rng(5);
-  const LocomodPlugin posture = test_plugin("posture", "primitive", "");
+  const Behaviour posture = test_plugin("posture", "primitive", {});
   Controller c(random_weights(rng, "base"), kHexapod);
   c.add_module("posture", &posture, random_weights(rng, "posture"));
   SensorFrame frame{};
@@ -253,8 +251,8 @@ TEST_CASE("plugin filters drive their module and are reset with the controller",
 
 TEST_CASE("an active advanced module silences the modules it inhibits", "[controller]") {
   std::mt19937_64 rng(9);
-  const LocomodPlugin high = test_plugin("high", "advanced", " obstacle ,absent");
-  const LocomodPlugin obstacle = test_plugin("obstacle", "primitive", "");
+  const Behaviour high = test_plugin("high", "advanced", {"obstacle", "absent"});
+  const Behaviour obstacle = test_plugin("obstacle", "primitive", {});
   Controller c(random_weights(rng, "base"), kHexapod);
   c.add_module("obstacle", &obstacle, random_weights(rng, "obstacle"));
   c.add_module("high", &high, random_weights(rng, "high"));
@@ -303,7 +301,7 @@ TEST_CASE("module bookkeeping", "[controller]") {
 
 TEST_CASE("a control step allocates nothing", "[controller]") {
   std::mt19937_64 rng(13);
-  const LocomodPlugin high = test_plugin("high", "advanced", "obstacle");
+  const Behaviour high = test_plugin("high", "advanced", {"obstacle"});
   Controller c(random_weights(rng, "base"), kHexapod);
   c.add_module("obstacle", nullptr, random_weights(rng, "obstacle"));
   c.add_module("high", &high, random_weights(rng, "high"));

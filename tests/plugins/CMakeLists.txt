@@ -1,47 +1,72 @@
 # Tests of the plugin loader (core/plugin_*) and of the shipped behaviour plugins, whichever
 # plugins/ holds (locomod_add_plugin records their names).
 
-# Fixture plugins, one source built with different defines. fixtures/mixed holds one good
-# plugin next to one broken in each way the loader must survive; fixtures/path holds one good
-# plugin for the LOCOMOD_PLUGIN_PATH test.
+# Fixture behaviours: one manifest template and one source built with different defines.
+# fixtures/mixed holds one good behaviour next to one broken in each way the loader must survive;
+# fixtures/path holds one good behaviour for the LOCOMOD_PLUGIN_PATH test.
 set(fixture_root ${CMAKE_CURRENT_BINARY_DIR}/fixtures)
-function(locomod_fixture_plugin name folder)
-  add_library(fixture_${name} MODULE ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/fixture_plugin.c)
-  target_include_directories(fixture_${name} PRIVATE ${CMAKE_SOURCE_DIR}/core)
-  target_compile_definitions(fixture_${name} PRIVATE ${ARGN})
-  set_target_properties(fixture_${name} PROPERTIES
-    PREFIX "lib" OUTPUT_NAME fixture_${name} LIBRARY_OUTPUT_DIRECTORY ${fixture_root}/${folder})
-  list(APPEND fixture_targets fixture_${name})
-  set(fixture_targets ${fixture_targets} PARENT_SCOPE)
+set(fixture_targets)
+# locomod_fixture(FOLDER NAME [SLIP formula] [NO_LIBRARY] [DEFINES ...]): FOLDER/NAME/manifest.json
+# and FOLDER/NAME/libNAME.so, whose descriptor names FIXTURE_NAME (NAME unless a define says).
+function(locomod_fixture folder name)
+  cmake_parse_arguments(F "NO_LIBRARY" "SLIP" "DEFINES" ${ARGN})
+  set(FIXTURE_NAME ${name})
+  set(FIXTURE_SLIP "-slip")
+  if(F_SLIP)
+    set(FIXTURE_SLIP ${F_SLIP})
+  endif()
+  set(dir ${fixture_root}/${folder}/${name})
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/fixtures/manifest.json.in ${dir}/manifest.json @ONLY)
+  if(F_NO_LIBRARY)
+    return()
+  endif()
+  add_library(fixture_${folder}_${name} MODULE ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/fixture_plugin.c)
+  target_include_directories(fixture_${folder}_${name} PRIVATE ${CMAKE_SOURCE_DIR}/core)
+  target_compile_definitions(fixture_${folder}_${name} PRIVATE FIXTURE_NAME="${name}" ${F_DEFINES})
+  set_target_properties(fixture_${folder}_${name} PROPERTIES
+    PREFIX "lib" OUTPUT_NAME ${name} LIBRARY_OUTPUT_DIRECTORY ${dir})
+  set(fixture_targets ${fixture_targets} fixture_${folder}_${name} PARENT_SCOPE)
 endfunction()
 
-locomod_fixture_plugin(good mixed FIXTURE_NAME="fixture")
-locomod_fixture_plugin(wrong_abi mixed FIXTURE_NAME="fixture_wrong_abi" FIXTURE_ABI=99u)
-locomod_fixture_plugin(no_entry mixed FIXTURE_NAME="fixture_no_entry" FIXTURE_NO_ENTRY)
-locomod_fixture_plugin(duplicate mixed FIXTURE_NAME="base")
-locomod_fixture_plugin(on_path path FIXTURE_NAME="fixture_on_path")
-# The minimal plugin of docs/plugins.md (its first ```c block), built as the docs say, so that
-# the example cannot rot.
+locomod_fixture(mixed fixture)
+locomod_fixture(mixed fixture_wrong_abi DEFINES FIXTURE_ABI=99u)
+locomod_fixture(mixed fixture_old_abi DEFINES FIXTURE_ABI=3u)
+locomod_fixture(mixed fixture_no_entry DEFINES FIXTURE_NO_ENTRY)
+locomod_fixture(mixed fixture_undeclared DEFINES FIXTURE_GAIN="gian")
+locomod_fixture(mixed fixture_bad_formula SLIP "-slipp")
+locomod_fixture(mixed fixture_no_library NO_LIBRARY)
+locomod_fixture(mixed base)  # a name the shipped base took
+locomod_fixture(mixed fixture_not_elf NO_LIBRARY)
+file(WRITE ${fixture_root}/mixed/fixture_not_elf/libfixture_not_elf.so "this is not an ELF file\n")
+file(WRITE ${fixture_root}/mixed/fixture_broken_json/manifest.json "{\"format\": \"locomod.behaviour\",\n")
+locomod_fixture(path fixture_on_path)
+
+# The minimal behaviour of docs/plugins.md (its first ```json and ```c blocks), built as the docs
+# say, so that the example cannot rot.
 file(READ ${CMAKE_SOURCE_DIR}/docs/plugins.md plugins_doc)
-string(FIND "${plugins_doc}" "```c\n" doc_start)
-if(doc_start EQUAL -1)
-  message(FATAL_ERROR "docs/plugins.md: no ```c block with the example plugin")
-endif()
-math(EXPR doc_start "${doc_start} + 5")
-string(SUBSTRING "${plugins_doc}" ${doc_start} -1 doc_rest)
-string(FIND "${doc_rest}" "```" doc_length)
-string(SUBSTRING "${doc_rest}" 0 ${doc_length} doc_example)
-file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/docs_example/yaw_hold.c CONTENT "${doc_example}" @ONLY)
+function(doc_block language out)
+  string(FIND "${plugins_doc}" "```${language}\n" start)
+  if(start EQUAL -1)
+    message(FATAL_ERROR "docs/plugins.md: no ```${language} block with the example behaviour")
+  endif()
+  string(LENGTH "```${language}\n" fence)
+  math(EXPR start "${start} + ${fence}")
+  string(SUBSTRING "${plugins_doc}" ${start} -1 rest)
+  string(FIND "${rest}" "```" length)
+  string(SUBSTRING "${rest}" 0 ${length} block)
+  set(${out} "${block}" PARENT_SCOPE)
+endfunction()
+doc_block(json doc_manifest)
+doc_block(c doc_source)
+set(doc_dir ${fixture_root}/docs/yaw_hold)
+file(CONFIGURE OUTPUT ${doc_dir}/manifest.json CONTENT "${doc_manifest}" @ONLY)
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/docs_example/yaw_hold.c CONTENT "${doc_source}" @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/docs/plugins.md)
 add_library(fixture_docs_example MODULE ${CMAKE_CURRENT_BINARY_DIR}/docs_example/yaw_hold.c)
 target_include_directories(fixture_docs_example PRIVATE ${CMAKE_SOURCE_DIR}/core)
 set_target_properties(fixture_docs_example PROPERTIES
-  PREFIX "lib" OUTPUT_NAME yaw_hold LIBRARY_OUTPUT_DIRECTORY ${fixture_root}/docs
-  C_VISIBILITY_PRESET hidden)
+  PREFIX "lib" OUTPUT_NAME yaw_hold LIBRARY_OUTPUT_DIRECTORY ${doc_dir} C_VISIBILITY_PRESET hidden)
 list(APPEND fixture_targets fixture_docs_example)
-
-# Not a shared library at all: dlopen itself must fail.
-file(WRITE ${fixture_root}/mixed/libfixture_not_elf.so "this is not an ELF file\n")
 
 file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 add_executable(test_plugins ${test_sources})
@@ -55,12 +80,20 @@ target_compile_definitions(test_plugins PRIVATE LOCOMOD_TEST_FIXTURE_DIR="${fixt
 add_dependencies(test_plugins locomod_plugins ${fixture_targets})
 catch_discover_tests(test_plugins)
 
+# A new behaviour is one folder: the docs' example, extracted into a temporary folder, compiled
+# there with nothing but core/plugin_api.h, found on LOCOMOD_PLUGIN_PATH, trained and run.
+if(TARGET locomod)
+  add_test(NAME new_behaviour_is_one_folder_on_the_plugin_path
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/new_behaviour_folder.sh $<TARGET_FILE:locomod>
+                   ${CMAKE_SOURCE_DIR} ${CMAKE_C_COMPILER})
+endif()
+
 # End to end: `locomod plugins` lists the good fixture and reports the broken ones, and goes on.
 if(TARGET locomod)
   add_test(NAME cli_plugins_lists_fixture_and_diagnostics COMMAND locomod plugins --json)
   set_tests_properties(cli_plugins_lists_fixture_and_diagnostics PROPERTIES
     ENVIRONMENT "LOCOMOD_PLUGIN_PATH=${fixture_root}/mixed"
-    PASS_REGULAR_EXPRESSION "libfixture_wrong_abi.so: abi_version[^\n]*\n.*\"name\": \"fixture\"")
+    PASS_REGULAR_EXPRESSION "libfixture_old_abi.so: abi_version[^\n]*\n.*libfixture_wrong_abi.so: abi_version[^\n]*\n.*\"name\": \"fixture\"")
   add_test(NAME cli_plugins_text_lists_fixture COMMAND locomod plugins)
   set_tests_properties(cli_plugins_text_lists_fixture PROPERTIES
     ENVIRONMENT "LOCOMOD_PLUGIN_PATH=${fixture_root}/mixed"

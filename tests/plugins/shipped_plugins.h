@@ -32,7 +32,7 @@ inline const PluginRegistry& shipped_plugins() {
   return registry;
 }
 
-inline const LocomodPlugin& shipped(const std::string& name) { return shipped_plugins().get(name); }
+inline const Behaviour& shipped(const std::string& name) { return shipped_plugins().get(name); }
 
 /// The body plan the plugin tests run on unless they say otherwise: MORF's legs and sizes.
 inline std::shared_ptr<const RobotView> hexapod_view() {
@@ -76,7 +76,7 @@ inline RolloutMetrics sample_metrics() {
 inline RewardBreakdown shipped_reward(const std::string& name, const RolloutMetrics& metrics,
                                       const nlohmann::json& overrides = nullptr,
                                       std::shared_ptr<const RobotView> robot = hexapod_view()) {
-  const LocomodPlugin& plugin = shipped(name);
+  const Behaviour& plugin = shipped(name);
   return evaluate_reward(plugin, metrics, resolve_params(plugin, overrides, "test"), *robot);
 }
 
@@ -104,7 +104,7 @@ inline bool near(const LegSignals& a, const LegSignals& b) {
 
 inline SignalFilter shipped_filter(const std::string& name, const nlohmann::json& overrides = nullptr,
                                    std::shared_ptr<const RobotView> robot = hexapod_view()) {
-  const LocomodPlugin& plugin = shipped(name);
+  const Behaviour& plugin = shipped(name);
   return SignalFilter(plugin, resolve_params(plugin, overrides, "test"), std::move(robot));
 }
 
@@ -112,11 +112,15 @@ inline SignalFilter shipped_filter(const std::string& name, const nlohmann::json
 /// inhibitions, and the activation command unchanged on every leg.
 inline void check_advanced_module(const std::string& name, double rollout_seconds,
                                   const std::string& inhibits) {
-  const LocomodPlugin& p = shipped(name);
-  CHECK(std::string(p.kind) == "advanced");
+  const Behaviour& p = shipped(name);
+  CHECK(p.kind == "advanced");
+  CHECK(p.filter == FilterSource::Activation);
+  CHECK(p.code == nullptr);  // data only: the host provides its filter and reward
   CHECK(p.noise_sigma == 0.06);
   CHECK(p.rollout_seconds == rollout_seconds);
-  CHECK(std::string(p.inhibits) == inhibits);
+  std::string listed;
+  for (const std::string& name : p.inhibits) listed += (listed.empty() ? "" : ",") + name;
+  CHECK(listed == inhibits);
   SignalFilter filter = shipped_filter(name);
   SensorFrame frame = frame_at(3.0);
   frame.roll = 0.3;

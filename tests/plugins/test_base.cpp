@@ -6,13 +6,13 @@ using namespace locomod;
 using namespace locomod::test;
 
 TEST_CASE("base has the paper's defaults and no filter", "[base]") {
-  const LocomodPlugin& p = shipped("base");
+  const Behaviour& p = shipped("base");
   CHECK(std::string(p.kind) == "base");
   CHECK(p.rollout_seconds == 6.0);
   CHECK(p.noise_sigma == 0.02);
-  CHECK(std::string(p.inhibits).empty());
-  CHECK(p.filter_step == nullptr);
-  CHECK(p.filter_state_size == 0);
+  CHECK(p.inhibits.empty());
+  CHECK(p.filter == FilterSource::None);
+  CHECK(p.code == nullptr);  // a manifest and no code
   CHECK(param_defaults(p)["desired_height"] == 1.0);  // the robot's walk height
   SignalFilter filter = shipped_filter("base");
   CHECK(filter.step(frame_at(2.0)) == LegSignals(6, 0.0));

@@ -17,7 +17,7 @@ SensorFrame towards(double heading_error, double time_s = 2.0) {
 }  // namespace
 
 TEST_CASE("direction has the paper's defaults", "[direction]") {
-  const LocomodPlugin& p = shipped("direction");
+  const Behaviour& p = shipped("direction");
   CHECK(std::string(p.kind) == "primitive");
   CHECK(p.rollout_seconds == 10.0);
   CHECK(p.noise_sigma == 0.02);

@@ -9,7 +9,7 @@ using namespace locomod::test;
 TEST_CASE("the documented example plugin loads and behaves as the page says", "[docs_example]") {
   const PluginRegistry registry = PluginRegistry::load_from({LOCOMOD_TEST_FIXTURE_DIR "/docs"});
   CHECK(registry.diagnostics().empty());
-  const LocomodPlugin& plugin = registry.get("yaw_hold");
+  const Behaviour& plugin = registry.get("yaw_hold");
   CHECK(std::string(plugin.kind) == "primitive");
 
   SignalFilter filter(plugin, resolve_params(plugin, nullptr, "test"), hexapod_view());

@@ -6,11 +6,11 @@ using namespace locomod;
 using namespace locomod::test;
 
 TEST_CASE("obstacle has the paper's defaults", "[obstacle]") {
-  const LocomodPlugin& p = shipped("obstacle");
+  const Behaviour& p = shipped("obstacle");
   CHECK(std::string(p.kind) == "primitive");
   CHECK(p.rollout_seconds == 14.0);
   CHECK(p.noise_sigma == 0.02);
-  CHECK(std::string(p.inhibits).empty());
+  CHECK(p.inhibits.empty());
 }
 
 TEST_CASE("obstacle passes a hit through three low-pass filters to the front legs", "[obstacle]") {

@@ -2,54 +2,54 @@
 
 #include <catch2/catch.hpp>
 
-#include <cstring>
 #include <stdexcept>
 
 #include "tests/plugins/shipped_plugins.h"
 
+using locomod::Behaviour;
+using locomod::FilterSource;
 using locomod::LegSignals;
 using locomod::SignalFilter;
 using locomod::test::hexapod_view;
 
 namespace {
 
-// A counter filter: state counts steps from params[0]; the signal is count * activation.
+// A counter filter: state counts steps from the parameter "start"; the signal is count * activation.
 struct Counter {
   double count;
   double garbage_check;
 };
 
-void counter_reset(void* state, const double* p, const LocomodRobot*) {
-  auto* s = static_cast<Counter*>(state);
-  s->count = p[0];
+void counter_reset(void* state, const LocomodParams* p, const LocomodRobot*) {
+  static_cast<Counter*>(state)->count = locomod_param(p, "start");
 }
 
-void counter_step(void* state, const double*, const LocomodRobot* robot, const LocomodSensorFrame* frame,
-                  double activation, double* signal) {
+void counter_step(void* state, const LocomodRobot* robot, const LocomodSensorFrame* frame, double activation,
+                  double* signal) {
   auto* s = static_cast<Counter*>(state);
   s->count += 1.0;
   for (uint32_t leg = 0; leg < robot->leg_count; ++leg) signal[leg] = s->count * activation + s->garbage_check;
   signal[robot->leg_count - 1] = frame->roll;
 }
 
-const LocomodParam kParams[] = {{"start", 10.0, "doc"}};
+const LocomodPlugin kCounterCode = {LOCOMOD_PLUGIN_ABI_VERSION, "counter", sizeof(Counter), counter_reset, counter_step,
+                                    nullptr};
 
-LocomodPlugin counter() {
-  LocomodPlugin p{};
-  p.name = "counter";
-  p.params = kParams;
-  p.param_count = 1;
-  p.filter_state_size = sizeof(Counter);
-  p.filter_reset = counter_reset;
-  p.filter_step = counter_step;
-  return p;
+Behaviour behaviour(FilterSource filter, const LocomodPlugin* code = nullptr) {
+  Behaviour b;
+  b.name = "counter";
+  b.kind = filter == FilterSource::None ? "base" : "primitive";
+  b.filter = filter;
+  b.code = code;
+  b.params = {{"start", 10.0, "doc"}};
+  return b;
 }
 
 }  // namespace
 
-TEST_CASE("the filter state is zeroed, reset with the params, and stepped", "[plugin_filter]") {
-  const LocomodPlugin plugin = counter();
-  SignalFilter filter(plugin, {10.0}, hexapod_view());
+TEST_CASE("the filter state is zeroed, reset with the params read by name, and stepped", "[plugin_filter]") {
+  const Behaviour b = behaviour(FilterSource::Code, &kCounterCode);
+  SignalFilter filter(b, {10.0}, hexapod_view());
   LocomodSensorFrame frame{};
   frame.roll = 0.25;
   CHECK(filter.step(frame, 1.0) == LegSignals{11, 11, 11, 11, 11, 0.25});
@@ -59,8 +59,8 @@ TEST_CASE("the filter state is zeroed, reset with the params, and stepped", "[pl
 }
 
 TEST_CASE("a copied filter carries on from the same state independently", "[plugin_filter]") {
-  const LocomodPlugin plugin = counter();
-  SignalFilter filter(plugin, {0.0}, hexapod_view());
+  const Behaviour b = behaviour(FilterSource::Code, &kCounterCode);
+  SignalFilter filter(b, {0.0}, hexapod_view());
   filter.step(LocomodSensorFrame{});
   SignalFilter fork = filter;
   CHECK(fork.step(LocomodSensorFrame{})[0] == 2.0);
@@ -69,22 +69,32 @@ TEST_CASE("a copied filter carries on from the same state independently", "[plug
 }
 
 TEST_CASE("a filter writes one signal per leg of its robot", "[plugin_filter]") {
-  const LocomodPlugin plugin = counter();
-  SignalFilter filter(plugin, {0.0}, locomod::test::view_of(locomod::test::quadruped()));
+  const Behaviour b = behaviour(FilterSource::Code, &kCounterCode);
+  SignalFilter filter(b, {0.0}, locomod::test::view_of(locomod::test::quadruped()));
   LocomodSensorFrame frame{};
   frame.roll = 0.5;
   CHECK(filter.step(frame, 1.0) == LegSignals{1, 1, 1, 0.5});
 }
 
-TEST_CASE("a plugin without a filter yields zero signals", "[plugin_filter]") {
-  LocomodPlugin plugin{};
-  plugin.name = "none";
-  SignalFilter filter(plugin, {}, hexapod_view());
-  CHECK(filter.step(LocomodSensorFrame{}, 1.0) == LegSignals(6, 0.0));
+TEST_CASE("the host's filters: none yields zeros, activation the command on every leg", "[plugin_filter]") {
+  SignalFilter none(behaviour(FilterSource::None), {1.0}, hexapod_view());
+  CHECK(none.step(LocomodSensorFrame{}, 1.0) == LegSignals(6, 0.0));
+  const Behaviour advanced = behaviour(FilterSource::Activation);
+  SignalFilter activation(advanced, {1.0}, hexapod_view());
+  CHECK(activation.step(LocomodSensorFrame{}, 1.0) == LegSignals(6, 1.0));
+  CHECK(activation.step(LocomodSensorFrame{}, 0.0) == LegSignals(6, 0.0));
 }
 
-TEST_CASE("a filter rejects a parameter count that does not match", "[plugin_filter]") {
-  const LocomodPlugin plugin = counter();
-  CHECK_THROWS_AS(SignalFilter(plugin, {}, hexapod_view()), std::invalid_argument);
-  CHECK_THROWS_AS(SignalFilter(plugin, {1.0}, nullptr), std::invalid_argument);
+TEST_CASE("a filter rejects a parameter count that does not match, and code it lacks", "[plugin_filter]") {
+  const Behaviour b = behaviour(FilterSource::Code, &kCounterCode);
+  CHECK_THROWS_AS(SignalFilter(b, {}, hexapod_view()), std::invalid_argument);
+  CHECK_THROWS_AS(SignalFilter(b, {1.0}, nullptr), std::invalid_argument);
+  CHECK_THROWS_AS(SignalFilter(behaviour(FilterSource::Code), {1.0}, hexapod_view()), std::invalid_argument);
+}
+
+TEST_CASE("undeclared_filter_params names what filter_reset reads beyond the manifest", "[plugin_filter]") {
+  Behaviour b = behaviour(FilterSource::Code, &kCounterCode);
+  CHECK(undeclared_filter_params(b, *hexapod_view()).empty());
+  b.params = {{"begin", 1.0, "doc"}};
+  CHECK(undeclared_filter_params(b, *hexapod_view()) == std::vector<std::string>{"start"});
 }

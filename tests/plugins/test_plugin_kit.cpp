@@ -10,7 +10,7 @@ using namespace locomod::test;
 
 TEST_CASE("every shipped plugin loads cleanly with its scene file", "[plugin_kit]") {
   CHECK(shipped_plugins().diagnostics().empty());
-  CHECK(shipped_plugins().plugins().size() == shipped_names().size());
+  CHECK(shipped_plugins().behaviours().size() == shipped_names().size());
   CHECK(shipped_names().size() >= 9);  // the paper's nine at least
   for (const std::string& name : shipped_names()) {
     INFO(name);

@@ -9,6 +9,7 @@
 
 #include "tests/plugins/shipped_plugins.h"
 
+using locomod::Behaviour;
 using locomod::PluginRegistry;
 using locomod::test::shipped_names;
 
@@ -23,42 +24,51 @@ std::string diagnostic_for(const PluginRegistry& registry, const std::string& fi
   for (const std::string& line : registry.diagnostics()) {
     if (line.find(file) != std::string::npos) found.push_back(line);
   }
+  INFO(file);
   REQUIRE(found.size() == 1);
   return found.front();
 }
 
 std::vector<std::string> names(const PluginRegistry& registry) {
   std::vector<std::string> result;
-  for (const auto& library : registry.plugins()) result.push_back(library.descriptor().name);
+  for (const Behaviour& b : registry.behaviours()) result.push_back(b.name);
   return result;
 }
 
 }  // namespace
 
-TEST_CASE("broken libraries each give a diagnostic and the good ones still load", "[plugin_registry]") {
+TEST_CASE("broken behaviours each give a diagnostic and the good ones still load", "[plugin_registry]") {
   const PluginRegistry registry = PluginRegistry::load_from({LOCOMOD_BUILD_PLUGIN_DIR, kMixed});
 
   REQUIRE(registry.find("fixture") != nullptr);
-  CHECK(registry.file_of("fixture") == kMixed + "/libfixture_good.so");
-  CHECK(registry.plugins().size() == shipped_names().size() + 1);  // the shipped ones + the good fixture
-  CHECK(registry.diagnostics().size() == 4);
+  CHECK(registry.get("fixture").manifest_file == kMixed + "/fixture/manifest.json");
+  CHECK(registry.get("fixture").library_file == kMixed + "/fixture/libfixture.so");
+  CHECK(registry.behaviours().size() == shipped_names().size() + 1);  // the shipped ones + the good fixture
+  CHECK(registry.diagnostics().size() == 9);
 
   CHECK(diagnostic_for(registry, "libfixture_wrong_abi.so").find("abi_version") != std::string::npos);
+  CHECK(diagnostic_for(registry, "libfixture_old_abi.so").find("ABI 3") != std::string::npos);
   CHECK(diagnostic_for(registry, "libfixture_no_entry.so").find("no entry point") != std::string::npos);
   CHECK(diagnostic_for(registry, "libfixture_not_elf.so").find("cannot load") != std::string::npos);
-  const std::string duplicate = diagnostic_for(registry, "libfixture_duplicate.so");
-  CHECK(duplicate.find("duplicate plugin name 'base'") != std::string::npos);
-  CHECK(duplicate.find(registry.file_of("base")) != std::string::npos);
+  CHECK(diagnostic_for(registry, "fixture_undeclared/manifest.json")
+            .find("filter_reset reads parameter 'gian', which the manifest does not declare") != std::string::npos);
+  CHECK(diagnostic_for(registry, "fixture_bad_formula/manifest.json")
+            .find("reward[1] (slip).formula: bad expression '-slipp': unknown name 'slipp'") != std::string::npos);
+  CHECK(diagnostic_for(registry, "fixture_no_library/manifest.json").find("asks for code") != std::string::npos);
+  CHECK(diagnostic_for(registry, "fixture_broken_json/manifest.json").find("line") != std::string::npos);
+  const std::string duplicate = diagnostic_for(registry, "mixed/base/manifest.json");
+  CHECK(duplicate.find("duplicate behaviour name 'base'") != std::string::npos);
+  CHECK(duplicate.find(registry.get("base").manifest_file) != std::string::npos);
 }
 
 TEST_CASE("for a duplicate name the first folder wins", "[plugin_registry]") {
   const PluginRegistry registry = PluginRegistry::load_from({kMixed, LOCOMOD_BUILD_PLUGIN_DIR});
-  CHECK(registry.file_of("base") == kMixed + "/libfixture_duplicate.so");
-  CHECK(diagnostic_for(registry, "liblocomod_base.so").find("duplicate") != std::string::npos);
+  CHECK(registry.get("base").manifest_file == kMixed + "/base/manifest.json");
+  CHECK(diagnostic_for(registry, LOCOMOD_BUILD_PLUGIN_DIR "/base/manifest.json").find("duplicate") != std::string::npos);
 }
 
-TEST_CASE("the same folder listed twice is not a duplicate", "[plugin_registry]") {
-  const PluginRegistry registry = PluginRegistry::load_from({kPath, kPath + "/"});
+TEST_CASE("a folder that is itself a behaviour loads, listed twice it is no duplicate", "[plugin_registry]") {
+  const PluginRegistry registry = PluginRegistry::load_from({kPath, kPath + "/", kPath + "/fixture_on_path"});
   CHECK(names(registry) == std::vector<std::string>{"fixture_on_path"});
   CHECK(registry.diagnostics().empty());
 }
@@ -82,7 +92,7 @@ TEST_CASE("load_default searches the build folder, then LOCOMOD_PLUGIN_PATH", "[
   CHECK(registry.diagnostics().empty());
 }
 
-TEST_CASE("get of an unknown plugin names the known ones", "[plugin_registry]") {
+TEST_CASE("get of an unknown behaviour names the known ones", "[plugin_registry]") {
   const PluginRegistry registry = PluginRegistry::load_from({kPath});
   CHECK(registry.find("walk") == nullptr);
   CHECK_THROWS_WITH(registry.get("walk"),
@@ -90,10 +100,10 @@ TEST_CASE("get of an unknown plugin names the known ones", "[plugin_registry]") 
   CHECK(PluginRegistry::load_from({}).known_names() == "none");
 }
 
-TEST_CASE("descriptors stay valid when the registry is moved", "[plugin_registry]") {
+TEST_CASE("behaviours and their code stay valid when the registry is moved", "[plugin_registry]") {
   PluginRegistry first = PluginRegistry::load_from({kPath});
-  const LocomodPlugin* before = first.find("fixture_on_path");
+  const Behaviour* before = first.find("fixture_on_path");
   const PluginRegistry moved = std::move(first);
   CHECK(moved.find("fixture_on_path") == before);
-  CHECK(std::string(before->name) == "fixture_on_path");
+  CHECK(std::string(before->code->name) == "fixture_on_path");
 }

@@ -6,7 +6,7 @@ using namespace locomod;
 using namespace locomod::test;
 
 TEST_CASE("posture has the paper's defaults", "[posture]") {
-  const LocomodPlugin& p = shipped("posture");
+  const Behaviour& p = shipped("posture");
   CHECK(std::string(p.kind) == "primitive");
   CHECK(p.rollout_seconds == 6.0);
   CHECK(p.noise_sigma == 0.1);

@@ -34,14 +34,14 @@ bool mentions(const std::vector<std::string>& problems, const std::string& field
 
 TEST_CASE("a job naming only the behaviour is complete, with the plugin's defaults") {
   const TrainingJob job = parse_job({{"behaviour", "base"}}, "job.json", plugins(), home_paths());
-  const LocomodPlugin& base = plugins().get("base");
+  const Behaviour& base = plugins().get("base");
   CHECK(job.robot == "morf");
   CHECK(job.iterations == 100);
   CHECK(job.rollouts == 8);
   CHECK(job.noise == base.noise_sigma);
   CHECK(job.rollout_seconds == base.rollout_seconds);
   CHECK(job.scene == base.scene);
-  CHECK(job.params.size() == base.param_count);
+  CHECK(job.params.size() == base.params.size());
   CHECK(job.learns_base());
 }
 

@@ -246,7 +246,7 @@ TEST_CASE("bad scene files fail naming the file and the field") {
   CHECK_THAT(load_error("param.json",
                         broken([](json& s) { s["bodies"][0]["position"][2] = "hh / 2"; })),
              Catch::Contains(dir + "param.json: bodies[0].position[2]: bad expression 'hh / 2': "
-                                   "unknown parameter 'hh'"));
+                                   "unknown name 'hh'"));
   CHECK_THAT(load_error("override.json", minimal_scene().dump(), {{"height", 1.0}}),
              Catch::Contains(dir + "override.json: --set height: unknown parameter (known: h)"));
   CHECK_THAT(load_error("key.json", broken([](json& s) { s["grund"] = {{"friction", 1}}; })),

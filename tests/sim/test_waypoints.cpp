@@ -9,20 +9,13 @@ using namespace locomod::sim;
 
 namespace {
 
-// A module whose signal is its activation: its contribution shows whether it is switched on.
-void echo_activation(void*, const double*, const LocomodRobot* robot, const LocomodSensorFrame*, double activation,
-                     double* signal) {
-  for (uint32_t leg = 0; leg < robot->leg_count; ++leg) signal[leg] = activation;
-}
-
-LocomodPlugin echo_plugin() {
-  LocomodPlugin p{};
-  p.abi_version = LOCOMOD_PLUGIN_ABI_VERSION;
-  p.name = "high";
-  p.kind = "advanced";
-  p.inhibits = "";
-  p.filter_step = echo_activation;
-  return p;
+// An advanced module, whose signal is its activation: its contribution shows whether it is on.
+Behaviour echo_plugin() {
+  Behaviour b;
+  b.name = "high";
+  b.kind = "advanced";
+  b.filter = FilterSource::Activation;
+  return b;
 }
 
 double contribution(Controller& c, const std::string& module) {
@@ -76,7 +69,7 @@ TEST_CASE("a gate is reached once passed, however far beside it", "[waypoints]")
 }
 
 TEST_CASE("reaching a waypoint switches the advanced modules it names", "[waypoints]") {
-  const LocomodPlugin plugin = echo_plugin();
+  const Behaviour plugin = echo_plugin();
   const WeightSet module = test::flat_set(test::morf(), "module", 0.1);
   Controller c = test::idle_controller();
   c.add_module("high", &plugin, module);

@@ -1,11 +1,11 @@
-#include "sim/scene_expression.h"
+#include "core/expression.h"
 
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <vector>
 
-namespace locomod::sim {
+namespace locomod {
 namespace {
 
 // Recursive descent over the grammar
@@ -15,8 +15,7 @@ namespace {
 // so that -2^2 = -4 and 2^-1 = 0.5, as in ordinary notation.
 class Parser {
  public:
-  Parser(const std::string& text, const std::map<std::string, double>& variables)
-      : text_(text), variables_(variables) {}
+  Parser(const std::string& text, const ExpressionLookup& lookup) : text_(text), lookup_(lookup) {}
 
   double parse() {
     const double value = expr();
@@ -111,10 +110,10 @@ class Parser {
       ++pos_;
     const std::string id = text_.substr(start, pos_ - start);
     if (accept('(')) return call(id, start);
-    if (const auto it = variables_.find(id); it != variables_.end()) return it->second;
+    if (const double* value = lookup_(id)) return *value;
     if (id == "pi") return M_PI;
     pos_ = start;
-    fail("unknown parameter '" + id + "'");
+    fail("unknown name '" + id + "'");
   }
 
   double call(const std::string& id, std::size_t start) {
@@ -126,7 +125,7 @@ class Parser {
     static const std::map<std::string, One> one = {
         {"sin", [](double x) { return std::sin(x); }},   {"cos", [](double x) { return std::cos(x); }},
         {"tan", [](double x) { return std::tan(x); }},   {"sqrt", [](double x) { return std::sqrt(x); }},
-        {"abs", [](double x) { return std::fabs(x); }}};
+        {"abs", [](double x) { return std::fabs(x); }},  {"rad", [](double x) { return x * (M_PI / 180.0); }}};
     static const std::map<std::string, Two> two = {
         {"min", [](double a, double b) { return std::fmin(a, b); }},
         {"max", [](double a, double b) { return std::fmax(a, b); }},
@@ -141,17 +140,24 @@ class Parser {
   }
 
   const std::string& text_;
-  const std::map<std::string, double>& variables_;
+  const ExpressionLookup& lookup_;
   std::size_t pos_ = 0;
 };
 
 }  // namespace
 
+double evaluate_formula(const std::string& text, const ExpressionLookup& lookup) {
+  return Parser(text, lookup).parse();
+}
+
 double evaluate_expression(const std::string& text, const std::map<std::string, double>& variables) {
-  const double value = Parser(text, variables).parse();
+  const double value = evaluate_formula(text, [&](const std::string& name) -> const double* {
+    const auto it = variables.find(name);
+    return it == variables.end() ? nullptr : &it->second;
+  });
   if (!std::isfinite(value))
     throw ExpressionError("bad expression '" + text + "': result is not a finite number");
   return value;
 }
 
-}  // namespace locomod::sim
+}  // namespace locomod

@@ -1,11 +1,12 @@
-#include "sim/scene_expression.h"
+#include "core/expression.h"
 
 #include <cmath>
 
 #include <catch2/catch.hpp>
 
-using locomod::sim::evaluate_expression;
-using locomod::sim::ExpressionError;
+using locomod::evaluate_expression;
+using locomod::ExpressionError;
+using locomod::evaluate_formula;
 
 TEST_CASE("expressions follow ordinary precedence") {
   const std::map<std::string, double> vars{{"gap_width", 0.42}, {"h", 0.04}};
@@ -30,6 +31,19 @@ TEST_CASE("expressions know pi and a few functions") {
   CHECK(evaluate_expression("tan(0)", {}) == 0.0);
 }
 
+TEST_CASE("rad() converts degrees exactly as x (pi / 180) does in C") {
+  const double deg = 37.3;
+  CHECK(evaluate_expression("rad(x)", {{"x", deg}}) == deg * (3.14159265358979323846 / 180.0));
+}
+
+TEST_CASE("a lookup supplies names, and a non-finite result is returned, not refused") {
+  const double w = 2.0;
+  const auto lookup = [&](const std::string& name) { return name == "w" ? &w : nullptr; };
+  CHECK(evaluate_formula("-w * 3", lookup) == -6.0);
+  CHECK(std::isinf(evaluate_formula("w / 0", lookup)));
+  CHECK_THROWS_WITH(evaluate_formula("v", lookup), Catch::Contains("unknown name 'v'"));
+}
+
 TEST_CASE("a variable shadows the constant pi") {
   CHECK(evaluate_expression("pi", {{"pi", 3.0}}) == 3.0);
 }
@@ -44,7 +58,7 @@ TEST_CASE("bad expressions throw and say why") {
     }
     return std::string("no error");
   };
-  CHECK_THAT(message("plate_heigt / 2"), Catch::Contains("unknown parameter 'plate_heigt'"));
+  CHECK_THAT(message("plate_heigt / 2"), Catch::Contains("unknown name 'plate_heigt'"));
   CHECK_THAT(message("plate_height /"), Catch::Contains("unexpected end"));
   CHECK_THAT(message("(1 + 2"), Catch::Contains("expected ')'"));
   CHECK_THAT(message("1 2"), Catch::Contains("unexpected '2'"));

@@ -1,0 +1,57 @@
+// A behaviour plugin as the host uses it: the data of its manifest and, where it has code, the
+// callbacks of its library.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/plugin_api.h"
+
+namespace locomod {
+
+/// A named number with a default and a one-line doc: a reward weight or a filter constant.
+struct BehaviourParam {
+  std::string name;
+  double value = 0.0;
+  std::string doc;
+};
+
+/// One named term of a reward: its signed contribution, a formula over the behaviour's
+/// parameters, the rollout's metrics, the robot's sizes and the common quantities, or computed
+/// by the library's reward_term when `code` is set.
+struct RewardTerm {
+  std::string name;
+  std::string formula;  // empty when code
+  bool code = false;
+  std::string doc;
+};
+
+/// Where a module's signal comes from: nowhere (the base), its activation command on every leg
+/// (advanced modules), or the library's filter.
+enum class FilterSource { None, Activation, Code };
+
+/// One behaviour: what trains it, what it inhibits, its parameters, reward terms and filter.
+/// `code` points into a library the registry keeps open, or is nullptr for a behaviour that is
+/// data only.
+struct Behaviour {
+  std::string name;
+  std::string kind;  // "base" | "primitive" | "advanced"
+  std::string description;  // one sentence
+  std::string notes;        // why it is built as it is: sources, choices, measurements
+  std::string scene;  // training scene under environments/
+  double rollout_seconds = 0.0;
+  double noise_sigma = 0.0;  // PI^BB's initial exploration noise
+  std::vector<std::string> inhibits;  // modules silenced while this one is active
+  std::vector<BehaviourParam> params;
+  std::vector<RewardTerm> reward;
+  FilterSource filter = FilterSource::None;
+  const LocomodPlugin* code = nullptr;
+  std::string manifest_file;
+  std::string library_file;  // empty without code
+
+  bool is_base() const { return kind == "base"; }
+  /// Index of the parameter called `name` in params, or -1.
+  int param_index(const std::string& name) const;
+};
+
+}  // namespace locomod

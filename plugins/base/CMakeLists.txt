@@ -1,1 +1,0 @@
-locomod_add_plugin(base base.c)

@@ -1,1 +1,0 @@
-locomod_add_plugin(direction direction.c)

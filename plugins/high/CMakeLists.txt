@@ -1,1 +1,0 @@
-locomod_add_plugin(high high.c)

@@ -1,1 +1,0 @@
-locomod_add_plugin(low low.c)

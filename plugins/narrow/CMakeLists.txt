@@ -1,1 +1,0 @@
-locomod_add_plugin(narrow narrow.c)

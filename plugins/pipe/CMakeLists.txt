@@ -1,1 +1,0 @@
-locomod_add_plugin(pipe pipe.c)

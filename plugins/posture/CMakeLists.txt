@@ -1,1 +1,0 @@
-locomod_add_plugin(posture posture.c)
