@@ -24,9 +24,17 @@ set(LOCOMOD_PLUGIN_DIR ${CMAKE_BINARY_DIR}/plugins)
 # Robots, scenes and weights are read from the source tree unless LOCOMOD_HOME says otherwise.
 set(LOCOMOD_HOME_DIR ${CMAKE_SOURCE_DIR})
 
+# The layers: core <- sim <- server's rooms (server/CMakeLists.txt) <- the locomod command;
+# plugins see core only. The build fails on an include against that order.
+include(cmake/LocomodRooms.cmake)
 add_subdirectory(core)
 add_subdirectory(plugins)
 add_subdirectory(sim)
+locomod_check_includes(NAME core DIR ${CMAKE_SOURCE_DIR}/core ALLOWED TARGETS locomod_core)
+locomod_check_includes(NAME sim DIR ${CMAKE_SOURCE_DIR}/sim ALLOWED core TARGETS locomod_sim)
+get_property(plugin_names GLOBAL PROPERTY LOCOMOD_PLUGIN_NAMES)
+list(TRANSFORM plugin_names PREPEND locomod_plugin_)
+locomod_check_includes(NAME plugins DIR ${CMAKE_SOURCE_DIR}/plugins ALLOWED core TARGETS ${plugin_names})
 add_subdirectory(server)
 
 include(CTest)

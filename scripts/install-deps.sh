@@ -13,7 +13,7 @@ packages=(
 # The libraries that `locomod eval` and `locomod view` inline into their pages (uPlot for the
 # plots, three.js for the 3-D replay). Optional: without them pages have tables but no plots
 # or no 3-D view, so a failure here does not stop the build.
-web="$(dirname "$0")/../server/web"
+web="$(dirname "$0")/../server/evaluation/web"
 installed() { [ -f "$web/node_modules/$1/package.json" ] && [ "$web/node_modules/$1/package.json" -nt "$web/package-lock.json" ]; }
 if installed uplot && installed three; then
   :

@@ -1,16 +1,40 @@
-# server/: everything that knows about processes, job files, HTTP, SQLite and Redis.
-file(GLOB server_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(locomod_server STATIC ${server_sources})
+# server/: everything that knows about processes, job files, HTTP, SQLite and Redis, in rooms
+# (cmake/LocomodRooms.cmake). A room includes only the rooms and layers in its DEPENDS:
+#
+#   execution   a job, its rollouts, and where they run (Executor, LocalPool), controller assembly
+#   training    the PI^BB run and the loop shared by `locomod train` and the job server
+#   evaluation  `locomod eval` and `locomod view`: plans, runner, reports, pages (web/)
+#   cluster     the Redis executor and `locomod worker`
+#   jobs        the job server: job service, SQLite store, weight files, HTTP API and its client
+#   cli         the locomod executable, which may use every room
 find_package(SQLite3 REQUIRED)
-pkg_check_modules(HIREDIS REQUIRED IMPORTED_TARGET hiredis)
-# Debian builds cpp-httplib as a shared library; its .pc carries the matching defines.
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-target_link_libraries(locomod_server PUBLIC locomod_sim locomod_core spdlog::spdlog SQLite::SQLite3 PkgConfig::HIREDIS
-                      PkgConfig::HTTPLIB Threads::Threads)
+pkg_check_modules(HIREDIS REQUIRED IMPORTED_TARGET GLOBAL hiredis)
+# Debian builds cpp-httplib as a shared library; its .pc carries the matching defines. GLOBAL:
+# the tests use httplib and hiredis themselves.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
+
+locomod_room(NAME execution DEPENDS sim core LIBS Threads::Threads)
+locomod_room(NAME training DEPENDS execution core)
+locomod_room(NAME evaluation DEPENDS execution sim core)
+locomod_room(NAME cluster DEPENDS execution core LIBS spdlog::spdlog PkgConfig::HIREDIS)
+locomod_room(NAME jobs DEPENDS training execution sim core
+             LIBS spdlog::spdlog SQLite::SQLite3 PkgConfig::HTTPLIB Threads::Threads)
+
+file(GLOB loose CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+if(loose)
+  message(FATAL_ERROR "server/ holds only rooms; put these in one (server/<room>/): ${loose}")
+endif()
+
+# Every room, for the executable and the tests.
+add_library(locomod_server INTERFACE)
+target_link_libraries(locomod_server INTERFACE locomod_execution locomod_training locomod_evaluation
+                      locomod_cluster locomod_jobs)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(locomod ${cli_sources})
-target_link_libraries(locomod PRIVATE locomod_server)
+target_link_libraries(locomod PRIVATE locomod_server spdlog::spdlog)
 target_include_directories(locomod PRIVATE ${CMAKE_SOURCE_DIR})
 add_dependencies(locomod locomod_plugins)
 set_target_properties(locomod PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+locomod_check_includes(NAME cli DIR ${CMAKE_CURRENT_SOURCE_DIR}/cli
+                       ALLOWED execution training evaluation cluster jobs sim core TARGETS locomod)

@@ -8,8 +8,8 @@
 
 #include "core/atomic_file.h"
 #include "core/json_fields.h"
-#include "server/api_client.h"
 #include "server/cli/commands.h"
+#include "server/jobs/api_client.h"
 
 namespace locomod::cli {
 

@@ -9,13 +9,13 @@
 #include "core/atomic_file.h"
 #include "core/plugin_registry.h"
 #include "server/cli/commands.h"
-#include "server/controller_assembly.h"
-#include "server/evaluation_csv.h"
-#include "server/evaluation_html.h"
-#include "server/evaluation_recordings.h"
-#include "server/evaluation_replay.h"
-#include "server/evaluation_report.h"
-#include "server/evaluation_table.h"
+#include "server/evaluation/evaluation_csv.h"
+#include "server/evaluation/evaluation_html.h"
+#include "server/evaluation/evaluation_recordings.h"
+#include "server/evaluation/evaluation_replay.h"
+#include "server/evaluation/evaluation_report.h"
+#include "server/evaluation/evaluation_table.h"
+#include "server/execution/controller_assembly.h"
 
 namespace locomod::cli {
 

@@ -12,9 +12,9 @@
 
 #include "server/cli/commands.h"
 #include "server/cli/stop_signals.h"
-#include "server/http_api.h"
-#include "server/local_pool.h"
-#include "server/redis_executor.h"
+#include "server/cluster/redis_executor.h"
+#include "server/execution/local_pool.h"
+#include "server/jobs/http_api.h"
 
 namespace locomod::cli {
 

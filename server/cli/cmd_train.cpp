@@ -8,10 +8,10 @@
 #include "core/atomic_file.h"
 #include "core/learning_curve.h"
 #include "server/cli/commands.h"
-#include "server/local_pool.h"
-#include "server/rollout_task.h"
-#include "server/run_directory.h"
-#include "server/training_loop.h"
+#include "server/execution/local_pool.h"
+#include "server/execution/rollout_task.h"
+#include "server/training/run_directory.h"
+#include "server/training/training_loop.h"
 
 namespace locomod::cli {
 

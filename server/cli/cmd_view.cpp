@@ -6,7 +6,7 @@
 
 #include "core/atomic_file.h"
 #include "server/cli/commands.h"
-#include "server/evaluation_replay.h"
+#include "server/evaluation/evaluation_replay.h"
 
 namespace locomod::cli {
 

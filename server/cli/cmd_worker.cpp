@@ -14,7 +14,7 @@
 #include "server/cli/commands.h"
 #include "server/cli/option_checks.h"
 #include "server/cli/stop_signals.h"
-#include "server/redis_worker.h"
+#include "server/cluster/redis_worker.h"
 
 namespace locomod::cli {
 

@@ -10,7 +10,7 @@ add_custom_target(bench_sim
 # Job server: per-iteration overhead (local pool, Redis) and worker scaling (docs/server.md).
 # `cmake --build <build> --target bench_server_run`; the Redis part needs LOCOMOD_TEST_REDIS_URL.
 add_executable(bench_server bench_server.cpp)
-target_link_libraries(bench_server PRIVATE locomod_server)
+target_link_libraries(bench_server PRIVATE locomod_server spdlog::spdlog PkgConfig::HTTPLIB)
 target_compile_definitions(bench_server PRIVATE LOCOMOD_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(bench_server locomod locomod_plugins)
 add_custom_target(bench_server_run COMMAND $<TARGET_FILE:bench_server> DEPENDS bench_server USES_TERMINAL)
@@ -26,7 +26,7 @@ add_custom_target(bench_training
 # HTTP API: GET /health latency while 64 connections hang half-open (docs/server.md, "Limits").
 # `cmake --build <build> --target bench_http_run`.
 add_executable(bench_http bench_http.cpp)
-target_link_libraries(bench_http PRIVATE locomod_server)
+target_link_libraries(bench_http PRIVATE locomod_server spdlog::spdlog PkgConfig::HTTPLIB)
 target_compile_definitions(bench_http PRIVATE LOCOMOD_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(bench_http locomod_plugins)
 add_custom_target(bench_http_run COMMAND $<TARGET_FILE:bench_http> DEPENDS bench_http USES_TERMINAL)

@@ -15,7 +15,7 @@
 
 #include "../server/raw_http_support.h"
 #include "../server/server_test_support.h"
-#include "server/http_api.h"
+#include "server/jobs/http_api.h"
 
 using namespace locomod;
 using Clock = std::chrono::steady_clock;

@@ -14,9 +14,9 @@
 
 #include "../server/process_support.h"
 #include "../server/server_test_support.h"
-#include "server/job_service.h"
-#include "server/local_pool.h"
-#include "server/redis_executor.h"
+#include "server/cluster/redis_executor.h"
+#include "server/execution/local_pool.h"
+#include "server/jobs/job_service.h"
 
 using namespace locomod;
 using Clock = std::chrono::steady_clock;

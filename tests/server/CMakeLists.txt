@@ -4,7 +4,9 @@ file(GLOB server_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test
 add_executable(test_server ${server_test_sources} ${CMAKE_SOURCE_DIR}/server/cli/option_checks.cpp)
 # zlib: test_http_api.cpp sends gzip bodies (httplib inflates them before the size check).
 find_package(ZLIB REQUIRED)
-target_link_libraries(test_server PRIVATE locomod_server locomod_test_main ZLIB::ZLIB)
+# httplib and hiredis: the tests talk HTTP and Redis themselves too (the rooms link them privately).
+target_link_libraries(test_server PRIVATE locomod_server locomod_test_main ZLIB::ZLIB PkgConfig::HTTPLIB
+                      PkgConfig::HIREDIS)
 target_compile_definitions(test_server PRIVATE LOCOMOD_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # The end-to-end tests start the locomod executable (serve, worker, client commands).
 add_dependencies(test_server locomod_plugins locomod)

@@ -6,7 +6,7 @@
 #include <set>
 #include <string>
 
-#include "server/redis_worker.h"
+#include "server/cluster/redis_worker.h"
 #include "server_test_support.h"
 
 namespace locomod::test {

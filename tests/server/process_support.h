@@ -18,7 +18,7 @@
 
 #include <httplib.h>
 
-#include "server/redis_connection.h"
+#include "server/cluster/redis_connection.h"
 
 namespace locomod::test {
 

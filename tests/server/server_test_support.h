@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "core/plugin_registry.h"
-#include "server/executor.h"
+#include "server/execution/executor.h"
 
 namespace locomod::test {
 

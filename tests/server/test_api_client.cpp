@@ -5,7 +5,7 @@
 #include <httplib.h>
 
 #include "process_support.h"
-#include "server/api_client.h"
+#include "server/jobs/api_client.h"
 
 using namespace locomod;
 

@@ -7,7 +7,7 @@
 
 #include "core/weight_set_io.h"
 #include "process_support.h"
-#include "server/api_client.h"
+#include "server/jobs/api_client.h"
 #include "server_test_support.h"
 
 using namespace locomod;

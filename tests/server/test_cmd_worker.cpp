@@ -7,8 +7,8 @@
 
 #include "core/weight_set_io.h"
 #include "process_support.h"
-#include "server/api_client.h"
-#include "server/redis_protocol.h"
+#include "server/cluster/redis_protocol.h"
+#include "server/jobs/api_client.h"
 #include "server_test_support.h"
 
 using namespace locomod;

@@ -2,7 +2,7 @@
 #include <cstring>
 
 #include "evaluation_test_support.h"
-#include "server/controller_assembly.h"
+#include "server/execution/controller_assembly.h"
 #include "sim/robot_model.h"
 
 using namespace locomod;

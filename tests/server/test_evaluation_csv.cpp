@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 #include <sstream>
 
-#include "server/evaluation_csv.h"
+#include "server/evaluation/evaluation_csv.h"
 
 using namespace locomod;
 

@@ -2,7 +2,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "server/evaluation_html.h"
+#include "server/evaluation/evaluation_html.h"
 #include "server_test_support.h"
 
 using namespace locomod;
@@ -49,10 +49,10 @@ TEST_CASE("without the plotting library the assets say how to get it") {
 }
 
 TEST_CASE("the shipped template renders with the shipped script") {
-  const ReportAssets a = load_report_assets(std::string(LOCOMOD_TEST_SOURCE_DIR) + "/server/web");
+  const ReportAssets a = load_report_assets(std::string(LOCOMOD_TEST_SOURCE_DIR) + "/server/evaluation/web");
   const std::string html = render_report_html(tiny_report(), a);
   CHECK_THAT(html, Catch::Contains("id=\"report-data\""));
   for (const char* name : {"{{TITLE}}", "{{REPORT_DATA}}", "{{REPORT_JS}}", "{{LIBRARY_JS}}", "{{LIBRARY_CSS}}"})
     CHECK(html.find(name) == std::string::npos);
-  if (a.library_js.empty()) WARN("uPlot not installed in server/web (npm ci): page without plots");
+  if (a.library_js.empty()) WARN("uPlot not installed in server/evaluation/web (npm ci): page without plots");
 }

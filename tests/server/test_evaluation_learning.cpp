@@ -2,9 +2,9 @@
 #include <fstream>
 
 #include "evaluation_test_support.h"
-#include "server/evaluation_learning.h"
-#include "server/run_directory.h"
-#include "server/training_loop.h"
+#include "server/evaluation/evaluation_learning.h"
+#include "server/training/run_directory.h"
+#include "server/training/training_loop.h"
 #include "server_test_support.h"
 
 using namespace locomod;

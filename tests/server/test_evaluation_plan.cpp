@@ -1,8 +1,9 @@
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <functional>
 
 #include "evaluation_test_support.h"
-#include "server/evaluation_plan.h"
+#include "server/evaluation/evaluation_plan.h"
 
 using namespace locomod;
 
@@ -135,4 +136,16 @@ TEST_CASE("recordings whose file names would collide are refused") {
                 p["cases"][2]["name"] = "posture!";
               },
               {"cases[2].record", "posture_-plate_height_0.02-controller-101.json", "cases[1].record"});
+}
+
+TEST_CASE("point labels list the swept values") {
+  CHECK(point_label({}) == "-");
+  CHECK(point_label({{"a", 0.05}, {"b", 2}}) == "a=0.05, b=2");
+}
+
+TEST_CASE("summary metrics are numbers only") {
+  const std::vector<std::string>& m = summary_metrics();
+  CHECK(std::count(m.begin(), m.end(), "distance_m") == 1);
+  CHECK(std::count(m.begin(), m.end(), "reached_goal") == 0);
+  CHECK(std::count(m.begin(), m.end(), "final_position") == 0);
 }

@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "recording_test_support.h"
-#include "server/evaluation_recordings.h"
+#include "server/evaluation/evaluation_recordings.h"
 
 using namespace locomod;
 

@@ -3,13 +3,13 @@
 #include <fstream>
 
 #include "recording_test_support.h"
-#include "server/evaluation_replay.h"
+#include "server/evaluation/evaluation_replay.h"
 
 using namespace locomod;
 
 namespace {
 
-std::string web_folder() { return std::string(LOCOMOD_TEST_SOURCE_DIR) + "/server/web"; }
+std::string web_folder() { return std::string(LOCOMOD_TEST_SOURCE_DIR) + "/server/evaluation/web"; }
 
 std::string check_error(const nlohmann::json& j) {
   try {
@@ -62,7 +62,7 @@ TEST_CASE("the replay page inlines the recording, its trace and the scripts", "[
   for (const char* name : {"{{TITLE}}", "{{REPLAY_DATA}}", "{{THREE_IMPORT_MAP}}", "{{TRACE_JS}}"})
     CHECK(html.find(name) == std::string::npos);
   if (a.three_import_map.empty()) {
-    WARN("three.js not installed in server/web (npm ci): replay page without the 3-D view");
+    WARN("three.js not installed in server/evaluation/web (npm ci): replay page without the 3-D view");
   } else {
     CHECK_THAT(html, Catch::Contains("\"three\":\"data:text/javascript;base64,"));
   }

@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "server/evaluation_report.h"
+#include "server/evaluation/evaluation_report.h"
 
 using namespace locomod;
 
@@ -48,11 +48,6 @@ TEST_CASE("report.json carries every rollout and the summary, labelled") {
   CHECK(j["summary"][0]["success_rate"] == 1.0);
   CHECK(j["summary"][1]["failed"] == 1);
   CHECK(j["summary"][1]["metrics"]["distance_m"]["mean"].is_null());  // NaN: no valid rollout
-}
-
-TEST_CASE("point labels list the swept values") {
-  CHECK(point_label({}) == "-");
-  CHECK(point_label({{"a", 0.05}, {"b", 2}}) == "a=0.05, b=2");
 }
 
 TEST_CASE("report.json lists the recorded rollouts and their files") {

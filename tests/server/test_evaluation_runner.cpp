@@ -1,9 +1,9 @@
 #include <catch2/catch.hpp>
 
 #include "evaluation_test_support.h"
-#include "server/evaluation_csv.h"
-#include "server/evaluation_report.h"
-#include "server/evaluation_runner.h"
+#include "server/evaluation/evaluation_csv.h"
+#include "server/evaluation/evaluation_report.h"
+#include "server/evaluation/evaluation_runner.h"
 
 using namespace locomod;
 

@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "server/evaluation_summary.h"
+#include "server/evaluation/evaluation_summary.h"
 
 using namespace locomod;
 
@@ -54,11 +54,4 @@ TEST_CASE("a group whose every rollout failed has no statistics") {
   REQUIRE(g.size() == 1);
   CHECK(g[0].success_rate == 0);
   CHECK(std::isnan(metric(g[0], "distance_m")));
-}
-
-TEST_CASE("summary metrics are numbers only") {
-  const std::vector<std::string>& m = summary_metrics();
-  CHECK(std::count(m.begin(), m.end(), "distance_m") == 1);
-  CHECK(std::count(m.begin(), m.end(), "reached_goal") == 0);
-  CHECK(std::count(m.begin(), m.end(), "final_position") == 0);
 }

@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "server/evaluation_table.h"
+#include "server/evaluation/evaluation_table.h"
 
 using namespace locomod;
 

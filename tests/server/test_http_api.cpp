@@ -7,7 +7,7 @@
 #include <httplib.h>
 
 #include "raw_http_support.h"
-#include "server/http_api.h"
+#include "server/jobs/http_api.h"
 #include "server_test_support.h"
 
 using namespace locomod;

@@ -4,7 +4,7 @@
 
 #include "core/home.h"
 #include "core/weight_set_io.h"
-#include "server/job_service.h"
+#include "server/jobs/job_service.h"
 #include "server_test_support.h"
 
 using namespace locomod;

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
-#include "server/job_store.h"
+#include "server/jobs/job_store.h"
+#include "server/training/training_run.h"
 #include "server_test_support.h"
 
 using namespace locomod;
@@ -18,6 +19,12 @@ IterationRecord step(TrainingRun& run) {
   std::vector<RolloutOutcome> out;
   for (const RolloutTask& t : run.tasks()) out.push_back(test::fake_outcome(t));
   return run.complete(out);
+}
+
+/// Runs one iteration of `run` and commits it.
+void commit_step(JobStore& store, TrainingRun& run, double seconds) {
+  const IterationRecord r = step(run);
+  store.commit_iteration(run_progress(run), r, seconds);
 }
 
 }  // namespace
@@ -45,7 +52,7 @@ TEST_CASE("job store: each iteration commits rollouts, curve and the exact learn
   JobStore store(dir.path() + "/locomod.db");
   store.create("j", tiny_job(), {});
   TrainingRun run("j", tiny_job());
-  for (int i = 0; i < 2; ++i) store.commit_iteration(run, step(run), 0.5);
+  for (int i = 0; i < 2; ++i) commit_step(store, run, 0.5);
 
   const auto s = store.get("j");
   CHECK(s->iteration == 2);
@@ -68,15 +75,15 @@ TEST_CASE("job store: an iteration committed twice is refused and changes nothin
   store.create("j", tiny_job(), {});
   TrainingRun run("j", tiny_job());
   const IterationRecord first = step(run);
-  store.commit_iteration(run, first, 0.1);
+  store.commit_iteration(run_progress(run), first, 0.1);
   const nlohmann::json state = store.load("j").state;
-  CHECK_THROWS(store.commit_iteration(run, first, 0.1));
+  CHECK_THROWS(store.commit_iteration(run_progress(run), first, 0.1));
   CHECK(store.curve("j").size() == 1);
   CHECK(store.rollouts("j", 0).size() == 3);
   CHECK(store.load("j").state == state);
   // A commit for a job that is gone fails too, leaving no orphan rows.
   TrainingRun other("ghost", tiny_job());
-  CHECK_THROWS_WITH(store.commit_iteration(other, step(other), 0.1), Catch::Contains("ghost"));
+  CHECK_THROWS_WITH(commit_step(store, other, 0.1), Catch::Contains("ghost"));
   CHECK(store.rollouts("ghost", 0).empty());
 }
 
@@ -90,7 +97,7 @@ TEST_CASE("job store: unfinished jobs in submission order - remove cascades", "[
     store.set_status("b", JobStatus::running);
     store.set_status("d", JobStatus::failed, "it broke");
     TrainingRun run("c", tiny_job());
-    store.commit_iteration(run, step(run), 0.1);
+    commit_step(store, run, 0.1);
   }
   JobStore store(path);  // reopened: everything was on disk
   CHECK(store.unfinished() == std::vector<std::string>{"c", "b"});

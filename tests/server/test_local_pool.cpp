@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 
-#include "server/local_pool.h"
-#include "server/training_run.h"
+#include "server/execution/local_pool.h"
+#include "server/training/training_run.h"
 #include "server_test_support.h"
 
 using namespace locomod;

@@ -3,7 +3,7 @@
 #include <hiredis/hiredis.h>
 
 #include "process_support.h"
-#include "server/redis_connection.h"
+#include "server/cluster/redis_connection.h"
 
 using namespace locomod;
 

@@ -4,9 +4,9 @@
 
 #include "fake_runner.h"
 #include "process_support.h"
-#include "server/redis_executor.h"
-#include "server/redis_protocol.h"
-#include "server/training_run.h"
+#include "server/cluster/redis_executor.h"
+#include "server/cluster/redis_protocol.h"
+#include "server/training/training_run.h"
 
 using namespace locomod;
 using namespace std::chrono_literals;

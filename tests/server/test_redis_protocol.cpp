@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "server/redis_protocol.h"
+#include "server/cluster/redis_protocol.h"
 
 using namespace locomod;
 namespace rp = locomod::redis_protocol;

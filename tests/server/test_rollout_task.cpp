@@ -2,8 +2,8 @@
 
 #include <set>
 
-#include "server/rollout_task.h"
-#include "server/training_run.h"
+#include "server/execution/rollout_task.h"
+#include "server/training/training_run.h"
 #include "server_test_support.h"
 
 using namespace locomod;

@@ -6,8 +6,8 @@
 
 #include "core/weight_set_io.h"
 #include "process_support.h"
-#include "server/run_directory.h"
-#include "server/training_loop.h"
+#include "server/training/run_directory.h"
+#include "server/training/training_loop.h"
 #include "server_test_support.h"
 
 using namespace locomod;

@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "server/sqlite_db.h"
+#include "server/jobs/sqlite_db.h"
 #include "server_test_support.h"
 
 using namespace locomod;

@@ -3,7 +3,7 @@
 #include <condition_variable>
 #include <stdexcept>
 
-#include "server/thread_pool.h"
+#include "server/execution/thread_pool.h"
 
 using namespace locomod;
 

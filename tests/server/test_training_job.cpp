@@ -7,7 +7,7 @@
 
 #include "core/weight_set_io.h"
 #include "evaluation_test_support.h"
-#include "server/training_job.h"
+#include "server/execution/training_job.h"
 
 using namespace locomod;
 

@@ -1,6 +1,6 @@
 #include <catch2/catch.hpp>
 
-#include "server/training_loop.h"
+#include "server/training/training_loop.h"
 #include "server_test_support.h"
 
 using namespace locomod;

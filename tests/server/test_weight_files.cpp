@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "core/weight_set_io.h"
-#include "server/weight_files.h"
+#include "server/jobs/weight_files.h"
 #include "server_test_support.h"
 
 using namespace locomod;

@@ -1,0 +1,30 @@
+// Learning curves of repeated training runs, read back from their log.csv files.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/learning_curve.h"
+#include "server/evaluation/evaluation_plan.h"
+
+namespace locomod {
+
+/// The mean reward per iteration (column reward_mean) of a log.csv as RunDirectory writes it.
+/// Throws std::runtime_error naming the file and the line for a missing column or a bad number.
+std::vector<double> read_reward_curve(const std::string& log_csv);
+
+/// The curves of one group of runs, their mean +- SD band and each run's iterations to 90 %
+/// of its final improvement.
+struct LearningCurves {
+  std::string label;
+  std::vector<std::string> runs;
+  std::vector<std::vector<double>> curves;
+  CurveBand band;
+  std::vector<int> iterations_to_90pct;
+};
+
+LearningCurves read_learning_curves(const LearningGroup& group);
+nlohmann::json to_json(const LearningCurves& c);
+
+}  // namespace locomod

@@ -1,0 +1,22 @@
+// report.json of `locomod eval`: the plan as run, the summary per group and every rollout.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "server/evaluation/evaluation_learning.h"
+#include "server/evaluation/evaluation_plan.h"
+#include "server/evaluation/evaluation_runner.h"
+#include "server/evaluation/evaluation_summary.h"
+
+namespace locomod {
+
+/// {"format": "locomod.eval-report", "version": 1, "plan", "controllers", "cases" (with their
+/// sweep points), "summary" (per controller, case and point: success rate, mean/sd of the
+/// summary metrics), "rollouts" (every rollout's metrics), "learning", "recordings" (per
+/// recorded rollout: controller, case, point, seed and its files under recordings/)}. No
+/// times or host names: the same plan gives the same document.
+nlohmann::json report_json(const EvalPlan& plan, const std::vector<EvalRollout>& rollouts,
+                           const std::vector<EvalGroup>& groups, const std::vector<LearningCurves>& learning);
+
+}  // namespace locomod

@@ -1,0 +1,377 @@
+#include "server/execution/training_job.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include "core/home.h"
+#include "core/json_fields.h"
+#include "core/json_intake.h"
+#include "core/plugin_params.h"
+#include "core/weight_set_io.h"
+#include "sim/robot_model.h"
+
+namespace locomod {
+
+namespace fs = std::filesystem;
+
+JobError::JobError(const std::string& origin, std::vector<std::string> problems)
+    : std::runtime_error([&] {
+        std::string msg = origin + ": invalid job";
+        for (const std::string& p : problems) msg += "\n  " + p;
+        return msg;
+      }()),
+      problems_(std::move(problems)) {}
+
+namespace {
+
+const std::set<std::string> kKeys = {"name",    "behaviour", "robot",      "base",   "modules",
+                                     "initial", "scene",     "scene_params", "scene_ranges", "params", "iterations",
+                                     "rollouts", "noise",    "decay",      "rollout_seconds", "seed", "learn"};
+
+constexpr size_t kMaxNameLength = 200;  // a label for logs and folders, not a document
+
+/// Collects the problems of one job file instead of stopping at the first.
+class Checker {
+ public:
+  explicit Checker(const nlohmann::json& j) : j_(j) {}
+
+  void problem(const std::string& field, const std::string& what) {
+    problems_.push_back("field '" + field + "': " + what);
+  }
+  const std::vector<std::string>& problems() const { return problems_; }
+
+  bool has(const std::string& f) const { return j_.contains(f); }
+
+  std::string string(const std::string& f, const std::string& fallback) {
+    if (!has(f)) return fallback;
+    if (!j_[f].is_string() || j_[f].get<std::string>().empty()) {
+      problem(f, "expected a non-empty string");
+      return fallback;
+    }
+    return j_[f].get<std::string>();
+  }
+
+  /// Non-negative integers only (every integer field of a job is a count or a seed).
+  template <typename T>
+  T integer(const std::string& f, T fallback, T lo, T hi) {
+    if (!has(f)) return fallback;
+    const nlohmann::json& v = j_[f];
+    // Parsed text holds positive integers as unsigned, JSON built in code as signed.
+    const bool non_negative = v.is_number_unsigned() || (v.is_number_integer() && v.get<int64_t>() >= 0);
+    const uint64_t x = non_negative ? v.get<uint64_t>() : 0;
+    if (!non_negative || x < uint64_t(lo) || x > uint64_t(hi)) {
+      problem(f, "expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      return fallback;
+    }
+    return static_cast<T>(x);
+  }
+
+  double number(const std::string& f, double fallback, double lo, double hi, bool open_lo) {
+    if (!has(f)) return fallback;
+    const nlohmann::json& v = j_[f];
+    const double x = v.is_number() ? v.get<double>() : NAN;
+    if (!std::isfinite(x) || x > hi || (open_lo ? x <= lo : x < lo)) {
+      problem(f, "expected a number in " + std::string(open_lo ? "(" : "[") + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "]");
+      return fallback;
+    }
+    return x;
+  }
+
+ private:
+  const nlohmann::json& j_;
+  std::vector<std::string> problems_;
+};
+
+bool inside(const fs::path& path, const fs::path& folder) {
+  const auto [f, p] = std::mismatch(folder.begin(), folder.end(), path.begin(), path.end());
+  return f == folder.end();
+}
+
+/// The file a submitted job's path names, or "" when it is absent or outside what it may read.
+std::string confined_file(const std::string& p, const JobPaths& paths) {
+  const fs::path path(p);
+  if (p.empty() || path.is_absolute() || paths.folders.empty()) return "";
+  for (const auto& part : path)
+    if (part == ".." || part == ".") return "";
+  if (std::find(kConfinedFolders.begin(), kConfinedFolders.end(), path.begin()->string()) == kConfinedFolders.end())
+    return "";
+  std::error_code ec;
+  const fs::path root = fs::canonical(fs::path(paths.folders.front()) / *path.begin(), ec);
+  if (ec) return "";
+  const fs::path file = fs::canonical(fs::path(paths.folders.front()) / path, ec);
+  if (ec || !fs::is_regular_file(file) || !inside(file, root)) return "";
+  if (!paths.hidden.empty()) {
+    const fs::path hidden = fs::weakly_canonical(paths.hidden, ec);
+    if (!ec && inside(file, hidden)) return "";
+  }
+  return file.string();
+}
+
+/// Resolves a path of a job file; returns "" (and records why) when it is not allowed or absent.
+std::string resolve_path(Checker& c, const std::string& field, const std::string& p, const JobPaths& paths) {
+  if (!paths.confined) {
+    const std::string found = find_in_folders(p, paths.folders);
+    if (found.empty()) c.problem(field, "no such file: " + p);
+    return found;
+  }
+  const std::string found = confined_file(p, paths);
+  if (found.empty())
+    c.problem(field, "no file '" + printable(p) + "' under the server tree's weights/, jobs/ or environments/");
+  return found;
+}
+
+/// Reads a weight set and records its file in job.sources; "file.json#ParameterSet" takes that
+/// field of weights from a JSON file (the original's RL_job files carry initial base weights
+/// there).
+WeightSet load_weights(Checker& c, const std::string& field, const std::string& spec, const JobPaths& paths,
+                       const std::string& behaviour, TrainingJob& job) {
+  const size_t hash = spec.find('#');
+  const std::string file = resolve_path(c, field, spec.substr(0, hash), paths);
+  if (file.empty()) return {};
+  job.sources[field] = hash == std::string::npos ? file : file + spec.substr(hash);
+  try {
+    if (hash == std::string::npos) return read_weight_set(file);
+    const std::string key = spec.substr(hash + 1);
+    const nlohmann::json doc = read_json_file(file);
+    const JsonFields f(doc, file);
+    WeightSet w;
+    w.behaviour = behaviour;
+    w.weights = f.numbers(key);
+    w.provenance.job = spec;
+    return w;
+  } catch (const std::exception& e) {
+    c.problem(field, paths.confined ? without_folder(e.what(), paths.folders.front()) : e.what());
+    return {};
+  }
+}
+
+}  // namespace
+
+TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const PluginRegistry& plugins,
+                      const JobPaths& paths) {
+  if (!j.is_object()) throw JobError(origin, {"top level: expected a JSON object"});
+  Checker c(j);
+  for (const auto& [key, value] : j.items())
+    if (!kKeys.count(key))
+      c.problem(key, "unknown key (known: behaviour, name, robot, base, modules, initial, scene, scene_params, "
+                     "scene_ranges, params, iterations, rollouts, noise, decay, rollout_seconds, seed, learn)");
+  TrainingJob job;
+  job.behaviour = c.string("behaviour", "");
+  if (!c.has("behaviour")) c.problem("behaviour", "missing");
+  const LocomodPlugin* plugin = job.behaviour.empty() ? nullptr : plugins.find(job.behaviour);
+  if (!job.behaviour.empty() && !plugin)
+    c.problem("behaviour", "unknown behaviour '" + job.behaviour + "' (loaded: " + plugins.known_names() + ")");
+  job.name = c.string("name", job.behaviour);
+  if (job.name.size() > kMaxNameLength)
+    c.problem("name", "expected at most " + std::to_string(kMaxNameLength) + " characters");
+  job.robot = c.string("robot", "morf");
+  const RobotLayout* layout = nullptr;
+  const bool robot_name = !job.robot.empty() && job.robot.size() <= 64 &&
+                          job.robot.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") ==
+                              std::string::npos;
+  if (paths.confined && !robot_name) {
+    c.problem("robot", "expected the name of a robot under the server tree's robots/ (letters, digits, '_', '-')");
+  } else {
+    try {
+      layout = &sim::robot_model(job.robot).layout;
+    } catch (const std::exception& e) {
+      c.problem("robot", paths.confined ? without_folder(e.what(), paths.folders.front()) : e.what());
+    }
+  }
+  // A set fits when it drives legs like this robot's and was learned on it.
+  const auto misfit = [&](const WeightSet& w) -> std::string {
+    if (!layout) return "";
+    const std::string why = layout_mismatch(w, *layout);
+    if (!why.empty()) return why;
+    if (w.robot != layout->robot) return "was learned on robot '" + w.robot + "', not '" + layout->robot + "'";
+    return "";
+  };
+
+  job.iterations = c.integer<int>("iterations", 100, 1, 10000);
+  job.rollouts = c.integer<int>("rollouts", 8, 2, 256);
+  job.seed = c.integer<uint64_t>("seed", 1, 0, UINT64_MAX);
+  job.decay = c.number("decay", 0.995, 0.0, 1.0, true);
+  job.noise = c.number("noise", plugin ? plugin->noise_sigma : 0.02, 0.0, 10.0, true);
+  job.rollout_seconds = c.number("rollout_seconds", plugin ? plugin->rollout_seconds : 6.0, 0.0, 600.0, true);
+  job.scene = c.string("scene", plugin && plugin->scene ? plugin->scene : "");
+  if (c.has("learn")) {
+    const nlohmann::json& l = j["learn"];
+    std::set<std::string> groups;
+    const std::vector<std::string> known = layout ? layout->joint_groups : std::vector<std::string>{};
+    std::string names;
+    for (const std::string& g : known) names += (names.empty() ? "" : ", ") + g;
+    for (const nlohmann::json& g : l.is_array() ? l : nlohmann::json::array())
+      if (g.is_string() && std::count(known.begin(), known.end(), g.get<std::string>()))
+        groups.insert(g.get<std::string>());
+    if (!l.is_array() || l.empty() || groups.size() != l.size())
+      c.problem("learn", "expected a list of distinct joint groups out of the robot's " + names);
+    else job.learn = l.get<std::vector<std::string>>();
+  } else if (layout) {
+    job.learn = layout->joint_groups;
+  }
+
+  if (c.has("scene_params")) {
+    const nlohmann::json& sp = j["scene_params"];
+    if (!sp.is_object()) c.problem("scene_params", "expected an object {name: number}");
+    else
+      for (const auto& [k, v] : sp.items()) {
+        if (!v.is_number() || !std::isfinite(v.get<double>())) c.problem("scene_params." + k, "expected a finite number");
+        else job.scene_params[k] = v.get<double>();
+      }
+  }
+  if (c.has("scene_ranges")) {
+    const nlohmann::json& sr = j["scene_ranges"];
+    if (!sr.is_object()) c.problem("scene_ranges", "expected an object {name: [lo, hi]}");
+    else
+      for (const auto& [k, v] : sr.items()) {
+        const bool pair = v.is_array() && v.size() == 2 && v[0].is_number() && v[1].is_number() &&
+                          std::isfinite(v[0].get<double>()) && std::isfinite(v[1].get<double>());
+        if (!pair || v[0].get<double>() > v[1].get<double>())
+          c.problem("scene_ranges." + k, "expected [lo, hi], two finite numbers with lo <= hi");
+        else if (job.scene_params.count(k))
+          c.problem("scene_ranges." + k, "is also fixed in scene_params; give it in one of them");
+        else job.scene_ranges[k] = {v[0].get<double>(), v[1].get<double>()};
+      }
+  }
+  if (c.has("params")) job.param_overrides = j["params"];
+  if (plugin) {
+    try {
+      job.params = resolve_params(*plugin, c.has("params") ? j["params"] : nlohmann::json(), "params");
+    } catch (const std::exception& e) {
+      c.problem("params", e.what());
+    }
+  }
+
+  const bool base = job.behaviour == "base";
+  if (base && c.has("base")) c.problem("base", "a base job learns the base itself; use 'initial' to start elsewhere");
+  if (base && c.has("modules")) c.problem("modules", "a base job runs without modules");
+  if (!base) {
+    const std::string default_base = "weights/" + (layout ? layout->robot : job.robot) + "/base.json";
+    job.base = load_weights(c, "base", c.string("base", default_base), paths, "base", job);
+    if (!job.base.behaviour.empty() && job.base.behaviour != "base")
+      c.problem("base", "is a '" + job.base.behaviour + "' weight set, not a base");
+    else if (const std::string why = job.base.behaviour.empty() ? "" : misfit(job.base); !why.empty())
+      c.problem("base", why);
+  }
+  if (c.has("modules")) {
+    const nlohmann::json& m = j["modules"];
+    std::map<std::string, std::string> taken;  // behaviour -> the field that brought it
+    const std::string base_id = job.base.behaviour.empty() ? "" : weight_fingerprint(job.base);
+    if (!m.is_array()) c.problem("modules", "expected an array of weight-set paths");
+    else if (m.size() + 2 > plugins.plugins().size())
+      c.problem("modules", "expected at most " + std::to_string(plugins.plugins().size() - 2) +
+                               " modules: one per loaded behaviour other than the base and this job's");
+    else
+      for (size_t i = 0; i < m.size(); ++i) {
+        const std::string field = "modules[" + std::to_string(i) + "]";
+        if (!m[i].is_string()) {
+          c.problem(field, "expected a path");
+          continue;
+        }
+        WeightSet w = load_weights(c, field, m[i].get<std::string>(), paths, "", job);
+        if (w.behaviour.empty()) continue;
+        const LocomodPlugin* plugin = plugins.find(w.behaviour);
+        if (!plugin) c.problem(field, "no plugin for behaviour '" + w.behaviour + "'");
+        else if (w.behaviour == job.behaviour || w.behaviour == "base")
+          c.problem(field, "'" + w.behaviour + "' cannot be a frozen module of this job");
+        else if (taken.count(w.behaviour))
+          c.problem(field, "a second '" + w.behaviour + "' module (the first is " + taken[w.behaviour] + ")");
+        else if (const std::string why = misfit(w); !why.empty())
+          c.problem(field, why);
+        else if (!w.learned_on.empty() && !base_id.empty() && w.learned_on != base_id)
+          c.problem(field, "was learned on another base (" + w.learned_on + "), not on this job's base (" + base_id + ")");
+        else try {
+            learned_params(*plugin, w, job.sources.at(field));  // checked here so that no rollout fails on it
+            taken[w.behaviour] = field;
+            job.modules.push_back(std::move(w));
+          } catch (const std::invalid_argument& e) {
+            c.problem(field, e.what());
+          }
+      }
+  }
+  if (c.has("initial")) {
+    job.initial = load_weights(c, "initial", c.string("initial", ""), paths, job.behaviour, job);
+    const std::string why = layout && !job.initial.weights.empty() ? layout_mismatch(job.initial, *layout) : "";
+    if (!why.empty()) c.problem("initial", why);
+  } else if (layout) {
+    // A base starts from the robot's neutral stance, a module from nothing.
+    job.initial.weights = base ? stance_set(*layout).weights : std::vector<double>(layout->weights_per_set(), 0.0);
+  }
+  job.initial.behaviour = job.behaviour;
+  if (layout) {
+    job.initial.robot = layout->robot;
+    job.initial.joint_groups = layout->joint_groups;
+  }
+  job.initial.provenance = {};
+  if (!c.problems().empty()) throw JobError(origin, c.problems());
+  return job;
+}
+
+TrainingJob read_job_file(const std::string& path, const PluginRegistry& plugins, const std::string& robot) {
+  const JobPaths paths{{fs::path(path).parent_path().string(), ".", locomod_home()}, false, ""};
+  nlohmann::json j = read_json_file(path);
+  if (!robot.empty() && j.is_object()) j["robot"] = robot;
+  return parse_job(j, path, plugins, paths);
+}
+
+nlohmann::json to_json(const TrainingJob& job) {
+  nlohmann::json modules = nlohmann::json::array();
+  for (const WeightSet& w : job.modules) modules.push_back(to_json(w));
+  return {{"format", "locomod.training_job"},
+          {"version", 1},
+          {"name", job.name},
+          {"behaviour", job.behaviour},
+          {"robot", job.robot},
+          {"scene", job.scene},
+          {"scene_params", job.scene_params},
+          {"scene_ranges", job.scene_ranges},
+          {"params", job.param_overrides},
+          {"base", job.learns_base() ? nlohmann::json() : to_json(job.base)},
+          {"modules", modules},
+          {"initial", to_json(job.initial)},
+          {"sources", job.sources},
+          {"iterations", job.iterations},
+          {"rollouts", job.rollouts},
+          {"noise", job.noise},
+          {"decay", job.decay},
+          {"rollout_seconds", job.rollout_seconds},
+          {"seed", job.seed},
+          {"learn", job.learn}};
+}
+
+TrainingJob training_job_from_json(const nlohmann::json& j, const PluginRegistry& plugins) {
+  const std::string origin = "resolved job";
+  const JsonFields f(j, origin);
+  f.check_format("locomod.training_job", 1);
+  TrainingJob job;
+  job.name = f.string("name");
+  job.behaviour = f.string("behaviour");
+  job.robot = f.string("robot");
+  job.scene = f.string("scene");
+  job.scene_params = f.at("scene_params").get<std::map<std::string, double>>();
+  // Jobs stored before scene ranges existed have none.
+  if (f.has("scene_ranges"))
+    job.scene_ranges = f.at("scene_ranges").get<std::map<std::string, std::pair<double, double>>>();
+  job.param_overrides = f.at("params");
+  job.params = resolve_params(plugins.get(job.behaviour), job.param_overrides, origin + ": params");
+  if (!job.learns_base()) job.base = weight_set_from_json(f.at("base"), origin + ": base");
+  for (const nlohmann::json& m : f.at("modules")) job.modules.push_back(weight_set_from_json(m, origin + ": modules"));
+  job.initial = weight_set_from_json(f.at("initial"), origin + ": initial");
+  // Jobs stored before weight sets recorded their joints: the robot's.
+  if (job.initial.joint_groups.empty()) job.initial.joint_groups = sim::robot_model(job.robot).layout.joint_groups;
+  // Jobs stored before sources were recorded have none.
+  if (f.has("sources")) job.sources = f.at("sources").get<std::map<std::string, std::string>>();
+  job.iterations = f.integer("iterations");
+  job.rollouts = f.integer("rollouts");
+  job.noise = f.number("noise");
+  job.decay = f.number("decay");
+  job.rollout_seconds = f.number("rollout_seconds");
+  job.seed = f.unsigned64("seed");
+  if (f.has("learn")) job.learn = f.at("learn").get<std::vector<std::string>>();  // jobs stored before it: all
+  return job;
+}
+
+}  // namespace locomod

@@ -1,0 +1,45 @@
+// The job server's HTTP/JSON API over a JobService (cpp-httplib).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "server/jobs/job_service.h"
+
+namespace locomod {
+
+/// 127.0.0.0/8, ::1 or "localhost": the only addresses a server without a token may listen on.
+bool is_loopback(const std::string& host);
+
+/// What GET /jobs/{id} answers: state, iteration, rewards, sigma and an estimate of time left.
+nlohmann::json to_json(const JobSummary& job);
+
+/// Routes: POST /jobs, GET /jobs, GET /jobs/{id}, GET /jobs/{id}/curve,
+/// GET /jobs/{id}/weights/{latest|best_mean|best_max}, POST /jobs/{id}/cancel, DELETE /jobs/{id},
+/// GET /plugins, GET /health. With a token every request must carry "Authorization: Bearer
+/// <token>" (else 401). Errors are JSON {"error": message[, "problems": [...]]}.
+class HttpApi {
+ public:
+  HttpApi(JobService& service, std::string token);
+  ~HttpApi();
+  HttpApi(const HttpApi&) = delete;
+  HttpApi& operator=(const HttpApi&) = delete;
+
+  /// Binds host:port (port 0 picks a free one) and returns the port. Refuses (runtime_error) a
+  /// non-loopback host without a token, and reports a port that cannot be bound.
+  int bind(const std::string& host, int port);
+  /// Serves requests until stop(); call after bind().
+  void serve();
+  void stop();
+
+ private:
+  class Server;  // httplib's, with room to queue a burst of connections
+  void routes();
+  JobService& service_;
+  std::string token_;
+  std::unique_ptr<Server> server_;
+};
+
+}  // namespace locomod

@@ -1,0 +1,206 @@
+#include "server/jobs/job_service.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+
+#include <spdlog/spdlog.h>
+
+#include "core/json_intake.h"
+
+#include "core/home.h"
+#include "server/execution/rollout_task.h"
+#include "server/training/training_loop.h"
+#include "sim/robot_model.h"
+#include "sim/scene_loader.h"
+
+namespace locomod {
+
+namespace {
+
+/// Commits each finished iteration, then queues its weight files.
+class StoreObserver : public TrainingObserver {
+ public:
+  StoreObserver(JobStore& store, WeightFiles& weights) : store_(store), weights_(weights), last_(Clock::now()) {}
+
+  void iteration_done(const TrainingRun& run, const IterationRecord& record) override {
+    const Clock::time_point now = Clock::now();
+    store_.commit_iteration(run_progress(run), record, std::chrono::duration<double>(now - last_).count());
+    weights_.write_later(run);
+    last_ = now;
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  JobStore& store_;
+  WeightFiles& weights_;
+  Clock::time_point last_;
+};
+
+std::string database_in(const std::string& data_dir) {
+  std::filesystem::create_directories(data_dir);
+  return data_dir + "/locomod.db";
+}
+
+/// A submitted job names its scene, never a path: workers on other hosts resolve the name in
+/// their own LOCOMOD_HOME, and a request must not make the server read files outside it.
+void check_scene(const TrainingJob& job, const std::string& origin) {
+  const bool plain = !job.scene.empty() && job.scene.find_first_of("/\\") == std::string::npos &&
+                     job.scene.find("..") == std::string::npos;
+  if (!plain)
+    throw JobError(origin, {"field 'scene': expected a scene name from environments/ (no paths here), got '" +
+                                printable(job.scene) + "'"});
+  try {
+    sim::load_scene(job.scene, rollout_scene_params(job, 0), sim::robot_model(job.robot).scene_variables());
+  } catch (const std::exception& e) {
+    throw JobError(origin, {"field 'scene': " + without_folder(e.what(), locomod_home())});
+  }
+}
+
+TrainingRun restore(const std::string& id, const StoredJob& stored, const PluginRegistry& plugins) {
+  TrainingJob job = training_job_from_json(stored.job, plugins);
+  if (stored.state.is_null()) return TrainingRun(id, std::move(job));
+  return TrainingRun::resume(id, std::move(job), stored.state);
+}
+
+}  // namespace
+
+JobService::JobService(JobServiceOptions options, std::shared_ptr<const PluginRegistry> plugins,
+                       std::shared_ptr<Executor> executor)
+    : options_(std::move(options)),
+      plugins_(std::move(plugins)),
+      executor_(std::move(executor)),
+      store_(database_in(options_.data_dir), options_.durable),
+      weights_(options_.data_dir + "/weights") {
+  for (const std::string& id : store_.unfinished()) {
+    // The files may lag the database by the iteration that was being written at the crash.
+    try {
+      const StoredJob stored = store_.load(id);
+      if (!stored.state.is_null()) weights_.write_now(restore(id, stored, *plugins_));
+      queue_.push_back(id);
+      spdlog::info("job {}: resuming", id);
+    } catch (const std::exception& e) {
+      store_.set_status(id, JobStatus::failed, std::string("cannot resume: ") + e.what());
+    }
+  }
+  for (int i = 0; i < std::max(1, options_.max_running); ++i) runners_.emplace_back([this] { runner(); });
+}
+
+JobService::~JobService() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+    for (auto& [id, active] : active_) active->stop = true;
+  }
+  wake_.notify_all();
+  for (std::thread& t : runners_) t.join();
+}
+
+bool is_job_id(const std::string& s) {
+  const auto hex = [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); };
+  return s.size() == 16 && std::all_of(s.begin(), s.end(), hex);
+}
+
+std::string JobService::new_id() {
+  // Random, not sequential: ids also name Redis keys, which outlive a data folder. The format
+  // is the one is_job_id() accepts.
+  static thread_local std::mt19937_64 rng(std::random_device{}());
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(rng()));
+  return buf;
+}
+
+std::string JobService::submit(const nlohmann::json& job_file) {
+  const std::string origin = "submitted job";
+  TrainingJob job;
+  try {
+    job = parse_job(job_file, origin, *plugins_, JobPaths{{locomod_home()}, true, options_.data_dir});
+    check_scene(job, origin);
+  } catch (const JobError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw JobError(origin, {e.what()});
+  }
+  const std::string id = new_id();
+  store_.create(id, job, job_file);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    queue_.push_back(id);
+  }
+  wake_.notify_one();
+  return id;
+}
+
+std::optional<std::string> JobService::weights_file(const std::string& id, const std::string& kind) {
+  const std::string path = weights_.path(id, kind);
+  if (!store_.get(id) || !std::filesystem::exists(path)) return std::nullopt;
+  return path;
+}
+
+bool JobService::cancel(const std::string& id) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  const auto queued = std::find(queue_.begin(), queue_.end(), id);
+  if (queued != queue_.end()) {
+    queue_.erase(queued);
+    store_.set_status(id, JobStatus::cancelled);
+    return true;
+  }
+  const auto it = active_.find(id);
+  if (it != active_.end()) {
+    it->second->cancelled = true;
+    it->second->stop = true;
+    finished_.wait(lock, [&] { return !active_.count(id); });
+    return true;
+  }
+  return store_.get(id).has_value();
+}
+
+bool JobService::remove(const std::string& id) {
+  if (!cancel(id)) return false;
+  weights_.remove(id);
+  return store_.remove(id);
+}
+
+void JobService::runner() {
+  for (;;) {
+    std::string id;
+    std::shared_ptr<Active> active = std::make_shared<Active>();
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wake_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
+      if (stopping_) return;
+      id = queue_.front();
+      queue_.pop_front();
+      active_[id] = active;
+    }
+    train(id, *active);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      active_.erase(id);
+    }
+    finished_.notify_all();
+  }
+}
+
+void JobService::train(const std::string& id, Active& active) {
+  try {
+    TrainingRun run = restore(id, store_.load(id), *plugins_);
+    store_.set_status(id, JobStatus::running);
+    StoreObserver observer(store_, weights_);
+    const bool finished = run_training(run, *executor_, observer, &active.stop);
+    if (!finished && !active.cancelled) return;  // shutdown: resumes on the next start
+    if (!finished) executor_->forget(id);
+    // Final files first, so that a job marked done or cancelled always has them complete.
+    if (run.iteration() > 0) weights_.write_now(run);
+    store_.set_status(id, finished ? JobStatus::done : JobStatus::cancelled);
+    spdlog::info("job {}: {} after {} iterations", id, finished ? "done" : "cancelled", run.iteration());
+  } catch (const std::exception& e) {
+    executor_->forget(id);
+    store_.set_status(id, JobStatus::failed, e.what());
+    spdlog::error("job {}: failed: {}", id, e.what());
+  }
+}
+
+}  // namespace locomod

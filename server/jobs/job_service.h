@@ -1,0 +1,85 @@
+// The job server's scheduler: queues submitted jobs, trains them through the shared training
+// loop, commits every iteration, and resumes unfinished jobs after a restart.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "server/execution/executor.h"
+#include "server/jobs/job_store.h"
+#include "server/jobs/weight_files.h"
+
+namespace locomod {
+
+struct JobServiceOptions {
+  std::string data_dir = "locomod-data";  // locomod.db and weights/
+  int max_running = 4;                    // jobs trained at once; they share the executor's workers
+  bool durable = false;                   // sync each commit to disk (see JobStore)
+};
+
+/// Whether `s` has the form of the ids JobService gives jobs (16 lowercase hex digits): nothing
+/// else can name a job, so a caller may refuse it before using it anywhere.
+bool is_job_id(const std::string& s);
+
+/// Owns the job store and a few runner threads. Each runner takes the oldest queued job and
+/// drives run_training() on it with an observer that commits every finished iteration in one
+/// transaction. Jobs left queued or running by an earlier process are resumed from their last
+/// committed iteration when the service starts.
+class JobService {
+ public:
+  JobService(JobServiceOptions options, std::shared_ptr<const PluginRegistry> plugins,
+             std::shared_ptr<Executor> executor);
+  /// Abandons the iterations in progress; their jobs stay unfinished and resume next start.
+  ~JobService();
+  JobService(const JobService&) = delete;
+  JobService& operator=(const JobService&) = delete;
+
+  /// Validates a job file's JSON (paths confined to LOCOMOD_HOME) and queues it; returns its
+  /// id. Throws JobError listing every bad field; nothing is stored then.
+  std::string submit(const nlohmann::json& job_file);
+  std::vector<JobSummary> list() { return store_.list(); }
+  std::optional<JobSummary> get(const std::string& id) { return store_.get(id); }
+  nlohmann::json curve(const std::string& id) { return store_.curve(id); }
+  /// The file of a weight set (latest, best_mean, best_max) once the job has one; throws
+  /// std::invalid_argument for another kind.
+  std::optional<std::string> weights_file(const std::string& id, const std::string& kind);
+  /// Stops a queued or running job (a running one after at most its rollouts in flight) and
+  /// marks it cancelled. False when there is no such job.
+  bool cancel(const std::string& id);
+  /// Cancels the job if needed and deletes it with its weight files. False when there is none.
+  bool remove(const std::string& id);
+
+  const PluginRegistry& plugins() const { return *plugins_; }
+  Executor& executor() { return *executor_; }
+
+ private:
+  struct Active {
+    std::atomic<bool> stop{false};  // abandon the iteration in progress
+    std::atomic<bool> cancelled{false};  // ...because of a cancel, not a shutdown
+  };
+  void runner();
+  void train(const std::string& id, Active& active);
+  std::string new_id();
+
+  JobServiceOptions options_;
+  std::shared_ptr<const PluginRegistry> plugins_;
+  std::shared_ptr<Executor> executor_;
+  JobStore store_;
+  WeightFiles weights_;
+  std::mutex mutex_;
+  std::condition_variable wake_, finished_;
+  std::deque<std::string> queue_;
+  std::map<std::string, std::shared_ptr<Active>> active_;
+  bool stopping_ = false;
+  std::vector<std::thread> runners_;
+};
+
+}  // namespace locomod

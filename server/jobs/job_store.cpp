@@ -1,0 +1,234 @@
+#include "server/jobs/job_store.h"
+
+#include <chrono>
+#include <stdexcept>
+
+namespace locomod {
+
+namespace {
+
+const char* const kStatusNames[] = {"queued", "running", "done", "failed", "cancelled"};
+
+double now_seconds() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+const char* const kSchema = R"(
+CREATE TABLE IF NOT EXISTS jobs (
+  id TEXT PRIMARY KEY,
+  seq INTEGER NOT NULL,
+  name TEXT NOT NULL,
+  behaviour TEXT NOT NULL,
+  status TEXT NOT NULL,
+  error TEXT NOT NULL DEFAULT '',
+  submitted TEXT NOT NULL,
+  job TEXT NOT NULL,
+  iterations INTEGER NOT NULL,
+  iteration INTEGER NOT NULL DEFAULT 0,
+  sigma REAL,
+  mean_reward REAL,
+  best_mean_reward REAL,
+  best_max_reward REAL,
+  state TEXT,
+  created REAL NOT NULL,
+  updated REAL NOT NULL);
+-- Reward columns may hold NULL: SQLite stores a NaN reward that way.
+CREATE TABLE IF NOT EXISTS iterations (
+  job TEXT NOT NULL REFERENCES jobs(id) ON DELETE CASCADE,
+  iteration INTEGER NOT NULL,
+  sigma REAL,
+  mean REAL,
+  max REAL,
+  min REAL,
+  failures INTEGER NOT NULL,
+  terms TEXT NOT NULL,
+  theta TEXT NOT NULL,
+  seconds REAL NOT NULL,
+  PRIMARY KEY (job, iteration));
+CREATE TABLE IF NOT EXISTS rollouts (
+  job TEXT NOT NULL,
+  iteration INTEGER NOT NULL,
+  k INTEGER NOT NULL,
+  reward REAL,
+  terms TEXT NOT NULL,
+  failure TEXT NOT NULL,
+  PRIMARY KEY (job, iteration, k),
+  FOREIGN KEY (job, iteration) REFERENCES iterations(job, iteration) ON DELETE CASCADE);
+)";
+
+const char* const kSummaryColumns =
+    "id, name, behaviour, status, error, iteration, iterations, sigma, mean_reward, best_mean_reward, "
+    "best_max_reward, created, updated, "
+    "(SELECT avg(seconds) FROM (SELECT seconds FROM iterations i WHERE i.job = jobs.id "
+    "ORDER BY iteration DESC LIMIT 5))";
+
+JobSummary summary_from(const SqliteStatement& s) {
+  JobSummary j;
+  j.id = s.text(0);
+  j.name = s.text(1);
+  j.behaviour = s.text(2);
+  j.status = job_status_from_string(s.text(3));
+  j.error = s.text(4);
+  j.iteration = static_cast<int>(s.integer(5));
+  j.iterations = static_cast<int>(s.integer(6));
+  j.sigma = s.real_or_null(7);
+  j.mean_reward = s.real_or_null(8);
+  j.best_mean_reward = s.real_or_null(9);
+  j.best_max_reward = s.real_or_null(10);
+  j.created = s.real(11);
+  j.updated = s.real(12);
+  j.seconds_per_iteration = s.real_or_null(13).value_or(0);
+  return j;
+}
+
+nlohmann::json terms_json(const IterationRecord& r) {
+  nlohmann::json t = nlohmann::json::object();
+  for (size_t i = 0; i < r.term_names.size(); ++i)
+    t[r.term_names[i]] = {{"mean", r.term_mean[i]}, {"max", r.term_max[i]}, {"min", r.term_min[i]}};
+  return t;
+}
+
+nlohmann::json outcome_terms(const RolloutOutcome& o) {
+  nlohmann::json t = nlohmann::json::object();
+  for (const auto& [name, value] : o.reward.terms) t[name] = value;
+  return t;
+}
+
+}  // namespace
+
+const char* to_string(JobStatus s) { return kStatusNames[static_cast<int>(s)]; }
+
+JobStatus job_status_from_string(const std::string& s) {
+  for (int i = 0; i < 5; ++i)
+    if (s == kStatusNames[i]) return static_cast<JobStatus>(i);
+  throw std::invalid_argument("unknown job status '" + s + "'");
+}
+
+bool is_final(JobStatus s) { return s == JobStatus::done || s == JobStatus::failed || s == JobStatus::cancelled; }
+
+JobStore::JobStore(const std::string& path, bool durable) : db_(path) {
+  db_.exec("PRAGMA journal_mode=WAL");
+  // In WAL mode NORMAL loses nothing on a process crash; FULL also syncs for power loss.
+  db_.exec(durable ? "PRAGMA synchronous=FULL" : "PRAGMA synchronous=NORMAL");
+  db_.exec("PRAGMA foreign_keys=ON");
+  db_.exec(kSchema);
+}
+
+void JobStore::create(const std::string& id, const TrainingJob& job, const nlohmann::json& submitted) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const double now = now_seconds();
+  SqliteStatement s(db_,
+                    "INSERT INTO jobs (id, seq, name, behaviour, status, submitted, job, iterations, sigma, created, "
+                    "updated) VALUES (?, (SELECT coalesce(max(seq), 0) + 1 FROM jobs), ?, ?, 'queued', ?, ?, ?, ?, ?, ?)");
+  s.bind(1, id).bind(2, job.name).bind(3, job.behaviour).bind(4, submitted.dump()).bind(5, to_json(job).dump());
+  s.bind(6, int64_t(job.iterations)).bind(7, job.noise).bind(8, now).bind(9, now);
+  s.run();
+}
+
+std::optional<JobSummary> JobStore::get(const std::string& id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  SqliteStatement s(db_, std::string("SELECT ") + kSummaryColumns + " FROM jobs WHERE id = ?");
+  s.bind(1, id);
+  if (!s.step()) return std::nullopt;
+  return summary_from(s);
+}
+
+std::vector<JobSummary> JobStore::list() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  SqliteStatement s(db_, std::string("SELECT ") + kSummaryColumns + " FROM jobs ORDER BY seq");
+  std::vector<JobSummary> out;
+  while (s.step()) out.push_back(summary_from(s));
+  return out;
+}
+
+std::vector<std::string> JobStore::unfinished() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  SqliteStatement s(db_, "SELECT id FROM jobs WHERE status IN ('queued', 'running') ORDER BY seq");
+  std::vector<std::string> out;
+  while (s.step()) out.push_back(s.text(0));
+  return out;
+}
+
+StoredJob JobStore::load(const std::string& id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  SqliteStatement s(db_, "SELECT job, state FROM jobs WHERE id = ?");
+  s.bind(1, id);
+  if (!s.step()) throw std::invalid_argument(db_.path() + ": no job '" + id + "'");
+  StoredJob out;
+  out.job = nlohmann::json::parse(s.text(0));
+  if (!s.is_null(1)) out.state = nlohmann::json::parse(s.text(1));
+  return out;
+}
+
+void JobStore::set_status(const std::string& id, JobStatus status, const std::string& error) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  SqliteStatement s(db_, "UPDATE jobs SET status = ?, error = ?, updated = ? WHERE id = ?");
+  s.bind(1, std::string(to_string(status))).bind(2, error).bind(3, now_seconds()).bind(4, id);
+  s.run();
+}
+
+void JobStore::commit_iteration(const RunProgress& run, const IterationRecord& r, double seconds) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  SqliteTransaction tx(db_);
+  // The job row first: it names the job when it is gone or was already past this iteration.
+  SqliteStatement job(db_,
+                      "UPDATE jobs SET iteration = ?, sigma = ?, mean_reward = ?, best_mean_reward = ?, "
+                      "best_max_reward = ?, state = ?, updated = ? WHERE id = ? AND iteration = ?");
+  job.bind(1, int64_t(run.iteration)).bind(2, run.sigma).bind(3, r.mean);
+  job.bind(4, run.best_mean_reward).bind(5, run.best_max_reward);
+  job.bind(6, run.state.dump()).bind(7, now_seconds()).bind(8, run.job_id).bind(9, int64_t(r.iteration));
+  job.run();
+  if (db_.changes() != 1)
+    throw std::runtime_error(db_.path() + ": job '" + run.job_id + "' is gone or not at iteration " +
+                             std::to_string(r.iteration));
+  SqliteStatement it(db_,
+                     "INSERT INTO iterations (job, iteration, sigma, mean, max, min, failures, terms, theta, seconds) "
+                     "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  it.bind(1, run.job_id).bind(2, int64_t(r.iteration)).bind(3, r.sigma).bind(4, r.mean).bind(5, r.max).bind(6, r.min);
+  it.bind(7, int64_t(r.failures)).bind(8, terms_json(r).dump()).bind(9, nlohmann::json(r.theta).dump());
+  it.bind(10, seconds);
+  it.run();
+  SqliteStatement ro(db_, "INSERT INTO rollouts (job, iteration, k, reward, terms, failure) VALUES (?, ?, ?, ?, ?, ?)");
+  for (const RolloutOutcome& o : r.outcomes) {
+    ro.bind(1, run.job_id).bind(2, int64_t(r.iteration)).bind(3, int64_t(o.k)).bind(4, o.reward.total);
+    ro.bind(5, outcome_terms(o).dump()).bind(6, o.failure);
+    ro.run();
+    ro.reset();
+  }
+  tx.commit();
+}
+
+nlohmann::json JobStore::curve(const std::string& id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  SqliteStatement s(db_,
+                    "SELECT iteration, sigma, mean, max, min, failures, terms, seconds FROM iterations WHERE job = ? "
+                    "ORDER BY iteration");
+  s.bind(1, id);
+  nlohmann::json out = nlohmann::json::array();
+  while (s.step())
+    out.push_back({{"iteration", s.integer(0)}, {"sigma", s.real(1)},   {"mean", s.real(2)},
+                   {"max", s.real(3)},          {"min", s.real(4)},     {"failures", s.integer(5)},
+                   {"terms", nlohmann::json::parse(s.text(6))}, {"seconds", s.real(7)}});
+  return out;
+}
+
+nlohmann::json JobStore::rollouts(const std::string& id, int iteration) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  SqliteStatement s(db_, "SELECT k, reward, terms, failure FROM rollouts WHERE job = ? AND iteration = ? ORDER BY k");
+  s.bind(1, id).bind(2, int64_t(iteration));
+  nlohmann::json out = nlohmann::json::array();
+  while (s.step())
+    out.push_back({{"k", s.integer(0)}, {"reward", s.real(1)}, {"terms", nlohmann::json::parse(s.text(2))},
+                   {"failure", s.text(3)}});
+  return out;
+}
+
+bool JobStore::remove(const std::string& id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  SqliteStatement s(db_, "DELETE FROM jobs WHERE id = ?");
+  s.bind(1, id);
+  s.run();
+  return db_.changes() == 1;
+}
+
+}  // namespace locomod

@@ -1,0 +1,75 @@
+// The job database (SQLite, WAL): jobs, their iterations and rollouts. It is the source of truth
+// of the server; weight files are derived from it.
+#pragma once
+
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "server/execution/iteration_record.h"
+#include "server/execution/training_job.h"
+#include "server/jobs/sqlite_db.h"
+
+namespace locomod {
+
+enum class JobStatus { queued, running, done, failed, cancelled };
+const char* to_string(JobStatus s);
+JobStatus job_status_from_string(const std::string& s);
+/// done, failed or cancelled: the job will not run again.
+bool is_final(JobStatus s);
+
+/// One row of the jobs table: what GET /jobs and GET /jobs/{id} report.
+struct JobSummary {
+  std::string id;
+  std::string name, behaviour;
+  JobStatus status = JobStatus::queued;
+  std::string error;
+  int iteration = 0;   // finished iterations
+  int iterations = 0;  // of the job
+  std::optional<double> sigma;  // noise of the next iteration
+  std::optional<double> mean_reward, best_mean_reward, best_max_reward;
+  double seconds_per_iteration = 0;  // recent average, 0 before the first
+  double created = 0, updated = 0;   // Unix seconds
+};
+
+/// What a job needs to (re)start: its resolved job and the state after its last iteration.
+struct StoredJob {
+  nlohmann::json job;    // to_json(TrainingJob)
+  nlohmann::json state;  // RunProgress::state, null before the first iteration
+};
+
+/// All access to locomod.db. Thread-safe: one connection behind a mutex (commits are small).
+class JobStore {
+ public:
+  /// Opens or creates the database; `durable` syncs every commit to disk (survives power loss,
+  /// at one fsync per iteration) instead of only at WAL checkpoints (survives a process crash).
+  explicit JobStore(const std::string& path, bool durable = false);
+
+  void create(const std::string& id, const TrainingJob& job, const nlohmann::json& submitted);
+  std::optional<JobSummary> get(const std::string& id);
+  std::vector<JobSummary> list();
+  /// Queued and running jobs, oldest first: what a starting server resumes.
+  std::vector<std::string> unfinished();
+  StoredJob load(const std::string& id);
+  void set_status(const std::string& id, JobStatus status, const std::string& error = "");
+
+  /// Commits one finished iteration in one transaction: its rollouts, the iteration row and
+  /// the job's new state. Throws if the job is gone or the iteration was committed before.
+  void commit_iteration(const RunProgress& run, const IterationRecord& record, double seconds);
+
+  /// The learning curve: one object per committed iteration, in order.
+  nlohmann::json curve(const std::string& id);
+  /// The rollouts of one iteration (reward, terms, failure), in rollout order.
+  nlohmann::json rollouts(const std::string& id, int iteration);
+  /// Removes the job with its iterations and rollouts; false when there was no such job.
+  bool remove(const std::string& id);
+
+ private:
+  std::mutex mutex_;
+  SqliteDb db_;
+};
+
+}  // namespace locomod

@@ -1,0 +1,171 @@
+#include "server/training/training_run.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "core/weight_set_io.h"
+
+namespace locomod {
+
+namespace {
+std::vector<double> as_vector(const WeightSet& w) { return {w.weights.begin(), w.weights.end()}; }
+
+PibbConfig pibb_config(const TrainingJob& job) {
+  PibbConfig c;
+  c.rollouts = job.rollouts;
+  c.sigma = job.noise;
+  c.decay = job.decay;
+  c.seed = job.seed;
+  const std::vector<std::string>& groups = job.initial.joint_groups;
+  if (job.learn.size() < groups.size()) {
+    c.noise_scale.assign(job.initial.weights.size(), 0.0);
+    for (size_t g = 0; g < groups.size(); ++g)
+      if (std::count(job.learn.begin(), job.learn.end(), groups[g]))
+        std::fill_n(c.noise_scale.begin() + g * kKernels, kKernels, 1.0);
+  }
+  return c;
+}
+
+nlohmann::json best_json(const std::vector<double>& w, int iteration, double reward, int failures) {
+  return {{"weights", w}, {"iteration", iteration}, {"reward", reward}, {"failures", failures}};
+}
+}  // namespace
+
+TrainingRun::TrainingRun(std::string job_id, TrainingJob job)
+    : id_(std::move(job_id)), job_(std::move(job)), pibb_(as_vector(job_.initial), pibb_config(job_)) {}
+
+TrainingRun TrainingRun::resume(std::string job_id, TrainingJob job, const nlohmann::json& state) {
+  TrainingRun run(std::move(job_id), std::move(job));
+  run.pibb_ = Pibb::from_state(state.at("pibb"));
+  const auto read_best = [&](const char* key, Best& b) {
+    const nlohmann::json& j = state.at(key);
+    b.weights = j.at("weights").get<std::vector<double>>();
+    b.iteration = j.at("iteration").get<int>();
+    b.reward = j.at("reward").get<double>();
+    b.failures = j.value("failures", 0);  // absent in states written before it was kept
+  };
+  read_best("best_mean", run.best_mean_);
+  read_best("best_max", run.best_max_);
+  run.last_mean_ = state.at("last_mean").get<double>();
+  return run;
+}
+
+std::vector<RolloutTask> TrainingRun::tasks() {
+  if (finished()) throw std::logic_error("training job " + id_ + " has finished");
+  pending_ = pibb_.ask();
+  std::vector<RolloutTask> out(pending_.size());
+  for (size_t k = 0; k < out.size(); ++k)
+    out[k] = {id_, pibb_.iteration(), static_cast<int>(k), pending_[k],
+              rollout_seed(job_.seed, pibb_.iteration(), static_cast<int>(k))};
+  return out;
+}
+
+IterationRecord TrainingRun::complete(std::vector<RolloutOutcome> outcomes) {
+  if (pending_.empty()) throw std::logic_error("complete() without tasks()");
+  if (outcomes.size() != pending_.size())
+    throw std::invalid_argument("expected " + std::to_string(pending_.size()) + " outcomes, got " +
+                                std::to_string(outcomes.size()));
+  IterationRecord rec;
+  rec.iteration = pibb_.iteration();
+  rec.sigma = pibb_.sigma();
+
+  // A failed rollout (blown up, fell off the scene) has no meaningful reward: it ranks with the
+  // worst sane one, so it neither attracts the update nor poisons the normalisation.
+  double worst = 0;
+  bool any_sane = false;
+  for (const RolloutOutcome& o : outcomes)
+    if (o.failure.empty()) {
+      worst = any_sane ? std::min(worst, o.reward.total) : o.reward.total;
+      any_sane = true;
+    }
+  std::vector<double> rewards(outcomes.size());
+  for (size_t k = 0; k < outcomes.size(); ++k) {
+    rec.failures += !outcomes[k].failure.empty();
+    rewards[k] = outcomes[k].failure.empty() ? outcomes[k].reward.total : worst;
+  }
+
+  rec.mean = 0;
+  rec.max = rewards[0];
+  rec.min = rewards[0];
+  size_t best_k = 0;
+  for (size_t k = 0; k < rewards.size(); ++k) {
+    rec.mean += rewards[k] / rewards.size();
+    if (rewards[k] > rec.max) rec.max = rewards[k], best_k = k;
+    rec.min = std::min(rec.min, rewards[k]);
+  }
+  for (const RolloutOutcome& o : outcomes)
+    if (o.failure.empty()) {
+      for (const auto& term : o.reward.terms) rec.term_names.push_back(term.first);
+      break;
+    }
+  const size_t n_terms = rec.term_names.size();
+  rec.term_mean.assign(n_terms, 0);
+  rec.term_max.assign(n_terms, -1e300);
+  rec.term_min.assign(n_terms, 1e300);
+  int sane = 0;
+  for (const RolloutOutcome& o : outcomes) {
+    if (!o.failure.empty() || o.reward.terms.size() != n_terms) continue;
+    ++sane;
+    for (size_t t = 0; t < n_terms; ++t) {
+      const double v = o.reward.terms[t].second;
+      rec.term_mean[t] += v;
+      rec.term_max[t] = std::max(rec.term_max[t], v);
+      rec.term_min[t] = std::min(rec.term_min[t], v);
+    }
+  }
+  for (double& m : rec.term_mean) m = sane ? m / sane : 0;
+
+  // A failed rollout counts as the worst sane one, so an iteration where most rollouts failed can
+  // show a high mean (one sane rollout: the mean is its reward). best_mean therefore takes the
+  // fewest failures first and the mean second.
+  if (best_mean_.iteration < 0 || rec.failures < best_mean_.failures ||
+      (rec.failures == best_mean_.failures && rec.mean > best_mean_.reward))
+    best_mean_ = {pibb_.theta(), rec.iteration, rec.mean, rec.failures};
+  if (any_sane && (best_max_.iteration < 0 || rec.max > best_max_.reward))
+    best_max_ = {pending_[best_k], rec.iteration, rec.max, rec.failures};
+
+  last_mean_ = rec.mean;
+  pibb_.tell(rewards);
+  pending_.clear();
+  rec.theta = pibb_.theta();
+  rec.outcomes = std::move(outcomes);
+  return rec;
+}
+
+nlohmann::json TrainingRun::state() const {
+  return {{"pibb", pibb_.state()},
+          {"best_mean",
+           best_json(best_mean_.weights, best_mean_.iteration, best_mean_.reward, best_mean_.failures)},
+          {"best_max", best_json(best_max_.weights, best_max_.iteration, best_max_.reward, best_max_.failures)},
+          {"last_mean", last_mean_}};
+}
+
+WeightSet TrainingRun::weight_set(const std::vector<double>& w, int iteration, double reward) const {
+  WeightSet out;
+  out.behaviour = job_.behaviour;
+  // The initial set carries the robot's name and joints (job_.robot may be a robot file's path).
+  out.robot = job_.initial.robot;
+  out.joint_groups = job_.initial.joint_groups;
+  out.weights = w;
+  for (const auto& [name, value] : job_.param_overrides.items()) out.params[name] = value.get<double>();
+  if (!job_.learns_base()) out.learned_on = weight_fingerprint(job_.base);
+  out.provenance = {id_, iteration, reward, job_.seed, LOCOMOD_VERSION};
+  return out;
+}
+
+WeightSet TrainingRun::latest() const { return weight_set(pibb_.theta(), pibb_.iteration(), last_mean_); }
+WeightSet TrainingRun::best_mean() const {
+  return weight_set(best_mean_.weights.empty() ? pibb_.theta() : best_mean_.weights, best_mean_.iteration,
+                    best_mean_.reward);
+}
+WeightSet TrainingRun::best_max() const {
+  return weight_set(best_max_.weights.empty() ? pibb_.theta() : best_max_.weights, best_max_.iteration,
+                    best_max_.reward);
+}
+
+RunProgress run_progress(const TrainingRun& run) {
+  return {run.id(), run.iteration(), run.sigma(), run.best_mean().provenance.reward, run.best_max().provenance.reward,
+          run.state()};
+}
+
+}  // namespace locomod
