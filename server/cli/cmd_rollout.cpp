@@ -80,14 +80,21 @@ void run(const RolloutArgs& a) {
     out << recorder.to_json().dump() << "\n";
     if (!out) throw std::runtime_error(a.record + ": cannot write the recording");
   }
+  const nlohmann::json rewards = rewards_json(assembled, r.metrics, RobotView(robot.layout));
   if (a.json) {
     nlohmann::json j = to_json(r.metrics);
     j["failure"] = r.failure;
     j["scene"] = scene.name;
     j["seed"] = a.seed;
+    j["rewards"] = rewards;
     std::printf("%s\n", j.dump().c_str());
   } else {
     print_human(scene, r);
+    for (const auto& [name, reward] : rewards.items()) {
+      std::string terms;
+      for (const auto& [term, value] : reward["terms"].items()) terms += (terms.empty() ? "" : ", ") + term + " " + std::to_string(value.get<double>());
+      std::printf("reward of %s %.4f (%s)\n", name.c_str(), reward["total"].get<double>(), terms.c_str());
+    }
   }
 }
 
@@ -95,7 +102,8 @@ void run(const RolloutArgs& a) {
 
 void register_rollout(CLI::App& app) {
   auto args = std::make_shared<RolloutArgs>();
-  CLI::App* cmd = app.add_subcommand("rollout", "Run one rollout of a controller in a scene and print its metrics");
+  CLI::App* cmd = app.add_subcommand("rollout", "Run one rollout of a controller in a scene and print its metrics and "
+                                                "each behaviour's reward with its terms");
   cmd->add_option("--robot", args->robot, "Robot name (robots/NAME.json) or robot file (default morf)");
   cmd->add_option("--scene", args->scene, "Scene file, or a bare name looked up in environments/ (\"obstacle\")")
       ->required();
@@ -111,7 +119,7 @@ void register_rollout(CLI::App& app) {
   cmd->add_option("--remove-module", args->removals,
                   "Remove a module at a time, NAME@SECONDS (a sensor fault); repeatable");
   cmd->add_flag("--stop-at-goal", args->stop_at_goal, "End the rollout when the body reaches the scene's goal region");
-  cmd->add_flag("--json", args->json, "Print one JSON object with every metric");
+  cmd->add_flag("--json", args->json, "Print one JSON object with every metric and, under \"rewards\", each behaviour's reward and terms");
   cmd->callback([args] { run(*args); });
 }
 

@@ -66,7 +66,8 @@ nlohmann::json report_json(const EvalPlan& plan, const std::vector<EvalRollout>&
                              {"seed", r.seed},
                              {"success", rollout_succeeded(r.metrics)},
                              {"failure", r.failure},
-                             {"metrics", to_json(r.metrics)}});
+                             {"metrics", to_json(r.metrics)},
+                             {"rewards", r.rewards.is_null() ? nlohmann::json::object() : r.rewards}});
   for (const LearningCurves& l : learning) j["learning"].push_back(to_json(l));
   for (const EvalRollout& r : rollouts) {
     if (!r.recording) continue;

@@ -64,6 +64,7 @@ void run_one(const EvalCase& c, const sim::RobotModel& robot, const CaseSetup& s
     r.metrics = result.metrics;
     r.failure = result.failure;
     r.recording = recorder;
+    r.rewards = rewards_json(s.prototype, r.metrics, RobotView(robot.layout));
   } catch (const std::exception& e) {
     r.metrics.failed = 1;
     r.failure = e.what();

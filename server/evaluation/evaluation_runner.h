@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/plugin_registry.h"
 #include "core/types.h"
 #include "server/evaluation/evaluation_plan.h"
@@ -26,6 +28,7 @@ struct EvalRollout {
   RolloutMetrics metrics{};
   std::string failure;  // empty unless physics blew up, the robot fell off or the rollout threw
   std::shared_ptr<const sim::Recorder> recording;  // set when the case records this seed
+  nlohmann::json rewards{};  // each behaviour's reward and terms (rewards_json); empty when failed
 };
 
 /// Told after every finished rollout (calls are serialised; the order follows completion).

@@ -7,6 +7,7 @@
 #include "core/controller_file.h"
 #include "core/json_fields.h"
 #include "core/plugin_params.h"
+#include "core/plugin_reward.h"
 #include "core/weight_set_io.h"
 
 namespace locomod {
@@ -81,7 +82,9 @@ AssembledController make_controller(const ControllerSpec& spec, const PluginRegi
   };
   fit(spec.base, spec.path);
   for (const ControllerModuleSpec& m : spec.modules) fit(m.weights, (spec.path == m.path ? "" : spec.path + ": ") + m.path);
-  AssembledController out{Controller(spec.base, robot), {}};
+  AssembledController out{Controller(spec.base, robot), {}, {}};
+  if (const Behaviour* base = plugins.find(spec.base.behaviour))
+    out.behaviours.push_back({base->name, base, learned_params(*base, spec.base, spec.path)});
   using Action = sim::ModuleEvent::Action;
   for (const ControllerModuleSpec& m : spec.modules) {
     // Named by the controller and the module's own file: either may be the one to fix.
@@ -90,13 +93,27 @@ AssembledController make_controller(const ControllerSpec& spec, const PluginRegi
     if (!plugin)
       throw std::runtime_error(where + ": behaviour '" + m.name + "' has no loaded plugin (loaded: " +
                                plugins.known_names() + ")");
-    out.controller.add_module(m.name, plugin, m.weights, learned_params(*plugin, m.weights, where));
+    out.behaviours.push_back({m.name, plugin, learned_params(*plugin, m.weights, where)});
+    out.controller.add_module(m.name, plugin, m.weights, out.behaviours.back().params);
     if (m.active_intervals_s.empty()) continue;
     out.events.push_back({0.0, Action::Deactivate, m.name});  // the intervals' events follow, stable-sorted by time
     for (const auto& [from, to] : m.active_intervals_s) {
       out.events.push_back({from, Action::Activate, m.name});
       out.events.push_back({to, Action::Deactivate, m.name});
     }
+  }
+  return out;
+}
+
+nlohmann::json rewards_json(const AssembledController& controller, const RolloutMetrics& metrics,
+                            const RobotView& robot) {
+  nlohmann::json out = nlohmann::json::object();
+  if (metrics.failed) return out;
+  for (const ScoredBehaviour& b : controller.behaviours) {
+    const RewardBreakdown reward = evaluate_reward(*b.behaviour, metrics, b.params, robot);
+    nlohmann::json terms = nlohmann::json::object();
+    for (const auto& [term, value] : reward.terms) terms[term] = value;
+    out[b.name] = {{"total", reward.total}, {"terms", terms}};
   }
   return out;
 }

@@ -6,6 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "core/controller.h"
 #include "core/plugin_registry.h"
 #include "core/robot_layout.h"
@@ -47,11 +49,26 @@ ControllerSpec read_controller_spec(const std::string& path, const std::vector<s
 /// still fit the robot's legs (make_controller() checks that), but it was not made for it.
 void warn_other_robot(const ControllerSpec& spec, const std::string& robot);
 
-/// A Controller ready for run_rollout, and the events its activation schedules imply.
+/// A behaviour of an assembled controller with the parameters it runs with: what scores a rollout.
+struct ScoredBehaviour {
+  std::string name;
+  const Behaviour* behaviour = nullptr;
+  std::vector<double> params;
+};
+
+/// A Controller ready for run_rollout, the events its activation schedules imply, and its
+/// behaviours (the base first, then the modules), whose rewards score the rollout.
 struct AssembledController {
   Controller controller;
   std::vector<sim::ModuleEvent> events;
+  std::vector<ScoredBehaviour> behaviours;
 };
+
+/// Each behaviour's reward of one rollout, {"<name>": {"total": r, "terms": {"<term>": t, ...}}},
+/// in the paper's sense that a behaviour's reward judges the whole rollout; an empty object when
+/// the rollout failed (its metrics mean nothing).
+nlohmann::json rewards_json(const AssembledController& controller, const RolloutMetrics& metrics,
+                            const RobotView& robot);
 
 /// Base plus every module with its plugin, run with the parameters its weight set was learned
 /// with (the plugin's defaults unless the set records others). A scheduled module is
