@@ -10,6 +10,7 @@
 #include "server/cli/commands.h"
 #include "server/cli/option_checks.h"
 #include "server/execution/controller_assembly.h"
+#include "server/execution/rollout_service.h"
 #include "sim/recorder.h"
 #include "sim/robot_model.h"
 #include "sim/rollout.h"
@@ -39,7 +40,7 @@ sim::ModuleEvent parse_removal(const std::string& arg) {
   return {t, sim::ModuleEvent::Action::Remove, arg.substr(0, at)};
 }
 
-void print_human(const sim::Scene& scene, const sim::RolloutResult& r) {
+void print_human(const sim::Scene& scene, const ScoredRollout& r) {
   const RolloutMetrics& m = r.metrics;
   std::printf("scene %s, %.2f s (%d steps)%s\n", scene.name.c_str(), m.duration_s, m.steps, m.failed ? ", FAILED" : "");
   if (!r.failure.empty()) std::printf("failure: %s\n", r.failure.c_str());
@@ -63,24 +64,22 @@ void run(const RolloutArgs& a) {
   const PluginRegistry plugins = PluginRegistry::load_default();
   const ControllerSpec spec = read_controller_spec(a.controller, a.modules);
   warn_other_robot(spec, robot.config.name);
-  AssembledController assembled = make_controller(spec, plugins, robot.layout);
-  Controller& controller = assembled.controller;
+  const AssembledController assembled = make_controller(spec, plugins, robot.layout);
   sim::RolloutOptions options;
   options.seconds = a.seconds;
   options.seed = a.seed;
   options.stop_at_goal = a.stop_at_goal;
-  options.events = assembled.events;
   for (const std::string& r : a.removals) options.events.push_back(parse_removal(r));
   sim::Recorder recorder;
   if (!a.record.empty()) options.recorder = &recorder;
 
-  const sim::RolloutResult r = sim::run_rollout(robot, scene, controller, options);
+  const ScoredRollout r = run_scored_rollout(assembled, robot, scene, options);
   if (!a.record.empty()) {
     std::ofstream out(a.record);
     out << recorder.to_json().dump() << "\n";
     if (!out) throw std::runtime_error(a.record + ": cannot write the recording");
   }
-  const nlohmann::json rewards = rewards_json(assembled, r.metrics, RobotView(robot.layout));
+  const nlohmann::json rewards = rewards_json(r);
   if (a.json) {
     nlohmann::json j = to_json(r.metrics);
     j["failure"] = r.failure;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "server/execution/controller_assembly.h"
+#include "server/execution/rollout_service.h"
 #include "sim/robot_model.h"
 #include "sim/scene_loader.h"
 
@@ -55,16 +56,14 @@ void run_one(const EvalCase& c, const sim::RobotModel& robot, const CaseSetup& s
   options.seconds = c.seconds;
   options.stop_at_goal = c.stop_at_goal;
   options.seed = r.seed;
-  options.events = s.prototype.events;
-  Controller controller = s.prototype.controller;
   std::shared_ptr<sim::Recorder> recorder;
   if (c.records(r.seed)) options.recorder = (recorder = std::make_shared<sim::Recorder>()).get();
   try {
-    const sim::RolloutResult result = sim::run_rollout(robot, s.scenes[r.point], controller, options);
-    r.metrics = result.metrics;
-    r.failure = result.failure;
+    const ScoredRollout scored = run_scored_rollout(s.prototype, robot, s.scenes[r.point], options);
+    r.metrics = scored.metrics;
+    r.failure = scored.failure;
+    r.rewards = rewards_json(scored);
     r.recording = recorder;
-    r.rewards = rewards_json(s.prototype, r.metrics, RobotView(robot.layout));
   } catch (const std::exception& e) {
     r.metrics.failed = 1;
     r.failure = e.what();

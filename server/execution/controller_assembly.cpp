@@ -7,7 +7,6 @@
 #include "core/controller_file.h"
 #include "core/json_fields.h"
 #include "core/plugin_params.h"
-#include "core/plugin_reward.h"
 #include "core/weight_set_io.h"
 
 namespace locomod {
@@ -101,19 +100,6 @@ AssembledController make_controller(const ControllerSpec& spec, const PluginRegi
       out.events.push_back({from, Action::Activate, m.name});
       out.events.push_back({to, Action::Deactivate, m.name});
     }
-  }
-  return out;
-}
-
-nlohmann::json rewards_json(const AssembledController& controller, const RolloutMetrics& metrics,
-                            const RobotView& robot) {
-  nlohmann::json out = nlohmann::json::object();
-  if (metrics.failed) return out;
-  for (const ScoredBehaviour& b : controller.behaviours) {
-    const RewardBreakdown reward = evaluate_reward(*b.behaviour, metrics, b.params, robot);
-    nlohmann::json terms = nlohmann::json::object();
-    for (const auto& [term, value] : reward.terms) terms[term] = value;
-    out[b.name] = {{"total", reward.total}, {"terms", terms}};
   }
   return out;
 }

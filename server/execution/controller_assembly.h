@@ -6,8 +6,6 @@
 #include <utility>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "core/controller.h"
 #include "core/plugin_registry.h"
 #include "core/robot_layout.h"
@@ -63,12 +61,6 @@ struct AssembledController {
   std::vector<sim::ModuleEvent> events;
   std::vector<ScoredBehaviour> behaviours;
 };
-
-/// Each behaviour's reward of one rollout, {"<name>": {"total": r, "terms": {"<term>": t, ...}}},
-/// in the paper's sense that a behaviour's reward judges the whole rollout; an empty object when
-/// the rollout failed (its metrics mean nothing).
-nlohmann::json rewards_json(const AssembledController& controller, const RolloutMetrics& metrics,
-                            const RobotView& robot);
 
 /// Base plus every module with its plugin, run with the parameters its weight set was learned
 /// with (the plugin's defaults unless the set records others). A scheduled module is

@@ -4,12 +4,10 @@
 #include <optional>
 #include <stdexcept>
 
-#include "core/controller.h"
 #include "core/metrics_json.h"
-#include "core/plugin_params.h"
-#include "core/plugin_reward.h"
+#include "server/execution/controller_assembly.h"
+#include "server/execution/rollout_service.h"
 #include "sim/robot_model.h"
-#include "sim/rollout.h"
 #include "sim/scene_loader.h"
 
 namespace locomod {
@@ -64,28 +62,36 @@ RolloutOutcome rollout_outcome_from_json(const nlohmann::json& j) {
   return o;
 }
 
+namespace {
+
+// The job's controller with `candidate` as the learned set: the base itself, or one more
+// module on the frozen base and modules.
+ControllerSpec controller_spec(const TrainingJob& job, const std::vector<double>& candidate) {
+  ControllerSpec spec;
+  spec.path = "job '" + job.name + "'";
+  const WeightSet learned = job.learned_set(candidate);
+  spec.base = job.learns_base() ? learned : job.base;
+  for (const WeightSet& m : job.modules) spec.modules.push_back({m.behaviour, spec.path, m, {}});
+  if (!job.learns_base()) spec.modules.push_back({job.behaviour, spec.path, learned, {}});
+  return spec;
+}
+
+}  // namespace
+
 struct RolloutContext::World {
   const sim::RobotModel* robot;
-  std::unique_ptr<RobotView> view;  // what the reward is told of the robot
   sim::Scene scene;
-  const Behaviour* plugin;
-  std::vector<const Behaviour*> module_plugins;
-  std::vector<std::vector<double>> module_params;  // what each frozen module was learned with
 };
 
 RolloutContext::RolloutContext(TrainingJob job, std::shared_ptr<const PluginRegistry> plugins)
     : job_(std::move(job)), plugins_(std::move(plugins)) {
   auto w = std::make_unique<World>();
   w->robot = &sim::robot_model(job_.robot);
-  w->view = std::make_unique<RobotView>(w->robot->layout);
   // Also checks the randomised parameters' names before any rollout runs.
   w->scene = sim::load_scene(job_.scene, rollout_scene_params(job_, 0), w->robot->scene_variables());
-  w->plugin = &plugins_->get(job_.behaviour);
-  for (const WeightSet& m : job_.modules) {
-    w->module_plugins.push_back(&plugins_->get(m.behaviour));
-    w->module_params.push_back(learned_params(*w->module_plugins.back(), m, "module '" + m.behaviour + "'"));
-  }
   world_ = std::move(w);
+  // Every frozen module's params are checked here, so that no rollout fails on them.
+  make_controller(controller_spec(job_, job_.initial.weights), *plugins_, world_->robot->layout);
 }
 
 RolloutContext::~RolloutContext() = default;
@@ -95,27 +101,19 @@ RolloutOutcome RolloutContext::run(const RolloutTask& task) const {
   out.iteration = task.iteration;
   out.k = task.k;
   try {
-    WeightSet learned = job_.initial;
-    if (task.weights.size() != learned.weights.size())
+    if (task.weights.size() != job_.initial.weights.size())
       throw std::invalid_argument("task has " + std::to_string(task.weights.size()) + " weights, expected " +
-                                  std::to_string(learned.weights.size()));
-    std::copy(task.weights.begin(), task.weights.end(), learned.weights.begin());
-    // The learned set is the base itself, or one more module on the frozen base.
-    Controller controller(job_.learns_base() ? learned : job_.base, world_->robot->layout);
-    for (size_t i = 0; i < job_.modules.size(); ++i)
-      controller.add_module(job_.modules[i].behaviour, world_->module_plugins[i], job_.modules[i],
-                            world_->module_params[i]);
-    if (!job_.learns_base()) controller.add_module(job_.behaviour, world_->plugin, learned, job_.params);
-
+                                  std::to_string(job_.initial.weights.size()));
+    const AssembledController controller = make_controller(controller_spec(job_, task.weights), *plugins_, world_->robot->layout);
     sim::RolloutOptions options;
     options.seconds = job_.rollout_seconds;
     options.seed = task.seed;
     std::optional<sim::Scene> drawn;
     if (!job_.scene_ranges.empty()) drawn = sim::load_scene(job_.scene, rollout_scene_params(job_, task.seed), world_->robot->scene_variables());
-    const sim::RolloutResult r = sim::run_rollout(*world_->robot, drawn ? *drawn : world_->scene, controller, options);
+    const ScoredRollout r = run_scored_rollout(controller, *world_->robot, drawn ? *drawn : world_->scene, options);
     out.metrics = r.metrics;
     out.failure = r.failure;
-    if (r.failure.empty()) out.reward = evaluate_reward(*world_->plugin, r.metrics, job_.params, *world_->view);
+    if (const RewardBreakdown* reward = r.reward_of(job_.behaviour)) out.reward = *reward;
   } catch (const std::exception& e) {
     out.failure = e.what();
   }

@@ -46,7 +46,9 @@ uint64_t rollout_seed(uint64_t job_seed, int iteration, int k);
 std::map<std::string, double> rollout_scene_params(const TrainingJob& job, uint64_t rollout_seed);
 
 /// Everything fixed for the rollouts of one job (robot, scene, plugins, frozen weights),
-/// built once per job and worker, then shared read-only by its threads.
+/// built once per job and worker, then shared read-only by its threads. A rollout is the
+/// job's controller (frozen base and modules plus the candidate set) assembled, run and
+/// scored by the rollout service, as `rollout` and `eval` run theirs.
 class RolloutContext {
  public:
   RolloutContext(TrainingJob job, std::shared_ptr<const PluginRegistry> plugins);

@@ -378,4 +378,16 @@ TrainingJob training_job_from_json(const nlohmann::json& j, const PluginRegistry
   return job;
 }
 
+WeightSet TrainingJob::learned_set(const std::vector<double>& weights) const {
+  WeightSet out;
+  out.behaviour = behaviour;
+  // The initial set carries the robot's name and joints (robot may be a robot file's path).
+  out.robot = initial.robot;
+  out.joint_groups = initial.joint_groups;
+  out.weights = weights;
+  for (const auto& [name, value] : param_overrides.items()) out.params[name] = value.get<double>();
+  if (!learns_base()) out.learned_on = weight_fingerprint(base);
+  return out;
+}
+
 }  // namespace locomod

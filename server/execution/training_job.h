@@ -71,6 +71,9 @@ struct TrainingJob {
   std::vector<std::string> learn;
 
   bool learns_base() const { return kind == "base"; }
+  /// The learned set holding `weights`: the behaviour, robot and joints of the initial set, the
+  /// job's params, and (for a module) the base it was learned on. No provenance.
+  WeightSet learned_set(const std::vector<double>& weights) const;
 };
 
 /// Validates a job file's JSON against the loaded plugins and loads its weight sets.

@@ -141,14 +141,7 @@ nlohmann::json TrainingRun::state() const {
 }
 
 WeightSet TrainingRun::weight_set(const std::vector<double>& w, int iteration, double reward) const {
-  WeightSet out;
-  out.behaviour = job_.behaviour;
-  // The initial set carries the robot's name and joints (job_.robot may be a robot file's path).
-  out.robot = job_.initial.robot;
-  out.joint_groups = job_.initial.joint_groups;
-  out.weights = w;
-  for (const auto& [name, value] : job_.param_overrides.items()) out.params[name] = value.get<double>();
-  if (!job_.learns_base()) out.learned_on = weight_fingerprint(job_.base);
+  WeightSet out = job_.learned_set(w);
   out.provenance = {id_, iteration, reward, job_.seed, LOCOMOD_VERSION};
   return out;
 }
