@@ -35,6 +35,9 @@ enum class FilterSource { None, Activation, Code };
 /// data only.
 struct Behaviour {
   std::string name;
+  /// Other names of it, as weight files from elsewhere give them (the original
+  /// implementation's RL_job_tilt.json is our posture); the registry finds it by them too.
+  std::vector<std::string> aliases;
   std::string kind;  // "base" | "primitive" | "advanced"
   std::string description;  // one sentence
   std::string notes;        // why it is built as it is: sources, choices, measurements

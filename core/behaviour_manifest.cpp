@@ -73,10 +73,16 @@ Behaviour read_manifest(const std::string& path) {
   const nlohmann::json j = read_json_file(path);
   const JsonFields f(j, path);
   f.check_format("locomod.behaviour", 1);
-  f.check_keys({"format", "version", "name", "kind", "description", "notes", "training", "inhibits", "filter", "parameters", "reward"});
+  f.check_keys({"format", "version", "name", "aliases", "kind", "description", "notes", "training", "inhibits", "filter", "parameters", "reward"});
   Behaviour b;
   b.manifest_file = path;
   b.name = name_field(f, "name");
+  if (f.has("aliases")) {
+    for (const std::string& alias : f.strings("aliases")) {
+      if (!valid_behaviour_name(alias)) f.fail("aliases", "'" + printable(alias) + "' is not a name");
+      b.aliases.push_back(alias);
+    }
+  }
   b.kind = f.string("kind");
   if (b.kind != "base" && b.kind != "primitive" && b.kind != "advanced")
     f.fail("kind", "expected \"base\", \"primitive\" or \"advanced\"");

@@ -16,6 +16,7 @@ nlohmann::json describe_plugin(const Behaviour& b) {
   }
   const char* filters[] = {"none", "activation", "code"};
   return {{"name", b.name},
+          {"aliases", b.aliases},
           {"kind", b.kind},
           {"description", b.description},
           {"notes", b.notes},

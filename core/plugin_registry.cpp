@@ -135,6 +135,9 @@ const Behaviour* PluginRegistry::find(const std::string& name) const {
   for (const Behaviour& b : behaviours_) {
     if (name == b.name) return &b;
   }
+  for (const Behaviour& b : behaviours_) {
+    if (std::find(b.aliases.begin(), b.aliases.end(), name) != b.aliases.end()) return &b;
+  }
   return nullptr;
 }
 

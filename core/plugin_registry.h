@@ -24,7 +24,7 @@ class PluginRegistry {
   /// The folders load_default() searches.
   static std::vector<std::string> default_folders();
 
-  /// The behaviour called `name`, or nullptr.
+  /// The behaviour called `name` (or, failing that, with `name` among its aliases), or nullptr.
   const Behaviour* find(const std::string& name) const;
   /// The behaviour called `name`; throws std::invalid_argument naming the known ones.
   const Behaviour& get(const std::string& name) const;

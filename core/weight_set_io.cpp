@@ -26,8 +26,9 @@ void copy_weights(const JsonFields& f, const std::string& field, WeightSet& w, s
   w.weights = values;
 }
 
-// The original implementation's data/RL_job_<module>.json: the base
-// behaviour is its ParameterSet, a module its SensorParameterSet; "tilt" is our "posture".
+// The original implementation's data/RL_job_<module>.json: its base (RL_job_base) is its
+// ParameterSet, a module its SensorParameterSet. The set keeps the original's name; the
+// registry knows ours by it (a manifest's aliases: "tilt" is posture's).
 WeightSet import_original(const nlohmann::json& j, const std::string& path) {
   const std::string stem = std::filesystem::path(path).stem().string();
   const std::string prefix = "RL_job_";
@@ -37,7 +38,6 @@ WeightSet import_original(const nlohmann::json& j, const std::string& path) {
   const JsonFields f(j, path);
   WeightSet w;
   w.behaviour = stem.substr(prefix.size());
-  if (w.behaviour == "tilt") w.behaviour = "posture";
   // The original ran MORF only.
   w.robot = "morf";
   w.joint_groups = {"BC", "CF", "FT"};

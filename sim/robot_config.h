@@ -13,6 +13,9 @@
 
 namespace locomod::sim {
 
+/// The robot of a command, job or evaluation plan that names none: the paper's.
+inline constexpr const char* kDefaultRobot = "morf";
+
 /// One joint of a leg. The URDF angle is sign x controller angle + zero, then clamped.
 struct JointConfig {
   std::string urdf;  // the URDF joint's name

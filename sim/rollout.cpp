@@ -9,11 +9,11 @@
 #include <random>
 #include <stdexcept>
 
+#include "sim/activation_schedule.h"
 #include "sim/metrics.h"
 #include "sim/recorder.h"
 #include "sim/sensors.h"
 #include "sim/servo.h"
-#include "sim/waypoints.h"
 #include "sim/world.h"
 
 namespace locomod::sim {
@@ -88,27 +88,6 @@ std::string fell_off(const World& world, double lowest) {
   return where;
 }
 
-void apply(const ModuleEvent& e, Controller& c, WaypointTracker& waypoints) {
-  switch (e.action) {
-    case ModuleEvent::Action::Remove:
-      c.remove_module(e.module);
-      waypoints.on_module_removed(e.module);
-      break;
-    case ModuleEvent::Action::Disable:
-      c.set_enabled(e.module, false);
-      break;
-    case ModuleEvent::Action::Enable:
-      c.set_enabled(e.module, true);
-      break;
-    case ModuleEvent::Action::Activate:
-      c.set_activation(e.module, 1.0);
-      break;
-    case ModuleEvent::Action::Deactivate:
-      c.set_activation(e.module, 0.0);
-      break;
-  }
-}
-
 }  // namespace
 
 RolloutResult run_rollout(const RobotModel& robot, const Scene& scene, Controller& controller,
@@ -119,12 +98,7 @@ RolloutResult run_rollout(const RobotModel& robot, const Scene& scene, Controlle
                                 " legs of " + std::to_string(controller.layout().joints_per_leg()) +
                                 " joints, robot '" + robot.config.name + "' has " + std::to_string(robot.leg_count()) +
                                 " legs and " + std::to_string(robot.joint_count()) + " joints");
-  std::vector<ModuleEvent> events = options.events;
-  std::stable_sort(events.begin(), events.end(),
-                   [](const ModuleEvent& a, const ModuleEvent& b) { return a.time_s < b.time_s; });
-  for (const ModuleEvent& e : events)
-    if (!controller.has_module(e.module))
-      throw std::invalid_argument("module event at " + std::to_string(e.time_s) + " s: no module '" + e.module + "'");
+  ActivationSchedule activation(scene, options.events, controller);
 
   // The seed fixes the CPG start phase (the original drew 300 + U{1..300} warm-up steps) and
   // the centre-of-mass noise.
@@ -137,22 +111,15 @@ RolloutResult run_rollout(const RobotModel& robot, const Scene& scene, Controlle
   }
 
   World world(robot, scene, com_offset);
-  WaypointTracker waypoints(scene);
-  waypoints.prime(controller);
   const double ground_z = ground_below(world, scene.start_position[0], scene.start_position[1], kProbeTop);
   const double control_dt = 1.0 / robot.config.physics.controller_rate_hz;
   const int steps = static_cast<int>(std::lround(options.seconds / control_dt));
 
-  size_t next_event = 0;
-  auto apply_due = [&](double t) {
-    while (next_event < events.size() && events[next_event].time_s <= t + 1e-9)
-      apply(events[next_event++], controller, waypoints);
-  };
-  apply_due(0.0);
+  activation.start(controller);
 
   // The first targets decide the pose the robot is placed in, so the servos start on target.
   Eigen::Isometry3d start = drop_pose(world, scene, {});
-  const SceneWaypoint* target = waypoints.update(0.0, start.translation().x(), start.translation().y(), controller);
+  const SceneWaypoint* target = activation.track(0.0, start.translation().x(), start.translation().y(), controller);
   // The controller's own targets, kept for the recorder (it returns them by reference).
   const JointTargets* sent = &controller.step(Sensors(world).read(0.0, target).frame);
   std::vector<double> q;
@@ -172,8 +139,7 @@ RolloutResult run_rollout(const RobotModel& robot, const Scene& scene, Controlle
   for (; step < steps; ++step) {
     const double t = step * control_dt;
     if (step > 0) {
-      apply_due(t);
-      target = waypoints.update(t, obs.frame.position[0], obs.frame.position[1], controller);
+      target = activation.advance(t, obs.frame.position[0], obs.frame.position[1], controller);
       obs = sensors.read(t, target);
       sent = &controller.step(obs.frame);
       robot.to_sim(*sent, q);
@@ -197,7 +163,7 @@ RolloutResult run_rollout(const RobotModel& robot, const Scene& scene, Controlle
   const Observation end =
       step < steps
           ? obs
-          : sensors.read(end_t, waypoints.update(end_t, obs.frame.position[0], obs.frame.position[1], controller));
+          : sensors.read(end_t, activation.track(end_t, obs.frame.position[0], obs.frame.position[1], controller));
   result.metrics = metrics.finish(end, step);
   result.metrics.duration_s = end_t;
   result.metrics.failed = result.failure.empty() ? 0 : 1;

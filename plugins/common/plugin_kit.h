@@ -9,6 +9,9 @@
 /* The build hides every symbol of a plugin; only the entry point may be seen by the loader. */
 #define LK_EXPORT __attribute__((visibility("default")))
 
+/* Reads the parameter named like the state's field into it: one name, no index to keep in step. */
+#define LK_READ(state, params, field) ((state)->field = locomod_param((params), #field))
+
 /* No libm: a plugin should load into any host without extra link dependencies. */
 static inline double lk_clip(double x, double lo, double hi) { return x < lo ? lo : (x > hi ? hi : x); }
 

@@ -11,10 +11,10 @@ typedef struct {
 static void filter_reset(void* state, const LocomodParams* p, const LocomodRobot* robot) {
   (void)robot;
   State* s = (State*)state;
-  s->error_gain = locomod_param(p, "error_gain");
-  s->lpf_a = locomod_param(p, "lpf_a");
-  s->signal_limit = locomod_param(p, "signal_limit");
-  s->start_time_s = locomod_param(p, "start_time_s");
+  LK_READ(s, p, error_gain);
+  LK_READ(s, p, lpf_a);
+  LK_READ(s, p, signal_limit);
+  LK_READ(s, p, start_time_s);
 }
 
 static void filter_step(void* state, const LocomodRobot* robot, const LocomodSensorFrame* frame,

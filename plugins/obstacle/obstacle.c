@@ -5,25 +5,25 @@
 #include "../common/plugin_kit.h"
 
 typedef struct {
-  double hit_value, a[3];
+  double hit_value, lpf_a1, lpf_a2, lpf_a3;
   double y[3];
 } State;
 
 static void filter_reset(void* state, const LocomodParams* p, const LocomodRobot* robot) {
   (void)robot;
   State* s = (State*)state;
-  s->hit_value = locomod_param(p, "hit_value");
-  s->a[0] = locomod_param(p, "lpf_a1");
-  s->a[1] = locomod_param(p, "lpf_a2");
-  s->a[2] = locomod_param(p, "lpf_a3");
+  LK_READ(s, p, hit_value);
+  LK_READ(s, p, lpf_a1);
+  LK_READ(s, p, lpf_a2);
+  LK_READ(s, p, lpf_a3);
 }
 
 static void filter_step(void* state, const LocomodRobot* robot, const LocomodSensorFrame* frame,
                         double activation, double* signal) {
   State* s = (State*)state;
-  s->y[0] = lk_lpf(s->y[0], frame->optic_hit ? s->hit_value : 0.0, s->a[0]);
-  s->y[1] = lk_lpf(s->y[1], s->y[0], s->a[1]);
-  s->y[2] = lk_lpf(s->y[2], s->y[1], s->a[2]);
+  s->y[0] = lk_lpf(s->y[0], frame->optic_hit ? s->hit_value : 0.0, s->lpf_a1);
+  s->y[1] = lk_lpf(s->y[1], s->y[0], s->lpf_a2);
+  s->y[2] = lk_lpf(s->y[2], s->y[1], s->lpf_a3);
   for (uint32_t leg = 0; leg < robot->leg_count; ++leg)
     signal[leg] = robot->legs[leg].position == LOCOMOD_LEG_FRONT ? activation * s->y[2] : 0.0;
 }

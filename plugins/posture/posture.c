@@ -15,9 +15,9 @@ typedef struct {
 static void filter_reset(void* state, const LocomodParams* p, const LocomodRobot* robot) {
   (void)robot;
   State* s = (State*)state;
-  s->roll_gain = locomod_param(p, "roll_gain");
-  s->lpf_a = locomod_param(p, "lpf_a");
-  s->counter_gain = locomod_param(p, "counter_gain");
+  LK_READ(s, p, roll_gain);
+  LK_READ(s, p, lpf_a);
+  LK_READ(s, p, counter_gain);
 }
 
 static void filter_step(void* state, const LocomodRobot* robot, const LocomodSensorFrame* frame,

@@ -22,7 +22,7 @@ namespace locomod::cli {
 namespace {
 
 struct BenchArgs {
-  std::string robot = "morf";
+  std::string robot = sim::kDefaultRobot;
   std::string weights;  // default: weights/<robot>/base.json
   int threads = 2;
   double seconds = 60;

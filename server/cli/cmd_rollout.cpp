@@ -22,7 +22,7 @@ namespace {
 constexpr double kMaxSeconds = 3600;  // an hour of simulated time: longer is a typo
 
 struct RolloutArgs {
-  std::string robot = "morf";
+  std::string robot = sim::kDefaultRobot;
   std::string scene, controller, record;
   std::vector<std::string> modules, sets, removals;
   double seconds = 6;

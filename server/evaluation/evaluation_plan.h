@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include "sim/robot_config.h"
+
 namespace locomod {
 
 /// A controller under evaluation: a controller file or base weight set plus extra modules.
@@ -52,7 +54,7 @@ struct LearningGroup {
 struct EvalPlan {
   std::string path;
   std::string name;
-  std::string robot = "morf";
+  std::string robot = sim::kDefaultRobot;
   EvalController controller;
   std::optional<EvalController> baseline;
   std::vector<EvalCase> cases;

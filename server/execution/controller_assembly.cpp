@@ -92,13 +92,15 @@ AssembledController make_controller(const ControllerSpec& spec, const PluginRegi
     if (!plugin)
       throw std::runtime_error(where + ": behaviour '" + m.name + "' has no loaded plugin (loaded: " +
                                plugins.known_names() + ")");
-    out.behaviours.push_back({m.name, plugin, learned_params(*plugin, m.weights, where)});
-    out.controller.add_module(m.name, plugin, m.weights, out.behaviours.back().params);
+    // Known by the behaviour's own name, also when the weight file used an alias.
+    const std::string& name = plugin->name;
+    out.behaviours.push_back({name, plugin, learned_params(*plugin, m.weights, where)});
+    out.controller.add_module(name, plugin, m.weights, out.behaviours.back().params);
     if (m.active_intervals_s.empty()) continue;
-    out.events.push_back({0.0, Action::Deactivate, m.name});  // the intervals' events follow, stable-sorted by time
+    out.events.push_back({0.0, Action::Deactivate, name});  // the intervals' events follow, stable-sorted by time
     for (const auto& [from, to] : m.active_intervals_s) {
-      out.events.push_back({from, Action::Activate, m.name});
-      out.events.push_back({to, Action::Deactivate, m.name});
+      out.events.push_back({from, Action::Activate, name});
+      out.events.push_back({to, Action::Deactivate, name});
     }
   }
   return out;

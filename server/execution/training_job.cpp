@@ -168,7 +168,7 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
   job.name = c.string("name", job.behaviour);
   if (job.name.size() > kMaxNameLength)
     c.problem("name", "expected at most " + std::to_string(kMaxNameLength) + " characters");
-  job.robot = c.string("robot", "morf");
+  job.robot = c.string("robot", sim::kDefaultRobot);
   const RobotLayout* layout = nullptr;
   const bool robot_name = !job.robot.empty() && job.robot.size() <= 64 &&
                           job.robot.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") ==
@@ -276,6 +276,7 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
         WeightSet w = load_weights(c, field, m[i].get<std::string>(), paths, "", job);
         if (w.behaviour.empty()) continue;
         const Behaviour* plugin = plugins.find(w.behaviour);
+        if (plugin) w.behaviour = plugin->name;  // the set may name it by an alias
         if (!plugin) c.problem(field, "no plugin for behaviour '" + w.behaviour + "'");
         else if (w.behaviour == job.behaviour || plugin->is_base())
           c.problem(field, "'" + w.behaviour + "' cannot be a frozen module of this job");

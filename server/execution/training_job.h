@@ -12,6 +12,7 @@
 
 #include "core/plugin_registry.h"
 #include "core/weight_set.h"
+#include "sim/robot_config.h"
 
 namespace locomod {
 
@@ -46,7 +47,7 @@ struct TrainingJob {
   std::string name;              // for logs; defaults to the behaviour
   std::string behaviour;
   std::string kind;  // the behaviour's: "base" | "primitive" | "advanced"
-  std::string robot = "morf";    // robot name, or (job files run locally) a robot file's path
+  std::string robot = sim::kDefaultRobot;  // robot name, or (job files run locally) a robot file's path
   std::string scene;             // scene name or path
   std::map<std::string, double> scene_params;
   /// Scene parameters drawn anew for every rollout, uniformly from [lo, hi] (domain

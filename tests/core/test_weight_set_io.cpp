@@ -66,7 +66,7 @@ TEST_CASE("the original's nine RL_job files import as 60 finite weights", "[weig
   }
   const std::vector<std::pair<std::string, std::string>> files = {
       {"base", "base"},     {"direction", "direction"}, {"high", "high"}, {"low", "low"},   {"narrow", "narrow"},
-      {"obstacle", "obstacle"}, {"pipe", "pipe"},       {"tilt", "posture"}, {"wall", "wall"}};
+      {"obstacle", "obstacle"}, {"pipe", "pipe"},       {"tilt", "tilt"}, {"wall", "wall"}};
   for (const auto& [file, behaviour] : files) {
     const std::string path = (dir / ("RL_job_" + file + ".json")).string();
     INFO(path);

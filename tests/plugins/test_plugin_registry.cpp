@@ -107,3 +107,10 @@ TEST_CASE("behaviours and their code stay valid when the registry is moved", "[p
   CHECK(moved.find("fixture_on_path") == before);
   CHECK(std::string(before->code->name) == "fixture_on_path");
 }
+
+TEST_CASE("a behaviour is found by its aliases too, its own name first", "[plugin_registry]") {
+  const PluginRegistry& shipped = locomod::test::shipped_plugins();
+  REQUIRE(shipped.find("tilt") != nullptr);  // the original implementation's name of posture
+  CHECK(shipped.find("tilt") == shipped.find("posture"));
+  CHECK(shipped.find("tilt")->name == "posture");
+}
