@@ -1,5 +1,7 @@
 // `locomod submit|jobs|status|cancel|weights|delete --server URL`: the job server's API from the shell.
 #include <chrono>
+#include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -43,27 +45,69 @@ std::string number(const nlohmann::json& x, const char* format = "%.4f") {
   return buf;
 }
 
+/// "45 s", "3 min 05 s", "2 h 03 min": a time left a person reads at a glance.
+std::string duration(const nlohmann::json& seconds) {
+  if (!seconds.is_number()) return "-";
+  const long s = std::lround(seconds.get<double>());
+  char buf[32];
+  if (s < 60) std::snprintf(buf, sizeof buf, "%ld s", s);
+  else if (s < 3600) std::snprintf(buf, sizeof buf, "%ld min %02ld s", s / 60, s % 60);
+  else std::snprintf(buf, sizeof buf, "%ld h %02ld min", s / 3600, s / 60 % 60);
+  return buf;
+}
+
+/// Seconds since the epoch as local date and time, "2026-12-17 22:14:05".
+std::string clock_time(const nlohmann::json& epoch_s) {
+  if (!epoch_s.is_number()) return "-";
+  const std::time_t t = static_cast<std::time_t>(epoch_s.get<double>());
+  std::tm local{};
+  localtime_r(&t, &local);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S", &local);
+  return buf;
+}
+
+constexpr const char* kJobRow = "%-16s  %-9s  %9s  %10s  %10s  %8s  %13s  %-19s  %s\n";
+
+void print_header() {
+  std::printf(kJobRow, "ID", "STATE", "ITERATION", "MEAN", "BEST MEAN", "SIGMA", "LEFT", "UPDATED", "NAME");
+}
+
 void print_job(const nlohmann::json& j) {
-  std::printf("%-16s  %-9s  %4d/%-4d  mean %10s  best %10s  sigma %8s  left %6s s  %s\n",
-              j["id"].get<std::string>().c_str(), j["state"].get<std::string>().c_str(), j["iteration"].get<int>(),
-              j["iterations"].get<int>(), number(j["mean_reward"]).c_str(), number(j["best_mean_reward"]).c_str(),
-              number(j["sigma"]).c_str(), number(j["time_left_s"], "%.0f").c_str(), j["name"].get<std::string>().c_str());
+  const std::string iteration = std::to_string(j["iteration"].get<int>()) + "/" + std::to_string(j["iterations"].get<int>());
+  std::printf(kJobRow, j["id"].get<std::string>().c_str(), j["state"].get<std::string>().c_str(), iteration.c_str(),
+              number(j["mean_reward"]).c_str(), number(j["best_mean_reward"]).c_str(), number(j["sigma"]).c_str(),
+              duration(j["time_left_s"]).c_str(), clock_time(j["updated"]).c_str(), j["name"].get<std::string>().c_str());
   if (!j["error"].get<std::string>().empty()) std::printf("  error: %s\n", j["error"].get<std::string>().c_str());
 }
 
+/// One line per iteration the job made since the last look, as `locomod train` prints them.
+void print_progress(const nlohmann::json& j) {
+  std::fprintf(stderr, "%s iteration %3d/%d  reward mean %8s  best mean %8s  sigma %s  %s left\n",
+               j["name"].get<std::string>().c_str(), j["iteration"].get<int>(), j["iterations"].get<int>(),
+               number(j["mean_reward"]).c_str(), number(j["best_mean_reward"]).c_str(), number(j["sigma"]).c_str(),
+               duration(j["time_left_s"]).c_str());
+}
+
 void show(const nlohmann::json& j, bool json) {
-  if (json) std::printf("%s\n", j.dump(2).c_str());
-  else print_job(j);
+  if (json) return (void)std::printf("%s\n", j.dump(2).c_str());
+  print_header();
+  print_job(j);
 }
 
 void submit(const ClientOptions& o) {
   ApiClient api = connect(o);
   const std::string id = api.post("/jobs", read_json_file(o.job_file).dump())["id"];
   std::printf("%s\n", id.c_str());
+  std::fflush(stdout);  // the id comes first, before any progress line on stderr
   if (!o.wait) return;
-  for (;;) {
+  for (int shown = 0;;) {
     const nlohmann::json j = api.get("/jobs/" + id);
     const std::string state = j["state"];
+    if (j["iteration"].get<int>() > shown) {
+      shown = j["iteration"].get<int>();
+      print_progress(j);
+    }
     if (state == "done" || state == "failed" || state == "cancelled") {
       show(j, o.json);
       if (state != "done") throw std::runtime_error("job " + id + " " + state);
@@ -76,6 +120,7 @@ void submit(const ClientOptions& o) {
 void jobs(const ClientOptions& o) {
   const nlohmann::json all = connect(o).get("/jobs");
   if (o.json) return show(all, true);
+  print_header();
   for (const auto& j : all["jobs"]) print_job(j);
 }
 
@@ -99,7 +144,7 @@ void register_client(CLI::App& app) {
   auto o = std::make_shared<ClientOptions>();
   CLI::App* sub = command(app, "submit", "Submit a training job file to a job server; prints the job id", o);
   sub->add_option("job", o->job_file, "Job file (JSON), as `locomod train` takes")->required()->check(CLI::ExistingFile);
-  sub->add_flag("--wait", o->wait, "Wait until the job ends and print its state");
+  sub->add_flag("--wait", o->wait, "Wait until the job ends, with a progress line per iteration on stderr, and print its state");
   sub->add_flag("--json", o->json, "With --wait: print the final state as JSON");
   sub->callback([o] { submit(*o); });
 
@@ -114,7 +159,7 @@ void register_client(CLI::App& app) {
 
   CLI::App* cancel = command(app, "cancel", "Cancel a queued or running job", o);
   cancel->add_option("id", o->id, "Job id")->required();
-  cancel->callback([o] { print_job(connect(*o).post("/jobs/" + o->id + "/cancel")); });
+  cancel->callback([o] { show(connect(*o).post("/jobs/" + o->id + "/cancel"), false); });
 
   CLI::App* w = command(app, "weights", "Fetch a weight set of a job", o);
   w->add_option("id", o->id, "Job id")->required();

@@ -30,10 +30,16 @@ TEST_CASE("client commands: submit --wait, jobs, status, weights, cancel, over a
   REQUIRE(cmd({"submit", small, "--wait"}, "submit.log") == 0);
   const std::string submitted = test::read_text(dir.path() + "/submit.log");
   CHECK(submitted.find("done") != std::string::npos);
+  CHECK(submitted.find("base iteration   3/3  reward mean") != std::string::npos);  // progress, as train prints it
   const std::string id = submitted.substr(0, 16);
 
   REQUIRE(cmd({"jobs"}, "jobs.log") == 0);
-  CHECK(test::read_text(dir.path() + "/jobs.log").find(id) != std::string::npos);
+  const std::string listed = test::read_text(dir.path() + "/jobs.log");
+  CHECK(listed.rfind("ID ", 0) == 0);  // a header line first
+  CHECK(listed.find("UPDATED") != std::string::npos);
+  CHECK(listed.find(id) != std::string::npos);
+  CHECK(listed.find(" 0 s ") != std::string::npos);  // a finished job has no time left, in words
+  CHECK(listed.find("e+09") == std::string::npos);    // no raw epoch numbers
   REQUIRE(cmd({"status", id, "--json"}, "status.log") == 0);
   CHECK(test::read_text(dir.path() + "/status.log").find("\"iteration\": 3") != std::string::npos);
   REQUIRE(cmd({"weights", id, "--kind", "latest", "--out", dir.path() + "/w.json"}, "weights.log") == 0);
