@@ -1,4 +1,5 @@
-// plugins/common/plugin_kit.h, through the plugins built with it.
+// What every shipped behaviour shares: it loads with its scene file, its reward is the sum of its
+// signed terms, and the common instability (core/plugin_reward.cpp) is capped and in radians.
 #include <catch2/catch.hpp>
 
 #include <string>
@@ -8,7 +9,7 @@
 using namespace locomod;
 using namespace locomod::test;
 
-TEST_CASE("every shipped plugin loads cleanly with its scene file", "[plugin_kit]") {
+TEST_CASE("every shipped plugin loads cleanly with its scene file", "[shipped]") {
   CHECK(shipped_plugins().diagnostics().empty());
   CHECK(shipped_plugins().behaviours().size() == shipped_names().size());
   CHECK(shipped_names().size() >= 9);  // the paper's nine at least
@@ -19,7 +20,7 @@ TEST_CASE("every shipped plugin loads cleanly with its scene file", "[plugin_kit
   }
 }
 
-TEST_CASE("every shipped reward is the sum of its signed terms", "[plugin_kit]") {
+TEST_CASE("every shipped reward is the sum of its signed terms", "[shipped]") {
   for (const std::string& name : shipped_names()) {
     INFO(name);
     const RewardBreakdown r = shipped_reward(name, sample_metrics());
@@ -34,7 +35,7 @@ TEST_CASE("every shipped reward is the sum of its signed terms", "[plugin_kit]")
   }
 }
 
-TEST_CASE("every shipped instability is capped at stability_max", "[plugin_kit]") {
+TEST_CASE("every shipped instability is capped at stability_max", "[shipped]") {
   RolloutMetrics wobbly = sample_metrics();
   wobbly.height_std_m = 100.0;
   wobbly.roll_abs_mean_deg = wobbly.pitch_abs_mean_deg = 180.0;
@@ -47,7 +48,7 @@ TEST_CASE("every shipped instability is capped at stability_max", "[plugin_kit]"
   }
 }
 
-TEST_CASE("the instability reads roll and pitch in radians", "[plugin_kit]") {
+TEST_CASE("the instability reads roll and pitch in radians", "[shipped]") {
   RolloutMetrics m{};
   m.pitch_abs_mean_deg = 10.0;
   const nlohmann::json only_pitch = {{"w_stability", 1.0}, {"stability_pitch", 1.0}};
