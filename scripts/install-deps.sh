@@ -8,20 +8,25 @@ packages=(
   libbullet-dev libeigen3-dev liburdfdom-dev libtinyxml-dev
   nlohmann-json3-dev libspdlog-dev libcli11-dev catch2
   libcpp-httplib-dev libsqlite3-dev libhiredis-dev redis-server zlib1g-dev
+  chromium
 )
 
-# The libraries that `locomod eval` and `locomod view` inline into their pages (uPlot for the
-# plots, three.js for the 3-D replay). Optional: without them pages have tables but no plots
-# or no 3-D view, so a failure here does not stop the build.
-web="$(dirname "$0")/../server/evaluation/web"
-installed() { [ -f "$web/node_modules/$1/package.json" ] && [ "$web/node_modules/$1/package.json" -nt "$web/package-lock.json" ]; }
-if installed uplot && installed three; then
-  :
-elif command -v npm >/dev/null; then
-  npm ci --prefix "$web" --no-audit --no-fund --loglevel=error || echo "install-deps: npm ci failed: eval reports will have no plots"
-else
-  echo "install-deps: npm not found: eval reports will have no plots"
-fi
+# npm folders: the libraries that `locomod eval`, `locomod view` and the dashboard inline into
+# their pages (uPlot for plots, three.js for the 3-D replay), and the browser tests' driver
+# (playwright-core, which drives Debian's chromium). Optional: without them pages have tables
+# but no plots or 3-D view and the browser tests say "skipped", so a failure here does not stop
+# the build.
+root="$(cd "$(dirname "$0")/.." && pwd)"
+for folder in server/evaluation/web tests/browser; do
+  dir="$root/$folder"
+  if [ -d "$dir/node_modules" ] && [ "$dir/node_modules/.package-lock.json" -nt "$dir/package-lock.json" ]; then
+    continue
+  elif command -v npm >/dev/null; then
+    npm ci --prefix "$dir" --no-audit --no-fund --loglevel=error || echo "install-deps: npm ci failed in $folder"
+  else
+    echo "install-deps: npm not found: nothing installed in $folder"
+  fi
+done
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,52 @@
+// What every browser test shares: Debian's chromium driven headless through playwright-core
+// (no browser download), a clear skip where either is missing, and checks that fail loudly.
+import { existsSync } from 'node:fs';
+import { createRequire } from 'node:module';
+
+/// ctest reads this exit code as "skipped" (SKIP_RETURN_CODE in tests/browser/CMakeLists.txt).
+export const SKIPPED = 77;
+
+export function skip(why) {
+  console.log(`skipped: ${why}`);
+  process.exit(SKIPPED);
+}
+
+export function check(condition, what) {
+  if (!condition) throw new Error(`check failed: ${what}`);
+  console.log(`ok: ${what}`);
+}
+
+/// The paths ctest passes: the locomod binary, the source tree and the build tree.
+export const env = {
+  locomod: process.env.LOCOMOD_BIN,
+  source: process.env.LOCOMOD_SOURCE_DIR,
+  build: process.env.LOCOMOD_BINARY_DIR,
+};
+
+const chromiumPath = process.env.CHROMIUM || '/usr/bin/chromium';
+
+/// A headless chromium, or a skip naming what is missing (scripts/install-deps.sh installs both).
+export async function launchBrowser() {
+  if (!existsSync(chromiumPath)) skip(`no chromium at ${chromiumPath} (apt-get install chromium, or set CHROMIUM)`);
+  let playwright;
+  try {
+    playwright = createRequire(import.meta.url)('playwright-core');
+  } catch {
+    skip('playwright-core is not installed (npm ci --prefix tests/browser)');
+  }
+  return playwright.chromium.launch({ executablePath: chromiumPath, headless: true,
+                                      args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'] });
+}
+
+/// Runs one test body with a browser, closes it, and turns a thrown error into exit code 1.
+export async function withBrowser(body) {
+  const browser = await launchBrowser();
+  try {
+    await body(browser);
+  } catch (e) {
+    console.error(e.stack || String(e));
+    process.exitCode = 1;
+  } finally {
+    await browser.close();
+  }
+}
