@@ -13,13 +13,9 @@ namespace locomod {
 /// 127.0.0.0/8, ::1 or "localhost": the only addresses a server without a token may listen on.
 bool is_loopback(const std::string& host);
 
-/// What GET /jobs/{id} answers: state, iteration, rewards, sigma and an estimate of time left.
-nlohmann::json to_json(const JobSummary& job);
-
-/// Routes: POST /jobs, GET /jobs, GET /jobs/{id}, GET /jobs/{id}/curve,
-/// GET /jobs/{id}/weights/{latest|best_mean|best_max}, POST /jobs/{id}/cancel, DELETE /jobs/{id},
-/// GET /plugins, GET /health. With a token every request must carry "Authorization: Bearer
-/// <token>" (else 401). Errors are JSON {"error": message[, "problems": [...]]}.
+/// The job server's API: the routes of http_routes.h behind one gate. With a token every request
+/// must carry "Authorization: Bearer <token>" (else 401). Errors are JSON {"error": message[,
+/// "problems": [...]]}.
 class HttpApi {
  public:
   HttpApi(JobService& service, std::string token);

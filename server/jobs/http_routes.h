@@ -1,0 +1,21 @@
+// The routes of the HTTP API, one resource per file; http_api.cpp registers them in order.
+#pragma once
+
+#include <httplib.h>
+#include <nlohmann/json.hpp>
+
+#include "server/jobs/job_service.h"
+
+namespace locomod {
+
+/// What GET /jobs/{id} answers: state, iteration, rewards, sigma and an estimate of time left.
+nlohmann::json to_json(const JobSummary& job);
+
+namespace http {
+
+/// POST /jobs, GET /jobs, GET /jobs/{id}, its /curve and /weights/{kind}, POST /jobs/{id}/cancel,
+/// DELETE /jobs/{id}, GET /plugins, GET /health.
+void add_job_routes(httplib::Server& s, JobService& jobs);
+
+}  // namespace http
+}  // namespace locomod
