@@ -25,7 +25,7 @@ test: build
 # the job server's per-iteration overhead and worker scaling (Redis part with LOCOMOD_TEST_REDIS_URL),
 # and /health's latency while 64 connections hang half-open.
 bench: build
-	cmake --build $(BUILD) --target bench_sim bench_training bench_server_run bench_http_run
+	cmake --build $(BUILD) --target bench_sim bench_training bench_server_run bench_http_run bench_campaign
 
 clean:
 	rm -rf $(BUILD)

@@ -3,6 +3,7 @@
 #
 #   execution   a job, its rollouts, and where they run (Executor, LocalPool), controller assembly
 #   training    the PI^BB run and the loop shared by `locomod train` and the job server
+#   campaigns   campaign files and their local run (`locomod campaign`)
 #   evaluation  `locomod eval` and `locomod view`: plans, runner, reports, pages (web/)
 #   cluster     the Redis executor and `locomod worker`
 #   jobs        the job server: job service, SQLite store, weight files, HTTP API and its client
@@ -15,9 +16,10 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET GLOBAL cpp-httplib)
 
 locomod_room(NAME execution DEPENDS sim core LIBS Threads::Threads)
 locomod_room(NAME training DEPENDS execution core)
+locomod_room(NAME campaigns DEPENDS training execution sim core LIBS Threads::Threads)
 locomod_room(NAME evaluation DEPENDS execution sim core)
 locomod_room(NAME cluster DEPENDS execution core LIBS spdlog::spdlog PkgConfig::HIREDIS)
-locomod_room(NAME jobs DEPENDS training execution sim core
+locomod_room(NAME jobs DEPENDS campaigns training execution sim core
              LIBS spdlog::spdlog SQLite::SQLite3 PkgConfig::HTTPLIB Threads::Threads)
 
 file(GLOB loose CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
@@ -27,7 +29,7 @@ endif()
 
 # Every room, for the executable and the tests.
 add_library(locomod_server INTERFACE)
-target_link_libraries(locomod_server INTERFACE locomod_execution locomod_training locomod_evaluation
+target_link_libraries(locomod_server INTERFACE locomod_execution locomod_training locomod_campaigns locomod_evaluation
                       locomod_cluster locomod_jobs)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
@@ -37,4 +39,4 @@ target_include_directories(locomod PRIVATE ${CMAKE_SOURCE_DIR})
 add_dependencies(locomod locomod_plugins)
 set_target_properties(locomod PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 locomod_check_includes(NAME cli DIR ${CMAKE_CURRENT_SOURCE_DIR}/cli
-                       ALLOWED execution training evaluation cluster jobs sim core TARGETS locomod)
+                       ALLOWED execution training campaigns evaluation cluster jobs sim core TARGETS locomod)

@@ -5,11 +5,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <thread>
 
 #include "core/atomic_file.h"
 #include "core/json_fields.h"
+#include "core/json_intake.h"
+#include "server/campaigns/campaign.h"
 #include "server/cli/commands.h"
 #include "server/jobs/api_client.h"
 
@@ -95,9 +98,52 @@ void show(const nlohmann::json& j, bool json) {
   print_job(j);
 }
 
+constexpr const char* kStepRow = "  %-20s  %-9s  %-16s  %s\n";
+
+/// A campaign and a line per step: its state, its job and what went wrong.
+void print_campaign(const nlohmann::json& c) {
+  std::printf("campaign %s '%s': %s, %d of %d steps done, updated %s\n", c["id"].get<std::string>().c_str(),
+              c["name"].get<std::string>().c_str(), c["state"].get<std::string>().c_str(), c["steps_done"].get<int>(),
+              c["steps_total"].get<int>(), clock_time(c["updated"]).c_str());
+  if (!c.contains("steps")) return;
+  std::printf(kStepRow, "STEP", "STATE", "JOB", "ERROR");
+  for (const auto& s : c["steps"])
+    std::printf(kStepRow, s["id"].get<std::string>().c_str(), s["state"].get<std::string>().c_str(),
+                s["job"].is_string() ? s["job"].get<std::string>().c_str() : "-", s["error"].get<std::string>().c_str());
+}
+
+/// A campaign file goes to POST /campaigns with its job files inline; --wait prints every
+/// change of a step's state.
+void submit_campaign(const ClientOptions& o, ApiClient& api) {
+  const std::string id = api.post("/campaigns", inline_campaign_file(o.job_file).dump())["id"];
+  std::printf("%s\n", id.c_str());
+  std::fflush(stdout);
+  if (!o.wait) return;
+  std::map<std::string, std::string> shown;
+  for (;;) {
+    const nlohmann::json c = api.get("/campaigns/" + id);
+    for (const auto& s : c["steps"])
+      if (shown[s["id"]] != s["state"]) {
+        shown[s["id"]] = s["state"];
+        std::fprintf(stderr, "campaign %s: %s %s (%d/%d done)\n", id.c_str(), s["id"].get<std::string>().c_str(),
+                     s["state"].get<std::string>().c_str(), c["steps_done"].get<int>(), c["steps_total"].get<int>());
+      }
+    if (c["state"] != "running") {
+      if (o.json) std::printf("%s\n", c.dump(2).c_str());
+      else print_campaign(c);
+      if (c["state"] != "done") throw std::runtime_error("campaign " + id + " " + c["state"].get<std::string>());
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+  }
+}
+
 void submit(const ClientOptions& o) {
   ApiClient api = connect(o);
-  const std::string id = api.post("/jobs", read_json_file(o.job_file).dump())["id"];
+  const nlohmann::json file = read_json_file(o.job_file);
+  if (file.is_object() && file.contains("format") && file["format"] == "locomod.campaign")
+    return submit_campaign(o, api);
+  const std::string id = api.post("/jobs", file.dump())["id"];
   std::printf("%s\n", id.c_str());
   std::fflush(stdout);  // the id comes first, before any progress line on stderr
   if (!o.wait) return;
@@ -124,6 +170,14 @@ void jobs(const ClientOptions& o) {
   for (const auto& j : all["jobs"]) print_job(j);
 }
 
+void campaigns(const ClientOptions& o) {
+  ApiClient api = connect(o);
+  const nlohmann::json answer = o.id.empty() ? api.get("/campaigns") : api.get("/campaigns/" + o.id);
+  if (o.json) return (void)std::printf("%s\n", answer.dump(2).c_str());
+  if (!o.id.empty()) return print_campaign(answer);
+  for (const auto& c : answer["campaigns"]) print_campaign(c);
+}
+
 void weights(const ClientOptions& o) {
   const nlohmann::json w = connect(o).get("/jobs/" + o.id + "/weights/" + o.kind);
   if (o.out.empty()) std::printf("%s\n", w.dump(2).c_str());
@@ -142,9 +196,12 @@ CLI::App* command(CLI::App& app, const std::string& name, const std::string& hel
 
 void register_client(CLI::App& app) {
   auto o = std::make_shared<ClientOptions>();
-  CLI::App* sub = command(app, "submit", "Submit a training job file to a job server; prints the job id", o);
-  sub->add_option("job", o->job_file, "Job file (JSON), as `locomod train` takes")->required()->check(CLI::ExistingFile);
-  sub->add_flag("--wait", o->wait, "Wait until the job ends, with a progress line per iteration on stderr, and print its state");
+  CLI::App* sub = command(app, "submit", "Submit a training job or a campaign to a job server; prints its id", o);
+  sub->add_option("file", o->job_file, "Job file as `locomod train` takes, or campaign file as `locomod campaign` takes")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sub->add_flag("--wait", o->wait,
+                "Wait until it ends, with a progress line per iteration (a campaign: per step change) on stderr");
   sub->add_flag("--json", o->json, "With --wait: print the final state as JSON");
   sub->callback([o] { submit(*o); });
 
@@ -160,6 +217,11 @@ void register_client(CLI::App& app) {
   CLI::App* cancel = command(app, "cancel", "Cancel a queued or running job", o);
   cancel->add_option("id", o->id, "Job id")->required();
   cancel->callback([o] { show(connect(*o).post("/jobs/" + o->id + "/cancel"), false); });
+
+  CLI::App* camp = command(app, "campaigns", "List a job server's campaigns, or show one with its steps", o);
+  camp->add_option("id", o->id, "Campaign id (default: list them all)");
+  camp->add_flag("--json", o->json, "Print the server's JSON answer");
+  camp->callback([o] { campaigns(*o); });
 
   CLI::App* w = command(app, "weights", "Fetch a weight set of a job", o);
   w->add_option("id", o->id, "Job id")->required();

@@ -63,7 +63,8 @@ void serve(ServeOptions o) {
   so.max_running = o.max_running;
   so.durable = o.durable;
   JobService service(so, plugins, executor);
-  HttpApi api(service, o.token);
+  CampaignService campaigns(service, o.data);
+  HttpApi api(service, o.token, &campaigns);
   port = api.bind(host, port);
   spdlog::info("locomod serve: listening on http://{}:{} (data {}, {}{})", host, port, o.data,
                o.redis.empty() ? "local pool of " + std::to_string(executor->workers()) + " workers" : "redis " + o.redis,

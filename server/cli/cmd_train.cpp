@@ -8,6 +8,7 @@
 #include "core/atomic_file.h"
 #include "core/learning_curve.h"
 #include "server/cli/commands.h"
+#include "server/cli/progress_line.h"
 #include "server/execution/local_pool.h"
 #include "server/execution/rollout_task.h"
 #include "server/training/run_directory.h"
@@ -38,10 +39,7 @@ class ProgressPrinter : public TrainingObserver {
     if (quiet_) return;
     const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
     const int done = r.iteration + 1, total = run.job().iterations;
-    const double left = elapsed / done * (total - done);
-    std::fprintf(stderr, "%s iteration %3d/%d  reward mean %8.4f  max %8.4f  sigma %.4f  %s%5.0f s left\n",
-                 label_.c_str(), done, total, r.mean, r.max, r.sigma,
-                 r.failures ? ("failed rollouts " + std::to_string(r.failures) + "  ").c_str() : "", left);
+    print_iteration(label_, r, total, elapsed / done * (total - done));
   }
 
   std::vector<double> curve;
@@ -96,10 +94,11 @@ void train(const TrainOptions& o) {
   for (int r = 0; r < o.runs; ++r) {
     TrainingJob run_job = job;
     run_job.seed = run_seed(job.seed, r);
+    if (o.runs > 1) run_job.name = job.name + "-run" + std::to_string(r + 1);
     const std::string folder = o.runs == 1 ? out : out + "/run_" + std::to_string(r + 1);
     RunDirectory dir(folder, run_job);
     ProgressPrinter progress(dir, o.runs == 1 ? job.name : job.name + " run " + std::to_string(r + 1), o.quiet);
-    TrainingRun run(job.name + (o.runs == 1 ? "" : "-run" + std::to_string(r + 1)), run_job);
+    TrainingRun run(run_job.name, run_job);
     run_training(run, pool, progress);
     curves.push_back(progress.curve);
     seeds.push_back(run_job.seed);

@@ -10,6 +10,7 @@ void register_plugins(CLI::App& app);
 void register_rollout(CLI::App& app);
 void register_bench(CLI::App& app);
 void register_train(CLI::App& app);
+void register_campaign(CLI::App& app);
 void register_eval(CLI::App& app);
 void register_view(CLI::App& app);
 void register_serve(CLI::App& app);

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   locomod::cli::register_rollout(app);
   locomod::cli::register_bench(app);
   locomod::cli::register_train(app);
+  locomod::cli::register_campaign(app);
   locomod::cli::register_eval(app);
   locomod::cli::register_view(app);
   locomod::cli::register_serve(app);

@@ -16,9 +16,9 @@ namespace locomod {
 
 namespace fs = std::filesystem;
 
-JobError::JobError(const std::string& origin, std::vector<std::string> problems)
+JobError::JobError(const std::string& origin, std::vector<std::string> problems, const std::string& kind)
     : std::runtime_error([&] {
-        std::string msg = origin + ": invalid job";
+        std::string msg = origin + ": invalid " + kind;
         for (const std::string& p : problems) msg += "\n  " + p;
         return msg;
       }()),
@@ -148,6 +148,26 @@ WeightSet load_weights(Checker& c, const std::string& field, const std::string& 
   }
 }
 
+/// A weight field: a path (load_weights) or a weight set inline, as a campaign passes on the
+/// output of one job to the next; job.sources then names the job that made it.
+WeightSet weights_field(Checker& c, const std::string& field, const nlohmann::json& value, const JobPaths& paths,
+                        const std::string& behaviour, TrainingJob& job) {
+  if (value.is_string() && !value.get<std::string>().empty())
+    return load_weights(c, field, value.get<std::string>(), paths, behaviour, job);
+  if (!value.is_object()) {
+    c.problem(field, "expected a weight-set path or a weight set (an object)");
+    return {};
+  }
+  try {
+    WeightSet w = weight_set_from_json(value, "inline weight set");
+    job.sources[field] = "inline weight set of job '" + w.provenance.job + "'";
+    return w;
+  } catch (const std::exception& e) {
+    c.problem(field, e.what());
+    return {};
+  }
+}
+
 }  // namespace
 
 TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const PluginRegistry& plugins,
@@ -251,7 +271,7 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
   if (base && c.has("modules")) c.problem("modules", "a base job runs without modules");
   if (!base) {
     const std::string default_base = "weights/" + (layout ? layout->robot : job.robot) + "/base.json";
-    job.base = load_weights(c, "base", c.string("base", default_base), paths, "base", job);
+    job.base = weights_field(c, "base", c.has("base") ? j["base"] : nlohmann::json(default_base), paths, "base", job);
     const Behaviour* base_behaviour = plugins.find(job.base.behaviour);
     if (!job.base.behaviour.empty() && !(base_behaviour && base_behaviour->is_base()))
       c.problem("base", "is a '" + job.base.behaviour + "' weight set, not a base");
@@ -262,18 +282,14 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
     const nlohmann::json& m = j["modules"];
     std::map<std::string, std::string> taken;  // behaviour -> the field that brought it
     const std::string base_id = job.base.behaviour.empty() ? "" : weight_fingerprint(job.base);
-    if (!m.is_array()) c.problem("modules", "expected an array of weight-set paths");
+    if (!m.is_array()) c.problem("modules", "expected an array of weight sets (paths or objects)");
     else if (m.size() + 2 > plugins.behaviours().size())
       c.problem("modules", "expected at most " + std::to_string(plugins.behaviours().size() - 2) +
                                " modules: one per loaded behaviour other than the base and this job's");
     else
       for (size_t i = 0; i < m.size(); ++i) {
         const std::string field = "modules[" + std::to_string(i) + "]";
-        if (!m[i].is_string()) {
-          c.problem(field, "expected a path");
-          continue;
-        }
-        WeightSet w = load_weights(c, field, m[i].get<std::string>(), paths, "", job);
+        WeightSet w = weights_field(c, field, m[i], paths, "", job);
         if (w.behaviour.empty()) continue;
         const Behaviour* plugin = plugins.find(w.behaviour);
         if (plugin) w.behaviour = plugin->name;  // the set may name it by an alias
@@ -296,7 +312,7 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
       }
   }
   if (c.has("initial")) {
-    job.initial = load_weights(c, "initial", c.string("initial", ""), paths, job.behaviour, job);
+    job.initial = weights_field(c, "initial", j["initial"], paths, job.behaviour, job);
     const std::string why = layout && !job.initial.weights.empty() ? layout_mismatch(job.initial, *layout) : "";
     if (!why.empty()) c.problem("initial", why);
   } else if (layout) {
@@ -311,6 +327,16 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
   job.initial.provenance = {};
   if (!c.problems().empty()) throw JobError(origin, c.problems());
   return job;
+}
+
+WeightSet read_weights_field(const nlohmann::json& value, const std::string& field, const std::string& origin,
+                             const JobPaths& paths) {
+  const nlohmann::json holder = nlohmann::json::object();
+  Checker c(holder);
+  TrainingJob unused;
+  WeightSet w = weights_field(c, field, value, paths, "", unused);
+  if (!c.problems().empty()) throw JobError(origin, c.problems());
+  return w;
 }
 
 TrainingJob read_job_file(const std::string& path, const PluginRegistry& plugins, const std::string& robot) {

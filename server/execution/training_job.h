@@ -16,10 +16,11 @@
 
 namespace locomod {
 
-/// Every problem of a job file at once (a server answers 400 listing them all).
+/// Every problem of a job file (or of a campaign, `kind`) at once: a server answers 400 listing
+/// them all.
 class JobError : public std::runtime_error {
  public:
-  JobError(const std::string& origin, std::vector<std::string> problems);
+  JobError(const std::string& origin, std::vector<std::string> problems, const std::string& kind = "job");
   const std::vector<std::string>& problems() const { return problems_; }
 
  private:
@@ -84,6 +85,11 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
 /// Reads and parses a job file; relative paths resolve against its folder, then LOCOMOD_HOME.
 /// A non-empty `robot` (name or robot file) replaces the job's "robot".
 TrainingJob read_job_file(const std::string& path, const PluginRegistry& plugins, const std::string& robot = "");
+
+/// A weight set as a job field gives it (a path resolved like the job's, or a weight set inline),
+/// for tools that build jobs (campaigns). Throws JobError naming `field`.
+WeightSet read_weights_field(const nlohmann::json& value, const std::string& field, const std::string& origin,
+                             const JobPaths& paths);
 
 /// The resolved, self-contained form (weights inline) and back.
 nlohmann::json to_json(const TrainingJob& job);

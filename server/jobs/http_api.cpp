@@ -50,8 +50,8 @@ class HttpApi::Server : public httplib::Server {
   void widen_backlog() { ::listen(svr_sock_, SOMAXCONN); }
 };
 
-HttpApi::HttpApi(JobService& service, std::string token)
-    : service_(service), token_(std::move(token)), server_(std::make_unique<Server>()) {
+HttpApi::HttpApi(JobService& service, std::string token, CampaignService* campaigns)
+    : service_(service), campaigns_(campaigns), token_(std::move(token)), server_(std::make_unique<Server>()) {
   set_limits(*server_);
   routes();
 }
@@ -122,6 +122,7 @@ void HttpApi::routes() {
   });
 
   http::add_job_routes(s, service_);
+  if (campaigns_) http::add_campaign_routes(s, *campaigns_);
   s.Post(".*", [](const httplib::Request& req, httplib::Response& res, const httplib::ContentReader& read) {
     if (http::read_body(req, read, res)) http::error(res, 404, "no such route");
   });

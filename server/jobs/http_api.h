@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "server/jobs/campaign_service.h"
 #include "server/jobs/job_service.h"
 
 namespace locomod {
@@ -18,7 +19,8 @@ bool is_loopback(const std::string& host);
 /// "problems": [...]]}.
 class HttpApi {
  public:
-  HttpApi(JobService& service, std::string token);
+  /// Without a campaign service the campaign routes answer 404.
+  HttpApi(JobService& service, std::string token, CampaignService* campaigns = nullptr);
   ~HttpApi();
   HttpApi(const HttpApi&) = delete;
   HttpApi& operator=(const HttpApi&) = delete;
@@ -34,6 +36,7 @@ class HttpApi {
   class Server;  // httplib's, with room to queue a burst of connections
   void routes();
   JobService& service_;
+  CampaignService* campaigns_;
   std::string token_;
   std::unique_ptr<Server> server_;
 };

@@ -4,6 +4,7 @@
 #include <httplib.h>
 #include <nlohmann/json.hpp>
 
+#include "server/jobs/campaign_service.h"
 #include "server/jobs/job_service.h"
 
 namespace locomod {
@@ -16,6 +17,9 @@ namespace http {
 /// POST /jobs, GET /jobs, GET /jobs/{id}, its /curve and /weights/{kind}, POST /jobs/{id}/cancel,
 /// DELETE /jobs/{id}, GET /plugins, GET /health.
 void add_job_routes(httplib::Server& s, JobService& jobs);
+/// POST /campaigns, GET /campaigns, GET /campaigns/{id}, POST /campaigns/{id}/cancel,
+/// DELETE /campaigns/{id}.
+void add_campaign_routes(httplib::Server& s, CampaignService& campaigns);
 
 }  // namespace http
 }  // namespace locomod

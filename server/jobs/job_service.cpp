@@ -112,7 +112,9 @@ std::string JobService::new_id() {
   return buf;
 }
 
-std::string JobService::submit(const nlohmann::json& job_file) {
+std::string JobService::submit(const nlohmann::json& job_file, const std::string& given_id) {
+  if (!given_id.empty() && !is_job_id(given_id)) throw std::invalid_argument("not a job id: " + given_id);
+  if (!given_id.empty() && store_.get(given_id)) return given_id;
   const std::string origin = "submitted job";
   TrainingJob job;
   try {
@@ -123,7 +125,7 @@ std::string JobService::submit(const nlohmann::json& job_file) {
   } catch (const std::exception& e) {
     throw JobError(origin, {e.what()});
   }
-  const std::string id = new_id();
+  const std::string id = given_id.empty() ? new_id() : given_id;
   store_.create(id, job, job_file);
   {
     std::lock_guard<std::mutex> lock(mutex_);

@@ -43,8 +43,9 @@ class JobService {
   JobService& operator=(const JobService&) = delete;
 
   /// Validates a job file's JSON (paths confined to LOCOMOD_HOME) and queues it; returns its
-  /// id. Throws JobError listing every bad field; nothing is stored then.
-  std::string submit(const nlohmann::json& job_file);
+  /// id. Throws JobError listing every bad field; nothing is stored then. A caller that gives
+  /// the `id` (is_job_id's form) may submit again: a job that exists under it is kept as it is.
+  std::string submit(const nlohmann::json& job_file, const std::string& id = "");
   std::vector<JobSummary> list() { return store_.list(); }
   std::optional<JobSummary> get(const std::string& id) { return store_.get(id); }
   nlohmann::json curve(const std::string& id) { return store_.curve(id); }

@@ -9,10 +9,21 @@
 
 namespace locomod {
 
-RunDirectory::RunDirectory(std::string folder, const TrainingJob& job) : folder_(std::move(folder)) {
+RunDirectory::RunDirectory(std::string folder, const TrainingJob& job, int continue_after)
+    : folder_(std::move(folder)) {
   std::filesystem::create_directories(folder_);
   write_file_atomically(folder_ + "/job.json", to_json(job).dump(2) + "\n");
-  log_.open(folder_ + "/log.csv", std::ios::trunc);
+  const std::string log = folder_ + "/log.csv";
+  if (continue_after > 0) {
+    // The log may hold a row past the state (a stop between the two writes): keep the header
+    // and the rows of the iterations the state includes.
+    std::ifstream in(log);
+    std::string kept, line;
+    for (int rows = 0; rows <= continue_after && std::getline(in, line); ++rows) kept += line + "\n";
+    write_file_atomically(log, kept);
+    header_written_ = !kept.empty();
+  }
+  log_.open(log, continue_after > 0 ? std::ios::app : std::ios::trunc);
   if (!log_) throw std::runtime_error(folder_ + "/log.csv: cannot write");
 }
 

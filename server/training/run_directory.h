@@ -13,8 +13,10 @@ namespace locomod {
 /// best_max.json and state.json (to continue the run), each weight file replaced atomically.
 class RunDirectory : public TrainingObserver {
  public:
-  /// Creates the folder (and parents); an existing log.csv there is replaced.
-  RunDirectory(std::string folder, const TrainingJob& job);
+  /// Creates the folder (and parents). An existing log.csv there is replaced, or with
+  /// `continue_after` > 0 (a run resumed from its state.json) cut to that many iterations and
+  /// continued.
+  RunDirectory(std::string folder, const TrainingJob& job, int continue_after = 0);
   void iteration_done(const TrainingRun& run, const IterationRecord& record) override;
   const std::string& folder() const { return folder_; }
 

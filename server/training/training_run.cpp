@@ -142,7 +142,9 @@ nlohmann::json TrainingRun::state() const {
 
 WeightSet TrainingRun::weight_set(const std::vector<double>& w, int iteration, double reward) const {
   WeightSet out = job_.learned_set(w);
-  out.provenance = {id_, iteration, reward, job_.seed, LOCOMOD_VERSION};
+  // The job's name, not the run's id: a set learned on the job server, in a campaign or by
+  // `locomod train` is then the same file.
+  out.provenance = {job_.name, iteration, reward, job_.seed, LOCOMOD_VERSION};
   return out;
 }
 

@@ -30,3 +30,11 @@ target_link_libraries(bench_http PRIVATE locomod_server spdlog::spdlog PkgConfig
 target_compile_definitions(bench_http PRIVATE LOCOMOD_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(bench_http locomod_plugins)
 add_custom_target(bench_http_run COMMAND $<TARGET_FILE:bench_http> DEPENDS bench_http USES_TERMINAL)
+
+# The whole MORF campaign against the same jobs run one after another, both checked bit for bit
+# against weights/morf/ (docs/campaigns.md, "Speed"). `cmake --build <build> --target bench_campaign`.
+add_custom_target(bench_campaign
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_campaign.sh $<TARGET_FILE:locomod>
+  DEPENDS locomod locomod_plugins
+  USES_TERMINAL
+  COMMENT "MORF campaign: wall time and simulated seconds per wall second, against sequential train")

@@ -61,3 +61,37 @@ TEST_CASE("run directory: a folder that cannot be made is an error naming it", "
     CHECK_THAT(e.what(), Catch::Contains("file/run"));
   }
 }
+
+TEST_CASE("run directory: a resumed run keeps the log of the iterations its state holds and continues it",
+          "[run_directory]") {
+  test::TempDir dir("run-dir");
+  const TrainingJob job = parse_job(nlohmann::json::parse(R"({"behaviour": "base", "iterations": 4, "rollouts": 4})"),
+                                    "test", *test::plugins(), {});
+  test::FakeExecutor executor;
+  TrainingRun whole("run", job);
+  RunDirectory whole_dir(dir.path() + "/whole", job);
+  REQUIRE(run_training(whole, executor, whole_dir));
+
+  const std::string folder = dir.path() + "/parts";
+  {
+    TrainingRun first("run", job);
+    RunDirectory out(folder, job);
+    std::atomic<bool> stop{false};
+    struct StopAfterTwo : TrainingObserver {
+      RunDirectory& out;
+      std::atomic<bool>& stop;
+      StopAfterTwo(RunDirectory& o, std::atomic<bool>& s) : out(o), stop(s) {}
+      void iteration_done(const TrainingRun& run, const IterationRecord& r) override {
+        out.iteration_done(run, r);
+        if (run.iteration() == 2) stop = true;
+      }
+    } observer(out, stop);
+    REQUIRE_FALSE(run_training(first, executor, observer, &stop));
+  }
+  std::ofstream(folder + "/log.csv", std::ios::app) << "2,a row written after the state\n";
+  TrainingRun rest = TrainingRun::resume("run", job, nlohmann::json::parse(test::read_text(folder + "/state.json")));
+  RunDirectory out(folder, job, rest.iteration());
+  REQUIRE(run_training(rest, executor, out));
+  CHECK(lines_of(folder + "/log.csv") == lines_of(dir.path() + "/whole/log.csv"));
+  CHECK(test::read_text(folder + "/best_mean.json") == test::read_text(dir.path() + "/whole/best_mean.json"));
+}

@@ -308,3 +308,14 @@ TEST_CASE("every committed job file parses, and its weights are committed under 
   }
   CHECK(jobs >= 12);
 }
+
+TEST_CASE("a job's weight fields take a weight set inline as well as a path") {
+  const nlohmann::json base = to_json(read_weight_set(std::string(LOCOMOD_TEST_SOURCE_DIR) + "/weights/morf/base.json"));
+  const TrainingJob job = parse_job({{"behaviour", "obstacle"}, {"base", base}}, "job.json", plugins(), home_paths(true));
+  CHECK(job.base.weights == base["weights"].get<std::vector<double>>());
+  CHECK(job.sources.at("base") == "inline weight set of job 'base'");
+  CHECK(mentions(problems_of({{"behaviour", "obstacle"}, {"base", 3}}), "base"));
+  nlohmann::json broken = base;
+  broken.erase("weights");
+  CHECK(mentions(problems_of({{"behaviour", "obstacle"}, {"modules", {broken}}}), "modules[0]"));
+}

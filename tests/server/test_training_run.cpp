@@ -36,7 +36,7 @@ TEST_CASE("a training run improves a made-up reward and keeps its best weights")
   CHECK(run.iteration() == 12);
   CHECK(means.back() > means.front());
   CHECK(run.best_mean().provenance.reward >= means.back());
-  CHECK(run.best_mean().provenance.job == "job-1");
+  CHECK(run.best_mean().provenance.job == "test");  // the job's name, whatever the run's id
   CHECK(run.latest().behaviour == "base");
 }
 

@@ -1,0 +1,13 @@
+#include "server/cli/progress_line.h"
+
+#include <cstdio>
+
+namespace locomod::cli {
+
+void print_iteration(const std::string& label, const IterationRecord& r, int iterations, double seconds_left) {
+  std::fprintf(stderr, "%s iteration %3d/%d  reward mean %8.4f  max %8.4f  sigma %.4f  %s%5.0f s left\n",
+               label.c_str(), r.iteration + 1, iterations, r.mean, r.max, r.sigma,
+               r.failures ? ("failed rollouts " + std::to_string(r.failures) + "  ").c_str() : "", seconds_left);
+}
+
+}  // namespace locomod::cli

@@ -1,0 +1,45 @@
+// The campaigns table of the job database: what was submitted and whether it still runs. The
+// state of each step is not stored: it is the state of the job the step made, whose id follows
+// from the campaign's and the step's (step_job_id), so a restart finds every job again.
+#pragma once
+
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "server/jobs/sqlite_db.h"
+
+namespace locomod {
+
+/// A campaign as stored: running until every step is done, one failed for good, or it is
+/// cancelled.
+struct StoredCampaign {
+  std::string id, name;
+  nlohmann::json file;  // the campaign as submitted, its jobs inline
+  std::string state;    // "running" | "done" | "failed" | "cancelled"
+  std::string error;
+  double created = 0, updated = 0;  // Unix seconds
+};
+
+/// All access to the campaigns table (its own connection to locomod.db). Thread-safe.
+class CampaignStore {
+ public:
+  explicit CampaignStore(const std::string& path);
+
+  void create(const std::string& id, const std::string& name, const nlohmann::json& file);
+  std::optional<StoredCampaign> get(const std::string& id);
+  /// Every campaign, oldest first.
+  std::vector<StoredCampaign> list();
+  void set_state(const std::string& id, const std::string& state, const std::string& error = "");
+  /// False when there was no such campaign.
+  bool remove(const std::string& id);
+
+ private:
+  std::mutex mutex_;
+  SqliteDb db_;
+};
+
+}  // namespace locomod

@@ -1,0 +1,52 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "core/gait_module.h"
+
+using namespace locomod;
+
+namespace {
+WeightSet gait() {
+  WeightSet w;
+  w.behaviour = "base";
+  w.robot = "morf";
+  for (int i = 0; i < 3 * kKernels; ++i) w.weights.push_back(std::sin(0.3 * i) + 0.1 * (i / kKernels));
+  return w;
+}
+double mean_of_joint(const std::vector<double>& w, int joint) {
+  double s = 0;
+  for (int i = 0; i < kKernels; ++i) s += w[joint * kKernels + i];
+  return s / kKernels;
+}
+}  // namespace
+
+TEST_CASE("base plus the damped gait module is the gait scaled around each joint's mean") {
+  const WeightSet base = gait();
+  const WeightSet module = damped_gait_module(base, 0.7, "wall");
+  CHECK(module.behaviour == "wall");
+  CHECK(module.robot == "morf");
+  for (int joint = 0; joint < 3; ++joint) {
+    const double mean = mean_of_joint(base.weights, joint);
+    for (int i = 0; i < kKernels; ++i) {
+      const size_t k = joint * kKernels + i;
+      CHECK(base.weights[k] + module.weights[k] == Approx(mean + 0.3 * (base.weights[k] - mean)));
+    }
+  }
+}
+
+TEST_CASE("damping 1 holds the base's stance, 0 leaves the gait unchanged") {
+  const WeightSet base = gait();
+  const WeightSet stance = damped_gait_module(base, 1.0, "wall");
+  for (size_t k = 0; k < base.weights.size(); ++k) {
+    CHECK(base.weights[k] + stance.weights[k] == Approx(mean_of_joint(base.weights, int(k) / kKernels)));
+    CHECK(damped_gait_module(base, 0.0, "wall").weights[k] == 0.0);
+  }
+}
+
+TEST_CASE("a damping outside [0, 1] or a base of partial joints is refused") {
+  CHECK_THROWS_WITH(damped_gait_module(gait(), 1.5, "wall"), Catch::Contains("damping"));
+  WeightSet partial = gait();
+  partial.weights.pop_back();
+  CHECK_THROWS_WITH(damped_gait_module(partial, 0.5, "wall"), Catch::Contains("whole joints"));
+}

@@ -1,0 +1,144 @@
+#include <catch2/catch.hpp>
+
+#include "core/gait_module.h"
+#include "core/json_intake.h"
+#include "core/weight_set_io.h"
+#include "process_support.h"
+#include "server/jobs/campaign_service.h"
+#include "server_test_support.h"
+
+using namespace locomod;
+using namespace std::chrono_literals;
+
+namespace {
+
+JobServiceOptions options(const std::string& dir) {
+  JobServiceOptions o;
+  o.data_dir = dir;
+  o.max_running = 2;
+  return o;
+}
+nlohmann::json job(const std::string& behaviour) {
+  return {{"behaviour", behaviour}, {"iterations", 6}, {"rollouts", 4}, {"seed", 3}};
+}
+/// base -> (module, damped gait) -> a module job starting from the damped gait.
+const nlohmann::json kCampaign = {
+    {"format", "locomod.campaign"},
+    {"version", 1},
+    {"name", "chain"},
+    {"steps",
+     {{{"id", "base"}, {"job", job("base")}},
+      {{"id", "obstacle"}, {"job", job("obstacle")}, {"with", {{"base", "@base"}}}},
+      {{"id", "gait"}, {"damped_gait", {{"base", "@base"}, {"damping", 0.5}, {"behaviour", "wall"}}}},
+      {{"id", "wall"}, {"job", job("wall")}, {"with", {{"base", "@base"}, {"initial", "@gait"}, {"modules", {"@obstacle"}}}}}}}};
+
+bool ends(CampaignService& c, const std::string& id, const std::string& state) {
+  return test::eventually([&] { return c.status(id)->at("state") == state; }, 20000ms);
+}
+std::string best_of(JobService& jobs, const std::string& campaign, const std::string& step) {
+  return test::read_text(*jobs.weights_file(step_job_id(campaign, step), "best_mean"));
+}
+
+}  // namespace
+
+TEST_CASE("campaign service: steps become jobs once their inputs are done, with those inputs inline",
+          "[campaign_service]") {
+  test::TempDir dir("campaigns");
+  auto executor = std::make_shared<test::FakeExecutor>();
+  JobService jobs(options(dir.path()), test::plugins(), executor);
+  CampaignService campaigns(jobs, dir.path());
+  const std::string id = campaigns.submit(kCampaign);
+  REQUIRE(ends(campaigns, id, "done"));
+  const nlohmann::json status = *campaigns.status(id);
+  CHECK(status["steps_done"] == 4);
+  for (const auto& s : status["steps"]) CHECK(s["state"] == "done");
+  CHECK(jobs.list().size() == 3);  // the damped gait is computed, not trained
+
+  // The wall job is the one its inputs' files make: trained here with the same outcomes, it
+  // ends with the same weights.
+  const nlohmann::json base = nlohmann::json::parse(best_of(jobs, id, "base"));
+  const WeightSet gait = damped_gait_module(weight_set_from_json(base, "base"), 0.5, "wall");
+  nlohmann::json wall = job("wall");
+  wall["base"] = base;
+  wall["initial"] = to_json(gait);
+  wall["modules"] = {nlohmann::json::parse(best_of(jobs, id, "obstacle"))};
+  TrainingRun run("ref", parse_job(wall, "test", *test::plugins(), {}));
+  while (!run.finished()) {
+    std::vector<RolloutOutcome> out;
+    for (const RolloutTask& t : run.tasks()) out.push_back(test::fake_outcome(t));
+    run.complete(out);
+  }
+  CHECK(weight_set_from_json(nlohmann::json::parse(best_of(jobs, id, "wall")), "wall").weights ==
+        run.best_mean().weights);
+}
+
+TEST_CASE("campaign service: a restarted server finishes a campaign with the same files and no job twice",
+          "[campaign_service]") {
+  test::TempDir whole("campaigns"), parts("campaigns");
+  std::string reference;
+  {
+    JobService jobs(options(whole.path()), test::plugins(), std::make_shared<test::FakeExecutor>());
+    CampaignService campaigns(jobs, whole.path());
+    const std::string id = campaigns.submit(kCampaign);
+    REQUIRE(ends(campaigns, id, "done"));
+    reference = id;
+  }
+  std::string id;
+  {
+    JobService jobs(options(parts.path()), test::plugins(), std::make_shared<test::FakeExecutor>(2ms));
+    CampaignService campaigns(jobs, parts.path());
+    id = campaigns.submit(kCampaign);
+    REQUIRE(test::eventually([&] { return campaigns.status(id)->at("steps")[1]["state"] == "running"; }));
+  }  // stops mid-campaign: the module job is unfinished
+  JobService jobs(options(parts.path()), test::plugins(), std::make_shared<test::FakeExecutor>());
+  CampaignService campaigns(jobs, parts.path());
+  REQUIRE(ends(campaigns, id, "done"));
+  CHECK(jobs.list().size() == 3);
+  for (const char* step : {"base", "obstacle", "wall"})
+    CHECK(best_of(jobs, id, step) == test::read_text(whole.path() + "/weights/" + step_job_id(reference, step) +
+                                                     "/best_mean.json"));
+}
+
+TEST_CASE("campaign service: a bad campaign is refused with its problems; unknown ids are not found",
+          "[campaign_service]") {
+  test::TempDir dir("campaigns");
+  JobService jobs(options(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>());
+  CampaignService campaigns(jobs, dir.path());
+  nlohmann::json bad = kCampaign;
+  bad["steps"][1]["with"]["base"] = "@nothing";
+  bad["steps"][0]["job"] = "jobs/morf/obstacle.json";
+  try {
+    campaigns.submit(bad);
+    FAIL("accepted");
+  } catch (const JobError& e) {
+    std::string all;
+    for (const std::string& p : e.problems()) all += p + "\n";
+    CHECK_THAT(all, Catch::Contains("names no step 'nothing'"));
+    CHECK_THAT(all, Catch::Contains("carries its files inline"));
+  }
+  CHECK(campaigns.list().empty());
+  CHECK_FALSE(campaigns.status("0123456789abcdef"));
+  CHECK_FALSE(campaigns.cancel("0123456789abcdef"));
+}
+
+TEST_CASE("campaign service: cancel stops the campaign's jobs and delete removes them", "[campaign_service]") {
+  test::TempDir dir("campaigns");
+  JobService jobs(options(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>(5ms));
+  CampaignService campaigns(jobs, dir.path());
+  const std::string id = campaigns.submit(kCampaign);
+  REQUIRE(test::eventually([&] { return campaigns.status(id)->at("steps")[0]["state"] == "running"; }));
+  REQUIRE(campaigns.cancel(id));
+  const nlohmann::json status = *campaigns.status(id);
+  CHECK(status["state"] == "cancelled");
+  CHECK(status["steps"][0]["state"] == "cancelled");
+  CHECK(status["steps"][1]["state"] == "skipped");
+  REQUIRE(campaigns.remove(id));
+  CHECK_FALSE(campaigns.status(id));
+  CHECK(jobs.list().empty());
+}
+
+TEST_CASE("step job ids are fixed by the campaign and the step, in the form of job ids", "[campaign_service]") {
+  CHECK(step_job_id("a", "b") == step_job_id("a", "b"));
+  CHECK(step_job_id("a", "b") != step_job_id("a", "c"));
+  CHECK(is_job_id(step_job_id("0123456789abcdef", "wall-hold")));
+}
