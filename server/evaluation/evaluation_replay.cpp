@@ -34,7 +34,8 @@ std::string base64(const std::string& in) {
 
 std::string module_url(const std::string& code) { return "data:text/javascript;base64," + base64(code); }
 
-/// The import map of three.js, or "" (and a note) when it is not installed as expected.
+/// The import map of three.js and of the page's own module on it (the ground), or "" (and a
+/// note) when three.js is not installed as expected.
 std::string three_import_map(const std::string& web_folder, std::string& note) {
   const std::string dir = web_folder + "/node_modules/three/";
   const std::string core = dir + "build/three.core.js", main = dir + "build/three.module.js",
@@ -58,7 +59,8 @@ std::string three_import_map(const std::string& web_folder, std::string& note) {
   return nlohmann::json({{"imports",
                           {{"three", module_url(module)},
                            {kCoreName, module_url(read_web_file(core))},
-                           {"three/addons/controls/OrbitControls.js", module_url(read_web_file(orbit))}}}})
+                           {"three/addons/controls/OrbitControls.js", module_url(read_web_file(orbit))},
+                           {"locomod/ground_grid.js", module_url(read_web_file(web_folder + "/ground_grid.js"))}}}})
       .dump();
 }
 
@@ -123,6 +125,7 @@ ReplayAssets load_replay_assets(const std::string& web_folder) {
   a.page = read_web_file(web_folder + "/replay_template.html");
   a.script = read_web_file(web_folder + "/replay.js");
   a.traces_script = read_web_file(web_folder + "/trace_plots.js");
+  a.cursor_script = read_web_file(web_folder + "/time_cursor.js");
   a.plots = load_plot_library(web_folder);
   a.three_import_map = three_import_map(web_folder, a.three_note);
   return a;
@@ -168,6 +171,7 @@ std::string render_replay_html(const nlohmann::json& recording, const std::strin
                         {"REPLAY_DATA", script_safe(data.dump())},
                         {"REPLAY_JS", script_safe(assets.script)},
                         {"TRACE_JS", script_safe(assets.traces_script)},
+                        {"TIME_CURSOR_JS", script_safe(assets.cursor_script)},
                         {"LIBRARY_JS", script_safe(assets.plots.js)},
                         {"LIBRARY_CSS", script_safe(assets.plots.css)},
                         {"LIBRARY_NOTE", html_escape(assets.plots.note)},

@@ -15,8 +15,9 @@ struct ReplayAssets {
   std::string page;           // replay_template.html
   std::string script;         // replay.js
   std::string traces_script;  // trace_plots.js
+  std::string cursor_script;  // time_cursor.js
   PlotLibrary plots;
-  std::string three_import_map;  // {"imports": {...}}: three.js modules as data: URLs
+  std::string three_import_map;  // {"imports": {...}}: three.js and ground_grid.js as data: URLs
   std::string three_note;
 };
 

@@ -59,18 +59,19 @@ TEST_CASE("the replay page inlines the recording, its trace and the scripts", "[
   const std::string last_pose = rec["frames"].back()["poses"][0].dump();
   CHECK_THAT(html, Catch::Contains(last_pose));
   CHECK_THAT(html, Catch::Contains("\"trace\":"));
-  for (const char* name : {"{{TITLE}}", "{{REPLAY_DATA}}", "{{THREE_IMPORT_MAP}}", "{{TRACE_JS}}"})
+  for (const char* name : {"{{TITLE}}", "{{REPLAY_DATA}}", "{{THREE_IMPORT_MAP}}", "{{TRACE_JS}}", "{{TIME_CURSOR_JS}}"})
     CHECK(html.find(name) == std::string::npos);
   if (a.three_import_map.empty()) {
     WARN("three.js not installed in server/evaluation/web (npm ci): replay page without the 3-D view");
   } else {
     CHECK_THAT(html, Catch::Contains("\"three\":\"data:text/javascript;base64,"));
+    CHECK_THAT(html, Catch::Contains("\"locomod/ground_grid.js\":\"data:text/javascript;base64,"));
   }
 }
 
 TEST_CASE("without three.js the replay page says how to get the 3-D view", "[replay]") {
   test::TempDir dir("replay");
-  for (const char* f : {"replay_template.html", "replay.js", "trace_plots.js"})
+  for (const char* f : {"replay_template.html", "replay.js", "trace_plots.js", "time_cursor.js"})
     std::filesystem::copy_file(web_folder() + "/" + f, dir.path() + "/" + f);
   const ReplayAssets a = load_replay_assets(dir.path());
   CHECK(a.three_import_map.empty());

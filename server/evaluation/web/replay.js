@@ -1,7 +1,9 @@
 // Replays a locomod recording (inlined as #replay-data: {recording, trace}): the robot's link
-// shapes and the scene's bodies in 3-D (three.js, loaded through the page's import map) with
-// play/pause and a time slider, and the trace plots (trace_plots.js). Without three.js the
-// plots still work and the page's note says how to get the 3-D view.
+// shapes and the scene's bodies on a ground grid in 3-D (three.js and ground_grid.js, loaded
+// through the page's import map) with play/pause and a time slider, and the trace plots
+// (trace_plots.js) with the current time as a cursor that a click or drag moves
+// (time_cursor.js). Without three.js the plots still work and the page's note says how to get
+// the 3-D view.
 (function () {
   'use strict';
   const data = JSON.parse(document.getElementById('replay-data').textContent);
@@ -15,13 +17,16 @@
 
   let view = null;  // set once three.js has loaded
   let playing = false, at = 0, wallBefore = null;
+  const cursor = locomodTimeCursor((t) => { setPlaying(false); show(indexAt(t)); });
 
+  function indexAt(t) { return Math.round((t - frames[0].t) / dt); }
   function show(index) {
     at = Math.min(Math.max(0, index), last);
     slider.value = String(Math.floor(at));
     const f = frames[Math.floor(at)];
-    clock.textContent = f ? f.t.toFixed(2) + ' s / ' + frames[last].t.toFixed(2) + ' s' : 'no frames';
-    if (view && f) view.pose(f);
+    clock.textContent = f.t.toFixed(2) + ' s / ' + frames[last].t.toFixed(2) + ' s';
+    cursor.show(f.t);
+    if (view) view.pose(f);
   }
   function tick(wall) {
     if (!playing) return;
@@ -43,7 +48,7 @@
   playButton.addEventListener('click', () => setPlaying(!playing));
   slider.addEventListener('input', () => { setPlaying(false); show(Number(slider.value)); });
 
-  function buildView(THREE, OrbitControls) {
+  function buildView(THREE, OrbitControls, groundGrid) {
     const box = document.getElementById('viewport');
     box.hidden = false;
     const renderer = new THREE.WebGLRenderer({ antialias: true });
@@ -71,11 +76,8 @@
       m.quaternion.copy(quat(shape.quat));
       return m;
     }
-    if (rec.scene.ground) {
-      const grid = new THREE.GridHelper(40, 160, 0x888888, 0xbbbbbb);
-      grid.rotateX(Math.PI / 2);  // three's grid lies in x-z; ours is the x-y ground
-      scene.add(grid);
-    }
+    // Twice the far plane: the ground reaches the horizon wherever the camera follows the body.
+    if (rec.scene.ground) scene.add(groundGrid(renderer, 2 * camera.far));
     rec.scene.bodies.forEach((b) => scene.add(mesh(b, 0x8a9bb0)));
     const links = rec.links.map((l, i) => {
       const g = new THREE.Group();
@@ -103,17 +105,17 @@
     };
   }
 
-  Promise.all([import('three'), import('three/addons/controls/OrbitControls.js')])
-    .then(([THREE, addons]) => { view = buildView(THREE, addons.OrbitControls); show(at); })
+  Promise.all([import('three'), import('three/addons/controls/OrbitControls.js'), import('locomod/ground_grid.js')])
+    .then(([THREE, addons, ground]) => { view = buildView(THREE, addons.OrbitControls, ground.groundGrid); show(at); })
     .catch((e) => {
       const note = document.getElementById('three-note');
       if (!note.textContent.trim()) note.textContent = 'No 3-D view: three.js failed to load (' + e + ').';
       note.hidden = false;
     });
 
-  if (typeof uPlot !== 'undefined') locomodTracePlots(document.getElementById('plots'), [data.trace]);
+  if (typeof uPlot !== 'undefined') locomodTracePlots(document.getElementById('plots'), [data.trace], [cursor.plugin]);
   else document.getElementById('library-note').hidden = false;
   // "replay.html#t=12.5" opens at 12.5 s, so that a moment can be linked.
   const start = /t=([0-9.]+)/.exec(location.hash);
-  show(start ? Math.round(Number(start[1]) / dt) : 0);
+  show(start ? indexAt(Number(start[1])) : 0);
 })();

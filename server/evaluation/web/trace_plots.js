@@ -35,15 +35,16 @@
     });
   }
 
-  function plot(box, title, yLabel, series, data, width) {
-    return new uPlot({ title: title, width: width || 900, height: 260, series: series,
+  function plot(box, title, yLabel, series, data, plugins) {
+    return new uPlot({ title: title, width: 900, height: 260, series: series, plugins: plugins,
       scales: { x: { time: false } }, axes: [{ label: 't (s)' }, { label: yLabel }] }, data, box);
   }
 
-  function drawJoints(box, traces, leg, width) {
-    box.innerHTML = '';
+  /// The plots of one leg's joints, in place of `before` (destroyed, so that plugins let go of them).
+  function drawJoints(box, traces, leg, plugins, before) {
+    before.forEach((u) => u.destroy());
     const t = commonTime(traces);
-    groups.forEach((g, gi) => {
+    return groups.map((g, gi) => {
       const joint = leg * groups.length + gi;
       const data = [t], series = [{ label: 't' }];
       traces.forEach((tr, k) => {
@@ -54,11 +55,11 @@
         series.push({ label: tr.label + ' position', stroke: colour, width: 2 });
       });
       const name = traces[0].joints[joint];
-      plot(box, name + ': target (dashed) vs measured position', 'rad (controller convention)', series, data, width);
+      return plot(box, name + ': target (dashed) vs measured position', 'rad (controller convention)', series, data, plugins);
     });
   }
 
-  function drawContributions(box, traces, width) {
+  function drawContributions(box, traces, plugins) {
     const t = commonTime(traces);
     const data = [t], series = [{ label: 't' }];
     let k = 0;
@@ -71,19 +72,19 @@
       return;
     }
     plot(box, 'contribution to the base controller: Σ|module| / Σ|base| over the 18 joints (' + smoothSeconds +
-      ' s mean)', 'share of base', series, data, width);
+      ' s mean)', 'share of base', series, data, plugins);
   }
 
   /// Draws the plots of `traces` (one rollout, or the same case and seed under several
-  /// controllers) into `container`; a menu picks the leg.
-  window.locomodTracePlots = function (container, traces, width) {
+  /// controllers) into `container`; a menu picks the leg. `plugins` (uPlot's) go to every plot.
+  window.locomodTracePlots = function (container, traces, plugins) {
     const select = el('select', {}, [0, 1, 2, 3, 4, 5].map((leg) => el('option', { value: String(leg), text: 'leg ' + leg })));
     const joints = el('div', { class: 'plot' }), contributions = el('div', { class: 'plot' });
     container.appendChild(el('p', {}, ['joint trajectories of', select]));
     container.appendChild(joints);
     container.appendChild(contributions);
-    drawJoints(joints, traces, 0, width);
-    select.addEventListener('change', () => drawJoints(joints, traces, Number(select.value), width));
-    drawContributions(contributions, traces, width);
+    let legPlots = drawJoints(joints, traces, 0, plugins, []);
+    select.addEventListener('change', () => { legPlots = drawJoints(joints, traces, Number(select.value), plugins, legPlots); });
+    drawContributions(contributions, traces, plugins);
   };
 })();
