@@ -124,6 +124,8 @@ await withBrowser(async (browser) => {
     await page.mouse.up();
     check(Math.abs((await shownTime(page)) - 0.9 * maxT) < 0.05, `a drag seeks to where it ends (${await shownTime(page)} s)`);
     check(Math.abs(cursorAt(await pixels(page, plotArea)) - 0.9) < 0.01, 'and the cursor line went with it');
+    await page.selectOption('#plots select', '2');
+    check(Math.abs(cursorAt(await pixels(page, plotArea)) - 0.9) < 0.01, "another leg's plots show the cursor where it was");
 
     // The slider and play move the cursor too.
     await slide(page, 0.5);
