@@ -21,7 +21,7 @@ RedisExecutor::RedisExecutor(std::string url, double retry_s) : url_(std::move(u
   ensure_consumer_group(redis);
 }
 
-std::vector<RolloutOutcome> RedisExecutor::run(const std::string& job_id, const TrainingJob& job,
+std::vector<RolloutOutcome> RedisExecutor::run(const std::string& job_id, const RolloutJob& job,
                                                const std::vector<RolloutTask>& tasks,
                                                const std::atomic<bool>* abandon) {
   const auto give_up = std::chrono::steady_clock::now() + std::chrono::duration<double>(retry_s_);
@@ -41,7 +41,7 @@ std::vector<RolloutOutcome> RedisExecutor::run(const std::string& job_id, const 
   }
 }
 
-std::vector<RolloutOutcome> RedisExecutor::attempt(const std::string& job_id, const TrainingJob& job,
+std::vector<RolloutOutcome> RedisExecutor::attempt(const std::string& job_id, const RolloutJob& job,
                                                    const std::vector<RolloutTask>& tasks,
                                                    const std::atomic<bool>* abandon) {
   if (tasks.empty()) return {};
@@ -51,7 +51,7 @@ std::vector<RolloutOutcome> RedisExecutor::attempt(const std::string& job_id, co
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (!published_.count(job_id)) {
-      redis.command({"SET", rp::job_key(job_id), to_json(job).dump()});
+      redis.command({"SET", rp::job_key(job_id), job.to_json().dump()});
       published_.insert(job_id);
     }
   }

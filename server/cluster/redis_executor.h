@@ -20,7 +20,7 @@ class RedisExecutor : public Executor {
   /// `retry_s`: how long run() keeps reconnecting before the job fails.
   explicit RedisExecutor(std::string url, double retry_s = 60);
 
-  std::vector<RolloutOutcome> run(const std::string& job_id, const TrainingJob& job,
+  std::vector<RolloutOutcome> run(const std::string& job_id, const RolloutJob& job,
                                   const std::vector<RolloutTask>& tasks,
                                   const std::atomic<bool>* abandon) override;
   /// Deletes the job's key: workers then drop its remaining tasks.
@@ -29,7 +29,7 @@ class RedisExecutor : public Executor {
   int workers() const override;
 
  private:
-  std::vector<RolloutOutcome> attempt(const std::string& job_id, const TrainingJob& job,
+  std::vector<RolloutOutcome> attempt(const std::string& job_id, const RolloutJob& job,
                                       const std::vector<RolloutTask>& tasks, const std::atomic<bool>* abandon);
 
   std::string url_;

@@ -63,8 +63,8 @@ RolloutOutcome ContextRunner::run(const std::string& job_id, const std::string& 
   }
   if (!ctx) {
     // Built outside the lock: other threads keep running rollouts of other jobs meanwhile.
-    auto built = std::make_shared<const RolloutContext>(
-        training_job_from_json(parse_json_text(job_json, "job " + job_id), *plugins_), plugins_);
+    std::shared_ptr<const RolloutContext> built =
+        rollout_context_from_json(parse_json_text(job_json, "job " + job_id), plugins_);
     std::lock_guard<std::mutex> lock(mutex_);
     ctx = contexts_.emplace(job_id, std::move(built)).first->second;
   }

@@ -9,11 +9,11 @@
 #include <string>
 
 #include "server/cluster/redis_connection.h"
-#include "server/execution/rollout_task.h"
+#include "server/execution/rollout_job.h"
 
 namespace locomod {
 
-/// Runs one task of a job given as its self-contained JSON.
+/// Runs one task of a job (training or evaluation) given as its self-contained JSON.
 class TaskRunner {
  public:
   virtual ~TaskRunner() = default;

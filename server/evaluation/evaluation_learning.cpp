@@ -48,16 +48,21 @@ std::vector<double> read_reward_curve(const std::string& log_csv) {
   return curve;
 }
 
-LearningCurves read_learning_curves(const LearningGroup& group) {
+LearningCurves learning_curves(std::string label, std::vector<std::string> runs,
+                               std::vector<std::vector<double>> curves) {
   LearningCurves c;
-  c.label = group.label;
-  c.runs = group.runs;
-  for (const std::string& run : group.runs) {
-    c.curves.push_back(read_reward_curve(run + "/log.csv"));
-    c.iterations_to_90pct.push_back(iterations_to_fraction(c.curves.back()));
-  }
+  c.label = std::move(label);
+  c.runs = std::move(runs);
+  c.curves = std::move(curves);
+  for (const std::vector<double>& curve : c.curves) c.iterations_to_90pct.push_back(iterations_to_fraction(curve));
   c.band = mean_and_sd(c.curves);
   return c;
+}
+
+LearningCurves read_learning_curves(const LearningGroup& group) {
+  std::vector<std::vector<double>> curves;
+  for (const std::string& run : group.runs) curves.push_back(read_reward_curve(run + "/log.csv"));
+  return learning_curves(group.label, group.runs, std::move(curves));
 }
 
 nlohmann::json to_json(const LearningCurves& c) {

@@ -24,6 +24,10 @@ struct LearningCurves {
   std::vector<int> iterations_to_90pct;
 };
 
+/// The band and iterations to 90 % of the given curves (one per run, named by `runs`).
+LearningCurves learning_curves(std::string label, std::vector<std::string> runs,
+                               std::vector<std::vector<double>> curves);
+/// The curves of the group's run folders, read from their log.csv.
 LearningCurves read_learning_curves(const LearningGroup& group);
 nlohmann::json to_json(const LearningCurves& c);
 

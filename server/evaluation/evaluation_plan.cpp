@@ -28,12 +28,14 @@ void check_keys(const nlohmann::json& j, const JsonFields& f, const std::set<std
     if (!allowed.count(key)) f.fail(key, "unknown field");
 }
 
-/// Plan folder, then the working directory, then LOCOMOD_HOME; `dir` asks for a folder.
-std::string resolve(const JsonFields& f, const std::string& field, const std::string& p, const std::string& folder,
-                    bool dir = false) {
-  const std::string found = find_in_folders(p, {folder, ".", locomod_home()}, dir);
-  if (found.empty()) f.fail(field, std::string("no such ") + (dir ? "folder" : "file") + ": " + p);
-  return found;
+/// What `name` stands for by `lookup`; a refused name fails `field`.
+std::string resolve(const JsonFields& f, const std::string& field, const std::string& name,
+                    const std::function<std::string(const std::string&)>& lookup) {
+  try {
+    return lookup(name);
+  } catch (const std::runtime_error& e) {
+    f.fail(field, e.what());
+  }
 }
 
 std::vector<std::string> strings(const JsonFields& f, const std::string& field) {
@@ -54,22 +56,24 @@ double finite(const JsonFields& f, const std::string& field, const nlohmann::jso
 }
 
 EvalController controller(const JsonFields& f, const std::string& field, const std::string& label,
-                          const std::string& folder) {
+                          const PlanNames& names) {
   const nlohmann::json& v = f.at(field);
   EvalController c;
   c.label = label;
   if (v.is_string()) {
-    c.path = resolve(f, field, v.get<std::string>(), folder);
+    c.path = resolve(f, field, v.get<std::string>(), names.file);
     return c;
   }
   if (!v.is_object())
-    f.fail(field, "expected a file name or {\"controller\": ..., \"modules\": [...], \"label\": ...}");
+    f.fail(field, "expected a file name or {\"controller\": ..., \"modules\": [...], \"replace\": [...], \"label\": ...}");
   const JsonFields o = f.object(field);
-  check_keys(v, o, {"controller", "modules", "label"});
-  c.path = resolve(o, "controller", o.string("controller"), folder);
+  check_keys(v, o, {"controller", "modules", "replace", "label"});
+  c.path = resolve(o, "controller", o.string("controller"), names.file);
   if (o.has("label")) c.label = o.string("label");
-  if (o.has("modules"))
-    for (const std::string& m : strings(o, "modules")) c.modules.push_back(resolve(o, "modules", m, folder));
+  for (const char* list : {"modules", "replace"})
+    if (o.has(list))
+      for (const std::string& m : strings(o, list))
+        (list == std::string("modules") ? c.modules : c.replace).push_back(resolve(o, list, m, names.file));
   return c;
 }
 
@@ -145,7 +149,8 @@ std::map<std::string, std::vector<double>> sweep(const JsonFields& f) {
   return out;
 }
 
-EvalCase eval_case(const nlohmann::json& j, const std::string& origin, size_t index, const sim::SceneRobot& robot) {
+EvalCase eval_case(const nlohmann::json& j, const std::string& origin, size_t index, const sim::SceneRobot& robot,
+                   const PlanNames& names) {
   EvalCase c;
   c.field = "cases[" + std::to_string(index) + "]";
   const JsonFields f(j, origin, c.field);
@@ -174,6 +179,7 @@ EvalCase eval_case(const nlohmann::json& j, const std::string& origin, size_t in
   }
   if (f.has("record")) c.record = recorded_seeds(f, c.seeds);
   try {
+    names.scene(c.scene);
     sim::load_scene(c.scene, {}, robot);
   } catch (const std::exception& e) {
     f.fail("scene", e.what());
@@ -189,18 +195,15 @@ EvalCase eval_case(const nlohmann::json& j, const std::string& origin, size_t in
 }
 
 LearningGroup learning_group(const nlohmann::json& j, const std::string& origin, size_t index,
-                             const std::string& folder) {
+                             const PlanNames& names) {
   const JsonFields f(j, origin, "learning[" + std::to_string(index) + "]");
   check_keys(j, f, {"label", "runs"});
   LearningGroup g;
   g.label = f.string("label");
   const std::vector<std::string> runs = strings(f, "runs");
   if (runs.empty()) f.fail("runs", "needs at least one run folder");
-  for (size_t i = 0; i < runs.size(); ++i) {
-    const std::string field = "runs[" + std::to_string(i) + "]";
-    g.runs.push_back(resolve(f, field, runs[i], folder, true));
-    if (!fs::is_regular_file(g.runs.back() + "/log.csv")) f.fail(field, "no log.csv in " + g.runs.back());
-  }
+  for (size_t i = 0; i < runs.size(); ++i)
+    g.runs.push_back(resolve(f, "runs[" + std::to_string(i) + "]", runs[i], names.learning_run));
   return g;
 }
 
@@ -254,7 +257,36 @@ bool is_report_metric(const std::string& name) {
   return name == "success_rate" || std::find(m.begin(), m.end(), name) != m.end();
 }
 
+PlanNames local_plan_names(const std::string& folder) {
+  const std::vector<std::string> folders = {folder, ".", locomod_home()};
+  PlanNames names;
+  names.file = [folders](const std::string& p) {
+    const std::string found = find_in_folders(p, folders);
+    if (found.empty()) throw std::runtime_error("no such file: " + p);
+    return found;
+  };
+  names.learning_run = [folders](const std::string& p) {
+    const std::string found = find_in_folders(p, folders, true);
+    if (found.empty()) throw std::runtime_error("no such folder: " + p);
+    if (!fs::is_regular_file(found + "/log.csv")) throw std::runtime_error("no log.csv in " + found);
+    return found;
+  };
+  names.scene = names.robot = [](const std::string&) {};
+  return names;
+}
+
+PlanNames names_as_written() {
+  PlanNames names;
+  names.file = names.learning_run = [](const std::string& p) { return p; };
+  names.scene = names.robot = [](const std::string&) {};
+  return names;
+}
+
 EvalPlan parse_eval_plan(const nlohmann::json& j, const std::string& origin, const std::string& folder) {
+  return parse_eval_plan(j, origin, local_plan_names(folder));
+}
+
+EvalPlan parse_eval_plan(const nlohmann::json& j, const std::string& origin, const PlanNames& names) {
   const JsonFields f(j, origin);
   check_keys(j, f,
              {"format", "version", "name", "robot", "label", "controller", "modules", "baseline", "cases", "learning"});
@@ -266,22 +298,23 @@ EvalPlan parse_eval_plan(const nlohmann::json& j, const std::string& origin, con
   if (f.has("robot")) plan.robot = f.string("robot");
   sim::SceneRobot robot;
   try {
+    names.robot(plan.robot);
     robot = sim::robot_model(plan.robot).scene_variables();
   } catch (const std::exception& e) {
     f.fail("robot", e.what());
   }
-  plan.controller = controller(f, "controller", f.has("label") ? f.string("label") : "controller", folder);
+  plan.controller = controller(f, "controller", f.has("label") ? f.string("label") : "controller", names);
   if (f.has("modules"))
     for (const std::string& m : strings(f, "modules"))
-      plan.controller.modules.push_back(resolve(f, "modules", m, folder));
+      plan.controller.modules.push_back(resolve(f, "modules", m, names.file));
   if (f.has("baseline")) {
-    plan.baseline = controller(f, "baseline", "baseline", folder);
+    plan.baseline = controller(f, "baseline", "baseline", names);
     if (plan.baseline->label == plan.controller.label) f.fail("baseline", "needs a label other than the controller's");
   }
   const nlohmann::json& cases = f.at("cases");
   if (!cases.is_array() || cases.empty()) f.fail("cases", "expected a non-empty array of cases");
   for (size_t i = 0; i < cases.size(); ++i) {
-    plan.cases.push_back(eval_case(cases[i], origin, i, robot));
+    plan.cases.push_back(eval_case(cases[i], origin, i, robot, names));
     for (size_t k = 0; k < i; ++k)
       if (plan.cases[k].name == plan.cases[i].name)
         f.fail("cases[" + std::to_string(i) + "].name",
@@ -292,7 +325,7 @@ EvalPlan parse_eval_plan(const nlohmann::json& j, const std::string& origin, con
     const nlohmann::json& learning = f.at("learning");
     if (!learning.is_array()) f.fail("learning", "expected an array of {\"label\", \"runs\"}");
     for (size_t i = 0; i < learning.size(); ++i)
-      plan.learning.push_back(learning_group(learning[i], origin, i, folder));
+      plan.learning.push_back(learning_group(learning[i], origin, i, names));
   }
   return plan;
 }

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <map>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -14,11 +15,13 @@
 
 namespace locomod {
 
-/// A controller under evaluation: a controller file or base weight set plus extra modules.
+/// A controller under evaluation: a controller file or base weight set plus extra modules, and
+/// weight sets that replace its base or its module of their behaviour.
 struct EvalController {
   std::string label;
   std::string path;
   std::vector<std::string> modules;
+  std::vector<std::string> replace;
 };
 
 /// Scene parameter values of one point of a case's sweep grid.
@@ -74,10 +77,28 @@ const std::vector<std::string>& summary_metrics();
 /// Metrics a plot or table may name: summary_metrics() plus "success_rate".
 bool is_report_metric(const std::string& name);
 
-/// Checks {"format": "locomod.eval", "version": 1, ...} and resolves its paths against
-/// `folder`, then the working directory, then LOCOMOD_HOME. Scenes are loaded with every sweep
-/// point so that a bad parameter fails here. Throws std::runtime_error naming `origin` and the
-/// field ("plan.json: cases[1].set.plate_height[2]: expected a number").
+/// What the names in a plan stand for. Each function returns what the plan runs with, or throws
+/// std::runtime_error saying why the name is refused; the parser adds the plan and the field.
+struct PlanNames {
+  std::function<std::string(const std::string&)> file;          // controllers, modules, replace
+  std::function<std::string(const std::string&)> learning_run;  // a learning group's run
+  std::function<void(const std::string&)> scene;                // may refuse a scene name
+  std::function<void(const std::string&)> robot;                // may refuse a robot name
+};
+
+/// `locomod eval`'s: paths against `folder`, then the working directory, then LOCOMOD_HOME; a
+/// learning run is a folder holding log.csv; any scene or robot.
+PlanNames local_plan_names(const std::string& folder);
+/// Every name as written, nothing looked up: to read back a plan whose names were checked when
+/// it was submitted.
+PlanNames names_as_written();
+
+/// Checks {"format": "locomod.eval", "version": 1, ...} and resolves its names with `names`.
+/// Scenes are loaded with every sweep point so that a bad parameter fails here. Throws
+/// std::runtime_error naming `origin` and the field ("plan.json: cases[1].set.plate_height[2]:
+/// expected a number").
+EvalPlan parse_eval_plan(const nlohmann::json& j, const std::string& origin, const PlanNames& names);
+/// With local_plan_names(folder).
 EvalPlan parse_eval_plan(const nlohmann::json& j, const std::string& origin, const std::string& folder);
 /// Reads and parses a plan file; its name defaults to the file's stem.
 EvalPlan read_eval_plan(const std::string& path);

@@ -41,8 +41,10 @@ nlohmann::json report_json(const EvalPlan& plan, const std::vector<EvalRollout>&
                       {"rollouts", nlohmann::json::array()},
                       {"learning", nlohmann::json::array()},
                       {"recordings", nlohmann::json::array()}};
-  for (const EvalController& c : controllers)
+  for (const EvalController& c : controllers) {
     j["controllers"].push_back({{"label", c.label}, {"path", c.path}, {"modules", c.modules}});
+    if (!c.replace.empty()) j["controllers"].back()["replace"] = c.replace;  // reports of plans without stay as they were
+  }
   for (const EvalCase& c : plan.cases) {
     j["cases"].push_back(case_json(c));
     points.push_back(c.points());

@@ -1,30 +1,35 @@
 #include "server/evaluation/evaluation_runner.h"
 
 #include <algorithm>
-#include <mutex>
 #include <stdexcept>
 
+#include "core/weight_set_io.h"
 #include "server/execution/controller_assembly.h"
-#include "server/execution/rollout_service.h"
-#include "sim/robot_model.h"
-#include "sim/scene_loader.h"
 
 namespace locomod {
 
 namespace {
 
-/// What is fixed for the rollouts of one controller in one case.
-struct CaseSetup {
-  AssembledController prototype;   // copied by every rollout
-  std::vector<sim::Scene> scenes;  // per sweep point
-};
-
 [[noreturn]] void fail(const EvalPlan& plan, const std::string& field, const std::string& what) {
   throw std::runtime_error(plan.path + ": field '" + field + "': " + what);
 }
 
-CaseSetup setup(const EvalPlan& plan, const EvalCase& c, ControllerSpec spec, bool strict,
-                const PluginRegistry& plugins, const sim::RobotModel& robot) {
+/// The controller's files read, with each "replace" set in the place of the base or of the
+/// module of its behaviour, or added as a module.
+ControllerSpec controller_spec(const EvalController& c) {
+  ControllerSpec spec = read_controller_spec(c.path, c.modules);
+  for (const std::string& path : c.replace) {
+    WeightSet w = read_weight_set(path);
+    const auto same = std::find_if(spec.modules.begin(), spec.modules.end(),
+                                   [&](const ControllerModuleSpec& m) { return m.name == w.behaviour; });
+    if (w.behaviour == spec.base.behaviour) spec.base = std::move(w);
+    else if (same != spec.modules.end()) same->weights = std::move(w), same->path = path;  // keeps its schedule
+    else spec.modules.push_back({w.behaviour, path, std::move(w), {}});
+  }
+  return spec;
+}
+
+EvaluationSetup setup(const EvalPlan& plan, const EvalCase& c, ControllerSpec spec, bool strict) {
   const auto check = [&](const std::string& module, const std::string& field) {
     if (spec.has_module(module)) return true;
     if (strict)
@@ -33,79 +38,93 @@ CaseSetup setup(const EvalPlan& plan, const EvalCase& c, ControllerSpec spec, bo
   };
   for (size_t i = 0; i < c.without.size(); ++i)
     if (check(c.without[i], c.field + ".without[" + std::to_string(i) + "]")) spec.remove_module(c.without[i]);
-  std::vector<sim::ModuleEvent> removals;
+  EvaluationSetup s;
   for (const auto& [module, t] : c.remove_at)
-    if (check(module, c.field + ".remove_at." + module))
-      removals.push_back({t, sim::ModuleEvent::Action::Remove, module});
-
-  CaseSetup s{make_controller(spec, plugins, robot.layout), {}};
-  // A removed module's later schedule events would name a module that is gone.
-  std::vector<sim::ModuleEvent>& events = s.prototype.events;
-  for (const sim::ModuleEvent& r : removals)
-    events.erase(std::remove_if(events.begin(), events.end(),
-                                [&](const sim::ModuleEvent& e) { return e.module == r.module && e.time_s > r.time_s; }),
-                 events.end());
-  events.insert(events.end(), removals.begin(), removals.end());
-  for (const SweepPoint& p : c.points())
-    s.scenes.push_back(sim::load_scene(c.scene, sim::SceneOverrides(p.begin(), p.end()), robot.scene_variables()));
+    if (check(module, c.field + ".remove_at." + module)) s.remove_at[module] = t;
+  s.controller = std::move(spec);
+  s.scene = c.scene;
+  for (const SweepPoint& p : c.points()) s.points.emplace_back(p.begin(), p.end());
+  s.seconds = c.seconds;
+  s.stop_at_goal = c.stop_at_goal;
+  s.seeds = c.seeds;
+  s.record = c.record;
   return s;
-}
-
-void run_one(const EvalCase& c, const sim::RobotModel& robot, const CaseSetup& s, EvalRollout& r) {
-  sim::RolloutOptions options;
-  options.seconds = c.seconds;
-  options.stop_at_goal = c.stop_at_goal;
-  options.seed = r.seed;
-  std::shared_ptr<sim::Recorder> recorder;
-  if (c.records(r.seed)) options.recorder = (recorder = std::make_shared<sim::Recorder>()).get();
-  try {
-    const ScoredRollout scored = run_scored_rollout(s.prototype, robot, s.scenes[r.point], options);
-    r.metrics = scored.metrics;
-    r.failure = scored.failure;
-    r.rewards = rewards_json(scored);
-    r.recording = recorder;
-  } catch (const std::exception& e) {
-    r.metrics.failed = 1;
-    r.failure = e.what();
-  }
 }
 
 }  // namespace
 
-std::vector<EvalRollout> run_evaluation(const EvalPlan& plan, const PluginRegistry& plugins, ThreadPool& pool,
-                                        const EvalProgress& progress) {
-  const sim::RobotModel* robot = nullptr;
-  try {
-    robot = &sim::robot_model(plan.robot);
-  } catch (const std::exception& e) {
-    fail(plan, "robot", e.what());
-  }
+EvaluationWork evaluation_work(const EvalPlan& plan) {
+  EvaluationWork work;
+  work.robot = plan.robot;
   const std::vector<EvalController> controllers = plan.controllers();
-  // setups[controller][case]
-  std::vector<std::vector<CaseSetup>> setups(controllers.size());
-  std::vector<EvalRollout> rollouts;
   for (size_t k = 0; k < controllers.size(); ++k) {
-    const ControllerSpec spec = read_controller_spec(controllers[k].path, controllers[k].modules);
-    for (size_t ci = 0; ci < plan.cases.size(); ++ci) {
-      const EvalCase& c = plan.cases[ci];
-      setups[k].push_back(setup(plan, c, spec, k == 0, plugins, *robot));
-      for (size_t p = 0; p < setups[k][ci].scenes.size(); ++p)
-        for (uint64_t seed : c.seeds) rollouts.push_back({k, ci, p, seed, {}, {}, {}});
-    }
+    const ControllerSpec spec = controller_spec(controllers[k]);
+    for (const EvalCase& c : plan.cases) work.setups.push_back(setup(plan, c, spec, k == 0));
   }
+  return work;
+}
 
-  std::mutex progress_mutex;
-  size_t done = 0;
-  std::vector<std::function<void()>> tasks;
-  for (EvalRollout& r : rollouts)
-    tasks.push_back([&, rollout = &r] {
-      run_one(plan.cases[rollout->case_index], *robot, setups[rollout->controller][rollout->case_index], *rollout);
-      std::lock_guard<std::mutex> lock(progress_mutex);
-      ++done;
-      if (progress) progress(done, rollouts.size(), *rollout);
-    });
-  pool.run_all(tasks);
-  return rollouts;
+bool run_evaluation_batches(const std::string& id, const EvaluationWork& work, Executor& executor, size_t batch,
+                            std::map<int, RolloutOutcome>& done,
+                            const std::function<void(const std::vector<RolloutOutcome>&)>& batch_done,
+                            const std::atomic<bool>* abandon) {
+  const std::vector<EvaluationRolloutIndex> rollouts = work.rollouts();
+  batch = std::max<size_t>(batch, 1);
+  for (size_t b = 0; b * batch < rollouts.size(); ++b) {
+    std::vector<RolloutTask> tasks;
+    for (size_t k = b * batch; k < std::min(rollouts.size(), (b + 1) * batch); ++k)
+      if (!done.count(int(k))) tasks.push_back({id, int(b), int(k), {}, rollouts[k].seed});
+    if (tasks.empty()) continue;
+    if (abandon && abandon->load()) return false;
+    std::vector<RolloutOutcome> outcomes = executor.run(id, work, tasks, abandon);
+    if (abandon && abandon->load()) return false;
+    for (const RolloutOutcome& o : outcomes) done[o.k] = o;
+    if (batch_done) batch_done(outcomes);
+  }
+  executor.forget(id);
+  return true;
+}
+
+namespace {
+
+EvalRollout measured(const EvalPlan& plan, const EvaluationRolloutIndex& at, const RolloutOutcome& outcome) {
+  EvalRollout r;
+  r.controller = at.setup / plan.cases.size();
+  r.case_index = at.setup % plan.cases.size();
+  r.point = at.point;
+  r.seed = at.seed;
+  r.metrics = outcome.metrics;
+  r.failure = outcome.failure;
+  r.rewards = outcome.rewards;
+  if (!outcome.recording.is_null()) r.recording = std::make_shared<const nlohmann::json>(outcome.recording);
+  return r;
+}
+
+}  // namespace
+
+EvalRollout eval_rollout(const EvalPlan& plan, const EvaluationWork& work, int index, const RolloutOutcome& outcome) {
+  return measured(plan, work.rollouts().at(size_t(index)), outcome);
+}
+
+std::vector<EvalRollout> eval_rollouts(const EvalPlan& plan, const EvaluationWork& work,
+                                       const std::map<int, RolloutOutcome>& outcomes) {
+  const std::vector<EvaluationRolloutIndex> rollouts = work.rollouts();
+  std::vector<EvalRollout> out;
+  for (size_t k = 0; k < rollouts.size(); ++k) out.push_back(measured(plan, rollouts[k], outcomes.at(int(k))));
+  return out;
+}
+
+std::vector<EvalRollout> run_evaluation(const EvalPlan& plan, Executor& executor, const EvalProgress& progress,
+                                        size_t batch) {
+  const EvaluationWork work = evaluation_work(plan);
+  const size_t total = work.rollouts().size();
+  std::map<int, RolloutOutcome> done;
+  size_t finished = 0;
+  run_evaluation_batches("eval:" + plan.name, work, executor, batch, done, [&](const std::vector<RolloutOutcome>& outcomes) {
+    for (const RolloutOutcome& o : outcomes)
+      if (progress) progress(++finished, total, eval_rollout(plan, work, o.k, o));
+  });
+  return eval_rollouts(plan, work, done);
 }
 
 }  // namespace locomod

@@ -8,10 +8,10 @@ namespace locomod {
 LocalPool::LocalPool(std::shared_ptr<const PluginRegistry> plugins, int threads)
     : plugins_(std::move(plugins)), pool_(threads) {}
 
-std::shared_ptr<const RolloutContext> LocalPool::context(const std::string& job_id, const TrainingJob& job) {
+std::shared_ptr<const RolloutContext> LocalPool::context(const std::string& job_id, const RolloutJob& job) {
   std::lock_guard<std::mutex> lock(mutex_);
   auto it = contexts_.find(job_id);
-  if (it == contexts_.end()) it = contexts_.emplace(job_id, std::make_shared<RolloutContext>(job, plugins_)).first;
+  if (it == contexts_.end()) it = contexts_.emplace(job_id, job.context(plugins_)).first;
   return it->second;
 }
 
@@ -20,7 +20,7 @@ void LocalPool::forget(const std::string& job_id) {
   contexts_.erase(job_id);
 }
 
-std::vector<RolloutOutcome> LocalPool::run(const std::string& job_id, const TrainingJob& job,
+std::vector<RolloutOutcome> LocalPool::run(const std::string& job_id, const RolloutJob& job,
                                            const std::vector<RolloutTask>& tasks, const std::atomic<bool>* abandon) {
   const std::shared_ptr<const RolloutContext> ctx = context(job_id, job);
   std::vector<RolloutOutcome> out(tasks.size());

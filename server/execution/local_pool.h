@@ -17,14 +17,14 @@ class LocalPool : public Executor {
   /// threads <= 0 means one per core.
   LocalPool(std::shared_ptr<const PluginRegistry> plugins, int threads = 0);
 
-  std::vector<RolloutOutcome> run(const std::string& job_id, const TrainingJob& job,
+  std::vector<RolloutOutcome> run(const std::string& job_id, const RolloutJob& job,
                                   const std::vector<RolloutTask>& tasks,
                                   const std::atomic<bool>* abandon) override;
   void forget(const std::string& job_id) override;
   int workers() const override { return pool_.threads(); }
 
  private:
-  std::shared_ptr<const RolloutContext> context(const std::string& job_id, const TrainingJob& job);
+  std::shared_ptr<const RolloutContext> context(const std::string& job_id, const RolloutJob& job);
 
   std::shared_ptr<const PluginRegistry> plugins_;
   std::mutex mutex_;  // guards contexts_

@@ -1,14 +1,6 @@
 #include "server/execution/rollout_task.h"
 
-#include <exception>
-#include <optional>
-#include <stdexcept>
-
 #include "core/metrics_json.h"
-#include "server/execution/controller_assembly.h"
-#include "server/execution/rollout_service.h"
-#include "sim/robot_model.h"
-#include "sim/scene_loader.h"
 
 namespace locomod {
 
@@ -47,8 +39,12 @@ RolloutTask rollout_task_from_json(const nlohmann::json& j) {
 nlohmann::json to_json(const RolloutOutcome& o) {
   nlohmann::json terms = nlohmann::json::array();
   for (const auto& [name, value] : o.reward.terms) terms.push_back({name, value});
-  return {{"iteration", o.iteration}, {"k", o.k},          {"reward", o.reward.total},
+  nlohmann::json j = {{"iteration", o.iteration}, {"k", o.k},          {"reward", o.reward.total},
           {"terms", terms},           {"metrics", to_json(o.metrics)}, {"failure", o.failure}};
+  // Only an evaluation's outcomes carry them: a training result stays as small as it was.
+  if (!o.rewards.is_null()) j["rewards"] = o.rewards;
+  if (!o.recording.is_null()) j["recording"] = o.recording;
+  return j;
 }
 
 RolloutOutcome rollout_outcome_from_json(const nlohmann::json& j) {
@@ -59,65 +55,9 @@ RolloutOutcome rollout_outcome_from_json(const nlohmann::json& j) {
   for (const nlohmann::json& t : j.at("terms")) o.reward.terms.emplace_back(t.at(0).get<std::string>(), t.at(1).get<double>());
   o.metrics = metrics_from_json(j.at("metrics"));
   o.failure = j.at("failure").get<std::string>();
+  if (j.contains("rewards")) o.rewards = j["rewards"];
+  if (j.contains("recording")) o.recording = j["recording"];
   return o;
-}
-
-namespace {
-
-// The job's controller with `candidate` as the learned set: the base itself, or one more
-// module on the frozen base and modules.
-ControllerSpec controller_spec(const TrainingJob& job, const std::vector<double>& candidate) {
-  ControllerSpec spec;
-  spec.path = "job '" + job.name + "'";
-  const WeightSet learned = job.learned_set(candidate);
-  spec.base = job.learns_base() ? learned : job.base;
-  for (const WeightSet& m : job.modules) spec.modules.push_back({m.behaviour, spec.path, m, {}});
-  if (!job.learns_base()) spec.modules.push_back({job.behaviour, spec.path, learned, {}});
-  return spec;
-}
-
-}  // namespace
-
-struct RolloutContext::World {
-  const sim::RobotModel* robot;
-  sim::Scene scene;
-};
-
-RolloutContext::RolloutContext(TrainingJob job, std::shared_ptr<const PluginRegistry> plugins)
-    : job_(std::move(job)), plugins_(std::move(plugins)) {
-  auto w = std::make_unique<World>();
-  w->robot = &sim::robot_model(job_.robot);
-  // Also checks the randomised parameters' names before any rollout runs.
-  w->scene = sim::load_scene(job_.scene, rollout_scene_params(job_, 0), w->robot->scene_variables());
-  world_ = std::move(w);
-  // Every frozen module's params are checked here, so that no rollout fails on them.
-  make_controller(controller_spec(job_, job_.initial.weights), *plugins_, world_->robot->layout);
-}
-
-RolloutContext::~RolloutContext() = default;
-
-RolloutOutcome RolloutContext::run(const RolloutTask& task) const {
-  RolloutOutcome out;
-  out.iteration = task.iteration;
-  out.k = task.k;
-  try {
-    if (task.weights.size() != job_.initial.weights.size())
-      throw std::invalid_argument("task has " + std::to_string(task.weights.size()) + " weights, expected " +
-                                  std::to_string(job_.initial.weights.size()));
-    const AssembledController controller = make_controller(controller_spec(job_, task.weights), *plugins_, world_->robot->layout);
-    sim::RolloutOptions options;
-    options.seconds = job_.rollout_seconds;
-    options.seed = task.seed;
-    std::optional<sim::Scene> drawn;
-    if (!job_.scene_ranges.empty()) drawn = sim::load_scene(job_.scene, rollout_scene_params(job_, task.seed), world_->robot->scene_variables());
-    const ScoredRollout r = run_scored_rollout(controller, *world_->robot, drawn ? *drawn : world_->scene, options);
-    out.metrics = r.metrics;
-    out.failure = r.failure;
-    if (const RewardBreakdown* reward = r.reward_of(job_.behaviour)) out.reward = *reward;
-  } catch (const std::exception& e) {
-    out.failure = e.what();
-  }
-  return out;
 }
 
 }  // namespace locomod

@@ -1,9 +1,9 @@
-// One PI^BB rollout as a unit of work: what to run, what came out, and how a worker runs it.
+// One rollout as a unit of work: what to run and what came out (a training rollout of PI^BB, or
+// one rollout of an evaluation plan).
 #pragma once
 
 #include <cstdint>
 #include <map>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -14,7 +14,8 @@
 
 namespace locomod {
 
-/// Rollout k of an iteration of a job: the candidate weights and the seed of the world.
+/// Rollout k of an iteration of a job: the candidate weights and the seed of the world. For an
+/// evaluation, the iteration is a batch, k the rollout's index in plan order, weights empty.
 struct RolloutTask {
   std::string job_id;
   int iteration = 0;
@@ -30,6 +31,9 @@ struct RolloutOutcome {
   RewardBreakdown reward;
   RolloutMetrics metrics{};
   std::string failure;  // empty when the physics stayed sane
+  /// An evaluation's: every behaviour's reward and terms (rewards_json), and the recording of a
+  /// rollout its plan records; null for training rollouts, which are scored by one behaviour.
+  nlohmann::json rewards, recording;
 };
 
 nlohmann::json to_json(const RolloutTask& t);
@@ -44,24 +48,5 @@ uint64_t rollout_seed(uint64_t job_seed, int iteration, int k);
 /// The scene parameters of one rollout: the job's fixed scene_params, and each of its
 /// scene_ranges drawn from the rollout's seed (the same draw on every machine).
 std::map<std::string, double> rollout_scene_params(const TrainingJob& job, uint64_t rollout_seed);
-
-/// Everything fixed for the rollouts of one job (robot, scene, plugins, frozen weights),
-/// built once per job and worker, then shared read-only by its threads. A rollout is the
-/// job's controller (frozen base and modules plus the candidate set) assembled, run and
-/// scored by the rollout service, as `rollout` and `eval` run theirs.
-class RolloutContext {
- public:
-  RolloutContext(TrainingJob job, std::shared_ptr<const PluginRegistry> plugins);
-  ~RolloutContext();
-  /// Runs one rollout; a physics blow-up comes back as a failed outcome, never an exception.
-  RolloutOutcome run(const RolloutTask& task) const;
-  const TrainingJob& job() const { return job_; }
-
- private:
-  struct World;
-  TrainingJob job_;
-  std::shared_ptr<const PluginRegistry> plugins_;
-  std::unique_ptr<const World> world_;
-};
 
 }  // namespace locomod

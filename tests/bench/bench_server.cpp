@@ -29,7 +29,7 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 class TimingExecutor : public Executor {
  public:
   explicit TimingExecutor(std::shared_ptr<Executor> inner) : inner_(std::move(inner)) {}
-  std::vector<RolloutOutcome> run(const std::string& id, const TrainingJob& job, const std::vector<RolloutTask>& tasks,
+  std::vector<RolloutOutcome> run(const std::string& id, const RolloutJob& job, const std::vector<RolloutTask>& tasks,
                                   const std::atomic<bool>* abandon) override {
     const Clock::time_point start = Clock::now();
     std::vector<RolloutOutcome> out = inner_->run(id, job, tasks, abandon);
@@ -52,7 +52,7 @@ std::string job_text(int iterations, int rollouts, double seconds) {
 }
 
 /// Mean seconds of executor.run() for K tasks that cost nothing: tasks without weights, which
-/// RolloutContext turns into a failed outcome at once. What is left is dispatch and collection.
+/// TrainingContext turns into a failed outcome at once. What is left is dispatch and collection.
 double dispatch_seconds(Executor& executor, const TrainingJob& job, int repeats) {
   TrainingRun run("dispatch-" + std::to_string(std::rand()), job);
   std::vector<RolloutTask> tasks = run.tasks();

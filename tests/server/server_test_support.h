@@ -42,7 +42,7 @@ inline RolloutOutcome fake_outcome(const RolloutTask& t) {
 class FakeExecutor : public Executor {
  public:
   explicit FakeExecutor(std::chrono::milliseconds per_task = std::chrono::milliseconds(0)) : per_task_(per_task) {}
-  std::vector<RolloutOutcome> run(const std::string&, const TrainingJob&, const std::vector<RolloutTask>& tasks,
+  std::vector<RolloutOutcome> run(const std::string&, const RolloutJob&, const std::vector<RolloutTask>& tasks,
                                   const std::atomic<bool>* abandon) override {
     std::vector<RolloutOutcome> out;
     for (const RolloutTask& t : tasks) {

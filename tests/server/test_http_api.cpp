@@ -57,7 +57,7 @@ std::string big_job(size_t bytes) {
 /// Fails every job with a message that is not UTF-8, like an OS error naming a Latin-1 file.
 class FailingExecutor : public Executor {
  public:
-  std::vector<RolloutOutcome> run(const std::string&, const TrainingJob&, const std::vector<RolloutTask>&,
+  std::vector<RolloutOutcome> run(const std::string&, const RolloutJob&, const std::vector<RolloutTask>&,
                                   const std::atomic<bool>*) override {
     throw std::runtime_error("cannot open /tmp/sc\xe8ne.json");
   }

@@ -3,19 +3,8 @@
 #include <set>
 
 #include "server/execution/rollout_task.h"
-#include "server/training/training_run.h"
-#include "server_test_support.h"
 
 using namespace locomod;
-
-namespace {
-
-TrainingJob short_base_job() {
-  return parse_job(nlohmann::json::parse(R"({"behaviour": "base", "iterations": 1, "rollouts": 2, "rollout_seconds": 1.5})"),
-                   "test", *test::plugins(), {});
-}
-
-}  // namespace
 
 TEST_CASE("rollout task and outcome survive JSON unchanged", "[rollout_task]") {
   const RolloutTask task{"job-7", 3, 5, {0.1, -0.25, 1e-9}, 0xFEDCBA9876543210ull};
@@ -40,6 +29,14 @@ TEST_CASE("rollout task and outcome survive JSON unchanged", "[rollout_task]") {
   CHECK(ob.metrics.distance_m == o.metrics.distance_m);
   CHECK(ob.metrics.fell == 1);
   CHECK(ob.failure == o.failure);
+  CHECK(ob.rewards.is_null());  // a training outcome carries neither
+  CHECK_FALSE(to_json(o).contains("recording"));
+
+  o.rewards = {{"base", {{"total", 0.5}, {"terms", {{"distance", 0.5}}}}}};
+  o.recording = {{"format", "locomod.recording"}, {"frames", {1, 2}}};
+  const RolloutOutcome eval = rollout_outcome_from_json(nlohmann::json::parse(to_json(o).dump()));
+  CHECK(eval.rewards == o.rewards);
+  CHECK(eval.recording == o.recording);
 }
 
 TEST_CASE("a task without a required field is refused", "[rollout_task]") {
@@ -77,45 +74,4 @@ TEST_CASE("a rollout's scene parameters: the fixed ones, and each range drawn fr
   CHECK(*ys.begin() < -0.09);  // spread over the whole range, not one end of it
   CHECK(*ys.rbegin() > 0.09);
   CHECK(rollout_scene_params(job, 42) == rollout_scene_params(job, 42));
-}
-
-TEST_CASE("a rollout context draws a ranged scene parameter per rollout and refuses an unknown one", "[rollout_task]") {
-  TrainingJob job = parse_job(nlohmann::json::parse(R"({"behaviour": "base", "iterations": 1, "rollouts": 2,
-      "rollout_seconds": 2, "scene": "posture", "scene_ranges": {"plate_height": [0.02, 0.06]}})"),
-                              "test", *test::plugins(), {});
-  const RolloutContext context(job, test::plugins());
-  TrainingRun run("ranges", job);
-  // Same weights, same seed, so only the drawn start differs from the fixed scene's.
-  const RolloutTask task = run.tasks()[0];
-  const RolloutOutcome drawn = context.run(task);
-  REQUIRE(drawn.failure.empty());
-  TrainingJob fixed = job;
-  fixed.scene_ranges.clear();
-  fixed.scene_params["plate_height"] = rollout_scene_params(job, task.seed).at("plate_height");
-  CHECK(RolloutContext(fixed, test::plugins()).run(task).metrics.tilt_abs_mean_deg == drawn.metrics.tilt_abs_mean_deg);
-  fixed.scene_params["plate_height"] = 0.04;
-  CHECK(RolloutContext(fixed, test::plugins()).run(task).metrics.tilt_abs_mean_deg != drawn.metrics.tilt_abs_mean_deg);
-
-  job.scene_ranges = {{"no_such_parameter", {0, 1}}};
-  CHECK_THROWS_WITH(RolloutContext(job, test::plugins()), Catch::Contains("no_such_parameter"));
-}
-
-TEST_CASE("a rollout context runs the same task to the same outcome - bad weights fail the rollout, not the call",
-          "[rollout_task]") {
-  const TrainingJob job = short_base_job();
-  const RolloutContext context(job, test::plugins());
-  TrainingRun run("ctx", job);
-  const RolloutTask task = run.tasks()[1];
-  const RolloutOutcome a = context.run(task), b = context.run(task);
-  REQUIRE(a.failure.empty());
-  CHECK(a.k == 1);
-  CHECK(a.reward.total == b.reward.total);
-  CHECK(a.metrics.distance_m == b.metrics.distance_m);
-  CHECK(a.metrics.duration_s == Approx(1.5).margin(0.02));
-  CHECK_FALSE(a.reward.terms.empty());
-
-  RolloutTask short_task = task;
-  short_task.weights.resize(10);
-  const RolloutOutcome bad = context.run(short_task);
-  CHECK_THAT(bad.failure, Catch::Contains("10 weights, expected 60"));
 }

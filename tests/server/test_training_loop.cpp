@@ -26,7 +26,7 @@ struct Counter : TrainingObserver {
 /// Raises the flag in the middle of its second run() and returns only part of the outcomes.
 struct AbandoningExecutor : test::FakeExecutor {
   explicit AbandoningExecutor(std::atomic<bool>& flag) : flag(flag) {}
-  std::vector<RolloutOutcome> run(const std::string& id, const TrainingJob& job, const std::vector<RolloutTask>& tasks,
+  std::vector<RolloutOutcome> run(const std::string& id, const RolloutJob& job, const std::vector<RolloutTask>& tasks,
                                   const std::atomic<bool>* abandon) override {
     if (++calls == 2) flag = true;
     return FakeExecutor::run(id, job, tasks, abandon);

@@ -1,0 +1,81 @@
+#include "server/evaluation/evaluation_output.h"
+
+#include <filesystem>
+#include <optional>
+
+#include "core/atomic_file.h"
+#include "server/evaluation/evaluation_csv.h"
+#include "server/evaluation/evaluation_html.h"
+#include "server/evaluation/evaluation_recordings.h"
+#include "server/evaluation/evaluation_replay.h"
+#include "server/evaluation/evaluation_report.h"
+
+namespace locomod {
+
+namespace {
+
+using Warn = std::function<void(const std::string&)>;
+
+std::optional<ReplayAssets> replay_assets(const Warn& warn) {
+  try {
+    ReplayAssets a = load_replay_assets(default_web_folder());
+    for (const std::string& note : {a.plots.note, a.three_note})
+      if (!note.empty()) warn("replay pages: " + note);
+    return a;
+  } catch (const std::exception& e) {
+    warn(std::string("no replay pages: ") + e.what());
+    return std::nullopt;
+  }
+}
+
+/// Writes every recorded rollout's recording and replay page (the files the report's
+/// "recordings" name) and returns those entries with each one's plot data ("trace") added,
+/// for report.html.
+nlohmann::json write_recordings(const std::string& out, const nlohmann::json& listed,
+                                const std::vector<EvalRollout>& rollouts, const Warn& warn) {
+  nlohmann::json entries = listed;
+  if (entries.empty()) return entries;
+  std::filesystem::create_directories(out + "/recordings");
+  const std::optional<ReplayAssets> assets = replay_assets(warn);
+  size_t i = 0;
+  for (const EvalRollout& r : rollouts) {
+    if (!r.recording) continue;
+    nlohmann::json& entry = entries[i++];
+    const nlohmann::json& recording = *r.recording;
+    const std::string label = entry["controller"];
+    write_file_atomically(out + "/" + entry["file"].get<std::string>(), recording.dump() + "\n");
+    entry["trace"] = recording_trace(recording, label);
+    if (!assets) continue;
+    const std::string summary = label + ", case " + entry["case"].get<std::string>() + ", seed " +
+                                std::to_string(r.seed) + ": " +
+                                (!r.failure.empty() ? r.failure : rollout_succeeded(r.metrics) ? "success" : "no success");
+    write_file_atomically(out + "/" + entry["replay"].get<std::string>(),
+                          render_replay_html(recording, std::filesystem::path(entry["file"].get<std::string>()).stem(),
+                                             summary, *assets));
+  }
+  return entries;
+}
+
+}  // namespace
+
+EvalReport write_evaluation_report(const std::string& out, const EvalPlan& plan, const std::vector<EvalRollout>& rollouts,
+                                   const std::vector<LearningCurves>& learning, const Warn& warn) {
+  EvalReport report;
+  report.groups = summarise(rollouts);
+  report.json = report_json(plan, rollouts, report.groups, learning);
+  std::filesystem::create_directories(out);
+  write_file_atomically(out + "/report.json", report.json.dump(2) + "\n");
+  write_file_atomically(out + "/report.csv", report_csv(plan, rollouts));
+  nlohmann::json page = report.json;
+  page["recordings"] = write_recordings(out, report.json["recordings"], rollouts, warn);
+  try {
+    const ReportAssets assets = load_report_assets(default_web_folder());
+    if (!assets.library_note.empty()) warn(assets.library_note);
+    write_file_atomically(out + "/report.html", render_report_html(page, assets));
+  } catch (const std::exception& e) {
+    warn(std::string("no report.html: ") + e.what());
+  }
+  return report;
+}
+
+}  // namespace locomod
