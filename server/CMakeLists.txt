@@ -5,7 +5,7 @@
 #   training    the PI^BB run and the loop shared by `locomod train` and the job server
 #   evaluation  `locomod eval` and `locomod view`: plans, runner, reports, pages (web/)
 #   cluster     the Redis executor and `locomod worker`
-#   jobs        the job server: job service, SQLite store, weight files, HTTP API and its client
+#   jobs        the job server: job and evaluation services, SQLite stores, weight files, HTTP API, client
 #   cli         the locomod executable, which may use every room
 find_package(SQLite3 REQUIRED)
 pkg_check_modules(HIREDIS REQUIRED IMPORTED_TARGET GLOBAL hiredis)
@@ -17,7 +17,7 @@ locomod_room(NAME execution DEPENDS sim core LIBS Threads::Threads)
 locomod_room(NAME training DEPENDS execution core)
 locomod_room(NAME evaluation DEPENDS execution sim core)
 locomod_room(NAME cluster DEPENDS execution core LIBS spdlog::spdlog PkgConfig::HIREDIS)
-locomod_room(NAME jobs DEPENDS training execution sim core
+locomod_room(NAME jobs DEPENDS training evaluation execution sim core
              LIBS spdlog::spdlog SQLite::SQLite3 PkgConfig::HTTPLIB Threads::Threads)
 
 file(GLOB loose CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)

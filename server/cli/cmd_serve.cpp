@@ -14,6 +14,7 @@
 #include "server/cli/stop_signals.h"
 #include "server/cluster/redis_executor.h"
 #include "server/execution/local_pool.h"
+#include "server/jobs/eval_service.h"
 #include "server/jobs/http_api.h"
 
 namespace locomod::cli {
@@ -63,7 +64,11 @@ void serve(ServeOptions o) {
   so.max_running = o.max_running;
   so.durable = o.durable;
   JobService service(so, plugins, executor);
-  HttpApi api(service, o.token);
+  EvalServiceOptions eo;
+  eo.data_dir = o.data;
+  eo.durable = o.durable;
+  EvalService evals(eo, service);  // after the job service, whose executor it uses: stops first
+  HttpApi api(ApiServices{service, &evals}, o.token);
   port = api.bind(host, port);
   spdlog::info("locomod serve: listening on http://{}:{} (data {}, {}{})", host, port, o.data,
                o.redis.empty() ? "local pool of " + std::to_string(executor->workers()) + " workers" : "redis " + o.redis,

@@ -90,25 +90,39 @@ bool inside(const fs::path& path, const fs::path& folder) {
   return f == folder.end();
 }
 
-/// The file a submitted job's path names, or "" when it is absent or outside what it may read.
-std::string confined_file(const std::string& p, const JobPaths& paths) {
+}  // namespace
+
+std::string confined_path(const std::string& p, const JobPaths& paths, const std::vector<std::string>& roots,
+                          bool want_folder) {
   const fs::path path(p);
   if (p.empty() || path.is_absolute() || paths.folders.empty()) return "";
   for (const auto& part : path)
     if (part == ".." || part == ".") return "";
-  if (std::find(kConfinedFolders.begin(), kConfinedFolders.end(), path.begin()->string()) == kConfinedFolders.end())
-    return "";
+  const auto under = [&](const std::string& r) { return inside(path, fs::path(r)) && path != fs::path(r); };
+  const auto root_name = std::find_if(roots.begin(), roots.end(), under);
+  if (root_name == roots.end()) return "";
   std::error_code ec;
-  const fs::path root = fs::canonical(fs::path(paths.folders.front()) / *path.begin(), ec);
+  const fs::path root = fs::canonical(fs::path(paths.folders.front()) / *root_name, ec);
   if (ec) return "";
   const fs::path file = fs::canonical(fs::path(paths.folders.front()) / path, ec);
-  if (ec || !fs::is_regular_file(file) || !inside(file, root)) return "";
+  if (ec || !(want_folder ? fs::is_directory(file) : fs::is_regular_file(file)) || !inside(file, root)) return "";
   if (!paths.hidden.empty()) {
     const fs::path hidden = fs::weakly_canonical(paths.hidden, ec);
     if (!ec && inside(file, hidden)) return "";
   }
   return file.string();
 }
+
+bool is_scene_name(const std::string& s) {
+  return !s.empty() && s.find_first_of("/\\") == std::string::npos && s.find("..") == std::string::npos;
+}
+
+bool is_robot_name(const std::string& s) {
+  return !s.empty() && s.size() <= 64 &&
+         s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") == std::string::npos;
+}
+
+namespace {
 
 /// Resolves a path of a job file; returns "" (and records why) when it is not allowed or absent.
 std::string resolve_path(Checker& c, const std::string& field, const std::string& p, const JobPaths& paths) {
@@ -117,7 +131,7 @@ std::string resolve_path(Checker& c, const std::string& field, const std::string
     if (found.empty()) c.problem(field, "no such file: " + p);
     return found;
   }
-  const std::string found = confined_file(p, paths);
+  const std::string found = confined_path(p, paths);
   if (found.empty())
     c.problem(field, "no file '" + printable(p) + "' under the server tree's weights/, jobs/ or environments/");
   return found;
@@ -170,9 +184,7 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
     c.problem("name", "expected at most " + std::to_string(kMaxNameLength) + " characters");
   job.robot = c.string("robot", sim::kDefaultRobot);
   const RobotLayout* layout = nullptr;
-  const bool robot_name = !job.robot.empty() && job.robot.size() <= 64 &&
-                          job.robot.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") ==
-                              std::string::npos;
+  const bool robot_name = is_robot_name(job.robot);
   if (paths.confined && !robot_name) {
     c.problem("robot", "expected the name of a robot under the server tree's robots/ (letters, digits, '_', '-')");
   } else {

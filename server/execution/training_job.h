@@ -41,6 +41,18 @@ struct JobPaths {
 /// The folders of the tree a submitted job may read from.
 inline const std::vector<std::string> kConfinedFolders = {"weights", "jobs", "environments"};
 
+/// The file (with `want_folder`, the folder) a submitted request's relative path `p` names
+/// under paths.folders[0], when it lies inside one of `roots` (folders of the tree such as
+/// "weights" or "docs/plans"), also after following links, and outside paths.hidden; "" when it
+/// is absent or forbidden alike, so that an answer tells nothing about other files.
+std::string confined_path(const std::string& p, const JobPaths& paths,
+                          const std::vector<std::string>& roots = kConfinedFolders, bool want_folder = false);
+/// A scene a request may name: a name from environments/, no path (workers on other hosts
+/// resolve it in their own LOCOMOD_HOME).
+bool is_scene_name(const std::string& s);
+/// A robot a request may name: a robot under robots/ (letters, digits, '_', '-').
+bool is_robot_name(const std::string& s);
+
 /// A validated job with its weight sets loaded: self-contained, so that it serialises to one
 /// JSON document that any worker can run without the job's files.
 struct TrainingJob {

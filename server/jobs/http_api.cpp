@@ -50,8 +50,8 @@ class HttpApi::Server : public httplib::Server {
   void widen_backlog() { ::listen(svr_sock_, SOMAXCONN); }
 };
 
-HttpApi::HttpApi(JobService& service, std::string token)
-    : service_(service), token_(std::move(token)), server_(std::make_unique<Server>()) {
+HttpApi::HttpApi(ApiServices services, std::string token)
+    : services_(services), token_(std::move(token)), server_(std::make_unique<Server>()) {
   set_limits(*server_);
   routes();
 }
@@ -121,7 +121,8 @@ void HttpApi::routes() {
     else http::error(res, res.status, "HTTP error " + std::to_string(res.status));
   });
 
-  http::add_job_routes(s, service_);
+  http::add_job_routes(s, services_.jobs);
+  if (services_.evals) http::add_eval_routes(s, *services_.evals);
   s.Post(".*", [](const httplib::Request& req, httplib::Response& res, const httplib::ContentReader& read) {
     if (http::read_body(req, read, res)) http::error(res, 404, "no such route");
   });

@@ -10,15 +10,25 @@
 
 namespace locomod {
 
+class EvalService;
+
 /// 127.0.0.0/8, ::1 or "localhost": the only addresses a server without a token may listen on.
 bool is_loopback(const std::string& host);
+
+/// What the routes serve. Only the job service is required; routes of a service not given are
+/// not there (404).
+struct ApiServices {
+  JobService& jobs;
+  EvalService* evals = nullptr;
+};
 
 /// The job server's API: the routes of http_routes.h behind one gate. With a token every request
 /// must carry "Authorization: Bearer <token>" (else 401). Errors are JSON {"error": message[,
 /// "problems": [...]]}.
 class HttpApi {
  public:
-  HttpApi(JobService& service, std::string token);
+  HttpApi(ApiServices services, std::string token);
+  HttpApi(JobService& service, std::string token) : HttpApi(ApiServices{service}, std::move(token)) {}
   ~HttpApi();
   HttpApi(const HttpApi&) = delete;
   HttpApi& operator=(const HttpApi&) = delete;
@@ -33,7 +43,7 @@ class HttpApi {
  private:
   class Server;  // httplib's, with room to queue a burst of connections
   void routes();
-  JobService& service_;
+  ApiServices services_;
   std::string token_;
   std::unique_ptr<Server> server_;
 };

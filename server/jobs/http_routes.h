@@ -8,6 +8,8 @@
 
 namespace locomod {
 
+class EvalService;
+
 /// What GET /jobs/{id} answers: state, iteration, rewards, sigma and an estimate of time left.
 nlohmann::json to_json(const JobSummary& job);
 
@@ -16,6 +18,10 @@ namespace http {
 /// POST /jobs, GET /jobs, GET /jobs/{id}, its /curve and /weights/{kind}, POST /jobs/{id}/cancel,
 /// DELETE /jobs/{id}, GET /plugins, GET /health.
 void add_job_routes(httplib::Server& s, JobService& jobs);
+
+/// POST /evals, GET /evals, GET /evals/{id}, its report.{html,json,csv} and recordings/, POST
+/// /evals/{id}/cancel, DELETE /evals/{id}, POST /jobs/{id}/evaluate.
+void add_eval_routes(httplib::Server& s, EvalService& evals);
 
 }  // namespace http
 }  // namespace locomod

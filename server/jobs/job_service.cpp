@@ -47,9 +47,7 @@ std::string database_in(const std::string& data_dir) {
 /// A submitted job names its scene, never a path: workers on other hosts resolve the name in
 /// their own LOCOMOD_HOME, and a request must not make the server read files outside it.
 void check_scene(const TrainingJob& job, const std::string& origin) {
-  const bool plain = !job.scene.empty() && job.scene.find_first_of("/\\") == std::string::npos &&
-                     job.scene.find("..") == std::string::npos;
-  if (!plain)
+  if (!is_scene_name(job.scene))
     throw JobError(origin, {"field 'scene': expected a scene name from environments/ (no paths here), got '" +
                                 printable(job.scene) + "'"});
   try {
@@ -103,9 +101,7 @@ bool is_job_id(const std::string& s) {
   return s.size() == 16 && std::all_of(s.begin(), s.end(), hex);
 }
 
-std::string JobService::new_id() {
-  // Random, not sequential: ids also name Redis keys, which outlive a data folder. The format
-  // is the one is_job_id() accepts.
+std::string new_job_id() {
   static thread_local std::mt19937_64 rng(std::random_device{}());
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(rng()));
@@ -123,7 +119,7 @@ std::string JobService::submit(const nlohmann::json& job_file) {
   } catch (const std::exception& e) {
     throw JobError(origin, {e.what()});
   }
-  const std::string id = new_id();
+  const std::string id = new_job_id();
   store_.create(id, job, job_file);
   {
     std::lock_guard<std::mutex> lock(mutex_);

@@ -28,6 +28,9 @@ struct JobServiceOptions {
 /// Whether `s` has the form of the ids JobService gives jobs (16 lowercase hex digits): nothing
 /// else can name a job, so a caller may refuse it before using it anywhere.
 bool is_job_id(const std::string& s);
+/// A fresh id of that form. Random, not sequential: ids also name Redis keys, which outlive a
+/// data folder. Evaluations and campaigns take theirs from here too.
+std::string new_job_id();
 
 /// Owns the job store and a few runner threads. Each runner takes the oldest queued job and
 /// drives run_training() on it with an observer that commits every finished iteration in one
@@ -67,7 +70,6 @@ class JobService {
   };
   void runner();
   void train(const std::string& id, Active& active);
-  std::string new_id();
 
   JobServiceOptions options_;
   std::shared_ptr<const PluginRegistry> plugins_;

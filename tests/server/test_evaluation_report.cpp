@@ -54,8 +54,8 @@ TEST_CASE("report.json lists the recorded rollouts and their files") {
   EvalPlan plan = two_case_plan();
   plan.cases[0].record = {2};
   std::vector<EvalRollout> r;
-  r.push_back({0, 0, 1, 2, {}, "", std::make_shared<sim::Recorder>()});
-  r.push_back({1, 0, 1, 2, {}, "", std::make_shared<sim::Recorder>()});
+  r.push_back({0, 0, 1, 2, {}, "", std::make_shared<const nlohmann::json>()});
+  r.push_back({1, 0, 1, 2, {}, "", std::make_shared<const nlohmann::json>()});
   r.push_back({0, 1, 0, 7, {}, "", {}});
   const nlohmann::json j = report_json(plan, r, summarise(r), {});
   CHECK(j["cases"][0]["record"] == nlohmann::json({2}));

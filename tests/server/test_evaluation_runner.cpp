@@ -166,6 +166,7 @@ TEST_CASE("replace puts a base set in the place of the base and a module set in 
   other_obstacle.weights[0] = 0.456;
   write_weight_set(f.dir.path() + "/other_obstacle.json", other_obstacle);
   nlohmann::json j = test::twelve_rollout_plan();
+  j.erase("modules");
   j["controller"] = {{"controller", "base.json"},
                      {"modules", {"obstacle.json"}},
                      {"replace", {"other_base.json", "other_obstacle.json", "posture.json"}}};

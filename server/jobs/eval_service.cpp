@@ -1,0 +1,300 @@
+#include "server/jobs/eval_service.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include <spdlog/spdlog.h>
+
+#include "core/home.h"
+#include "core/json_intake.h"
+#include "server/evaluation/evaluation_learning.h"
+#include "server/evaluation/evaluation_output.h"
+#include "server/evaluation/evaluation_plan.h"
+#include "server/execution/evaluation_work.h"
+#include "server/execution/training_job.h"
+
+namespace locomod {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kJobPrefix = "job:";
+/// More rollouts than any plan of docs/plans has by far; a plan beyond is a mistake or an attack.
+constexpr size_t kMaxRollouts = 100000;
+/// Where a plan named by its path may be: plans are documents, not weights.
+const std::vector<std::string> kPlanFolders = {"docs/plans", "jobs"};
+const std::vector<std::string> kReportFiles = {"report.html", "report.json", "report.csv"};
+
+/// The job a "job:<id>" name stands for, or nothing for a name of another kind.
+std::optional<std::string> job_named(const std::string& name) {
+  if (name.rfind(kJobPrefix, 0) != 0) return std::nullopt;
+  return name.substr(std::string(kJobPrefix).size());
+}
+
+/// The curve of a job's mean rewards, or why there is none.
+std::vector<double> job_curve(JobService& jobs, const std::string& id) {
+  std::vector<double> curve;
+  for (const nlohmann::json& it : jobs.curve(id)) curve.push_back(it.at("mean").get<double>());
+  return curve;
+}
+
+/// A submitted plan's names: files and learning runs under the server tree's weights/, jobs/
+/// and environments/ (as a submitted job's) or "job:<id>" of this server; scenes and robots by name.
+PlanNames server_names(JobService& jobs, const std::string& data_dir) {
+  const JobPaths paths{{locomod_home()}, true, data_dir};
+  const auto job = [&jobs](const std::string& id) {
+    if (!is_job_id(id) || !jobs.get(id)) throw std::runtime_error("no job '" + printable(id) + "' on this server");
+    return id;
+  };
+  PlanNames names;
+  names.file = [&jobs, paths, job](const std::string& p) {
+    if (const auto id = job_named(p)) {
+      const auto file = jobs.weights_file(job(*id), "best_mean");
+      if (!file) throw std::runtime_error("job '" + *id + "' has no best_mean weights yet (no finished iteration)");
+      return *file;
+    }
+    const std::string found = confined_path(p, paths);
+    if (found.empty())
+      throw std::runtime_error("no file '" + printable(p) + "' under the server tree's weights/, jobs/ or environments/");
+    return found;
+  };
+  names.learning_run = [&jobs, paths, job](const std::string& p) {
+    if (const auto id = job_named(p)) {
+      if (jobs.curve(job(*id)).empty()) throw std::runtime_error("job '" + *id + "' has no finished iteration yet");
+      return p;
+    }
+    const std::string found = confined_path(p, paths, kConfinedFolders, true);
+    if (found.empty() || !fs::is_regular_file(found + "/log.csv"))
+      throw std::runtime_error("no folder with a log.csv at '" + printable(p) +
+                               "' under the server tree's weights/, jobs/ or environments/ (or name a job: job:<id>)");
+    return found;
+  };
+  names.scene = [](const std::string& s) {
+    if (!is_scene_name(s))
+      throw std::runtime_error("expected a scene name from environments/ (no paths here), got '" + printable(s) + "'");
+  };
+  names.robot = [](const std::string& r) {
+    if (!is_robot_name(r))
+      throw std::runtime_error("expected the name of a robot under the server tree's robots/ (letters, digits, '_', '-')");
+  };
+  return names;
+}
+
+/// The learning curves as the report shows them, stored at submission: a job's curve keeps
+/// growing while it trains, and the report must not change when an evaluation resumes.
+nlohmann::json learning_json(const EvalPlan& files, const EvalPlan& written, JobService& jobs) {
+  nlohmann::json out = nlohmann::json::array();
+  for (size_t g = 0; g < files.learning.size(); ++g) {
+    std::vector<std::vector<double>> curves;
+    for (const std::string& run : files.learning[g].runs) {
+      const auto id = job_named(run);
+      curves.push_back(id ? job_curve(jobs, *id) : read_reward_curve(run + "/log.csv"));
+    }
+    out.push_back({{"label", written.learning[g].label}, {"runs", written.learning[g].runs}, {"curves", curves}});
+  }
+  return out;
+}
+
+std::vector<LearningCurves> learning_from_json(const nlohmann::json& j) {
+  std::vector<LearningCurves> out;
+  for (const nlohmann::json& g : j)
+    out.push_back(learning_curves(g.at("label").get<std::string>(), g.at("runs").get<std::vector<std::string>>(),
+                                  g.at("curves").get<std::vector<std::vector<double>>>()));
+  return out;
+}
+
+/// A message as the tree names files: without this machine's LOCOMOD_HOME or data folder.
+std::string as_tree_names(const std::string& message, const std::string& data_dir) {
+  return without_folder(without_folder(message, locomod_home()), data_dir);
+}
+
+}  // namespace
+
+PlanError::PlanError(std::vector<std::string> problems)
+    : std::runtime_error([&] {
+        std::string msg = "invalid evaluation plan";
+        for (const std::string& p : problems) msg += "\n  " + p;
+        return msg;
+      }()),
+      problems_(std::move(problems)) {}
+
+EvalService::EvalService(EvalServiceOptions options, JobService& jobs)
+    : options_(std::move(options)),
+      jobs_(jobs),
+      store_(options_.data_dir + "/locomod.db", options_.durable) {  // the job service made the folder
+  for (const std::string& id : store_.unfinished()) {
+    queue_.push_back(id);
+    spdlog::info("evaluation {}: resuming", id);
+  }
+  for (int i = 0; i < std::max(1, options_.max_running); ++i) runners_.emplace_back([this] { runner(); });
+}
+
+EvalService::~EvalService() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+    for (auto& [id, active] : active_) active->stop = true;
+  }
+  wake_.notify_all();
+  for (std::thread& t : runners_) t.join();
+}
+
+std::string EvalService::submit(const nlohmann::json& plan_json, const std::string& origin) {
+  StoredEval eval{origin, plan_json, {}, {}, {}};
+  std::string name;
+  size_t total = 0;
+  try {
+    const EvalPlan files = parse_eval_plan(plan_json, origin, server_names(jobs_, options_.data_dir));
+    const EvaluationWork work = evaluation_work(files);
+    total = work.rollouts().size();
+    if (total > kMaxRollouts)
+      throw std::runtime_error(origin + ": field 'cases': " + std::to_string(total) + " rollouts, at most " +
+                               std::to_string(kMaxRollouts));
+    // Assembled once here so that a plugin missing or weights that do not fit are a 400, not a
+    // failed evaluation. The registry outlives this context: the job service owns it.
+    RolloutJob(work).context(std::shared_ptr<const PluginRegistry>(std::shared_ptr<const PluginRegistry>(), &jobs_.plugins()));
+    const EvalPlan written = parse_eval_plan(plan_json, origin, names_as_written());
+    name = written.name;
+    eval.work = to_json(work);
+    eval.learning = learning_json(files, written, jobs_);
+  } catch (const std::exception& e) {
+    throw PlanError({as_tree_names(e.what(), options_.data_dir)});
+  }
+  const std::string id = new_job_id();
+  store_.create(id, name, eval, int(total));
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    queue_.push_back(id);
+  }
+  wake_.notify_one();
+  changed(id);
+  return id;
+}
+
+std::optional<std::string> EvalService::evaluate_job(const std::string& job_id, const nlohmann::json& plan) {
+  if (!is_job_id(job_id) || !jobs_.get(job_id)) return std::nullopt;
+  nlohmann::json p = plan;
+  std::string origin = "submitted plan";
+  if (plan.is_string()) {
+    origin = plan.get<std::string>();
+    const std::string file = confined_path(origin, JobPaths{{locomod_home()}, true, options_.data_dir}, kPlanFolders);
+    if (file.empty())
+      throw PlanError({"field 'plan': no plan '" + printable(origin) + "' under the server tree's docs/plans/ or jobs/"});
+    try {
+      p = read_json_file(file);
+    } catch (const std::exception& e) {
+      throw PlanError({"field 'plan': " + as_tree_names(e.what(), options_.data_dir)});
+    }
+  }
+  if (!p.is_object()) throw PlanError({"field 'plan': expected an evaluation plan or the path of one"});
+  // The controller in its object form, with the job's weights put in by "replace".
+  nlohmann::json& c = p["controller"];
+  if (!c.is_object()) c = {{"controller", c}};
+  if (!c.contains("replace")) c["replace"] = nlohmann::json::array();
+  if (c["replace"].is_array()) c["replace"].push_back(kJobPrefix + job_id);
+  return submit(p, origin);
+}
+
+std::string EvalService::report_dir(const std::string& id) const { return options_.data_dir + "/evals/" + id; }
+
+std::optional<std::string> EvalService::report_file(const std::string& id, const std::string& name) {
+  const auto eval = store_.get(id);
+  if (!eval || eval->status != JobStatus::done) return std::nullopt;
+  const std::string dir = report_dir(id);
+  bool known = std::count(kReportFiles.begin(), kReportFiles.end(), name) > 0;
+  if (!known && name.rfind("recordings/", 0) == 0) {
+    // Only what the report lists: a name from the request never reaches the file system unchecked.
+    const nlohmann::json report = read_json_file(dir + "/report.json");
+    for (const nlohmann::json& r : report.at("recordings")) known = known || r.at("file") == name || r.at("replay") == name;
+  }
+  if (!known || !fs::is_regular_file(dir + "/" + name)) return std::nullopt;
+  return dir + "/" + name;
+}
+
+bool EvalService::cancel(const std::string& id) {
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    const auto queued = std::find(queue_.begin(), queue_.end(), id);
+    if (queued != queue_.end()) {
+      queue_.erase(queued);
+      store_.set_status(id, JobStatus::cancelled);
+    } else if (const auto it = active_.find(id); it != active_.end()) {
+      it->second->cancelled = true;
+      it->second->stop = true;
+      finished_.wait(lock, [&] { return !active_.count(id); });
+    } else {
+      return store_.get(id).has_value();
+    }
+  }
+  changed(id);
+  return true;
+}
+
+bool EvalService::remove(const std::string& id) {
+  if (!cancel(id)) return false;
+  std::error_code ec;
+  fs::remove_all(report_dir(id), ec);
+  return store_.remove(id);
+}
+
+void EvalService::changed(const std::string& id) {
+  if (!options_.on_change) return;
+  if (const auto e = store_.get(id)) options_.on_change(to_json(*e));
+}
+
+void EvalService::runner() {
+  for (;;) {
+    std::string id;
+    auto active = std::make_shared<Active>();
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      wake_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
+      if (stopping_) return;
+      id = queue_.front();
+      queue_.pop_front();
+      active_[id] = active;
+    }
+    run(id, *active);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      active_.erase(id);
+    }
+    finished_.notify_all();
+  }
+}
+
+void EvalService::run(const std::string& id, Active& active) {
+  Executor& executor = jobs_.executor();
+  try {
+    StoredEval stored = store_.load(id);
+    const EvalPlan plan = parse_eval_plan(stored.plan, stored.origin, names_as_written());
+    const EvaluationWork work = evaluation_work_from_json(stored.work);
+    store_.set_status(id, JobStatus::running);
+    changed(id);
+    std::map<int, RolloutOutcome> done = std::move(stored.outcomes);
+    const bool finished = run_evaluation_batches(id, work, executor, options_.batch, done,
+                                                 [&](const std::vector<RolloutOutcome>& outcomes) {
+                                                   store_.commit_rollouts(id, outcomes);
+                                                   changed(id);
+                                                 },
+                                                 &active.stop);
+    if (!finished && !active.cancelled) return;  // shutdown: resumes at the next start
+    if (!finished) {
+      executor.forget(id);
+      store_.set_status(id, JobStatus::cancelled);
+    } else {
+      write_evaluation_report(report_dir(id), plan, eval_rollouts(plan, work, done), learning_from_json(stored.learning),
+                              [&](const std::string& w) { spdlog::warn("evaluation {}: {}", id, w); });
+      store_.set_status(id, JobStatus::done);
+      spdlog::info("evaluation {}: done, {} rollouts", id, done.size());
+    }
+  } catch (const std::exception& e) {
+    executor.forget(id);
+    store_.set_status(id, JobStatus::failed, as_tree_names(e.what(), options_.data_dir));
+    spdlog::error("evaluation {}: failed: {}", id, e.what());
+  }
+  changed(id);
+}
+
+}  // namespace locomod

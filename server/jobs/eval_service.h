@@ -1,0 +1,99 @@
+// The job server's evaluations: plans submitted over HTTP (or by a campaign) run on the
+// training executor, batch by batch, every batch committed to SQLite, and written out as the
+// same report files as `locomod eval`.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "server/evaluation/evaluation_runner.h"
+#include "server/jobs/eval_store.h"
+#include "server/jobs/job_service.h"
+
+namespace locomod {
+
+/// A plan the server refuses, with every problem found (a 400 lists them), each naming its field.
+class PlanError : public std::runtime_error {
+ public:
+  explicit PlanError(std::vector<std::string> problems);
+  const std::vector<std::string>& problems() const { return problems_; }
+
+ private:
+  std::vector<std::string> problems_;
+};
+
+struct EvalServiceOptions {
+  std::string data_dir = "locomod-data";  // the job service's: locomod.db, and evals/<id>/ for reports
+  int max_running = 2;                    // evaluations run at once, beside the training jobs
+  bool durable = false;                   // sync each commit to disk (see JobStore)
+  size_t batch = kEvalBatch;              // rollouts per executor call and per commit
+  /// Told to_json(summary) after every change of state or progress (from the service's threads).
+  std::function<void(const nlohmann::json&)> on_change;
+};
+
+/// Owns the evaluation tables and a few runner threads next to a JobService, whose executor,
+/// plugins and jobs it uses: a plan's "job:<id>" names that job's best_mean weights (a
+/// controller, baseline, module or replace entry) or its learning curve (a learning run).
+/// Evaluations left queued or running by an earlier process resume when the service starts.
+class EvalService {
+ public:
+  EvalService(EvalServiceOptions options, JobService& jobs);
+  /// Abandons the batches in progress; their evaluations resume at the next start.
+  ~EvalService();
+  EvalService(const EvalService&) = delete;
+  EvalService& operator=(const EvalService&) = delete;
+
+  /// Validates a plan (the format of `locomod eval`; paths confined like a submitted job's,
+  /// scenes and robots by name) and queues it; returns its id. `origin` names the plan in
+  /// messages and in report.json. Throws PlanError; nothing is stored then.
+  std::string submit(const nlohmann::json& plan, const std::string& origin = "submitted plan");
+  /// "Evaluate this job's best weights with this plan": `plan` is a plan or the path of one
+  /// under docs/plans/ or jobs/ of LOCOMOD_HOME; the job's best_mean joins the plan's
+  /// controller (a base replaces its base, a module its module of that behaviour or is added).
+  /// Nothing when there is no such job; throws PlanError.
+  std::optional<std::string> evaluate_job(const std::string& job_id, const nlohmann::json& plan);
+
+  std::vector<EvalSummary> list() { return store_.list(); }
+  std::optional<EvalSummary> get(const std::string& id) { return store_.get(id); }
+  /// A file of a finished evaluation's report: report.html, report.json, report.csv or one of
+  /// the recordings its report.json lists; nothing for any other name.
+  std::optional<std::string> report_file(const std::string& id, const std::string& name);
+  /// Stops a queued or running evaluation and marks it cancelled. False when there is none.
+  bool cancel(const std::string& id);
+  /// Cancels it if needed and deletes it with its report files. False when there is none.
+  bool remove(const std::string& id);
+
+ private:
+  struct Active {
+    std::atomic<bool> stop{false};
+    std::atomic<bool> cancelled{false};
+  };
+  void runner();
+  void run(const std::string& id, Active& active);
+  void changed(const std::string& id);
+  std::string report_dir(const std::string& id) const;
+
+  EvalServiceOptions options_;
+  JobService& jobs_;
+  EvalStore store_;
+  std::mutex mutex_;
+  std::condition_variable wake_, finished_;
+  std::deque<std::string> queue_;
+  std::map<std::string, std::shared_ptr<Active>> active_;
+  bool stopping_ = false;
+  std::vector<std::thread> runners_;
+};
+
+}  // namespace locomod
