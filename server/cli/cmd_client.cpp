@@ -1,10 +1,12 @@
-// `locomod submit|jobs|status|cancel|weights|delete --server URL`: the job server's API from the shell.
+// `locomod submit|jobs|evals|status|cancel|weights|delete --server URL`: the job server's API from
+// the shell. A job id or an evaluation id may be given to status, cancel and delete.
 #include <chrono>
 #include <cmath>
 #include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <memory>
 #include <thread>
 
@@ -33,9 +35,12 @@ std::string env_or(const char* name, const std::string& fallback) {
   return v && *v ? v : fallback;
 }
 
+std::string server_url(const ClientOptions& o) {
+  return o.server.empty() ? env_or("LOCOMOD_SERVER", "http://127.0.0.1:8080") : o.server;
+}
+
 ApiClient connect(const ClientOptions& o) {
-  return ApiClient(o.server.empty() ? env_or("LOCOMOD_SERVER", "http://127.0.0.1:8080") : o.server,
-                   o.token.empty() ? env_or("LOCOMOD_TOKEN", "") : o.token);
+  return ApiClient(server_url(o), o.token.empty() ? env_or("LOCOMOD_TOKEN", "") : o.token);
 }
 
 std::string number(const nlohmann::json& x, const char* format = "%.4f") {
@@ -95,9 +100,68 @@ void show(const nlohmann::json& j, bool json) {
   print_job(j);
 }
 
-void submit(const ClientOptions& o) {
+constexpr const char* kEvalRow = "%-16s  %-9s  %13s  %-19s  %s\n";
+
+void print_eval_header() { std::printf(kEvalRow, "ID", "STATE", "ROLLOUTS", "UPDATED", "NAME"); }
+
+/// One evaluation's row, its error, and the links of its report once it is done.
+void print_eval(const nlohmann::json& e, const std::string& server) {
+  const std::string rollouts = std::to_string(e["done"].get<int>()) + "/" + std::to_string(e["total"].get<int>());
+  std::printf(kEvalRow, e["id"].get<std::string>().c_str(), e["state"].get<std::string>().c_str(), rollouts.c_str(),
+              clock_time(e["updated"]).c_str(), e["name"].get<std::string>().c_str());
+  if (!e["error"].get<std::string>().empty()) std::printf("  error: %s\n", e["error"].get<std::string>().c_str());
+  if (e.contains("report"))
+    for (const char* kind : {"html", "json", "csv"})
+      std::printf("  report.%s: %s%s\n", kind, server.c_str(), e["report"][kind].get<std::string>().c_str());
+}
+
+void show_eval(const nlohmann::json& e, const ClientOptions& o) {
+  if (o.json) return (void)std::printf("%s\n", e.dump(2).c_str());
+  print_eval_header();
+  print_eval(e, server_url(o));
+}
+
+/// Shows what `answer` gives for the job of that id, or else for the evaluation of that id.
+void job_or_eval(const ClientOptions& o, const std::function<nlohmann::json(ApiClient&, const std::string&)>& answer) {
   ApiClient api = connect(o);
-  const std::string id = api.post("/jobs", read_json_file(o.job_file).dump())["id"];
+  try {
+    return show(answer(api, "/jobs/" + o.id), o.json);
+  } catch (const ApiError& e) {
+    if (e.status() != 404) throw;
+  }
+  show_eval(answer(api, "/evals/" + o.id), o);
+}
+
+/// `submit PLAN.json`: the evaluation's id, and with --wait a line whenever rollouts finished,
+/// then its row and the links of its report.
+void submit_eval(const ClientOptions& o, const nlohmann::json& plan) {
+  ApiClient api = connect(o);
+  const std::string id = api.post("/evals", plan.dump())["id"];
+  std::printf("%s\n", id.c_str());
+  std::fflush(stdout);
+  if (!o.wait) return;
+  for (int shown = -1;;) {
+    const nlohmann::json e = api.get("/evals/" + id);
+    const std::string state = e["state"];
+    if (e["done"].get<int>() > shown) {
+      shown = e["done"].get<int>();
+      std::fprintf(stderr, "%s rollouts %d/%d  %s\n", e["name"].get<std::string>().c_str(), shown,
+                   e["total"].get<int>(), state.c_str());
+    }
+    if (state == "done" || state == "failed" || state == "cancelled") {
+      show_eval(e, o);
+      if (state != "done") throw std::runtime_error("evaluation " + id + " " + state);
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  }
+}
+
+void submit(const ClientOptions& o) {
+  const nlohmann::json file = read_json_file(o.job_file);
+  if (file.is_object() && file.value("format", "") == "locomod.eval") return submit_eval(o, file);
+  ApiClient api = connect(o);
+  const std::string id = api.post("/jobs", file.dump())["id"];
   std::printf("%s\n", id.c_str());
   std::fflush(stdout);  // the id comes first, before any progress line on stderr
   if (!o.wait) return;
@@ -124,6 +188,13 @@ void jobs(const ClientOptions& o) {
   for (const auto& j : all["jobs"]) print_job(j);
 }
 
+void evals(const ClientOptions& o) {
+  const nlohmann::json all = connect(o).get("/evals");
+  if (o.json) return (void)std::printf("%s\n", all.dump(2).c_str());
+  print_eval_header();
+  for (const auto& e : all["evals"]) print_eval(e, server_url(o));
+}
+
 void weights(const ClientOptions& o) {
   const nlohmann::json w = connect(o).get("/jobs/" + o.id + "/weights/" + o.kind);
   if (o.out.empty()) std::printf("%s\n", w.dump(2).c_str());
@@ -142,9 +213,12 @@ CLI::App* command(CLI::App& app, const std::string& name, const std::string& hel
 
 void register_client(CLI::App& app) {
   auto o = std::make_shared<ClientOptions>();
-  CLI::App* sub = command(app, "submit", "Submit a training job file to a job server; prints the job id", o);
-  sub->add_option("job", o->job_file, "Job file (JSON), as `locomod train` takes")->required()->check(CLI::ExistingFile);
-  sub->add_flag("--wait", o->wait, "Wait until the job ends, with a progress line per iteration on stderr, and print its state");
+  CLI::App* sub = command(app, "submit", "Submit a training job file or an evaluation plan to a job server; prints its id", o);
+  sub->add_option("job", o->job_file, "Job file (JSON) as `locomod train` takes, or a plan (\"format\": \"locomod.eval\")")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sub->add_flag("--wait", o->wait,
+                "Wait until it ends, with progress lines on stderr, and print its state (and an evaluation's report links)");
   sub->add_flag("--json", o->json, "With --wait: print the final state as JSON");
   sub->callback([o] { submit(*o); });
 
@@ -152,14 +226,19 @@ void register_client(CLI::App& app) {
   list->add_flag("--json", o->json, "Print the server's JSON answer");
   list->callback([o] { jobs(*o); });
 
-  CLI::App* status = command(app, "status", "State, iteration, rewards, sigma and time left of one job", o);
-  status->add_option("id", o->id, "Job id")->required();
-  status->add_flag("--json", o->json, "Print the server's JSON answer");
-  status->callback([o] { show(connect(*o).get("/jobs/" + o->id), o->json); });
+  CLI::App* ev = command(app, "evals", "List the evaluations of a job server, with their report links", o);
+  ev->add_flag("--json", o->json, "Print the server's JSON answer");
+  ev->callback([o] { evals(*o); });
 
-  CLI::App* cancel = command(app, "cancel", "Cancel a queued or running job", o);
-  cancel->add_option("id", o->id, "Job id")->required();
-  cancel->callback([o] { show(connect(*o).post("/jobs/" + o->id + "/cancel"), false); });
+  CLI::App* status = command(app, "status", "State and progress of one job (rewards, sigma, time left) or evaluation", o);
+  status->add_option("id", o->id, "Job or evaluation id")->required();
+  status->add_flag("--json", o->json, "Print the server's JSON answer");
+  status->callback([o] { job_or_eval(*o, [](ApiClient& api, const std::string& at) { return api.get(at); }); });
+
+  CLI::App* cancel = command(app, "cancel", "Cancel a queued or running job or evaluation", o);
+  cancel->add_option("id", o->id, "Job or evaluation id")->required();
+  cancel->callback(
+      [o] { job_or_eval(*o, [](ApiClient& api, const std::string& at) { return api.post(at + "/cancel"); }); });
 
   CLI::App* w = command(app, "weights", "Fetch a weight set of a job", o);
   w->add_option("id", o->id, "Job id")->required();
@@ -169,9 +248,19 @@ void register_client(CLI::App& app) {
   w->add_option("--out", o->out, "Write to this file (atomically) instead of stdout");
   w->callback([o] { weights(*o); });
 
-  CLI::App* del = command(app, "delete", "Delete a job with its weight files (a running job is cancelled first)", o);
-  del->add_option("id", o->id, "Job id")->required();
-  del->callback([o] { std::printf("deleted %s\n", connect(*o).del("/jobs/" + o->id)["deleted"].get<std::string>().c_str()); });
+  CLI::App* del = command(app, "delete", "Delete a job with its weight files or an evaluation with its report (cancelled first)", o);
+  del->add_option("id", o->id, "Job or evaluation id")->required();
+  del->callback([o] {
+    ApiClient api = connect(*o);
+    nlohmann::json deleted;
+    try {
+      deleted = api.del("/jobs/" + o->id);
+    } catch (const ApiError& e) {
+      if (e.status() != 404) throw;
+      deleted = api.del("/evals/" + o->id);
+    }
+    std::printf("deleted %s\n", deleted["deleted"].get<std::string>().c_str());
+  });
 }
 
 }  // namespace locomod::cli

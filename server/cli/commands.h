@@ -15,6 +15,6 @@ void register_view(CLI::App& app);
 void register_serve(CLI::App& app);
 void register_worker(CLI::App& app);
 void register_robot(CLI::App& app);   // robot check
-void register_client(CLI::App& app);  // submit, jobs, status, cancel, weights, delete
+void register_client(CLI::App& app);  // submit, jobs, evals, status, cancel, weights, delete
 
 }  // namespace locomod::cli
