@@ -1,7 +1,9 @@
 // `locomod submit|jobs|evals|status|cancel|weights|delete --server URL`: the job server's API from
 // the shell. A job id or an evaluation id may be given to status, cancel and delete.
 #include <chrono>
+#include <cctype>
 #include <cmath>
+#include <cstring>
 #include <ctime>
 #include <cstdio>
 #include <cstdlib>
@@ -136,7 +138,14 @@ void job_or_eval(const ClientOptions& o, const std::function<nlohmann::json(ApiC
 /// then its row and the links of its report.
 void submit_eval(const ClientOptions& o, const nlohmann::json& plan) {
   ApiClient api = connect(o);
-  const std::string id = api.post("/evals", plan.dump())["id"];
+  // The file's name as given, which report.json names the plan by, as `locomod eval` does.
+  std::string query;
+  for (const unsigned char c : o.job_file) {
+    char buf[4];
+    std::snprintf(buf, sizeof buf, std::isalnum(c) || std::strchr("-._~/", c) ? "%c" : "%%%02X", c);
+    query += buf;
+  }
+  const std::string id = api.post("/evals?path=" + query, plan.dump())["id"];
   std::printf("%s\n", id.c_str());
   std::fflush(stdout);
   if (!o.wait) return;

@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 
+#include "core/json_intake.h"
 #include "core/plugin_registry.h"
 #include "server/cli/commands.h"
 #include "server/evaluation/evaluation_output.h"
@@ -37,11 +38,12 @@ void print_progress(const EvalPlan& plan, size_t done, size_t total, const EvalR
 
 void evaluate(const EvalArgs& a) {
   EvalPlan plan = read_eval_plan(a.plan);
-  if (!a.robot.empty()) plan.robot = a.robot;
+  // The report names files as the plan does, wherever it runs (the job server's reports too).
+  EvalPlan written = parse_eval_plan(read_json_file(a.plan), a.plan, names_as_written());
+  if (!a.robot.empty()) plan.robot = written.robot = a.robot;
   const std::string out = a.out.empty() ? "out/eval/" + plan.name : a.out;
   LocalPool executor(std::make_shared<const PluginRegistry>(PluginRegistry::load_default()), a.workers);
-  std::vector<LearningCurves> learning;
-  for (const LearningGroup& g : plan.learning) learning.push_back(read_learning_curves(g));
+  const std::vector<LearningCurves> learning = plan_learning(plan, written);
 
   std::fprintf(stderr, "evaluating plan '%s' on %d workers -> %s\n", plan.name.c_str(), executor.workers(), out.c_str());
   // The files as found (plan folder, working directory, LOCOMOD_HOME), so a run says what it ran.
@@ -60,13 +62,13 @@ void evaluate(const EvalArgs& a) {
   const std::vector<EvalRollout> rollouts = run_evaluation(
       plan, executor, [&](size_t done, size_t total, const EvalRollout& r) { print_progress(plan, done, total, r); },
       std::max<size_t>(kEvalBatch, 4 * size_t(executor.workers())));
-  const EvalReport written = write_evaluation_report(
-      out, plan, rollouts, learning, [](const std::string& w) { std::fprintf(stderr, "warning: %s\n", w.c_str()); });
-  const nlohmann::json& report = written.json;
+  const EvalReport report_files = write_evaluation_report(
+      out, written, rollouts, learning, [](const std::string& w) { std::fprintf(stderr, "warning: %s\n", w.c_str()); });
+  const nlohmann::json& report = report_files.json;
   if (a.json) {
     std::printf("%s\n", nlohmann::json({{"out", out}, {"summary", report["summary"]}}).dump().c_str());
   } else {
-    std::printf("%s", report_table(plan, written.groups).c_str());
+    std::printf("%s", report_table(plan, report_files.groups).c_str());
     std::printf("reports: %s/report.{json,csv,html}\n", out.c_str());
     if (!report["recordings"].empty())
       std::printf("recordings: %zu in %s/recordings (replay pages next to them)\n", report["recordings"].size(),

@@ -59,10 +59,16 @@ LearningCurves learning_curves(std::string label, std::vector<std::string> runs,
   return c;
 }
 
-LearningCurves read_learning_curves(const LearningGroup& group) {
-  std::vector<std::vector<double>> curves;
-  for (const std::string& run : group.runs) curves.push_back(read_reward_curve(run + "/log.csv"));
-  return learning_curves(group.label, group.runs, std::move(curves));
+std::vector<double> run_folder_curve(const std::string& folder) { return read_reward_curve(folder + "/log.csv"); }
+
+std::vector<LearningCurves> plan_learning(const EvalPlan& files, const EvalPlan& written, const CurveReader& read) {
+  std::vector<LearningCurves> out;
+  for (size_t g = 0; g < files.learning.size(); ++g) {
+    std::vector<std::vector<double>> curves;
+    for (const std::string& run : files.learning[g].runs) curves.push_back(read(run));
+    out.push_back(learning_curves(written.learning[g].label, written.learning[g].runs, std::move(curves)));
+  }
+  return out;
 }
 
 nlohmann::json to_json(const LearningCurves& c) {

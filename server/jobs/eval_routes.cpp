@@ -5,12 +5,15 @@
 #include <fstream>
 #include <iterator>
 
+#include "core/json_intake.h"
 #include "server/jobs/http_routes.h"
 #include "server/jobs/http_support.h"
 
 namespace locomod::http {
 
 namespace {
+
+constexpr size_t kMaxPlanPath = 200;
 
 void no_eval(httplib::Response& res, const std::string& id) { error(res, 404, "no evaluation '" + id + "'"); }
 
@@ -29,8 +32,14 @@ void add_eval_routes(httplib::Server& s, EvalService& evals) {
   s.Post("/evals", [&evals](const httplib::Request& req, httplib::Response& res, const httplib::ContentReader& read) {
     const std::optional<nlohmann::json> body = read_json_body(req, read, res);
     if (!body) return;
+    // The plan's file name on the client (`locomod submit` sends it), so that report.json names
+    // the plan as `locomod eval` of that file does. Only a label: nothing is read from it.
+    const std::string path = req.has_param("path") ? req.get_param_value("path") : "submitted plan";
+    if (path.empty() || path.size() > kMaxPlanPath || printable(path, kMaxPlanPath) != path)
+      return reply(res, 400, {{"error", "invalid request"},
+                              {"problems", {"query 'path': expected 1 to 200 printable ASCII characters"}}});
     try {
-      reply(res, 201, {{"id", evals.submit(*body)}});
+      reply(res, 201, {{"id", evals.submit(*body, path)}});
     } catch (const PlanError& e) {
       refused(res, e);
     }

@@ -85,14 +85,11 @@ PlanNames server_names(JobService& jobs, const std::string& data_dir) {
 /// growing while it trains, and the report must not change when an evaluation resumes.
 nlohmann::json learning_json(const EvalPlan& files, const EvalPlan& written, JobService& jobs) {
   nlohmann::json out = nlohmann::json::array();
-  for (size_t g = 0; g < files.learning.size(); ++g) {
-    std::vector<std::vector<double>> curves;
-    for (const std::string& run : files.learning[g].runs) {
-      const auto id = job_named(run);
-      curves.push_back(id ? job_curve(jobs, *id) : read_reward_curve(run + "/log.csv"));
-    }
-    out.push_back({{"label", written.learning[g].label}, {"runs", written.learning[g].runs}, {"curves", curves}});
-  }
+  for (const LearningCurves& c : plan_learning(files, written, [&jobs](const std::string& run) {
+         const auto id = job_named(run);
+         return id ? job_curve(jobs, *id) : run_folder_curve(run);
+       }))
+    out.push_back({{"label", c.label}, {"runs", c.runs}, {"curves", c.curves}});
   return out;
 }
 

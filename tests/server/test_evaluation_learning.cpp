@@ -39,14 +39,20 @@ std::vector<double> train_into(const std::string& folder, uint64_t seed) {
 
 }  // namespace
 
-TEST_CASE("learning curves are read back from the log.csv a RunDirectory writes") {
+TEST_CASE("learning curves are read back from the log.csv a RunDirectory writes, runs named as written") {
   test::TempDir dir("learning");
   const std::vector<double> a = train_into(dir.path() + "/run_1", 1), b = train_into(dir.path() + "/run_2", 2);
   const std::vector<double> read = read_reward_curve(dir.path() + "/run_1/log.csv");
   REQUIRE(read.size() == a.size());
   for (size_t i = 0; i < a.size(); ++i) CHECK(read[i] == Approx(a[i]).epsilon(1e-8));
 
-  const LearningCurves c = read_learning_curves({"made up", {dir.path() + "/run_1", dir.path() + "/run_2"}});
+  EvalPlan files, written;
+  files.learning = {{"made up", {dir.path() + "/run_1", dir.path() + "/run_2"}}};
+  written.learning = {{"made up", {"run_1", "run_2"}}};
+  const std::vector<LearningCurves> all = plan_learning(files, written);
+  REQUIRE(all.size() == 1);
+  const LearningCurves& c = all[0];
+  CHECK(c.runs == std::vector<std::string>{"run_1", "run_2"});  // named as the plan writes them
   REQUIRE(c.band.mean.size() == 15);
   CHECK(c.band.mean[3] == Approx((a[3] + b[3]) / 2).epsilon(1e-8));
   CHECK(c.band.sd[3] == Approx(std::abs(a[3] - b[3]) / std::sqrt(2.0)).epsilon(1e-6));
