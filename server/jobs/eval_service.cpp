@@ -103,7 +103,7 @@ std::vector<LearningCurves> learning_from_json(const nlohmann::json& j) {
 
 /// A message as the tree names files: without this machine's LOCOMOD_HOME or data folder.
 std::string as_tree_names(const std::string& message, const std::string& data_dir) {
-  return without_folder(without_folder(message, locomod_home()), data_dir);
+  return without_folder(without_folder(message, data_dir), locomod_home());  // the data folder may lie in the tree
 }
 
 }  // namespace

@@ -71,4 +71,24 @@ inline nlohmann::json twelve_rollout_plan() {
              {"without", {"obstacle"}}}}}};
 }
 
+/// A plan the job server accepts (the tree's weights, scenes by name): base + obstacle against
+/// base on a plate swept over two heights and a sensor fault, 1 s rollouts: 12 rollouts.
+inline nlohmann::json tree_plan() {
+  return {{"format", "locomod.eval"},
+          {"version", 1},
+          {"name", "tree"},
+          {"label", "base + obstacle"},
+          {"controller", "weights/morf/base.json"},
+          {"modules", {"weights/morf/obstacle.json"}},
+          {"baseline", {{"controller", "weights/morf/base.json"}, {"label", "base"}}},
+          {"cases",
+           {{{"name", "plates"},
+             {"scene", "obstacle"},
+             {"seconds", 1},
+             {"seeds", {{"from", 101}, {"count", 2}}},
+             {"set", {{"plate_height", {0.03, 0.06}}}}},
+            {{"name", "fault"}, {"scene", "obstacle"}, {"seconds", 1}, {"seeds", {101, 102}},
+             {"remove_at", {{"obstacle", 0.5}}}, {"record", {101}}}}}};
+}
+
 }  // namespace locomod::test
