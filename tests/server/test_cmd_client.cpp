@@ -4,8 +4,8 @@
 #include <fstream>
 
 #include "core/weight_set_io.h"
+#include "evaluation_test_support.h"
 #include "process_support.h"
-#include "server_test_support.h"
 
 using namespace locomod;
 using namespace std::chrono_literals;
@@ -64,4 +64,41 @@ TEST_CASE("client commands: submit --wait, jobs, status, weights, cancel, over a
   // Without the token the server refuses, and the client says so.
   CHECK(test::run_locomod({"jobs", "--server", remote[1]}, dir.path() + "/anon.log") == 1);
   CHECK(test::read_text(dir.path() + "/anon.log").find("401") != std::string::npos);
+}
+
+TEST_CASE("submit PLAN.json --wait: the server's report.json is the one locomod eval PLAN.json writes",
+          "[cmd_client][e2e]") {
+  test::TempDir dir("client-eval");
+  const int port = test::free_port();
+  test::Child server({"serve", "--listen", "127.0.0.1:" + std::to_string(port), "--data", dir.path() + "/data",
+                      "--workers", "2"},
+                     dir.path() + "/serve.log");
+  REQUIRE(test::wait_for_server(port));
+  const std::string url = "http://127.0.0.1:" + std::to_string(port);
+  const std::string plan = test::write_json(dir.path() + "/plan.json", test::tree_plan());
+  REQUIRE(test::run_locomod({"eval", plan, "--out", dir.path() + "/local", "--workers", "2"}, dir.path() + "/eval.log") == 0);
+
+  REQUIRE(test::run_locomod({"submit", plan, "--wait", "--server", url}, dir.path() + "/submit.log") == 0);
+  const std::string printed = test::read_text(dir.path() + "/submit.log");
+  const std::string id = printed.substr(0, 16);
+  CHECK_THAT(printed, Catch::Contains("tree rollouts 12/12") && Catch::Contains("ROLLOUTS"));
+  CHECK_THAT(printed, Catch::Contains("report.json: " + url + "/evals/" + id + "/report.json"));
+  httplib::Client client("127.0.0.1", port);
+  const auto report = client.Get(("/evals/" + id + "/report.json").c_str());
+  REQUIRE(report->status == 200);
+  CHECK(report->body == test::read_text(dir.path() + "/local/report.json"));  // byte for byte, plan.path included
+  CHECK(client.Get(("/evals/" + id + "/report.csv").c_str())->body == test::read_text(dir.path() + "/local/report.csv"));
+
+  REQUIRE(test::run_locomod({"status", id, "--server", url}, dir.path() + "/status.log") == 0);
+  CHECK_THAT(test::read_text(dir.path() + "/status.log"), Catch::Contains("done") && Catch::Contains("12/12"));
+  REQUIRE(test::run_locomod({"evals", "--server", url}, dir.path() + "/evals.log") == 0);
+  CHECK_THAT(test::read_text(dir.path() + "/evals.log"), Catch::Contains(id) && Catch::Contains("report.html"));
+  REQUIRE(test::run_locomod({"delete", id, "--server", url}, dir.path() + "/delete.log") == 0);
+  CHECK_THAT(test::read_text(dir.path() + "/delete.log"), Catch::Contains("deleted " + id));
+
+  nlohmann::json bad = test::tree_plan();
+  bad["cases"][0]["scene"] = "/etc/passwd";
+  const std::string bad_plan = test::write_json(dir.path() + "/bad.json", bad);
+  CHECK(test::run_locomod({"submit", bad_plan, "--server", url}, dir.path() + "/bad.log") == 1);
+  CHECK_THAT(test::read_text(dir.path() + "/bad.log"), Catch::Contains("cases[0].scene"));
 }
