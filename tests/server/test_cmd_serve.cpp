@@ -1,11 +1,13 @@
 // End to end: `locomod serve` killed with SIGKILL and restarted, against `locomod train`.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <random>
 #include <sstream>
 
 #include "core/weight_set_io.h"
+#include "evaluation_test_support.h"
 #include "process_support.h"
 #include "server/jobs/api_client.h"
 #include "server_test_support.h"
@@ -89,6 +91,42 @@ TEST_CASE("serve: SIGKILL at five random moments, each restart resumes - weights
     CHECK(curve[i]["iteration"] == i);
     CHECK(curve[i]["mean"].get<double>() == Approx(ref_means[i]).epsilon(1e-8));
   }
+  CHECK(server->stop(SIGTERM) == 0);
+}
+
+TEST_CASE("serve: an evaluation killed after each of three batches resumes - the report of locomod eval",
+          "[cmd_serve][e2e]") {
+  test::TempDir dir("serve-kill-eval");
+  nlohmann::json plan = test::tree_plan();
+  plan["cases"][0]["seeds"] = {{"from", 101}, {"count", 14}};
+  for (nlohmann::json& c : plan["cases"]) c["seconds"] = 2;  // 60 rollouts of 2 s: four batches
+  const std::string plan_file = test::write_json(dir.path() + "/plan.json", plan);
+  REQUIRE(test::run_locomod({"eval", plan_file, "--out", dir.path() + "/ref", "--workers", "2"},
+                            dir.path() + "/eval.log") == 0);
+
+  const int port = test::free_port();
+  const std::string data = dir.path() + "/data", log = dir.path() + "/serve.log";
+  auto server = std::make_unique<test::Child>(serve_args(port, data), log);
+  REQUIRE(test::wait_for_server(port));
+  ApiClient api("http://127.0.0.1:" + std::to_string(port), "");
+  const std::string id = api.post("/evals?path=" + plan_file, plan.dump())["id"];
+  std::vector<int> killed_at;  // rollouts committed when each kill hit
+  for (int kill = 0; kill < 3; ++kill) {
+    // Right after each further batch is committed (16 rollouts), whatever the machine's load:
+    // the batch then in flight is lost and must be run again.
+    nlohmann::json before;
+    REQUIRE(test::eventually([&] { return (before = api.get("/evals/" + id))["done"] >= 16 * (kill + 1); }, 60s));
+    server->kill_now();
+    killed_at.push_back(before["state"] == "done" ? -1 : before["done"].get<int>());
+    server = std::make_unique<test::Child>(serve_args(port, data), log);
+    REQUIRE(test::wait_for_server(port));
+  }
+  INFO("rollouts committed at the kills: " << nlohmann::json(killed_at).dump());
+  CHECK(std::count(killed_at.begin(), killed_at.end(), -1) == 0);  // every kill hit it while it ran
+  REQUIRE(test::eventually([&] { return api.get("/evals/" + id)["state"] == "done"; }, 60s));
+  CHECK(api.get("/evals/" + id)["done"] == 60);
+  httplib::Client client("127.0.0.1", port);
+  CHECK(client.Get(("/evals/" + id + "/report.json").c_str())->body == test::read_text(dir.path() + "/ref/report.json"));
   CHECK(server->stop(SIGTERM) == 0);
 }
 
