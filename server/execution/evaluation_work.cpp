@@ -89,8 +89,8 @@ struct EvaluationContext::Setup {
 };
 
 EvaluationContext::EvaluationContext(EvaluationWork work, std::shared_ptr<const PluginRegistry> plugins)
-    : work_(std::move(work)), rollouts_(work_.rollouts()) {
-  const sim::RobotModel& robot = sim::robot_model(work_.robot);
+    : work_(std::move(work)), robot_(&sim::robot_model(work_.robot)), rollouts_(work_.rollouts()) {
+  const sim::RobotModel& robot = *robot_;
   for (const EvaluationSetup& s : work_.setups) {
     Setup setup{make_controller(s.controller, *plugins, robot.layout), {}};
     // A removed module's later schedule events would name a module that is gone.
@@ -124,7 +124,7 @@ RolloutOutcome EvaluationContext::run(const RolloutTask& task) const {
     sim::Recorder recorder;
     if (std::count(s.record.begin(), s.record.end(), r.seed)) options.recorder = &recorder;
     const ScoredRollout scored =
-        run_scored_rollout(setups_[r.setup].prototype, sim::robot_model(work_.robot), setups_[r.setup].scenes[r.point], options);
+        run_scored_rollout(setups_[r.setup].prototype, *robot_, setups_[r.setup].scenes[r.point], options);
     out.metrics = scored.metrics;
     out.failure = scored.failure;
     out.rewards = rewards_json(scored);

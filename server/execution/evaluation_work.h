@@ -16,6 +16,10 @@
 
 namespace locomod {
 
+namespace sim {
+struct RobotModel;
+}
+
 /// One controller in one case: the controller with the case's "without" modules already taken
 /// out, the modules it loses mid-run, the scene at every sweep point, and the seeds.
 struct EvaluationSetup {
@@ -64,6 +68,7 @@ class EvaluationContext : public RolloutContext {
  private:
   struct Setup;
   EvaluationWork work_;
+  const sim::RobotModel* robot_;
   std::vector<EvaluationRolloutIndex> rollouts_;
   std::vector<Setup> setups_;
 };

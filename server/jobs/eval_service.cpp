@@ -32,7 +32,7 @@ std::optional<std::string> job_named(const std::string& name) {
   return name.substr(std::string(kJobPrefix).size());
 }
 
-/// The curve of a job's mean rewards, or why there is none.
+/// A job's mean reward per committed iteration.
 std::vector<double> job_curve(JobService& jobs, const std::string& id) {
   std::vector<double> curve;
   for (const nlohmann::json& it : jobs.curve(id)) curve.push_back(it.at("mean").get<double>());
@@ -160,12 +160,12 @@ std::string EvalService::submit(const nlohmann::json& plan_json, const std::stri
   }
   const std::string id = new_job_id();
   store_.create(id, name, eval, int(total));
+  changed(id);  // before a runner can take it: listeners see it queued first
   {
     std::lock_guard<std::mutex> lock(mutex_);
     queue_.push_back(id);
   }
   wake_.notify_one();
-  changed(id);
   return id;
 }
 

@@ -39,7 +39,8 @@ struct EvalServiceOptions {
   int max_running = 2;                    // evaluations run at once, beside the training jobs
   bool durable = false;                   // sync each commit to disk (see JobStore)
   size_t batch = kEvalBatch;              // rollouts per executor call and per commit
-  /// Told to_json(summary) after every change of state or progress (from the service's threads).
+  /// Told to_json(summary) after every change of state or progress, from the thread that made it
+  /// (a runner, or the caller of submit or cancel).
   std::function<void(const nlohmann::json&)> on_change;
 };
 

@@ -95,7 +95,7 @@ void HttpApi::routes() {
         return httplib::Server::HandlerResponse::Handled;
       }
     }
-    // Every answer is a small JSON document, whole or useless. httplib would cut it to each range
+    // Every answer (a JSON document, a report page) is whole or useless. httplib would cut it to each range
     // listed (a 4 kB header made 25 MB of multipart from /plugins) or answer 416 without a body;
     // a server may ignore Range (RFC 9110 14.2). The Request behind the const is httplib's own.
     const_cast<httplib::Request&>(req).ranges.clear();

@@ -18,7 +18,7 @@ std::vector<std::string> lines(const std::string& text) {
 
 TEST_CASE("one CSV row per rollout with a column per swept parameter, empty where not swept") {
   EvalPlan plan;
-  plan.controller = {"ctl", "c.json", {}};
+  plan.controller = {"ctl", "c.json", {}, {}};
   EvalCase swept, flat;
   swept.name = "swept";
   swept.scene = "obstacle";

@@ -10,8 +10,8 @@ EvalPlan two_case_plan() {
   EvalPlan plan;
   plan.path = "plan.json";
   plan.name = "p";
-  plan.controller = {"with", "c.json", {}};
-  plan.baseline = EvalController{"without", "b.json", {}};
+  plan.controller = {"with", "c.json", {}, {}};
+  plan.baseline = EvalController{"without", "b.json", {}, {}};
   EvalCase a;
   a.name = "a";
   a.scene = "obstacle";

@@ -9,7 +9,7 @@ namespace {
 EvalPlan two_point_plan(const std::string& name, const std::string& scene, const std::string& param,
                         std::vector<double> values) {
   EvalPlan plan;
-  plan.controller = {"with module", "c.json", {}};
+  plan.controller = {"with module", "c.json", {}, {}};
   EvalCase c;
   c.name = name;
   c.scene = scene;

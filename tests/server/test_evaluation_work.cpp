@@ -68,6 +68,6 @@ TEST_CASE("an evaluation context runs rollout k to the same outcome every time, 
 
 TEST_CASE("an evaluation context that cannot assemble a controller throws naming the weights", "[evaluation_work]") {
   EvaluationWork work = tree_work();
-  work.setups[0].controller.modules[0].weights.behaviour = "no_such_plugin";
+  work.setups[0].controller.modules[0].name = "no_such_plugin";
   CHECK_THROWS_WITH(EvaluationContext(work, test::plugins()), Catch::Contains("no_such_plugin"));
 }
