@@ -130,7 +130,7 @@ inline std::string test_redis_url() {
 /// The test Redis with database `db` selected and emptied, or "" (the caller then skips) when
 /// LOCOMOD_TEST_REDIS_URL is unset or nothing answers there. Each test case uses its own
 /// database (ctest runs cases in parallel), so no two see each other's task streams; in use:
-/// 1-8, 10 and 11 by tests/server, 15 by bench_server.
+/// 1-8 and 10-12 by tests/server, 15 by bench_server.
 inline std::string redis_for_tests(int db) {
   const std::string base = test_redis_url();
   if (base.empty()) return "";

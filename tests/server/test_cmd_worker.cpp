@@ -6,6 +6,7 @@
 #include <hiredis/hiredis.h>
 
 #include "core/weight_set_io.h"
+#include "evaluation_test_support.h"
 #include "process_support.h"
 #include "server/cluster/redis_protocol.h"
 #include "server/jobs/api_client.h"
@@ -23,6 +24,17 @@ const char* const kJob = R"({"behaviour": "base", "iterations": 6, "rollouts": 8
 long long pending_of(RedisConnection& redis, const std::string& consumer) {
   const RedisReply r = redis.command({"XPENDING", rp::kTasks, rp::kGroup, "-", "+", "100", consumer});
   return static_cast<long long>(r->elements);
+}
+
+/// Freezes `victim` until it is caught holding an unacknowledged task (then it stays frozen).
+bool catch_holding_a_task(test::Child& victim, RedisConnection& redis) {
+  for (int attempt = 0; attempt < 500; ++attempt) {
+    kill(victim.pid(), SIGSTOP);
+    if (pending_of(redis, "victim") > 0) return true;
+    kill(victim.pid(), SIGCONT);
+    std::this_thread::sleep_for(2ms);
+  }
+  return false;
 }
 
 }  // namespace
@@ -56,16 +68,7 @@ TEST_CASE("worker: two Redis workers, one killed holding a task - the job ends b
 
   // Freeze the victim until it is caught holding an unacknowledged task, then kill it.
   RedisConnection redis(url);
-  bool caught = false;
-  for (int attempt = 0; attempt < 500 && !caught; ++attempt) {
-    kill(victim.pid(), SIGSTOP);
-    caught = pending_of(redis, "victim") > 0;
-    if (!caught) {
-      kill(victim.pid(), SIGCONT);
-      std::this_thread::sleep_for(2ms);
-    }
-  }
-  REQUIRE(caught);
+  REQUIRE(catch_holding_a_task(victim, redis));
   const int iteration_at_kill = api.get("/jobs/" + id)["iteration"];
   victim.kill_now();
   INFO("victim killed during iteration " << iteration_at_kill);
@@ -80,5 +83,38 @@ TEST_CASE("worker: two Redis workers, one killed holding a task - the job ends b
     CHECK(got.provenance.reward == ref.provenance.reward);
   }
   CHECK(api.get("/jobs/" + id + "/curve")["curve"].size() == 6);
+  CHECK(survivor.stop(SIGTERM) == 0);
+}
+
+TEST_CASE("worker: an evaluation on two Redis workers, one killed holding a rollout - locomod eval's report.json",
+          "[cmd_worker][e2e]") {
+  const std::string url = test::redis_for_tests(12);
+  LOCOMOD_SKIP_WITHOUT_REDIS(url);
+  test::TempDir dir("workers-eval");
+  nlohmann::json plan = test::tree_plan();
+  plan["cases"][0]["seeds"] = {{"from", 101}, {"count", 6}};
+  for (nlohmann::json& c : plan["cases"]) c["seconds"] = 3;  // 28 rollouts of 3 s
+  const std::string plan_file = test::write_json(dir.path() + "/plan.json", plan);
+  REQUIRE(test::run_locomod({"eval", plan_file, "--out", dir.path() + "/ref", "--workers", "2"},
+                            dir.path() + "/eval.log") == 0);
+
+  const int port = test::free_port();
+  test::Child server({"serve", "--listen", "127.0.0.1:" + std::to_string(port), "--data", dir.path() + "/data",
+                      "--redis", url},
+                     dir.path() + "/serve.log");
+  REQUIRE(test::wait_for_server(port));
+  test::Child victim({"worker", "--redis", url, "--claim-after", "1", "--name", "victim"}, dir.path() + "/victim.log");
+  test::Child survivor({"worker", "--redis", url, "--claim-after", "1", "--name", "survivor"},
+                       dir.path() + "/survivor.log");
+  ApiClient api("http://127.0.0.1:" + std::to_string(port), "");
+  const std::string id = api.post("/evals?path=" + plan_file, plan.dump())["id"];
+  RedisConnection redis(url);
+  REQUIRE(catch_holding_a_task(victim, redis));
+  victim.kill_now();
+
+  REQUIRE(test::eventually([&] { return api.get("/evals/" + id)["state"] == "done"; }, 60s));
+  CHECK(pending_of(redis, "victim") == 0);  // its rollout was re-claimed by the survivor
+  httplib::Client client("127.0.0.1", port);
+  CHECK(client.Get(("/evals/" + id + "/report.json").c_str())->body == test::read_text(dir.path() + "/ref/report.json"));
   CHECK(survivor.stop(SIGTERM) == 0);
 }
