@@ -1,7 +1,10 @@
 #include "server/evaluation/evaluation_runner.h"
 
 #include <algorithm>
+#include <exception>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
 
 #include "core/weight_set_io.h"
 #include "server/execution/controller_assembly.h"
@@ -70,17 +73,42 @@ bool run_evaluation_batches(const std::string& id, const EvaluationWork& work, E
                             const std::atomic<bool>* abandon) {
   const std::vector<EvaluationRolloutIndex> rollouts = work.rollouts();
   batch = std::max<size_t>(batch, 1);
-  for (size_t b = 0; b * batch < rollouts.size(); ++b) {
-    std::vector<RolloutTask> tasks;
-    for (size_t k = b * batch; k < std::min(rollouts.size(), (b + 1) * batch); ++k)
-      if (!done.count(int(k))) tasks.push_back({id, int(b), int(k), {}, rollouts[k].seed});
-    if (tasks.empty()) continue;
-    if (abandon && abandon->load()) return false;
-    std::vector<RolloutOutcome> outcomes = executor.run(id, work, tasks, abandon);
-    if (abandon && abandon->load()) return false;
-    for (const RolloutOutcome& o : outcomes) done[o.k] = o;
-    if (batch_done) batch_done(outcomes);
-  }
+  const size_t batches = (rollouts.size() + batch - 1) / batch;
+  const auto stopped = [abandon] { return abandon && abandon->load(); };
+  std::mutex mutex;  // guards next, done, error and the calls of batch_done
+  size_t next = 0;
+  std::exception_ptr error;
+  const auto serve = [&] {
+    for (;;) {
+      std::vector<RolloutTask> tasks;
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (error || next == batches || stopped()) return;
+        const size_t b = next++;
+        for (size_t k = b * batch; k < std::min(rollouts.size(), (b + 1) * batch); ++k)
+          if (!done.count(int(k))) tasks.push_back({id, int(b), int(k), {}, rollouts[k].seed});
+      }
+      if (tasks.empty()) continue;
+      try {
+        std::vector<RolloutOutcome> outcomes = executor.run(id, work, tasks, abandon);
+        std::lock_guard<std::mutex> lock(mutex);
+        if (stopped()) return;  // an abandoned batch may be partial: it is dropped whole
+        for (const RolloutOutcome& o : outcomes) done[o.k] = o;
+        if (batch_done) batch_done(outcomes);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!error) error = std::current_exception();
+        return;
+      }
+    }
+  };
+  // Two batches in flight: while the last rollouts of one run, the next one's fill the workers
+  // they leave idle (rollouts that stop at the goal differ a lot in length).
+  std::thread second(serve);
+  serve();
+  second.join();
+  if (error) std::rethrow_exception(error);
+  if (stopped()) return false;
   executor.forget(id);
   return true;
 }

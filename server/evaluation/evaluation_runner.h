@@ -49,10 +49,12 @@ constexpr size_t kEvalBatch = 16;
 
 /// Runs on `executor`, under the job id `id`, every rollout of `work` that `done` (rollout
 /// index -> outcome) lacks, in batches of `batch` consecutive rollouts (batch b holds rollouts
-/// b * batch ...; its tasks' iteration is b). After each batch its outcomes are added to `done`
-/// and `batch_done` is told them. The seed of a rollout is the plan's seed itself, so results
-/// do not depend on the executor, the batch size or a restart. Returns false when `abandon`
-/// stopped it (the unfinished batch is dropped). Forgets the job on the executor at the end.
+/// b * batch ...; its tasks' iteration is b), two batches in flight. After each batch its
+/// outcomes are added to `done` and `batch_done` is told them (calls serialised, batches in the
+/// order they finish). The seed of a rollout is the plan's seed itself, so results do not
+/// depend on the executor, the batch size or a restart. Returns false when `abandon` stopped it
+/// (unfinished batches are dropped); rethrows what the executor threw. Forgets the job on the
+/// executor at the end.
 bool run_evaluation_batches(const std::string& id, const EvaluationWork& work, Executor& executor, size_t batch,
                             std::map<int, RolloutOutcome>& done,
                             const std::function<void(const std::vector<RolloutOutcome>&)>& batch_done,

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include "evaluation_test_support.h"
 #include "server/evaluation/evaluation_csv.h"
 #include "server/evaluation/evaluation_report.h"
@@ -147,6 +149,7 @@ TEST_CASE("batches run only the rollouts not done yet, each batch of consecutive
     batches.emplace_back();
     for (const RolloutOutcome& o : outcomes) batches.back().push_back(o.k);
   }));
+  std::sort(batches.begin(), batches.end());  // two batches run at once: either may end first
   CHECK(batches == std::vector<std::vector<int>>{{5, 6, 7, 8, 9}, {10, 11}});
   CHECK(done.size() == 12);
   CHECK(done.at(10).iteration == 2);  // the batch is the tasks' iteration
