@@ -4,6 +4,7 @@
 #include <thread>
 
 #include "core/home.h"
+#include "core/json_intake.h"
 #include "core/weight_set_io.h"
 #include "evaluation_test_support.h"
 #include "server/cluster/redis_executor.h"
@@ -251,4 +252,25 @@ TEST_CASE("a plan names server jobs: job:<id> weights and curves, and evaluate t
   CHECK(evals.remove(named));
   CHECK_FALSE(std::filesystem::exists(data + "/evals/" + named));
   CHECK_FALSE(evals.cancel(named));
+}
+
+TEST_CASE("the plans of docs/plans are accepted except the one of what make run writes into out/",
+          "[eval_service]") {
+  test::TempDir dir("eval-service");
+  JobService jobs(job_options(dir.path() + "/data"), test::plugins(), std::make_shared<test::FakeExecutor>());
+  EvalService evals(eval_options(dir.path() + "/data"), jobs);
+  int accepted = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(locomod_home() + "/docs/plans")) {
+    if (entry.path().extension() != ".json") continue;
+    const std::string plan = std::filesystem::relative(entry.path(), locomod_home()).string();
+    INFO(plan);
+    const nlohmann::json j = read_json_file(entry.path().string());
+    if (plan == "docs/plans/base.json") {  // out/base/, which `make run` writes, is no folder a request may read
+      CHECK_THROWS_WITH(evals.submit(j, plan), Catch::Contains("field 'controller'") && Catch::Contains("out/base"));
+      continue;
+    }
+    evals.cancel(evals.submit(j, plan));  // their rollouts are not what this test is about
+    ++accepted;
+  }
+  CHECK(accepted >= 20);
 }
