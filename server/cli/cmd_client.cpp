@@ -222,7 +222,8 @@ CLI::App* command(CLI::App& app, const std::string& name, const std::string& hel
 
 void register_client(CLI::App& app) {
   auto o = std::make_shared<ClientOptions>();
-  CLI::App* sub = command(app, "submit", "Submit a training job file or an evaluation plan to a job server; prints its id", o);
+  CLI::App* sub =
+      command(app, "submit", "Submit a training job file or an evaluation plan to a job server; prints its id", o);
   sub->add_option("job", o->job_file, "Job file (JSON) as `locomod train` takes, or a plan (\"format\": \"locomod.eval\")")
       ->required()
       ->check(CLI::ExistingFile);
@@ -257,7 +258,8 @@ void register_client(CLI::App& app) {
   w->add_option("--out", o->out, "Write to this file (atomically) instead of stdout");
   w->callback([o] { weights(*o); });
 
-  CLI::App* del = command(app, "delete", "Delete a job with its weight files or an evaluation with its report (cancelled first)", o);
+  CLI::App* del = command(
+      app, "delete", "Delete a job with its weight files or an evaluation with its report (cancelled first)", o);
   del->add_option("id", o->id, "Job or evaluation id")->required();
   del->callback([o] {
     ApiClient api = connect(*o);

@@ -18,7 +18,8 @@ constexpr const char* kFormat = "locomod.eval-work";
 nlohmann::json to_json(const ControllerSpec& spec) {
   nlohmann::json modules = nlohmann::json::array();
   for (const ControllerModuleSpec& m : spec.modules)
-    modules.push_back({{"name", m.name}, {"path", m.path}, {"weights", to_json(m.weights)}, {"active", m.active_intervals_s}});
+    modules.push_back(
+        {{"name", m.name}, {"path", m.path}, {"weights", to_json(m.weights)}, {"active", m.active_intervals_s}});
   return {{"path", spec.path}, {"base", to_json(spec.base)}, {"modules", modules}};
 }
 

@@ -150,7 +150,8 @@ std::string EvalService::submit(const nlohmann::json& plan_json, const std::stri
                                std::to_string(kMaxRollouts));
     // Assembled once here so that a plugin missing or weights that do not fit are a 400, not a
     // failed evaluation. The registry outlives this context: the job service owns it.
-    RolloutJob(work).context(std::shared_ptr<const PluginRegistry>(std::shared_ptr<const PluginRegistry>(), &jobs_.plugins()));
+    const std::shared_ptr<const PluginRegistry> unowned(std::shared_ptr<const PluginRegistry>(), &jobs_.plugins());
+    RolloutJob(work).context(unowned);
     const EvalPlan written = parse_eval_plan(plan_json, origin, names_as_written());
     name = written.name;
     eval.work = to_json(work);

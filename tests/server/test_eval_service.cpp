@@ -35,7 +35,8 @@ std::pair<std::string, std::string> reference_report(const nlohmann::json& plan_
 /// can stop a service between batches.
 class CountingExecutor : public Executor {
  public:
-  CountingExecutor(std::shared_ptr<Executor> inner, std::chrono::milliseconds delay) : inner_(std::move(inner)), delay_(delay) {}
+  CountingExecutor(std::shared_ptr<Executor> inner, std::chrono::milliseconds delay)
+      : inner_(std::move(inner)), delay_(delay) {}
   std::vector<RolloutOutcome> run(const std::string& id, const RolloutJob& job, const std::vector<RolloutTask>& tasks,
                                   const std::atomic<bool>* abandon) override {
     tasks_ += int(tasks.size());
