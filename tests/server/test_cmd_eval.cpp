@@ -23,6 +23,9 @@ TEST_CASE("locomod eval writes report.json, report.csv and report.html and print
 
   const nlohmann::json report = nlohmann::json::parse(test::read_text(out + "/report.json"));
   CHECK(report["rollouts"].size() == 12);
+  // The report names the files as the plan writes them, not where this machine found them.
+  CHECK(report["controllers"][0]["path"] == "base.json");
+  CHECK(report["controllers"][0]["modules"][0] == "obstacle.json");
   CHECK(report["summary"].size() == 4);
   const std::string csv = test::read_text(out + "/report.csv");
   CHECK(std::count(csv.begin(), csv.end(), '\n') == 13);

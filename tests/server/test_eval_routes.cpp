@@ -140,3 +140,18 @@ TEST_CASE("eval routes: evaluate a job's best weights with a plan named by its p
   const std::string state = Fixture::body(cancelled)["state"];
   CHECK((state == "cancelled" || state == "done"));  // a short plan may be through already
 }
+
+TEST_CASE("eval routes: an API given no evaluation service has no /evals", "[eval_routes]") {
+  test::TempDir dir("eval-routes");
+  JobService jobs(Fixture::job_options(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>());
+  HttpApi api(jobs, "");
+  const int port = api.bind("127.0.0.1", 0);
+  std::thread serving([&] { api.serve(); });
+  httplib::Client client("127.0.0.1", port);
+  REQUIRE(test::eventually([&] { return bool(client.Get("/health")); }));
+  const auto r = client.Get("/evals");
+  CHECK(r->status == 404);
+  CHECK(nlohmann::json::parse(r->body)["error"] == "no such route");
+  api.stop();
+  serving.join();
+}
