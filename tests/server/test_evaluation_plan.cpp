@@ -149,3 +149,27 @@ TEST_CASE("summary metrics are numbers only") {
   CHECK(std::count(m.begin(), m.end(), "reached_goal") == 0);
   CHECK(std::count(m.begin(), m.end(), "final_position") == 0);
 }
+
+TEST_CASE("a plan's names go through its PlanNames: as written, or refused naming the field") {
+  PlanFixture f;
+  nlohmann::json j = test::twelve_rollout_plan();
+  j["controller"] = {{"controller", "base.json"}, {"replace", {"posture.json"}}};
+  const EvalPlan written = parse_eval_plan(j, "plan.json", names_as_written());
+  CHECK(written.controller.path == "base.json");
+  CHECK(written.controller.modules == std::vector<std::string>{"obstacle.json"});
+  CHECK(written.controller.replace == std::vector<std::string>{"posture.json"});
+  CHECK(f.parse(j).controller.replace == std::vector<std::string>{f.dir.path() + "/posture.json"});
+
+  PlanNames refusing = names_as_written();
+  refusing.file = [](const std::string& name) -> std::string {
+    if (name == "posture.json") throw std::runtime_error("not this one");
+    return name;
+  };
+  CHECK_THROWS_WITH(parse_eval_plan(j, "plan.json", refusing),
+                    Catch::Contains("plan.json: field 'controller.replace': not this one"));
+  refusing = names_as_written();
+  refusing.scene = [](const std::string& scene) {
+    if (scene == "posture") throw std::runtime_error("no posture here");
+  };
+  CHECK_THROWS_WITH(parse_eval_plan(j, "plan.json", refusing), Catch::Contains("cases[1].scene': no posture here"));
+}

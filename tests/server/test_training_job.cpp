@@ -308,3 +308,28 @@ TEST_CASE("every committed job file parses, and its weights are committed under 
   }
   CHECK(jobs >= 12);
 }
+
+TEST_CASE("confined_path reads only inside the roots given, files or folders, and scene and robot names have no path") {
+  const JobPaths paths = home_paths(true);
+  CHECK(confined_path("weights/morf/base.json", paths) != "");
+  CHECK(confined_path("docs/plans/obstacle_height.json", paths) == "");  // not a root by default
+  const std::vector<std::string> plans = {"docs/plans"};
+  CHECK(confined_path("docs/plans/obstacle_height.json", paths, plans) != "");
+  CHECK(confined_path("docs/server.md", paths, plans) == "");
+  CHECK(confined_path("docs/plans/../server.md", paths, plans) == "");
+  CHECK(confined_path("docs/plans", paths, plans, true) == "");  // the root itself is no entry of it
+  CHECK(confined_path("weights/morf", paths, kConfinedFolders, true) != "");
+  CHECK(confined_path("weights/morf", paths) == "");  // a folder is not a file
+  CHECK(confined_path("/etc/passwd", paths) == "");
+  const JobPaths hiding{{LOCOMOD_TEST_SOURCE_DIR}, true, std::string(LOCOMOD_TEST_SOURCE_DIR) + "/weights/morf"};
+  CHECK(confined_path("weights/morf/base.json", hiding) == "");
+
+  CHECK(is_scene_name("obstacle"));
+  CHECK_FALSE(is_scene_name("environments/obstacle.json"));
+  CHECK_FALSE(is_scene_name(".."));
+  CHECK_FALSE(is_scene_name(""));
+  CHECK(is_robot_name("morf"));
+  CHECK(is_robot_name("quad_2-b"));
+  CHECK_FALSE(is_robot_name("robots/morf.json"));
+  CHECK_FALSE(is_robot_name(std::string(65, 'a')));
+}
