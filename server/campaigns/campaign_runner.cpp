@@ -9,6 +9,9 @@
 #include "core/atomic_file.h"
 #include "core/json_intake.h"
 #include "core/weight_set_io.h"
+#include "server/evaluation/evaluation_learning.h"
+#include "server/evaluation/evaluation_output.h"
+#include "server/evaluation/evaluation_runner.h"
 #include "server/training/run_directory.h"
 
 namespace locomod {
@@ -123,12 +126,15 @@ class Run {
     StepState result = StepState::done;
     std::string detail;
     try {
-      const nlohmann::json resolved = resolve_step(s, [&](const std::string& id) { return output_of(id); });
       const std::string folder = options_.out + "/" + s.id;
       fs::create_directories(folder);
-      if (s.kind == StepKind::derive) write_weight_set(step_output_file(options_.out, s), derive_weights(s, resolved));
-      else if (s.kind == StepKind::job) result = train(s, resolved, folder, detail);
-      else throw std::runtime_error("evaluation steps run only on the job server (POST /campaigns)");
+      if (s.kind == StepKind::eval) {
+        evaluate(s, folder);
+      } else {
+        const nlohmann::json resolved = resolve_step(s, [&](const std::string& id) { return output_of(id); });
+        if (s.kind == StepKind::derive) write_weight_set(step_output_file(options_.out, s), derive_weights(s, resolved));
+        else result = train(s, resolved, folder, detail);
+      }
     } catch (const std::exception& e) {
       result = StepState::failed;
       detail = e.what();
@@ -136,6 +142,18 @@ class Run {
     std::lock_guard<std::mutex> lock(mutex_);
     if (s.kind == StepKind::job) --running_jobs_;
     set(s, result, detail);
+  }
+
+  /// Runs the plan as `locomod eval` does, "@step" naming that step's output file.
+  void evaluate(const CampaignStep& s, const std::string& folder) {
+    const nlohmann::json plan_json = resolve_step(s, [&](const std::string& id) {
+      return fs::absolute(step_output_file(options_.out, *campaign_.find(id))).string();
+    });
+    const std::string origin = "step '" + s.id + "'";
+    const EvalPlan plan = parse_eval_plan(plan_json, origin, s.paths.folders.front());
+    const EvalPlan written = parse_eval_plan(plan_json, origin, names_as_written());
+    const std::vector<EvalRollout> rollouts = run_evaluation(plan, executor_);
+    write_evaluation_report(folder, written, rollouts, plan_learning(plan, written), [](const std::string&) {});
   }
 
   StepState train(const CampaignStep& s, const nlohmann::json& resolved, const std::string& folder, std::string& detail) {

@@ -34,7 +34,8 @@ class CampaignProgress {
 /// derived set, out/<id>/report.json for an evaluation.
 std::string step_output_file(const std::string& out, const CampaignStep& step);
 
-/// Runs every step once the steps it needs are done, the longest chains first. A job step whose
+/// Runs every step once the steps it needs are done, the longest chains first; an evaluation
+/// step as `locomod eval` runs its plan, on the same executor, its report in out/<id>/. A job step whose
 /// folder holds the same job finished is not run again; one begun continues from its state.json
 /// bit-identically. A failed step skips the steps that need it; the others go on. Once `stop`
 /// turns true, running jobs stop after their rollouts in flight (their state stays, to continue)

@@ -48,16 +48,27 @@ std::vector<double> read_reward_curve(const std::string& log_csv) {
   return curve;
 }
 
-LearningCurves read_learning_curves(const LearningGroup& group) {
+LearningCurves learning_curves(std::string label, std::vector<std::string> runs,
+                               std::vector<std::vector<double>> curves) {
   LearningCurves c;
-  c.label = group.label;
-  c.runs = group.runs;
-  for (const std::string& run : group.runs) {
-    c.curves.push_back(read_reward_curve(run + "/log.csv"));
-    c.iterations_to_90pct.push_back(iterations_to_fraction(c.curves.back()));
-  }
+  c.label = std::move(label);
+  c.runs = std::move(runs);
+  c.curves = std::move(curves);
+  for (const std::vector<double>& curve : c.curves) c.iterations_to_90pct.push_back(iterations_to_fraction(curve));
   c.band = mean_and_sd(c.curves);
   return c;
+}
+
+std::vector<double> run_folder_curve(const std::string& folder) { return read_reward_curve(folder + "/log.csv"); }
+
+std::vector<LearningCurves> plan_learning(const EvalPlan& files, const EvalPlan& written, const CurveReader& read) {
+  std::vector<LearningCurves> out;
+  for (size_t g = 0; g < files.learning.size(); ++g) {
+    std::vector<std::vector<double>> curves;
+    for (const std::string& run : files.learning[g].runs) curves.push_back(read(run));
+    out.push_back(learning_curves(written.learning[g].label, written.learning[g].runs, std::move(curves)));
+  }
+  return out;
 }
 
 nlohmann::json to_json(const LearningCurves& c) {

@@ -1,3 +1,4 @@
+#include "server/jobs/campaign_service.h"
 #include "server/jobs/http_routes.h"
 #include "server/jobs/http_support.h"
 

@@ -2,13 +2,13 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <random>
 
 #include <spdlog/spdlog.h>
 
 #include "core/home.h"
 #include "core/json_intake.h"
 #include "core/weight_set_io.h"
+#include "server/jobs/eval_service.h"
 
 namespace locomod {
 
@@ -17,13 +17,6 @@ namespace {
 std::string database_in(const std::string& data_dir) {
   std::filesystem::create_directories(data_dir);
   return data_dir + "/locomod.db";
-}
-
-std::string new_campaign_id() {
-  static thread_local std::mt19937_64 rng(std::random_device{}());
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(rng()));
-  return buf;
 }
 
 bool in_progress(const std::string& state) { return state == "queued" || state == "running"; }
@@ -40,8 +33,8 @@ std::string step_job_id(const std::string& campaign, const std::string& step) {
   return buf;
 }
 
-CampaignService::CampaignService(JobService& jobs, const std::string& data_dir)
-    : jobs_(jobs), data_dir_(data_dir), store_(database_in(data_dir)), driver_([this] { drive(); }) {}
+CampaignService::CampaignService(JobService& jobs, const std::string& data_dir, EvalService* evals)
+    : jobs_(jobs), evals_(evals), data_dir_(data_dir), store_(database_in(data_dir)), driver_([this] { drive(); }) {}
 
 CampaignService::~CampaignService() {
   {
@@ -62,7 +55,7 @@ Campaign CampaignService::parse(const nlohmann::json& file) const {
 
 std::string CampaignService::submit(const nlohmann::json& file) {
   Campaign c = parse(file);
-  const std::string id = new_campaign_id();
+  const std::string id = new_job_id();  // the same form: an id names a job or a campaign
   store_.create(id, c.name, file);
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -97,12 +90,30 @@ nlohmann::json CampaignService::advance(const StoredCampaign& stored, bool submi
     const bool inputs_done = std::all_of(s.after.begin(), s.after.end(), [&](const auto& a) { return state[a] == "done"; });
     const bool input_dead = std::any_of(s.after.begin(), s.after.end(), [&](const auto& a) { return dead(state[a]); });
     std::string st = input_dead ? "skipped" : "waiting", error;
-    nlohmann::json job;
+    nlohmann::json job, eval;
     if (s.kind == StepKind::derive) {
       if (inputs_done) st = "done";
-    } else if (s.kind == StepKind::eval) {
+    } else if (s.kind == StepKind::eval && !evals_) {
       st = "failed";
-      error = "evaluation steps are not run by the job server yet";
+      error = "this server runs no evaluations";
+    } else if (s.kind == StepKind::eval) {
+      const std::string eid = step_job_id(stored.id, s.id);
+      if (const auto summary = evals_->get(eid)) {
+        st = to_string(summary->status);
+        error = summary->error;
+        eval = eid;
+      } else if (inputs_done && submit_ready && stored.state == "running") {
+        try {
+          // A plan names a server job's best weights as "job:<id>" (docs/server.md).
+          evals_->submit(resolve_step(s, [&](const std::string& x) { return "job:" + step_job_id(stored.id, x); }),
+                         "campaign step " + s.id, eid);
+          st = "queued";
+          eval = eid;
+        } catch (const std::exception& e) {
+          st = "failed";
+          error = e.what();
+        }
+      }
     } else if (const std::string jid = step_job_id(stored.id, s.id); const auto summary = jobs_.get(jid)) {
       st = to_string(summary->status);
       error = summary->error;
@@ -121,7 +132,7 @@ nlohmann::json CampaignService::advance(const StoredCampaign& stored, bool submi
     done += st == "done";
     busy = busy || in_progress(st) || (st == "waiting" && inputs_done);
     steps.push_back({{"id", s.id}, {"kind", to_string(s.kind)}, {"state", st}, {"after", s.after}, {"job", job},
-                     {"eval", nullptr}, {"error", error}});
+                     {"eval", eval}, {"error", error}});
   }
   std::string campaign_state = stored.state;
   if (submit_ready && stored.state == "running" && !busy) {
@@ -161,8 +172,10 @@ bool CampaignService::cancel(const std::string& id) {
     std::lock_guard<std::mutex> lock(mutex_);
     for (const CampaignStep& s : campaign(*stored).steps) ids.push_back(step_job_id(id, s.id));
   }
-  for (const std::string& jid : ids)
+  for (const std::string& jid : ids) {
     if (const auto job = jobs_.get(jid); job && !is_final(job->status)) jobs_.cancel(jid);
+    if (const auto eval = evals_ ? evals_->get(jid) : std::nullopt; eval && !is_final(eval->status)) evals_->cancel(jid);
+  }
   return true;
 }
 
@@ -170,7 +183,10 @@ bool CampaignService::remove(const std::string& id) {
   const auto stored = store_.get(id);
   if (!stored || !cancel(id)) return false;
   std::lock_guard<std::mutex> lock(mutex_);
-  for (const CampaignStep& s : campaign(*stored).steps) jobs_.remove(step_job_id(id, s.id));
+  for (const CampaignStep& s : campaign(*stored).steps) {
+    jobs_.remove(step_job_id(id, s.id));
+    if (evals_) evals_->remove(step_job_id(id, s.id));
+  }
   parsed_.erase(id);
   return store_.remove(id);
 }

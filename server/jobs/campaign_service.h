@@ -17,6 +17,8 @@
 
 namespace locomod {
 
+class EvalService;
+
 /// The id of the job that trains `step` of campaign `campaign` (is_job_id's form).
 std::string step_job_id(const std::string& campaign, const std::string& step);
 
@@ -25,7 +27,8 @@ std::string step_job_id(const std::string& campaign, const std::string& step);
 /// earlier process go on when the service starts.
 class CampaignService {
  public:
-  CampaignService(JobService& jobs, const std::string& data_dir);
+  /// Without `evals` a campaign's evaluation steps fail, saying so.
+  CampaignService(JobService& jobs, const std::string& data_dir, EvalService* evals = nullptr);
   ~CampaignService();
   CampaignService(const CampaignService&) = delete;
   CampaignService& operator=(const CampaignService&) = delete;
@@ -51,6 +54,7 @@ class CampaignService {
   void drive();
 
   JobService& jobs_;
+  EvalService* evals_;
   std::string data_dir_;
   CampaignStore store_;
   std::mutex mutex_;  // guards parsed_, stopping_; held while a campaign is advanced

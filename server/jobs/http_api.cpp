@@ -50,8 +50,8 @@ class HttpApi::Server : public httplib::Server {
   void widen_backlog() { ::listen(svr_sock_, SOMAXCONN); }
 };
 
-HttpApi::HttpApi(JobService& service, std::string token, CampaignService* campaigns)
-    : service_(service), campaigns_(campaigns), token_(std::move(token)), server_(std::make_unique<Server>()) {
+HttpApi::HttpApi(ApiServices services, std::string token)
+    : services_(services), token_(std::move(token)), server_(std::make_unique<Server>()) {
   set_limits(*server_);
   routes();
 }
@@ -95,7 +95,7 @@ void HttpApi::routes() {
         return httplib::Server::HandlerResponse::Handled;
       }
     }
-    // Every answer is a small JSON document, whole or useless. httplib would cut it to each range
+    // Every answer (a JSON document, a report page) is whole or useless. httplib would cut it to each range
     // listed (a 4 kB header made 25 MB of multipart from /plugins) or answer 416 without a body;
     // a server may ignore Range (RFC 9110 14.2). The Request behind the const is httplib's own.
     const_cast<httplib::Request&>(req).ranges.clear();
@@ -121,8 +121,9 @@ void HttpApi::routes() {
     else http::error(res, res.status, "HTTP error " + std::to_string(res.status));
   });
 
-  http::add_job_routes(s, service_);
-  if (campaigns_) http::add_campaign_routes(s, *campaigns_);
+  http::add_job_routes(s, services_.jobs);
+  if (services_.evals) http::add_eval_routes(s, *services_.evals);
+  if (services_.campaigns) http::add_campaign_routes(s, *services_.campaigns);
   s.Post(".*", [](const httplib::Request& req, httplib::Response& res, const httplib::ContentReader& read) {
     if (http::read_body(req, read, res)) http::error(res, 404, "no such route");
   });

@@ -44,7 +44,7 @@ TEST_CASE("damping 1 holds the base's stance, 0 leaves the gait unchanged") {
   }
 }
 
-TEST_CASE("a damping outside [0, 1] or a base of partial joints is refused") {
+TEST_CASE("a damping outside 0 to 1 or a base of partial joints is refused") {
   CHECK_THROWS_WITH(damped_gait_module(gait(), 1.5, "wall"), Catch::Contains("damping"));
   WeightSet partial = gait();
   partial.weights.pop_back();

@@ -86,7 +86,7 @@ TEST_CASE("a stopped campaign continues where it stopped, bit for bit, and skips
   CHECK(third.iterations == 0);
 }
 
-TEST_CASE("a failed step skips the steps that need it; the others still run") {
+TEST_CASE("a failed step skips the steps that need it, the others still run") {
   nlohmann::json broken = short_job("base");
   broken["scene"] = "no_such_scene";
   const Campaign c = parse({{{"id", "broken"}, {"job", broken}},

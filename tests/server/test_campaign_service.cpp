@@ -99,7 +99,7 @@ TEST_CASE("campaign service: a restarted server finishes a campaign with the sam
                                                      "/best_mean.json"));
 }
 
-TEST_CASE("campaign service: a bad campaign is refused with its problems; unknown ids are not found",
+TEST_CASE("campaign service: a bad campaign is refused with its problems, unknown ids are not found",
           "[campaign_service]") {
   test::TempDir dir("campaigns");
   JobService jobs(options(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>());

@@ -293,11 +293,12 @@ TEST_CASE("every committed job file parses, and its weights are committed under 
   int jobs = 0;
   for (const auto& entry : fs::directory_iterator(home / "jobs" / "morf")) {
     const nlohmann::json j = nlohmann::json::parse(std::ifstream(entry.path()));
-    if (j.value("format", "") == "locomod.weights") continue;  // a starting point, not a job
+    const std::string format = j.value("format", "");
+    if (format == "locomod.weights" || format == "locomod.campaign") continue;  // a starting point, the chain
     INFO(entry.path());
     const TrainingJob job = read_job_file(entry.path().string(), plugins());
     CHECK(job.name == entry.path().stem().string());
-    // scripts/train-weights.sh copies run `name`'s best_mean.json to weights/morf/<name>.json.
+    // jobs/morf/campaign.json's step `name` makes weights/morf/<name>.json (its best_mean.json).
     const fs::path weights = home / "weights" / "morf" / (job.name + ".json");
     REQUIRE(fs::exists(weights));
     const nlohmann::json w = nlohmann::json::parse(std::ifstream(weights));
@@ -318,4 +319,29 @@ TEST_CASE("a job's weight fields take a weight set inline as well as a path") {
   nlohmann::json broken = base;
   broken.erase("weights");
   CHECK(mentions(problems_of({{"behaviour", "obstacle"}, {"modules", {broken}}}), "modules[0]"));
+}
+
+TEST_CASE("confined_path reads only inside the roots given, files or folders, and scene and robot names have no path") {
+  const JobPaths paths = home_paths(true);
+  CHECK(confined_path("weights/morf/base.json", paths) != "");
+  CHECK(confined_path("docs/plans/obstacle_height.json", paths) == "");  // not a root by default
+  const std::vector<std::string> plans = {"docs/plans"};
+  CHECK(confined_path("docs/plans/obstacle_height.json", paths, plans) != "");
+  CHECK(confined_path("docs/server.md", paths, plans) == "");
+  CHECK(confined_path("docs/plans/../server.md", paths, plans) == "");
+  CHECK(confined_path("docs/plans", paths, plans, true) == "");  // the root itself is no entry of it
+  CHECK(confined_path("weights/morf", paths, kConfinedFolders, true) != "");
+  CHECK(confined_path("weights/morf", paths) == "");  // a folder is not a file
+  CHECK(confined_path("/etc/passwd", paths) == "");
+  const JobPaths hiding{{LOCOMOD_TEST_SOURCE_DIR}, true, std::string(LOCOMOD_TEST_SOURCE_DIR) + "/weights/morf"};
+  CHECK(confined_path("weights/morf/base.json", hiding) == "");
+
+  CHECK(is_scene_name("obstacle"));
+  CHECK_FALSE(is_scene_name("environments/obstacle.json"));
+  CHECK_FALSE(is_scene_name(".."));
+  CHECK_FALSE(is_scene_name(""));
+  CHECK(is_robot_name("morf"));
+  CHECK(is_robot_name("quad_2-b"));
+  CHECK_FALSE(is_robot_name("robots/morf.json"));
+  CHECK_FALSE(is_robot_name(std::string(65, 'a')));
 }
