@@ -19,6 +19,9 @@ locomod_room(NAME evaluation DEPENDS execution sim core)
 locomod_room(NAME cluster DEPENDS execution core LIBS spdlog::spdlog PkgConfig::HIREDIS)
 locomod_room(NAME jobs DEPENDS training execution sim core
              LIBS spdlog::spdlog SQLite::SQLite3 PkgConfig::HTTPLIB Threads::Threads)
+include(${CMAKE_SOURCE_DIR}/cmake/embed_dashboard.cmake)
+locomod_embed_dashboard(TARGET locomod_jobs PAGE ${CMAKE_CURRENT_SOURCE_DIR}/jobs/dashboard
+                        UPLOT ${CMAKE_CURRENT_SOURCE_DIR}/evaluation/web/node_modules/uplot/dist)
 
 file(GLOB loose CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 if(loose)

@@ -14,7 +14,9 @@
 #include "server/cli/stop_signals.h"
 #include "server/cluster/redis_executor.h"
 #include "server/execution/local_pool.h"
+#include "server/jobs/event_hub.h"
 #include "server/jobs/http_api.h"
+#include "server/jobs/http_routes.h"
 
 namespace locomod::cli {
 
@@ -56,14 +58,28 @@ void serve(ServeOptions o) {
 
   auto plugins = std::make_shared<const PluginRegistry>(PluginRegistry::load_default());
   std::shared_ptr<Executor> executor;
-  if (o.redis.empty()) executor = std::make_shared<LocalPool>(plugins, o.workers);
-  else executor = std::make_shared<RedisExecutor>(o.redis);
+  ApiServices services;
+  if (o.redis.empty()) {
+    executor = std::make_shared<LocalPool>(plugins, o.workers);
+  } else {
+    auto redis = std::make_shared<RedisExecutor>(o.redis);
+    services.worker_heartbeats = [redis] {
+      nlohmann::json out = nlohmann::json::array();
+      for (const WorkerHeartbeat& w : redis->heartbeats())
+        out.push_back({{"name", w.name}, {"last_seen", w.last_seen}, {"alive", w.alive}});
+      return out;
+    };
+    executor = redis;
+  }
   JobServiceOptions so;
   so.data_dir = o.data;
   so.max_running = o.max_running;
   so.durable = o.durable;
-  JobService service(so, plugins, executor);
-  HttpApi api(service, o.token);
+  // Before the service: its runners publish from the moment it resumes a job.
+  EventHub events;
+  services.events = &events;
+  JobService service(so, plugins, executor, job_events_for(events));
+  HttpApi api(service, o.token, services);
   port = api.bind(host, port);
   spdlog::info("locomod serve: listening on http://{}:{} (data {}, {}{})", host, port, o.data,
                o.redis.empty() ? "local pool of " + std::to_string(executor->workers()) + " workers" : "redis " + o.redis,
@@ -71,6 +87,7 @@ void serve(ServeOptions o) {
   std::thread waiter([&] {
     const int sig = signals.wait();
     spdlog::info("locomod serve: signal {}, stopping (unfinished jobs resume on the next start)", sig);
+    events.close();  // ends the open event streams at once
     api.stop();
   });
   api.serve();

@@ -122,4 +122,20 @@ int RedisExecutor::workers() const {
   }
 }
 
+std::vector<WorkerHeartbeat> RedisExecutor::heartbeats() const {
+  RedisConnection redis(url_, 1.0);
+  const RedisReply reply = redis.command({"ZREVRANGE", rp::kWorkers, "0", "-1", "WITHSCORES"});
+  const double now_ms = std::chrono::duration<double, std::milli>(std::chrono::system_clock::now().time_since_epoch()).count();
+  std::vector<WorkerHeartbeat> out;
+  for (size_t i = 0; i + 1 < reply->elements; i += 2) {
+    WorkerHeartbeat w;
+    w.name = reply_text(reply->element[i]);
+    const double ms = std::stod(reply_text(reply->element[i + 1]));
+    w.last_seen = ms / 1000;
+    w.alive = ms >= now_ms - rp::kWorkerTtlMs;
+    out.push_back(std::move(w));
+  }
+  return out;
+}
+
 }  // namespace locomod

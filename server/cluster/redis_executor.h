@@ -9,6 +9,13 @@
 
 namespace locomod {
 
+/// A `locomod worker` as its heartbeats show it.
+struct WorkerHeartbeat {
+  std::string name;
+  double last_seen = 0;  // Unix seconds of its last heartbeat
+  bool alive = false;    // that heartbeat is recent enough for it to count in workers()
+};
+
 /// Publishes each job once (self-contained JSON under its key), adds an iteration's tasks to
 /// the task stream and collects the results keyed by (job, iteration, k). Results already
 /// there (from a run before a server crash, or a duplicate) are reused, never counted twice.
@@ -27,6 +34,9 @@ class RedisExecutor : public Executor {
   void forget(const std::string& job_id) override;
   /// Workers whose heartbeat is recent.
   int workers() const override;
+  /// Every worker with a heartbeat in Redis (the dead ones until the workers prune them), most
+  /// recent first. Throws naming the URL when Redis cannot be reached.
+  std::vector<WorkerHeartbeat> heartbeats() const;
 
  private:
   std::vector<RolloutOutcome> attempt(const std::string& job_id, const TrainingJob& job,

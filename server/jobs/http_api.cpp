@@ -50,8 +50,8 @@ class HttpApi::Server : public httplib::Server {
   void widen_backlog() { ::listen(svr_sock_, SOMAXCONN); }
 };
 
-HttpApi::HttpApi(JobService& service, std::string token)
-    : service_(service), token_(std::move(token)), server_(std::make_unique<Server>()) {
+HttpApi::HttpApi(JobService& service, std::string token, ApiServices services)
+    : service_(service), token_(std::move(token)), services_(std::move(services)), server_(std::make_unique<Server>()) {
   set_limits(*server_);
   routes();
 }
@@ -74,7 +74,11 @@ void HttpApi::stop() { server_->stop(); }
 void HttpApi::routes() {
   httplib::Server& s = *server_;
   s.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
-    if (!token_.empty() && !same_token(req.get_header_value("Authorization"), "Bearer " + token_)) {
+    // The page at GET / holds no data and no secret: it asks its user for the token and sends it
+    // with every request it makes. A browser cannot send a bearer header when it opens a URL,
+    // so the page must load without one; everything else stays behind the token.
+    const bool page = (req.method == "GET" || req.method == "HEAD") && req.path == "/";
+    if (!page && !token_.empty() && !same_token(req.get_header_value("Authorization"), "Bearer " + token_)) {
       res.set_header("WWW-Authenticate", "Bearer");
       http::error(res, 401, "missing or wrong bearer token");
       return httplib::Server::HandlerResponse::Handled;
@@ -95,9 +99,9 @@ void HttpApi::routes() {
         return httplib::Server::HandlerResponse::Handled;
       }
     }
-    // Every answer is a small JSON document, whole or useless. httplib would cut it to each range
-    // listed (a 4 kB header made 25 MB of multipart from /plugins) or answer 416 without a body;
-    // a server may ignore Range (RFC 9110 14.2). The Request behind the const is httplib's own.
+    // Every answer (a JSON document, the page, an event stream) is whole or useless. httplib
+    // would cut it to each range listed (a 4 kB header made 25 MB of multipart from /plugins) or
+    // answer 416 without a body; a server may ignore Range (RFC 9110 14.2). The Request behind the const is httplib's own.
     const_cast<httplib::Request&>(req).ranges.clear();
     return httplib::Server::HandlerResponse::Unhandled;
   });
@@ -121,7 +125,10 @@ void HttpApi::routes() {
     else http::error(res, res.status, "HTTP error " + std::to_string(res.status));
   });
 
+  http::add_dashboard_routes(s);
   http::add_job_routes(s, service_);
+  if (services_.events) http::add_event_routes(s, *services_.events);
+  http::add_worker_routes(s, service_, services_.worker_heartbeats);
   s.Post(".*", [](const httplib::Request& req, httplib::Response& res, const httplib::ContentReader& read) {
     if (http::read_body(req, read, res)) http::error(res, 404, "no such route");
   });

@@ -1,11 +1,13 @@
 // The job server's HTTP/JSON API over a JobService (cpp-httplib).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "server/jobs/event_hub.h"
 #include "server/jobs/job_service.h"
 
 namespace locomod {
@@ -13,12 +15,21 @@ namespace locomod {
 /// 127.0.0.0/8, ::1 or "localhost": the only addresses a server without a token may listen on.
 bool is_loopback(const std::string& host);
 
-/// The job server's API: the routes of http_routes.h behind one gate. With a token every request
-/// must carry "Authorization: Bearer <token>" (else 401). Errors are JSON {"error": message[,
-/// "problems": [...]]}.
+/// What the API serves beyond the jobs; each part is optional.
+struct ApiServices {
+  /// GET /events streams its events (feed it with job_events_for()); without one, no such route.
+  EventHub* events = nullptr;
+  /// GET /workers answers {"executor": "redis", "workers": what this returns}; without it, the
+  /// local pool's thread count.
+  std::function<nlohmann::json()> worker_heartbeats;
+};
+
+/// The job server's API and its dashboard: the routes of http_routes.h behind one gate. With a
+/// token every request but GET / must carry "Authorization: Bearer <token>" (else 401). Errors
+/// are JSON {"error": message[, "problems": [...]]}.
 class HttpApi {
  public:
-  HttpApi(JobService& service, std::string token);
+  HttpApi(JobService& service, std::string token, ApiServices services = {});
   ~HttpApi();
   HttpApi(const HttpApi&) = delete;
   HttpApi& operator=(const HttpApi&) = delete;
@@ -35,6 +46,7 @@ class HttpApi {
   void routes();
   JobService& service_;
   std::string token_;
+  ApiServices services_;
   std::unique_ptr<Server> server_;
 };
 

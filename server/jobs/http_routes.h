@@ -1,9 +1,13 @@
 // The routes of the HTTP API, one resource per file; http_api.cpp registers them in order.
 #pragma once
 
+#include <functional>
+#include <string>
+
 #include <httplib.h>
 #include <nlohmann/json.hpp>
 
+#include "server/jobs/event_hub.h"
 #include "server/jobs/job_service.h"
 
 namespace locomod {
@@ -11,11 +15,24 @@ namespace locomod {
 /// What GET /jobs/{id} answers: state, iteration, rewards, sigma and an estimate of time left.
 nlohmann::json to_json(const JobSummary& job);
 
+/// One event as the GET /events stream carries it: "id:", "event:" and one "data:" line.
+std::string sse_message(const ServerEvent& e);
+/// JobService callbacks that publish to `hub`: "job" with the job's summary (or {"id",
+/// "deleted": true}) and "iteration" with {"job": id, "point": one element of its curve}.
+JobEvents job_events_for(EventHub& hub);
+
 namespace http {
 
-/// POST /jobs, GET /jobs, GET /jobs/{id}, its /curve and /weights/{kind}, POST /jobs/{id}/cancel,
+/// POST /jobs, GET /jobs, GET /jobs/{id}, its /curve, /job and /weights/{kind}, POST /jobs/{id}/cancel,
 /// DELETE /jobs/{id}, GET /plugins, GET /health.
 void add_job_routes(httplib::Server& s, JobService& jobs);
+/// GET /events: a text/event-stream of the hub's events, with a comment line every 15 s.
+void add_event_routes(httplib::Server& s, EventHub& hub);
+/// GET /workers: {"executor": "redis", "workers": heartbeats()} or, without heartbeats, the
+/// local pool's {"executor": "local", "threads", "workers": []}.
+void add_worker_routes(httplib::Server& s, JobService& jobs, std::function<nlohmann::json()> heartbeats);
+/// GET /: the dashboard page (dashboard_page.h).
+void add_dashboard_routes(httplib::Server& s);
 
 }  // namespace http
 }  // namespace locomod

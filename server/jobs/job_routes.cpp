@@ -14,6 +14,7 @@ nlohmann::json to_json(const JobSummary& j) {
   return {{"id", j.id},
           {"name", j.name},
           {"behaviour", j.behaviour},
+          {"robot", j.robot},
           {"state", to_string(j.status)},
           {"error", j.error},
           {"iteration", j.iteration},
@@ -70,6 +71,14 @@ void add_job_routes(httplib::Server& s, JobService& jobs) {
     if (!id) return;
     if (!jobs.get(*id)) return no_job(res, *id);
     reply(res, 200, {{"id", *id}, {"curve", jobs.curve(*id)}});
+  });
+  s.Get("/jobs/([^/]+)/job", [&jobs](const httplib::Request& req, httplib::Response& res) {
+    const auto id = path_id(req, res, "job");
+    if (!id) return;
+    auto definition = jobs.definition(*id);
+    if (!definition) return no_job(res, *id);
+    (*definition)["id"] = *id;
+    reply(res, 200, *definition);
   });
   s.Get("/jobs/([^/]+)/weights/([^/]+)", [&jobs](const httplib::Request& req, httplib::Response& res) {
     const auto id = path_id(req, res, "job");

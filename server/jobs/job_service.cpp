@@ -20,22 +20,26 @@ namespace locomod {
 
 namespace {
 
-/// Commits each finished iteration, then queues its weight files.
+/// Commits each finished iteration, queues its weight files, then calls `committed` with the
+/// iteration's number.
 class StoreObserver : public TrainingObserver {
  public:
-  StoreObserver(JobStore& store, WeightFiles& weights) : store_(store), weights_(weights), last_(Clock::now()) {}
+  StoreObserver(JobStore& store, WeightFiles& weights, std::function<void(int)> committed)
+      : store_(store), weights_(weights), committed_(std::move(committed)), last_(Clock::now()) {}
 
   void iteration_done(const TrainingRun& run, const IterationRecord& record) override {
     const Clock::time_point now = Clock::now();
     store_.commit_iteration(run_progress(run), record, std::chrono::duration<double>(now - last_).count());
     weights_.write_later(run);
     last_ = now;
+    committed_(record.iteration);
   }
 
  private:
   using Clock = std::chrono::steady_clock;
   JobStore& store_;
   WeightFiles& weights_;
+  std::function<void(int)> committed_;
   Clock::time_point last_;
 };
 
@@ -68,10 +72,11 @@ TrainingRun restore(const std::string& id, const StoredJob& stored, const Plugin
 }  // namespace
 
 JobService::JobService(JobServiceOptions options, std::shared_ptr<const PluginRegistry> plugins,
-                       std::shared_ptr<Executor> executor)
+                       std::shared_ptr<Executor> executor, JobEvents events)
     : options_(std::move(options)),
       plugins_(std::move(plugins)),
       executor_(std::move(executor)),
+      events_(std::move(events)),
       store_(database_in(options_.data_dir), options_.durable),
       weights_(options_.data_dir + "/weights") {
   for (const std::string& id : store_.unfinished()) {
@@ -82,7 +87,7 @@ JobService::JobService(JobServiceOptions options, std::shared_ptr<const PluginRe
       queue_.push_back(id);
       spdlog::info("job {}: resuming", id);
     } catch (const std::exception& e) {
-      store_.set_status(id, JobStatus::failed, std::string("cannot resume: ") + e.what());
+      set_status(id, JobStatus::failed, std::string("cannot resume: ") + e.what());
     }
   }
   for (int i = 0; i < std::max(1, options_.max_running); ++i) runners_.emplace_back([this] { runner(); });
@@ -125,12 +130,33 @@ std::string JobService::submit(const nlohmann::json& job_file) {
   }
   const std::string id = new_id();
   store_.create(id, job, job_file);
+  announce(id);
   {
     std::lock_guard<std::mutex> lock(mutex_);
     queue_.push_back(id);
   }
   wake_.notify_one();
   return id;
+}
+
+std::optional<nlohmann::json> JobService::definition(const std::string& id) {
+  if (!store_.get(id)) return std::nullopt;
+  try {
+    const StoredJob stored = store_.load(id);
+    return nlohmann::json{{"job", stored.job}, {"submitted", stored.submitted}};
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;  // deleted meanwhile
+  }
+}
+
+void JobService::announce(const std::string& id) {
+  if (!events_.changed) return;
+  if (const auto job = store_.get(id)) events_.changed(*job);
+}
+
+void JobService::set_status(const std::string& id, JobStatus status, const std::string& error) {
+  store_.set_status(id, status, error);
+  announce(id);
 }
 
 std::optional<std::string> JobService::weights_file(const std::string& id, const std::string& kind) {
@@ -144,7 +170,7 @@ bool JobService::cancel(const std::string& id) {
   const auto queued = std::find(queue_.begin(), queue_.end(), id);
   if (queued != queue_.end()) {
     queue_.erase(queued);
-    store_.set_status(id, JobStatus::cancelled);
+    set_status(id, JobStatus::cancelled);
     return true;
   }
   const auto it = active_.find(id);
@@ -160,7 +186,9 @@ bool JobService::cancel(const std::string& id) {
 bool JobService::remove(const std::string& id) {
   if (!cancel(id)) return false;
   weights_.remove(id);
-  return store_.remove(id);
+  if (!store_.remove(id)) return false;
+  if (events_.removed) events_.removed(id);
+  return true;
 }
 
 void JobService::runner() {
@@ -187,18 +215,22 @@ void JobService::runner() {
 void JobService::train(const std::string& id, Active& active) {
   try {
     TrainingRun run = restore(id, store_.load(id), *plugins_);
-    store_.set_status(id, JobStatus::running);
-    StoreObserver observer(store_, weights_);
+    set_status(id, JobStatus::running);
+    StoreObserver observer(store_, weights_, [&](int iteration) {
+      if (events_.iteration)
+        for (const nlohmann::json& point : store_.curve(id, iteration)) events_.iteration(id, point);
+      announce(id);
+    });
     const bool finished = run_training(run, *executor_, observer, &active.stop);
     if (!finished && !active.cancelled) return;  // shutdown: resumes on the next start
     if (!finished) executor_->forget(id);
     // Final files first, so that a job marked done or cancelled always has them complete.
     if (run.iteration() > 0) weights_.write_now(run);
-    store_.set_status(id, finished ? JobStatus::done : JobStatus::cancelled);
+    set_status(id, finished ? JobStatus::done : JobStatus::cancelled);
     spdlog::info("job {}: {} after {} iterations", id, finished ? "done" : "cancelled", run.iteration());
   } catch (const std::exception& e) {
     executor_->forget(id);
-    store_.set_status(id, JobStatus::failed, e.what());
+    set_status(id, JobStatus::failed, e.what());
     spdlog::error("job {}: failed: {}", id, e.what());
   }
 }

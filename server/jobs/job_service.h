@@ -5,6 +5,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <deque>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -25,6 +26,16 @@ struct JobServiceOptions {
   bool durable = false;                   // sync each commit to disk (see JobStore)
 };
 
+/// What a JobService tells as its jobs change, e.g. to the event stream. Each callback runs in the
+/// thread that made the change (a request's or a training runner's), so it must not block.
+struct JobEvents {
+  /// The job's new summary: submitted, started, after each committed iteration, finished.
+  std::function<void(const JobSummary&)> changed;
+  /// A committed iteration: one element of JobService::curve().
+  std::function<void(const std::string& id, const nlohmann::json& point)> iteration;
+  std::function<void(const std::string& id)> removed;
+};
+
 /// Whether `s` has the form of the ids JobService gives jobs (16 lowercase hex digits): nothing
 /// else can name a job, so a caller may refuse it before using it anywhere.
 bool is_job_id(const std::string& s);
@@ -36,7 +47,7 @@ bool is_job_id(const std::string& s);
 class JobService {
  public:
   JobService(JobServiceOptions options, std::shared_ptr<const PluginRegistry> plugins,
-             std::shared_ptr<Executor> executor);
+             std::shared_ptr<Executor> executor, JobEvents events = {});
   /// Abandons the iterations in progress; their jobs stay unfinished and resume next start.
   ~JobService();
   JobService(const JobService&) = delete;
@@ -48,6 +59,8 @@ class JobService {
   std::vector<JobSummary> list() { return store_.list(); }
   std::optional<JobSummary> get(const std::string& id) { return store_.get(id); }
   nlohmann::json curve(const std::string& id) { return store_.curve(id); }
+  /// The stored job: {"job": the resolved job, "submitted": the job file}, if there is one.
+  std::optional<nlohmann::json> definition(const std::string& id);
   /// The file of a weight set (latest, best_mean, best_max) once the job has one; throws
   /// std::invalid_argument for another kind.
   std::optional<std::string> weights_file(const std::string& id, const std::string& kind);
@@ -68,10 +81,14 @@ class JobService {
   void runner();
   void train(const std::string& id, Active& active);
   std::string new_id();
+  /// Tells events_.changed the job's summary, if it still exists.
+  void announce(const std::string& id);
+  void set_status(const std::string& id, JobStatus status, const std::string& error = "");
 
   JobServiceOptions options_;
   std::shared_ptr<const PluginRegistry> plugins_;
   std::shared_ptr<Executor> executor_;
+  JobEvents events_;
   JobStore store_;
   WeightFiles weights_;
   std::mutex mutex_;

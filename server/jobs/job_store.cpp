@@ -60,7 +60,9 @@ const char* const kSummaryColumns =
     "id, name, behaviour, status, error, iteration, iterations, sigma, mean_reward, best_mean_reward, "
     "best_max_reward, created, updated, "
     "(SELECT avg(seconds) FROM (SELECT seconds FROM iterations i WHERE i.job = jobs.id "
-    "ORDER BY iteration DESC LIMIT 5))";
+    "ORDER BY iteration DESC LIMIT 5)), "
+    // The robot lives only in the resolved job: a column of its own would need a migration.
+    "coalesce(json_extract(job, '$.robot'), '')";
 
 JobSummary summary_from(const SqliteStatement& s) {
   JobSummary j;
@@ -78,6 +80,7 @@ JobSummary summary_from(const SqliteStatement& s) {
   j.created = s.real(11);
   j.updated = s.real(12);
   j.seconds_per_iteration = s.real_or_null(13).value_or(0);
+  j.robot = s.text(14);
   return j;
 }
 
@@ -151,12 +154,13 @@ std::vector<std::string> JobStore::unfinished() {
 
 StoredJob JobStore::load(const std::string& id) {
   std::lock_guard<std::mutex> lock(mutex_);
-  SqliteStatement s(db_, "SELECT job, state FROM jobs WHERE id = ?");
+  SqliteStatement s(db_, "SELECT job, state, submitted FROM jobs WHERE id = ?");
   s.bind(1, id);
   if (!s.step()) throw std::invalid_argument(db_.path() + ": no job '" + id + "'");
   StoredJob out;
   out.job = nlohmann::json::parse(s.text(0));
   if (!s.is_null(1)) out.state = nlohmann::json::parse(s.text(1));
+  out.submitted = nlohmann::json::parse(s.text(2));
   return out;
 }
 
@@ -198,12 +202,12 @@ void JobStore::commit_iteration(const RunProgress& run, const IterationRecord& r
   tx.commit();
 }
 
-nlohmann::json JobStore::curve(const std::string& id) {
+nlohmann::json JobStore::curve(const std::string& id, int first_iteration) {
   std::lock_guard<std::mutex> lock(mutex_);
   SqliteStatement s(db_,
                     "SELECT iteration, sigma, mean, max, min, failures, terms, seconds FROM iterations WHERE job = ? "
-                    "ORDER BY iteration");
-  s.bind(1, id);
+                    "AND iteration >= ? ORDER BY iteration");
+  s.bind(1, id).bind(2, int64_t(first_iteration));
   nlohmann::json out = nlohmann::json::array();
   while (s.step())
     out.push_back({{"iteration", s.integer(0)}, {"sigma", s.real(1)},   {"mean", s.real(2)},

@@ -24,7 +24,7 @@ bool is_final(JobStatus s);
 /// One row of the jobs table: what GET /jobs and GET /jobs/{id} report.
 struct JobSummary {
   std::string id;
-  std::string name, behaviour;
+  std::string name, behaviour, robot;
   JobStatus status = JobStatus::queued;
   std::string error;
   int iteration = 0;   // finished iterations
@@ -35,10 +35,12 @@ struct JobSummary {
   double created = 0, updated = 0;   // Unix seconds
 };
 
-/// What a job needs to (re)start: its resolved job and the state after its last iteration.
+/// What a job needs to (re)start: its resolved job and the state after its last iteration; and
+/// the job file as it was submitted, for those who read the job's definition.
 struct StoredJob {
-  nlohmann::json job;    // to_json(TrainingJob)
-  nlohmann::json state;  // RunProgress::state, null before the first iteration
+  nlohmann::json job;        // to_json(TrainingJob)
+  nlohmann::json state;      // RunProgress::state, null before the first iteration
+  nlohmann::json submitted;  // the job file's JSON
 };
 
 /// All access to locomod.db. Thread-safe: one connection behind a mutex (commits are small).
@@ -60,8 +62,8 @@ class JobStore {
   /// the job's new state. Throws if the job is gone or the iteration was committed before.
   void commit_iteration(const RunProgress& run, const IterationRecord& record, double seconds);
 
-  /// The learning curve: one object per committed iteration, in order.
-  nlohmann::json curve(const std::string& id);
+  /// The learning curve: one object per committed iteration from `first_iteration` on, in order.
+  nlohmann::json curve(const std::string& id, int first_iteration = 0);
   /// The rollouts of one iteration (reward, terms, failure), in rollout order.
   nlohmann::json rollouts(const std::string& id, int iteration);
   /// Removes the job with its iterations and rollouts; false when there was no such job.
