@@ -106,31 +106,50 @@
     }, 100);
   }
 
+  // Rows stay in place and only their cells change, so that a click or a tick in progress is
+  // never lost to an update.
+  const jobRows = new Map();  // id -> { row, cells }
+  function jobRow(id) {
+    if (jobRows.has(id)) return jobRows.get(id);
+    const box = el('input', { type: 'checkbox', title: 'compare', onchange: (e) => { toggleCompare(id, e.target.checked); } });
+    const cells = Array.from({ length: 10 }, () => el('td'));
+    const row = el('tr', { 'data-job': id, onclick: (e) => { if (e.target !== box) select(id); } }, [el('td', {}, [box])].concat(cells));
+    const r = { row: row, box: box, cells: cells };
+    jobRows.set(id, r);
+    return r;
+  }
   function renderJobs() {
     const body = $('jobs').tBodies[0];
     const jobs = Array.from(state.jobs.values());
     $('no-jobs').hidden = jobs.length > 0;
-    body.replaceChildren(...jobs.map((j) => {
-      const box = el('input', { type: 'checkbox', title: 'compare', checked: state.compared.has(j.id),
-        onchange: (e) => { toggleCompare(j.id, e.target.checked); } });
+    Array.from(jobRows.keys()).filter((id) => !state.jobs.has(id)).forEach((id) => { jobRows.get(id).row.remove(); jobRows.delete(id); });
+    jobs.forEach((j, i) => {
+      const r = jobRow(j.id);
+      r.row.dataset.state = j.state;
+      r.row.classList.toggle('selected', j.id === state.selected);
+      r.box.checked = state.compared.has(j.id);
       const share = j.iterations ? j.iteration / j.iterations : 0;
-      const row = el('tr', { 'data-job': j.id, 'data-state': j.state, class: j.id === state.selected ? 'selected' : undefined,
-        onclick: (e) => { if (e.target !== box) select(j.id); } }, [
-        el('td', {}, [box]),
-        el('td', { class: 'text', text: j.name + (j.step ? ' (step ' + j.step + ')' : '') }),
-        el('td', { class: 'text muted', text: j.id }),
-        el('td', { class: 'text job-state' }, [stateCell(j.state)]),
-        el('td', { class: 'text', text: j.behaviour }),
-        el('td', { class: 'text', text: j.robot || '–' }),
-        el('td', {}, [el('span', { class: 'bar-box' }, [el('span', { class: 'bar', style: 'width:' + Math.round(80 * share) + 'px' })]),
-          j.iteration + '/' + j.iterations]),
-        el('td', { text: j.state === 'queued' ? 'queued' : duration(j.time_left_s) }),
-        el('td', { text: fmt(j.best_mean_reward) }),
-        el('td', { text: fmt(j.mean_reward) }),
-        el('td', { class: 'text muted', text: localTime(j.updated) }),
-      ]);
-      return row;
-    }));
+      const contents = [
+        [j.name + (j.step ? ' (step ' + j.step + ')' : ''), 'text'],
+        [j.id, 'text muted'],
+        [stateCell(j.state), 'text job-state'],
+        [j.behaviour, 'text'],
+        [j.robot || '–', 'text'],
+        [el('span', {}, [el('span', { class: 'bar-box' }, [el('span', { class: 'bar', style: 'width:' + Math.round(80 * share) + 'px' })]),
+          j.iteration + '/' + j.iterations]), ''],
+        [j.state === 'queued' ? 'queued' : duration(j.time_left_s), ''],
+        [fmt(j.best_mean_reward), ''],
+        [fmt(j.mean_reward), ''],
+        [localTime(j.updated), 'text muted'],
+      ];
+      contents.forEach(([c, cls], k) => {
+        const td = r.cells[k];
+        td.className = cls;
+        if (typeof c === 'string') { if (td.textContent !== c || td.children.length) td.textContent = c; }
+        else td.replaceChildren(c);
+      });
+      if (body.children[i] !== r.row) body.insertBefore(r.row, body.children[i] || null);
+    });
   }
 
   function curvePoints(id) {

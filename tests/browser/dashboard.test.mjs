@@ -1,0 +1,180 @@
+// The dashboard of `locomod serve`, used as a person would: a real server with a token and a
+// real (small) training job, the page in headless chromium. Checks that the page asks for the
+// token, lists the running job, its curve gains points without a reload, two jobs overlay in
+// one plot, a bad job file shows each problem beside its field, cancel works, and that nothing
+// is fetched from anywhere but the server. LOCOMOD_DASHBOARD_SCREENSHOT=<file.png> also saves
+// the picture used in docs/server.md.
+import { spawn } from 'node:child_process';
+import { mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { randomBytes } from 'node:crypto';
+
+import { check, env, skip, withBrowser } from './browser.mjs';
+
+if (!env.locomod) skip('LOCOMOD_BIN is not set (run through ctest)');
+
+const token = randomBytes(12).toString('hex');
+const data = mkdtempSync(join(tmpdir(), 'locomod-dashboard-'));
+// Small real jobs: the first long enough (~0.1-0.3 s an iteration here) to watch and cancel, the
+// second short enough to finish while the test runs.
+const job = { behaviour: 'base', iterations: 400, rollouts: 4, rollout_seconds: 2, seed: 1 };
+const short = { behaviour: 'base', iterations: 30, rollouts: 4, rollout_seconds: 2, seed: 2 };
+const started = Date.now();
+
+/// `locomod serve` on a free loopback port; resolves with its base URL once it listens.
+function startServer() {
+  const child = spawn(env.locomod, ['serve', '--listen', '127.0.0.1:0', '--data', data, '--token', token, '--workers', '2'],
+                      { env: Object.assign({}, process.env, { LOCOMOD_HOME: env.source }), stdio: ['ignore', 'pipe', 'pipe'] });
+  let log = '';
+  const url = new Promise((resolve, reject) => {
+    const read = (chunk) => {
+      log += chunk;
+      const m = /listening on (http:\/\/127\.0\.0\.1:\d+)/.exec(log);
+      if (m) resolve(m[1]);
+    };
+    child.stdout.on('data', read);
+    child.stderr.on('data', read);
+    child.on('exit', (code) => reject(new Error(`locomod serve exited (${code}) before listening:\n${log}`)));
+  });
+  return { child, url, log: () => log };
+}
+
+async function until(what, test, seconds) {
+  const end = Date.now() + seconds * 1000;
+  for (;;) {
+    const value = await test();
+    if (value) return value;
+    if (Date.now() > end) throw new Error(`timed out after ${seconds} s waiting for ${what}`);
+    await new Promise((r) => setTimeout(r, 200));
+  }
+}
+
+const server = startServer();
+try {
+  const base = await server.url;
+  const host = new URL(base).host;
+  const apiCall = async (path, options) => {
+    const res = await fetch(base + path, Object.assign({}, options, { headers: { Authorization: `Bearer ${token}` } }));
+    return { status: res.status, body: await res.json() };
+  };
+
+  await withBrowser(async (browser) => {
+    const context = await browser.newContext({ viewport: { width: 1200, height: 900 }, acceptDownloads: true });
+    const foreign = [];
+    await context.route('**/*', (route) => {
+      const url = new URL(route.request().url());
+      if (url.host === host) return route.continue();
+      foreign.push(url.href);
+      return route.abort();
+    });
+    const page = await context.newPage();
+    const pageErrors = [];
+    page.on('pageerror', (e) => pageErrors.push(String(e)));
+
+    // The page itself loads without the token, then asks for it.
+    const response = await page.goto(base + '/');
+    check(response.status() === 200, 'GET / answers the page without a token');
+    await page.waitForSelector('#token-form:not([hidden])');
+    check(await page.isHidden('#main'), 'the page shows no data before it has the token');
+    await page.fill('#token', 'wrong');
+    await page.click('#token-form button');
+    await page.waitForFunction(() => document.getElementById('token-problem').textContent.includes('refused'));
+    check(true, 'a wrong token is refused and asked for again');
+    await page.fill('#token', token);
+    await page.click('#token-form button');
+    await page.waitForSelector('#main:not([hidden])');
+    await page.waitForSelector('#connection.live');
+    check(true, 'with the token the dashboard opens and its event stream is live');
+    check(await page.evaluate(() => document.cookie === '' && !location.href.includes('?')),
+          'the token is in no cookie and no URL');
+    await page.evaluate(() => { window.notReloaded = true; });
+
+    // A job submitted through the page, as a person would paste it.
+    await page.fill('#job-text', JSON.stringify(job));
+    await page.click('#submit-job');
+    const id = await until('the submitted job id', async () => {
+      const m = /job ([0-9a-f]{16})/.exec(await page.textContent('#submit-message'));
+      return m && m[1];
+    }, 10);
+    const row = `#jobs tr[data-job="${id}"]`;
+    await page.waitForSelector(`${row}[data-state="running"]`, { timeout: 20000 });
+    const rowText = await page.textContent(row);
+    check(rowText.includes('running') && rowText.includes('base') && rowText.includes('morf'),
+          'the job list shows the running job with its behaviour and robot');
+
+    // Its curve gains points pushed by the server: no reload, no polling.
+    const points = () => page.$eval('[data-plot="reward-plot"]', (e) => Number(e.dataset.points || 0));
+    const first = await until('a first plotted point', async () => (await points()) >= 2 && points(), 30);
+    const later = await until('more plotted points', async () => { const n = await points(); return n >= first + 3 && n; }, 30);
+    check(later > first && await page.evaluate(() => window.notReloaded === true),
+          `the curve grew from ${first} to ${later} points without a reload`);
+    const progress = await page.textContent(`${row} td:nth-child(7)`);
+    check(/\b([1-9]\d*)\/400\b/.test(progress), `the job's progress shows in the list (${progress.trim()})`);
+    const curve = (await apiCall(`/jobs/${id}/curve`)).body.curve;
+    const terms = Object.keys(curve[0].terms).sort();
+    const legend = await page.$$eval('[data-plot="terms-plot"] .u-legend .u-series th', (ths) => ths.map((t) => t.textContent.trim()));
+    check(terms.length > 0 && terms.every((t) => legend.includes(t)),
+          `the terms plot has every reward term of the curve (${terms.join(', ')})`);
+    const resolved = await until('the resolved job', async () => {
+      const text = await page.textContent('#resolved-job');
+      return text.startsWith('{') && JSON.parse(text);
+    }, 10);
+    check(resolved.iterations === 400 && resolved.robot === 'morf', 'the job\'s resolved definition is shown');
+
+    // A second job overlaid on the first in one plot.
+    const second = (await apiCall('/jobs', { method: 'POST', body: JSON.stringify(short) })).body.id;
+    await page.waitForSelector(`#jobs tr[data-job="${second}"]`);
+    await page.check(`${row} input[type=checkbox]`);
+    await page.check(`#jobs tr[data-job="${second}"] input[type=checkbox]`);
+    await until('two curves in the compare plot', async () => {
+      const series = await page.$$eval('#compare-plot .u-legend .u-series th', (ths) => ths.map((t) => t.textContent));
+      return series.filter((s) => s.includes(id.slice(0, 6)) || s.includes(second.slice(0, 6))).length === 2 &&
+             Number(await page.$eval('#compare-plot', (e) => e.dataset.points)) > 0;
+    }, 20);
+    check(true, 'two jobs ticked are overlaid in one compare plot');
+
+    if (process.env.LOCOMOD_DASHBOARD_SCREENSHOT) {
+      await until('the second job done', async () => (await apiCall(`/jobs/${second}`)).body.state === 'done', 30);
+      await page.waitForTimeout(300);
+      // The job list and the selected job's two plots: what the README shows.
+      await page.screenshot({ path: process.env.LOCOMOD_DASHBOARD_SCREENSHOT, clip: { x: 0, y: 0, width: 1200, height: 1180 } });
+      console.log(`saved ${process.env.LOCOMOD_DASHBOARD_SCREENSHOT}`);
+    }
+
+    // A bad job file: each of the server's problems beside the field it names.
+    const bad = { behaviour: 'base', iterations: -3, rollouts: 'many', colour: 'blue' };
+    const refused = await apiCall('/jobs', { method: 'POST', body: JSON.stringify(bad) });
+    check(refused.status === 400 && refused.body.problems.length >= 3, 'the server refuses the bad job with its problems');
+    await page.fill('#job-text', JSON.stringify(bad, null, 2));
+    await page.click('#submit-job');
+    await page.waitForSelector('#submit-fields:not([hidden]) tr.bad');
+    for (const field of ['iterations', 'rollouts', 'colour']) {
+      const problem = refused.body.problems.find((p) => p.startsWith(`field '${field}'`));
+      const cell = await page.textContent(`#submit-fields tr.bad[data-field="${field}"] td.problem`);
+      check(problem && cell.includes(problem.slice(`field '${field}': `.length)),
+            `the problem of '${field}' shows beside it: ${cell}`);
+    }
+    check(await page.textContent('#submit-fields tr[data-field="behaviour"] td.problem') === 'ok',
+          'a good field is not marked');
+
+    // Cancel from the job's panel.
+    await page.click(`${row} td:nth-child(2)`);
+    await page.waitForFunction((jobId) => document.getElementById('job-title').textContent.includes(jobId), id);
+    await page.click('#cancel-job');
+    await page.waitForSelector(`${row}[data-state="cancelled"]`, { timeout: 15000 });
+    check((await apiCall(`/jobs/${id}`)).body.state === 'cancelled', 'cancel works: the job is cancelled, on the page and the server');
+    await page.waitForSelector(`#jobs tr[data-job="${second}"][data-state="done"]`, { timeout: 30000 });
+    check(true, 'the short job turns done on the page by itself');
+
+    check(pageErrors.length === 0, `no script errors on the page${pageErrors.length ? ': ' + pageErrors.join('; ') : ''}`);
+    check(foreign.length === 0, `nothing was requested from another host${foreign.length ? ': ' + foreign.join(', ') : ''}`);
+    await context.close();
+  });
+} finally {
+  const stopping = Date.now();
+  server.child.kill('SIGTERM');
+  await new Promise((r) => (server.child.exitCode !== null ? r() : server.child.on('exit', r)));
+  console.log(`server stopped in ${Date.now() - stopping} ms; test took ${((Date.now() - started) / 1000).toFixed(1)} s`);
+  rmSync(data, { recursive: true, force: true });
+}
