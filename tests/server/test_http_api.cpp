@@ -101,7 +101,13 @@ TEST_CASE("http api: submit, follow, fetch weights, cancel and delete a job", "[
   CHECK(job["time_left_s"] == 0.0);
   CHECK(job["best_mean_reward"].is_number());
   CHECK(job["sigma"].is_number());
+  CHECK(job["robot"] == "morf");
   CHECK(f.body(f.client->Get("/jobs"))["jobs"].size() == 1);
+  const nlohmann::json definition = f.body(f.client->Get(("/jobs/" + id + "/job").c_str()));
+  CHECK(definition["id"] == id);
+  CHECK(definition["submitted"] == nlohmann::json::parse(kJob));
+  CHECK(definition["job"]["rollouts"] == 3);
+  CHECK(f.client->Get("/jobs/0000000000000000/job")->status == 404);
   CHECK(f.body(f.client->Get(("/jobs/" + id + "/curve").c_str()))["curve"].size() == 5);
   for (const char* kind : {"latest", "best_mean", "best_max"}) {
     auto w = f.client->Get(("/jobs/" + id + "/weights/" + kind).c_str());

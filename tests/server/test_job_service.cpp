@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <mutex>
 
 #include "core/home.h"
 #include "core/weight_set_io.h"
@@ -166,4 +167,50 @@ TEST_CASE("job service: ids are 16 lowercase hex digits and is_job_id accepts on
                                        "0123456789abcdeg", "../../etc/passwd", "0123456789abcde\xff",
                                        std::string("0123456789abcde\0", 16)};
   for (const std::string& b : bad) CHECK_FALSE(is_job_id(b));
+}
+
+TEST_CASE("job service: its events tell every change - submitted, running, each iteration, done, removed", "[job_service]") {
+  test::TempDir dir("service");
+  std::mutex mutex;
+  std::vector<std::string> states;
+  std::vector<nlohmann::json> points;
+  std::vector<std::string> removed;
+  JobEvents events;
+  events.changed = [&](const JobSummary& j) {
+    std::lock_guard<std::mutex> lock(mutex);
+    states.push_back(std::string(to_string(j.status)) + " " + std::to_string(j.iteration));
+  };
+  events.iteration = [&](const std::string&, const nlohmann::json& point) {
+    std::lock_guard<std::mutex> lock(mutex);
+    points.push_back(point);
+  };
+  events.removed = [&](const std::string& id) {
+    std::lock_guard<std::mutex> lock(mutex);
+    removed.push_back(id);
+  };
+  JobService service(options(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>(), events);
+  const std::string id = service.submit(kJob);
+  REQUIRE(reaches(service, id, JobStatus::done));
+  const nlohmann::json curve = service.curve(id);
+  REQUIRE(service.remove(id));
+  std::lock_guard<std::mutex> lock(mutex);
+  std::vector<std::string> expected = {"queued 0", "running 0"};
+  for (int i = 1; i <= 8; ++i) expected.push_back("running " + std::to_string(i));
+  expected.push_back("done 8");
+  CHECK(states == expected);
+  CHECK(nlohmann::json(points) == curve);
+  REQUIRE(points.size() == 8);
+  CHECK(removed == std::vector<std::string>{id});
+}
+
+TEST_CASE("job service: a job's definition is its resolved job and the file as submitted", "[job_service]") {
+  test::TempDir dir("service");
+  JobService service(options(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>());
+  const std::string id = service.submit(kJob);
+  const auto d = service.definition(id);
+  REQUIRE(d);
+  CHECK((*d)["submitted"] == kJob);
+  CHECK((*d)["job"]["iterations"] == 8);
+  CHECK((*d)["job"]["robot"] == "morf");
+  CHECK_FALSE(service.definition("0123456789abcdef").has_value());
 }

@@ -117,3 +117,19 @@ TEST_CASE("job store: status names round-trip and unknown ones are refused", "[j
   CHECK(is_final(JobStatus::cancelled));
   CHECK_FALSE(is_final(JobStatus::running));
 }
+
+TEST_CASE("job store: the summary names the robot, load gives the submitted file, curves start where asked", "[job_store]") {
+  test::TempDir dir("store");
+  JobStore store(dir.path() + "/locomod.db");
+  const nlohmann::json submitted = {{"behaviour", "base"}, {"rollouts", 3}, {"iterations", 3}, {"name", "as sent"}};
+  store.create("r", tiny_job(), submitted);
+  CHECK(store.get("r")->robot == tiny_job().robot);
+  CHECK(store.list().at(0).robot == tiny_job().robot);
+  CHECK(store.load("r").submitted == submitted);
+  TrainingRun run("r", tiny_job());
+  for (int i = 0; i < 3; ++i) commit_step(store, run, 0.1);
+  const nlohmann::json tail = store.curve("r", 1);
+  REQUIRE(tail.size() == 2);
+  CHECK(tail[0] == store.curve("r")[1]);
+  CHECK(store.curve("r", 3).empty());
+}

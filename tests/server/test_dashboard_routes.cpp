@@ -1,0 +1,74 @@
+#include <catch2/catch.hpp>
+
+#include <httplib.h>
+
+#include <thread>
+
+#include "server/jobs/dashboard_page.h"
+#include "server/jobs/http_api.h"
+#include "server_test_support.h"
+
+using namespace locomod;
+
+namespace {
+
+struct Fixture {
+  Fixture() : dir("dashboard"), service(opts(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>()),
+              api(service, "t0ken") {
+    port = api.bind("127.0.0.1", 0);
+    thread = std::thread([this] { api.serve(); });
+    REQUIRE(test::eventually([&] { return bool(httplib::Client("127.0.0.1", port).Get("/")); }));
+  }
+  ~Fixture() {
+    api.stop();
+    thread.join();
+  }
+  static JobServiceOptions opts(const std::string& d) {
+    JobServiceOptions o;
+    o.data_dir = d;
+    return o;
+  }
+  test::TempDir dir;
+  JobService service;
+  HttpApi api;
+  int port = 0;
+  std::thread thread;
+};
+
+}  // namespace
+
+TEST_CASE("dashboard routes: GET / answers the page without the token, and only that route does", "[dashboard_routes]") {
+  Fixture f;
+  httplib::Client c("127.0.0.1", f.port);
+  const auto page = c.Get("/");
+  REQUIRE(page->status == 200);
+  CHECK(page->get_header_value("Content-Type") == "text/html; charset=utf-8");
+  CHECK(page->body == dashboard_page());
+  CHECK(page->get_header_value("Content-Security-Policy").find("connect-src 'self'") != std::string::npos);
+  CHECK(c.Head("/")->status == 200);
+  // Everything else, data or not, stays behind the token.
+  for (const char* path : {"/jobs", "/health", "/plugins", "/workers", "/index.html", "//"})
+    CHECK(c.Get(path)->status == 401);
+  CHECK(c.Post("/", "{}", "application/json")->status == 401);
+}
+
+TEST_CASE("dashboard routes: the page carries its script and the plotting library, and loads nothing", "[dashboard_routes]") {
+  const std::string& page = dashboard_page();
+  CHECK(page.find("{{") == std::string::npos);  // every placeholder filled
+  CHECK(page.find("locomod dashboard") != std::string::npos);
+  CHECK(page.find("getReader()") != std::string::npos);  // the event stream read by fetch
+  // No file or script from anywhere: nothing names a source to load.
+  CHECK(page.find("<script src") == std::string::npos);
+  CHECK(page.find("<link") == std::string::npos);
+  CHECK(page.find("@import") == std::string::npos);
+  // The library, inlined when it was installed at build time, or the note that says it was not.
+  CHECK((page.find("uPlot") != std::string::npos || page.find("No plots:") != std::string::npos));
+  // Inlined text cannot end its <script> early: the page's two scripts end where they should.
+  const auto count = [&](const std::string& what) {
+    size_t n = 0;
+    for (size_t at = page.find(what); at != std::string::npos; at = page.find(what, at + 1)) ++n;
+    return n;
+  };
+  CHECK(count("<script>") == 2);
+  CHECK(count("</script") == 2);
+}
