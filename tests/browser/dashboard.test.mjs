@@ -138,7 +138,7 @@ try {
       await until('the second job done', async () => (await apiCall(`/jobs/${second}`)).body.state === 'done', 30);
       await page.waitForTimeout(300);
       // The job list and the selected job's two plots: what the README shows.
-      await page.screenshot({ path: process.env.LOCOMOD_DASHBOARD_SCREENSHOT, clip: { x: 0, y: 0, width: 1200, height: 1180 } });
+      await page.screenshot({ path: process.env.LOCOMOD_DASHBOARD_SCREENSHOT, fullPage: true, clip: { x: 0, y: 0, width: 1200, height: 1180 } });
       console.log(`saved ${process.env.LOCOMOD_DASHBOARD_SCREENSHOT}`);
     }
 

@@ -110,3 +110,33 @@ TEST_CASE("redis executor: a job no worker can build fails with the worker's rea
   CHECK_THROWS_WITH(executor.run("job-d", run.job(), run.tasks(), nullptr),
                     Catch::Contains("test-worker-0") && Catch::Contains("no such plugin"));
 }
+
+TEST_CASE("redis executor: heartbeats list each worker with its last beat, and whether it still counts", "[redis_executor]") {
+  const std::string url = test::redis_for_tests(2);
+  LOCOMOD_SKIP_WITHOUT_REDIS(url);
+  RedisExecutor executor(url);
+  CHECK(executor.heartbeats().empty());
+  const double before = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  Workers workers(url, 2);
+  {
+    // A worker that stopped beating long ago: listed, but not alive.
+    RedisConnection redis(url);
+    redis.command({"ZADD", rp::kWorkers, std::to_string(static_cast<long long>(before * 1000) - 2 * rp::kWorkerTtlMs), "gone"});
+  }
+  const std::vector<WorkerHeartbeat> beats = executor.heartbeats();
+  REQUIRE(beats.size() == 3);
+  int alive = 0;
+  for (const WorkerHeartbeat& w : beats) {
+    if (w.name == "gone") {
+      CHECK_FALSE(w.alive);
+      CHECK(w.last_seen < before - 20);
+    } else {
+      CHECK(w.alive);
+      CHECK(w.last_seen >= before - 1);
+      ++alive;
+    }
+  }
+  CHECK(alive == 2);
+  CHECK(beats.back().name == "gone");  // most recent first
+  CHECK(executor.workers() == 2);
+}
