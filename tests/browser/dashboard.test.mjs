@@ -89,6 +89,11 @@ try {
     check(await page.evaluate(() => document.cookie === '' && !location.href.includes('?')),
           'the token is in no cookie and no URL');
     await page.evaluate(() => { window.notReloaded = true; });
+    for (const [path, panel] of [['/campaigns', '#campaigns-section'], ['/evals', '#evals-section']]) {
+      const status = (await fetch(base + path, { headers: { Authorization: `Bearer ${token}` } })).status;
+      await page.waitForFunction(([sel, shown]) => document.querySelector(sel).hidden === !shown, [panel, status !== 404]);
+      check(true, `the ${panel.slice(1)} panel is ${status === 404 ? 'hidden: the server has no ' + path : 'shown'}`);
+    }
 
     // A job submitted through the page, as a person would paste it.
     await page.fill('#job-text', JSON.stringify(job));

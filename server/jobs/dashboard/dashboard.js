@@ -193,6 +193,7 @@
     $('job-error').textContent = j.error || '';
     document.querySelectorAll('[data-weights]').forEach((b) => { b.disabled = j.iteration === 0; });
     $('cancel-job').disabled = finalStates.includes(j.state);
+    $('evaluate').hidden = !state.evals;
 
     const points = curvePoints(j.id);
     const xs = points.map((p) => p.iteration);
@@ -404,6 +405,23 @@
       if (r.ok) removeJob(id);
       else $('job-message').textContent = r.body.error;
     } catch (e) { fail('delete', e); }
+  });
+
+  // "Evaluate this job's best weights with plan X": a plan path under the server's tree, or a plan's JSON.
+  $('evaluate-job').addEventListener('click', async () => {
+    const id = state.selected, text = $('eval-plan').value.trim();
+    let plan = text;
+    if (text.startsWith('{')) {
+      try { plan = JSON.parse(text); } catch (e) { $('evaluate-message').textContent = 'the plan is not JSON: ' + e.message; return; }
+    }
+    $('evaluate-message').textContent = 'submitting…';
+    try {
+      const r = await json('/jobs/' + id + '/evaluate', { method: 'POST', headers: { 'Content-Type': 'application/json' },
+        body: JSON.stringify({ plan: plan }) });
+      $('evaluate-message').textContent = r.ok ? 'evaluation ' + r.body.id + ' submitted' : r.body.error;
+      $('evaluate-problems').replaceChildren(...(r.body.problems || []).map((p) => el('li', { text: p })));
+      if (r.ok) { await loadOptional('/evals', 'evals', 'evals'); render(); }
+    } catch (e) { fail('evaluate', e); }
   });
 
   // ---- Submitting a job file: the server's problems beside the fields they name ----
