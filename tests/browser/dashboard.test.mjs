@@ -172,6 +172,28 @@ try {
     await page.waitForSelector(`#jobs tr[data-job="${second}"][data-state="done"]`, { timeout: 30000 });
     check(true, 'the short job turns done on the page by itself');
 
+    // Its weights download as the server has them, then it is deleted.
+    await page.click(`#jobs tr[data-job="${second}"] td:nth-child(2)`);
+    await page.waitForFunction((jobId) => document.getElementById('job-title').textContent.includes(jobId), second);
+    const [download] = await Promise.all([page.waitForEvent('download'), page.click('[data-weights="best_mean"]')]);
+    const saved = JSON.parse(await (await download.createReadStream()).toArray().then((b) => Buffer.concat(b).toString()));
+    const served = await (await fetch(`${base}/jobs/${second}/weights/best_mean`, { headers: { Authorization: `Bearer ${token}` } })).json();
+    check(JSON.stringify(saved) === JSON.stringify(served) && saved.weights.length === 60,
+          `"best mean" downloads the job's best_mean weights (${download.suggestedFilename()})`);
+    page.once('dialog', (d) => d.accept());
+    await page.click('#delete-job');
+    await page.waitForSelector(`#jobs tr[data-job="${second}"]`, { state: 'detached' });
+    check((await apiCall(`/jobs/${second}`)).status === 404, 'Delete removes the job, from the page and the server');
+
+    // The token is asked for once per tab: a reload keeps it (sessionStorage), a new tab asks again.
+    await page.reload();
+    await page.waitForSelector('#main:not([hidden])');
+    check(await page.isHidden('#token-form'), 'after a reload the tab still has its token');
+    const other = await context.newPage();
+    await other.goto(base + '/');
+    await other.waitForSelector('#token-form:not([hidden])');
+    check(true, 'a new tab asks for the token again');
+
     check(pageErrors.length === 0, `no script errors on the page${pageErrors.length ? ': ' + pageErrors.join('; ') : ''}`);
     check(foreign.length === 0, `nothing was requested from another host${foreign.length ? ': ' + foreign.join(', ') : ''}`);
     await context.close();
