@@ -140,12 +140,11 @@ std::string JobService::submit(const nlohmann::json& job_file) {
 }
 
 std::optional<nlohmann::json> JobService::definition(const std::string& id) {
-  if (!store_.get(id)) return std::nullopt;
   try {
     const StoredJob stored = store_.load(id);
     return nlohmann::json{{"job", stored.job}, {"submitted", stored.submitted}};
   } catch (const std::invalid_argument&) {
-    return std::nullopt;  // deleted meanwhile
+    return std::nullopt;  // JobStore::load's answer for no such job
   }
 }
 

@@ -60,7 +60,7 @@ TEST_CASE("event hub: a subscriber that falls behind is dropped, the others and 
   CHECK(hub.subscribers() == 1);
 }
 
-TEST_CASE("event hub: close ends waits at once and refuses new subscribers; queued events still arrive", "[event_hub]") {
+TEST_CASE("event hub: close ends waits at once and refuses new subscribers, queued events still arrive", "[event_hub]") {
   EventHub hub;
   auto s = hub.subscribe();
   hub.publish("job", {{"last", true}});
