@@ -505,6 +505,7 @@
     const had = state.jobs.get(j.id);
     if (had && had.updated > j.updated) return;  // an event newer than this snapshot came first
     state.jobs.set(j.id, j);
+    if (!state.selected) select(j.id);  // the first job to appear is shown without a click
     render();
   }
   function removeJob(id) {
@@ -530,16 +531,18 @@
   async function loadSnapshot() {
     const r = await json('/jobs');
     const seen = new Set(r.body.jobs.map((j) => j.id));
-    Array.from(state.jobs.keys()).filter((id) => !seen.has(id)).forEach((id) => state.jobs.delete(id));
+    Array.from(state.jobs.keys()).filter((id) => !seen.has(id)).forEach(removeJob);
+    // Nothing shown yet: the newest job, curve and definition, once the list is in.
+    const pick = !state.selected && r.body.jobs.length ? r.body.jobs[r.body.jobs.length - 1].id : null;
+    if (pick) state.selected = pick;
     r.body.jobs.forEach(upsertJob);
     const curves = new Set(state.compared);
-    if (state.selected) curves.add(state.selected);
-    else if (r.body.jobs.length) state.selected = r.body.jobs[r.body.jobs.length - 1].id;
+    if (state.selected && !pick) curves.add(state.selected);
     await Promise.all(Array.from(curves).map(loadCurve));
     await Promise.all([loadOptional('/campaigns', 'campaigns', 'campaigns'), loadOptional('/evals', 'evals', 'evals')]);
     if (state.campaigns && !state.campaign && state.campaignList.length) state.campaign = state.campaignList[state.campaignList.length - 1].id;
     if (state.campaign && state.campaigns) await showCampaign(state.campaign);
-    if (state.selected && !state.curves.has(state.selected)) await select(state.selected);
+    if (pick) await select(pick);
     render();
   }
 
