@@ -23,7 +23,7 @@ struct Stream {
   bool greeted = false;
 };
 
-bool write(httplib::DataSink& sink, Stream& stream, const std::string& text) {
+bool send_text(httplib::DataSink& sink, Stream& stream, const std::string& text) {
   stream.last_write = Clock::now();
   return sink.write(text.data(), text.size());
 }
@@ -58,12 +58,12 @@ void add_event_routes(httplib::Server& s, EventHub& hub) {
       // A first line at once, so that the client sees the stream open before any event.
       if (!stream->greeted) {
         stream->greeted = true;
-        return write(sink, *stream, ": locomod events\nretry: 2000\n\n");
+        return send_text(sink, *stream, ": locomod events\nretry: 2000\n\n");
       }
       ServerEvent event;
       switch (stream->subscription->next(event, kWaitSlice)) {
         case EventHub::Subscription::Wait::event:
-          return write(sink, *stream, sse_message(event));
+          return send_text(sink, *stream, sse_message(event));
         case EventHub::Subscription::Wait::closed:
           // Dropped for falling behind, or the hub closed: the client reconnects and reloads.
           sink.done();
@@ -72,7 +72,7 @@ void add_event_routes(httplib::Server& s, EventHub& hub) {
           break;
       }
       if (Clock::now() - stream->last_write < kHeartbeat) return true;
-      return write(sink, *stream, ": heartbeat\n\n");
+      return send_text(sink, *stream, ": heartbeat\n\n");
     });
   });
 }
