@@ -10,8 +10,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Proxies and browsers close a connection that stays silent; a comment line keeps it open.
-constexpr auto kHeartbeat = std::chrono::seconds(15);
 // How long one call of the content provider waits for an event: httplib checks between calls
 // whether the server is stopping, so this bounds how long an open stream delays a stop.
 constexpr auto kWaitSlice = std::chrono::milliseconds(250);
@@ -46,15 +44,15 @@ JobEvents job_events_for(EventHub& hub) {
 
 namespace http {
 
-void add_event_routes(httplib::Server& s, EventHub& hub) {
-  s.Get("/events", [&hub](const httplib::Request&, httplib::Response& res) {
+void add_event_routes(httplib::Server& s, EventHub& hub, std::chrono::milliseconds heartbeat) {
+  s.Get("/events", [&hub, heartbeat](const httplib::Request&, httplib::Response& res) {
     auto stream = std::make_shared<Stream>();
     stream->subscription = hub.subscribe();
     res.set_header("Cache-Control", "no-store");
     // A stream is its connection's last answer: once it ends (the server stopping, say) the
     // connection closes instead of waiting out the keep-alive time for a next request.
     res.set_header("Connection", "close");
-    res.set_chunked_content_provider("text/event-stream", [stream](size_t, httplib::DataSink& sink) {
+    res.set_chunked_content_provider("text/event-stream", [stream, heartbeat](size_t, httplib::DataSink& sink) {
       // A first line at once, so that the client sees the stream open before any event.
       if (!stream->greeted) {
         stream->greeted = true;
@@ -71,7 +69,7 @@ void add_event_routes(httplib::Server& s, EventHub& hub) {
         case EventHub::Subscription::Wait::timeout:
           break;
       }
-      if (Clock::now() - stream->last_write < kHeartbeat) return true;
+      if (Clock::now() - stream->last_write < heartbeat) return true;
       return send_text(sink, *stream, ": heartbeat\n\n");
     });
   });

@@ -1,6 +1,7 @@
 // The routes of the HTTP API, one resource per file; http_api.cpp registers them in order.
 #pragma once
 
+#include <chrono>
 #include <functional>
 #include <string>
 
@@ -26,8 +27,9 @@ namespace http {
 /// POST /jobs, GET /jobs, GET /jobs/{id}, its /curve, /job and /weights/{kind}, POST /jobs/{id}/cancel,
 /// DELETE /jobs/{id}, GET /plugins, GET /health.
 void add_job_routes(httplib::Server& s, JobService& jobs);
-/// GET /events: a text/event-stream of the hub's events, with a comment line every 15 s.
-void add_event_routes(httplib::Server& s, EventHub& hub);
+/// GET /events: a text/event-stream of the hub's events, with a comment line after each
+/// `heartbeat` of silence (proxies and browsers close a connection that stays silent).
+void add_event_routes(httplib::Server& s, EventHub& hub, std::chrono::milliseconds heartbeat = std::chrono::seconds(15));
 /// GET /workers: {"executor": "redis", "workers": heartbeats()} or, without heartbeats, the
 /// local pool's {"executor": "local", "threads", "workers": []}.
 void add_worker_routes(httplib::Server& s, JobService& jobs, std::function<nlohmann::json()> heartbeats);

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <thread>
 
+#include "raw_http_support.h"
 #include "server/jobs/http_api.h"
 #include "server/jobs/http_routes.h"
 #include "server_test_support.h"
@@ -165,4 +166,40 @@ TEST_CASE("event routes: an event is one id, event and data line and a blank lin
   e.type = "job";
   e.data = R"({"id":"x"})";
   CHECK(sse_message(e) == "id: 7\nevent: job\ndata: {\"id\":\"x\"}\n\n");
+}
+
+TEST_CASE("event routes: a silent stream gets a heartbeat comment", "[event_routes]") {
+  EventHub hub;
+  httplib::Server server;
+  http::add_event_routes(server, hub, 200ms);
+  const int port = server.bind_to_any_port("127.0.0.1");
+  std::thread serving([&] { server.listen_after_bind(); });
+  std::string got;
+  httplib::Client c("127.0.0.1", port);
+  c.set_read_timeout(5, 0);
+  const auto start = std::chrono::steady_clock::now();
+  c.Get("/events", [&](const char* data, size_t n) {
+    got.append(data, n);
+    return got.find(": heartbeat\n\n") == std::string::npos;
+  });
+  CHECK(got.find(": heartbeat\n\n") != std::string::npos);
+  CHECK(std::chrono::steady_clock::now() - start < 3000ms);
+  server.stop();
+  serving.join();
+}
+
+TEST_CASE("event routes: a client that stops reading is dropped, publishing never waits for it", "[event_routes]") {
+  Fixture f;
+  test::RawConnection stalled(f.port);
+  REQUIRE(stalled.send("GET /events HTTP/1.1\r\nHost: x\r\n\r\n"));
+  REQUIRE(test::eventually([&] { return f.hub.subscribers() == 1; }));
+  // 40 MB of events, far more than the socket buffers and the client's queue hold.
+  const nlohmann::json big = {{"padding", std::string(20000, 'x')}};
+  const auto start = std::chrono::steady_clock::now();
+  for (int i = 0; i < 2000; ++i) f.hub.publish("job", big);
+  CHECK(std::chrono::steady_clock::now() - start < 5000ms);
+  CHECK(f.hub.subscribers() == 0);
+  // Its connection thread is freed once the write to it times out; others are served meanwhile.
+  httplib::Client c("127.0.0.1", f.port);
+  CHECK(c.Get("/health")->status == 200);
 }
