@@ -176,8 +176,7 @@
     const width = Math.max(400, Math.min(1060, (box.clientWidth || 900)));
     const u = new uPlot({ title: title, width: width, height: 280, scales: { x: { time: false } },
       axes: [{ label: 'iteration' }, { label: yLabel }],
-      series: [{ label: 'iteration' }].concat(names.map((n, i) => ({ label: n, stroke: colours[i % colours.length], spanGaps: true,
-        points: { show: xs.length < 60 } }))) }, data, box);
+      series: [{ label: 'iteration' }].concat(names.map((n, i) => ({ label: n, stroke: colours[i % colours.length], spanGaps: true }))) }, data, box);
     plots[boxId] = { u: u, key: key };
   }
 
