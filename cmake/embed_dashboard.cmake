@@ -2,13 +2,14 @@
 # of its own tree and the page no network at run time.
 #
 # locomod_embed_dashboard(TARGET <library> PAGE <folder> UPLOT <folder>)
-# Fills PAGE/dashboard.html with PAGE/dashboard.js, PAGE/dashboard.css and uPlot from UPLOT
+# Fills PAGE/dashboard.html with the page's scripts and style (PAGE/*.js in the order
+# embed_dashboard_step.cmake lists them, PAGE/dashboard.css) and uPlot from UPLOT
 # (uPlot.iife.min.js, uPlot.min.css) and adds the result to TARGET as dashboard_page() (see
 # server/jobs/dashboard_page.h). Without uPlot the page carries a note instead of the library.
 function(locomod_embed_dashboard)
   cmake_parse_arguments(arg "" "TARGET;PAGE;UPLOT" "" ${ARGN})
   set(output ${CMAKE_CURRENT_BINARY_DIR}/dashboard_page.cpp)
-  set(inputs ${arg_PAGE}/dashboard.html ${arg_PAGE}/dashboard.js ${arg_PAGE}/dashboard.css)
+  file(GLOB inputs CONFIGURE_DEPENDS ${arg_PAGE}/*)
   # uPlot installed after this configure run is embedded once cmake configures again.
   if(EXISTS ${arg_UPLOT}/uPlot.iife.min.js AND EXISTS ${arg_UPLOT}/uPlot.min.css)
     list(APPEND inputs ${arg_UPLOT}/uPlot.iife.min.js ${arg_UPLOT}/uPlot.min.css)

@@ -1,14 +1,11 @@
 // The dashboard of `locomod serve`: jobs, their live learning curves (pushed through GET /events),
 // comparisons, definitions, weights, submission with the server's field-by-field problems,
-// plugins, workers, and the campaigns and evaluations where the server has them. Every request
-// carries the bearer token the user entered, which lives in this tab's sessionStorage only.
+// plugins, workers, and the campaigns and evaluations where the server has them. The parts it
+// uses (requests with the token, plots, the campaign graph) are the dashboard_*.js before it.
 (function () {
   'use strict';
-  const havePlots = typeof uPlot !== 'undefined';
-  const colours = ['#1f77b4', '#d62728', '#2ca02c', '#ff7f0e', '#9467bd', '#8c564b', '#e377c2', '#17becf'];
-  const tokenKey = 'locomod.token';
-  const finalStates = ['done', 'failed', 'cancelled'];
-  const $ = (id) => document.getElementById(id);
+  const LD = window.LocomodDashboard;
+  const { $, el, fmt, duration, localTime, table, stateCell, finalStates, api, json, AuthError } = LD;
 
   const state = {
     jobs: new Map(),      // id -> summary (GET /jobs/{id})
@@ -21,69 +18,6 @@
     evals: null,          // Map id -> eval, null without the route
     workers: null,
   };
-  const plots = {};       // box id -> { u: uPlot, key: series names }
-
-  function el(tag, attrs, children) {
-    const e = document.createElement(tag);
-    Object.entries(attrs || {}).forEach(([k, v]) => {
-      if (k === 'text') e.textContent = v;
-      else if (k.startsWith('on')) e.addEventListener(k.slice(2), v);
-      else if (v !== undefined && v !== null && v !== false) e.setAttribute(k, v === true ? '' : v);
-    });
-    (children || []).forEach((c) => e.appendChild(typeof c === 'string' ? document.createTextNode(c) : c));
-    return e;
-  }
-  function fmt(x, digits) { return x === null || x === undefined || !isFinite(x) ? '–' : Number(x).toPrecision(digits || 4); }
-  function duration(s) {
-    if (s === null || s === undefined || !isFinite(s)) return '–';
-    s = Math.round(s);
-    if (s < 60) return s + ' s';
-    if (s < 3600) return Math.floor(s / 60) + ' min ' + (s % 60) + ' s';
-    return Math.floor(s / 3600) + ' h ' + Math.floor((s % 3600) / 60) + ' min';
-  }
-  function localTime(unix) { return unix ? new Date(unix * 1000).toLocaleString() : '–'; }
-  function table(box, head, rows) {
-    box.replaceChildren(el('tr', {}, head.map((h, i) => el('th', { text: h, class: i ? undefined : 'text' }))),
-      ...rows.map((r) => el('tr', {}, r.map((c) => (c instanceof Node ? el('td', { class: 'text' }, [c]) : el('td', { text: String(c) }))))));
-  }
-  function stateCell(s) { return el('span', { class: 'state-' + s, text: s }); }
-
-  // ---- The API, with the token ----
-
-  class AuthError extends Error {}
-  let token = sessionStorage.getItem(tokenKey) || '';
-
-  async function api(path, options) {
-    const o = Object.assign({}, options);
-    o.headers = Object.assign({}, o.headers);
-    if (token) o.headers.Authorization = 'Bearer ' + token;
-    const res = await fetch(path, o);
-    if (res.status === 401) {
-      askForToken(token ? 'The server refused this token.' : '');
-      throw new AuthError('token needed');
-    }
-    return res;
-  }
-  async function json(path, options) {
-    const res = await api(path, options);
-    const body = await res.json().catch(() => ({ error: 'the answer is not JSON' }));
-    return { status: res.status, ok: res.ok, body: body };
-  }
-  function askForToken(problem) {
-    sessionStorage.removeItem(tokenKey);
-    token = '';
-    $('main').hidden = true;
-    $('token-form').hidden = false;
-    $('token-problem').textContent = problem;
-    $('token').focus();
-  }
-  $('token-form').addEventListener('submit', (e) => {
-    e.preventDefault();
-    token = $('token').value.trim();
-    sessionStorage.setItem(tokenKey, token);
-    $('token').value = '';
-    start();
-  });
 
   function fail(what, e) {
     if (e instanceof AuthError) return;
@@ -162,22 +96,8 @@
     return Array.from(names).sort();
   }
 
-  // One uPlot per box, made again only when its series change; otherwise only its data.
-  function linePlot(boxId, title, yLabel, names, xs, ys) {
-    const box = $(boxId) || document.querySelector('[data-plot="' + boxId + '"]');
-    box.dataset.points = String(xs.length);
-    if (!havePlots) return;
-    const key = title + '|' + names.join('|');
-    const data = [xs].concat(ys);
-    const p = plots[boxId];
-    if (p && p.key === key && box.contains(p.u.root)) { p.u.setData(data); return; }
-    if (p) p.u.destroy();
-    box.replaceChildren();
-    const width = Math.max(400, Math.min(1060, (box.clientWidth || 900)));
-    const u = new uPlot({ title: title, width: width, height: 280, scales: { x: { time: false } },
-      axes: [{ label: 'iteration' }, { label: yLabel }],
-      series: [{ label: 'iteration' }].concat(names.map((n, i) => ({ label: n, stroke: colours[i % colours.length], spanGaps: true }))) }, data, box);
-    plots[boxId] = { u: u, key: key };
+  function plot(name, title, yLabel, names, xs, ys) {
+    LD.linePlot($(name) || document.querySelector('[data-plot="' + name + '"]'), title, yLabel, names, xs, ys);
   }
 
   function renderJob() {
@@ -201,10 +121,10 @@
       box.replaceChildren(el('div', { class: 'plot', 'data-plot': 'reward-plot' }),
         el('div', { class: 'plot', 'data-plot': 'terms-plot' }));
     }
-    linePlot('reward-plot', 'reward per iteration (over its rollouts)', 'reward', ['mean', 'max', 'min'], xs,
+    plot('reward-plot', 'reward per iteration (over its rollouts)', 'reward', ['mean', 'max', 'min'], xs,
       ['mean', 'max', 'min'].map((k) => points.map((p) => p[k])));
     const terms = termNames(points);
-    linePlot('terms-plot', 'reward terms (mean over the rollouts)', 'term', terms, xs,
+    plot('terms-plot', 'reward terms (mean over the rollouts)', 'term', terms, xs,
       terms.map((t) => points.map((p) => (p.terms && p.terms[t] ? p.terms[t].mean : null))));
     $('curve-count').textContent = '(' + points.length + ' iterations so far)';
     const last = points.slice(-10).reverse();
@@ -234,7 +154,7 @@
       return xs.map((x) => (byIteration.has(x) ? byIteration.get(x) : null));
     });
     const labels = ids.map((id) => state.jobs.get(id).name + ' ' + id.slice(0, 6));
-    linePlot('compare-plot', metric + ' per iteration', metric, labels, xs, ys);
+    plot('compare-plot', metric + ' per iteration', metric, labels, xs, ys);
     table($('compare-table'), ['job', 'state', 'iterations', 'best mean', 'last ' + metric],
       ids.map((id) => {
         const j = state.jobs.get(id), pts = curvePoints(id);
@@ -244,9 +164,7 @@
   }
   $('compare-metric').addEventListener('change', render);
 
-  // ---- Campaigns: a graph of steps by dependency depth, each coloured by its state ----
-
-  const stateFill = { waiting: '#f2f2f2', queued: '#e6e6e6', running: '#d4e4fb', done: '#d6f0d6', failed: '#f8d3d8', cancelled: '#f6ecc8' };
+  // ---- Campaigns: the list, and the graph of the one picked (dashboard_graph.js) ----
 
   function renderCampaigns() {
     if (!state.campaigns) return;
@@ -256,51 +174,9 @@
         c.steps_done + '/' + c.steps_total, localTime(c.updated)]));
     const c = state.campaigns.get(state.campaign);
     const box = $('campaign-graph');
-    if (!c) { box.replaceChildren(); return; }
-    const depth = {};
-    const byId = new Map(c.steps.map((s) => [s.id, s]));
-    const depthOf = (s, seen) => {
-      if (depth[s.id] !== undefined) return depth[s.id];
-      if (seen.has(s.id)) return 0;  // a cycle the server would have refused
-      seen.add(s.id);
-      const d = (s.after || []).filter((a) => byId.has(a)).reduce((m, a) => Math.max(m, 1 + depthOf(byId.get(a), seen)), 0);
-      return (depth[s.id] = d);
-    };
-    c.steps.forEach((s) => depthOf(s, new Set()));
-    const columns = [];
-    c.steps.forEach((s) => (columns[depth[s.id]] = columns[depth[s.id]] || []).push(s));
-    const w = 170, h = 46, gapX = 60, gapY = 18;
-    const at = {};
-    columns.forEach((col, x) => col.forEach((s, y) => { at[s.id] = { x: 10 + x * (w + gapX), y: 10 + y * (h + gapY) }; }));
-    const width = 20 + columns.length * (w + gapX), height = 20 + Math.max(...columns.map((col) => col.length)) * (h + gapY);
-    const ns = 'http://www.w3.org/2000/svg';
-    const svg = (tag, attrs, children) => {
-      const e = document.createElementNS(ns, tag);
-      Object.entries(attrs).forEach(([k, v]) => e.setAttribute(k, v));
-      (children || []).forEach((ch) => e.appendChild(ch));
-      return e;
-    };
-    const text = (x, y, t, extra) => { const e = svg('text', Object.assign({ x: x, y: y }, extra || {})); e.textContent = t; return e; };
-    const edges = c.steps.flatMap((s) => (s.after || []).filter((a) => at[a]).map((a) => svg('path', { class: 'edge',
-      d: 'M' + (at[a].x + w) + ',' + (at[a].y + h / 2) + ' C' + (at[a].x + w + gapX / 2) + ',' + (at[a].y + h / 2) + ' ' +
-        (at[s.id].x - gapX / 2) + ',' + (at[s.id].y + h / 2) + ' ' + at[s.id].x + ',' + (at[s.id].y + h / 2) })));
-    const nodes = c.steps.map((s) => {
-      const g = svg('g', { class: 'node', 'data-step': s.id, 'data-state': s.state, transform: 'translate(' + at[s.id].x + ',' + at[s.id].y + ')' }, [
-        svg('rect', { width: w, height: h, fill: stateFill[s.state] || '#fff' }),
-        text(8, 18, s.id, { 'font-weight': 'bold' }),
-        text(8, 36, s.kind + ' · ' + s.state, { class: 'state-' + s.state }),
-      ]);
-      const title = svg('title', {});
-      title.textContent = s.id + ': ' + s.state + (s.job ? ', job ' + s.job : '') + (s.eval ? ', eval ' + s.eval : '') + (s.error ? ' — ' + s.error : '');
-      g.appendChild(title);
-      if (s.job) { g.style.cursor = 'pointer'; g.addEventListener('click', () => select(s.job)); }
-      else if (s.eval) { g.style.cursor = 'pointer'; g.addEventListener('click', () => openReport(s.eval, 'html')); }
-      return g;
-    });
-    const defs = svg('defs', {}, [svg('marker', { id: 'arrow', viewBox: '0 0 10 10', refX: 10, refY: 5, markerWidth: 6, markerHeight: 6, orient: 'auto' },
-      [svg('path', { d: 'M0,0 L10,5 L0,10 z', fill: '#999' })])]);
+    if (!c || !c.steps) { box.replaceChildren(); return; }
     box.replaceChildren(el('h3', { text: c.name + ' — ' + c.state }),
-      svg('svg', { width: width, height: height, viewBox: '0 0 ' + width + ' ' + height }, [defs].concat(edges, nodes)));
+      LD.campaignGraph(c, (step) => (step.job ? select(step.job) : openReport(step.eval, 'html'))));
   }
 
   async function showCampaign(id) {
@@ -423,53 +299,10 @@
     } catch (e) { fail('evaluate', e); }
   });
 
-  // ---- Submitting a job file: the server's problems beside the fields they name ----
-
-  $('job-file').addEventListener('change', async (e) => {
-    const file = e.target.files[0];
-    if (file) $('job-text').value = await file.text();
-  });
-
-  $('submit-job').addEventListener('click', async () => {
-    const text = $('job-text').value;
-    $('submit-message').textContent = 'submitting…';
-    showProblems(text, []);
-    try {
-      const r = await json('/jobs', { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: text });
-      if (r.ok) {
-        $('submit-message').textContent = 'submitted as job ' + r.body.id;
-        await refreshJob(r.body.id);
-        select(r.body.id);
-      } else {
-        $('submit-message').textContent = r.body.error;
-        showProblems(text, r.body.problems || []);
-      }
-    } catch (e) { fail('submit', e); }
-  });
-
-  function showProblems(text, problems) {
-    let file = null;
-    try { file = JSON.parse(text); } catch (e) { /* the server said why */ }
-    const fields = new Map();
-    if (file && typeof file === 'object' && !Array.isArray(file)) Object.keys(file).forEach((k) => fields.set(k, []));
-    const general = [];
-    problems.forEach((p) => {
-      const m = /^field '([^']*)': (.*)$/s.exec(p);
-      if (!m) { general.push(p); return; }
-      const top = m[1].split(/[.[]/)[0];
-      if (!fields.has(top)) fields.set(top, []);
-      fields.get(top).push(m[1] === top ? m[2] : m[1] + ': ' + m[2]);
-    });
-    $('submit-general').replaceChildren(...general.map((p) => el('li', { text: p })));
-    const tableBox = $('submit-fields');
-    tableBox.hidden = problems.length === 0;
-    tableBox.tBodies[0].replaceChildren(...Array.from(fields.entries()).map(([name, why]) => el('tr', {
-      'data-field': name, class: why.length ? 'bad' : undefined }, [
-      el('td', { class: 'text' }, [el('code', { text: name })]),
-      el('td', { class: 'text', text: file && name in file ? JSON.stringify(file[name]).slice(0, 60) : '(not in the file)' }),
-      el('td', { class: 'text problem', text: why.length ? why.join('; ') : 'ok' }),
-    ])));
-  }
+  LD.submitForm(async (id) => {
+    await refreshJob(id);
+    select(id);
+  }, fail);
 
   // ---- Plugins and workers ----
 
@@ -569,23 +402,6 @@
     }
   }
 
-  // EventSource cannot send an Authorization header, so the stream is read with fetch() and
-  // parsed here: blocks separated by a blank line, "event:" and "data:" lines, ":" comments.
-  function dispatchBlock(block) {
-    let type = 'message';
-    const data = [];
-    block.split('\n').forEach((line) => {
-      if (line.startsWith(':')) return;
-      const colon = line.indexOf(':');
-      const field = colon < 0 ? line : line.slice(0, colon);
-      const value = colon < 0 ? '' : line.slice(colon + 1).replace(/^ /, '');
-      if (field === 'event') type = value;
-      else if (field === 'data') data.push(value);
-    });
-    if (!data.length) return;
-    try { onEvent(type, JSON.parse(data.join('\n'))); } catch (e) { fail('event ' + type, e); }
-  }
-
   function setConnection(cls, text) {
     $('connection').className = 'status ' + cls;
     $('connection').textContent = text;
@@ -604,19 +420,9 @@
         // Subscribed first, then the snapshot: an event that lands in between is applied twice,
         // which changes nothing (points are keyed by iteration, jobs by their update time).
         await loadSnapshot();
-        const reader = res.body.getReader();
-        const decoder = new TextDecoder();
-        let buffer = '';
-        for (;;) {
-          const { value, done } = await reader.read();
-          if (done) break;
-          buffer += decoder.decode(value, { stream: true }).replace(/\r\n?/g, '\n');
-          let at;
-          while ((at = buffer.indexOf('\n\n')) >= 0) {
-            dispatchBlock(buffer.slice(0, at));
-            buffer = buffer.slice(at + 2);
-          }
-        }
+        await LD.readEvents(res, (type, data) => {
+          try { onEvent(type, data); } catch (e) { fail('event ' + type, e); }
+        });
       } catch (e) {
         if (e instanceof AuthError) break;
       }
@@ -646,6 +452,7 @@
     }
   }
 
-  if (!havePlots) $('library-note').hidden = false;
+  LD.onToken(start);
+  if (!LD.havePlots) $('library-note').hidden = false;
   start();
 })();
