@@ -1,0 +1,79 @@
+// The dashboard's campaign graph with a real campaign: `locomod serve` runs a campaign of two
+// short jobs, the second starting from the first one's weights, and the page must draw both
+// steps and follow their states to done without a reload. Skipped on a server without
+// campaigns (POST /campaigns answering 404).
+import { spawn } from 'node:child_process';
+import { mkdtempSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+
+import { check, env, skip, withBrowser } from './browser.mjs';
+
+if (!env.locomod) skip('LOCOMOD_BIN is not set (run through ctest)');
+
+const dir = mkdtempSync(join(tmpdir(), 'locomod-campaign-'));
+const job = (iterations, seed) => ({ behaviour: 'base', iterations, rollouts: 4, rollout_seconds: 2, seed });
+const campaign = {
+  format: 'locomod.campaign', version: 1, name: 'dashboard chain',
+  steps: [
+    { id: 'first', job: job(40, 1) },
+    { id: 'second', job: job(10, 2), with: { initial: '@first' }, after: ['first'] },
+  ],
+};
+const server = spawn(env.locomod, ['serve', '--listen', '127.0.0.1:0', '--data', dir, '--workers', '2'],
+                     { env: Object.assign({}, process.env, { LOCOMOD_HOME: env.source }), stdio: ['ignore', 'pipe', 'pipe'] });
+let log = '';
+try {
+  const base = await new Promise((resolve, reject) => {
+    const read = (chunk) => {
+      log += chunk;
+      const m = /listening on (http:\/\/127\.0\.0\.1:\d+)/.exec(log);
+      if (m) resolve(m[1]);
+    };
+    server.stdout.on('data', read);
+    server.stderr.on('data', read);
+    server.on('exit', (code) => reject(new Error(`locomod serve exited (${code}):\n${log}`)));
+  });
+  if ((await fetch(base + '/campaigns')).status === 404) skip('this server has no campaigns (GET /campaigns answers 404)');
+
+  await withBrowser(async (browser) => {
+    const page = await browser.newPage();
+    const errors = [];
+    page.on('pageerror', (e) => errors.push(String(e)));
+    await page.goto(base + '/');
+    await page.waitForSelector('#connection.live');
+    await page.evaluate(() => { window.notReloaded = true; });
+    const answer = await fetch(base + '/campaigns', { method: 'POST', body: JSON.stringify(campaign) });
+    const body = await answer.json();
+    check(answer.status === 201, `the campaign is accepted (${answer.status} ${JSON.stringify(body)})`);
+
+    const node = (id) => `#campaign-graph .node[data-step="${id}"]`;
+    await page.waitForSelector(node('first'), { timeout: 10000 });
+    check(await page.$$eval('#campaign-graph .node', (n) => n.length) === 2 &&
+          await page.$$eval('#campaign-graph .edge', (e) => e.length) === 1, 'the graph has both steps and the arrow between them');
+    // States seen on the graph over time, per step, in order.
+    const seen = { first: [], second: [] };
+    const end = Date.now() + 45000;
+    while (Date.now() < end) {
+      for (const id of ['first', 'second']) {
+        const s = await page.$eval(node(id), (g) => g.dataset.state).catch(() => null);
+        if (s && seen[id][seen[id].length - 1] !== s) seen[id].push(s);
+      }
+      if (seen.second[seen.second.length - 1] === 'done') break;
+      await page.waitForTimeout(100);
+    }
+    check(seen.first.includes('running') && seen.first[seen.first.length - 1] === 'done',
+          `the first step is shown running, then done (${seen.first.join(' → ')})`);
+    check(['waiting', 'queued'].includes(seen.second[0]) && seen.second[seen.second.length - 1] === 'done',
+          `the second step waits for the first, then is done (${seen.second.join(' → ')})`);
+    await page.waitForFunction(() => document.querySelector('#campaign-graph h3').textContent === 'dashboard chain — done',
+                               null, { timeout: 10000 });
+    check(true, 'the campaign is shown done');
+    check(await page.evaluate(() => window.notReloaded === true), 'all without a reload');
+    check(errors.length === 0, `no script errors${errors.length ? ': ' + errors.join('; ') : ''}`);
+  });
+} finally {
+  server.kill('SIGTERM');
+  await new Promise((r) => (server.exitCode !== null ? r() : server.on('exit', r)));
+  rmSync(dir, { recursive: true, force: true });
+}
