@@ -160,7 +160,7 @@ try {
       check(problem && cell.includes(problem.slice(`field '${field}': `.length)),
             `the problem of '${field}' shows beside it: ${cell}`);
     }
-    check(await page.textContent('#submit-fields tr[data-field="behaviour"] td.problem') === 'ok',
+    check(await page.textContent('#submit-fields tr[data-field="behaviour"]:not(.bad) td:last-child') === 'ok',
           'a good field is not marked');
 
     // Cancel from the job's panel.

@@ -26,7 +26,7 @@
       'data-field': name, class: why.length ? 'bad' : undefined }, [
       el('td', { class: 'text' }, [el('code', { text: name })]),
       el('td', { class: 'text', text: file && name in file ? JSON.stringify(file[name]).slice(0, 60) : '(not in the file)' }),
-      el('td', { class: 'text problem', text: why.length ? why.join('; ') : 'ok' }),
+      el('td', { class: why.length ? 'text problem' : 'text muted', text: why.length ? why.join('; ') : 'ok' }),
     ])));
   }
 
@@ -46,7 +46,7 @@
           $('submit-message').textContent = 'submitted as job ' + r.body.id;
           await onSubmitted(r.body.id);
         } else {
-          $('submit-message').textContent = r.body.error;
+          $('submit-message').replaceChildren(el('span', { class: 'problem', text: r.body.error }));
           showProblems(text, r.body.problems || []);
         }
       } catch (e) { fail('submit', e); }
