@@ -58,12 +58,12 @@ void serve(ServeOptions o) {
 
   auto plugins = std::make_shared<const PluginRegistry>(PluginRegistry::load_default());
   std::shared_ptr<Executor> executor;
-  ApiServices services;
+  std::function<nlohmann::json()> heartbeats;
   if (o.redis.empty()) {
     executor = std::make_shared<LocalPool>(plugins, o.workers);
   } else {
     auto redis = std::make_shared<RedisExecutor>(o.redis);
-    services.worker_heartbeats = [redis] {
+    heartbeats = [redis] {
       nlohmann::json out = nlohmann::json::array();
       for (const WorkerHeartbeat& w : redis->heartbeats())
         out.push_back({{"name", w.name}, {"last_seen", w.last_seen}, {"alive", w.alive}});
@@ -77,9 +77,11 @@ void serve(ServeOptions o) {
   so.durable = o.durable;
   // Before the service: its runners publish from the moment it resumes a job.
   EventHub events;
-  services.events = &events;
   JobService service(so, plugins, executor, job_events_for(events));
-  HttpApi api(service, o.token, services);
+  ApiServices services{service};
+  services.events = &events;
+  services.worker_heartbeats = heartbeats;
+  HttpApi api(services, o.token);
   port = api.bind(host, port);
   spdlog::info("locomod serve: listening on http://{}:{} (data {}, {}{})", host, port, o.data,
                o.redis.empty() ? "local pool of " + std::to_string(executor->workers()) + " workers" : "redis " + o.redis,

@@ -50,8 +50,8 @@ class HttpApi::Server : public httplib::Server {
   void widen_backlog() { ::listen(svr_sock_, SOMAXCONN); }
 };
 
-HttpApi::HttpApi(JobService& service, std::string token, ApiServices services)
-    : service_(service), token_(std::move(token)), services_(std::move(services)), server_(std::make_unique<Server>()) {
+HttpApi::HttpApi(ApiServices services, std::string token)
+    : services_(std::move(services)), token_(std::move(token)), server_(std::make_unique<Server>()) {
   set_limits(*server_);
   routes();
 }
@@ -126,9 +126,9 @@ void HttpApi::routes() {
   });
 
   http::add_dashboard_routes(s);
-  http::add_job_routes(s, service_);
+  http::add_job_routes(s, services_.jobs);
   if (services_.events) http::add_event_routes(s, *services_.events);
-  http::add_worker_routes(s, service_, services_.worker_heartbeats);
+  http::add_worker_routes(s, services_.jobs, services_.worker_heartbeats);
   s.Post(".*", [](const httplib::Request& req, httplib::Response& res, const httplib::ContentReader& read) {
     if (http::read_body(req, read, res)) http::error(res, 404, "no such route");
   });

@@ -15,8 +15,10 @@ namespace locomod {
 /// 127.0.0.0/8, ::1 or "localhost": the only addresses a server without a token may listen on.
 bool is_loopback(const std::string& host);
 
-/// What the API serves beyond the jobs; each part is optional.
+/// What the routes serve. Only the job service is required; routes of a part not given are not
+/// there (404), or answer what they can without it.
 struct ApiServices {
+  JobService& jobs;
   /// GET /events streams its events (feed it with job_events_for()); without one, no such route.
   EventHub* events = nullptr;
   /// GET /workers answers {"executor": "redis", "workers": what this returns}; without it, the
@@ -29,7 +31,8 @@ struct ApiServices {
 /// are JSON {"error": message[, "problems": [...]]}.
 class HttpApi {
  public:
-  HttpApi(JobService& service, std::string token, ApiServices services = {});
+  HttpApi(ApiServices services, std::string token);
+  HttpApi(JobService& service, std::string token) : HttpApi(ApiServices{service}, std::move(token)) {}
   ~HttpApi();
   HttpApi(const HttpApi&) = delete;
   HttpApi& operator=(const HttpApi&) = delete;
@@ -44,9 +47,8 @@ class HttpApi {
  private:
   class Server;  // httplib's, with room to queue a burst of connections
   void routes();
-  JobService& service_;
-  std::string token_;
   ApiServices services_;
+  std::string token_;
   std::unique_ptr<Server> server_;
 };
 

@@ -22,7 +22,7 @@ struct Fixture {
       : token(t),
         dir("events"),
         service(opts(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>(20ms), job_events_for(hub)),
-        api(service, t, services(hub)) {
+        api(services(service, hub), t) {
     port = api.bind("127.0.0.1", 0);
     thread = std::thread([this] { api.serve(); });
     REQUIRE(test::eventually([&] { return bool(httplib::Client("127.0.0.1", port).Get("/health", auth())); }));
@@ -36,8 +36,8 @@ struct Fixture {
     o.data_dir = d;
     return o;
   }
-  static ApiServices services(EventHub& hub) {
-    ApiServices s;
+  static ApiServices services(JobService& jobs, EventHub& hub) {
+    ApiServices s{jobs};
     s.events = &hub;
     return s;
   }

@@ -13,9 +13,9 @@ using namespace locomod;
 namespace {
 
 struct Fixture {
-  explicit Fixture(ApiServices services)
+  explicit Fixture(std::function<nlohmann::json()> heartbeats)
       : dir("workers"), service(opts(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>()),
-        api(service, "", std::move(services)) {
+        api(services(service, std::move(heartbeats)), "") {
     port = api.bind("127.0.0.1", 0);
     thread = std::thread([this] { api.serve(); });
     REQUIRE(test::eventually([&] { return bool(client().Get("/health")); }));
@@ -23,6 +23,11 @@ struct Fixture {
   ~Fixture() {
     api.stop();
     thread.join();
+  }
+  static ApiServices services(JobService& jobs, std::function<nlohmann::json()> heartbeats) {
+    ApiServices s{jobs};
+    s.worker_heartbeats = std::move(heartbeats);
+    return s;
   }
   static JobServiceOptions opts(const std::string& d) {
     JobServiceOptions o;
@@ -40,7 +45,7 @@ struct Fixture {
 }  // namespace
 
 TEST_CASE("worker routes: a local pool has no workers with heartbeats, only its threads", "[worker_routes]") {
-  Fixture f({});
+  Fixture f(nullptr);
   const auto r = f.client().Get("/workers");
   REQUIRE(r->status == 200);
   const nlohmann::json body = nlohmann::json::parse(r->body);
@@ -51,12 +56,10 @@ TEST_CASE("worker routes: a local pool has no workers with heartbeats, only its 
 
 TEST_CASE("worker routes: with heartbeats, the workers as they report, or a 503 when they cannot be read", "[worker_routes]") {
   std::atomic<bool> reachable{true};
-  ApiServices services;
-  services.worker_heartbeats = [&reachable] {
+  Fixture f([&reachable] {
     if (!reachable) throw std::runtime_error("redis://127.0.0.1:1: connection refused");
     return nlohmann::json::array({{{"name", "w1"}, {"last_seen", 1.5e9}, {"alive", true}}});
-  };
-  Fixture f(services);
+  });
   nlohmann::json body = nlohmann::json::parse(f.client().Get("/workers")->body);
   CHECK(body["executor"] == "redis");
   REQUIRE(body["workers"].size() == 1);
