@@ -78,7 +78,9 @@ void serve(ServeOptions o) {
   // Before the service: its runners publish from the moment it resumes a job.
   EventHub events;
   JobService service(so, plugins, executor, job_events_for(events));
+  CampaignService campaigns(service, o.data);
   ApiServices services{service};
+  services.campaigns = &campaigns;
   services.events = &events;
   services.worker_heartbeats = heartbeats;
   HttpApi api(services, o.token);

@@ -127,6 +127,7 @@ void HttpApi::routes() {
 
   http::add_dashboard_routes(s);
   http::add_job_routes(s, services_.jobs);
+  if (services_.campaigns) http::add_campaign_routes(s, *services_.campaigns);
   if (services_.events) http::add_event_routes(s, *services_.events);
   http::add_worker_routes(s, services_.jobs, services_.worker_heartbeats);
   s.Post(".*", [](const httplib::Request& req, httplib::Response& res, const httplib::ContentReader& read) {

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "server/jobs/campaign_service.h"
 #include "server/jobs/event_hub.h"
 #include "server/jobs/job_service.h"
 
@@ -19,6 +20,7 @@ bool is_loopback(const std::string& host);
 /// there (404), or answer what they can without it.
 struct ApiServices {
   JobService& jobs;
+  CampaignService* campaigns = nullptr;
   /// GET /events streams its events (feed it with job_events_for()); without one, no such route.
   EventHub* events = nullptr;
   /// GET /workers answers {"executor": "redis", "workers": what this returns}; without it, the

@@ -8,6 +8,7 @@
 #include <httplib.h>
 #include <nlohmann/json.hpp>
 
+#include "server/jobs/campaign_service.h"
 #include "server/jobs/event_hub.h"
 #include "server/jobs/job_service.h"
 
@@ -27,6 +28,9 @@ namespace http {
 /// POST /jobs, GET /jobs, GET /jobs/{id}, its /curve, /job and /weights/{kind}, POST /jobs/{id}/cancel,
 /// DELETE /jobs/{id}, GET /plugins, GET /health.
 void add_job_routes(httplib::Server& s, JobService& jobs);
+/// POST /campaigns, GET /campaigns, GET /campaigns/{id}, POST /campaigns/{id}/cancel,
+/// DELETE /campaigns/{id}.
+void add_campaign_routes(httplib::Server& s, CampaignService& campaigns);
 /// GET /events: a text/event-stream of the hub's events, with a comment line after each
 /// `heartbeat` of silence (proxies and browsers close a connection that stays silent).
 void add_event_routes(httplib::Server& s, EventHub& hub, std::chrono::milliseconds heartbeat = std::chrono::seconds(15));
