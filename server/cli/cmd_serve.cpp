@@ -14,6 +14,7 @@
 #include "server/cli/stop_signals.h"
 #include "server/cluster/redis_executor.h"
 #include "server/execution/local_pool.h"
+#include "server/jobs/campaign_watch.h"
 #include "server/jobs/event_hub.h"
 #include "server/jobs/http_api.h"
 #include "server/jobs/http_routes.h"
@@ -79,6 +80,7 @@ void serve(ServeOptions o) {
   EventHub events;
   JobService service(so, plugins, executor, job_events_for(events));
   CampaignService campaigns(service, o.data);
+  CampaignWatch campaign_events(campaigns, events);
   ApiServices services{service};
   services.campaigns = &campaigns;
   services.events = &events;

@@ -386,11 +386,18 @@
       const c = state.curves.get(data.job);
       if (c) { c.set(data.point.iteration, data.point); render(); }
     } else if (type === 'campaign' && state.campaigns) {
+      if (data.deleted) {
+        state.campaigns.delete(data.id);
+        state.campaignList = state.campaignList.filter((c) => c.id !== data.id);
+        if (state.campaign === data.id) state.campaign = null;
+        render();
+        return;
+      }
       state.campaigns.set(data.id, data);
-      const row = state.campaignList.find((c) => c.id === data.id);
-      const done = data.steps.filter((s) => s.state === 'done').length;
+      const done = data.steps.filter((st) => st.state === 'done').length;
       const summary = { id: data.id, name: data.name, state: data.state, steps_done: done, steps_total: data.steps.length,
         created: data.created, updated: data.updated };
+      const row = state.campaignList.find((c) => c.id === data.id);
       if (row) Object.assign(row, summary); else state.campaignList.push(summary);
       if (!state.campaign) state.campaign = data.id;
       render();

@@ -3,7 +3,7 @@
 (function () {
   'use strict';
   const LD = window.LocomodDashboard;
-  const fill = { waiting: '#f2f2f2', queued: '#e6e6e6', running: '#d4e4fb', done: '#d6f0d6', failed: '#f8d3d8', cancelled: '#f6ecc8' };
+  const fill = { waiting: '#f2f2f2', queued: '#e6e6e6', running: '#d4e4fb', done: '#d6f0d6', failed: '#f8d3d8', cancelled: '#f6ecc8', skipped: '#ececec' };
   const w = 170, h = 46, gapX = 60, gapY = 18;
 
   function svg(tag, attrs, children) {
