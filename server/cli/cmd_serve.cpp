@@ -16,7 +16,10 @@
 #include "server/execution/local_pool.h"
 #include "server/jobs/campaign_service.h"
 #include "server/jobs/eval_service.h"
+#include "server/jobs/campaign_watch.h"
+#include "server/jobs/event_hub.h"
 #include "server/jobs/http_api.h"
+#include "server/jobs/http_routes.h"
 
 namespace locomod::cli {
 
@@ -58,19 +61,39 @@ void serve(ServeOptions o) {
 
   auto plugins = std::make_shared<const PluginRegistry>(PluginRegistry::load_default());
   std::shared_ptr<Executor> executor;
-  if (o.redis.empty()) executor = std::make_shared<LocalPool>(plugins, o.workers);
-  else executor = std::make_shared<RedisExecutor>(o.redis);
+  std::function<nlohmann::json()> heartbeats;
+  if (o.redis.empty()) {
+    executor = std::make_shared<LocalPool>(plugins, o.workers);
+  } else {
+    auto redis = std::make_shared<RedisExecutor>(o.redis);
+    heartbeats = [redis] {
+      nlohmann::json out = nlohmann::json::array();
+      for (const WorkerHeartbeat& w : redis->heartbeats())
+        out.push_back({{"name", w.name}, {"last_seen", w.last_seen}, {"alive", w.alive}});
+      return out;
+    };
+    executor = redis;
+  }
   JobServiceOptions so;
   so.data_dir = o.data;
   so.max_running = o.max_running;
   so.durable = o.durable;
-  JobService service(so, plugins, executor);
+  // Before the service: its runners publish from the moment it resumes a job.
+  EventHub events;
+  JobService service(so, plugins, executor, job_events_for(events));
   EvalServiceOptions eo;
   eo.data_dir = o.data;
   eo.durable = o.durable;
+  eo.on_change = [&events](const nlohmann::json& e) { events.publish("eval", e); };
   EvalService evals(eo, service);  // after the job service, whose executor it uses: stops first
   CampaignService campaigns(service, o.data, &evals);
-  HttpApi api(ApiServices{service, &evals, &campaigns}, o.token);
+  CampaignWatch campaign_events(campaigns, events);
+  ApiServices services{service};
+  services.evals = &evals;
+  services.campaigns = &campaigns;
+  services.events = &events;
+  services.worker_heartbeats = heartbeats;
+  HttpApi api(services, o.token);
   port = api.bind(host, port);
   spdlog::info("locomod serve: listening on http://{}:{} (data {}, {}{})", host, port, o.data,
                o.redis.empty() ? "local pool of " + std::to_string(executor->workers()) + " workers" : "redis " + o.redis,
@@ -78,6 +101,7 @@ void serve(ServeOptions o) {
   std::thread waiter([&] {
     const int sig = signals.wait();
     spdlog::info("locomod serve: signal {}, stopping (unfinished jobs resume on the next start)", sig);
+    events.close();  // ends the open event streams at once
     api.stop();
   });
   api.serve();

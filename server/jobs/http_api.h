@@ -1,6 +1,7 @@
 // The job server's HTTP/JSON API over a JobService (cpp-httplib).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -12,21 +13,27 @@ namespace locomod {
 
 class CampaignService;
 class EvalService;
+class EventHub;
 
 /// 127.0.0.0/8, ::1 or "localhost": the only addresses a server without a token may listen on.
 bool is_loopback(const std::string& host);
 
-/// What the routes serve. Only the job service is required; routes of a service not given are
-/// not there (404).
+/// What the routes serve. Only the job service is required; routes of a part not given are not
+/// there (404), or answer what they can without it.
 struct ApiServices {
   JobService& jobs;
   EvalService* evals = nullptr;
   CampaignService* campaigns = nullptr;
+  /// GET /events streams its events (feed it with job_events_for()); without one, no such route.
+  EventHub* events = nullptr;
+  /// GET /workers answers {"executor": "redis", "workers": what this returns}; without it, the
+  /// local pool's thread count.
+  std::function<nlohmann::json()> worker_heartbeats;
 };
 
-/// The job server's API: the routes of http_routes.h behind one gate. With a token every request
-/// must carry "Authorization: Bearer <token>" (else 401). Errors are JSON {"error": message[,
-/// "problems": [...]]}.
+/// The job server's API and its dashboard: the routes of http_routes.h behind one gate. With a
+/// token every request but GET / must carry "Authorization: Bearer <token>" (else 401). Errors
+/// are JSON {"error": message[, "problems": [...]]}.
 class HttpApi {
  public:
   HttpApi(ApiServices services, std::string token);

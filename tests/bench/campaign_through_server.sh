@@ -67,5 +67,4 @@ done < <("$locomod" campaigns "$id" --json --server "$server" |
          python3 -c 'import json,sys; [print(s["id"], s["job"]) for s in json.load(sys.stdin)["steps"] if s["job"]]')
 echo "campaign through the server, 2 Redis workers, $kills kills: state $(state), $wall s wall"
 echo "  weight sets identical to the committed ones: $same of $((same + differ))"
-echo "  rollouts per worker: $(grep -c . "$tmp"/worker-1.log 2>/dev/null || echo ?) / $(grep -c . "$tmp"/worker-2.log 2>/dev/null || echo ?) log lines"
 [ "$differ" -eq 0 ] && [ "$(state)" = done ]

@@ -1,0 +1,465 @@
+// The dashboard of `locomod serve`: jobs, their live learning curves (pushed through GET /events),
+// comparisons, definitions, weights, submission with the server's field-by-field problems,
+// plugins, workers, and the campaigns and evaluations where the server has them. The parts it
+// uses (requests with the token, plots, the campaign graph) are the dashboard_*.js before it.
+(function () {
+  'use strict';
+  const LD = window.LocomodDashboard;
+  const { $, el, fmt, duration, localTime, table, stateCell, finalStates, api, json, AuthError } = LD;
+
+  const state = {
+    jobs: new Map(),      // id -> summary (GET /jobs/{id})
+    curves: new Map(),    // id -> Map iteration -> point, for jobs whose curve was loaded
+    selected: null,       // job id shown in the job section
+    compared: new Set(),  // job ids overlaid in the compare plot
+    campaigns: null,      // Map id -> campaign (GET /campaigns/{id}), null without the route
+    campaignList: [],
+    campaign: null,       // id of the campaign drawn
+    evals: null,          // Map id -> eval, null without the route
+    workers: null,
+  };
+
+  function fail(what, e) {
+    if (e instanceof AuthError) return;
+    $('failure').hidden = false;
+    $('failure').textContent = what + ': ' + (e && e.message ? e.message : e);
+  }
+
+  // ---- Rendering, at most a few times a second however fast events come ----
+
+  let renderTimer = null;
+  function render() {
+    if (renderTimer) return;
+    renderTimer = setTimeout(() => {
+      renderTimer = null;
+      renderJobs();
+      renderJob();
+      renderCompare();
+      renderCampaigns();
+      renderEvals();
+    }, 100);
+  }
+
+  // Rows stay in place and only their cells change, so that a click or a tick in progress is
+  // never lost to an update.
+  const jobRows = new Map();  // id -> { row, cells }
+  function jobRow(id) {
+    if (jobRows.has(id)) return jobRows.get(id);
+    const box = el('input', { type: 'checkbox', title: 'compare', onchange: (e) => { toggleCompare(id, e.target.checked); } });
+    const cells = Array.from({ length: 10 }, () => el('td'));
+    const row = el('tr', { 'data-job': id, onclick: (e) => { if (e.target !== box) select(id); } }, [el('td', {}, [box])].concat(cells));
+    const r = { row: row, box: box, cells: cells };
+    jobRows.set(id, r);
+    return r;
+  }
+  function renderJobs() {
+    const body = $('jobs').tBodies[0];
+    const jobs = Array.from(state.jobs.values());
+    $('no-jobs').hidden = jobs.length > 0;
+    Array.from(jobRows.keys()).filter((id) => !state.jobs.has(id)).forEach((id) => { jobRows.get(id).row.remove(); jobRows.delete(id); });
+    jobs.forEach((j, i) => {
+      const r = jobRow(j.id);
+      r.row.dataset.state = j.state;
+      r.row.classList.toggle('selected', j.id === state.selected);
+      r.box.checked = state.compared.has(j.id);
+      const share = j.iterations ? j.iteration / j.iterations : 0;
+      const contents = [
+        [j.name + (j.step ? ' (step ' + j.step + ')' : ''), 'text'],
+        [j.id, 'text muted'],
+        [stateCell(j.state), 'text job-state'],
+        [j.behaviour, 'text'],
+        [j.robot || '–', 'text'],
+        [el('span', {}, [el('span', { class: 'bar-box' }, [el('span', { class: 'bar', style: 'width:' + Math.round(80 * share) + 'px' })]),
+          j.iteration + '/' + j.iterations]), ''],
+        [j.state === 'queued' ? 'queued' : duration(j.time_left_s), ''],
+        [fmt(j.best_mean_reward), ''],
+        [fmt(j.mean_reward), ''],
+        [localTime(j.updated), 'text muted'],
+      ];
+      contents.forEach(([c, cls], k) => {
+        const td = r.cells[k];
+        td.className = cls;
+        if (typeof c === 'string') { if (td.textContent !== c || td.children.length) td.textContent = c; }
+        else td.replaceChildren(c);
+      });
+      if (body.children[i] !== r.row) body.insertBefore(r.row, body.children[i] || null);
+    });
+  }
+
+  function curvePoints(id) {
+    const c = state.curves.get(id);
+    return c ? Array.from(c.values()).sort((a, b) => a.iteration - b.iteration) : [];
+  }
+  function termNames(points) {
+    const names = new Set();
+    points.forEach((p) => Object.keys(p.terms || {}).forEach((t) => names.add(t)));
+    return Array.from(names).sort();
+  }
+
+  function plot(name, title, yLabel, names, xs, ys) {
+    LD.linePlot($(name) || document.querySelector('[data-plot="' + name + '"]'), title, yLabel, names, xs, ys);
+  }
+
+  function renderJob() {
+    const j = state.jobs.get(state.selected);
+    $('job-section').hidden = !j;
+    if (!j) return;
+    $('job-title').textContent = j.name + ' (' + j.id + ')';
+    $('job-line').replaceChildren(stateCell(j.state), ' · ' + j.behaviour + ' on ' + (j.robot || '–') + ' · iteration ' +
+      j.iteration + '/' + j.iterations + ' · best mean ' + fmt(j.best_mean_reward) + ' · best max ' + fmt(j.best_max_reward) +
+      ' · sigma ' + fmt(j.sigma, 3) + ' · ' + fmt(j.seconds_per_iteration, 3) + ' s per iteration · left ' +
+      (j.state === 'queued' ? 'queued' : duration(j.time_left_s)));
+    $('job-error').textContent = j.error || '';
+    document.querySelectorAll('[data-weights]').forEach((b) => { b.disabled = j.iteration === 0; });
+    $('cancel-job').disabled = finalStates.includes(j.state);
+    $('evaluate').hidden = !state.evals;
+
+    const points = curvePoints(j.id);
+    const xs = points.map((p) => p.iteration);
+    const box = $('curve-plots');
+    if (!box.querySelector('[data-plot="reward-plot"]')) {
+      box.replaceChildren(el('div', { class: 'plot', 'data-plot': 'reward-plot' }),
+        el('div', { class: 'plot', 'data-plot': 'terms-plot' }));
+    }
+    plot('reward-plot', 'reward per iteration (over its rollouts)', 'reward', ['mean', 'max', 'min'], xs,
+      ['mean', 'max', 'min'].map((k) => points.map((p) => p[k])));
+    const terms = termNames(points);
+    plot('terms-plot', 'reward terms (mean over the rollouts)', 'term', terms, xs,
+      terms.map((t) => points.map((p) => (p.terms && p.terms[t] ? p.terms[t].mean : null))));
+    $('curve-count').textContent = '(' + points.length + ' iterations so far)';
+    const last = points.slice(-10).reverse();
+    table($('curve-table'), ['iteration', 'mean', 'max', 'min', 'sigma', 'failures', 's'].concat(terms),
+      last.map((p) => [p.iteration, fmt(p.mean), fmt(p.max), fmt(p.min), fmt(p.sigma, 3), p.failures, fmt(p.seconds, 3)]
+        .concat(terms.map((t) => (p.terms && p.terms[t] ? fmt(p.terms[t].mean) : '–')))));
+  }
+
+  function renderCompare() {
+    const ids = Array.from(state.compared).filter((id) => state.jobs.has(id));
+    $('compare-section').hidden = ids.length === 0;
+    if (!ids.length) return;
+    const select = $('compare-metric');
+    const terms = new Set();
+    ids.forEach((id) => termNames(curvePoints(id)).forEach((t) => terms.add(t)));
+    const options = ['mean', 'max', 'min', 'sigma'].concat(Array.from(terms).sort().map((t) => 'term ' + t));
+    if (Array.from(select.options).map((o) => o.value).join() !== options.join()) {
+      const was = select.value;
+      select.replaceChildren(...options.map((o) => el('option', { value: o, text: o })));
+      if (options.includes(was)) select.value = was;
+    }
+    const metric = select.value || 'mean';
+    const value = (p) => (metric.startsWith('term ') ? (p.terms && p.terms[metric.slice(5)] ? p.terms[metric.slice(5)].mean : null) : p[metric]);
+    const xs = Array.from(new Set(ids.flatMap((id) => curvePoints(id).map((p) => p.iteration)))).sort((a, b) => a - b);
+    const ys = ids.map((id) => {
+      const byIteration = new Map(curvePoints(id).map((p) => [p.iteration, value(p)]));
+      return xs.map((x) => (byIteration.has(x) ? byIteration.get(x) : null));
+    });
+    const labels = ids.map((id) => state.jobs.get(id).name + ' ' + id.slice(0, 6));
+    plot('compare-plot', metric + ' per iteration', metric, labels, xs, ys);
+    table($('compare-table'), ['job', 'state', 'iterations', 'best mean', 'last ' + metric],
+      ids.map((id) => {
+        const j = state.jobs.get(id), pts = curvePoints(id);
+        return [j.name + ' ' + id, j.state, j.iteration + '/' + j.iterations, fmt(j.best_mean_reward),
+          pts.length ? fmt(value(pts[pts.length - 1])) : '–'];
+      }));
+  }
+  $('compare-metric').addEventListener('change', render);
+
+  // ---- Campaigns: the list, and the graph of the one picked (dashboard_graph.js) ----
+
+  function renderCampaigns() {
+    if (!state.campaigns) return;
+    $('campaigns-section').hidden = false;
+    table($('campaigns'), ['campaign', 'id', 'state', 'steps done', 'updated'], state.campaignList.map((c) =>
+      [el('a', { href: '#', text: c.name, onclick: (e) => { e.preventDefault(); showCampaign(c.id); } }), c.id, stateCell(c.state),
+        c.steps_done + '/' + c.steps_total, localTime(c.updated)]));
+    const c = state.campaigns.get(state.campaign);
+    const box = $('campaign-graph');
+    if (!c || !c.steps) { box.replaceChildren(); return; }
+    box.replaceChildren(el('h3', { text: c.name + ' — ' + c.state }),
+      LD.campaignGraph(c, (step) => (step.job ? select(step.job) : openReport(step.eval, 'html'))));
+  }
+
+  async function showCampaign(id) {
+    state.campaign = id;
+    try {
+      const r = await json('/campaigns/' + id);
+      if (r.ok) state.campaigns.set(id, r.body);
+    } catch (e) { fail('campaign ' + id, e); }
+    render();
+  }
+
+  // ---- Evaluations and their reports (fetched with the token, opened from memory) ----
+
+  function renderEvals() {
+    if (!state.evals) return;
+    $('evals-section').hidden = false;
+    table($('evals'), ['evaluation', 'id', 'state', 'done', 'error', 'report'], Array.from(state.evals.values()).map((v) =>
+      [v.name, v.id, stateCell(v.state), v.done + '/' + v.total, v.error || '',
+        v.state === 'done' ? el('span', {}, ['html', 'json', 'csv'].map((k) => el('button', { text: k, 'data-report': k,
+          onclick: () => openReport(v.id, k) }))) : '–']));
+  }
+
+  async function openReport(id, kind) {
+    try {
+      const res = await api('/evals/' + id + '/report.' + kind);
+      if (!res.ok) throw new Error('report.' + kind + ' answered ' + res.status);
+      const type = { html: 'text/html', json: 'application/json', csv: 'text/csv' }[kind];
+      const url = URL.createObjectURL(new Blob([await res.arrayBuffer()], { type: type }));
+      if (kind === 'html') window.open(url, '_blank');
+      else saveUrl(url, 'eval-' + id + '.' + kind);
+      setTimeout(() => URL.revokeObjectURL(url), 60000);
+    } catch (e) { fail('report of evaluation ' + id, e); }
+  }
+
+  // ---- The selected job: curve, definition, weights, cancel, delete ----
+
+  async function loadCurve(id) {
+    const r = await json('/jobs/' + id + '/curve');
+    if (!r.ok) return;
+    const c = state.curves.get(id) || new Map();
+    r.body.curve.forEach((p) => c.set(p.iteration, p));
+    state.curves.set(id, c);
+  }
+
+  async function select(id) {
+    state.selected = id;
+    $('job-message').textContent = '';
+    $('resolved-job').textContent = $('submitted-job').textContent = '…';
+    render();
+    try {
+      await loadCurve(id);
+      const d = await json('/jobs/' + id + '/job');
+      if (state.selected !== id) return;
+      $('resolved-job').textContent = d.ok ? JSON.stringify(d.body.job, null, 2) : d.body.error;
+      $('submitted-job').textContent = d.ok ? JSON.stringify(d.body.submitted, null, 2) : '';
+    } catch (e) { fail('job ' + id, e); }
+    render();
+  }
+
+  async function toggleCompare(id, on) {
+    if (on) {
+      state.compared.add(id);
+      try { await loadCurve(id); } catch (e) { fail('curve of ' + id, e); }
+    } else state.compared.delete(id);
+    render();
+  }
+
+  function saveUrl(url, name) {
+    const a = el('a', { href: url, download: name });
+    document.body.appendChild(a);
+    a.click();
+    a.remove();
+  }
+
+  document.querySelectorAll('[data-weights]').forEach((b) => b.addEventListener('click', async () => {
+    const id = state.selected, kind = b.dataset.weights;
+    try {
+      const res = await api('/jobs/' + id + '/weights/' + kind);
+      if (!res.ok) { $('job-message').textContent = (await res.json()).error; return; }
+      const url = URL.createObjectURL(await res.blob());
+      saveUrl(url, (state.jobs.get(id).name || 'job') + '-' + id + '-' + kind + '.json');
+      setTimeout(() => URL.revokeObjectURL(url), 60000);
+    } catch (e) { fail('weights', e); }
+  }));
+
+  $('cancel-job').addEventListener('click', async () => {
+    const id = state.selected;
+    $('job-message').textContent = 'cancelling…';
+    try {
+      const r = await json('/jobs/' + id + '/cancel', { method: 'POST' });
+      $('job-message').textContent = r.ok ? 'cancelled' : r.body.error;
+      if (r.ok) upsertJob(r.body);
+    } catch (e) { fail('cancel', e); }
+  });
+
+  $('delete-job').addEventListener('click', async () => {
+    const id = state.selected;
+    if (!confirm('Delete job ' + id + ' with its iterations and weight files?')) return;
+    try {
+      const r = await json('/jobs/' + id, { method: 'DELETE' });
+      if (r.ok) removeJob(id);
+      else $('job-message').textContent = r.body.error;
+    } catch (e) { fail('delete', e); }
+  });
+
+  // "Evaluate this job's best weights with plan X": a plan path under the server's tree, or a plan's JSON.
+  $('evaluate-job').addEventListener('click', async () => {
+    const id = state.selected, text = $('eval-plan').value.trim();
+    let plan = text;
+    if (text.startsWith('{')) {
+      try { plan = JSON.parse(text); } catch (e) { $('evaluate-message').textContent = 'the plan is not JSON: ' + e.message; return; }
+    }
+    $('evaluate-message').textContent = 'submitting…';
+    try {
+      const r = await json('/jobs/' + id + '/evaluate', { method: 'POST', headers: { 'Content-Type': 'application/json' },
+        body: JSON.stringify({ plan: plan }) });
+      $('evaluate-message').textContent = r.ok ? 'evaluation ' + r.body.id + ' submitted' : r.body.error;
+      $('evaluate-problems').replaceChildren(...(r.body.problems || []).map((p) => el('li', { text: p })));
+      if (r.ok) { await loadOptional('/evals', 'evals', 'evals'); render(); }
+    } catch (e) { fail('evaluate', e); }
+  });
+
+  LD.submitForm(async (id) => {
+    await refreshJob(id);
+    select(id);
+  }, fail);
+
+  // ---- Plugins and workers ----
+
+  async function loadPlugins() {
+    const r = await json('/plugins');
+    if (!r.ok) return;
+    table($('plugins'), ['behaviour', 'kind', 'rollout s', 'reward terms', 'parameters', 'description'],
+      r.body.plugins.map((p) => [p.name, p.kind, fmt(p.rollout_seconds, 3), p.reward.map((t) => t.term).join(', ') || '–',
+        p.params.length, el('span', { class: 'muted', text: p.description })]));
+  }
+
+  async function loadWorkers() {
+    const r = await json('/workers');
+    const box = $('workers');
+    if (!r.ok) { box.replaceChildren(el('p', { class: 'problem', text: r.body.error })); return; }
+    state.workers = r.body;
+    if (r.body.executor === 'local') {
+      box.replaceChildren(el('p', { text: 'Local pool: ' + r.body.threads + ' worker threads in the server process. ' +
+        'Workers on other machines, with their heartbeats, appear here when the server runs with --redis.' }));
+      return;
+    }
+    const now = Date.now() / 1000;
+    box.replaceChildren(el('table', { id: 'worker-table' }));
+    table($('worker-table'), ['worker', 'last heartbeat', 'ago', 'alive'], r.body.workers.map((w) =>
+      [w.name, localTime(w.last_seen), duration(now - w.last_seen), w.alive ? 'yes' : 'no']));
+    if (!r.body.workers.length) box.appendChild(el('p', { class: 'muted', text: 'No worker has sent a heartbeat yet (locomod worker --redis URL).' }));
+  }
+
+  // ---- State from snapshots and events ----
+
+  function upsertJob(j) {
+    const had = state.jobs.get(j.id);
+    if (had && had.updated > j.updated) return;  // an event newer than this snapshot came first
+    state.jobs.set(j.id, j);
+    if (!state.selected) select(j.id);  // the first job to appear is shown without a click
+    render();
+  }
+  function removeJob(id) {
+    state.jobs.delete(id);
+    state.curves.delete(id);
+    state.compared.delete(id);
+    if (state.selected === id) state.selected = null;
+    render();
+  }
+  async function refreshJob(id) {
+    const r = await json('/jobs/' + id);
+    if (r.ok) upsertJob(r.body);
+  }
+
+  async function loadOptional(path, key, list) {
+    const r = await json(path);
+    if (r.status === 404) { state[key] = null; return; }  // this server has no such service
+    if (!r.ok) return;
+    state[key] = new Map((r.body[list] || []).map((x) => [x.id, Object.assign({}, (state[key] && state[key].get(x.id)) || {}, x)]));
+    if (key === 'campaigns') state.campaignList = r.body.campaigns;
+  }
+
+  async function loadSnapshot() {
+    const r = await json('/jobs');
+    const seen = new Set(r.body.jobs.map((j) => j.id));
+    Array.from(state.jobs.keys()).filter((id) => !seen.has(id)).forEach(removeJob);
+    // Nothing shown yet: the newest job, curve and definition, once the list is in.
+    const pick = !state.selected && r.body.jobs.length ? r.body.jobs[r.body.jobs.length - 1].id : null;
+    if (pick) state.selected = pick;
+    r.body.jobs.forEach(upsertJob);
+    const curves = new Set(state.compared);
+    if (state.selected && !pick) curves.add(state.selected);
+    await Promise.all(Array.from(curves).map(loadCurve));
+    await Promise.all([loadOptional('/campaigns', 'campaigns', 'campaigns'), loadOptional('/evals', 'evals', 'evals')]);
+    if (state.campaigns && !state.campaign && state.campaignList.length) state.campaign = state.campaignList[state.campaignList.length - 1].id;
+    if (state.campaign && state.campaigns) await showCampaign(state.campaign);
+    if (pick) await select(pick);
+    render();
+  }
+
+  function onEvent(type, data) {
+    if (type === 'job') {
+      if (data.deleted) removeJob(data.id);
+      else upsertJob(data);
+    } else if (type === 'iteration') {
+      const c = state.curves.get(data.job);
+      if (c) { c.set(data.point.iteration, data.point); render(); }
+    } else if (type === 'campaign' && state.campaigns) {
+      if (data.deleted) {
+        state.campaigns.delete(data.id);
+        state.campaignList = state.campaignList.filter((c) => c.id !== data.id);
+        if (state.campaign === data.id) state.campaign = null;
+        render();
+        return;
+      }
+      state.campaigns.set(data.id, data);
+      const done = data.steps.filter((st) => st.state === 'done').length;
+      const summary = { id: data.id, name: data.name, state: data.state, steps_done: done, steps_total: data.steps.length,
+        created: data.created, updated: data.updated };
+      const row = state.campaignList.find((c) => c.id === data.id);
+      if (row) Object.assign(row, summary); else state.campaignList.push(summary);
+      if (!state.campaign) state.campaign = data.id;
+      render();
+    } else if (type === 'eval' && state.evals) {
+      state.evals.set(data.id, data);
+      render();
+    } else if (type === 'worker') {
+      loadWorkers().catch((e) => fail('workers', e));
+    }
+  }
+
+  function setConnection(cls, text) {
+    $('connection').className = 'status ' + cls;
+    $('connection').textContent = text;
+  }
+
+  let listening = false;
+  async function listen() {
+    if (listening) return;
+    listening = true;
+    for (;;) {
+      try {
+        const res = await api('/events', { cache: 'no-store' });
+        if (res.status === 404) { setConnection('down', 'no live events on this server'); await loadSnapshot(); break; }
+        if (!res.ok || !res.body) throw new Error('GET /events answered ' + res.status);
+        setConnection('live', 'live');
+        // Subscribed first, then the snapshot: an event that lands in between is applied twice,
+        // which changes nothing (points are keyed by iteration, jobs by their update time).
+        await loadSnapshot();
+        await LD.readEvents(res, (type, data) => {
+          try { onEvent(type, data); } catch (e) { fail('event ' + type, e); }
+        });
+      } catch (e) {
+        if (e instanceof AuthError) break;
+      }
+      // The server stopped, or dropped this client for falling behind: wait, then reload it all.
+      setConnection('down', 'reconnecting…');
+      await new Promise((r) => setTimeout(r, 2000));
+    }
+    listening = false;
+  }
+
+  let workerTimer = null;
+  async function start() {
+    try {
+      const health = await json('/health');
+      if (!health.ok) throw new Error('GET /health answered ' + health.status);
+      $('token-form').hidden = true;
+      $('main').hidden = false;
+      $('failure').hidden = true;
+      $('server').textContent = 'locomod ' + health.body.version + ' · ' + health.body.workers + ' workers';
+      await Promise.all([loadPlugins(), loadWorkers()]);
+      // Workers send heartbeats to Redis, not to this page: their list is read again every few seconds.
+      if (!workerTimer && state.workers && state.workers.executor === 'redis')
+        workerTimer = setInterval(() => loadWorkers().catch((e) => fail('workers', e)), 5000);
+      listen();
+    } catch (e) {
+      fail('cannot reach the server', e);
+    }
+  }
+
+  LD.onToken(start);
+  if (!LD.havePlots) $('library-note').hidden = false;
+  start();
+})();
