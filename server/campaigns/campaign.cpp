@@ -149,8 +149,8 @@ CampaignStep read_step(const nlohmann::json& s, size_t index, const JobPaths& in
       p.add(f + "after", "expected a list of step ids");
     else step.after = a.get<std::vector<std::string>>();
   }
+  collect_references(step.definition, step.after);
   collect_references(step.with, step.after);
-  if (step.kind == StepKind::derive) collect_references(step.definition, step.after);
   std::sort(step.after.begin(), step.after.end());
   step.after.erase(std::unique(step.after.begin(), step.after.end()), step.after.end());
   return step;

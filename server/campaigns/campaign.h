@@ -20,7 +20,7 @@ namespace locomod {
 enum class StepKind { job, derive, eval };
 const char* to_string(StepKind k);
 
-/// One step. Strings "@id" in `with`, `derive` or `eval` stand for step id's output (its weight
+/// One step. Strings "@id" in its definition or `with` stand for step id's output (its weight
 /// set; for an evaluation plan, where that weight set is).
 struct CampaignStep {
   std::string id;

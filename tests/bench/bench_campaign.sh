@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Benchmark, not a test: the whole MORF campaign (jobs/morf/campaign.json) run by `locomod
-# campaign`, against the same jobs run one after another by `locomod train` (what
-# scripts/train-weights.sh did), on the same machine in the same run. Both must reproduce every
+# campaign`, against the same jobs run one after another by `locomod train` (what the script
+# scripts/train-weights.sh did before campaigns replaced it), on the same machine in the same run. Both must reproduce every
 # committed set bit for bit; the campaign should keep every core busy between jobs (>= 95 % of
 # the sequential rate) and be faster in wall time where jobs are independent.
 #

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Runs every command of the README's sh blocks as written, from a scratch folder that sees the
 # tree's jobs, weights, docs and build: a README example that does not run fails the suite.
-# Learning runs are long, so a `train` line passes once it has finished its first iteration
-# (then it is stopped); every other command must end with status 0. The server blocks run
+# Learning runs are long, so a `train` or `campaign` line passes once it has finished its first
+# iteration (then it is stopped); every other command must end with status 0. The server blocks run
 # against a test server: its port for 8080, the suite's Redis for 10.0.0.5 (skipped, with a
 # message, without LOCOMOD_TEST_REDIS_URL). Usage: readme_commands.sh SOURCE_DIR BUILD_DIR
 set -uo pipefail
@@ -63,7 +63,7 @@ run_one() {
       eval "exec $cmd" >"$scratch/bg.$ran.log" 2>&1 &
       sleep 2
       kill -0 $! 2>/dev/null || fail "$cmd: the worker stopped" "$scratch/bg.$ran.log" ;;
-    "build/locomod train "*)
+    "build/locomod train "* | "build/locomod campaign "*)
       timeout -s INT 120 bash -c "$cmd" >"$log" 2>&1 &
       local pid=$!
       for _ in $(seq 1200); do grep -q " iteration   1/" "$log" && break; kill -0 $pid 2>/dev/null || break; sleep 0.1; done
@@ -74,7 +74,7 @@ run_one() {
       timeout 300 bash -c "$cmd" >"$log" 2>&1
       local status=$?
       if [ "$status" -ne 0 ]; then fail "$cmd: exit status $status" "$log"; return; fi
-      if [[ "$cmd" == *" submit "* ]]; then
+      if [[ "$cmd" == *" submit "* && "$cmd" != *campaign* ]]; then
         job_id=$(head -1 "$log")
         # `weights` needs a finished iteration.
         for _ in $(seq 600); do

@@ -101,3 +101,23 @@ TEST_CASE("a failed step skips the steps that need it, the others still run") {
   CHECK(states.at("needs-it") == StepState::skipped);
   CHECK(states.at("free") == StepState::done);
 }
+
+TEST_CASE("an evaluation step runs its plan on a step's output and writes the report there") {
+  const nlohmann::json plan = {
+      {"format", "locomod.eval"},
+      {"version", 1},
+      {"name", "walk"},
+      {"controller", "@base"},
+      {"cases", {{{"name", "flat"}, {"scene", "base"}, {"seconds", 0.5}, {"seeds", {1, 2}}}}}};
+  const Campaign c = parse({{{"id", "base"}, {"job", short_job("base", 1)}}, {{"id", "walk"}, {"eval", plan}}});
+  CHECK(c.steps[1].after == std::vector<std::string>{"base"});
+  LocalPool pool(plugins(), 2);
+  Recorder rec;
+  test::TempDir dir("campaign");
+  const std::string out = dir.path() + "/eval";
+  const auto states = run_campaign(c, pool, *plugins(), {out, 0}, rec);
+  REQUIRE(states.at("walk") == StepState::done);
+  const nlohmann::json report = read_json_file(step_output_file(out, c.steps[1]));
+  CHECK(report["rollouts"].size() == 2);
+  CHECK(report.dump().find("base/best_mean.json") != std::string::npos);  // the controller it ran
+}

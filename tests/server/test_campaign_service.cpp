@@ -3,9 +3,12 @@
 #include "core/gait_module.h"
 #include "core/json_intake.h"
 #include "core/weight_set_io.h"
-#include "process_support.h"
+#include "server/execution/local_pool.h"
 #include "server/jobs/campaign_service.h"
+#include "server/jobs/eval_service.h"
 #include "server_test_support.h"
+// Last: httplib brings glibc's <resolv.h>, whose macros break the Eigen headers above.
+#include "process_support.h"
 
 using namespace locomod;
 using namespace std::chrono_literals;
@@ -141,4 +144,33 @@ TEST_CASE("step job ids are fixed by the campaign and the step, in the form of j
   CHECK(step_job_id("a", "b") == step_job_id("a", "b"));
   CHECK(step_job_id("a", "b") != step_job_id("a", "c"));
   CHECK(is_job_id(step_job_id("0123456789abcdef", "wall-hold")));
+}
+
+TEST_CASE("campaign service: an evaluation step runs on the eval service with the job's best weights",
+          "[campaign_service]") {
+  test::TempDir dir("campaigns");
+  JobService jobs(options(dir.path()), test::plugins(), std::make_shared<LocalPool>(test::plugins(), 2));
+  EvalServiceOptions eo;
+  eo.data_dir = dir.path();
+  EvalService evals(eo, jobs);
+  CampaignService campaigns(jobs, dir.path(), &evals);
+  const nlohmann::json plan = {
+      {"format", "locomod.eval"},
+      {"version", 1},
+      {"name", "walk"},
+      {"controller", "@base"},
+      {"cases", {{{"name", "flat"}, {"scene", "base"}, {"seconds", 0.5}, {"seeds", {1, 2}}}}}};
+  const std::string id = campaigns.submit(
+      {{"format", "locomod.campaign"},
+       {"version", 1},
+       {"steps",
+        {{{"id", "base"}, {"job", {{"behaviour", "base"}, {"iterations", 1}, {"rollouts", 2}, {"rollout_seconds", 0.5}}}},
+         {{"id", "walk"}, {"eval", plan}}}}});
+  REQUIRE(ends(campaigns, id, "done"));
+  const nlohmann::json walk = campaigns.status(id)->at("steps")[1];
+  CHECK(walk["kind"] == "eval");
+  CHECK(walk["eval"] == step_job_id(id, "walk"));
+  const auto report = evals.report_file(walk["eval"], "report.json");
+  REQUIRE(report);
+  CHECK(read_json_file(*report)["rollouts"].size() == 2);
 }
