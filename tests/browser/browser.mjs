@@ -1,5 +1,6 @@
 // What every browser test shares: Debian's chromium driven headless through playwright-core
 // (no browser download), a clear skip where either is missing, and checks that fail loudly.
+import { spawn } from 'node:child_process';
 import { existsSync } from 'node:fs';
 import { createRequire } from 'node:module';
 
@@ -49,4 +50,25 @@ export async function withBrowser(body) {
   } finally {
     await browser.close();
   }
+}
+
+/// `locomod serve --listen 127.0.0.1:0 ARGS...` with LOCOMOD_HOME the source tree: its process,
+/// a promise of its base URL once it listens (rejected with its output if it exits first), and
+/// what it printed so far.
+export function startServer(args, extraEnv = {}) {
+  const child = spawn(env.locomod, ['serve', '--listen', '127.0.0.1:0', ...args],
+                      { env: Object.assign({}, process.env, { LOCOMOD_HOME: env.source }, extraEnv),
+                        stdio: ['ignore', 'pipe', 'pipe'] });
+  let log = '';
+  const url = new Promise((resolve, reject) => {
+    const read = (chunk) => {
+      log += chunk;
+      const m = /listening on (http:\/\/127\.0\.0\.1:\d+)/.exec(log);
+      if (m) resolve(m[1]);
+    };
+    child.stdout.on('data', read);
+    child.stderr.on('data', read);
+    child.on('exit', (code) => reject(new Error(`locomod serve exited (${code}) before listening:\n${log}`)));
+  });
+  return { child, url, log: () => log };
 }

@@ -4,13 +4,12 @@
 // one plot, a bad job file shows each problem beside its field, cancel works, and that nothing
 // is fetched from anywhere but the server. LOCOMOD_DASHBOARD_SCREENSHOT=<file.png> also saves
 // the picture used in docs/server.md.
-import { spawn } from 'node:child_process';
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { randomBytes } from 'node:crypto';
 
-import { check, env, skip, withBrowser } from './browser.mjs';
+import { check, env, skip, startServer, withBrowser } from './browser.mjs';
 
 if (!env.locomod) skip('LOCOMOD_BIN is not set (run through ctest)');
 
@@ -22,23 +21,7 @@ const job = { behaviour: 'base', iterations: 400, rollouts: 4, rollout_seconds: 
 const short = { behaviour: 'base', iterations: 30, rollouts: 4, rollout_seconds: 2, seed: 2 };
 const started = Date.now();
 
-/// `locomod serve` on a free loopback port; resolves with its base URL once it listens.
-function startServer() {
-  const child = spawn(env.locomod, ['serve', '--listen', '127.0.0.1:0', '--data', data, '--token', token, '--workers', '2'],
-                      { env: Object.assign({}, process.env, { LOCOMOD_HOME: env.source }), stdio: ['ignore', 'pipe', 'pipe'] });
-  let log = '';
-  const url = new Promise((resolve, reject) => {
-    const read = (chunk) => {
-      log += chunk;
-      const m = /listening on (http:\/\/127\.0\.0\.1:\d+)/.exec(log);
-      if (m) resolve(m[1]);
-    };
-    child.stdout.on('data', read);
-    child.stderr.on('data', read);
-    child.on('exit', (code) => reject(new Error(`locomod serve exited (${code}) before listening:\n${log}`)));
-  });
-  return { child, url, log: () => log };
-}
+const serverArgs = () => ['--data', data, '--token', token, '--workers', '2'];
 
 async function until(what, test, seconds) {
   const end = Date.now() + seconds * 1000;
@@ -50,7 +33,7 @@ async function until(what, test, seconds) {
   }
 }
 
-const server = startServer();
+const server = startServer(serverArgs());
 try {
   const base = await server.url;
   const host = new URL(base).host;

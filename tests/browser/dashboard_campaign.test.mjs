@@ -2,12 +2,11 @@
 // short jobs, the second starting from the first one's weights, and the page must draw both
 // steps and follow their states to done without a reload. Skipped on a server without
 // campaigns (POST /campaigns answering 404).
-import { spawn } from 'node:child_process';
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 
-import { check, env, skip, withBrowser } from './browser.mjs';
+import { check, env, skip, startServer, withBrowser } from './browser.mjs';
 
 if (!env.locomod) skip('LOCOMOD_BIN is not set (run through ctest)');
 
@@ -20,20 +19,9 @@ const campaign = {
     { id: 'second', job: job(10, 2), with: { initial: '@first' }, after: ['first'] },
   ],
 };
-const server = spawn(env.locomod, ['serve', '--listen', '127.0.0.1:0', '--data', dir, '--workers', '2'],
-                     { env: Object.assign({}, process.env, { LOCOMOD_HOME: env.source }), stdio: ['ignore', 'pipe', 'pipe'] });
-let log = '';
+const { child: server, url } = startServer(['--data', dir, '--workers', '2']);
 try {
-  const base = await new Promise((resolve, reject) => {
-    const read = (chunk) => {
-      log += chunk;
-      const m = /listening on (http:\/\/127\.0\.0\.1:\d+)/.exec(log);
-      if (m) resolve(m[1]);
-    };
-    server.stdout.on('data', read);
-    server.stderr.on('data', read);
-    server.on('exit', (code) => reject(new Error(`locomod serve exited (${code}):\n${log}`)));
-  });
+  const base = await url;
   if ((await fetch(base + '/campaigns')).status === 404) skip('this server has no campaigns (GET /campaigns answers 404)');
 
   await withBrowser(async (browser) => {

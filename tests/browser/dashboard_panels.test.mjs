@@ -4,31 +4,19 @@
 // events with contract-shaped JSON, so the page is checked before (and apart from) the
 // services themselves. Each answer checks that the page sent the token.
 // LOCOMOD_PANELS_SCREENSHOT=<file.png> also saves a picture of the two panels.
-import { spawn } from 'node:child_process';
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { randomBytes } from 'node:crypto';
 
-import { check, env, skip, withBrowser } from './browser.mjs';
+import { check, env, skip, startServer, withBrowser } from './browser.mjs';
 
 if (!env.locomod) skip('LOCOMOD_BIN is not set (run through ctest)');
 
 const token = randomBytes(12).toString('hex');
 const data = mkdtempSync(join(tmpdir(), 'locomod-panels-'));
-const child = spawn(env.locomod, ['serve', '--listen', '127.0.0.1:0', '--data', data, '--token', token, '--workers', '1'],
-                    { env: Object.assign({}, process.env, { LOCOMOD_HOME: env.source }), stdio: ['ignore', 'pipe', 'pipe'] });
-let log = '';
-const base = await new Promise((resolve, reject) => {
-  const read = (chunk) => {
-    log += chunk;
-    const m = /listening on (http:\/\/127\.0\.0\.1:\d+)/.exec(log);
-    if (m) resolve(m[1]);
-  };
-  child.stdout.on('data', read);
-  child.stderr.on('data', read);
-  child.on('exit', (code) => reject(new Error(`locomod serve exited (${code}):\n${log}`)));
-});
+const { child, url } = startServer(['--data', data, '--token', token, '--workers', '1']);
+const base = await url;
 
 const now = Date.now() / 1000;
 const step = (id, kind, state, after, extra) => Object.assign({ id, kind, state, after, job: null, eval: null, error: '' }, extra);

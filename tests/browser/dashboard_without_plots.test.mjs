@@ -2,12 +2,12 @@
 // (cmake/embed_dashboard_step.cmake) is run here without uPlot, and the browser gets that page
 // instead of the binary's. It must say that plots are unavailable and still show a running
 // job's iterations as they come.
-import { execFileSync, spawn } from 'node:child_process';
+import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 
-import { check, env, skip, withBrowser } from './browser.mjs';
+import { check, env, skip, startServer, withBrowser } from './browser.mjs';
 
 if (!env.locomod) skip('LOCOMOD_BIN is not set (run through ctest)');
 
@@ -21,20 +21,9 @@ try {
 const page = readFileSync(`${dir}/page.cpp.html`, 'utf8');
 check(!page.includes('uPlot.prototype') && page.includes('No plots:'), 'the page built without uPlot carries the note instead');
 
-const child = spawn(env.locomod, ['serve', '--listen', '127.0.0.1:0', '--data', `${dir}/data`, '--workers', '1'],
-                    { env: Object.assign({}, process.env, { LOCOMOD_HOME: env.source }), stdio: ['ignore', 'pipe', 'pipe'] });
-let log = '';
+const { child, url } = startServer(['--data', `${dir}/data`, '--workers', '1']);
 try {
-  const base = await new Promise((resolve, reject) => {
-    const read = (chunk) => {
-      log += chunk;
-      const m = /listening on (http:\/\/127\.0\.0\.1:\d+)/.exec(log);
-      if (m) resolve(m[1]);
-    };
-    child.stdout.on('data', read);
-    child.stderr.on('data', read);
-    child.on('exit', (code) => reject(new Error(`locomod serve exited (${code}):\n${log}`)));
-  });
+  const base = await url;
   await withBrowser(async (browser) => {
     const context = await browser.newContext();
     await context.route(`${base}/`, (route) => route.fulfill({ status: 200, contentType: 'text/html', body: page }));

@@ -6,7 +6,7 @@ import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 
-import { check, env, skip, withBrowser } from './browser.mjs';
+import { check, env, skip, startServer, withBrowser } from './browser.mjs';
 
 if (!env.locomod) skip('LOCOMOD_BIN is not set (run through ctest)');
 if (!process.env.LOCOMOD_TEST_REDIS_URL) skip('LOCOMOD_TEST_REDIS_URL is not set (a Redis server for tests)');
@@ -16,21 +16,10 @@ const redis = process.env.LOCOMOD_TEST_REDIS_URL.replace(/\/\d+$/, '') + '/12';
 const dir = mkdtempSync(join(tmpdir(), 'locomod-workers-'));
 const name = `dashboard-worker-${process.pid}`;
 const childEnv = Object.assign({}, process.env, { LOCOMOD_HOME: env.source });
-const server = spawn(env.locomod, ['serve', '--listen', '127.0.0.1:0', '--data', dir, '--redis', redis],
-                     { env: childEnv, stdio: ['ignore', 'pipe', 'pipe'] });
+const { child: server, url } = startServer(['--data', dir, '--redis', redis]);
 let worker = null;
-let log = '';
 try {
-  const base = await new Promise((resolve, reject) => {
-    const read = (chunk) => {
-      log += chunk;
-      const m = /listening on (http:\/\/127\.0\.0\.1:\d+)/.exec(log);
-      if (m) resolve(m[1]);
-    };
-    server.stdout.on('data', read);
-    server.stderr.on('data', read);
-    server.on('exit', (code) => reject(new Error(`locomod serve exited (${code}):\n${log}`)));
-  });
+  const base = await url;
   worker = spawn(env.locomod, ['worker', '--redis', redis, '--name', name], { env: childEnv, stdio: 'ignore' });
   await withBrowser(async (browser) => {
     const page = await browser.newPage();
