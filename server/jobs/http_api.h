@@ -28,7 +28,7 @@ struct ApiServices {
   EventHub* events = nullptr;
   /// GET /workers answers {"executor": "redis", "workers": what this returns}; without it, the
   /// local pool's thread count.
-  std::function<nlohmann::json()> worker_heartbeats;
+  std::function<nlohmann::json()> worker_heartbeats = {};
 };
 
 /// The job server's API and its dashboard: the routes of http_routes.h behind one gate. With a
