@@ -113,6 +113,11 @@ TEST_CASE("an evaluation through the service gives the report.json and report.cs
   CHECK_FALSE(evals.report_file(id, "recordings/../report.json").has_value());  // only what the report lists
   CHECK_FALSE(evals.report_file(id, "../locomod.db").has_value());
 
+  // The store says done before the last change is told: wait for that too.
+  REQUIRE(test::eventually([&] {
+    std::lock_guard<std::mutex> lock(changes_mutex);
+    return !changes.empty() && changes.back()["state"] == "done";
+  }));
   std::lock_guard<std::mutex> lock(changes_mutex);
   REQUIRE(changes.size() >= 5);  // queued, running, a batch of 5, 5 and 2, done
   CHECK(changes.front()["state"] == "queued");
