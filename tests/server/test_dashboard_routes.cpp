@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "server/jobs/dashboard_page.h"
+#include "api_test_support.h"
 #include "server/jobs/http_api.h"
 #include "server_test_support.h"
 
@@ -15,13 +16,7 @@ namespace {
 struct Fixture {
   Fixture() : dir("dashboard"), service(opts(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>()),
               api(service, "t0ken") {
-    port = api.bind("127.0.0.1", 0);
-    thread = std::thread([this] { api.serve(); });
     REQUIRE(test::eventually([&] { return bool(httplib::Client("127.0.0.1", port).Get("/")); }));
-  }
-  ~Fixture() {
-    api.stop();
-    thread.join();
   }
   static JobServiceOptions opts(const std::string& d) {
     JobServiceOptions o;
@@ -31,8 +26,8 @@ struct Fixture {
   test::TempDir dir;
   JobService service;
   HttpApi api;
-  int port = 0;
-  std::thread thread;
+  test::Serving serving{api};
+  int port = serving.port();
 };
 
 }  // namespace

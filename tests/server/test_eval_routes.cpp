@@ -7,6 +7,7 @@
 #include "server/jobs/eval_service.h"
 // Last: httplib brings glibc's <resolv.h>, whose macros break the Eigen headers above.
 #include "process_support.h"
+#include "api_test_support.h"
 #include "server/jobs/http_api.h"
 
 using namespace locomod;
@@ -21,14 +22,8 @@ struct Fixture {
         jobs(job_options(dir.path()), test::plugins(), std::make_shared<LocalPool>(test::plugins(), 2)),
         evals(eval_options(dir.path()), jobs),
         api(ApiServices{jobs, &evals}, "") {
-    port = api.bind("127.0.0.1", 0);
-    thread = std::thread([this] { api.serve(); });
     client = std::make_unique<httplib::Client>("127.0.0.1", port);
     REQUIRE(test::eventually([&] { return bool(client->Get("/health")); }));
-  }
-  ~Fixture() {
-    api.stop();
-    thread.join();
   }
   static JobServiceOptions job_options(const std::string& d) {
     JobServiceOptions o;
@@ -49,8 +44,8 @@ struct Fixture {
   JobService jobs;
   EvalService evals;
   HttpApi api;
-  int port = 0;
-  std::thread thread;
+  test::Serving serving{api};
+  int port = serving.port();
   std::unique_ptr<httplib::Client> client;
 };
 

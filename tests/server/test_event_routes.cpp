@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "raw_http_support.h"
+#include "api_test_support.h"
 #include "server/jobs/http_api.h"
 #include "server/jobs/http_routes.h"
 #include "server_test_support.h"
@@ -23,13 +24,7 @@ struct Fixture {
         dir("events"),
         service(opts(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>(20ms), job_events_for(hub)),
         api(services(service, hub), t) {
-    port = api.bind("127.0.0.1", 0);
-    thread = std::thread([this] { api.serve(); });
     REQUIRE(test::eventually([&] { return bool(httplib::Client("127.0.0.1", port).Get("/health", auth())); }));
-  }
-  ~Fixture() {
-    api.stop();
-    thread.join();
   }
   static JobServiceOptions opts(const std::string& d) {
     JobServiceOptions o;
@@ -48,8 +43,8 @@ struct Fixture {
   EventHub hub;
   JobService service;
   HttpApi api;
-  int port = 0;
-  std::thread thread;
+  test::Serving serving{api};
+  int port = serving.port();
 };
 
 /// The events of one GET /events, read until `enough` says so (or the stream ends).

@@ -7,6 +7,7 @@
 #include <httplib.h>
 
 #include "raw_http_support.h"
+#include "api_test_support.h"
 #include "server/jobs/http_api.h"
 #include "server_test_support.h"
 
@@ -20,14 +21,8 @@ struct Fixture {
   explicit Fixture(const std::string& token = "",
                    std::shared_ptr<Executor> executor = std::make_shared<test::FakeExecutor>())
       : dir("http"), service(opts(dir.path()), test::plugins(), std::move(executor)), api(service, token) {
-    port = api.bind("127.0.0.1", 0);
-    thread = std::thread([this] { api.serve(); });
     client = std::make_unique<httplib::Client>("127.0.0.1", port);
     REQUIRE(test::eventually([&] { return bool(client->Get("/health")); }));
-  }
-  ~Fixture() {
-    api.stop();
-    thread.join();
   }
   static JobServiceOptions opts(const std::string& d) {
     JobServiceOptions o;
@@ -39,8 +34,8 @@ struct Fixture {
   test::TempDir dir;
   JobService service;
   HttpApi api;
-  int port = 0;
-  std::thread thread;
+  test::Serving serving{api};
+  int port = serving.port();
   std::unique_ptr<httplib::Client> client;
 };
 

@@ -5,6 +5,7 @@
 #include <atomic>
 #include <thread>
 
+#include "api_test_support.h"
 #include "server/jobs/http_api.h"
 #include "server_test_support.h"
 
@@ -16,13 +17,7 @@ struct Fixture {
   explicit Fixture(std::function<nlohmann::json()> heartbeats)
       : dir("workers"), service(opts(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>()),
         api(services(service, std::move(heartbeats)), "") {
-    port = api.bind("127.0.0.1", 0);
-    thread = std::thread([this] { api.serve(); });
     REQUIRE(test::eventually([&] { return bool(client().Get("/health")); }));
-  }
-  ~Fixture() {
-    api.stop();
-    thread.join();
   }
   static ApiServices services(JobService& jobs, std::function<nlohmann::json()> heartbeats) {
     ApiServices s{jobs};
@@ -38,8 +33,8 @@ struct Fixture {
   test::TempDir dir;
   JobService service;
   HttpApi api;
-  int port = 0;
-  std::thread thread;
+  test::Serving serving{api};
+  int port = serving.port();
 };
 
 }  // namespace
