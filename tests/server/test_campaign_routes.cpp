@@ -17,16 +17,11 @@ namespace {
 struct Fixture {
   Fixture()
       : dir("campaign-routes"),
-        jobs(job_options(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>()),
+        jobs(test::job_options(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>()),
         campaigns(jobs, dir.path()),
         api(services(), "") {
     client = std::make_unique<httplib::Client>("127.0.0.1", port);
     REQUIRE(test::eventually([&] { return bool(client->Get("/health")); }));
-  }
-  static JobServiceOptions job_options(const std::string& d) {
-    JobServiceOptions o;
-    o.data_dir = d;
-    return o;
   }
   ApiServices services() {
     ApiServices s{jobs};

@@ -14,14 +14,9 @@ using namespace locomod;
 namespace {
 
 struct Fixture {
-  Fixture() : dir("dashboard"), service(opts(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>()),
+  Fixture() : dir("dashboard"), service(test::job_options(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>()),
               api(service, "t0ken") {
     REQUIRE(test::eventually([&] { return bool(httplib::Client("127.0.0.1", port).Get("/")); }));
-  }
-  static JobServiceOptions opts(const std::string& d) {
-    JobServiceOptions o;
-    o.data_dir = d;
-    return o;
   }
   test::TempDir dir;
   JobService service;

@@ -19,16 +19,11 @@ namespace {
 struct Fixture {
   Fixture()
       : dir("eval-routes"),
-        jobs(job_options(dir.path()), test::plugins(), std::make_shared<LocalPool>(test::plugins(), 2)),
+        jobs(test::job_options(dir.path()), test::plugins(), std::make_shared<LocalPool>(test::plugins(), 2)),
         evals(eval_options(dir.path()), jobs),
         api(ApiServices{jobs, &evals}, "") {
     client = std::make_unique<httplib::Client>("127.0.0.1", port);
     REQUIRE(test::eventually([&] { return bool(client->Get("/health")); }));
-  }
-  static JobServiceOptions job_options(const std::string& d) {
-    JobServiceOptions o;
-    o.data_dir = d;
-    return o;
   }
   static EvalServiceOptions eval_options(const std::string& d) {
     EvalServiceOptions o;
@@ -138,7 +133,7 @@ TEST_CASE("eval routes: evaluate a job's best weights with a plan named by its p
 
 TEST_CASE("eval routes: an API given no evaluation service has no /evals", "[eval_routes]") {
   test::TempDir dir("eval-routes");
-  JobService jobs(Fixture::job_options(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>());
+  JobService jobs(test::job_options(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>());
   HttpApi api(jobs, "");
   const int port = api.bind("127.0.0.1", 0);
   std::thread serving([&] { api.serve(); });

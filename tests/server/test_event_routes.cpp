@@ -22,14 +22,9 @@ struct Fixture {
   explicit Fixture(const std::string& t = "")
       : token(t),
         dir("events"),
-        service(opts(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>(20ms), job_events_for(hub)),
+        service(test::job_options(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>(20ms), job_events_for(hub)),
         api(services(service, hub), t) {
     REQUIRE(test::eventually([&] { return bool(httplib::Client("127.0.0.1", port).Get("/health", auth())); }));
-  }
-  static JobServiceOptions opts(const std::string& d) {
-    JobServiceOptions o;
-    o.data_dir = d;
-    return o;
   }
   static ApiServices services(JobService& jobs, EventHub& hub) {
     ApiServices s{jobs};

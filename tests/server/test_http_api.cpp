@@ -20,14 +20,9 @@ namespace {
 struct Fixture {
   explicit Fixture(const std::string& token = "",
                    std::shared_ptr<Executor> executor = std::make_shared<test::FakeExecutor>())
-      : dir("http"), service(opts(dir.path()), test::plugins(), std::move(executor)), api(service, token) {
+      : dir("http"), service(test::job_options(dir.path()), test::plugins(), std::move(executor)), api(service, token) {
     client = std::make_unique<httplib::Client>("127.0.0.1", port);
     REQUIRE(test::eventually([&] { return bool(client->Get("/health")); }));
-  }
-  static JobServiceOptions opts(const std::string& d) {
-    JobServiceOptions o;
-    o.data_dir = d;
-    return o;
   }
   nlohmann::json body(const httplib::Result& r) { return nlohmann::json::parse(r->body); }
 
@@ -387,7 +382,7 @@ TEST_CASE("http api: methods without a route get 405 at once, their body unread"
 
 TEST_CASE("http api: a burst of connections is queued until the server accepts them", "[http_api]") {
   test::TempDir dir("http");
-  JobService service(Fixture::opts(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>());
+  JobService service(test::job_options(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>());
   HttpApi api(service, "");
   const int port = api.bind("127.0.0.1", 0);  // bound, not serving: nothing accepts
   // With a short queue a connect blocks while the kernel drops its SYN: this one gives up at 2 s.

@@ -15,7 +15,7 @@ namespace {
 
 struct Fixture {
   explicit Fixture(std::function<nlohmann::json()> heartbeats)
-      : dir("workers"), service(opts(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>()),
+      : dir("workers"), service(test::job_options(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>()),
         api(services(service, std::move(heartbeats)), "") {
     REQUIRE(test::eventually([&] { return bool(client().Get("/health")); }));
   }
@@ -23,11 +23,6 @@ struct Fixture {
     ApiServices s{jobs};
     s.worker_heartbeats = std::move(heartbeats);
     return s;
-  }
-  static JobServiceOptions opts(const std::string& d) {
-    JobServiceOptions o;
-    o.data_dir = d;
-    return o;
   }
   httplib::Client client() const { return httplib::Client("127.0.0.1", port); }
   test::TempDir dir;
