@@ -7,6 +7,15 @@
 #include "core/controller.h"
 
 namespace locomod::sim {
+namespace {
+
+ModuleSwitch switch_of(Controller& c) {
+  return [&c](const std::string& module, double activation) {
+    if (c.has_module(module)) c.set_activation(module, activation);
+  };
+}
+
+}  // namespace
 
 ActivationSchedule::ActivationSchedule(const Scene& scene, std::vector<ModuleEvent> events,
                                        const Controller& controller)
@@ -19,7 +28,7 @@ ActivationSchedule::ActivationSchedule(const Scene& scene, std::vector<ModuleEve
 }
 
 void ActivationSchedule::start(Controller& controller) {
-  waypoints_.prime(controller);
+  waypoints_.prime(switch_of(controller));
   while (next_ < events_.size() && events_[next_].time_s <= 1e-9) apply(events_[next_++], controller);
 }
 
@@ -29,7 +38,7 @@ const SceneWaypoint* ActivationSchedule::advance(double t, double x, double y, C
 }
 
 const SceneWaypoint* ActivationSchedule::track(double t, double x, double y, Controller& controller) {
-  return waypoints_.update(t, x, y, controller);
+  return waypoints_.update(t, x, y, switch_of(controller));
 }
 
 void ActivationSchedule::apply(const ModuleEvent& e, Controller& c) {

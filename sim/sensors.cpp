@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/attitude.h"
 #include "sim/world.h"
 
 namespace locomod::sim {
@@ -19,9 +20,8 @@ btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); 
 
 }  // namespace
 
-double wrap_angle(double a) {
-  a = std::remainder(a, 2 * M_PI);
-  return a <= -M_PI ? a + 2 * M_PI : a;
+double heading_to(const SceneWaypoint& target, double x, double y) {
+  return std::atan2(target.position[1] - y, target.position[0] - x);
 }
 
 Sensors::Sensors(World& world) : world_(world) {}
@@ -38,12 +38,11 @@ Observation Sensors::read(double time_s, const SceneWaypoint* target) {
   const Eigen::Isometry3d body = world_.link_pose(world_.robot().imu_link);
   const Eigen::Matrix3d R = body.rotation();
   f.time_s = time_s;
-  f.roll = std::atan2(R(2, 1), R(2, 2));
-  f.pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
-  const double yaw = std::atan2(R(1, 0), R(0, 0));
-  yaw_ = first_ ? yaw : yaw_ + wrap_angle(yaw - wrap_angle(yaw_));
-  f.yaw = yaw_;
-  o.tilt = std::acos(std::clamp(R(2, 2), -1.0, 1.0));
+  const Attitude a = attitude_of(R);
+  f.roll = a.roll;
+  f.pitch = a.pitch;
+  f.yaw = unwrap_(a.yaw);
+  o.tilt = tilt_of(R);
   const Eigen::Vector3d p = body * Eigen::Vector3d(world_.robot().config.imu.xyz.data());
   const Eigen::Vector3d v = world_.body_velocity();
   for (int i = 0; i < 3; ++i) {
@@ -52,7 +51,7 @@ Observation Sensors::read(double time_s, const SceneWaypoint* target) {
   }
   if (target) {
     f.has_target = 1;
-    f.heading_error = wrap_angle(yaw - std::atan2(target->position[1] - p.y(), target->position[0] - p.x()));
+    f.heading_error = heading_error(a.yaw, heading_to(*target, p.x(), p.y()));
   }
   read_optic(o);
   read_contacts(o);

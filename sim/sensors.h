@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "core/attitude.h"
 #include "core/types.h"
 #include "sim/scene.h"
 
@@ -41,12 +42,13 @@ class Sensors {
 
   World& world_;
   bool first_ = true;
-  double yaw_ = 0;
+  YawUnwrapper unwrap_;
   double last_time_ = 0;
   std::vector<Eigen::Vector3d> last_foot_;
 };
 
-/// (-pi, pi].
-double wrap_angle(double a);
+/// The world-frame heading from (x, y) to a waypoint, rad: what an operator steering the robot
+/// to it asks for.
+double heading_to(const SceneWaypoint& target, double x, double y);
 
 }  // namespace locomod::sim

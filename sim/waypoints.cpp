@@ -2,27 +2,22 @@
 
 #include <cmath>
 
-#include "core/controller.h"
-
 namespace locomod::sim {
 namespace {
 
-void switch_modules(const SceneWaypoint& w, Controller& c) {
-  for (const std::string& m : w.activate)
-    if (c.has_module(m)) c.set_activation(m, 1.0);
-  for (const std::string& m : w.deactivate)
-    if (c.has_module(m)) c.set_activation(m, 0.0);
+void switch_modules(const SceneWaypoint& w, const ModuleSwitch& set) {
+  for (const std::string& m : w.activate) set(m, 1.0);
+  for (const std::string& m : w.deactivate) set(m, 0.0);
 }
 
 }  // namespace
 
 WaypointTracker::WaypointTracker(const Scene& scene) : scene_(scene), path_(scene.waypoints) {}
 
-void WaypointTracker::prime(Controller& controller) const {
+void WaypointTracker::prime(const ModuleSwitch& set) const {
   auto prime_path = [&](const std::vector<SceneWaypoint>& path) {
     for (const SceneWaypoint& w : path)
-      for (const std::string& m : w.activate)
-        if (controller.has_module(m)) controller.set_activation(m, 0.0);
+      for (const std::string& m : w.activate) set(m, 0.0);
   };
   prime_path(scene_.waypoints);
   for (const auto& [module, path] : scene_.fallback_waypoints) prime_path(path);
@@ -39,12 +34,12 @@ bool WaypointTracker::reached(size_t i, double x, double y) const {
   return (way_x != 0 || way_y != 0) && dx * way_x + dy * way_y >= 0;
 }
 
-const SceneWaypoint* WaypointTracker::update(double time_s, double x, double y, Controller& controller) {
+const SceneWaypoint* WaypointTracker::update(double time_s, double x, double y, const ModuleSwitch& set) {
   while (next_ < path_.size()) {
     const SceneWaypoint& w = path_[next_];
     if (time_s < w.spawn_time_s) return nullptr;
     if (!reached(next_, x, y)) return &w;
-    switch_modules(w, controller);
+    switch_modules(w, set);
     ++next_;
   }
   return nullptr;

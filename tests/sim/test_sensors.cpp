@@ -34,13 +34,6 @@ Observation read_at(World& world, double x, double yaw, const SceneWaypoint* tar
 
 }  // namespace
 
-TEST_CASE("wrap_angle maps any angle into the half-open interval from -pi to pi", "[sensors]") {
-  CHECK(wrap_angle(M_PI) == Approx(M_PI));
-  CHECK(wrap_angle(-M_PI) == Approx(M_PI));
-  CHECK(wrap_angle(3 * M_PI / 2) == Approx(-M_PI / 2));
-  CHECK(wrap_angle(0.3) == Approx(0.3));
-}
-
 TEST_CASE("the optic sensor fires just before the obstacle plate and never on flat ground", "[sensors]") {
   const RobotModel& robot = robot_model("morf");
   World flat(robot, test::flat_scene());
