@@ -45,6 +45,9 @@ struct Behaviour {
   double rollout_seconds = 0.0;
   double noise_sigma = 0.0;  // PI^BB's initial exploration noise
   std::vector<std::string> inhibits;  // modules silenced while this one is active
+  /// What its filter reads on a robot (of behaviour_sensors()): a deployed runtime disables the
+  /// module when one of them goes silent.
+  std::vector<std::string> sensors;
   std::vector<BehaviourParam> params;
   std::vector<RewardTerm> reward;
   FilterSource filter = FilterSource::None;
@@ -56,5 +59,11 @@ struct Behaviour {
   /// Index of the parameter called `name` in params, or -1.
   int param_index(const std::string& name) const;
 };
+
+/// The sensors a behaviour may name: the IMU (attitude, heading) and the head's range sensor.
+inline const std::vector<std::string>& behaviour_sensors() {
+  static const std::vector<std::string> names = {"imu", "range"};
+  return names;
+}
 
 }  // namespace locomod

@@ -1,5 +1,6 @@
 #include "core/behaviour_manifest.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -73,7 +74,7 @@ Behaviour read_manifest(const std::string& path) {
   const nlohmann::json j = read_json_file(path);
   const JsonFields f(j, path);
   f.check_format("locomod.behaviour", 1);
-  f.check_keys({"format", "version", "name", "aliases", "kind", "description", "notes", "training", "inhibits", "filter", "parameters", "reward"});
+  f.check_keys({"format", "version", "name", "aliases", "kind", "description", "notes", "training", "inhibits", "sensors", "filter", "parameters", "reward"});
   Behaviour b;
   b.manifest_file = path;
   b.name = name_field(f, "name");
@@ -103,6 +104,16 @@ Behaviour read_manifest(const std::string& path) {
       if (!name.is_string() || !valid_behaviour_name(name.get<std::string>()))
         f.fail("inhibits[" + std::to_string(i) + "]", "expected a module name");
       b.inhibits.push_back(name.get<std::string>());
+    }
+  }
+  if (f.has("sensors")) {
+    const nlohmann::json& sensors = f.at("sensors");
+    if (!sensors.is_array()) f.fail("sensors", "expected an array of sensor names");
+    for (size_t i = 0; i < sensors.size(); ++i) {
+      const auto& known = behaviour_sensors();
+      if (!sensors[i].is_string() || std::find(known.begin(), known.end(), sensors[i].get<std::string>()) == known.end())
+        f.fail("sensors[" + std::to_string(i) + "]", "expected \"imu\" or \"range\"");
+      b.sensors.push_back(sensors[i].get<std::string>());
     }
   }
   b.filter = filter_source(f, b.kind);

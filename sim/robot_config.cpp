@@ -1,5 +1,7 @@
 #include "sim/robot_config.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -96,7 +98,53 @@ void read_leg(const JsonFields& f, size_t groups, std::vector<std::string>& prob
   });
 }
 
+void read_deploy(const JsonFields& f, DeployConfig& d) {
+  f.check_keys({"topics", "joystick"});
+  if (f.has("topics")) {
+    const JsonFields topics = f.object("topics");
+    for (const auto& [role, name] : f.at("topics").items()) {
+      const auto& roles = deploy_topic_roles();
+      if (std::find(roles.begin(), roles.end(), role) == roles.end()) {
+        std::string known;
+        for (const std::string& r : roles) known += (known.empty() ? "" : ", ") + r;
+        topics.fail(role, "unknown topic role (known: " + known + ")");
+      }
+      const std::string topic = topics.string(role);
+      const bool legal = !topic.empty() && std::all_of(topic.begin(), topic.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '/' || c == '~';
+      });
+      if (!legal) topics.fail(role, "a topic name is letters, digits, '_', '/' and '~', got \"" + printable(topic, 40) + "\"");
+      d.topics[role] = topic;
+    }
+  }
+  if (f.has("joystick")) {
+    const JsonFields joy = f.object("joystick");
+    joy.check_keys({"heading_axis", "heading_range_deg", "deadzone", "buttons"});
+    JoystickConfig j;
+    if (joy.has("heading_axis")) j.heading_axis = joy.integer("heading_axis");
+    if (j.heading_axis < 0) joy.fail("heading_axis", "must not be negative");
+    if (joy.has("heading_range_deg")) j.heading_range = positive(joy, "heading_range_deg") * kDeg;
+    if (joy.has("deadzone")) j.deadzone = joy.number("deadzone");
+    if (!(j.deadzone >= 0 && j.deadzone < 1)) joy.fail("deadzone", "must be in [0, 1)");
+    if (joy.has("buttons")) {
+      const nlohmann::json& buttons = joy.at("buttons");
+      if (!buttons.is_array()) joy.fail("buttons", "expected an array of commands, one per button (\"\" for none)");
+      for (size_t i = 0; i < buttons.size(); ++i) {
+        if (!buttons[i].is_string()) joy.fail("buttons[" + std::to_string(i) + "]", "expected a command string");
+        j.buttons.push_back(buttons[i].get<std::string>());
+      }
+    }
+    d.joystick = j;
+  }
+}
+
 }  // namespace
+
+const std::vector<std::string>& deploy_topic_roles() {
+  static const std::vector<std::string> roles = {"imu",     "range",  "joy",           "heading",
+                                                 "command", "status", "joint_targets", "joint_states"};
+  return roles;
+}
 
 namespace {
 std::string joined(const std::vector<std::string>& lines) {
@@ -118,7 +166,7 @@ RobotConfig read_robot_config(const std::string& path) {
   std::vector<std::string> problems;
   part(problems, [&] {
     f.check_keys({"format", "version", "name", "description", "urdf", "base_link", "joint_groups", "gait", "stance_weights",
-                  "legs", "sizes", "servo", "sensors", "physics"});
+                  "legs", "sizes", "servo", "sensors", "physics", "deploy"});
   });
   part(problems, [&] { c.name = f.string("name"); });
   part(problems, [&] { c.description = f.has("description") ? f.string("description") : ""; });
@@ -199,6 +247,9 @@ RobotConfig read_robot_config(const std::string& path) {
     c.physics.erp2 = positive(physics, "erp2");
     c.physics.linear_slop = positive(physics, "linear_slop");
     c.physics.least_squares_residual = positive(physics, "least_squares_residual");
+  });
+  part(problems, [&] {
+    if (f.has("deploy")) read_deploy(f.object("deploy"), c.deploy);
   });
   if (!problems.empty()) throw RobotFileError(problems);
   return c;

@@ -17,5 +17,7 @@ void register_serve(CLI::App& app);
 void register_worker(CLI::App& app);
 void register_robot(CLI::App& app);   // robot check
 void register_client(CLI::App& app);  // submit, jobs, evals, status, cancel, weights, delete
+void register_run(CLI::App& app);        // run a controller on a robot
+void register_sim_robot(CLI::App& app);  // the simulator as a robot
 
 }  // namespace locomod::cli

@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   locomod::cli::register_worker(app);
   locomod::cli::register_robot(app);
   locomod::cli::register_client(app);
+  locomod::cli::register_run(app);
+  locomod::cli::register_sim_robot(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

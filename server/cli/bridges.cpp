@@ -1,0 +1,56 @@
+#include "server/cli/bridges.h"
+
+#include <stdexcept>
+
+#include "server/deploy/topic_names.h"
+#if LOCOMOD_WITH_ROS
+#include "server/ros_bridge/ros_robot_link.h"
+#include "server/ros_bridge/ros_sim_link.h"
+#endif
+
+namespace locomod::cli {
+namespace {
+
+void check_kind(const BridgeOptions& o) {
+  if (o.kind != "ros") throw std::runtime_error("--bridge '" + o.kind + "': the bridges are: " + bridge_kinds());
+#if !LOCOMOD_WITH_ROS
+  throw std::runtime_error(
+      "--bridge ros: this locomod was built without ROS. Install Debian's ROS 1 (apt-get install ros-core "
+      "libroscpp-dev libsensor-msgs-dev libros-rosgraph-msgs-dev; scripts/install-deps.sh does) and build again");
+#endif
+}
+
+}  // namespace
+
+std::string bridge_kinds() {
+#if LOCOMOD_WITH_ROS
+  return "ros";
+#else
+  return "ros (not in this build: it was built without ROS)";
+#endif
+}
+
+std::unique_ptr<deploy::RobotLink> open_robot_link(const BridgeOptions& o, const sim::RobotModel& robot) {
+  check_kind(o);
+#if LOCOMOD_WITH_ROS
+  return std::make_unique<ros_bridge::RosRobotLink>(
+      ros_bridge::RosSessionOptions{o.node_name, o.ros_master, 10, o.use_sim_time}, robot,
+      deploy::topic_names(robot.config, o.topics));
+#else
+  (void)robot;
+  return nullptr;
+#endif
+}
+
+std::unique_ptr<deploy::SimLink> open_sim_link(const BridgeOptions& o, const sim::RobotModel& robot) {
+  check_kind(o);
+#if LOCOMOD_WITH_ROS
+  return std::make_unique<ros_bridge::RosSimLink>(ros_bridge::RosSessionOptions{o.node_name, o.ros_master, 10, false},
+                                                  robot, deploy::topic_names(robot.config, o.topics));
+#else
+  (void)robot;
+  return nullptr;
+#endif
+}
+
+}  // namespace locomod::cli

@@ -1,0 +1,434 @@
+#include "server/deploy/controller_runtime.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "server/deploy/monotonic_clock.h"
+#include "server/deploy/runtime_command.h"
+
+namespace locomod::deploy {
+namespace {
+
+constexpr double kRad = 180.0 / M_PI;
+
+bool usable(const ImuMessage& m) {
+  return m.orientation.coeffs().allFinite() && m.orientation.norm() > 0.5;
+}
+
+std::string seconds_text(double s) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f s", s);
+  return text;
+}
+
+}  // namespace
+
+const char* state_name(ControllerRuntime::State s) {
+  switch (s) {
+    case ControllerRuntime::State::Waiting: return "waiting";
+    case ControllerRuntime::State::Running: return "running";
+    case ControllerRuntime::State::Holding: return "holding";
+    case ControllerRuntime::State::Paused: return "paused";
+    case ControllerRuntime::State::Stopping: return "stopping";
+    case ControllerRuntime::State::Stopped: return "stopped";
+  }
+  return "?";
+}
+
+ControllerRuntime::ControllerRuntime(const sim::RobotModel& robot, ControllerSpec spec, const PluginRegistry& plugins,
+                                     RobotLink& link, RuntimeOptions options, Log log)
+    : robot_(robot),
+      link_(link),
+      options_(std::move(options)),
+      log_(std::move(log)),
+      period_s_(1.0 / robot.config.physics.controller_rate_hz),
+      assembled_(make_controller(spec, plugins, robot.layout)),
+      schedule_(assembled_.events),
+      watchdog_(options_.sensor_timeout_s > 0 ? options_.sensor_timeout_s : 1.5 * period_s_),
+      limiter_(robot.joint_clamp,
+               (options_.max_joint_speed > 0 ? options_.max_joint_speed : robot.config.servo.max_speed) * period_s_),
+      joystick_([&] {
+        std::vector<std::string> names;
+        for (const ControllerModuleSpec& m : spec.modules) names.push_back(plugins.find(m.name)->name);
+        try {
+          return JoystickMap(robot.config.deploy.joystick ? *robot.config.deploy.joystick
+                                                          : JoystickMap::default_config(names));
+        } catch (const std::invalid_argument& e) {
+          throw std::runtime_error(robot.config.path + ": deploy.joystick: " + e.what());
+        }
+      }()),
+      stance_(robot.stance.joints) {
+  for (const std::string& s : options_.required_sensors) {
+    const auto& known = behaviour_sensors();
+    if (std::find(known.begin(), known.end(), s) == known.end())
+      throw std::runtime_error("required sensor '" + s + "': expected \"imu\" or \"range\"");
+  }
+  for (ControllerModuleSpec& m : spec.modules) {
+    Module mod;
+    mod.behaviour = plugins.find(m.name);
+    mod.name = mod.behaviour->name;
+    for (const ScoredBehaviour& b : assembled_.behaviours)
+      if (b.name == mod.name) mod.params = b.params;
+    mod.weights = std::move(m.weights);
+    modules_.push_back(std::move(mod));
+  }
+  std::stable_sort(schedule_.begin(), schedule_.end(),
+                   [](const sim::ModuleEvent& a, const sim::ModuleEvent& b) { return a.time_s < b.time_s; });
+  std::mt19937_64 rng(options_.seed);
+  assembled_.controller.reset(300 + std::uniform_int_distribution<int>(1, 300)(rng));
+}
+
+void ControllerRuntime::post(const std::string& command) {
+  std::lock_guard<std::mutex> lock(posted_mutex_);
+  posted_.push_back(command);
+}
+
+ControllerRuntime::Module& ControllerRuntime::module(const std::string& name) {
+  for (Module& m : modules_)
+    if (m.name == name) return m;
+  throw std::invalid_argument("no module '" + name + "' (modules: " + module_names() + ")");
+}
+
+std::vector<std::string> ControllerRuntime::modules() const {
+  std::vector<std::string> names;
+  for (const Module& m : modules_) names.push_back(m.name);
+  return names;
+}
+
+std::string ControllerRuntime::module_names() const {
+  std::string names;
+  for (const Module& m : modules_) names += (names.empty() ? "" : ", ") + m.name;
+  return names.empty() ? "none" : names;
+}
+
+void ControllerRuntime::apply(const std::string& text) {
+  const RuntimeCommand c = parse_runtime_command(text);
+  Controller& controller = assembled_.controller;
+  using K = RuntimeCommand::Kind;
+  auto note = [&](const std::string& what) {
+    const std::string line = "at " + seconds_text(controller_time_s_) + ": " + what;
+    events_log_.push_back(line);
+    log_(line);
+  };
+  switch (c.kind) {
+    case K::Enable:
+    case K::Disable:
+    case K::Toggle: {
+      Module& m = module(c.module);
+      if (!m.present) throw std::invalid_argument("module '" + m.name + "' is removed: 'add " + m.name + "' puts it back");
+      const bool on = c.kind == K::Toggle ? !m.enabled : c.kind == K::Enable;
+      controller.set_enabled(m.name, on);
+      m.enabled = on;
+      m.off_because = on ? "" : "command";
+      note("module " + m.name + (on ? " enabled" : " disabled"));
+      break;
+    }
+    case K::Remove: {
+      Module& m = module(c.module);
+      if (!m.present) throw std::invalid_argument("module '" + m.name + "' is already removed");
+      controller.remove_module(m.name);
+      m.present = false;
+      m.off_because = "removed";
+      note("module " + m.name + " removed");
+      break;
+    }
+    case K::Add: {
+      Module& m = module(c.module);
+      if (m.present) throw std::invalid_argument("module '" + m.name + "' is already in");
+      controller.add_module(m.name, m.behaviour, m.weights, m.params);
+      controller.set_activation(m.name, m.activation);
+      m.present = m.enabled = true;
+      m.off_because.clear();
+      note("module " + m.name + " added back");
+      break;
+    }
+    case K::Activate:
+    case K::Deactivate: {
+      Module& m = module(c.module);
+      m.activation = c.kind == K::Activate ? c.value : 0.0;
+      if (m.present) controller.set_activation(m.name, m.activation);
+      note("module " + m.name + " activation " + std::to_string(m.activation));
+      break;
+    }
+    case K::Heading: heading_target_ = c.value; break;
+    case K::Turn: heading_target_ = wrap_angle(last_yaw_ + c.value); break;
+    case K::HeadingOff: heading_target_.reset(); break;
+    case K::Pause:
+      if (state_ != State::Stopping && state_ != State::Stopped) {
+        state_ = State::Paused;
+        note("paused: the neutral stance");
+      }
+      break;
+    case K::Resume:
+      if (state_ == State::Paused) {
+        state_ = started_s_ < 0 ? State::Waiting : State::Running;
+        note("resumed");
+      }
+      break;
+    case K::TogglePause: apply(state_ == State::Paused ? "resume" : "pause"); break;
+    case K::Stop:
+      if (state_ != State::Stopped && state_ != State::Stopping) {
+        state_ = State::Stopping;
+        stop_started_s_ = last_now_s_;
+        note("stopping: the neutral stance, then the end");
+      }
+      break;
+  }
+}
+
+std::optional<std::string> ControllerRuntime::hold_reason(const SensorSnapshot& s, double now_s) const {
+  for (const std::string& sensor : options_.required_sensors) {
+    const SensorVerdict v =
+        sensor == "imu" ? watchdog_.judge("imu", s.imu.count, s.imu.received_s, usable(s.imu.value), now_s)
+                        : watchdog_.judge("range", s.range.count, s.range.received_s, !std::isnan(s.range.value), now_s);
+    if (!v.fresh()) return v.reason;
+  }
+  return std::nullopt;
+}
+
+void ControllerRuntime::disable_modules_without_sensors(const SensorSnapshot& s, double now_s) {
+  for (Module& m : modules_) {
+    if (!m.present || !m.enabled || !m.behaviour) continue;
+    for (const std::string& sensor : m.behaviour->sensors) {
+      const bool imu = sensor == "imu";
+      const uint64_t count = imu ? s.imu.count : s.range.count;
+      // A sensor that has not spoken yet gets the silence limit from the start to do so.
+      if (count == 0 && now_s - started_s_ <= watchdog_.timeout_s()) continue;
+      const SensorVerdict v = imu ? watchdog_.judge("imu", count, s.imu.received_s, usable(s.imu.value), now_s)
+                                  : watchdog_.judge("range", count, s.range.received_s, !std::isnan(s.range.value), now_s);
+      if (v.fresh()) continue;
+      assembled_.controller.set_enabled(m.name, false);
+      m.enabled = false;
+      m.off_because = v.reason;
+      const std::string line = "at " + seconds_text(controller_time_s_) + ": module " + m.name + " disabled: " +
+                               v.reason + " ('enable " + m.name + "' when it is back)";
+      events_log_.push_back(line);
+      log_(line);
+      break;
+    }
+  }
+}
+
+SensorFrame ControllerRuntime::frame_from(const SensorSnapshot& s) {
+  SensorFrame f{};
+  f.time_s = controller_time_s_;
+  f.leg_count = static_cast<uint32_t>(robot_.leg_count());
+  const Attitude a = attitude_of(s.imu.value.orientation.normalized().toRotationMatrix());
+  f.roll = a.roll;
+  f.pitch = a.pitch;
+  f.yaw = unwrap_(a.yaw);
+  last_yaw_ = a.yaw;
+  const std::optional<double> target = joystick_steer_ ? std::optional<double>(a.yaw + *joystick_steer_) : heading_target_;
+  has_heading_error_ = target.has_value();
+  if (target) {
+    f.has_target = 1;
+    f.heading_error = last_heading_error_ = heading_error(a.yaw, *target);
+  }
+  const double cutoff = robot_.optic_cutoff;
+  const bool range_fresh =
+      watchdog_.judge("range", s.range.count, s.range.received_s, !std::isnan(s.range.value), last_now_s_).fresh();
+  f.optic_hit = range_fresh && std::isfinite(s.range.value) && s.range.value < cutoff ? 1 : 0;
+  f.optic_distance = f.optic_hit ? s.range.value : cutoff;
+  return f;
+}
+
+void ControllerRuntime::send(const std::vector<double>& q) { link_.send_targets(limiter_.limit(q)); }
+
+void ControllerRuntime::send_stance() {
+  if (limiter_.started()) send(stance_);  // never sent anything: the robot stays as it is
+}
+
+void ControllerRuntime::step(double now_s) {
+  last_now_s_ = now_s;
+  ++steps_;
+  if (state_ == State::Stopped) return;
+  const State before = state_;
+  std::deque<std::string> commands;
+  {
+    std::lock_guard<std::mutex> lock(posted_mutex_);
+    commands.swap(posted_);
+  }
+  for (std::string& c : link_.take_commands()) commands.push_back(std::move(c));
+  const SensorSnapshot s = link_.sensors();
+  if (s.joy.count != joy_count_) {
+    joy_count_ = s.joy.count;
+    for (const std::string& c : joystick_.pressed(s.joy.value)) commands.push_back(c);
+    joystick_steer_ = joystick_.steering(s.joy.value);
+  }
+  if (s.joy.count > 0 && now_s - s.joy.received_s > watchdog_.timeout_s() * 10) joystick_steer_.reset();
+  if (s.heading.count != heading_count_) {
+    heading_count_ = s.heading.count;
+    heading_target_ = std::isfinite(s.heading.value) ? std::optional<double>(s.heading.value) : std::nullopt;
+  }
+  bool changed = !commands.empty();
+  for (const std::string& c : commands) {
+    try {
+      apply(c);
+    } catch (const std::invalid_argument& e) {
+      log_("command '" + c + "': " + e.what());
+    }
+  }
+
+  if (state_ == State::Stopping || state_ == State::Paused) {
+    send_stance();
+    if (state_ == State::Stopping && (!limiter_.started() || limiter_.reached(stance_))) state_ = State::Stopped;
+    publish_status(changed || state_ != before);
+    return;
+  }
+  if (const std::optional<std::string> why = hold_reason(s, now_s)) {
+    if (state_ != State::Waiting) {
+      if (state_ != State::Holding) {
+        ++holds_;
+        const std::string line = "at " + seconds_text(controller_time_s_) + ": holding the neutral stance: " + *why;
+        events_log_.push_back(line);
+        log_(line);
+        state_ = State::Holding;
+      }
+      hold_why_ = *why;
+      send_stance();
+    }
+    publish_status(changed || state_ != before);
+    return;
+  }
+  if (state_ == State::Holding) log_("at " + seconds_text(controller_time_s_) + ": sensors back: the controller runs on");
+  if (state_ == State::Waiting) {
+    started_s_ = now_s;
+    log_("sensors live: the controller starts");
+  }
+  state_ = State::Running;
+  hold_why_.clear();
+  disable_modules_without_sensors(s, now_s);
+  while (next_event_ < schedule_.size() && schedule_[next_event_].time_s <= controller_time_s_ + 1e-9) {
+    const sim::ModuleEvent& e = schedule_[next_event_++];
+    Module& m = module(e.module);
+    m.activation = e.action == sim::ModuleEvent::Action::Activate ? 1.0 : 0.0;
+    if (m.present) assembled_.controller.set_activation(m.name, m.activation);
+  }
+  const JointTargets& targets = assembled_.controller.step(frame_from(s));
+  robot_.to_sim(targets, q_);
+  if (!limiter_.started() && s.joints.count > 0 && s.joints.value.size() == q_.size()) limiter_.start(s.joints.value);
+  send(q_);
+  controller_time_s_ += period_s_;
+  ++controller_steps_;
+  if (options_.seconds > 0 && now_s - started_s_ >= options_.seconds - 1e-9) apply("stop");
+  publish_status(changed || state_ != before);
+}
+
+void ControllerRuntime::publish_status(bool changed) {
+  if (changed || steps_ % 6 == 0) link_.send_status(status_json());
+}
+
+void ControllerRuntime::run(const std::function<bool()>& keep_going, const std::function<void()>& tick) {
+  double next_tick = monotonic_now_s() + 1.0;
+  auto maybe_tick = [&] {
+    if (monotonic_now_s() < next_tick) return;
+    next_tick += 1.0;
+    tick();
+  };
+  bool stop_posted = false;
+  auto check_stop = [&] {
+    if (!stop_posted && !keep_going()) {
+      post("stop");
+      stop_posted = true;
+    }
+  };
+  // Until the sensors speak, poll on the wall clock: a simulator's clock may wait for the first targets.
+  while (state_ == State::Waiting && link_.ok()) {
+    check_stop();
+    step(link_.now_s());
+    if (state_ == State::Waiting) monotonic_sleep_until(monotonic_now_s() + period_s_);
+    maybe_tick();
+  }
+  double next = link_.now_s() + period_s_;
+  while (state_ != State::Stopped && link_.ok()) {
+    check_stop();
+    if (!link_.sleep_until(next)) break;
+    const double woke = link_.now_s();
+    const double began = monotonic_now_s();
+    step(woke);
+    const double spent = monotonic_now_s() - began;
+    lateness_.add(woke - next);
+    compute_.add(spent);
+    if (woke - next + spent > period_s_) ++misses_;
+    next += period_s_;
+    // Far behind (a stall): the periods slept through are misses, not steps to race through.
+    const double behind = std::floor((link_.now_s() - next) / period_s_);
+    if (behind >= 1) {
+      misses_ += static_cast<int64_t>(behind);
+      next += behind * period_s_;
+    }
+    maybe_tick();
+  }
+}
+
+std::string ControllerRuntime::status_json() const {
+  nlohmann::json j;
+  j["state"] = state_name(state_);
+  j["time_s"] = controller_time_s_;
+  j["steps"] = steps_;
+  j["deadline_misses"] = misses_;
+  j["holds"] = holds_;
+  if (state_ == State::Holding) j["hold_reason"] = hold_why_;
+  j["heading_error_deg"] = has_heading_error_ ? nlohmann::json(last_heading_error_ * kRad) : nlohmann::json(nullptr);
+  nlohmann::json modules = nlohmann::json::array();
+  for (const Module& m : modules_)
+    modules.push_back({{"name", m.name},
+                       {"present", m.present},
+                       {"enabled", m.enabled},
+                       {"activation", m.activation},
+                       {"off_because", m.off_because}});
+  j["modules"] = modules;
+  return j.dump();
+}
+
+std::string ControllerRuntime::status_line() const {
+  std::string on, off;
+  for (const Module& m : modules_) {
+    std::string& list = m.present && m.enabled ? on : off;
+    list += (list.empty() ? "" : " ") + m.name;
+  }
+  char text[256];
+  std::snprintf(text, sizeof text, "t %7.1f s | %-8s | misses %lld | modules %s%s%s | heading error %s",
+                controller_time_s_, state_name(state_), static_cast<long long>(misses_), on.empty() ? "-" : on.c_str(),
+                off.empty() ? "" : " (off: ", off.empty() ? "" : (off + ")").c_str(),
+                has_heading_error_ ? (std::to_string(std::lround(last_heading_error_ * kRad)) + " deg").c_str() : "-");
+  std::string line = text;
+  if (state_ == State::Holding) line += " | " + hold_why_;
+  return line;
+}
+
+std::string ControllerRuntime::summary_json() const {
+  auto percentiles = [](const TimingStats& t) {
+    return nlohmann::json{{"p50_ms", t.percentile(50) * 1e3}, {"p99_ms", t.percentile(99) * 1e3}, {"max_ms", t.max() * 1e3}};
+  };
+  nlohmann::json j = nlohmann::json::parse(status_json());
+  j["rate_hz"] = 1.0 / period_s_;
+  j["controller_steps"] = controller_steps_;
+  j["timed_steps"] = lateness_.count();
+  j["lateness"] = percentiles(lateness_);
+  j["compute"] = percentiles(compute_);
+  j["events"] = events_log_;
+  return j.dump(2);
+}
+
+std::string ControllerRuntime::summary() const {
+  char text[512];
+  std::snprintf(text, sizeof text,
+                "ran %.2f s of controller time in %lld steps at %.1f Hz: %lld deadline misses, %lld holds\n"
+                "wake-up lateness  p50 %.3f ms  p99 %.3f ms  max %.3f ms\n"
+                "compute per step  p50 %.3f ms  p99 %.3f ms  max %.3f ms\n",
+                controller_time_s_, static_cast<long long>(steps_), 1.0 / period_s_, static_cast<long long>(misses_),
+                static_cast<long long>(holds_), lateness_.percentile(50) * 1e3, lateness_.percentile(99) * 1e3,
+                lateness_.max() * 1e3, compute_.percentile(50) * 1e3, compute_.percentile(99) * 1e3,
+                compute_.max() * 1e3);
+  std::string out = text;
+  for (const std::string& e : events_log_) out += "  " + e + "\n";
+  return out;
+}
+
+}  // namespace locomod::deploy

@@ -1,0 +1,138 @@
+// `locomod run`'s core: a learned controller stepped in real time against a robot reached
+// through a RobotLink, behind the safety rules (clamps, set-point speed limit, sensor watchdog).
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "core/attitude.h"
+#include "core/plugin_registry.h"
+#include "server/deploy/joystick_map.h"
+#include "server/deploy/robot_link.h"
+#include "server/deploy/sensor_watchdog.h"
+#include "server/deploy/setpoint_limiter.h"
+#include "server/deploy/timing_stats.h"
+#include "server/execution/controller_assembly.h"
+#include "sim/robot_model.h"
+
+namespace locomod::deploy {
+
+/// How a controller runs on a robot. Zeros pick the robot file's values.
+struct RuntimeOptions {
+  uint64_t seed = 0;      // the CPG's start phase, drawn as a simulated rollout of this seed draws it
+  double seconds = 0;     // run time, s; 0 = until stopped
+  double sensor_timeout_s = 0;  // silence limit; 0 = 1.5 control periods
+  double max_joint_speed = 0;   // set-point speed limit, rad/s; 0 = the servo's max_speed_rad_s
+  /// Sensors without which the robot holds its stance (a module's own sensors only disable it).
+  std::vector<std::string> required_sensors = {"imu"};
+};
+
+/// A controller running on one robot. step() is one control period and may be driven by a test's
+/// clock; run() drives it at the robot's controller rate. Everything it sends passes the
+/// set-point limiter; while a required sensor is silent or invalid, paused or stopping, it sends
+/// the neutral stance and the controller is frozen.
+class ControllerRuntime {
+ public:
+  enum class State { Waiting, Running, Holding, Paused, Stopping, Stopped };
+  using Log = std::function<void(const std::string&)>;
+
+  /// Throws std::runtime_error naming the file when the controller does not fit the robot or a
+  /// joystick button's command does not parse.
+  ControllerRuntime(const sim::RobotModel& robot, ControllerSpec spec, const PluginRegistry& plugins, RobotLink& link,
+                    RuntimeOptions options, Log log);
+
+  /// Queues a command from another thread (the terminal); applied at the next step.
+  void post(const std::string& command);
+  /// One control period at the link's time now_s: commands, sensors, safety, controller, targets.
+  void step(double now_s);
+  /// Steps at the controller rate on the link's clock until stopped, the run time is over or the
+  /// link closes; keep_going is asked every step (Ctrl-C), tick is called about once a second.
+  void run(const std::function<bool()>& keep_going, const std::function<void()>& tick);
+
+  State state() const { return state_; }
+  /// The controller's modules in order (present or not): the terminal's keys 1-9.
+  std::vector<std::string> modules() const;
+  double period_s() const { return period_s_; }
+  /// State, modules, heading error and timing, one JSON document (sent on the status topic).
+  std::string status_json() const;
+  /// One line for the terminal: time, rate, misses, state, active modules, heading error.
+  std::string status_line() const;
+  /// The end-of-run report: steps, misses, lateness and compute percentiles, holds.
+  std::string summary() const;
+  /// The same as JSON (status_json() plus timing percentiles and the module and hold events).
+  std::string summary_json() const;
+  const TimingStats& lateness() const { return lateness_; }
+  const TimingStats& compute() const { return compute_; }
+  int64_t deadline_misses() const { return misses_; }
+  int64_t holds() const { return holds_; }
+  /// Control steps the controller ran (not held, not paused).
+  int64_t controller_steps() const { return controller_steps_; }
+
+ private:
+  struct Module {
+    std::string name;
+    const Behaviour* behaviour = nullptr;
+    std::vector<double> params;
+    WeightSet weights;
+    bool present = true;
+    bool enabled = true;
+    double activation = 1.0;
+    std::string off_because;  // why it is disabled or removed: "command", "range silent ..."
+  };
+
+  void apply(const std::string& text);
+  Module& module(const std::string& name);
+  std::string module_names() const;
+  std::optional<std::string> hold_reason(const SensorSnapshot& s, double now_s) const;
+  void disable_modules_without_sensors(const SensorSnapshot& s, double now_s);
+  SensorFrame frame_from(const SensorSnapshot& s);
+  void send_stance();
+  void send(const std::vector<double>& q);
+  void publish_status(bool changed);
+
+  const sim::RobotModel& robot_;
+  RobotLink& link_;
+  RuntimeOptions options_;
+  Log log_;
+  double period_s_;
+  AssembledController assembled_;
+  std::vector<Module> modules_;
+  std::vector<sim::ModuleEvent> schedule_;  // the controller file's activation intervals, by time
+  size_t next_event_ = 0;
+  SensorWatchdog watchdog_;
+  SetpointLimiter limiter_;
+  JoystickMap joystick_;
+  std::vector<double> stance_;  // URDF convention
+
+  std::mutex posted_mutex_;
+  std::deque<std::string> posted_;
+
+  State state_ = State::Waiting;
+  std::string hold_why_;
+  double controller_time_s_ = 0;
+  double started_s_ = -1;  // link time of the first controller step
+  double last_now_s_ = 0;
+  double stop_started_s_ = 0;
+  std::optional<double> heading_target_;  // world yaw, rad
+  uint64_t heading_count_ = 0, joy_count_ = 0;
+  std::optional<double> joystick_steer_;
+  YawUnwrapper unwrap_;
+  double last_yaw_ = 0;
+  double last_heading_error_ = 0;
+  bool has_heading_error_ = false;
+  std::vector<double> q_;
+  int64_t steps_ = 0, misses_ = 0, holds_ = 0, controller_steps_ = 0;
+  TimingStats lateness_, compute_;
+  std::vector<std::string> events_log_;  // module changes and holds, for the summary
+};
+
+/// "running", "holding", ...
+const char* state_name(ControllerRuntime::State s);
+
+}  // namespace locomod::deploy

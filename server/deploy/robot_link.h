@@ -1,0 +1,32 @@
+// The runtime's side of a bridge to a robot (a real one, or `locomod sim-robot`): a clock,
+// sensor readings and commands in, joint targets and status out.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "server/deploy/sensor_snapshot.h"
+
+namespace locomod::deploy {
+
+/// A connection to one robot. Implementations are thread-safe: messages arrive on their own
+/// threads, the runtime reads snapshots from its loop.
+class RobotLink {
+ public:
+  virtual ~RobotLink() = default;
+  /// The link's clock, s: monotonic time, or the simulator's /clock when it follows one.
+  virtual double now_s() = 0;
+  /// Sleeps until now_s() >= t_s; false when the link shut down meanwhile.
+  virtual bool sleep_until(double t_s) = 0;
+  /// False once the connection is gone (a ROS shutdown, Ctrl-C).
+  virtual bool ok() = 0;
+  virtual SensorSnapshot sensors() = 0;
+  /// Commands received since the last call (runtime_command.h's language), oldest first.
+  virtual std::vector<std::string> take_commands() = 0;
+  /// Joint position targets: URDF convention, controller order (the robot file's joint names).
+  virtual void send_targets(const std::vector<double>& q) = 0;
+  /// The runtime's state as one JSON document (ControllerRuntime::status_json()).
+  virtual void send_status(const std::string& json) = 0;
+};
+
+}  // namespace locomod::deploy

@@ -1,0 +1,224 @@
+#include "server/deploy/simulated_robot.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <random>
+#include <set>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "core/metrics_json.h"
+#include "server/deploy/monotonic_clock.h"
+#include "sim/metrics.h"
+#include "sim/robot_in_scene.h"
+#include "sim/waypoints.h"
+
+namespace locomod::deploy {
+namespace {
+
+double seconds_of(const std::string& text, const std::string& what) {
+  size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !(v >= 0) || !std::isfinite(v))
+    throw std::invalid_argument(what + ": '" + text + "' is not a time in seconds");
+  return v;
+}
+
+std::string at(double t) {
+  char text[32];
+  std::snprintf(text, sizeof text, "at %.2f s: ", t);
+  return text;
+}
+
+bool faulty(const std::vector<SensorFault>& faults, SensorFault::Kind kind, double t) {
+  for (const SensorFault& f : faults)
+    if (t >= f.from_s && t < f.to_s && (f.kind == kind || (f.kind == SensorFault::Kind::Silent && kind != SensorFault::Kind::ImuNan)))
+      return true;
+  return false;
+}
+
+}  // namespace
+
+SensorFault parse_sensor_fault(const std::string& text) {
+  const size_t sep = text.find('@');
+  if (sep == std::string::npos)
+    throw std::invalid_argument("fault '" + text + "': expected KIND@FROM[:TO], e.g. silent@3 or imu-nan@3:3.5");
+  const std::string kind = text.substr(0, sep), when = text.substr(sep + 1);
+  SensorFault f;
+  if (kind == "silent") f.kind = SensorFault::Kind::Silent;
+  else if (kind == "imu-silent") f.kind = SensorFault::Kind::ImuSilent;
+  else if (kind == "range-silent") f.kind = SensorFault::Kind::RangeSilent;
+  else if (kind == "imu-nan") f.kind = SensorFault::Kind::ImuNan;
+  else throw std::invalid_argument("fault '" + text + "': kind is silent, imu-silent, range-silent or imu-nan");
+  const size_t colon = when.find(':');
+  f.from_s = seconds_of(when.substr(0, colon), "fault '" + text + "'");
+  if (colon != std::string::npos) f.to_s = seconds_of(when.substr(colon + 1), "fault '" + text + "'");
+  if (!(f.to_s > f.from_s)) throw std::invalid_argument("fault '" + text + "': it must end after it starts");
+  return f;
+}
+
+TimedCommand parse_timed_command(const std::string& text) {
+  const size_t colon = text.find(':');
+  if (colon == std::string::npos || colon + 1 >= text.size())
+    throw std::invalid_argument("command '" + text + "': expected SECONDS:COMMAND, e.g. '5:disable obstacle'");
+  return {seconds_of(text.substr(0, colon), "command '" + text + "'"), text.substr(colon + 1)};
+}
+
+SimulatedRobot::SimulatedRobot(const sim::RobotModel& robot, const sim::Scene& scene, SimLink& link,
+                               SimRobotOptions options, Log log)
+    : robot_(robot), scene_(scene), link_(link), options_(std::move(options)), log_(std::move(log)) {
+  if (!(options_.speed > 0)) throw std::invalid_argument("sim-robot: the speed must be positive");
+}
+
+SimRobotResult SimulatedRobot::run(const std::function<bool()>& keep_going) {
+  SimRobotResult result;
+  // The same draws as run_rollout's for this seed: the CPG phase (the runtime's), then the noise.
+  std::mt19937_64 rng(options_.seed);
+  std::uniform_int_distribution<int>(1, 300)(rng);
+  Eigen::Vector3d com_offset = Eigen::Vector3d::Zero();
+  if (scene_.com_noise_std > 0) {
+    std::normal_distribution<double> noise(0.0, scene_.com_noise_std);
+    for (int i = 0; i < 3; ++i) com_offset[i] = noise(rng);
+  }
+  sim::RobotInScene robot(robot_, scene_, com_offset);
+  sim::WaypointTracker path(scene_);
+  // The operator: switches the modules the waypoints name by command, as a rollout's path does.
+  const sim::ModuleSwitch operate = [&](const std::string& module, double activation) {
+    link_.send_command((activation > 0.5 ? "activate " : "deactivate ") + module);
+  };
+  path.prime(operate);
+  const double dt = robot.control_dt();
+
+  auto readings = [&](const sim::Observation& o, const sim::SceneWaypoint* target, double t) {
+    RobotReadings r;
+    r.time_s = t;
+    r.orientation = Eigen::Quaterniond(robot.world().link_pose(robot_.imu_link).rotation());
+    r.range_m = o.frame.optic_hit ? o.frame.optic_distance : std::numeric_limits<double>::infinity();
+    r.joints.resize(robot_.joint_count());
+    for (int j = 0; j < robot_.joint_count(); ++j) r.joints[j] = robot.world().joint_position(j);
+    if (target) r.heading = sim::heading_to(*target, o.frame.position[0], o.frame.position[1]);
+    return r;
+  };
+  auto publish = [&](RobotReadings r, double t) {
+    using K = SensorFault::Kind;
+    if (faulty(options_.faults, K::ImuNan, t)) r.orientation.coeffs().setConstant(std::numeric_limits<double>::quiet_NaN());
+    r.publish_imu = !faulty(options_.faults, K::ImuSilent, t);
+    r.publish_range = !faulty(options_.faults, K::RangeSilent, t);
+    link_.publish(r);
+  };
+
+  // Hanging above the start until the controller speaks; its first targets place the robot.
+  const Eigen::Vector3d hanging = robot.hang();
+  const sim::SceneWaypoint* target = path.update(0.0, hanging.x(), hanging.y(), operate);
+  const sim::Observation hanging_obs = robot.read_hanging(target);
+  const double wait_until = monotonic_now_s() + options_.wait_s;
+  uint64_t count = 0;
+  std::optional<std::vector<double>> q = link_.latest_targets(&count);
+  while (!q && link_.ok() && keep_going() && monotonic_now_s() < wait_until) {
+    link_.publish(readings(hanging_obs, target, 0.0));
+    monotonic_sleep_until(monotonic_now_s() + dt / options_.speed);
+    q = link_.latest_targets(&count);
+  }
+  if (!q) {
+    result.failure = "no joint targets within " + std::to_string(options_.wait_s) + " s: is `locomod run` connected?";
+    return result;
+  }
+  if (q->size() != size_t(robot_.joint_count())) {
+    result.failure = "joint targets for " + std::to_string(q->size()) + " joints, the robot has " +
+                     std::to_string(robot_.joint_count());
+    return result;
+  }
+  robot.place(*q);
+  sim::Observation obs = robot.read(0.0, target);
+  sim::MetricsAccumulator metrics(obs, robot.ground_z(), options_.settle_s, scene_.goal);
+  std::set<std::string> out;  // modules the runtime reports off, whose fallback path was taken
+  size_t next_command = 0;
+  std::vector<TimedCommand> commands = options_.commands;
+  std::stable_sort(commands.begin(), commands.end(),
+                   [](const TimedCommand& a, const TimedCommand& b) { return a.time_s < b.time_s; });
+  double first_fault = 1e300;
+  for (const SensorFault& f : options_.faults) first_fault = std::min(first_fault, f.from_s);
+  uint64_t last_count = count;
+  result.targets_received = 1;
+
+  const int steps = static_cast<int>(std::lround(options_.seconds / dt));
+  const double wall0 = monotonic_now_s();
+  int step = 0;
+  for (; step < steps && link_.ok() && keep_going(); ++step) {
+    const double t = step * dt;
+    if (step > 0) {
+      target = path.update(t, obs.frame.position[0], obs.frame.position[1], operate);
+      obs = robot.read(t, target);
+    }
+    while (next_command < commands.size() && commands[next_command].time_s <= t + 1e-9) {
+      log_(at(t) + "operator: " + commands[next_command].command);
+      result.events.push_back(at(t) + "sent '" + commands[next_command].command + "'");
+      link_.send_command(commands[next_command++].command);
+    }
+    publish(readings(obs, target, t), t);
+    metrics.add(obs);
+    if (options_.stop_at_goal && metrics.reached_goal()) break;
+
+    if (const std::optional<std::string> status = link_.latest_status()) {
+      const nlohmann::json s = nlohmann::json::parse(*status, nullptr, false);
+      if (s.is_object() && s.contains("modules") && s["modules"].is_array()) {
+        for (const nlohmann::json& m : s["modules"]) {
+          const std::string name = m.value("name", "");
+          if (m.value("present", true) && m.value("enabled", true)) continue;
+          if (!out.insert(name).second) continue;
+          if (path.on_module_removed(name)) {
+            result.path = "fallback for " + name;
+            log_(at(t) + "module " + name + " is out: the operator takes the scene's fallback path");
+            result.events.push_back(at(t) + "fallback path for " + name);
+          }
+        }
+      }
+      if (result.hold_after_fault_s < 0 && t >= first_fault && s.is_object() && s.value("state", "") == "holding") {
+        result.hold_after_fault_s = t - first_fault;
+        result.events.push_back(at(t) + "the runtime holds the stance");
+      }
+    }
+    std::optional<std::vector<double>> latest = link_.latest_targets(&count);
+    if (count != last_count) {
+      result.targets_received += int64_t(count - last_count);
+      last_count = count;
+    } else {
+      ++result.steps_without_new_targets;
+    }
+    if (latest && latest->size() == q->size()) q = latest;
+    result.failure = robot.advance(t, *q, options_.hold_s);
+    if (!result.failure.empty()) break;
+    monotonic_sleep_until(wall0 + (step + 1) * dt / options_.speed);
+  }
+  const double end_t = (step + (result.failure.empty() ? 0 : 1)) * dt;
+  const sim::Observation end = step < steps ? obs : robot.read(end_t, target);
+  result.metrics = metrics.finish(end, step);
+  result.metrics.duration_s = end_t;
+  result.metrics.failed = result.failure.empty() ? 0 : 1;
+  result.steps = step;
+  if (options_.stop_runtime) link_.send_command("stop");
+  return result;
+}
+
+std::string to_json(const SimRobotResult& r, const sim::Scene& scene, uint64_t seed) {
+  nlohmann::json j = locomod::to_json(r.metrics);
+  j["scene"] = scene.name;
+  j["seed"] = seed;
+  j["failure"] = r.failure;
+  j["path"] = r.path;
+  j["steps"] = r.steps;
+  j["targets_received"] = r.targets_received;
+  j["steps_without_new_targets"] = r.steps_without_new_targets;
+  j["hold_after_fault_s"] = r.hold_after_fault_s < 0 ? nlohmann::json(nullptr) : nlohmann::json(r.hold_after_fault_s);
+  j["events"] = r.events;
+  return j.dump();
+}
+
+}  // namespace locomod::deploy

@@ -1,0 +1,86 @@
+// `locomod sim-robot`: a scene simulated in real time (or faster) that behaves as a robot does
+// to whoever controls it over a SimLink: it publishes sensors and the clock, takes joint
+// targets, and an operator steers it along the scene's waypoints. Hardware-in-the-loop with
+// no hardware.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/types.h"
+#include "server/deploy/sim_link.h"
+#include "sim/robot_model.h"
+#include "sim/scene.h"
+
+namespace locomod::deploy {
+
+/// A sensor fault injected from one simulated time to another: a topic falls silent, or the
+/// IMU sends NaN.
+struct SensorFault {
+  enum class Kind { Silent, ImuSilent, RangeSilent, ImuNan };
+  Kind kind = Kind::Silent;
+  double from_s = 0;
+  double to_s = 1e300;
+};
+
+/// Parses "silent@3", "imu-nan@3:3.5" (KIND@FROM[:TO], seconds). Throws std::invalid_argument.
+SensorFault parse_sensor_fault(const std::string& text);
+
+/// An operator's command at a simulated time ("disable obstacle" at 5 s).
+struct TimedCommand {
+  double time_s = 0;
+  std::string command;
+};
+
+/// Parses "5:disable obstacle" (SECONDS:COMMAND). Throws std::invalid_argument.
+TimedCommand parse_timed_command(const std::string& text);
+
+struct SimRobotOptions {
+  uint64_t seed = 0;           // the centre-of-mass noise, drawn as a rollout of this seed draws it
+  double seconds = 90;         // simulated
+  bool stop_at_goal = true;
+  double speed = 1;            // simulated seconds per wall second
+  double hold_s = 1.0;         // the body hangs still this long after placing, as in a rollout
+  double settle_s = 1.3;
+  double wait_s = 30;          // for the first joint targets, wall seconds
+  bool stop_runtime = false;   // send "stop" to the runtime at the end
+  std::vector<TimedCommand> commands;
+  std::vector<SensorFault> faults;
+};
+
+/// What a session measured: the rollout's metrics (judged as `locomod eval` judges them), which
+/// path the operator took, and how the link behaved.
+struct SimRobotResult {
+  RolloutMetrics metrics{};
+  std::string failure;      // physics, or "no joint targets within ..."
+  std::string path = "main";  // or "fallback for <module>"
+  int64_t steps = 0;
+  int64_t targets_received = 0;
+  int64_t steps_without_new_targets = 0;
+  double hold_after_fault_s = -1;  // first fault's start to the runtime's status saying "holding"; -1 = never
+  std::vector<std::string> events;
+};
+
+/// One session of a robot in a scene.
+class SimulatedRobot {
+ public:
+  using Log = std::function<void(const std::string&)>;
+  SimulatedRobot(const sim::RobotModel& robot, const sim::Scene& scene, SimLink& link, SimRobotOptions options, Log log);
+  /// Waits for the first targets, places the robot with them, then steps it in paced time until
+  /// the goal, the time limit, a physics failure, the link closing or keep_going() turning false.
+  SimRobotResult run(const std::function<bool()>& keep_going);
+
+ private:
+  const sim::RobotModel& robot_;
+  const sim::Scene& scene_;
+  SimLink& link_;
+  SimRobotOptions options_;
+  Log log_;
+};
+
+/// The result as JSON (metrics by their names, as `locomod rollout --json` prints them).
+std::string to_json(const SimRobotResult& r, const sim::Scene& scene, uint64_t seed);
+
+}  // namespace locomod::deploy

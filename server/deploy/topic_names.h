@@ -1,0 +1,20 @@
+// The bridge's topic (or channel) name for each role: the defaults, then the robot file's
+// deploy.topics, then the command line's --topic ROLE=NAME.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "sim/robot_config.h"
+
+namespace locomod::deploy {
+
+/// Role -> topic name. Relative names resolve in the bridge's namespace (ROS_NAMESPACE).
+using TopicNames = std::map<std::string, std::string>;
+
+/// Every role of sim::deploy_topic_roles() named. Throws std::invalid_argument for an override
+/// that is not ROLE=NAME or names an unknown role.
+TopicNames topic_names(const sim::RobotConfig& robot, const std::vector<std::string>& overrides);
+
+}  // namespace locomod::deploy

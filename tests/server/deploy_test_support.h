@@ -1,0 +1,56 @@
+// A RobotLink on a test's own clock: the test writes sensor messages and reads what was sent.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "server/deploy/robot_link.h"
+
+namespace locomod::test {
+
+class FakeRobotLink : public deploy::RobotLink {
+ public:
+  double now = 0;
+  deploy::SensorSnapshot snapshot;
+  std::vector<std::string> commands;
+  std::vector<std::vector<double>> sent;
+  std::vector<double> sent_at;
+  std::vector<std::string> statuses;
+
+  double now_s() override { return now; }
+  bool sleep_until(double t) override {
+    now = std::max(now, t);
+    return true;
+  }
+  bool ok() override { return true; }
+  deploy::SensorSnapshot sensors() override { return snapshot; }
+  std::vector<std::string> take_commands() override {
+    std::vector<std::string> c;
+    c.swap(commands);
+    return c;
+  }
+  void send_targets(const std::vector<double>& q) override {
+    sent.push_back(q);
+    sent_at.push_back(now);
+  }
+  void send_status(const std::string& json) override { statuses.push_back(json); }
+
+  /// An IMU message now: level, facing `yaw`; NaN everywhere when `nan`.
+  void imu(double yaw = 0, bool nan = false) {
+    snapshot.imu.value.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+    if (nan) snapshot.imu.value.orientation.coeffs().setConstant(std::numeric_limits<double>::quiet_NaN());
+    snapshot.imu.received_s = now;
+    ++snapshot.imu.count;
+  }
+  void range(double r = std::numeric_limits<double>::infinity()) {
+    snapshot.range.value = r;
+    snapshot.range.received_s = now;
+    ++snapshot.range.count;
+  }
+};
+
+}  // namespace locomod::test

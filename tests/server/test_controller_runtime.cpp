@@ -1,0 +1,237 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/home.h"
+#include "deploy_test_support.h"
+#include "server/deploy/controller_runtime.h"
+
+using namespace locomod;
+using namespace locomod::deploy;
+
+namespace {
+
+const PluginRegistry& plugins() {
+  static const PluginRegistry p = PluginRegistry::load_default();
+  return p;
+}
+
+std::string weights(const std::string& name) { return locomod_home() + "/weights/morf/" + name; }
+
+struct Session {
+  test::FakeRobotLink link;
+  std::vector<std::string> log;
+  ControllerRuntime runtime;
+  Session(const std::string& controller, RuntimeOptions o = {})
+      : runtime(sim::robot_model("morf"), read_controller_spec(weights(controller)), plugins(), link, o,
+                [this](const std::string& line) { log.push_back(line); }) {}
+  double period() const { return runtime.period_s(); }
+  nlohmann::json status() const { return nlohmann::json::parse(runtime.status_json()); }
+  nlohmann::json module_status(const std::string& name) const {
+    const nlohmann::json st = status();
+    for (const auto& m : st["modules"])
+      if (m["name"] == name) return m;
+    FAIL("no module " << name);
+    return {};
+  }
+  bool logged(const std::string& part) const {
+    for (const std::string& l : log)
+      if (l.find(part) != std::string::npos) return true;
+    return false;
+  }
+  /// Sensors every period at k*T, runtime steps at k*T + phase*T, from step `from` to `to`.
+  void walk(int from, int to, double phase = 0.3, bool imu = true, bool range = true) {
+    for (int k = from; k < to; ++k) {
+      link.now = k * period();
+      if (imu) link.imu();
+      if (range) link.range();
+      link.now = (k + phase) * period();
+      runtime.step(link.now);
+    }
+  }
+};
+
+double distance(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0;
+  for (size_t j = 0; j < a.size(); ++j) d = std::max(d, std::abs(a[j] - b[j]));
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("the runtime sends nothing until the IMU speaks, then the targets a simulated rollout computes",
+          "[controller_runtime]") {
+  RuntimeOptions o;
+  o.seed = 7;
+  o.max_joint_speed = 100;  // no ramp to see: compare the controller's own targets
+  Session s("base.json", o);
+  s.runtime.step(0.0);
+  CHECK(s.link.sent.empty());
+  CHECK(s.runtime.state() == ControllerRuntime::State::Waiting);
+  s.walk(1, 40);
+  REQUIRE(s.link.sent.size() == 39);
+  CHECK(s.runtime.state() == ControllerRuntime::State::Running);
+
+  // The same controller as `locomod rollout --seed 7` builds it, stepped by hand.
+  const sim::RobotModel& robot = sim::robot_model("morf");
+  AssembledController a = make_controller(read_controller_spec(weights("base.json")), plugins(), robot.layout);
+  std::mt19937_64 rng(7);
+  a.controller.reset(300 + std::uniform_int_distribution<int>(1, 300)(rng));
+  std::vector<double> q;
+  for (size_t k = 0; k < s.link.sent.size(); ++k) {
+    SensorFrame f{};
+    f.time_s = k * s.period();
+    robot.to_sim(a.controller.step(f), q);
+    INFO("step " << k);
+    REQUIRE(s.link.sent[k] == q);
+  }
+}
+
+TEST_CASE("sensors that stop put the robot in its neutral stance within 2 control periods, frozen",
+          "[controller_runtime]") {
+  for (double phase : {0.0, 0.3, 0.6, 0.95}) {
+    Session s("primitive.json");
+    s.walk(0, 120, phase);
+    REQUIRE(s.runtime.state() == ControllerRuntime::State::Running);
+    const int64_t steps_before = s.runtime.controller_steps();
+    const double first_missing = 120 * s.period();  // the message of step 120 never comes
+    const size_t sent_before = s.link.sent.size();
+    s.walk(120, 180, phase, /*imu=*/false, /*range=*/false);
+    INFO("phase " << phase);
+    CHECK(s.runtime.state() == ControllerRuntime::State::Holding);
+    CHECK(s.logged("holding the neutral stance: imu silent"));
+    // The first step that holds: the controller stops there.
+    const int64_t ran = s.runtime.controller_steps() - steps_before;
+    const double held_at = s.link.sent_at[sent_before + size_t(ran)];
+    CHECK(held_at - first_missing <= 2 * s.period() + 1e-12);
+    // From then on every target moves toward the stance, at most the set-point limit per step.
+    const std::vector<double>& stance = sim::robot_model("morf").stance.joints;
+    for (size_t i = sent_before + size_t(ran) + 1; i < s.link.sent.size(); ++i) {
+      CHECK(distance(s.link.sent[i], stance) <= distance(s.link.sent[i - 1], stance) + 1e-12);
+      CHECK(distance(s.link.sent[i], s.link.sent[i - 1]) <= 1.8 * s.period() + 1e-12);
+    }
+    CHECK(distance(s.link.sent.back(), stance) < 1e-9);  // a second is enough to get there
+  }
+}
+
+TEST_CASE("NaN in an IMU message holds the stance and says why; good messages let it walk on",
+          "[controller_runtime]") {
+  Session s("primitive.json");
+  s.walk(0, 60);
+  s.link.now = 60 * s.period();
+  s.link.imu(0, /*nan=*/true);
+  s.link.range();
+  s.runtime.step(s.link.now + 0.3 * s.period());
+  CHECK(s.runtime.state() == ControllerRuntime::State::Holding);
+  CHECK(s.status()["hold_reason"] == "imu message carries NaN");
+  CHECK(s.logged("imu message carries NaN"));
+  for (double v : s.link.sent.back()) CHECK(std::isfinite(v));
+  s.walk(61, 70);
+  CHECK(s.runtime.state() == ControllerRuntime::State::Running);
+  CHECK(s.runtime.holds() == 1);
+  CHECK(s.logged("sensors back"));
+}
+
+TEST_CASE("a module whose sensor falls silent is disabled with a message; the others walk on",
+          "[controller_runtime]") {
+  Session s("primitive.json");
+  s.walk(0, 60);
+  CHECK(s.module_status("obstacle")["enabled"] == true);
+  s.walk(60, 70, 0.3, /*imu=*/true, /*range=*/false);
+  CHECK(s.runtime.state() == ControllerRuntime::State::Running);
+  CHECK(s.module_status("obstacle")["enabled"] == false);
+  CHECK(s.module_status("obstacle")["off_because"].get<std::string>().find("range silent") != std::string::npos);
+  CHECK(s.module_status("posture")["enabled"] == true);
+  CHECK(s.module_status("direction")["enabled"] == true);
+  CHECK(s.logged("module obstacle disabled: range silent"));
+  // It stays off when the sensor is back: a fault wants a person to look.
+  s.walk(70, 80);
+  CHECK(s.module_status("obstacle")["enabled"] == false);
+  s.link.commands = {"enable obstacle"};
+  s.walk(80, 81);
+  CHECK(s.module_status("obstacle")["enabled"] == true);
+}
+
+TEST_CASE("online commands switch, remove and re-add modules, steer, pause and stop", "[controller_runtime]") {
+  Session s("primitive.json");
+  s.walk(0, 30);
+  s.link.commands = {"disable posture", "remove obstacle", "heading 90", "no such command", "enable nothing"};
+  s.walk(30, 31);
+  CHECK(s.module_status("posture")["enabled"] == false);
+  CHECK(s.module_status("obstacle")["present"] == false);
+  CHECK(s.status()["heading_error_deg"].get<double>() == Approx(-90));
+  CHECK(s.logged("unknown command 'no such command'"));
+  CHECK(s.logged("no module 'nothing'"));
+  s.runtime.post("add obstacle");
+  s.runtime.post("toggle posture");
+  s.runtime.post("heading off");
+  s.walk(31, 32);
+  CHECK(s.module_status("obstacle")["present"] == true);
+  CHECK(s.module_status("posture")["enabled"] == true);
+  CHECK(s.status()["heading_error_deg"].is_null());
+
+  s.runtime.post("pause");
+  const int64_t ran = s.runtime.controller_steps();
+  s.walk(32, 40);
+  CHECK(s.runtime.state() == ControllerRuntime::State::Paused);
+  CHECK(s.runtime.controller_steps() == ran);
+  s.runtime.post("resume");
+  s.walk(40, 41);
+  CHECK(s.runtime.state() == ControllerRuntime::State::Running);
+  CHECK(s.runtime.controller_steps() == ran + 1);
+
+  s.runtime.post("stop");
+  s.walk(41, 200);
+  CHECK(s.runtime.state() == ControllerRuntime::State::Stopped);
+  CHECK(distance(s.link.sent.back(), sim::robot_model("morf").stance.joints) < 1e-9);
+}
+
+TEST_CASE("the joystick steers the heading and its buttons toggle modules once per press", "[controller_runtime]") {
+  Session s("primitive.json");
+  s.walk(0, 10);
+  auto joy = [&](float axis, int button0) {
+    s.link.snapshot.joy.value.axes = {axis};
+    s.link.snapshot.joy.value.buttons = {button0};
+    s.link.snapshot.joy.received_s = s.link.now;
+    ++s.link.snapshot.joy.count;
+  };
+  joy(0.5f, 1);  // default mapping: axis 0 steers, button 0 toggles the first module (obstacle)
+  s.walk(10, 11);
+  CHECK(s.status()["heading_error_deg"].get<double>() == Approx(-45));  // the target 45 deg to the left
+  CHECK(s.module_status("obstacle")["enabled"] == false);
+  joy(0.5f, 1);  // still held: no second toggle
+  s.walk(11, 12);
+  CHECK(s.module_status("obstacle")["enabled"] == false);
+  joy(0.0f, 0);
+  s.walk(12, 13);
+  joy(0.0f, 1);
+  s.walk(13, 14);
+  CHECK(s.module_status("obstacle")["enabled"] == true);
+  CHECK(s.status()["heading_error_deg"].is_null());  // centred: no target
+}
+
+TEST_CASE("the run loop keeps the controller's period on the link's clock and counts misses", "[controller_runtime]") {
+  RuntimeOptions o;
+  o.seconds = 2;
+  Session s("base.json", o);
+  s.link.imu();
+  int calls = 0;
+  s.runtime.run(
+      [&] {
+        s.link.imu();  // a sensor message before every step
+        return ++calls < 100000;
+      },
+      [] {});
+  CHECK(s.runtime.state() == ControllerRuntime::State::Stopped);
+  CHECK(s.runtime.controller_steps() == Approx(2 / s.period()).margin(1));
+  CHECK(s.runtime.deadline_misses() == 0);  // the fake clock jumps to each deadline: never late
+  CHECK(s.runtime.lateness().max() == 0);
+  const nlohmann::json summary = nlohmann::json::parse(s.runtime.summary_json());
+  CHECK(summary["state"] == "stopped");
+  CHECK(summary["lateness"]["p99_ms"] == 0);
+}

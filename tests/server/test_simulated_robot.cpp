@@ -1,0 +1,123 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "server/deploy/simulated_robot.h"
+#include "sim/scene_loader.h"
+
+using namespace locomod;
+using namespace locomod::deploy;
+
+namespace {
+
+// The controller's side played by the test: the neutral stance as targets, a status it sets.
+struct FakeSimLink : SimLink {
+  std::vector<RobotReadings> published;
+  std::vector<std::string> commands;
+  std::vector<double> stance;
+  std::string status;
+  uint64_t count = 0;
+  bool ok() override { return true; }
+  void publish(const RobotReadings& r) override { published.push_back(r); }
+  void publish_clock(double) override {}
+  std::optional<std::vector<double>> latest_targets(uint64_t* n) override {
+    *n = ++count;
+    return stance;
+  }
+  std::optional<std::string> latest_status() override {
+    if (status.empty()) return std::nullopt;
+    return status;
+  }
+  void send_command(const std::string& c) override { commands.push_back(c); }
+};
+
+SimRobotOptions fast(double seconds) {
+  SimRobotOptions o;
+  o.seconds = seconds;
+  o.speed = 100;  // the test need not wait in real time
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("a simulated robot publishes a robot's readings each step and runs on the targets it gets",
+          "[simulated_robot]") {
+  const sim::RobotModel& robot = sim::robot_model("morf");
+  const sim::Scene scene = sim::load_scene("base", {}, robot.scene_variables());
+  FakeSimLink link;
+  link.stance = robot.stance.joints;
+  SimRobotOptions o = fast(1.5);
+  o.faults = {parse_sensor_fault("imu-silent@0.5:0.6"), parse_sensor_fault("imu-nan@1:1.1")};
+  o.commands = {parse_timed_command("0.25:disable obstacle")};
+  o.stop_runtime = true;
+  SimulatedRobot session(robot, scene, link, o, [](const std::string&) {});
+  const SimRobotResult r = session.run([] { return true; });
+  CHECK(r.failure.empty());
+  CHECK(r.steps == 90);
+  REQUIRE(link.published.size() >= 90);
+  const RobotReadings& last = link.published.back();
+  CHECK(int(last.joints.size()) == robot.joint_count());
+  CHECK(std::abs(last.orientation.w()) == Approx(1).margin(0.01));  // standing level, facing ahead
+  int silent = 0, nan = 0;
+  for (const RobotReadings& p : link.published) {
+    silent += p.publish_imu ? 0 : 1;
+    nan += std::isnan(p.orientation.w()) ? 1 : 0;
+  }
+  CHECK(silent == 6);  // 0.5 to 0.6 s at 60 Hz
+  CHECK(nan == 6);
+  CHECK(link.commands == std::vector<std::string>{"disable obstacle", "stop"});
+  const nlohmann::json j = nlohmann::json::parse(to_json(r, scene, 0));
+  CHECK(j["steps"] == 90);
+  CHECK(j["path"] == "main");
+}
+
+TEST_CASE("when the runtime reports a module out, the operator takes the scene's fallback path", "[simulated_robot]") {
+  const sim::RobotModel& robot = sim::robot_model("morf");
+  const sim::Scene scene = sim::load_scene("primitive_course", {}, robot.scene_variables());
+  FakeSimLink link;
+  link.stance = robot.stance.joints;
+  link.status = R"({"state": "running", "modules": [{"name": "obstacle", "present": true, "enabled": false}]})";
+  SimulatedRobot session(robot, scene, link, fast(0.2), [](const std::string&) {});
+  const SimRobotResult r = session.run([] { return true; });
+  CHECK(r.path == "fallback for obstacle");
+  CHECK(link.published.back().heading.has_value());  // the operator steers to the path's waypoint
+  // The fallback path's first waypoint (1.2, 0) rather than the main path's (1.7, 0): the same
+  // heading from the start, so tell them apart by the path name above and the event log.
+  REQUIRE(r.events.size() == 1);
+  CHECK(r.events[0].find("fallback path for obstacle") != std::string::npos);
+}
+
+TEST_CASE("a simulated robot without a controller ends saying so", "[simulated_robot]") {
+  struct Silent : FakeSimLink {
+    std::optional<std::vector<double>> latest_targets(uint64_t* n) override {
+      *n = 0;
+      return std::nullopt;
+    }
+  };
+  const sim::RobotModel& robot = sim::robot_model("morf");
+  const sim::Scene scene = sim::load_scene("base", {}, robot.scene_variables());
+  Silent link;
+  SimRobotOptions o = fast(1);
+  o.wait_s = 0.05;
+  SimulatedRobot session(robot, scene, link, o, [](const std::string&) {});
+  const SimRobotResult r = session.run([] { return true; });
+  CHECK(r.failure.find("no joint targets within") != std::string::npos);
+  CHECK_FALSE(link.published.empty());  // it published the hanging robot's readings while it waited
+}
+
+TEST_CASE("sensor faults and timed commands parse, or say what was expected", "[simulated_robot]") {
+  const SensorFault f = parse_sensor_fault("imu-nan@3:3.5");
+  CHECK(f.kind == SensorFault::Kind::ImuNan);
+  CHECK(f.from_s == 3);
+  CHECK(f.to_s == 3.5);
+  CHECK(parse_sensor_fault("silent@2").to_s > 1e100);
+  CHECK_THROWS_WITH(parse_sensor_fault("melt@2"), Catch::Contains("kind is silent, imu-silent"));
+  CHECK_THROWS_WITH(parse_sensor_fault("silent@3:2"), Catch::Contains("must end after it starts"));
+  CHECK_THROWS_WITH(parse_sensor_fault("silent"), Catch::Contains("expected KIND@FROM"));
+  CHECK(parse_timed_command("5:disable obstacle").command == "disable obstacle");
+  CHECK_THROWS_WITH(parse_timed_command("soon:stop"), Catch::Contains("not a time in seconds"));
+}
