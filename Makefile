@@ -23,9 +23,11 @@ test: build
 
 # Benchmarks (not tests): simulation speed on 1 and 2 threads, one full base learning run, and
 # the job server's per-iteration overhead and worker scaling (Redis part with LOCOMOD_TEST_REDIS_URL),
-# and /health's latency while 64 connections hang half-open.
+# /health's latency while 64 connections hang half-open, and the deployment through ROS
+# (hardware in the loop against in-process, and the runtime's timing at 60 Hz).
 bench: build
-	cmake --build $(BUILD) --target bench_sim bench_training bench_server_run bench_http_run bench_campaign
+	cmake --build $(BUILD) --target bench_sim bench_training bench_server_run bench_http_run bench_campaign \
+	  bench_hil bench_deploy_timing
 
 clean:
 	rm -rf $(BUILD)

@@ -9,6 +9,9 @@ packages=(
   nlohmann-json3-dev libspdlog-dev libcli11-dev catch2
   libcpp-httplib-dev libsqlite3-dev libhiredis-dev redis-server zlib1g-dev
   chromium
+  # ROS 1 for `locomod run --bridge ros` and `locomod sim-robot` (docs/deploy.md); the build
+  # leaves the bridge out where these are missing.
+  ros-core libroscpp-dev libsensor-msgs-dev libros-rosgraph-msgs-dev libstd-msgs-dev
 )
 
 # npm folders: the libraries that `locomod eval`, `locomod view` and the dashboard inline into

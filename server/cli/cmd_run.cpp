@@ -1,5 +1,10 @@
 // `locomod run`: a learned controller on a robot in real time, through a bridge (docs/deploy.md).
+#include <sched.h>
+#include <sys/mman.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <atomic>
 #include <cstdio>
@@ -30,7 +35,20 @@ struct RunArgs {
   std::string summary;
   bool quiet = false;
   bool keys = true;
+  bool realtime = false;
 };
+
+/// SCHED_FIFO and locked memory for the calling (the loop's) thread; says why not when refused.
+void go_realtime() {
+  if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
+    std::fprintf(stderr, "run: --realtime: memory not locked (%s)\n", std::strerror(errno));
+  sched_param p{};
+  p.sched_priority = 50;
+  if (sched_setscheduler(0, SCHED_FIFO, &p) != 0)
+    std::fprintf(stderr, "run: --realtime: SCHED_FIFO refused (%s): running at normal priority\n", std::strerror(errno));
+  else
+    std::fprintf(stderr, "run: --realtime: SCHED_FIFO priority 50\n");
+}
 
 int run(const RunArgs& a) {
   static StopSignals signals;  // before any thread starts (stop_signals.h)
@@ -63,6 +81,7 @@ int run(const RunArgs& a) {
     console = std::make_unique<TerminalCommands>(runtime.modules(), [&](const std::string& c) { runtime.post(c); });
     std::fprintf(stderr, "%s\n", console->help().c_str());
   }
+  if (a.realtime) go_realtime();  // after the bridge's threads started: they keep normal priority
   runtime.run([] { return !stop.load(); },
               [&] {
                 if (a.quiet) return;
@@ -116,6 +135,7 @@ void register_run(CLI::App& app) {
   cmd->add_option("--summary", a->summary, "Also write the end-of-run summary as JSON to this file");
   cmd->add_flag("--quiet", a->quiet, "No status line every second");
   cmd->add_flag("!--no-keys", a->keys, "Do not read commands from the terminal");
+  cmd->add_flag("--realtime", a->realtime, "Run the loop at SCHED_FIFO priority with locked memory (needs CAP_SYS_NICE)");
   cmd->callback([a] {
     const int code = run(*a);
     if (code != 0) throw CLI::RuntimeError(code);

@@ -191,14 +191,20 @@ std::optional<std::string> ControllerRuntime::hold_reason(const SensorSnapshot& 
   return std::nullopt;
 }
 
+bool ControllerRuntime::module_sensors_heard(const SensorSnapshot& s) const {
+  for (const Module& m : modules_)
+    if (m.present && m.enabled && m.behaviour)
+      for (const std::string& sensor : m.behaviour->sensors)
+        if ((sensor == "imu" ? s.imu.count : s.range.count) == 0) return false;
+  return true;
+}
+
 void ControllerRuntime::disable_modules_without_sensors(const SensorSnapshot& s, double now_s) {
   for (Module& m : modules_) {
     if (!m.present || !m.enabled || !m.behaviour) continue;
     for (const std::string& sensor : m.behaviour->sensors) {
       const bool imu = sensor == "imu";
       const uint64_t count = imu ? s.imu.count : s.range.count;
-      // A sensor that has not spoken yet gets the silence limit from the start to do so.
-      if (count == 0 && now_s - started_s_ <= watchdog_.timeout_s()) continue;
       const SensorVerdict v = imu ? watchdog_.judge("imu", count, s.imu.received_s, usable(s.imu.value), now_s)
                                   : watchdog_.judge("range", count, s.range.received_s, !std::isnan(s.range.value), now_s);
       if (v.fresh()) continue;
@@ -260,7 +266,6 @@ void ControllerRuntime::step(double now_s) {
     for (const std::string& c : joystick_.pressed(s.joy.value)) commands.push_back(c);
     joystick_steer_ = joystick_.steering(s.joy.value);
   }
-  if (s.joy.count > 0 && now_s - s.joy.received_s > watchdog_.timeout_s() * 10) joystick_steer_.reset();
   if (s.heading.count != heading_count_) {
     heading_count_ = s.heading.count;
     heading_target_ = std::isfinite(s.heading.value) ? std::optional<double>(s.heading.value) : std::nullopt;
@@ -297,6 +302,12 @@ void ControllerRuntime::step(double now_s) {
   }
   if (state_ == State::Holding) log_("at " + seconds_text(controller_time_s_) + ": sensors back: the controller runs on");
   if (state_ == State::Waiting) {
+    // Each topic connects on its own: the modules' sensors get a moment to speak too.
+    if (first_heard_s_ < 0) first_heard_s_ = now_s;
+    if (!module_sensors_heard(s) && now_s - first_heard_s_ < kStartGrace_s) {
+      publish_status(changed);
+      return;
+    }
     started_s_ = now_s;
     log_("sensors live: the controller starts");
   }

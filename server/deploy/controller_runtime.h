@@ -90,6 +90,7 @@ class ControllerRuntime {
   Module& module(const std::string& name);
   std::string module_names() const;
   std::optional<std::string> hold_reason(const SensorSnapshot& s, double now_s) const;
+  bool module_sensors_heard(const SensorSnapshot& s) const;
   void disable_modules_without_sensors(const SensorSnapshot& s, double now_s);
   SensorFrame frame_from(const SensorSnapshot& s);
   void send_stance();
@@ -116,7 +117,11 @@ class ControllerRuntime {
   State state_ = State::Waiting;
   std::string hold_why_;
   double controller_time_s_ = 0;
-  double started_s_ = -1;  // link time of the first controller step
+  double started_s_ = -1;      // link time of the first controller step
+  double first_heard_s_ = -1;  // link time the required sensors first spoke
+  /// How long the modules' sensors may take to speak after the required ones: then the modules
+  /// still without theirs are disabled and the controller starts.
+  static constexpr double kStartGrace_s = 2.0;
   double last_now_s_ = 0;
   double stop_started_s_ = 0;
   std::optional<double> heading_target_;  // world yaw, rad

@@ -18,6 +18,7 @@ struct RobotReadings {
   std::optional<double> heading;  // the operator's target heading (world yaw, rad), if any
   bool publish_imu = true;    // false while a fault silences it
   bool publish_range = true;
+  bool publish_joints = true;
 };
 
 /// A connection from a simulated robot to whoever controls it. Thread-safe like RobotLink.

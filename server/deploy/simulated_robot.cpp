@@ -111,6 +111,7 @@ SimRobotResult SimulatedRobot::run(const std::function<bool()>& keep_going) {
     if (faulty(options_.faults, K::ImuNan, t)) r.orientation.coeffs().setConstant(std::numeric_limits<double>::quiet_NaN());
     r.publish_imu = !faulty(options_.faults, K::ImuSilent, t);
     r.publish_range = !faulty(options_.faults, K::RangeSilent, t);
+    r.publish_joints = !faulty(options_.faults, K::Silent, t);
     link_.publish(r);
   };
 

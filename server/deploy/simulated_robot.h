@@ -16,8 +16,8 @@
 
 namespace locomod::deploy {
 
-/// A sensor fault injected from one simulated time to another: a topic falls silent, or the
-/// IMU sends NaN.
+/// A sensor fault injected from one simulated time to another: a topic falls silent (Silent:
+/// IMU, range and joint states), or the IMU sends NaN.
 struct SensorFault {
   enum class Kind { Silent, ImuSilent, RangeSilent, ImuNan };
   Kind kind = Kind::Silent;

@@ -60,11 +60,13 @@ void RosSimLink::publish(const deploy::RobotReadings& r) {
     range.range = std::isfinite(r.range_m) ? float(r.range_m) : std::numeric_limits<float>::infinity();
     range_.publish(range);
   }
-  sensor_msgs::JointState joints;
-  joints.header.stamp = stamp;
-  joints.name = joints_.names();
-  joints.position = r.joints;
-  joint_states_.publish(joints);
+  if (r.publish_joints) {
+    sensor_msgs::JointState joints;
+    joints.header.stamp = stamp;
+    joints.name = joints_.names();
+    joints.position = r.joints;
+    joint_states_.publish(joints);
+  }
   std_msgs::Float64 heading;
   heading.data = r.heading ? *r.heading : std::numeric_limits<double>::quiet_NaN();
   heading_.publish(heading);

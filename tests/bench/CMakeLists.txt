@@ -38,3 +38,16 @@ add_custom_target(bench_campaign
   DEPENDS locomod locomod_plugins
   USES_TERMINAL
   COMMENT "MORF campaign: wall time and simulated seconds per wall second, against sequential train")
+
+# Hardware in the loop against in-process evaluation, and the runtime's timing at 60 Hz for 120 s
+# (docs/deploy.md). Need ROS (roscore) and a build with the ROS bridge.
+add_custom_target(bench_hil
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_hil.sh $<TARGET_FILE:locomod>
+  DEPENDS locomod locomod_plugins
+  USES_TERMINAL
+  COMMENT "Primitive course through ROS (sim-robot + run) against in-process, 10 seeds, two cases")
+add_custom_target(bench_deploy_timing
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_deploy_timing.sh $<TARGET_FILE:locomod>
+  DEPENDS locomod locomod_plugins
+  USES_TERMINAL
+  COMMENT "locomod run at 60 Hz for 120 s: deadline misses, lateness and compute percentiles")

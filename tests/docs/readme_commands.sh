@@ -4,7 +4,9 @@
 # Learning runs are long, so a `train` or `campaign` line passes once it has finished its first
 # iteration (then it is stopped); every other command must end with status 0. The server blocks run
 # against a test server: its port for 8080, the suite's Redis for 10.0.0.5 (skipped, with a
-# message, without LOCOMOD_TEST_REDIS_URL). Usage: readme_commands.sh SOURCE_DIR BUILD_DIR
+# message, without LOCOMOD_TEST_REDIS_URL). `roscore` starts a private master on a free port for the
+# commands after it (they are skipped, with a message, where ROS is not installed), and a command
+# ending in `&` runs in the background until the script ends. Usage: readme_commands.sh SOURCE_DIR BUILD_DIR
 set -uo pipefail
 src="$1"
 build="$2"
@@ -31,8 +33,13 @@ commands() {
 
 job_id=""
 server_pid=""
+no_ros=""
 run_one() {
   local cmd="$1" log="$scratch/log"
+  if [ -n "$no_ros" ] && [[ "$cmd" == *sim-robot* || "$cmd" == "build/locomod run "* ]]; then
+    echo "skipped ($no_ros): $cmd"
+    return
+  fi
   cmd="${cmd//127.0.0.1:8080/127.0.0.1:$port}"
   cmd="${cmd//0.0.0.0:8080/127.0.0.1:$port}"
   cmd="${cmd//JOB_ID/$job_id}"
@@ -45,6 +52,22 @@ run_one() {
   ran=$((ran + 1))
   echo "run: $cmd"
   case "$cmd" in
+    "roscore"*)
+      if ! command -v roscore > /dev/null || build/locomod run --help 2>&1 | grep -q "not in this build"; then
+        no_ros="no ROS in this build or on PATH"
+        echo "skipped ($no_ros): $cmd"
+        return
+      fi
+      local rosport
+      rosport=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+      export ROS_MASTER_URI="http://127.0.0.1:$rosport"
+      roscore -p "$rosport" > "$scratch/bg.$ran.log" 2>&1 &
+      for _ in $(seq 100); do (exec 3<>"/dev/tcp/127.0.0.1/$rosport") 2>/dev/null && return; sleep 0.1; done
+      fail "$cmd: the master did not answer" "$scratch/bg.$ran.log" ;;
+    *" &")
+      eval "exec ${cmd% &}" > "$scratch/bg.$ran.log" 2>&1 &
+      sleep 0.5
+      kill -0 $! 2>/dev/null || fail "$cmd: it stopped at once" "$scratch/bg.$ran.log" ;;
     "build/locomod serve "*)
       # Long-lived: started here (after the block before it stopped its server) and used by the
       # commands after it; stopped when the script ends.

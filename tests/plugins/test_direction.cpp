@@ -22,6 +22,7 @@ TEST_CASE("direction has the paper's defaults", "[direction]") {
   CHECK(p.rollout_seconds == 10.0);
   CHECK(p.noise_sigma == 0.02);
   CHECK(param_defaults(p)["start_time_s"] == 1.5);
+  CHECK(p.sensors == std::vector<std::string>{"imu"});  // what locomod run watches for it
 }
 
 TEST_CASE("direction: the sides get opposite signs that flip with the heading error", "[direction]") {

@@ -11,6 +11,7 @@ TEST_CASE("obstacle has the paper's defaults", "[obstacle]") {
   CHECK(p.rollout_seconds == 14.0);
   CHECK(p.noise_sigma == 0.02);
   CHECK(p.inhibits.empty());
+  CHECK(p.sensors == std::vector<std::string>{"range"});  // what locomod run watches for it
 }
 
 TEST_CASE("obstacle passes a hit through three low-pass filters to the front legs", "[obstacle]") {

@@ -10,6 +10,7 @@ TEST_CASE("posture has the paper's defaults", "[posture]") {
   CHECK(std::string(p.kind) == "primitive");
   CHECK(p.rollout_seconds == 6.0);
   CHECK(p.noise_sigma == 0.1);
+  CHECK(p.sensors == std::vector<std::string>{"imu"});  // what locomod run watches for it
 }
 
 TEST_CASE("posture: left side down (negative roll) drives only the left legs 0-2", "[posture]") {

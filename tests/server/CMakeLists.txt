@@ -10,4 +10,9 @@ target_link_libraries(test_server PRIVATE locomod_server locomod_test_main ZLIB:
 target_compile_definitions(test_server PRIVATE LOCOMOD_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # The end-to-end tests start the locomod executable (serve, worker, client commands).
 add_dependencies(test_server locomod_plugins locomod)
+# The ROS bridge's own tests, and the hardware-in-the-loop sessions, where it is built.
+if(LOCOMOD_WITH_ROS)
+  target_link_libraries(test_server PRIVATE locomod_ros_bridge)
+  target_compile_definitions(test_server PRIVATE LOCOMOD_TEST_WITH_ROS=1)
+endif()
 catch_discover_tests(test_server)

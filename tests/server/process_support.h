@@ -42,18 +42,19 @@ inline int free_port() {
 class Child {
  public:
   /// Runs locomod with `args`, stdout and stderr appended to `log`.
-  Child(const std::vector<std::string>& args, const std::string& log) {
+  Child(const std::vector<std::string>& args, const std::string& log) : Child(locomod_exe(), args, log) {}
+  /// Runs the program `exe` (a path, or a name looked up in PATH).
+  Child(const std::string& exe, const std::vector<std::string>& args, const std::string& log) {
     // Unflushed output of the test would otherwise be written again by the child.
     std::fflush(stdout);
     std::fflush(stderr);
     pid_ = fork();
     if (pid_ == 0) {
-      const std::string exe = locomod_exe();
       std::vector<char*> argv{const_cast<char*>(exe.c_str())};
       for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
       argv.push_back(nullptr);
       if (!freopen(log.c_str(), "a", stdout) || !freopen(log.c_str(), "a", stderr)) _exit(126);
-      execv(exe.c_str(), argv.data());
+      execvp(exe.c_str(), argv.data());
       _exit(127);
     }
   }

@@ -21,14 +21,16 @@ const PluginRegistry& plugins() {
   return p;
 }
 
-std::string weights(const std::string& name) { return locomod_home() + "/weights/morf/" + name; }
+std::string weights(const std::string& name, const std::string& robot = "morf") {
+  return locomod_home() + "/weights/" + robot + "/" + name;
+}
 
 struct Session {
   test::FakeRobotLink link;
   std::vector<std::string> log;
   ControllerRuntime runtime;
-  Session(const std::string& controller, RuntimeOptions o = {})
-      : runtime(sim::robot_model("morf"), read_controller_spec(weights(controller)), plugins(), link, o,
+  Session(const std::string& controller, RuntimeOptions o = {}, const std::string& robot = "morf")
+      : runtime(sim::robot_model(robot), read_controller_spec(weights(controller, robot)), plugins(), link, o,
                 [this](const std::string& line) { log.push_back(line); }) {}
   double period() const { return runtime.period_s(); }
   nlohmann::json status() const { return nlohmann::json::parse(runtime.status_json()); }
@@ -64,31 +66,36 @@ double distance(const std::vector<double>& a, const std::vector<double>& b) {
 
 }  // namespace
 
-TEST_CASE("the runtime sends nothing until the IMU speaks, then the targets a simulated rollout computes",
+TEST_CASE("the runtime sends nothing until the IMU speaks, then the targets a simulated rollout computes, "
+          "on every robot",
           "[controller_runtime]") {
-  RuntimeOptions o;
-  o.seed = 7;
-  o.max_joint_speed = 100;  // no ramp to see: compare the controller's own targets
-  Session s("base.json", o);
-  s.runtime.step(0.0);
-  CHECK(s.link.sent.empty());
-  CHECK(s.runtime.state() == ControllerRuntime::State::Waiting);
-  s.walk(1, 40);
-  REQUIRE(s.link.sent.size() == 39);
-  CHECK(s.runtime.state() == ControllerRuntime::State::Running);
+  for (const std::string robot_name : {"morf", "quad", "hexa"}) {
+    INFO(robot_name);
+    RuntimeOptions o;
+    o.seed = 7;
+    o.max_joint_speed = 100;  // no ramp to see: compare the controller's own targets
+    Session s("base.json", o, robot_name);
+    s.runtime.step(0.0);
+    CHECK(s.link.sent.empty());
+    CHECK(s.runtime.state() == ControllerRuntime::State::Waiting);
+    s.walk(1, 40);
+    REQUIRE(s.link.sent.size() == 39);
+    CHECK(s.runtime.state() == ControllerRuntime::State::Running);
 
-  // The same controller as `locomod rollout --seed 7` builds it, stepped by hand.
-  const sim::RobotModel& robot = sim::robot_model("morf");
-  AssembledController a = make_controller(read_controller_spec(weights("base.json")), plugins(), robot.layout);
-  std::mt19937_64 rng(7);
-  a.controller.reset(300 + std::uniform_int_distribution<int>(1, 300)(rng));
-  std::vector<double> q;
-  for (size_t k = 0; k < s.link.sent.size(); ++k) {
-    SensorFrame f{};
-    f.time_s = k * s.period();
-    robot.to_sim(a.controller.step(f), q);
-    INFO("step " << k);
-    REQUIRE(s.link.sent[k] == q);
+    // The same controller as `locomod rollout --seed 7` builds it, stepped by hand.
+    const sim::RobotModel& robot = sim::robot_model(robot_name);
+    AssembledController a =
+        make_controller(read_controller_spec(weights("base.json", robot_name)), plugins(), robot.layout);
+    std::mt19937_64 rng(7);
+    a.controller.reset(300 + std::uniform_int_distribution<int>(1, 300)(rng));
+    std::vector<double> q;
+    for (size_t k = 0; k < s.link.sent.size(); ++k) {
+      SensorFrame f{};
+      f.time_s = k * s.period();
+      robot.to_sim(a.controller.step(f), q);
+      INFO("step " << k);
+      REQUIRE(s.link.sent[k] == q);
+    }
   }
 }
 
@@ -155,6 +162,24 @@ TEST_CASE("a module whose sensor falls silent is disabled with a message; the ot
   s.link.commands = {"enable obstacle"};
   s.walk(80, 81);
   CHECK(s.module_status("obstacle")["enabled"] == true);
+}
+
+TEST_CASE("the controller starts once every module's sensor spoke, or 2 s after the IMU without it",
+          "[controller_runtime]") {
+  Session late("primitive.json");
+  late.walk(0, 30, 0.3, /*imu=*/true, /*range=*/false);
+  CHECK(late.runtime.state() == ControllerRuntime::State::Waiting);
+  late.walk(30, 31);  // the range topic connected half a second after the IMU's
+  CHECK(late.runtime.state() == ControllerRuntime::State::Running);
+  CHECK(late.module_status("obstacle")["enabled"] == true);
+
+  Session never("primitive.json");
+  never.walk(0, 119, 0.3, /*imu=*/true, /*range=*/false);
+  CHECK(never.runtime.state() == ControllerRuntime::State::Waiting);
+  never.walk(119, 125, 0.3, /*imu=*/true, /*range=*/false);
+  CHECK(never.runtime.state() == ControllerRuntime::State::Running);
+  CHECK(never.module_status("obstacle")["enabled"] == false);
+  CHECK(never.logged("module obstacle disabled: range never heard from"));
 }
 
 TEST_CASE("online commands switch, remove and re-add modules, steer, pause and stop", "[controller_runtime]") {
