@@ -8,11 +8,11 @@
 
 #include <atomic>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <stdexcept>
 #include <thread>
 
+#include "core/atomic_file.h"
 #include "core/plugin_registry.h"
 #include "server/cli/bridges.h"
 #include "server/cli/commands.h"
@@ -91,11 +91,7 @@ int run(const RunArgs& a) {
   console.reset();
   if (mid_line) std::fputc('\n', stderr);
   std::printf("%s", runtime.summary().c_str());
-  if (!a.summary.empty()) {
-    std::ofstream out(a.summary);
-    out << runtime.summary_json() << "\n";
-    if (!out) throw std::runtime_error(a.summary + ": cannot write the summary");
-  }
+  if (!a.summary.empty()) write_file_atomically(a.summary, runtime.summary_json() + "\n");
   return 0;
 }
 

@@ -2,11 +2,11 @@
 // deployment runs with no hardware (docs/deploy.md, "Hardware in the loop").
 #include <atomic>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <stdexcept>
 #include <thread>
 
+#include "core/atomic_file.h"
 #include "server/cli/bridges.h"
 #include "server/cli/commands.h"
 #include "server/cli/option_checks.h"
@@ -60,11 +60,7 @@ int sim_robot(const SimRobotArgs& a) {
                static_cast<long long>(r.targets_received), static_cast<long long>(r.steps_without_new_targets));
   const std::string json = deploy::to_json(r, scene, options.seed);
   std::printf("%s\n", json.c_str());
-  if (!a.out.empty()) {
-    std::ofstream out(a.out);
-    out << json << "\n";
-    if (!out) throw std::runtime_error(a.out + ": cannot write the result");
-  }
+  if (!a.out.empty()) write_file_atomically(a.out, json + "\n");
   return r.steps == 0 && !r.failure.empty() ? 1 : 0;
 }
 

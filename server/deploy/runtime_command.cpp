@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "server/deploy/text_number.h"
+
 namespace locomod::deploy {
 namespace {
 
@@ -18,16 +20,9 @@ std::vector<std::string> words(const std::string& text) {
 }
 
 double number(const std::string& text, const std::string& command) {
-  size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !std::isfinite(v))
-    throw std::invalid_argument("command '" + command + "': '" + text + "' is not a number");
-  return v;
+  const std::optional<double> v = text_number(text);
+  if (!v) throw std::invalid_argument("command '" + command + "': '" + text + "' is not a number");
+  return *v;
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "server/deploy/simulated_robot.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -11,6 +12,7 @@
 
 #include "core/metrics_json.h"
 #include "server/deploy/monotonic_clock.h"
+#include "server/deploy/text_number.h"
 #include "sim/metrics.h"
 #include "sim/robot_in_scene.h"
 #include "sim/waypoints.h"
@@ -19,16 +21,9 @@ namespace locomod::deploy {
 namespace {
 
 double seconds_of(const std::string& text, const std::string& what) {
-  size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !(v >= 0) || !std::isfinite(v))
-    throw std::invalid_argument(what + ": '" + text + "' is not a time in seconds");
-  return v;
+  const std::optional<double> v = text_number(text);
+  if (!v || *v < 0) throw std::invalid_argument(what + ": '" + text + "' is not a time in seconds");
+  return *v;
 }
 
 std::string at(double t) {

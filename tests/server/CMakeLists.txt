@@ -1,7 +1,8 @@
 # Every tests/server/test_*.cpp tests one source file of server/.
 file(GLOB server_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 # The command line's helpers live in the locomod executable, not in a library.
-add_executable(test_server ${server_test_sources} ${CMAKE_SOURCE_DIR}/server/cli/option_checks.cpp)
+add_executable(test_server ${server_test_sources} ${CMAKE_SOURCE_DIR}/server/cli/option_checks.cpp
+               ${CMAKE_SOURCE_DIR}/server/cli/terminal_commands.cpp)
 # zlib: test_http_api.cpp sends gzip bodies (httplib inflates them before the size check).
 find_package(ZLIB REQUIRED)
 # httplib and hiredis: the tests talk HTTP and Redis themselves too (the rooms link them privately).
