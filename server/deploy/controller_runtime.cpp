@@ -335,10 +335,14 @@ void ControllerRuntime::publish_status(bool changed) {
 }
 
 void ControllerRuntime::run(const std::function<bool()>& keep_going, const std::function<void()>& tick) {
-  double next_tick = monotonic_now_s() + 1.0;
+  double last_tick = monotonic_now_s();
+  int64_t steps_at_tick = steps_;
   auto maybe_tick = [&] {
-    if (monotonic_now_s() < next_tick) return;
-    next_tick += 1.0;
+    const double now = monotonic_now_s();
+    if (now < last_tick + 1.0) return;
+    rate_hz_ = double(steps_ - steps_at_tick) / (now - last_tick);
+    last_tick = now;
+    steps_at_tick = steps_;
     tick();
   };
   bool stop_posted = false;
@@ -404,8 +408,9 @@ std::string ControllerRuntime::status_line() const {
     list += (list.empty() ? "" : " ") + m.name;
   }
   char text[256];
-  std::snprintf(text, sizeof text, "t %7.1f s | %-8s | misses %lld | modules %s%s%s | heading error %s",
-                controller_time_s_, state_name(state_), static_cast<long long>(misses_), on.empty() ? "-" : on.c_str(),
+  std::snprintf(text, sizeof text, "t %7.1f s | %5.1f Hz | %-8s | misses %lld | modules %s%s%s | heading error %s",
+                controller_time_s_, rate_hz_, state_name(state_), static_cast<long long>(misses_),
+                on.empty() ? "-" : on.c_str(),
                 off.empty() ? "" : " (off: ", off.empty() ? "" : (off + ")").c_str(),
                 has_heading_error_ ? (std::to_string(std::lround(last_heading_error_ * kRad)) + " deg").c_str() : "-");
   std::string line = text;

@@ -61,7 +61,7 @@ class ControllerRuntime {
   double period_s() const { return period_s_; }
   /// State, modules, heading error and timing, one JSON document (sent on the status topic).
   std::string status_json() const;
-  /// One line for the terminal: time, rate, misses, state, active modules, heading error.
+  /// One line for the terminal: time, measured rate, state, misses, active modules, heading error.
   std::string status_line() const;
   /// The end-of-run report: steps, misses, lateness and compute percentiles, holds.
   std::string summary() const;
@@ -133,6 +133,7 @@ class ControllerRuntime {
   bool has_heading_error_ = false;
   std::vector<double> q_;
   int64_t steps_ = 0, misses_ = 0, holds_ = 0, controller_steps_ = 0;
+  double rate_hz_ = 0;  // steps per wall second over the last second of run()
   TimingStats lateness_, compute_;
   std::vector<std::string> events_log_;  // module changes and holds, for the summary
 };

@@ -108,6 +108,7 @@ run_one() {
   esac
 }
 
-while IFS= read -r c; do run_one "$c"; done < <(commands)
+# The commands' stdin is not the list of commands (`locomod run` reads commands from its stdin).
+while IFS= read -r c; do run_one "$c" < /dev/null; done < <(commands)
 echo "readme commands: $ran run, $failures failed"
 [ "$ran" -gt 0 ] && [ "$failures" -eq 0 ]

@@ -259,4 +259,6 @@ TEST_CASE("the run loop keeps the controller's period on the link's clock and co
   const nlohmann::json summary = nlohmann::json::parse(s.runtime.summary_json());
   CHECK(summary["state"] == "stopped");
   CHECK(summary["lateness"]["p99_ms"] == 0);
+  CHECK_THAT(s.runtime.status_line(), Catch::Contains("Hz | stopped  | misses 0 | modules -"));
+  CHECK_THAT(s.runtime.summary(), Catch::Contains("0 deadline misses, 0 holds"));
 }
