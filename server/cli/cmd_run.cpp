@@ -121,7 +121,10 @@ void register_run(CLI::App& app) {
   cmd->add_option("--seconds", a->runtime.seconds, "Stop after this long (default: until stopped)")
       ->check(finite_in(0, 1e7));
   cmd->add_option("--sensor-timeout", a->runtime.sensor_timeout_s,
-                  "Silence after which a sensor counts as lost, s (default 1.5 control periods)")
+                  "Silence after which a required sensor holds the stance, s (default 2 control periods)")
+      ->check(positive_up_to(60));
+  cmd->add_option("--module-sensor-timeout", a->runtime.module_sensor_timeout_s,
+                  "Silence after which a module's own sensor disables it, s (default 10 control periods)")
       ->check(positive_up_to(60));
   cmd->add_option("--max-joint-speed", a->runtime.max_joint_speed,
                   "Set-point speed limit, rad/s (default the robot file's servo max_speed_rad_s)")

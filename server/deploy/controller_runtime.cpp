@@ -49,7 +49,8 @@ ControllerRuntime::ControllerRuntime(const sim::RobotModel& robot, ControllerSpe
       period_s_(1.0 / robot.config.physics.controller_rate_hz),
       assembled_(make_controller(spec, plugins, robot.layout)),
       schedule_(assembled_.events),
-      watchdog_(options_.sensor_timeout_s > 0 ? options_.sensor_timeout_s : 1.5 * period_s_),
+      watchdog_(options_.sensor_timeout_s > 0 ? options_.sensor_timeout_s : 2 * period_s_),
+      module_watchdog_(options_.module_sensor_timeout_s > 0 ? options_.module_sensor_timeout_s : 10 * period_s_),
       limiter_(robot.joint_clamp,
                (options_.max_joint_speed > 0 ? options_.max_joint_speed : robot.config.servo.max_speed) * period_s_),
       joystick_([&] {
@@ -205,8 +206,9 @@ void ControllerRuntime::disable_modules_without_sensors(const SensorSnapshot& s,
     for (const std::string& sensor : m.behaviour->sensors) {
       const bool imu = sensor == "imu";
       const uint64_t count = imu ? s.imu.count : s.range.count;
-      const SensorVerdict v = imu ? watchdog_.judge("imu", count, s.imu.received_s, usable(s.imu.value), now_s)
-                                  : watchdog_.judge("range", count, s.range.received_s, !std::isnan(s.range.value), now_s);
+      const SensorVerdict v =
+          imu ? module_watchdog_.judge("imu", count, s.imu.received_s, usable(s.imu.value), now_s)
+              : module_watchdog_.judge("range", count, s.range.received_s, !std::isnan(s.range.value), now_s);
       if (v.fresh()) continue;
       assembled_.controller.set_enabled(m.name, false);
       m.enabled = false;
@@ -362,7 +364,10 @@ void ControllerRuntime::run(const std::function<bool()>& keep_going, const std::
   double next = link_.now_s() + period_s_;
   while (state_ != State::Stopped && link_.ok()) {
     check_stop();
-    if (!link_.sleep_until(next)) break;
+    if (!link_.sleep_until(next)) {
+      log_("at " + seconds_text(controller_time_s_) + ": the link closed or its clock stopped: the runtime ends");
+      break;
+    }
     const double woke = link_.now_s();
     const double began = monotonic_now_s();
     step(woke);

@@ -27,7 +27,11 @@ namespace locomod::deploy {
 struct RuntimeOptions {
   uint64_t seed = 0;      // the CPG's start phase, drawn as a simulated rollout of this seed draws it
   double seconds = 0;     // run time, s; 0 = until stopped
-  double sensor_timeout_s = 0;  // silence limit; 0 = 1.5 control periods
+  /// Silence after which a required sensor holds the stance; 0 = 2 control periods. A module's
+  /// sensor read older than this counts as seeing nothing.
+  double sensor_timeout_s = 0;
+  /// Silence after which a module's own sensor disables it; 0 = 10 control periods.
+  double module_sensor_timeout_s = 0;
   double max_joint_speed = 0;   // set-point speed limit, rad/s; 0 = the servo's max_speed_rad_s
   /// Sensors without which the robot holds its stance (a module's own sensors only disable it).
   std::vector<std::string> required_sensors = {"imu"};
@@ -106,7 +110,8 @@ class ControllerRuntime {
   std::vector<Module> modules_;
   std::vector<sim::ModuleEvent> schedule_;  // the controller file's activation intervals, by time
   size_t next_event_ = 0;
-  SensorWatchdog watchdog_;
+  SensorWatchdog watchdog_;         // required sensors, and what a frame may use
+  SensorWatchdog module_watchdog_;  // a module's own sensors
   SetpointLimiter limiter_;
   JoystickMap joystick_;
   std::vector<double> stance_;  // URDF convention

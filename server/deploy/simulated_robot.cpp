@@ -20,6 +20,9 @@
 namespace locomod::deploy {
 namespace {
 
+// After telling the runtime to stop, how long the robot goes on (simulated s) until it says it stopped.
+constexpr double kStopWait_s = 5.0;
+
 double seconds_of(const std::string& text, const std::string& what) {
   const std::optional<double> v = text_number(text);
   if (!v || *v < 0) throw std::invalid_argument(what + ": '" + text + "' is not a time in seconds");
@@ -117,8 +120,12 @@ SimRobotResult SimulatedRobot::run(const std::function<bool()>& keep_going) {
   const double wait_until = monotonic_now_s() + options_.wait_s;
   uint64_t count = 0;
   std::optional<std::vector<double>> q = link_.latest_targets(&count);
+  // No joint states yet: the hanging pose is the simulator's, not one a robot could be in, and
+  // the runtime would ramp its first targets from it.
+  RobotReadings hanging_readings = readings(hanging_obs, target, 0.0);
+  hanging_readings.publish_joints = false;
   while (!q && link_.ok() && keep_going() && monotonic_now_s() < wait_until) {
-    link_.publish(readings(hanging_obs, target, 0.0));
+    link_.publish(hanging_readings);
     monotonic_sleep_until(monotonic_now_s() + dt / options_.speed);
     q = link_.latest_targets(&count);
   }
@@ -199,7 +206,24 @@ SimRobotResult SimulatedRobot::run(const std::function<bool()>& keep_going) {
   result.metrics.duration_s = end_t;
   result.metrics.failed = result.failure.empty() ? 0 : 1;
   result.steps = step;
-  if (options_.stop_runtime) link_.send_command("stop");
+  if (options_.stop_runtime) {
+    // The runtime ramps into its stance before it ends, on this clock when it follows /clock:
+    // the robot lives on until it says so (at most kStopWait_s simulated).
+    link_.send_command("stop");
+    const double wall_now = monotonic_now_s();
+    for (int tail = 0; tail < int(kStopWait_s / dt) && link_.ok(); ++tail) {
+      const double t = (step + 1 + tail) * dt;
+      const std::optional<std::string> status = link_.latest_status();
+      const nlohmann::json s = status ? nlohmann::json::parse(*status, nullptr, false) : nlohmann::json();
+      if (s.is_object() && s.value("state", "") == "stopped") break;
+      obs = robot.read(t, target);
+      publish(readings(obs, target, t), t);
+      if (std::optional<std::vector<double>> latest = link_.latest_targets(&count); latest && latest->size() == q->size())
+        q = latest;
+      if (!robot.advance(t, *q, options_.hold_s).empty()) break;
+      monotonic_sleep_until(wall_now + (tail + 1) * dt / options_.speed);
+    }
+  }
   return result;
 }
 

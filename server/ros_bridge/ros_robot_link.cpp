@@ -32,6 +32,12 @@ std::vector<std::string> RosRobotLink::take_commands() {
   return out;
 }
 
+bool RosRobotLink::sleep_until(double t_s) {
+  return session_.sleep_until(t_s, [this] {
+    if (!targets_msg_.position.empty()) targets_.publish(targets_msg_);
+  });
+}
+
 void RosRobotLink::send_targets(const std::vector<double>& q) {
   targets_msg_.header.stamp = session_.stamp();
   targets_msg_.position = q;

@@ -30,7 +30,9 @@ class RosRobotLink : public deploy::RobotLink {
   ~RosRobotLink() override { session_.stop_callbacks(); }
 
   double now_s() override { return session_.now_s(); }
-  bool sleep_until(double t_s) override { return session_.sleep_until(t_s); }
+  /// On sim time it sends the last targets again while it waits: a simulator that waits for
+  /// them before its clock moves (the first ones may go before it subscribed) gets them.
+  bool sleep_until(double t_s) override;
   bool ok() override { return session_.ok(); }
   deploy::SensorSnapshot sensors() override;
   std::vector<std::string> take_commands() override;

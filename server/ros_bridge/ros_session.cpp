@@ -1,5 +1,6 @@
 #include "server/ros_bridge/ros_session.h"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
@@ -10,6 +11,8 @@ namespace {
 
 // Wall seconds without a /clock tick after which a runtime on sim time gives up waiting.
 constexpr double kClockSilence = 2.0;
+constexpr double kClockResolution = 1e-6;  // s
+constexpr double kIdleEvery = 0.1;         // wall s
 
 }  // namespace
 
@@ -59,16 +62,27 @@ double RosSession::now_s() const {
   return clock_s_;
 }
 
-bool RosSession::sleep_until(double t_s) {
+bool RosSession::sleep_until(double t_s, const std::function<void()>& idle) {
   if (!sim_time_) {
     deploy::monotonic_sleep_until(t_s);
     return ros::ok();
   }
   std::unique_lock<std::mutex> lock(clock_mutex_);
-  while (clock_s_ < t_s) {
+  const double began = deploy::monotonic_now_s();
+  double next_idle = began + kIdleEvery;
+  // A tick arrives in whole nanoseconds: the deadline it meets may be a hair past it.
+  while (clock_s_ < t_s - kClockResolution) {
     if (!ros::ok()) return false;
-    clock_moved_.wait_for(lock, std::chrono::milliseconds(100));
-    if (deploy::monotonic_now_s() - clock_wall_s_ > kClockSilence) return false;  // the simulator is gone
+    clock_moved_.wait_for(lock, std::chrono::milliseconds(20));
+    // Ticks of a waiting simulator may repeat one time for ever: idle goes by the wall clock.
+    if (idle && deploy::monotonic_now_s() >= next_idle) {
+      next_idle += kIdleEvery;
+      lock.unlock();
+      idle();
+      lock.lock();
+    }
+    // The simulator is gone: no tick for a while, counted from the last one or from this wait.
+    if (deploy::monotonic_now_s() - std::max(clock_wall_s_, began) > kClockSilence) return false;
   }
   return ros::ok();
 }

@@ -6,6 +6,7 @@
 #include <rosgraph_msgs/Clock.h>
 
 #include <condition_variable>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -37,8 +38,9 @@ class RosSession {
   bool sim_time() const { return sim_time_; }
   /// Seconds: simulated time when following /clock (0 before its first tick), else CLOCK_MONOTONIC.
   double now_s() const;
-  /// False when ROS shut down, or on sim time when /clock has been still for 2 wall seconds.
-  bool sleep_until(double t_s);
+  /// False when ROS shut down, or on sim time when /clock has been still for 2 wall seconds;
+  /// on sim time `idle` runs every 100 ms of waiting.
+  bool sleep_until(double t_s, const std::function<void()>& idle = {});
   /// A message stamp for now: /clock, or the wall time.
   ros::Time stamp() const;
 

@@ -19,7 +19,8 @@ nlohmann::json json_file(const std::string& path) { return nlohmann::json::parse
 struct HilSession {
   nlohmann::json sim, run;
   std::string log;
-  HilSession(const test::TempDir& dir, const std::string& scene, double seconds, std::vector<std::string> sim_args) {
+  HilSession(const test::TempDir& dir, const std::string& scene, double seconds, std::vector<std::string> sim_args,
+             std::vector<std::string> run_args = {}) {
     test::RosMaster master(dir.path() + "/master.log");
     log = dir.path() + "/hil.log";
     std::vector<std::string> s = {"sim-robot", "--scene", scene, "--seed", "101", "--seconds", std::to_string(seconds),
@@ -27,10 +28,10 @@ struct HilSession {
                                   dir.path() + "/sim.json"};
     s.insert(s.end(), sim_args.begin(), sim_args.end());
     test::Child sim_robot(s, log);
-    const int run_exit = test::run_locomod({"run", source_file("weights/morf/primitive.json"), "--seed", "101",
-                                            "--ros-master", master.uri(), "--quiet", "--no-keys", "--summary",
-                                            dir.path() + "/run.json"},
-                                           log, std::chrono::milliseconds(int(seconds * 1000) + 30000));
+    std::vector<std::string> r = {"run", source_file("weights/morf/primitive.json"), "--seed", "101", "--ros-master",
+                                  master.uri(), "--quiet", "--no-keys", "--summary", dir.path() + "/run.json"};
+    r.insert(r.end(), run_args.begin(), run_args.end());
+    const int run_exit = test::run_locomod(r, log, std::chrono::milliseconds(int(seconds * 1000) + 30000));
     INFO(test::read_text(log));
     REQUIRE(run_exit == 0);
     REQUIRE(sim_robot.wait_exit(std::chrono::milliseconds(10000)) == 0);
@@ -54,15 +55,15 @@ TEST_CASE("locomod run names the bridges there are", "[cmd_run]") {
   CHECK_THAT(test::read_text(log), Catch::Contains("--bridge 'serial': the bridges are: ros"));
 }
 
-TEST_CASE("hardware in the loop: MORF walks the primitive course through ROS as in-process, and takes the "
-          "fallback path when the obstacle module is disabled online",
+TEST_CASE("hardware in the loop on sim time: MORF walks the primitive course through ROS as in-process, 3 times "
+          "faster than real time, and takes the fallback path when the obstacle module is disabled online",
           "[cmd_run]") {
   if (!test::have_ros()) {
     WARN("skipped: this build has no ROS bridge or rosmaster is not on PATH (scripts/install-deps.sh installs ROS)");
     return;
   }
   test::TempDir dir("cmd-run-hil");
-  HilSession hil(dir, "primitive_course", 6, {"--at", "4:disable obstacle"});
+  HilSession hil(dir, "primitive_course", 6, {"--at", "4:disable obstacle", "--speed", "3"}, {"--use-sim-time"});
   const nlohmann::json& sim = hil.sim;
   CHECK(sim["failure"] == "");
   CHECK(sim["steps"] == 360);

@@ -149,7 +149,9 @@ TEST_CASE("a module whose sensor falls silent is disabled with a message; the ot
   Session s("primitive.json");
   s.walk(0, 60);
   CHECK(s.module_status("obstacle")["enabled"] == true);
-  s.walk(60, 70, 0.3, /*imu=*/true, /*range=*/false);
+  s.walk(60, 66, 0.3, /*imu=*/true, /*range=*/false);
+  CHECK(s.module_status("obstacle")["enabled"] == true);  // a few late messages are no fault
+  s.walk(66, 72, 0.3, /*imu=*/true, /*range=*/false);     // 10 periods: it is one
   CHECK(s.runtime.state() == ControllerRuntime::State::Running);
   CHECK(s.module_status("obstacle")["enabled"] == false);
   CHECK(s.module_status("obstacle")["off_because"].get<std::string>().find("range silent") != std::string::npos);
@@ -157,7 +159,7 @@ TEST_CASE("a module whose sensor falls silent is disabled with a message; the ot
   CHECK(s.module_status("direction")["enabled"] == true);
   CHECK(s.logged("module obstacle disabled: range silent"));
   // It stays off when the sensor is back: a fault wants a person to look.
-  s.walk(70, 80);
+  s.walk(72, 80);
   CHECK(s.module_status("obstacle")["enabled"] == false);
   s.link.commands = {"enable obstacle"};
   s.walk(80, 81);
