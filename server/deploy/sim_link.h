@@ -33,8 +33,9 @@ class SimLink {
   /// The newest joint targets received (URDF convention, controller order) and how many have
   /// arrived in all; empty before the first.
   virtual std::optional<std::vector<double>> latest_targets(uint64_t* count) = 0;
-  /// The newest status document of the runtime, empty before the first.
-  virtual std::optional<std::string> latest_status() = 0;
+  /// The newest status document of the runtime, empty before the first; when it came
+  /// (CLOCK_MONOTONIC, s) into received_s if given.
+  virtual std::optional<std::string> latest_status(double* received_s = nullptr) = 0;
   /// A command to the runtime (the operator's: a module out, an activation switched).
   virtual void send_command(const std::string& command) = 0;
 };

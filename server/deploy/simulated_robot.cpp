@@ -169,7 +169,8 @@ SimRobotResult SimulatedRobot::run(const std::function<bool()>& keep_going) {
     metrics.add(obs);
     if (options_.stop_at_goal && metrics.reached_goal()) break;
 
-    if (const std::optional<std::string> status = link_.latest_status()) {
+    double status_received = 0;
+    if (const std::optional<std::string> status = link_.latest_status(&status_received)) {
       const nlohmann::json s = nlohmann::json::parse(*status, nullptr, false);
       if (s.is_object() && s.contains("modules") && s["modules"].is_array()) {
         for (const nlohmann::json& m : s["modules"]) {
@@ -184,7 +185,8 @@ SimRobotResult SimulatedRobot::run(const std::function<bool()>& keep_going) {
         }
       }
       if (result.hold_after_fault_s < 0 && t >= first_fault && s.is_object() && s.value("state", "") == "holding") {
-        result.hold_after_fault_s = t - first_fault;
+        // When the status came, in simulated time: this step only looks once a period.
+        result.hold_after_fault_s = (status_received - wall0) * options_.speed - first_fault;
         result.events.push_back(at(t) + "the runtime holds the stance");
       }
     }

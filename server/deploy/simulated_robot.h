@@ -59,7 +59,9 @@ struct SimRobotResult {
   int64_t steps = 0;
   int64_t targets_received = 0;
   int64_t steps_without_new_targets = 0;
-  double hold_after_fault_s = -1;  // first fault's start to the runtime's status saying "holding"; -1 = never
+  /// From the first fault's start to the arrival of the runtime's first status saying "holding"
+  /// (simulated s, so it includes that message's way); -1 = never.
+  double hold_after_fault_s = -1;
   std::vector<std::string> events;
 };
 

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <limits>
 
+#include "server/deploy/monotonic_clock.h"
+
 namespace locomod::ros_bridge {
 
 RosSimLink::RosSimLink(const RosSessionOptions& session, const sim::RobotModel& robot,
@@ -79,8 +81,9 @@ std::optional<std::vector<double>> RosSimLink::latest_targets(uint64_t* count) {
   return targets_;
 }
 
-std::optional<std::string> RosSimLink::latest_status() {
+std::optional<std::string> RosSimLink::latest_status(double* received_s) {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (received_s) *received_s = status_received_s_;
   return status_;
 }
 
@@ -99,8 +102,10 @@ void RosSimLink::on_targets(const sensor_msgs::JointState::ConstPtr& m) {
 }
 
 void RosSimLink::on_status(const std_msgs::String::ConstPtr& m) {
+  const double now = deploy::monotonic_now_s();
   std::lock_guard<std::mutex> lock(mutex_);
   status_ = m->data;
+  status_received_s_ = now;
 }
 
 }  // namespace locomod::ros_bridge

@@ -28,7 +28,7 @@ class RosSimLink : public deploy::SimLink {
   void publish(const deploy::RobotReadings& r) override;
   void publish_clock(double time_s) override;
   std::optional<std::vector<double>> latest_targets(uint64_t* count) override;
-  std::optional<std::string> latest_status() override;
+  std::optional<std::string> latest_status(double* received_s = nullptr) override;
   void send_command(const std::string& command) override;
 
  private:
@@ -46,6 +46,7 @@ class RosSimLink : public deploy::SimLink {
   std::optional<std::vector<double>> targets_;
   uint64_t target_count_ = 0;
   std::optional<std::string> status_;
+  double status_received_s_ = 0;
 };
 
 }  // namespace locomod::ros_bridge

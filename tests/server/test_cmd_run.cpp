@@ -98,9 +98,9 @@ TEST_CASE("hardware in the loop: when the sensor topics stop, the runtime holds 
   HilSession hil(dir, "base", 3, {"--fault", "silent@2"});
   INFO(hil.sim.dump());
   REQUIRE(hil.sim["hold_after_fault_s"].is_number());
-  // Seen from the robot: the first status after the fault that says "holding" (one step of the
-  // simulator is 1/60 s, so this is at most 2 of them).
-  CHECK(hil.sim["hold_after_fault_s"].get<double>() <= 2.0 / 60 + 1e-9);
+  // Seen from the robot: from the first message that did not come to the arrival of the first
+  // status that says "holding": at most 2 periods of 1/60 s, and the status message's way.
+  CHECK(hil.sim["hold_after_fault_s"].get<double>() <= 2.0 / 60 + 0.005);
   CHECK(hil.run["holds"] == 1);
   CHECK(has_event(hil.run, "holding the neutral stance: imu silent"));
   CHECK(hil.run["state"] == "stopped");

@@ -28,7 +28,8 @@ struct FakeSimLink : SimLink {
     *n = ++count;
     return stance;
   }
-  std::optional<std::string> latest_status() override {
+  std::optional<std::string> latest_status(double* received_s) override {
+    if (received_s) *received_s = 0;
     if (status.empty()) return std::nullopt;
     return status;
   }
