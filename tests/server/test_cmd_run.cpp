@@ -28,8 +28,11 @@ struct HilSession {
                                   dir.path() + "/sim.json"};
     s.insert(s.end(), sim_args.begin(), sim_args.end());
     test::Child sim_robot(s, log);
+    // --realtime as on a robot: the suite runs beside this session (where SCHED_FIFO is refused,
+    // the run says so and goes on).
     std::vector<std::string> r = {"run", source_file("weights/morf/primitive.json"), "--seed", "101", "--ros-master",
-                                  master.uri(), "--quiet", "--no-keys", "--summary", dir.path() + "/run.json"};
+                                  master.uri(), "--quiet", "--no-keys", "--realtime", "--summary",
+                                  dir.path() + "/run.json"};
     r.insert(r.end(), run_args.begin(), run_args.end());
     const int run_exit = test::run_locomod(r, log, std::chrono::milliseconds(int(seconds * 1000) + 30000));
     INFO(test::read_text(log));
