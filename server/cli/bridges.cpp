@@ -22,6 +22,14 @@ void check_kind(const BridgeOptions& o) {
 
 }  // namespace
 
+void add_bridge_options(CLI::App* cmd, BridgeOptions& o, const std::string& other_side) {
+  cmd->add_option("--bridge", o.kind, "How the " + other_side + " is reached: " + bridge_kinds() + " (default ros)");
+  cmd->add_option("--topic", o.topics,
+                  "Topic of a role, ROLE=NAME (roles: imu range joy heading command status joint_targets "
+                  "joint_states); over the robot file's deploy.topics; repeatable");
+  cmd->add_option("--ros-master", o.ros_master, "ROS master URI (default: ROS_MASTER_URI)");
+}
+
 std::string bridge_kinds() {
 #if LOCOMOD_WITH_ROS
   return "ros";

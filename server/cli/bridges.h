@@ -2,6 +2,7 @@
 // this build lacks is an error that says how to get it.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,6 +21,9 @@ struct BridgeOptions {
   bool use_sim_time = false;
   std::string node_name;
 };
+
+/// --bridge, --topic and --ros-master, the same on both commands; `other_side` is who is reached.
+void add_bridge_options(CLI::App* cmd, BridgeOptions& o, const std::string& other_side);
 
 /// The bridge kinds of this build, for --help ("ros", or none).
 std::string bridge_kinds();

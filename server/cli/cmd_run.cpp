@@ -109,11 +109,7 @@ void register_run(CLI::App& app) {
       ->required();
   cmd->add_option("--module", a->modules, "Add a module weight set (its behaviour names the plugin); repeatable");
   cmd->add_option("--robot", a->robot, "Robot name (robots/NAME.json) or robot file (default morf)");
-  cmd->add_option("--bridge", a->bridge.kind, "How the robot is reached: " + bridge_kinds() + " (default ros)");
-  cmd->add_option("--topic", a->bridge.topics,
-                  "Topic of a role, ROLE=NAME (roles: imu range joy heading command status joint_targets "
-                  "joint_states); over the robot file's deploy.topics; repeatable");
-  cmd->add_option("--ros-master", a->bridge.ros_master, "ROS master URI (default: ROS_MASTER_URI)");
+  add_bridge_options(cmd, a->bridge, "robot");
   cmd->add_flag("--use-sim-time", a->bridge.use_sim_time,
                 "Follow the simulator's /clock instead of the monotonic clock (also when /use_sim_time is true)");
   cmd->add_option("--seed", a->runtime.seed, "Seed of the CPG start phase, as a rollout of this seed (default 0)")

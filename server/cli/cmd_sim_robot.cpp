@@ -74,9 +74,7 @@ void register_sim_robot(CLI::App& app) {
   cmd->add_option("--robot", a->robot, "Robot name (robots/NAME.json) or robot file (default morf)");
   cmd->add_option("--scene", a->scene, "Scene file, or a bare name looked up in environments/")->required();
   cmd->add_option("--set", a->sets, "Override a scene parameter, name=value; repeatable");
-  cmd->add_option("--bridge", a->bridge.kind, "How the controller is reached: " + bridge_kinds() + " (default ros)");
-  cmd->add_option("--topic", a->bridge.topics, "Topic of a role, ROLE=NAME (as `locomod run --topic`); repeatable");
-  cmd->add_option("--ros-master", a->bridge.ros_master, "ROS master URI (default: ROS_MASTER_URI)");
+  add_bridge_options(cmd, a->bridge, "controller");
   cmd->add_option("--seed", a->options.seed, "Seed of the centre-of-mass noise, as a rollout of this seed (default 0)")
       ->check(seed_value());
   cmd->add_option("--seconds", a->options.seconds, "Simulated seconds at most (default 90)")->check(positive_up_to(3600));
