@@ -126,7 +126,7 @@ TEST_CASE("sensors that stop put the robot in its neutral stance within 2 contro
   }
 }
 
-TEST_CASE("NaN in an IMU message holds the stance and says why; good messages let it walk on",
+TEST_CASE("NaN in an IMU message holds the stance and says why, and good messages let it walk on",
           "[controller_runtime]") {
   Session s("primitive.json");
   s.walk(0, 60);
@@ -144,7 +144,7 @@ TEST_CASE("NaN in an IMU message holds the stance and says why; good messages le
   CHECK(s.logged("sensors back"));
 }
 
-TEST_CASE("a module whose sensor falls silent is disabled with a message; the others walk on",
+TEST_CASE("a module whose sensor falls silent is disabled with a message, and the others walk on",
           "[controller_runtime]") {
   Session s("primitive.json");
   s.walk(0, 60);
