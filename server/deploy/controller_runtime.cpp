@@ -20,6 +20,17 @@ bool usable(const ImuMessage& m) {
   return m.orientation.coeffs().allFinite() && m.orientation.norm() > 0.5;
 }
 
+/// How many messages of a sensor ("imu" or "range", behaviour_sensors()) have arrived.
+uint64_t heard(const std::string& sensor, const SensorSnapshot& s) {
+  return sensor == "imu" ? s.imu.count : s.range.count;
+}
+
+/// One sensor of the snapshot judged by `w`: fresh, silent, or carrying NaN.
+SensorVerdict judge(const SensorWatchdog& w, const std::string& sensor, const SensorSnapshot& s, double now_s) {
+  if (sensor == "imu") return w.judge("imu", s.imu.count, s.imu.received_s, usable(s.imu.value), now_s);
+  return w.judge("range", s.range.count, s.range.received_s, !std::isnan(s.range.value), now_s);
+}
+
 std::string seconds_text(double s) {
   char text[32];
   std::snprintf(text, sizeof text, "%.2f s", s);
@@ -184,9 +195,7 @@ void ControllerRuntime::apply(const std::string& text) {
 
 std::optional<std::string> ControllerRuntime::hold_reason(const SensorSnapshot& s, double now_s) const {
   for (const std::string& sensor : options_.required_sensors) {
-    const SensorVerdict v =
-        sensor == "imu" ? watchdog_.judge("imu", s.imu.count, s.imu.received_s, usable(s.imu.value), now_s)
-                        : watchdog_.judge("range", s.range.count, s.range.received_s, !std::isnan(s.range.value), now_s);
+    const SensorVerdict v = judge(watchdog_, sensor, s, now_s);
     if (!v.fresh()) return v.reason;
   }
   return std::nullopt;
@@ -196,7 +205,7 @@ bool ControllerRuntime::module_sensors_heard(const SensorSnapshot& s) const {
   for (const Module& m : modules_)
     if (m.present && m.enabled && m.behaviour)
       for (const std::string& sensor : m.behaviour->sensors)
-        if ((sensor == "imu" ? s.imu.count : s.range.count) == 0) return false;
+        if (heard(sensor, s) == 0) return false;
   return true;
 }
 
@@ -204,11 +213,7 @@ void ControllerRuntime::disable_modules_without_sensors(const SensorSnapshot& s,
   for (Module& m : modules_) {
     if (!m.present || !m.enabled || !m.behaviour) continue;
     for (const std::string& sensor : m.behaviour->sensors) {
-      const bool imu = sensor == "imu";
-      const uint64_t count = imu ? s.imu.count : s.range.count;
-      const SensorVerdict v =
-          imu ? module_watchdog_.judge("imu", count, s.imu.received_s, usable(s.imu.value), now_s)
-              : module_watchdog_.judge("range", count, s.range.received_s, !std::isnan(s.range.value), now_s);
+      const SensorVerdict v = judge(module_watchdog_, sensor, s, now_s);
       if (v.fresh()) continue;
       assembled_.controller.set_enabled(m.name, false);
       m.enabled = false;
@@ -238,8 +243,7 @@ SensorFrame ControllerRuntime::frame_from(const SensorSnapshot& s) {
     f.heading_error = last_heading_error_ = heading_error(a.yaw, *target);
   }
   const double cutoff = robot_.optic_cutoff;
-  const bool range_fresh =
-      watchdog_.judge("range", s.range.count, s.range.received_s, !std::isnan(s.range.value), last_now_s_).fresh();
+  const bool range_fresh = judge(watchdog_, "range", s, last_now_s_).fresh();
   f.optic_hit = range_fresh && std::isfinite(s.range.value) && s.range.value < cutoff ? 1 : 0;
   f.optic_distance = f.optic_hit ? s.range.value : cutoff;
   return f;
