@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <random>
 #include <set>
 #include <stdexcept>
@@ -22,6 +23,8 @@ namespace {
 
 // After telling the runtime to stop, how long the robot goes on (simulated s) until it says it stopped.
 constexpr double kStopWait_s = 5.0;
+// How long the operator waits for a switch to show in the runtime's status before saying it again.
+constexpr double kRepeatAfter_s = 0.25;
 
 double seconds_of(const std::string& text, const std::string& what) {
   const std::optional<double> v = text_number(text);
@@ -88,8 +91,17 @@ SimRobotResult SimulatedRobot::run(const std::function<bool()>& keep_going) {
   sim::RobotInScene robot(robot_, scene_, com_offset);
   sim::WaypointTracker path(scene_);
   // The operator: switches the modules the waypoints name by command, as a rollout's path does.
-  const sim::ModuleSwitch operate = [&](const std::string& module, double activation) {
+  // What the path wants of each module it switches; the operator says it again while the
+  // runtime's status disagrees (a command sent before the runtime subscribed is lost).
+  std::map<std::string, double> wanted, said_at;
+  auto say = [&](const std::string& module, double activation, double t) {
     link_.send_command((activation > 0.5 ? "activate " : "deactivate ") + module);
+    said_at[module] = t;
+  };
+  double now_t = 0;
+  const sim::ModuleSwitch operate = [&](const std::string& module, double activation) {
+    wanted[module] = activation;
+    say(module, activation, now_t);
   };
   path.prime(operate);
   const double dt = robot.control_dt();
@@ -156,6 +168,7 @@ SimRobotResult SimulatedRobot::run(const std::function<bool()>& keep_going) {
   int step = 0;
   for (; step < steps && link_.ok() && keep_going(); ++step) {
     const double t = step * dt;
+    now_t = t;
     if (step > 0) {
       target = path.update(t, obs.frame.position[0], obs.frame.position[1], operate);
       obs = robot.read(t, target);
@@ -175,6 +188,10 @@ SimRobotResult SimulatedRobot::run(const std::function<bool()>& keep_going) {
       if (s.is_object() && s.contains("modules") && s["modules"].is_array()) {
         for (const nlohmann::json& m : s["modules"]) {
           const std::string name = m.value("name", "");
+          const auto w = wanted.find(name);
+          if (w != wanted.end() && std::abs(m.value("activation", w->second) - w->second) > 1e-9 &&
+              t - said_at[name] >= kRepeatAfter_s)
+            say(name, w->second, t);
           if (m.value("present", true) && m.value("enabled", true)) continue;
           if (!out.insert(name).second) continue;
           if (path.on_module_removed(name)) {

@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -90,6 +91,20 @@ TEST_CASE("when the runtime reports a module out, the operator takes the scene's
   // heading from the start, so tell them apart by the path name above and the event log.
   REQUIRE(r.events.size() == 1);
   CHECK(r.events[0].find("fallback path for obstacle") != std::string::npos);
+}
+
+TEST_CASE("the operator says a module switch again while the runtime's status disagrees", "[simulated_robot]") {
+  const sim::RobotModel& robot = sim::robot_model("morf");
+  const sim::Scene scene = sim::load_scene("advanced_course", {}, robot.scene_variables());
+  FakeSimLink link;
+  link.stance = robot.stance.joints;
+  // The path starts with "high" off; this runtime never heard it (the command went before it listened).
+  link.status = R"({"state": "running", "modules": [{"name": "high", "present": true, "enabled": true, "activation": 1}]})";
+  SimulatedRobot session(robot, scene, link, fast(1.0), [](const std::string&) {});
+  session.run([] { return true; });
+  const auto said = std::count(link.commands.begin(), link.commands.end(), std::string("deactivate high"));
+  CHECK(said == 4);  // primed at 0 s, then every 0.25 s while the status says 1: 0.25, 0.5, 0.75
+  CHECK(std::count(link.commands.begin(), link.commands.end(), std::string("deactivate low")) == 1);  // not listed
 }
 
 TEST_CASE("a simulated robot without a controller ends saying so", "[simulated_robot]") {
