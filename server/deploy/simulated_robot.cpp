@@ -25,6 +25,8 @@ namespace {
 constexpr double kStopWait_s = 5.0;
 // How long the operator waits for a switch to show in the runtime's status before saying it again.
 constexpr double kRepeatAfter_s = 0.25;
+// How long (simulated s) the operator tries to set the modules before the robot is put down anyway.
+constexpr double kSetModulesFor_s = 5.0;
 
 double seconds_of(const std::string& text, const std::string& what) {
   const std::optional<double> v = text_number(text);
@@ -103,6 +105,23 @@ SimRobotResult SimulatedRobot::run(const std::function<bool()>& keep_going) {
     wanted[module] = activation;
     say(module, activation, now_t);
   };
+  // Whether the runtime's status shows the path's switches (modules it lacks do not count);
+  // says again what it does not show, once per kRepeatAfter_s of time t.
+  auto reconciled = [&](const nlohmann::json& status, double t) {
+    bool agree = true;
+    if (!status.is_object() || !status.contains("modules") || !status["modules"].is_array()) return false;
+    for (const nlohmann::json& m : status["modules"]) {
+      const auto w = wanted.find(m.value("name", ""));
+      if (w == wanted.end() || std::abs(m.value("activation", w->second) - w->second) <= 1e-9) continue;
+      agree = false;
+      if (t - said_at[w->first] >= kRepeatAfter_s) say(w->first, w->second, t);
+    }
+    return agree;
+  };
+  auto status_now = [&](double* received_s = nullptr) {
+    const std::optional<std::string> text = link_.latest_status(received_s);
+    return text ? nlohmann::json::parse(*text, nullptr, false) : nlohmann::json();
+  };
   path.prime(operate);
   const double dt = robot.control_dt();
 
@@ -136,11 +155,18 @@ SimRobotResult SimulatedRobot::run(const std::function<bool()>& keep_going) {
   // the runtime would ramp its first targets from it.
   RobotReadings hanging_readings = readings(hanging_obs, target, 0.0);
   hanging_readings.publish_joints = false;
-  while (!q && link_.ok() && keep_going() && monotonic_now_s() < wait_until) {
+  // The operator also sets the modules as the path starts them before the robot is put down (a
+  // moment with every advanced module on wedges MORF at the advanced course's narrow entry).
+  const double waited_from = monotonic_now_s();
+  auto waited = [&] { return (monotonic_now_s() - waited_from) * options_.speed; };
+  while (link_.ok() && keep_going() && monotonic_now_s() < wait_until) {
+    const bool set = reconciled(status_now(), waited()) || waited() > kSetModulesFor_s;
+    if (q && set) break;
     link_.publish(hanging_readings);
     monotonic_sleep_until(monotonic_now_s() + dt / options_.speed);
     q = link_.latest_targets(&count);
   }
+  for (auto& [module, t] : said_at) t = 0;
   if (!q) {
     result.failure = "no joint targets within " + std::to_string(options_.wait_s) + " s: is `locomod run` connected?";
     return result;
@@ -183,29 +209,24 @@ SimRobotResult SimulatedRobot::run(const std::function<bool()>& keep_going) {
     if (options_.stop_at_goal && metrics.reached_goal()) break;
 
     double status_received = 0;
-    if (const std::optional<std::string> status = link_.latest_status(&status_received)) {
-      const nlohmann::json s = nlohmann::json::parse(*status, nullptr, false);
-      if (s.is_object() && s.contains("modules") && s["modules"].is_array()) {
-        for (const nlohmann::json& m : s["modules"]) {
-          const std::string name = m.value("name", "");
-          const auto w = wanted.find(name);
-          if (w != wanted.end() && std::abs(m.value("activation", w->second) - w->second) > 1e-9 &&
-              t - said_at[name] >= kRepeatAfter_s)
-            say(name, w->second, t);
-          if (m.value("present", true) && m.value("enabled", true)) continue;
-          if (!out.insert(name).second) continue;
-          if (path.on_module_removed(name)) {
-            result.path = "fallback for " + name;
-            log_(at(t) + "module " + name + " is out: the operator takes the scene's fallback path");
-            result.events.push_back(at(t) + "fallback path for " + name);
-          }
+    const nlohmann::json s = status_now(&status_received);
+    reconciled(s, t);
+    if (s.is_object() && s.contains("modules") && s["modules"].is_array()) {
+      for (const nlohmann::json& m : s["modules"]) {
+        const std::string name = m.value("name", "");
+        if (m.value("present", true) && m.value("enabled", true)) continue;
+        if (!out.insert(name).second) continue;
+        if (path.on_module_removed(name)) {
+          result.path = "fallback for " + name;
+          log_(at(t) + "module " + name + " is out: the operator takes the scene's fallback path");
+          result.events.push_back(at(t) + "fallback path for " + name);
         }
       }
-      if (result.hold_after_fault_s < 0 && t >= first_fault && s.is_object() && s.value("state", "") == "holding") {
-        // When the status came, in simulated time: this step only looks once a period.
-        result.hold_after_fault_s = (status_received - wall0) * options_.speed - first_fault;
-        result.events.push_back(at(t) + "the runtime holds the stance");
-      }
+    }
+    if (result.hold_after_fault_s < 0 && t >= first_fault && s.is_object() && s.value("state", "") == "holding") {
+      // When the status came, in simulated time: this step only looks once a period.
+      result.hold_after_fault_s = (status_received - wall0) * options_.speed - first_fault;
+      result.events.push_back(at(t) + "the runtime holds the stance");
     }
     std::optional<std::vector<double>> latest = link_.latest_targets(&count);
     if (count != last_count) {
@@ -232,8 +253,7 @@ SimRobotResult SimulatedRobot::run(const std::function<bool()>& keep_going) {
     const double wall_now = monotonic_now_s();
     for (int tail = 0; tail < int(kStopWait_s / dt) && link_.ok(); ++tail) {
       const double t = (step + 1 + tail) * dt;
-      const std::optional<std::string> status = link_.latest_status();
-      const nlohmann::json s = status ? nlohmann::json::parse(*status, nullptr, false) : nlohmann::json();
+      const nlohmann::json s = status_now();
       if (s.is_object() && s.value("state", "") == "stopped") break;
       obs = robot.read(t, target);
       publish(readings(obs, target, t), t);

@@ -102,8 +102,10 @@ TEST_CASE("the operator says a module switch again while the runtime's status di
   link.status = R"({"state": "running", "modules": [{"name": "high", "present": true, "enabled": true, "activation": 1}]})";
   SimulatedRobot session(robot, scene, link, fast(1.0), [](const std::string&) {});
   session.run([] { return true; });
+  // Primed, then said again every 0.25 s while the status says 1: before the robot is put down
+  // (5 s of trying, then it starts anyway) and while it walks.
   const auto said = std::count(link.commands.begin(), link.commands.end(), std::string("deactivate high"));
-  CHECK(said == 4);  // primed at 0 s, then every 0.25 s while the status says 1: 0.25, 0.5, 0.75
+  CHECK(said >= 10);
   CHECK(std::count(link.commands.begin(), link.commands.end(), std::string("deactivate low")) == 1);  // not listed
 }
 
