@@ -38,7 +38,7 @@ struct RunArgs {
   bool realtime = false;
 };
 
-/// SCHED_FIFO and locked memory for the calling (the loop's) thread; says why not when refused.
+/// SCHED_FIFO and locked memory for the calling thread and those it starts; says why not when refused.
 void go_realtime() {
   if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
     std::fprintf(stderr, "run: --realtime: memory not locked (%s)\n", std::strerror(errno));
@@ -58,6 +58,8 @@ int run(const RunArgs& a) {
   warn_other_robot(spec, robot.config.name);
   BridgeOptions bridge = a.bridge;
   if (bridge.node_name.empty()) bridge.node_name = "locomod_run";
+  // Before the bridge starts its threads: they deliver the sensors and the clock, and inherit it.
+  if (a.realtime) go_realtime();
   std::unique_ptr<deploy::RobotLink> link = open_robot_link(bridge, robot);
 
   const bool tty = isatty(STDERR_FILENO) != 0;
@@ -81,7 +83,6 @@ int run(const RunArgs& a) {
     console = std::make_unique<TerminalCommands>(runtime.modules(), [&](const std::string& c) { runtime.post(c); });
     std::fprintf(stderr, "%s\n", console->help().c_str());
   }
-  if (a.realtime) go_realtime();  // after the bridge's threads started: they keep normal priority
   runtime.run([] { return !stop.load(); },
               [&] {
                 if (a.quiet) return;

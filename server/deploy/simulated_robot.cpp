@@ -108,6 +108,7 @@ SimRobotResult SimulatedRobot::run(const std::function<bool()>& keep_going) {
   // Whether the runtime's status shows the path's switches (modules it lacks do not count);
   // says again what it does not show, once per kRepeatAfter_s of time t.
   auto reconciled = [&](const nlohmann::json& status, double t) {
+    if (wanted.empty()) return true;  // the path switches nothing: nothing to set
     bool agree = true;
     if (!status.is_object() || !status.contains("modules") || !status["modules"].is_array()) return false;
     for (const nlohmann::json& m : status["modules"]) {
@@ -186,6 +187,7 @@ SimRobotResult SimulatedRobot::run(const std::function<bool()>& keep_going) {
                    [](const TimedCommand& a, const TimedCommand& b) { return a.time_s < b.time_s; });
   double first_fault = 1e300;
   for (const SensorFault& f : options_.faults) first_fault = std::min(first_fault, f.from_s);
+  double fault_wall = -1, last_publish_wall = -1;  // CLOCK_MONOTONIC
   uint64_t last_count = count;
   result.targets_received = 1;
 
@@ -204,7 +206,17 @@ SimRobotResult SimulatedRobot::run(const std::function<bool()>& keep_going) {
       result.events.push_back(at(t) + "sent '" + commands[next_command].command + "'");
       link_.send_command(commands[next_command++].command);
     }
+    const bool fault_now = t >= first_fault - 1e-9;
+    if (fault_now && fault_wall < 0) {
+      // The fault starts when the first message it silences was due (one period after the last
+      // one sent, however late that went out), or when the first NaN one goes out.
+      const bool silencing = std::any_of(options_.faults.begin(), options_.faults.end(), [&](const SensorFault& f) {
+        return f.from_s <= t + 1e-9 && f.kind != SensorFault::Kind::ImuNan;
+      });
+      fault_wall = silencing && last_publish_wall > 0 ? last_publish_wall + dt / options_.speed : monotonic_now_s();
+    }
     publish(readings(obs, target, t), t);
+    if (!fault_now) last_publish_wall = monotonic_now_s();
     metrics.add(obs);
     if (options_.stop_at_goal && metrics.reached_goal()) break;
 
@@ -223,9 +235,9 @@ SimRobotResult SimulatedRobot::run(const std::function<bool()>& keep_going) {
         }
       }
     }
-    if (result.hold_after_fault_s < 0 && t >= first_fault && s.is_object() && s.value("state", "") == "holding") {
-      // When the status came, in simulated time: this step only looks once a period.
-      result.hold_after_fault_s = (status_received - wall0) * options_.speed - first_fault;
+    if (result.hold_after_fault_s < 0 && fault_wall > 0 && s.is_object() && s.value("state", "") == "holding") {
+      // When the status came, not when this step looks (once a period), in simulated time.
+      result.hold_after_fault_s = (status_received - fault_wall) * options_.speed;
       result.events.push_back(at(t) + "the runtime holds the stance");
     }
     std::optional<std::vector<double>> latest = link_.latest_targets(&count);

@@ -59,8 +59,9 @@ struct SimRobotResult {
   int64_t steps = 0;
   int64_t targets_received = 0;
   int64_t steps_without_new_targets = 0;
-  /// From the first fault's start to the arrival of the runtime's first status saying "holding"
-  /// (simulated s, so it includes that message's way); -1 = never.
+  /// From the first fault's start (when the first message it silences was due, one period after
+  /// the last one actually sent; or when the first NaN went out) to the arrival of the runtime's
+  /// first status saying "holding", simulated s (so it includes that message's way); -1 = never.
   double hold_after_fault_s = -1;
   std::vector<std::string> events;
 };

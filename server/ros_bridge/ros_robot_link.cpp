@@ -50,6 +50,12 @@ void RosRobotLink::send_status(const std::string& json) {
   status_.publish(m);
 }
 
+double RosRobotLink::received_at(const std_msgs::Header& h) const {
+  // On sim time a message's age is the simulation's: a late simulator is late with its clock too,
+  // and a tick that overtakes a message on another connection does not make the message old.
+  return session_.sim_time() && !h.stamp.isZero() ? h.stamp.toSec() - kSimClockOrigin : session_.now_s();
+}
+
 template <class T>
 void store(deploy::Latest<T>& slot, T value, double now) {
   slot.value = std::move(value);
@@ -60,13 +66,13 @@ void store(deploy::Latest<T>& slot, T value, double now) {
 void RosRobotLink::on_imu(const sensor_msgs::Imu::ConstPtr& m) {
   deploy::ImuMessage imu;
   imu.orientation = Eigen::Quaterniond(m->orientation.w, m->orientation.x, m->orientation.y, m->orientation.z);
-  const double now = session_.now_s();
+  const double now = received_at(m->header);
   std::lock_guard<std::mutex> lock(mutex_);
   store(snapshot_.imu, imu, now);
 }
 
 void RosRobotLink::on_range(const sensor_msgs::Range::ConstPtr& m) {
-  const double now = session_.now_s();
+  const double now = received_at(m->header);
   std::lock_guard<std::mutex> lock(mutex_);
   store(snapshot_.range, double(m->range), now);
 }

@@ -40,6 +40,9 @@ class RosRobotLink : public deploy::RobotLink {
   void send_status(const std::string& json) override;
 
  private:
+  /// When a message counts as received: its stamp on sim time, else now (stamps from another
+  /// machine's clock say nothing about this one's).
+  double received_at(const std_msgs::Header& h) const;
   void on_imu(const sensor_msgs::Imu::ConstPtr& m);
   void on_range(const sensor_msgs::Range::ConstPtr& m);
   void on_joy(const sensor_msgs::Joy::ConstPtr& m);

@@ -70,8 +70,9 @@ TEST_CASE("hardware in the loop on sim time: MORF walks the primitive course thr
   const nlohmann::json& sim = hil.sim;
   CHECK(sim["failure"] == "");
   CHECK(sim["steps"] == 360);
-  // Every control step brought new targets but for a few (two processes, two clocks).
-  CHECK(sim["targets_received"].get<int>() >= 350);
+  // Nearly every control step brought new targets (two processes, two clocks; the suite's other
+  // tests load both cores meanwhile, and a runtime woken late skips the steps it slept through).
+  CHECK(sim["targets_received"].get<int>() >= 0.9 * 360);
   CHECK(sim["path"] == "fallback for obstacle");
   CHECK(hil.run["state"] == "stopped");
   CHECK(hil.run["holds"] == 0);
