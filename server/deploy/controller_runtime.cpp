@@ -237,10 +237,10 @@ SensorFrame ControllerRuntime::frame_from(const SensorSnapshot& s) {
   f.yaw = unwrap_(a.yaw);
   last_yaw_ = a.yaw;
   const std::optional<double> target = joystick_steer_ ? std::optional<double>(a.yaw + *joystick_steer_) : heading_target_;
-  has_heading_error_ = target.has_value();
+  heading_error_.reset();
   if (target) {
     f.has_target = 1;
-    f.heading_error = last_heading_error_ = heading_error(a.yaw, *target);
+    f.heading_error = *(heading_error_ = heading_error(a.yaw, *target));
   }
   const double cutoff = robot_.optic_cutoff;
   const bool range_fresh = judge(watchdog_, "range", s, last_now_s_).fresh();
@@ -398,7 +398,7 @@ std::string ControllerRuntime::status_json() const {
   j["deadline_misses"] = misses_;
   j["holds"] = holds_;
   if (state_ == State::Holding) j["hold_reason"] = hold_why_;
-  j["heading_error_deg"] = has_heading_error_ ? nlohmann::json(last_heading_error_ * kRad) : nlohmann::json(nullptr);
+  j["heading_error_deg"] = heading_error_ ? nlohmann::json(*heading_error_ * kRad) : nlohmann::json(nullptr);
   nlohmann::json modules = nlohmann::json::array();
   for (const Module& m : modules_)
     modules.push_back({{"name", m.name},
@@ -421,7 +421,7 @@ std::string ControllerRuntime::status_line() const {
                 controller_time_s_, rate_hz_, state_name(state_), static_cast<long long>(misses_),
                 on.empty() ? "-" : on.c_str(),
                 off.empty() ? "" : " (off: ", off.empty() ? "" : (off + ")").c_str(),
-                has_heading_error_ ? (std::to_string(std::lround(last_heading_error_ * kRad)) + " deg").c_str() : "-");
+                heading_error_ ? (std::to_string(std::lround(*heading_error_ * kRad)) + " deg").c_str() : "-");
   std::string line = text;
   if (state_ == State::Holding) line += " | " + hold_why_;
   return line;

@@ -134,8 +134,7 @@ class ControllerRuntime {
   std::optional<double> joystick_steer_;
   YawUnwrapper unwrap_;
   double last_yaw_ = 0;
-  double last_heading_error_ = 0;
-  bool has_heading_error_ = false;
+  std::optional<double> heading_error_;  // the last frame's, rad; empty without a target
   std::vector<double> q_;
   int64_t steps_ = 0, misses_ = 0, holds_ = 0, controller_steps_ = 0;
   double rate_hz_ = 0;  // steps per wall second over the last second of run()
