@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <stdexcept>
@@ -14,27 +15,54 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
+// Bounds no legged robot reaches, checked here so that every command refuses the same files
+// before a world is built: a rate of 6e8 Hz or a gain of 1e300 would otherwise run, for hours
+// or into NaN.
+constexpr double kMaxAngleDeg = 360;
+constexpr double kMaxOffsetM = 100;
+constexpr double kMaxPhysicsHz = 20000;
+constexpr double kMaxControllerHz = 1000;
+constexpr double kMaxSubsteps = 100;
+
+std::string g(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", x);
+  return text;
+}
+
+double within(const JsonFields& f, const std::string& field, double lo, double hi) {
+  const double v = f.number(field);
+  if (!(v >= lo && v <= hi)) f.fail(field, g(v) + " is outside [" + g(lo) + ", " + g(hi) + "]");
+  return v;
+}
+
 std::array<double, 2> clamp_range(const JsonFields& f, const std::string& field) {
   const std::vector<double> v = f.numbers(field, 2);
+  for (double x : v)
+    if (std::abs(x) > kMaxAngleDeg) f.fail(field, g(x) + " deg is beyond +-" + g(kMaxAngleDeg));
   if (v[0] >= v[1]) f.fail(field, "lower bound must be below upper bound");
   return {v[0] * kDeg, v[1] * kDeg};
 }
 
-double positive(const JsonFields& f, const std::string& field) {
+/// A number in (0, max].
+double positive(const JsonFields& f, const std::string& field, double max) {
   const double v = f.number(field);
   if (v <= 0) f.fail(field, "must be positive");
+  if (v > max) f.fail(field, g(v) + " is above " + g(max));
   return v;
 }
 
 std::optional<double> optional_positive(const JsonFields& f, const std::string& field) {
   if (!f.has(field)) return std::nullopt;
-  return positive(f, field);
+  return positive(f, field, kMaxOffsetM);
 }
 
 SensorMount mount(const JsonFields& f) {
   SensorMount m;
   m.link = f.string("link");
   const std::vector<double> xyz = f.numbers("xyz", 3);
+  for (double x : xyz)
+    if (std::abs(x) > kMaxOffsetM) f.fail("xyz", g(x) + " m is beyond +-" + g(kMaxOffsetM));
   m.xyz = {xyz[0], xyz[1], xyz[2]};
   return m;
 }
@@ -45,7 +73,7 @@ JointConfig joint(const JsonFields& f) {
   j.urdf = f.string("urdf");
   j.sign = f.number("sign");
   if (j.sign != 1.0 && j.sign != -1.0) f.fail("sign", "must be 1 or -1");
-  j.zero = f.has("zero_deg") ? f.number("zero_deg") * kDeg : 0.0;
+  j.zero = f.has("zero_deg") ? within(f, "zero_deg", -kMaxAngleDeg, kMaxAngleDeg) * kDeg : 0.0;
   j.clamp = clamp_range(f, "clamp_deg");
   return j;
 }
@@ -123,7 +151,7 @@ void read_deploy(const JsonFields& f, DeployConfig& d) {
     JoystickConfig j;
     if (joy.has("heading_axis")) j.heading_axis = joy.integer("heading_axis");
     if (j.heading_axis < 0) joy.fail("heading_axis", "must not be negative");
-    if (joy.has("heading_range_deg")) j.heading_range = positive(joy, "heading_range_deg") * kDeg;
+    if (joy.has("heading_range_deg")) j.heading_range = positive(joy, "heading_range_deg", 180) * kDeg;
     if (joy.has("deadzone")) j.deadzone = joy.number("deadzone");
     if (!(j.deadzone >= 0 && j.deadzone < 1)) joy.fail("deadzone", "must be in [0, 1)");
     if (joy.has("buttons")) {
@@ -172,9 +200,15 @@ RobotConfig read_robot_config(const std::string& path) {
   part(problems, [&] { c.description = f.has("description") ? f.string("description") : ""; });
   part(problems, [&] { c.urdf = (std::filesystem::path(path).parent_path() / f.string("urdf")).string(); });
   part(problems, [&] { c.base_link = f.string("base_link"); });
-  part(problems, [&] { c.joint_groups = f.strings("joint_groups"); });
+  part(problems, [&] {
+    c.joint_groups = f.strings("joint_groups");
+    if (c.joint_groups.size() > 8) f.fail("joint_groups", std::to_string(c.joint_groups.size()) + " groups: at most 8");
+  });
   part(problems, [&] {
     c.stance = f.numbers("stance_weights", c.joint_groups.size());
+    // A weight stands a joint at about 6.24 times it (rad): beyond 1 the joint turns past a circle.
+    for (double w : c.stance)
+      if (std::abs(w) > 1) f.fail("stance_weights", g(w) + " is beyond +-1 (a joint at 6.24 rad)");
   });
   std::vector<double> phases;
   part(problems, [&] {
@@ -205,17 +239,16 @@ RobotConfig read_robot_config(const std::string& path) {
     c.sizes.walk_height = optional_positive(sizes, "walk_height_m");
     c.sizes.width = optional_positive(sizes, "width_m");
     c.sizes.height = optional_positive(sizes, "height_m");
-    if (sizes.has("head_x_m")) c.sizes.head_x = sizes.number("head_x_m");
+    if (sizes.has("head_x_m")) c.sizes.head_x = within(sizes, "head_x_m", -kMaxOffsetM, kMaxOffsetM);
   });
   part(problems, [&] {
     const JsonFields servo = f.object("servo");
     servo.check_keys({"max_torque_nm", "max_speed_rad_s", "kp_nm_per_rad", "kd_nm_s_per_rad", "armature_kg_m2"});
-    c.servo.max_torque = positive(servo, "max_torque_nm");
-    c.servo.max_speed = positive(servo, "max_speed_rad_s");
-    c.servo.kp = positive(servo, "kp_nm_per_rad");
-    c.servo.kd = positive(servo, "kd_nm_s_per_rad");
-    c.servo.armature = servo.number("armature_kg_m2");
-    if (c.servo.armature < 0) servo.fail("armature_kg_m2", "must not be negative");
+    c.servo.max_torque = positive(servo, "max_torque_nm", 1e4);
+    c.servo.max_speed = positive(servo, "max_speed_rad_s", 1e3);
+    c.servo.kp = positive(servo, "kp_nm_per_rad", 1e6);
+    c.servo.kd = positive(servo, "kd_nm_s_per_rad", 1e5);
+    c.servo.armature = within(servo, "armature_kg_m2", 0, 1e3);
   });
   part(problems, [&] {
     const JsonFields sensors = f.object("sensors");
@@ -235,18 +268,21 @@ RobotConfig read_robot_config(const std::string& path) {
     const JsonFields physics = f.object("physics");
     physics.check_keys({"rate_hz", "controller_rate_hz", "solver_iterations", "friction", "link_damping", "erp2",
                         "linear_slop", "least_squares_residual"});
-    c.physics.rate_hz = positive(physics, "rate_hz");
-    c.physics.controller_rate_hz = positive(physics, "controller_rate_hz");
+    c.physics.rate_hz = positive(physics, "rate_hz", kMaxPhysicsHz);
+    c.physics.controller_rate_hz = positive(physics, "controller_rate_hz", kMaxControllerHz);
     const double substeps = c.physics.rate_hz / c.physics.controller_rate_hz;
-    if (std::abs(substeps - std::round(substeps)) > 1e-9)
+    if (std::abs(substeps - std::round(substeps)) > 1e-9 || substeps < 0.5)
       physics.fail("rate_hz", "must be a whole multiple of controller_rate_hz");
+    if (substeps > kMaxSubsteps)
+      physics.fail("rate_hz", "more than " + g(kMaxSubsteps) + " physics steps per controller step");
     c.physics.solver_iterations = physics.integer("solver_iterations");
-    if (c.physics.solver_iterations < 1) physics.fail("solver_iterations", "must be at least 1");
-    c.physics.friction = positive(physics, "friction");
-    c.physics.link_damping = physics.number("link_damping");
-    c.physics.erp2 = positive(physics, "erp2");
-    c.physics.linear_slop = positive(physics, "linear_slop");
-    c.physics.least_squares_residual = positive(physics, "least_squares_residual");
+    if (c.physics.solver_iterations < 1 || c.physics.solver_iterations > 1000)
+      physics.fail("solver_iterations", "must be in [1, 1000]");
+    c.physics.friction = positive(physics, "friction", 100);
+    c.physics.link_damping = within(physics, "link_damping", 0, 10);
+    c.physics.erp2 = positive(physics, "erp2", 1);
+    c.physics.linear_slop = positive(physics, "linear_slop", 1);
+    c.physics.least_squares_residual = positive(physics, "least_squares_residual", 1);
   });
   part(problems, [&] {
     if (f.has("deploy")) read_deploy(f.object("deploy"), c.deploy);

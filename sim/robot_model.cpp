@@ -171,7 +171,11 @@ void RobotModel::to_sim(const JointTargets& targets, std::vector<double>& q) con
 RobotModel load_robot_model(const std::string& json_path) {
   RobotModel m;
   m.config = read_robot_config(json_path);
-  m.urdf = read_urdf(m.config.urdf);
+  try {
+    m.urdf = read_urdf(m.config.urdf);
+  } catch (const std::runtime_error& e) {
+    throw RobotFileError({field_error(m, "urdf", e.what())});
+  }
   std::vector<std::string> problems;
   if (m.urdf.links[0].name != m.config.base_link)
     problems.push_back(field_error(m, "base_link", "'" + m.config.base_link + "' is not the root of " + m.urdf.path +

@@ -6,7 +6,9 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <mutex>
 #include <set>
@@ -28,6 +30,9 @@ class ErrorCapture : public console_bridge::OutputHandler {
 
 // console_bridge's output handler is process-wide.
 std::mutex g_parse_mutex;
+
+// Robots with thousands of links exist only as meshes, which live in files of their own.
+constexpr uintmax_t kMaxUrdfBytes = uintmax_t(16) << 20;
 
 // Attributes that hold numbers. urdfdom reads some of them leniently ("two" as a mass of 0),
 // so every one is checked before it parses.
@@ -63,6 +68,8 @@ void check_numbers(const std::string& path, const TiXmlElement* e, const std::st
 
 urdf::ModelInterfaceSharedPtr parse(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": cannot open file");
+  if (std::filesystem::file_size(path) > kMaxUrdfBytes)
+    throw std::runtime_error(path + ": larger than " + std::to_string(kMaxUrdfBytes) + " bytes");
   TiXmlDocument doc;
   if (!doc.LoadFile(path)) throw std::runtime_error(path + ": not valid XML: " + doc.ErrorDesc());
   check_numbers(path, doc.RootElement(), "robot");
@@ -87,6 +94,12 @@ Eigen::Isometry3d pose(const urdf::Pose& p) {
   return t;
 }
 
+// Magnitudes no legged robot reaches: a mass of a city block, a link 100 m away.
+constexpr double kMaxOffset = 100;      // m
+constexpr double kMaxMass = 1e4;        // kg, one link
+constexpr double kMaxInertia = 1e4;     // kg m^2, one principal moment
+constexpr size_t kMaxLinks = 1024;
+
 struct Context {
   std::string path;
   std::filesystem::path folder;
@@ -95,6 +108,19 @@ struct Context {
   }
   void finite(const std::string& where, double v) const {
     if (!std::isfinite(v)) fail(where, "not a finite number");
+  }
+  /// Finite and at most `max` in size: a value far outside any legged robot would make the
+  /// physics diverge long after the file was accepted.
+  void bounded(const std::string& where, double v, double max, const char* unit) const {
+    finite(where, v);
+    if (std::abs(v) <= max) return;
+    char what[96];
+    std::snprintf(what, sizeof what, "%g is beyond +-%g %s", v, max, unit);
+    fail(where, what);
+  }
+  void placed(const std::string& where, const Eigen::Isometry3d& pose) const {
+    if (!pose.matrix().allFinite()) fail(where, "not a finite pose");
+    for (int i = 0; i < 3; ++i) bounded(where, pose.translation()[i], kMaxOffset, "m from its parent frame");
   }
 };
 
@@ -164,9 +190,9 @@ UrdfShape shape(const Context& c, const std::string& where, const urdf::Collisio
     default:
       c.fail(where, "unsupported collision geometry; use box, cylinder, sphere or an STL mesh");
   }
-  for (int i = 0; i < 3; ++i) c.finite(where + " geometry", s.size[i]);
+  for (int i = 0; i < 3; ++i) c.bounded(where + " geometry", s.size[i], kMaxOffset, "m");
   if (s.size[0] <= 0) c.fail(where + " geometry", "size must be positive");
-  if (!s.origin.matrix().allFinite()) c.fail(where + " origin", "not a finite pose");
+  c.placed(where + " origin", s.origin);
   return s;
 }
 
@@ -185,7 +211,8 @@ void inertial(const Context& c, const urdf::Link& link, UrdfLink& out) {
     return;
   }
   const urdf::Inertial& in = *link.inertial;
-  for (double v : {in.mass, in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz}) c.finite(where, v);
+  c.bounded(where + " mass", in.mass, kMaxMass, "kg");
+  for (double v : {in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz}) c.bounded(where + " inertia", v, kMaxInertia, "kg m^2");
   if (in.mass <= 0) c.fail(where + " mass", "must be positive");
   Eigen::Matrix3d tensor;
   tensor << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
@@ -195,6 +222,7 @@ void inertial(const Context& c, const urdf::Link& link, UrdfLink& out) {
   Eigen::Matrix3d axes = eig.eigenvectors();
   if (axes.determinant() < 0) axes.col(2) = -axes.col(2);
   const Eigen::Isometry3d origin = pose(in.origin);
+  c.placed(where + " origin", origin);
   out.mass = in.mass;
   out.inertia = eig.eigenvalues();
   out.com = origin;
@@ -202,6 +230,12 @@ void inertial(const Context& c, const urdf::Link& link, UrdfLink& out) {
 }
 
 void add_link(const Context& c, const urdf::Link& link, int parent, UrdfModel& m) {
+  // urdfdom links a child to every joint that names it, so a joint back up the tree (or to a
+  // link of another branch) would make this walk go round forever.
+  if (m.link_index(link.name) >= 0)
+    c.fail("link '" + link.name + "'", "reached twice from the root: joint '" +
+                                           (link.parent_joint ? link.parent_joint->name : std::string("?")) +
+                                           "' closes a loop (a URDF must be a tree)");
   UrdfLink out;
   out.name = link.name;
   out.parent = parent;
@@ -220,7 +254,7 @@ void add_link(const Context& c, const urdf::Link& link, int parent, UrdfModel& m
     else if (j->type != urdf::Joint::FIXED)
       c.fail(where + " type", "only revolute, continuous and fixed joints are supported");
     out.parent_to_joint = pose(j->parent_to_joint_origin_transform);
-    if (!out.parent_to_joint.matrix().allFinite()) c.fail(where + " origin", "not a finite pose");
+    c.placed(where + " origin", out.parent_to_joint);
     // urdfdom gives a fixed joint no axis; it needs none.
     if (out.revolute) {
       out.axis = {j->axis.x, j->axis.y, j->axis.z};
@@ -250,10 +284,18 @@ int UrdfModel::joint_link_index(const std::string& joint) const {
 UrdfModel read_urdf(const std::string& path) {
   const urdf::ModelInterfaceSharedPtr model = parse(path);
   const Context c{path, std::filesystem::path(path).parent_path()};
+  if (model->links_.size() > kMaxLinks)
+    c.fail("robot", std::to_string(model->links_.size()) + " links: more than " + std::to_string(kMaxLinks));
+  for (const auto& [name, joint] : model->joints_)
+    if (joint->parent_link_name == joint->child_link_name)
+      c.fail("joint '" + name + "'", "link '" + joint->child_link_name + "' is its own parent");
   UrdfModel m;
   m.path = path;
   // Depth-first from the root gives every parent a lower index than its children.
   add_link(c, *model->getRoot(), -1, m);
+  for (const auto& [name, link] : model->links_)
+    if (m.link_index(name) < 0)
+      c.fail("link '" + name + "'", "not connected to the root '" + m.links[0].name + "' (a joint closes a loop above it)");
   return m;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "server/cli/commands.h"
+#include "server/cli/option_checks.h"
 #include "sim/robot_check.h"
 #include "sim/robot_model.h"
 
@@ -19,7 +20,7 @@ void register_robot(CLI::App& app) {
   CLI::App* check = robot->add_subcommand(
       "check", "Load a robot file and its URDF, print legs, joints, tags, phases, sizes and feet, and stand it");
   check->add_option("robot", *file, "Robot file, or a name under robots/")->required();
-  check->add_option("--seconds", *seconds, "How long the stand test lasts (default 2)")->check(CLI::Range(0.1, 60.0));
+  check->add_option("--seconds", *seconds, "How long the stand test lasts (default 2)")->check(finite_in(0.1, 60.0));
   check->callback([file, seconds] {
     sim::RobotModel model;
     try {

@@ -47,6 +47,24 @@ TEST_CASE("json intake: refuses deep, large and overflowing documents by name", 
   require_error([] { parse_json_text("", "empty.json"); }, {"empty.json", "not valid JSON"});
 }
 
+TEST_CASE("json intake: a NUL byte in a string or key is refused, naming the field", "[json_intake]") {
+  // "weights/morf/base.json\u0000junk" was read as the path cut at the NUL.
+  require_error([] { parse_json_text(R"({"base": "weights/morf/base.json\u0000junk"})", "controller.json"); },
+                {"controller.json", "field 'base'", "NUL byte"});
+  require_error([] { parse_json_text(R"({"modules": [{"name": "obs\u0000tacle"}]})", "c.json"); }, {"field 'name'", "NUL"});
+  require_error([] { parse_json_text(R"({"a\u0000b": 1})", "c.json"); }, {"a key", "NUL"});
+  CHECK(parse_json_text(R"({"path": "weights/morf/base.json", "n": "\u0001"})", "c.json")["n"] == "\x01");
+}
+
+TEST_CASE("json intake: an array of a million objects parses (the callback parser took minutes)", "[.][json_intake_scale]") {
+  // A robot file of 10^6 empty legs: nlohmann's callback parser scanned the array at every
+  // object's end. ctest runs this case alone with a timeout (tests/core/CMakeLists.txt).
+  std::string text = "{\"legs\": [";
+  for (int i = 0; i < 1000000; ++i) text += i ? ",{}" : "{}";
+  text += "]}";
+  CHECK(parse_json_text(text, "robot.json")["legs"].size() == 1000000);
+}
+
 TEST_CASE("json intake: messages never echo raw bytes", "[json_intake]") {
   for (const std::string bad : {"{\"a\": \"\xff\"}", "\xc0\xaf", "[\"\xed\xa0\x80\"]", "{\x01}", "[1,\x80"}) {
     const std::string msg = message_of([&] { parse_json_text(bad, "body"); });

@@ -27,6 +27,7 @@
 #include "server/execution/training_job.h"
 #include "server/jobs/http_api.h"
 #include "sim/robot_config.h"
+#include "sim/robot_model.h"
 #include "sim/scene_loader.h"
 
 using namespace locomod;
@@ -93,7 +94,60 @@ Tally fuzz_parser(const std::string& kind, const std::vector<std::string>& seeds
   return t;
 }
 
+/// A mutant of a URDF: one to three attribute values replaced by a hostile number or by another
+/// attribute's value (which makes loops, self-parents and dangling links out of link names).
+std::string mutate_urdf(fuzz::JsonMutator& m, std::string text) {
+  static const std::vector<std::string> numbers = {"1e300", "-1e300", "nan", "inf", "0", "-0", "1e-300", "5e-324",
+                                                   "1e6 1e6 1e6", "", "1 2", "0 0 0"};
+  std::vector<std::pair<size_t, size_t>> values;  // [start, end) of every "..." in the text
+  for (size_t at = text.find('"'); at != std::string::npos; at = text.find('"', at + 1)) {
+    const size_t end = text.find('"', at + 1);
+    if (end == std::string::npos) break;
+    values.push_back({at + 1, end});
+    at = end;
+  }
+  const int changes = 1 + int(m.pick(3));
+  for (int i = 0; i < changes && !values.empty(); ++i) {
+    const auto [from, to] = values[m.pick(values.size())];
+    const auto [other_from, other_to] = values[m.pick(values.size())];
+    const std::string by = m.pick(2) ? numbers[m.pick(numbers.size())] : text.substr(other_from, other_to - other_from);
+    text.replace(from, to - from, by);
+    return i + 1 < changes ? mutate_urdf(m, text) : text;  // positions moved: find them again
+  }
+  return text;
+}
+
 }  // namespace
+
+TEST_CASE("fuzz: mutated URDFs end in a robot model or an error naming the file", "[fuzz]") {
+  // A fixed joint closing a loop below the root crashed `robot check` with a stack overflow.
+  const test::TempDir dir("fuzz_urdf");
+  const fs::path src = LOCOMOD_TEST_SOURCE_DIR;
+  fuzz::JsonMutator m(kSeed ^ 0x75726466);
+  int cases = 0, refused = 0;
+  for (const std::string robot : {"morf", "quad", "hexa"}) {
+    const std::string urdf = read_text(src / "robots" / (robot + ".urdf"));
+    std::string json = read_text(src / "robots" / (robot + ".json"));
+    const std::string name = "\"" + robot + ".urdf\"";
+    json.replace(json.find(name), name.size(), "\"mutant.urdf\"");
+    std::ofstream(fs::path(dir.path()) / "mutant.json") << json;
+    for (int i = 0; i < int(300 * kScale); ++i, ++cases) {
+      const std::string text = mutate_urdf(m, urdf);
+      std::ofstream(fs::path(dir.path()) / "mutant.urdf", std::ios::binary | std::ios::trunc) << text;
+      try {
+        sim::load_robot_model((fs::path(dir.path()) / "mutant.json").string());
+      } catch (const std::exception& e) {
+        ++refused;
+        if (std::string(e.what()).find("mutant.") == std::string::npos) {
+          INFO(robot << " case " << i << " (seed " << kSeed << "): " << printable(text, 2000));
+          FAIL_CHECK("an error that names no file: " << printable(e.what(), 400));
+        }
+      }
+    }
+  }
+  std::printf("fuzz urdf: %d cases (seed %llu): %d refused\n", cases, static_cast<unsigned long long>(kSeed), refused);
+  CHECK(refused > 0);
+}
 
 TEST_CASE("fuzz: mutated input files end in success or an error naming the file", "[fuzz]") {
   const test::TempDir dir("fuzz");
@@ -102,7 +156,8 @@ TEST_CASE("fuzz: mutated input files end in success or an error naming the file"
   const fs::path d = dir.path();
   // What the mutants name beside themselves: the robot's URDF, the controller files' weight sets.
   const fs::path src = LOCOMOD_TEST_SOURCE_DIR;
-  fs::copy_file(src / "robots" / "morf.urdf", d / "morf.urdf");
+  for (const std::string robot : {"morf", "quad", "hexa"})
+    fs::copy_file(src / "robots" / (robot + ".urdf"), d / (robot + ".urdf"));
   for (const auto& e : fs::directory_iterator(src / "weights" / "morf")) fs::copy_file(e.path(), d / e.path().filename());
   int total = 0;
   const auto run = [&](const std::string& kind, const std::vector<std::string>& seeds, const std::string& name,
@@ -114,7 +169,8 @@ TEST_CASE("fuzz: mutated input files end in success or an error naming the file"
   run("job", corpus("jobs/morf", "behaviour"), "job.json", [&](const std::string& p) { read_job_file(p, plugins); });
   run("plan", corpus("docs/plans"), "plan.json", [](const std::string& p) { read_eval_plan(p); });
   run("scene", corpus("environments"), "scene.json", [](const std::string& p) { sim::load_scene(p, {}, sim::robot_model("morf").scene_variables()); });
-  run("robot", corpus("robots"), "robot.json", [](const std::string& p) { sim::read_robot_config(p); });
+  // The whole model, so that what the robot file says is checked against its URDF too.
+  run("robot", corpus("robots"), "robot.json", [](const std::string& p) { sim::load_robot_model(p); });
   run("weights", corpus("weights/morf", "locomod.weights"), "weights.json",
       [](const std::string& p) { read_weight_set(p); });
   run("controller", corpus("weights/morf", "locomod.controller"), "controller.json",

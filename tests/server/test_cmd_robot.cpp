@@ -42,3 +42,34 @@ TEST_CASE("locomod robot check lists every problem of a broken robot file, one l
   CHECK(test::run_locomod({"robot", "check", dir.path() + "/absent.json"}, log) != 0);
   CHECK_THAT(test::read_text(log), Catch::Contains("absent.json"));
 }
+
+TEST_CASE("locomod robot check and rollout --robot refuse the same out-of-bounds robot, and a NaN duration", "[cmd_robot]") {
+  // A mass of 1e300 was refused by `robot check` (its stand test failed) but ran in `rollout`;
+  // a rate of 6e8 Hz was accepted by both; "--seconds nan" ran "nan s in the stance".
+  test::TempDir dir("cmd-robot-bounds");
+  const std::string home = locomod_home() + "/robots/";
+  std::string urdf = test::read_text(home + "morf.urdf");
+  urdf.replace(urdf.find("<mass value=\"2.4\"/>"), 19, "<mass value=\"1e300\"/>");
+  std::ofstream(dir.path() + "/heavy.urdf") << urdf;
+  std::string json = test::read_text(home + "morf.json");
+  json.replace(json.find("\"morf.urdf\""), 11, "\"heavy.urdf\"");
+  const std::string heavy = dir.path() + "/heavy.json";
+  std::ofstream(heavy) << json;
+  std::filesystem::copy_file(home + "morf.urdf", dir.path() + "/morf.urdf");
+  json = test::read_text(home + "morf.json");
+  json.replace(json.find("\"rate_hz\": 240"), 14, "\"rate_hz\": 600000000");
+  const std::string fast = dir.path() + "/fast.json";
+  std::ofstream(fast) << json;
+  const std::string log = dir.path() + "/out.log";
+  const std::string base = locomod_home() + "/weights/morf/base.json";
+  for (const std::string& file : {heavy, fast}) {
+    INFO(file);
+    const std::string says = file == heavy ? "heavy.urdf: link 'body' inertial mass" : "field 'physics.rate_hz'";
+    CHECK(test::run_locomod({"robot", "check", file}, log) != 0);
+    CHECK_THAT(test::read_text(log), Catch::Contains(says));
+    CHECK(test::run_locomod({"rollout", "--robot", file, "--scene", "base", "--controller", base, "--seconds", "0.1"}, log) != 0);
+    CHECK_THAT(test::read_text(log), Catch::Contains(says));
+  }
+  CHECK(test::run_locomod({"robot", "check", "morf", "--seconds", "nan"}, log) != 0);
+  CHECK_THAT(test::read_text(log), Catch::Contains("'nan' is not a number in [0.1, 60]"));
+}

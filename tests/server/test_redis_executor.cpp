@@ -86,13 +86,14 @@ TEST_CASE("redis executor: abandon returns early - forgotten jobs' tasks are dro
   RedisExecutor executor(url);
   TrainingRun run("job-c", job_named("c"));
   std::atomic<bool> abandon{false};
+  // Abandoned once its tasks are on the stream, i.e. while it waits for workers that never come:
+  // run() must then return (a run that ignored the flag would hang the test until its timeout).
   std::thread canceller([&] {
-    std::this_thread::sleep_for(100ms);
+    RedisConnection watcher(url);
+    test::eventually([&] { return watcher.command({"XLEN", rp::kTasks})->integer > 0; });
     abandon = true;
   });
-  const auto start = std::chrono::steady_clock::now();
   CHECK(executor.run("job-c", run.job(), run.tasks(), &abandon).empty());  // no worker ever came
-  CHECK(std::chrono::steady_clock::now() - start < 1s);
   canceller.join();
   executor.forget("job-c");
   Workers workers(url, 1);

@@ -91,6 +91,15 @@ TEST_CASE("broken robot files fail naming the file and the field", "[robot_confi
        "deploy.topics.imu", "a topic name is"},
       {"r_joy_axis", {"json", "\"base_link\": \"body\",", "\"base_link\": \"body\", \"deploy\": {\"joystick\": {\"heading_axis\": -1}},"},
        "deploy.joystick.heading_axis", "negative"},
+      {"r_huge_rate", {"json", "\"rate_hz\": 240", "\"rate_hz\": 600000000"}, "physics.rate_hz", "above 20000"},
+      {"r_substeps", {"json", "\"rate_hz\": 240", "\"rate_hz\": 12000"}, "physics.rate_hz", "more than 100"},
+      {"r_huge_gain", {"json", "\"kp_nm_per_rad\": 60", "\"kp_nm_per_rad\": 1e300"}, "servo.kp_nm_per_rad", "above"},
+      {"r_huge_zero", {"json", "\"sign\": 1, \"clamp_deg\": [-175, 0]}", "\"sign\": 1, \"zero_deg\": 1e300, \"clamp_deg\": [-175, 0]}"},
+       "legs[0].joints[2].zero_deg", "outside"},
+      {"r_huge_clamp", {"json", "\"clamp_deg\": [-175, 0]", "\"clamp_deg\": [-1e300, 0]"}, "legs[0].joints[2].clamp_deg", "beyond"},
+      {"r_huge_stance", {"json", "[0, 0.35, -0.04]", "[0, 1e300, -0.04]"}, "stance_weights", "beyond"},
+      {"r_huge_mount", {"json", "\"cutoff_m\": 0.115", "\"cutoff_m\": 1e300"},
+       "sensors.optic.cutoff_m", "above"},
   };
   for (const Broken& b : cases) {
     const std::string json = test::edited_robot(b.tag, {b.edit});

@@ -132,3 +132,40 @@ TEST_CASE("the lowest point of a sphere, a box and a cylinder in any pose", "[ur
   leaning.rotate(AngleAxisd(M_PI / 6, Vector3d::UnitX()));
   CHECK(lowest_point(cylinder, leaning).z() == Approx(3 - 0.3 * std::cos(M_PI / 6) - 0.1 * std::sin(M_PI / 6)));
 }
+
+TEST_CASE("a URDF that is not a tree is refused, not walked forever", "[urdf]") {
+  SECTION("a fixed joint from a tibia back to the body's leg closes a loop below the root") {
+    const std::string path = edited("loop.urdf", "</robot>",
+                                    "<joint name=\"loop_j\" type=\"fixed\"><parent link=\"tibia0\"/>"
+                                    "<child link=\"coxa0\"/></joint></robot>");
+    CHECK_THROWS_WITH(read_urdf(path), Catch::Contains(path) && Catch::Contains("closes a loop"));
+  }
+  SECTION("a joint whose parent is its own child") {
+    const std::string path = edited("self_parent.urdf", "</robot>",
+                                    "<link name=\"ring\"><inertial><mass value=\"0.1\"/>"
+                                    "<inertia ixx=\"1e-5\" ixy=\"0\" ixz=\"0\" iyy=\"1e-5\" iyz=\"0\" izz=\"1e-5\"/></inertial></link>"
+                                    "<joint name=\"ring_j\" type=\"fixed\"><parent link=\"ring\"/><child link=\"ring\"/></joint></robot>");
+    CHECK_THROWS_WITH(read_urdf(path), Catch::Contains(path) && Catch::Contains("joint 'ring_j'") &&
+                                           Catch::Contains("its own parent"));
+  }
+}
+
+TEST_CASE("a URDF with magnitudes no robot has is refused, naming the element", "[urdf]") {
+  struct Huge {
+    const char* tag;
+    const char* from;
+    const char* to;
+    const char* says;
+  };
+  const std::vector<Huge> cases = {
+      {"huge_mass", "<mass value=\"2.4\"/>", "<mass value=\"1e300\"/>", "link 'body' inertial mass"},
+      {"huge_inertia", "ixx=\"4e-06\"", "ixx=\"1e300\"", "link 'tibia0' inertial inertia"},
+      {"huge_origin", "<origin xyz=\"0.14 0.02 -0.01\"", "<origin xyz=\"1e300 0.02 -0.01\"", "joint 'BC0' origin"},
+      {"huge_shape", "<sphere radius=\"0.012\"/>", "<sphere radius=\"1e300\"/>", "link 'tibia0' collision 'foot' geometry"},
+  };
+  for (const Huge& h : cases) {
+    INFO(h.tag);
+    const std::string path = edited(std::string(h.tag) + ".urdf", h.from, h.to);
+    CHECK_THROWS_WITH(read_urdf(path), Catch::Contains(path) && Catch::Contains(h.says) && Catch::Contains("beyond"));
+  }
+}
