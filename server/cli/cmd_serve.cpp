@@ -3,6 +3,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <memory>
@@ -33,6 +34,8 @@ struct ServeOptions {
   std::string redis;
   std::string token;
   bool durable = false;
+  HttpOptions http;
+  int header_timeout_s = 10, keep_alive_timeout_s = 5;
 };
 
 void split_listen(const std::string& listen, std::string& host, int& port) {
@@ -93,7 +96,9 @@ void serve(ServeOptions o) {
   services.campaigns = &campaigns;
   services.events = &events;
   services.worker_heartbeats = heartbeats;
-  HttpApi api(services, o.token);
+  o.http.connections.header_timeout = std::chrono::seconds(o.header_timeout_s);
+  o.http.connections.keep_alive_timeout = std::chrono::seconds(o.keep_alive_timeout_s);
+  HttpApi api(services, o.token, o.http);
   port = api.bind(host, port);
   spdlog::info("locomod serve: listening on http://{}:{} (data {}, {}{})", host, port, o.data,
                o.redis.empty() ? "local pool of " + std::to_string(executor->workers()) + " workers" : "redis " + o.redis,
@@ -125,6 +130,25 @@ void register_serve(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--redis", o->redis, "redis://HOST:PORT: run rollouts on `locomod worker` processes");
   cmd->add_option("--token", o->token, "Bearer token every request must carry (default: $LOCOMOD_TOKEN)");
+  // Connections and who may connect (docs/server.md, "Connections" and "Host and Origin").
+  ConnectionLimits& c = o->http.connections;
+  cmd->add_option("--allowed-host", o->http.allowed_hosts,
+                  "Host name (or address) clients may reach the server by, besides loopback; repeatable");
+  cmd->add_option("--header-timeout", o->header_timeout_s, "Seconds a request's line and headers may take to arrive")
+      ->check(CLI::Range(1, 3600))
+      ->capture_default_str();
+  cmd->add_option("--keep-alive-timeout", o->keep_alive_timeout_s, "Seconds an idle connection is kept between requests")
+      ->check(CLI::Range(1, 3600))
+      ->capture_default_str();
+  cmd->add_option("--max-connections", c.max_connections, "Open connections in all (at most the open-file limit)")
+      ->check(CLI::Range(16, 1 << 20))
+      ->capture_default_str();
+  cmd->add_option("--max-connections-per-client", c.max_connections_per_client, "Open connections from one address")
+      ->check(CLI::Range(4, 1 << 20))
+      ->capture_default_str();
+  cmd->add_option("--max-event-streams", c.max_event_streams, "GET /events streams open at once (one thread each)")
+      ->check(CLI::Range(1, 4096))
+      ->capture_default_str();
   cmd->add_flag("--durable", o->durable, "Sync every iteration's commit to disk (survives power loss; slower)");
   cmd->callback([o] { serve(*o); });
 }

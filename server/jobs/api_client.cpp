@@ -45,7 +45,8 @@ nlohmann::json ApiClient::post(const std::string& path, const std::string& body)
 }
 
 nlohmann::json ApiClient::del(const std::string& path) {
-  return answer(client_->Delete(path.c_str()), url_, "DELETE " + path);
+  // The server takes only application/json for a request that changes something, body or not.
+  return answer(client_->Delete(path.c_str(), "", "application/json"), url_, "DELETE " + path);
 }
 
 }  // namespace locomod

@@ -69,6 +69,8 @@ void add_event_routes(httplib::Server& s, EventHub& hub, std::chrono::millisecon
         case EventHub::Subscription::Wait::timeout:
           break;
       }
+      // A client that has gone frees its stream now, not at the next heartbeat's failed write.
+      if (!sink.is_writable()) return false;
       if (Clock::now() - stream->last_write < heartbeat) return true;
       return send_text(sink, *stream, ": heartbeat\n\n");
     });

@@ -1,7 +1,5 @@
 #include "server/jobs/http_api.h"
 
-#include <sys/socket.h>
-
 #include <httplib.h>
 #include <spdlog/spdlog.h>
 
@@ -13,22 +11,6 @@ namespace locomod {
 
 namespace {
 
-// httplib's timeouts bound each read and the wait for a connection's next request, not a request
-// as a whole: a client that stalls holds a connection thread until they pass (5 s each by default).
-constexpr time_t kReadTimeoutSeconds = 3;
-constexpr time_t kKeepAliveSeconds = 2;
-// httplib's default is 8 threads here, which 8 stalled clients take; with this many a few dozen
-// leave plenty for everyone else.
-constexpr size_t kConnectionThreads = 256;
-
-/// Timeouts and connection threads for clients that stall or hold connections open.
-void set_limits(httplib::Server& s) {
-  s.set_payload_max_length(http::kMaxBody);
-  s.set_read_timeout(kReadTimeoutSeconds);
-  s.set_keep_alive_timeout(kKeepAliveSeconds);
-  s.new_task_queue = [] { return new httplib::ThreadPool(kConnectionThreads); };
-}
-
 /// Constant time in the token's length, so that response timing does not reveal a prefix.
 bool same_token(const std::string& given, const std::string& token) {
   unsigned char diff = given.size() != token.size();
@@ -36,40 +18,64 @@ bool same_token(const std::string& given, const std::string& token) {
   return diff == 0;
 }
 
-}  // namespace
-
-bool is_loopback(const std::string& host) {
-  return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
+/// A refusal before routing: the connection closes after it, since the body (if any) is unread.
+httplib::Server::HandlerResponse refuse(httplib::Response& res, int status, const std::string& message) {
+  http::error(res, status, message);
+  res.set_header("Connection", "close");
+  return httplib::Server::HandlerResponse::Handled;
 }
 
-/// httplib 0.11.4 listens with a backlog of 5: while its accept loop catches up with a burst of
-/// connections, the next client's SYN is dropped and sent again only a second later.
+}  // namespace
+
+/// httplib's request handling without its own listening and connection threads: the front
+/// (connection_front.h) owns the connections and hands over one whose request head has arrived.
 class HttpApi::Server : public httplib::Server {
  public:
-  /// Enlarges the queue of the bound socket; listening again on it changes nothing else.
-  void widen_backlog() { ::listen(svr_sock_, SOMAXCONN); }
+  bool serve_one(httplib::Stream& stream, bool close, bool& closed) {
+    return process_request(stream, close, closed, {});
+  }
+  /// httplib's content providers (the event streams) run while its socket is valid and end
+  /// when it is not: this tells them whether the server is serving.
+  void set_serving(int listener) { svr_sock_ = listener; }
 };
 
-HttpApi::HttpApi(ApiServices services, std::string token)
-    : services_(std::move(services)), token_(std::move(token)), server_(std::make_unique<Server>()) {
-  set_limits(*server_);
+HttpApi::HttpApi(ApiServices services, std::string token, HttpOptions options)
+    : services_(std::move(services)),
+      token_(std::move(token)),
+      origins_(std::move(options.allowed_hosts)),
+      server_(std::make_unique<Server>()) {
+  server_->set_payload_max_length(http::kMaxBody);
+  front_ = std::make_unique<ConnectionFront>(
+      options.connections,
+      [this](httplib::Stream& stream, bool close, bool& closed) { return server_->serve_one(stream, close, closed); },
+      [this](const RequestHead& head) {
+        return services_.events && (head.method == "GET" || head.method == "HEAD") && head.path == "/events";
+      });
   routes();
 }
 
-HttpApi::~HttpApi() = default;
+HttpApi::~HttpApi() { server_->set_serving(INVALID_SOCKET); }
 
 int HttpApi::bind(const std::string& host, int port) {
   if (token_.empty() && !is_loopback(host))
     throw std::runtime_error("refusing to listen on " + host +
                              " without a token: pass --token or set LOCOMOD_TOKEN, or listen on 127.0.0.1");
-  const int bound = port == 0 ? server_->bind_to_any_port(host) : (server_->bind_to_port(host, port) ? port : -1);
-  if (bound <= 0) throw std::runtime_error("cannot listen on " + host + ":" + std::to_string(port));
-  server_->widen_backlog();
+  const int bound = front_->bind(host, port);
+  // Clients that reach the server at the address it listens on may name it.
+  if (host != "0.0.0.0" && host != "::" && !host.empty()) origins_.allow(host);
   return bound;
 }
 
-void HttpApi::serve() { server_->listen_after_bind(); }
-void HttpApi::stop() { server_->stop(); }
+void HttpApi::serve() {
+  server_->set_serving(front_->listener());
+  front_->run();
+  server_->set_serving(INVALID_SOCKET);
+}
+
+void HttpApi::stop() {
+  server_->set_serving(INVALID_SOCKET);
+  front_->stop();
+}
 
 void HttpApi::routes() {
   httplib::Server& s = *server_;
@@ -78,26 +84,26 @@ void HttpApi::routes() {
     // with every request it makes. A browser cannot send a bearer header when it opens a URL,
     // so the page must load without one; everything else stays behind the token.
     const bool page = (req.method == "GET" || req.method == "HEAD") && req.path == "/";
+    // Host first: a page that rebinds its name to this server learns nothing, not even whether
+    // a token is needed.
+    if (const std::optional<Refusal> r = origins_.check_host(req)) return refuse(res, r->status, r->message);
     if (!page && !token_.empty() && !same_token(req.get_header_value("Authorization"), "Bearer " + token_)) {
       res.set_header("WWW-Authenticate", "Bearer");
-      http::error(res, 401, "missing or wrong bearer token");
-      return httplib::Server::HandlerResponse::Handled;
+      return refuse(res, 401, "missing or wrong bearer token");
     }
     // httplib reads the body of a PUT, PATCH or PRI whole before it looks for a route, and none
     // has one: refuse them before their body is read.
     if (req.method != "GET" && req.method != "HEAD" && req.method != "POST" && req.method != "DELETE") {
       res.set_header("Allow", "GET, HEAD, POST, DELETE");
-      http::error(res, 405, "method not allowed");
-      return httplib::Server::HandlerResponse::Handled;
+      return refuse(res, 405, "method not allowed");
     }
+    if (const std::optional<Refusal> r = origins_.check_change(req)) return refuse(res, r->status, r->message);
     // httplib reads "-1" or "1e9" as a huge length and waits for a body that never comes.
     if (req.has_header("Content-Length")) {
       const std::string length = req.get_header_value("Content-Length");
       if (length.empty() || length.size() > 18 || length.find_first_not_of("0123456789") != std::string::npos ||
-          req.get_header_value_count("Content-Length") > 1) {
-        http::error(res, 400, "Content-Length is not one byte count");
-        return httplib::Server::HandlerResponse::Handled;
-      }
+          req.get_header_value_count("Content-Length") > 1)
+        return refuse(res, 400, "Content-Length is not one byte count");
     }
     // Every answer (a JSON document, a report page, the dashboard, an event stream) is whole or
     // useless. httplib would cut it to each range listed (a 4 kB header made 25 MB of multipart

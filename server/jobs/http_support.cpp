@@ -40,8 +40,7 @@ std::optional<std::string> read_body(const httplib::Request& req, const httplib:
     if (seen <= kMaxBody) body.append(data, n);
     return seen <= kMaxDrain;
   };
-  const bool complete =
-      req.is_multipart_form_data() ? read([](const httplib::MultipartFormData&) { return true; }, keep) : read(keep);
+  const bool complete = read(keep);
   if (seen > kMaxBody || res.status == 413) {  // 413: httplib refused the Content-Length
     too_large(res);
     return std::nullopt;

@@ -22,8 +22,8 @@ void reply(httplib::Response& res, int status, const nlohmann::json& body);
 void error(httplib::Response& res, int status, const std::string& message);
 void too_large(httplib::Response& res);
 
-/// The body, at most kMaxBody bytes as delivered (after any decompression; a multipart upload
-/// gives its parts' contents), or nothing after a 413 or 400 was answered. httplib holds only a
+/// The body, at most kMaxBody bytes as delivered (after any decompression), or nothing after a
+/// 413 or 400 was answered. (A multipart upload is refused before: it is not application/json.) httplib holds only a
 /// Content-Length to its payload limit: it would read a chunked, unsized or compressed body whole.
 std::optional<std::string> read_body(const httplib::Request& req, const httplib::ContentReader& read,
                                      httplib::Response& res);

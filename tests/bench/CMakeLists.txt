@@ -23,7 +23,8 @@ add_custom_target(bench_training
   USES_TERMINAL
   COMMENT "Base learning run: wall time and simulated seconds per wall second")
 
-# HTTP API: GET /health latency while 64 connections hang half-open (docs/server.md, "Limits").
+# HTTP API: GET /health and GET / while 1,000 idle, 500 streaming and 300 slow clients wait
+# (docs/server.md, "Connections").
 # `cmake --build <build> --target bench_http_run`.
 add_executable(bench_http bench_http.cpp)
 target_link_libraries(bench_http PRIVATE locomod_server spdlog::spdlog PkgConfig::HTTPLIB)

@@ -38,7 +38,7 @@ try {
   const base = await server.url;
   const host = new URL(base).host;
   const apiCall = async (path, options) => {
-    const res = await fetch(base + path, Object.assign({}, options, { headers: { Authorization: `Bearer ${token}` } }));
+    const res = await fetch(base + path, Object.assign({}, options, { headers: { Authorization: `Bearer ${token}`, 'Content-Type': 'application/json' } }));
     return { status: res.status, body: await res.json() };
   };
 

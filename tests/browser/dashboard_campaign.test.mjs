@@ -31,7 +31,7 @@ try {
     await page.goto(base + '/');
     await page.waitForSelector('#connection.live');
     await page.evaluate(() => { window.notReloaded = true; });
-    const answer = await fetch(base + '/campaigns', { method: 'POST', body: JSON.stringify(campaign) });
+    const answer = await fetch(base + '/campaigns', { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify(campaign) });
     const body = await answer.json();
     check(answer.status === 201, `the campaign is accepted (${answer.status} ${JSON.stringify(body)})`);
 

@@ -108,7 +108,7 @@ try {
     check((await report.textContent('h1')) === 'obstacle course report', 'a done evaluation\'s report opens from the panel');
     await report.close();
 
-    const submitted = await fetch(base + '/jobs', { method: 'POST', headers: { Authorization: `Bearer ${token}` },
+    const submitted = await fetch(base + '/jobs', { method: 'POST', headers: { Authorization: `Bearer ${token}`, 'Content-Type': 'application/json' },
       body: JSON.stringify({ behaviour: 'base', iterations: 2, rollouts: 2, rollout_seconds: 1 }) }).then((r) => r.json());
     await page.click(`#jobs tr[data-job="${submitted.id}"] td:nth-child(2)`);
     await page.waitForSelector('#evaluate:not([hidden])');

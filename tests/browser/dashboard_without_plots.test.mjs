@@ -33,7 +33,7 @@ try {
     await tab.goto(base + '/');
     await tab.waitForSelector('#library-note:not([hidden])');
     check((await tab.textContent('#library-note')).includes('No plots'), 'the page says that plots are unavailable');
-    const { id } = await fetch(base + '/jobs', { method: 'POST',
+    const { id } = await fetch(base + '/jobs', { method: 'POST', headers: { 'Content-Type': 'application/json' },
       body: JSON.stringify({ behaviour: 'base', iterations: 400, rollouts: 4, rollout_seconds: 2, seed: 3 }) }).then((r) => r.json());
     await tab.waitForSelector(`#jobs tr[data-job="${id}"][data-state="running"]`, { timeout: 20000 });
     const count = async () => Number(((await tab.textContent('#curve-count')).match(/\d+/) || [0])[0]);
@@ -45,7 +45,7 @@ try {
     const rows = await tab.$$eval('#curve-table tr', (trs) => trs.length - 1);
     check(rows >= 3 && await tab.$$eval('canvas', (c) => c.length) === 0,
           `without plots the iterations still come in, as table rows (${first} then ${await count()} iterations, ${rows} rows)`);
-    await fetch(`${base}/jobs/${id}/cancel`, { method: 'POST' });
+    await fetch(`${base}/jobs/${id}/cancel`, { method: 'POST', headers: { 'Content-Type': 'application/json' } });
     check(errors.length === 0, `no script errors${errors.length ? ': ' + errors.join('; ') : ''}`);
     await context.close();
   });

@@ -29,7 +29,7 @@ try {
     const cells = await row.$$eval('td', (tds) => tds.map((t) => t.textContent));
     check(cells[0] === name && cells[3] === 'yes' && /\d+ s/.test(cells[2]),
           `the worker is listed with its last heartbeat and alive (${cells.join(' | ')})`);
-    const { id } = await fetch(base + '/jobs', { method: 'POST',
+    const { id } = await fetch(base + '/jobs', { method: 'POST', headers: { 'Content-Type': 'application/json' },
       body: JSON.stringify({ behaviour: 'base', iterations: 3, rollouts: 2, rollout_seconds: 1, seed: 5 }) }).then((r) => r.json());
     await page.waitForSelector(`#jobs tr[data-job="${id}"][data-state="done"]`, { timeout: 30000 });
     check(true, 'a job trained by the Redis worker turns done on the page');

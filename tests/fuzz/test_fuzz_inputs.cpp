@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <thread>
 
 #include "../server/raw_http_support.h"
@@ -25,6 +26,7 @@
 #include "server/evaluation/evaluation_replay.h"
 #include "server/execution/controller_assembly.h"
 #include "server/execution/training_job.h"
+#include "server/jobs/event_hub.h"
 #include "server/jobs/http_api.h"
 #include "sim/robot_config.h"
 #include "sim/scene_loader.h"
@@ -159,7 +161,7 @@ TEST_CASE("fuzz: mutated HTTP requests get an answer below 500 and leave the ser
   HttpApi api(service, "");
   const int port = api.bind("127.0.0.1", 0);
   std::thread server([&] { api.serve(); });
-  REQUIRE(test::eventually([&] { return raw_status(port, "GET /health HTTP/1.1\r\nHost: x\r\n\r\n") == 200; }));
+  REQUIRE(test::eventually([&] { return raw_status(port, "GET /health HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n") == 200; }));
 
   fuzz::JsonMutator m(kSeed);
   const std::vector<std::string> jobs = corpus("jobs/morf", "behaviour");
@@ -203,9 +205,143 @@ TEST_CASE("fuzz: mutated HTTP requests get an answer below 500 and leave the ser
   std::printf("fuzz http: %d requests (seed %llu): %d answered, %d closed without an answer\n", n,
               static_cast<unsigned long long>(kSeed), answered, closed);
   CHECK(answered > n / 2);
-  CHECK(raw_status(port, "GET /health HTTP/1.1\r\nHost: x\r\n\r\n") == 200);
+  CHECK(raw_status(port, "GET /health HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n") == 200);
   // Whatever was accepted is a job that parses and trains; nothing else was stored.
   for (const JobSummary& j : service.list()) CHECK_FALSE(j.behaviour.empty());
+  api.stop();
+  server.join();
+}
+
+namespace {
+
+/// How one fuzzed connection ended.
+enum class Outcome { answered, closed, failed };
+
+/// Reads the answers on `c` until the server closes it; `failed` (with `why`) on a 5xx or when
+/// the server neither answers nor closes within 5 s. An event stream's 200 ends the reading.
+Outcome finish(test::RawConnection& c, std::string& why) {
+  Outcome o = Outcome::closed;
+  while (true) {
+    const auto start = std::chrono::steady_clock::now();
+    const test::RawAnswer a = c.read_answer(std::chrono::seconds(5));
+    if (a.status == 0) {
+      if (std::chrono::steady_clock::now() - start < std::chrono::seconds(5)) return o;
+      why = "neither answered nor closed within 5 s";
+      return Outcome::failed;
+    }
+    if (a.status >= 500) {
+      why = "answered " + std::to_string(a.status);
+      return Outcome::failed;
+    }
+    o = Outcome::answered;
+    if (a.headers.find("text/event-stream") != std::string::npos) return o;
+  }
+}
+
+}  // namespace
+
+TEST_CASE("fuzz: connection patterns (idle, half, slow, garbage, pipelined, streams) leave it serving", "[fuzz]") {
+  const test::TempDir dir("fuzz-conn");
+  JobServiceOptions options;
+  options.data_dir = dir.path() + "/data";
+  JobService service(options, test::plugins(), std::make_shared<test::FakeExecutor>());
+  EventHub hub;
+  ApiServices services{service};
+  services.events = &hub;
+  HttpOptions http;
+  http.connections.header_timeout = std::chrono::seconds(1);  // so that the stalled ones end soon
+  http.connections.keep_alive_timeout = std::chrono::seconds(1);
+  HttpApi api(services, "", http);
+  const int port = api.bind("127.0.0.1", 0);
+  std::thread server([&] { api.serve(); });
+  const std::string health = "GET /health HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n";
+  REQUIRE(test::eventually([&] { return raw_status(port, health) == 200; }));
+
+  fuzz::JsonMutator m(kSeed ^ 0x636f6e6eULL);
+  const std::vector<std::string> jobs = corpus("jobs/morf", "behaviour");
+  const auto request = [&] {
+    const std::string body = jobs[m.pick(jobs.size())];
+    return request_line(m) + "Host: 127.0.0.1\r\nContent-Type: application/json\r\nContent-Length: " +
+           std::to_string(body.size()) + "\r\n\r\n" + body;
+  };
+  const int batches = int(8 * kScale), per_batch = 15;
+  int patterns = 0, connections = 0, answered = 0, closed = 0, failures = 0;
+  std::map<std::string, int> kinds;
+  for (int b = 0; b < batches; ++b) {
+    std::vector<std::pair<std::string, std::unique_ptr<test::RawConnection>>> open;
+    std::vector<test::RawConnection*> slow;
+    const auto add = [&](const std::string& kind, const std::string& bytes) {
+      open.emplace_back(kind, std::make_unique<test::RawConnection>(port));
+      open.back().second->send(bytes);
+      return open.back().second.get();
+    };
+    for (int p = 0; p < per_batch; ++p, ++patterns) {
+      switch (m.pick(7)) {
+        case 0:
+          for (size_t k = 1 + m.pick(40); k > 0; --k) add("idle", "");
+          ++kinds["idle"];
+          break;
+        case 1: {
+          const std::string r = request();
+          add("half", r.substr(0, m.pick(r.size())));
+          ++kinds["half"];
+          break;
+        }
+        case 2:
+          slow.push_back(add("slow", "G"));
+          ++kinds["slow"];
+          break;
+        case 3: {
+          std::string junk(m.pick(3000), '\0');
+          for (char& c : junk) c = char(m.pick(256));
+          add("garbage", junk + (m.pick(2) ? "\r\n\r\n" : ""));
+          ++kinds["garbage"];
+          break;
+        }
+        case 4: {
+          std::string many;
+          for (size_t k = 2 + m.pick(4); k > 0; --k) many += m.pick(2) ? health : request();
+          add("pipelined", many);
+          ++kinds["pipelined"];
+          break;
+        }
+        case 5:
+          add("stream", "GET /events HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n");
+          ++kinds["stream"];
+          break;
+        default:
+          add("mutated", m.mutate(request()));
+          ++kinds["mutated"];
+          break;
+      }
+    }
+    for (const char* byte : {"E", "T", " "})  // the slow ones go on, a byte at a time
+      for (test::RawConnection* c : slow) c->send(byte);
+    // While they all wait, a fresh client is served.
+    if (raw_status(port, health) != 200) {
+      ++failures;
+      FAIL_CHECK("batch " << b << " (seed " << kSeed << "): GET /health unanswered while the patterns wait");
+    }
+    for (auto& [kind, c] : open) {
+      ++connections;
+      std::string why;
+      switch (finish(*c, why)) {
+        case Outcome::answered: ++answered; break;
+        case Outcome::closed: ++closed; break;
+        case Outcome::failed:
+          ++failures;
+          FAIL_CHECK("batch " << b << " (seed " << kSeed << "), " << kind << " connection: " << why);
+          break;
+      }
+    }
+  }
+  std::printf("fuzz connections: %d patterns in %d connections (seed %llu): %d answered, %d closed by the server, "
+              "%d crashes, hangs or 5xx;",
+              patterns, connections, static_cast<unsigned long long>(kSeed), answered, closed, failures);
+  for (const auto& [kind, count] : kinds) std::printf(" %s %d", kind.c_str(), count);
+  std::printf("\n");
+  CHECK(failures == 0);
+  CHECK(raw_status(port, health) == 200);
   api.stop();
   server.join();
 }

@@ -2,6 +2,7 @@
 // (half-open requests, chunked bodies), which httplib::Client cannot be made to do.
 #pragma once
 
+#include <arpa/inet.h>
 #include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
@@ -28,10 +29,20 @@ struct RawAnswer {
 class RawConnection {
  public:
   /// Connects or throws; sends give up after `send_timeout`, so a server that stops reading
-  /// cannot hang a test.
-  explicit RawConnection(int port, std::chrono::seconds send_timeout = std::chrono::seconds(10)) {
+  /// cannot hang a test. `source` (another loopback address, "127.0.0.2") makes it another client.
+  explicit RawConnection(int port, std::chrono::seconds send_timeout = std::chrono::seconds(10),
+                         const std::string& source = "") {
     fd_ = socket(AF_INET, SOCK_STREAM, 0);
     if (fd_ < 0) throw std::runtime_error("cannot create a socket");
+    if (!source.empty()) {
+      sockaddr_in from{};
+      from.sin_family = AF_INET;
+      inet_pton(AF_INET, source.c_str(), &from.sin_addr);
+      if (bind(fd_, reinterpret_cast<sockaddr*>(&from), sizeof from) != 0) {
+        close(fd_);
+        throw std::runtime_error("cannot connect from " + source);
+      }
+    }
     sockaddr_in a{};
     a.sin_family = AF_INET;
     a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
@@ -55,6 +66,21 @@ class RawConnection {
       done += size_t(n);
     }
     return true;
+  }
+
+  /// Whether the server has closed the connection (within `timeout`), reading and dropping
+  /// whatever it sent before.
+  bool closed_by_server(std::chrono::milliseconds timeout) {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    while (true) {
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(end - std::chrono::steady_clock::now());
+      pollfd p{fd_, POLLIN, 0};
+      if (left.count() <= 0 || poll(&p, 1, int(left.count())) <= 0) return false;
+      char buf[65536];
+      const ssize_t n = recv(fd_, buf, sizeof buf, 0);
+      if (n <= 0) return true;
+      buffer_.append(buf, size_t(n));
+    }
   }
 
   /// Tells the server the request is complete (shutdown for writing), like a client that sends
@@ -104,7 +130,7 @@ class RawConnection {
 /// A POST of `body` to `path` in chunks of `chunk` bytes (Transfer-Encoding: chunked).
 inline std::string chunked_post(const std::string& path, const std::string& body, size_t chunk = 65536,
                                 const std::string& content_type = "application/json") {
-  std::string out = "POST " + path + " HTTP/1.1\r\nHost: x\r\nContent-Type: " + content_type +
+  std::string out = "POST " + path + " HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: " + content_type +
                     "\r\nTransfer-Encoding: chunked\r\n\r\n";
   char size[32];
   for (size_t at = 0; at < body.size(); at += chunk) {
@@ -116,6 +142,6 @@ inline std::string chunked_post(const std::string& path, const std::string& body
 }
 
 /// The start of a request that never ends: what a hostile or stalled client leaves open.
-inline const std::string kHalfOpenRequest = "POST /jobs HTTP/1.1\r\nHost: x\r\n";
+inline const std::string kHalfOpenRequest = "POST /jobs HTTP/1.1\r\nHost: 127.0.0.1\r\n";
 
 }  // namespace locomod::test

@@ -71,7 +71,7 @@ TEST_CASE("campaign routes: submit a campaign, follow its steps to done, list it
   CHECK(f.get("/campaigns")["campaigns"][0]["steps_done"] == 2);
   CHECK(f.client->Post(("/campaigns/" + id + "/cancel").c_str(), "", "application/json")->status == 200);
   CHECK(f.get("/campaigns/" + id)["state"] == "done");  // a campaign already over keeps its state
-  CHECK(f.client->Delete(("/campaigns/" + id).c_str())->status == 200);
+  CHECK(f.client->Delete(("/campaigns/" + id).c_str(), "", "application/json")->status == 200);
   f.get("/campaigns/" + id, 404);
   CHECK(f.get("/jobs")["jobs"].empty());
 }

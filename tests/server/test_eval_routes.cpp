@@ -76,7 +76,7 @@ TEST_CASE("eval routes: submit a plan, follow it, fetch its reports, delete it",
   CHECK(f.client->Get(("/evals/" + id + "/recordings/other.json").c_str())->status == 404);
   CHECK(f.client->Get(("/evals/" + id + "/locomod.db").c_str())->status == 404);
 
-  const auto deleted = f.client->Delete(("/evals/" + id).c_str());
+  const auto deleted = f.client->Delete(("/evals/" + id).c_str(), "", "application/json");
   REQUIRE(deleted->status == 200);
   CHECK(Fixture::body(deleted)["deleted"] == id);
   CHECK(f.client->Get(("/evals/" + id).c_str())->status == 404);
@@ -103,7 +103,7 @@ TEST_CASE("eval routes: bad plans and requests get 400 naming the field, unknown
   CHECK(f.client->Get("/evals/0123456789abcdef")->status == 404);
   CHECK(f.client->Get("/evals/..%2f..%2fetc")->status == 404);
   CHECK(f.client->Post("/evals/0123456789abcdef/cancel", "", "application/json")->status == 404);
-  CHECK(f.client->Delete("/evals/0123456789abcdef")->status == 404);
+  CHECK(f.client->Delete("/evals/0123456789abcdef", "", "application/json")->status == 404);
   CHECK(f.post("/jobs/0123456789abcdef/evaluate", {{"plan", test::tree_plan()}})->status == 404);
   CHECK(Fixture::body(f.client->Get("/evals"))["evals"].empty());
 }

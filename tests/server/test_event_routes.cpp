@@ -181,7 +181,7 @@ TEST_CASE("event routes: a silent stream gets a heartbeat comment", "[event_rout
 TEST_CASE("event routes: a client that stops reading is dropped, publishing never waits for it", "[event_routes]") {
   Fixture f;
   test::RawConnection stalled(f.port);
-  REQUIRE(stalled.send("GET /events HTTP/1.1\r\nHost: x\r\n\r\n"));
+  REQUIRE(stalled.send("GET /events HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n"));
   REQUIRE(test::eventually([&] { return f.hub.subscribers() == 1; }));
   // 40 MB of events, far more than the socket buffers and the client's queue hold.
   const nlohmann::json big = {{"padding", std::string(20000, 'x')}};

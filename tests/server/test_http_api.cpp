@@ -108,9 +108,9 @@ TEST_CASE("http api: submit, follow, fetch weights, cancel and delete a job", "[
   CHECK(f.client->Get("/jobs/0000000000000000")->status == 404);
   CHECK(f.client->Post(("/jobs/" + id + "/cancel").c_str(), "", "application/json")->status == 200);
   CHECK(f.body(f.client->Get(("/jobs/" + id).c_str()))["state"] == "done");  // too late to cancel
-  CHECK(f.client->Delete(("/jobs/" + id).c_str())->status == 200);
+  CHECK(f.client->Delete(("/jobs/" + id).c_str(), "", "application/json")->status == 200);
   CHECK(f.client->Get(("/jobs/" + id).c_str())->status == 404);
-  CHECK(f.client->Delete(("/jobs/" + id).c_str())->status == 404);
+  CHECK(f.client->Delete(("/jobs/" + id).c_str(), "", "application/json")->status == 404);
 }
 
 TEST_CASE("http api: plugins, health and unknown routes", "[http_api]") {
@@ -180,7 +180,8 @@ TEST_CASE("http api: deep or framed-wrong bodies get a quick 400 and the server 
   // httplib took "-1" for a huge length and waited 3 s for the body before a 413.
   for (const std::string length : {"-1", "1e9", "12abc", ""}) {
     test::RawConnection c(f.port);
-    c.send("POST /jobs HTTP/1.1\r\nHost: x\r\nContent-Length: " + length + "\r\n\r\n{}");
+    c.send("POST /jobs HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\nContent-Length: " + length +
+           "\r\n\r\n{}");
     const auto start = std::chrono::steady_clock::now();
     CHECK(c.read_answer(std::chrono::seconds(5)).status == 400);
     CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(1));
@@ -248,7 +249,7 @@ TEST_CASE("http api: ids and weight kinds that are not UTF-8 get a JSON 404 that
       INFO(method << " " << path);
       const httplib::Result r = method == "GET"    ? f.client->Get(path.c_str())
                                 : method == "POST" ? f.client->Post(path.c_str(), "", "application/json")
-                                                   : f.client->Delete(path.c_str());
+                                                   : f.client->Delete(path.c_str(), "", "application/json");
       REQUIRE(r);
       CHECK(r->status == 404);
       CHECK(is_json_error(r->body));
@@ -311,7 +312,7 @@ TEST_CASE("http api: bodies over 1 MiB get 413 however they are framed, and noth
     const test::RawAnswer a = c.read_answer(std::chrono::seconds(20));
     CHECK(a.status == 413);
     CHECK(is_json_error(a.body));
-    REQUIRE(c.send("GET /health HTTP/1.1\r\nHost: x\r\n\r\n"));
+    REQUIRE(c.send("GET /health HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n"));
     CHECK(c.read_answer(std::chrono::seconds(10)).status == 200);
   }
   SECTION("chunked: 40 MB, to POST /jobs, to a cancel and to no route") {
@@ -327,7 +328,7 @@ TEST_CASE("http api: bodies over 1 MiB get 413 however they are framed, and noth
   }
   SECTION("no length, the client then shutting down its sending side") {
     const std::string request =
-        "POST /jobs HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n\r\n" + big_job(3'000'000);
+        "POST /jobs HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n\r\n" + big_job(3'000'000);
     test::RawConnection c(f.port);
     REQUIRE(c.send(request));
     c.finish_sending();
@@ -344,14 +345,14 @@ TEST_CASE("http api: bodies over 1 MiB get 413 however they are framed, and noth
     CHECK(r->status == 413);
     CHECK(is_json_error(r->body));
   }
-  SECTION("multipart, chunked: a 2 MB part") {
+  SECTION("multipart, chunked: a 2 MB part is not JSON, refused before it is read") {
     const std::string body = "--b\r\nContent-Disposition: form-data; name=\"job\"\r\n\r\n" + big_job(2'000'000) +
                              "\r\n--b--\r\n";
     const std::string request = test::chunked_post("/jobs", body, 65536, "multipart/form-data; boundary=b");
     test::RawConnection c(f.port);
-    REQUIRE(c.send(request));
+    c.send(request);
     const test::RawAnswer a = c.read_answer(std::chrono::seconds(20));
-    CHECK(a.status == 413);
+    CHECK(a.status == 415);
     CHECK(is_json_error(a.body));
   }
   CHECK(f.body(f.client->Get("/jobs"))["jobs"].empty());
@@ -363,7 +364,7 @@ TEST_CASE("http api: bodies over 1 MiB get 413 however they are framed, and noth
   CHECK(c.read_answer(std::chrono::seconds(10)).status == 201);
   CHECK(f.client->Post("/jobs", {{"Content-Encoding", "gzip"}}, gzip(kJob), "application/json")->status == 201);
   const httplib::MultipartFormDataItems upload = {{"job", kJob, "job.json", "application/json"}};
-  CHECK(f.client->Post("/jobs", upload)->status == 201);  // a one-part upload is its part
+  CHECK(f.client->Post("/jobs", upload)->status == 415);  // a form, as any web page may send
 }
 
 TEST_CASE("http api: methods without a route get 405 at once, their body unread", "[http_api]") {
@@ -372,7 +373,7 @@ TEST_CASE("http api: methods without a route get 405 at once, their body unread"
     INFO(method);
     test::RawConnection c(f.port);
     // The first chunk of a body that never ends: reading it would wait for the read timeout.
-    REQUIRE(c.send(method + " /jobs HTTP/1.1\r\nHost: x\r\nTransfer-Encoding: chunked\r\n\r\n1000\r\n" +
+    REQUIRE(c.send(method + " /jobs HTTP/1.1\r\nHost: 127.0.0.1\r\nTransfer-Encoding: chunked\r\n\r\n1000\r\n" +
                    std::string(4096, 'x') + "\r\n"));
     const test::RawAnswer a = c.read_answer(std::chrono::seconds(2));
     CHECK(a.status == 405);

@@ -26,6 +26,10 @@
     const o = Object.assign({}, options);
     o.headers = Object.assign({}, o.headers);
     if (token) o.headers.Authorization = 'Bearer ' + token;
+    // The server takes a request that changes something only as JSON (a form or text/plain
+    // POST from another site is refused), with a body or without.
+    if (o.method && o.method !== 'GET' && o.method !== 'HEAD' && !o.headers['Content-Type'])
+      o.headers['Content-Type'] = 'application/json';
     const res = await fetch(path, o);
     if (res.status === 401) {
       askForToken(token ? 'The server refused this token.' : '');
