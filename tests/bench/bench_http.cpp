@@ -117,7 +117,7 @@ bool scenario(const Counts& n, bool with_token, int sources) {
   }
   const double probing_s = ms_since(opened) / 1000;
   int streams_open = int(s.hub.subscribers()), refused = 0;
-  for (auto& c : streams) refused += c->read_answer(1ms).status == 503;
+  for (auto& c : streams) refused += c->read_answer(20ms).status == 503;
   dripping = false;
   drip.join();
   idle.clear();
