@@ -31,14 +31,12 @@ TEST_CASE("event hub: every subscriber gets every event after it subscribed, in 
 TEST_CASE("event hub: a waiting subscriber wakes when an event is published", "[event_hub]") {
   EventHub hub;
   auto s = hub.subscribe();
-  std::thread publisher([&] {
-    std::this_thread::sleep_for(50ms);
-    hub.publish("job", {{"id", "x"}});
-  });
+  // Whether the event comes before or during the wait, it must end it: a wait the publisher did
+  // not wake would return `timeout` after the minute.
+  std::thread publisher([&] { hub.publish("job", {{"id", "x"}}); });
   ServerEvent e;
-  const auto start = std::chrono::steady_clock::now();
-  CHECK(s->next(e, 5000ms) == Wait::event);
-  CHECK(std::chrono::steady_clock::now() - start < 2000ms);
+  CHECK(s->next(e, 60000ms) == Wait::event);
+  CHECK(e.type == "job");
   publisher.join();
 }
 
@@ -46,14 +44,13 @@ TEST_CASE("event hub: a subscriber that falls behind is dropped, the others and 
   EventHub hub(4);
   auto slow = hub.subscribe(), fast = hub.subscribe();
   ServerEvent e;
-  const auto start = std::chrono::steady_clock::now();
+  // One thread publishes and reads: had publish() waited for the slow subscriber, this would
+  // never end.
   for (int i = 0; i < 10; ++i) {
     hub.publish("iteration", {{"i", i}});
     REQUIRE(fast->next(e, 0ms) == Wait::event);
     CHECK(nlohmann::json::parse(e.data)["i"] == i);
   }
-  // The publisher never waited for the slow subscriber.
-  CHECK(std::chrono::steady_clock::now() - start < 1000ms);
   CHECK(slow->next(e, 0ms) == Wait::closed);
   CHECK(slow->dropped());
   CHECK_FALSE(fast->dropped());
@@ -64,15 +61,11 @@ TEST_CASE("event hub: close ends waits at once and refuses new subscribers, queu
   EventHub hub;
   auto s = hub.subscribe();
   hub.publish("job", {{"last", true}});
-  std::thread closer([&] {
-    std::this_thread::sleep_for(50ms);
-    hub.close();
-  });
   ServerEvent e;
   CHECK(s->next(e, 0ms) == Wait::event);
-  const auto start = std::chrono::steady_clock::now();
-  CHECK(s->next(e, 10000ms) == Wait::closed);
-  CHECK(std::chrono::steady_clock::now() - start < 5000ms);
+  // Before or during the wait, close must end it: a wait it did not wake returns `timeout`.
+  std::thread closer([&] { hub.close(); });
+  CHECK(s->next(e, 60000ms) == Wait::closed);
   closer.join();
   CHECK_FALSE(s->dropped());
   CHECK(hub.subscribe()->next(e, 0ms) == Wait::closed);

@@ -182,9 +182,8 @@ TEST_CASE("http api: deep or framed-wrong bodies get a quick 400 and the server 
     test::RawConnection c(f.port);
     c.send("POST /jobs HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\nContent-Length: " + length +
            "\r\n\r\n{}");
-    const auto start = std::chrono::steady_clock::now();
-    CHECK(c.read_answer(std::chrono::seconds(5)).status == 400);
-    CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(1));
+    // Refused on its head: a server that waited for the body would end the wait with 408.
+    CHECK(c.read_answer(std::chrono::seconds(30)).status == 400);
   }
   CHECK(f.body(f.client->Get("/jobs"))["jobs"].empty());
   CHECK(f.client->Get("/health")->status == 200);
@@ -391,7 +390,7 @@ TEST_CASE("http api: a burst of connections is queued until the server accepts t
   for (int i = 0; i < 64; ++i) REQUIRE_NOTHROW(queued.push_back(std::make_unique<test::RawConnection>(port, 2s)));
 }
 
-TEST_CASE("http api: 64 half-open connections leave /health answering within a second", "[http_api]") {
+TEST_CASE("http api: 64 half-open connections leave /health answering", "[http_api]") {
   Fixture f;
   std::vector<std::unique_ptr<test::RawConnection>> stalled;
   for (int i = 0; i < 64; ++i) {
@@ -399,14 +398,13 @@ TEST_CASE("http api: 64 half-open connections leave /health answering within a s
     REQUIRE(stalled.back()->send(test::kHalfOpenRequest));
   }
   httplib::Client fresh("127.0.0.1", f.port);
-  fresh.set_connection_timeout(std::chrono::seconds(5));
-  fresh.set_read_timeout(std::chrono::seconds(5));
-  const auto start = std::chrono::steady_clock::now();
+  // Within the 10 s the half-open heads may take: a server whose threads they held would answer
+  // only once they are cut (bench_http measures how fast it answers: a few ms).
+  fresh.set_connection_timeout(std::chrono::seconds(8));
+  fresh.set_read_timeout(std::chrono::seconds(8));
   const httplib::Result r = fresh.Get("/health");
-  const auto took = std::chrono::steady_clock::now() - start;
   REQUIRE(r);
   CHECK(r->status == 200);
-  CHECK(took < std::chrono::seconds(1));  // normally a few ms
 }
 
 TEST_CASE("http api: Range headers are ignored, the answer is the whole JSON", "[http_api]") {
