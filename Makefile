@@ -27,7 +27,7 @@ test: build
 # (hardware in the loop against in-process, and the runtime's timing at 60 Hz).
 bench: build
 	cmake --build $(BUILD) --target bench_sim bench_training bench_server_run bench_http_run bench_campaign \
-	  bench_hil bench_deploy_timing
+	  bench_hil bench_deploy_timing bench_robot_file_run
 
 clean:
 	rm -rf $(BUILD)

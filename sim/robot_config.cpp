@@ -23,6 +23,9 @@ constexpr double kMaxOffsetM = 100;
 constexpr double kMaxPhysicsHz = 20000;
 constexpr double kMaxControllerHz = 1000;
 constexpr double kMaxSubsteps = 100;
+// A robot of 16 legs with every option is about 10 kB: anything much larger is not a robot file,
+// and is refused before it is parsed.
+constexpr size_t kMaxRobotFileBytes = size_t(256) << 10;
 
 std::string g(double x) {
   char text[32];
@@ -186,7 +189,7 @@ RobotFileError::RobotFileError(std::vector<std::string> problems)
     : std::runtime_error(joined(problems)), problems_(std::move(problems)) {}
 
 RobotConfig read_robot_config(const std::string& path) {
-  const nlohmann::json j = read_json_file(path);
+  const nlohmann::json j = read_json_file(path, {kMaxRobotFileBytes, 16});
   const JsonFields f(j, path);
   f.check_format("locomod.robot", 2);
   RobotConfig c;

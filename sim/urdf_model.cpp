@@ -10,6 +10,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <mutex>
 #include <set>
 #include <sstream>
@@ -30,6 +32,8 @@ class ErrorCapture : public console_bridge::OutputHandler {
 
 // console_bridge's output handler is process-wide.
 std::mutex g_parse_mutex;
+
+constexpr size_t kMaxLinks = 1024;
 
 // Robots with thousands of links exist only as meshes, which live in files of their own.
 constexpr uintmax_t kMaxUrdfBytes = uintmax_t(16) << 20;
@@ -70,15 +74,23 @@ urdf::ModelInterfaceSharedPtr parse(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(path + ": cannot open file");
   if (std::filesystem::file_size(path) > kMaxUrdfBytes)
     throw std::runtime_error(path + ": larger than " + std::to_string(kMaxUrdfBytes) + " bytes");
+  std::ifstream in(path, std::ios::binary);
+  const std::string text(std::istreambuf_iterator<char>(in), {});
+  // Counted before the XML is built (an upper bound: a "<link" in a comment counts too).
+  size_t links = 0;
+  for (size_t at = text.find("<link"); at != std::string::npos; at = text.find("<link", at + 5)) ++links;
+  if (links > kMaxLinks)
+    throw std::runtime_error(path + ": " + std::to_string(links) + " links: more than " + std::to_string(kMaxLinks));
   TiXmlDocument doc;
-  if (!doc.LoadFile(path)) throw std::runtime_error(path + ": not valid XML: " + doc.ErrorDesc());
+  doc.Parse(text.c_str());
+  if (doc.Error()) throw std::runtime_error(path + ": not valid XML: " + doc.ErrorDesc());
   check_numbers(path, doc.RootElement(), "robot");
   std::lock_guard<std::mutex> lock(g_parse_mutex);
   ErrorCapture capture;
   console_bridge::useOutputHandler(&capture);
   urdf::ModelInterfaceSharedPtr model;
   try {
-    model = urdf::parseURDFFile(path);
+    model = urdf::parseURDF(text);
   } catch (const std::exception& e) {
     capture.messages += (capture.messages.empty() ? "" : "; ") + std::string(e.what());
   }
@@ -98,7 +110,6 @@ Eigen::Isometry3d pose(const urdf::Pose& p) {
 constexpr double kMaxOffset = 100;      // m
 constexpr double kMaxMass = 1e4;        // kg, one link
 constexpr double kMaxInertia = 1e4;     // kg m^2, one principal moment
-constexpr size_t kMaxLinks = 1024;
 
 struct Context {
   std::string path;
@@ -284,8 +295,6 @@ int UrdfModel::joint_link_index(const std::string& joint) const {
 UrdfModel read_urdf(const std::string& path) {
   const urdf::ModelInterfaceSharedPtr model = parse(path);
   const Context c{path, std::filesystem::path(path).parent_path()};
-  if (model->links_.size() > kMaxLinks)
-    c.fail("robot", std::to_string(model->links_.size()) + " links: more than " + std::to_string(kMaxLinks));
   for (const auto& [name, joint] : model->joints_)
     if (joint->parent_link_name == joint->child_link_name)
       c.fail("joint '" + name + "'", "link '" + joint->child_link_name + "' is its own parent");

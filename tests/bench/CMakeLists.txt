@@ -52,3 +52,9 @@ add_custom_target(bench_deploy_timing
   DEPENDS locomod locomod_plugins
   USES_TERMINAL
   COMMENT "locomod run at 60 Hz for 120 s: deadline misses, lateness and compute percentiles")
+
+# The largest robot files under the body limit, refused: milliseconds and memory growth
+# (docs/robots.md, "Bounds"). `cmake --build <build> --target bench_robot_file_run`.
+add_executable(bench_robot_file bench_robot_file.cpp)
+target_link_libraries(bench_robot_file PRIVATE locomod_sim)
+add_custom_target(bench_robot_file_run COMMAND $<TARGET_FILE:bench_robot_file> DEPENDS bench_robot_file USES_TERMINAL)

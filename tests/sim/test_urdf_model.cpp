@@ -169,3 +169,12 @@ TEST_CASE("a URDF with magnitudes no robot has is refused, naming the element", 
     CHECK_THROWS_WITH(read_urdf(path), Catch::Contains(path) && Catch::Contains(h.says) && Catch::Contains("beyond"));
   }
 }
+
+TEST_CASE("a URDF of more than 1,024 links is refused before its XML is built", "[urdf]") {
+  std::string links;
+  for (int i = 0; i < 1100; ++i)
+    links += "<link name=\"l" + std::to_string(i) + "\"/><joint name=\"j" + std::to_string(i) +
+             "\" type=\"fixed\"><parent link=\"body\"/><child link=\"l" + std::to_string(i) + "\"/></joint>";
+  const std::string path = edited("many_links.urdf", "</robot>", links + "</robot>");
+  CHECK_THROWS_WITH(read_urdf(path), Catch::Contains(path) && Catch::Contains("links: more than 1024"));
+}
