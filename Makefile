@@ -26,7 +26,7 @@ test: build
 # /health's latency while 64 connections hang half-open, and the deployment through ROS
 # (hardware in the loop against in-process, and the runtime's timing at 60 Hz).
 bench: build
-	cmake --build $(BUILD) --target bench_sim bench_training bench_server_run bench_http_run bench_campaign \
+	cmake --build $(BUILD) --target bench_sim bench_training bench_server_run bench_http_run bench_refusals_run bench_campaign \
 	  bench_hil bench_deploy_timing
 
 clean:

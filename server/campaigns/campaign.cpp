@@ -211,7 +211,8 @@ WeightSet derive_weights(const CampaignStep& step, const nlohmann::json& resolve
 }
 
 Campaign parse_campaign(const nlohmann::json& j, const std::string& origin, const PluginRegistry& plugins,
-                        const JobPaths& inline_paths, const DefinitionReader& read) {
+                        const JobPaths& inline_paths, const DefinitionReader& read,
+                        const EvalLimits* eval_limits) {
   if (!j.is_object()) throw JobError(origin, {"top level: expected a JSON object"}, "campaign");
   Problems p;
   check_keys(j, kCampaignKeys, "", p);
@@ -267,6 +268,9 @@ Campaign parse_campaign(const nlohmann::json& j, const std::string& origin, cons
       if (s.kind == StepKind::job) parse_job(resolved, origin + ": " + s.field, plugins, s.paths);
       if (s.kind == StepKind::derive && !is_reference(s.definition.at("base"))) derive_weights(s, resolved);
       if (s.kind == StepKind::eval && !resolved.is_object()) p.add(s.field + ".eval", "expected an evaluation plan");
+      else if (s.kind == StepKind::eval && eval_limits)
+        if (const auto problem = eval_cost_problem(resolved, *eval_limits, s.field + ".eval."))
+          p.list.push_back(s.field + " (" + s.id + "): " + *problem);
     } catch (const JobError& e) {
       for (const std::string& problem : e.problems()) p.list.push_back(s.field + " (" + s.id + "): " + problem);
     }
@@ -292,9 +296,9 @@ DefinitionReader reader_beside(const std::string& campaign_path) {
 
 }  // namespace
 
-Campaign read_campaign_file(const std::string& path, const PluginRegistry& plugins) {
+Campaign read_campaign_file(const std::string& path, const PluginRegistry& plugins, const EvalLimits& eval_limits) {
   const JobPaths campaign_paths{{std::filesystem::path(path).parent_path().string(), ".", locomod_home()}, false, ""};
-  return parse_campaign(read_json_file(path), path, plugins, campaign_paths, reader_beside(path));
+  return parse_campaign(read_json_file(path), path, plugins, campaign_paths, reader_beside(path), &eval_limits);
 }
 
 nlohmann::json inline_campaign_file(const std::string& path) {

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/plugin_registry.h"
+#include "server/evaluation/evaluation_cost.h"
 #include "server/execution/training_job.h"
 
 namespace locomod {
@@ -47,12 +48,16 @@ using DefinitionReader = std::function<nlohmann::json(const std::string& path, J
 /// Validates a campaign file's JSON: its keys, unique step ids, references to existing steps
 /// whose outputs fit (a weight set where a job needs one), no cycles, and every job as it will
 /// be trained (each "@" reference stood in by a weight set of the behaviour and robot that step
-/// makes). Inline definitions resolve against `inline_paths`. Throws JobError (kind "campaign")
+/// makes), and every evaluation's cost within `eval_limits` (check_eval_cost, from its text;
+/// nullptr: not checked, for a campaign read back whose steps are checked as they start).
+/// Inline definitions resolve against `inline_paths`. Throws JobError (kind "campaign")
 /// listing every problem.
 Campaign parse_campaign(const nlohmann::json& j, const std::string& origin, const PluginRegistry& plugins,
-                        const JobPaths& inline_paths, const DefinitionReader& read);
+                        const JobPaths& inline_paths, const DefinitionReader& read,
+                        const EvalLimits* eval_limits);
 /// Reads a campaign file; a step's "job" or "eval" path resolves against the campaign's folder.
-Campaign read_campaign_file(const std::string& path, const PluginRegistry& plugins);
+Campaign read_campaign_file(const std::string& path, const PluginRegistry& plugins,
+                            const EvalLimits& eval_limits = {});
 
 /// The campaign file with every step's "job" or "eval" path replaced by that file's JSON, as a
 /// job server takes a campaign (the files' own relative paths then resolve in the server's tree).

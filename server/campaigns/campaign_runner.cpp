@@ -150,10 +150,11 @@ class Run {
       return fs::absolute(step_output_file(options_.out, *campaign_.find(id))).string();
     });
     const std::string origin = "step '" + s.id + "'";
-    const EvalPlan plan = parse_eval_plan(plan_json, origin, s.paths.folders.front());
-    const EvalPlan written = parse_eval_plan(plan_json, origin, names_as_written());
+    const EvalPlan plan = parse_eval_plan(plan_json, origin, s.paths.folders.front(), options_.eval_limits);
+    const EvalPlan written = parse_eval_plan(plan_json, origin, names_as_written(), options_.eval_limits);
     const std::vector<EvalRollout> rollouts = run_evaluation(plan, executor_);
-    write_evaluation_report(folder, written, rollouts, plan_learning(plan, written), [](const std::string&) {});
+    write_evaluation_report(folder, written, rollouts, plan_learning(plan, written), [](const std::string&) {},
+                            options_.eval_limits.recording_bytes);
   }
 
   StepState train(const CampaignStep& s, const nlohmann::json& resolved, const std::string& folder, std::string& detail) {

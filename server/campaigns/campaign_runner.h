@@ -20,6 +20,7 @@ const char* to_string(StepState s);
 struct CampaignRunOptions {
   std::string out;    // step folders out/<id>/ and out/campaign.json
   int max_jobs = 0;   // training jobs side by side; <= 0: as many as the executor has workers
+  EvalLimits eval_limits;  // an evaluation step whose plan costs more fails, saying so
 };
 
 /// Told what a campaign run does, from its threads (calls are serialised).

@@ -8,6 +8,7 @@
 
 #include "server/campaigns/campaign_runner.h"
 #include "server/cli/commands.h"
+#include "server/cli/eval_limit_options.h"
 #include "server/cli/progress_line.h"
 #include "server/cli/stop_signals.h"
 #include "server/execution/local_pool.h"
@@ -22,6 +23,7 @@ struct CampaignOptions {
   int workers = 0;
   int jobs = 0;
   bool quiet = false;
+  EvalLimits eval_limits;
 };
 
 /// A line per step change and (unless quiet) per iteration of every running job.
@@ -59,7 +61,7 @@ int campaign(const CampaignOptions& o) {
   // Before any thread starts, so that only the waiter below receives Ctrl-C (stop_signals.h).
   static StopSignals signals;
   auto plugins = std::make_shared<const PluginRegistry>(PluginRegistry::load_default());
-  const Campaign c = read_campaign_file(o.file, *plugins);
+  const Campaign c = read_campaign_file(o.file, *plugins, o.eval_limits);
   const std::string out = o.out.empty() ? "out/campaigns/" + c.name : o.out;
   LocalPool pool(plugins, o.workers);
   std::fprintf(stderr, "campaign '%s': %zu steps on %d workers -> %s\n", c.name.c_str(), c.steps.size(),
@@ -72,7 +74,7 @@ int campaign(const CampaignOptions& o) {
     stop = true;
   }).detach();
   CampaignPrinter printer(c, o.quiet);
-  const auto states = run_campaign(c, pool, *plugins, {out, o.jobs}, printer, &stop);
+  const auto states = run_campaign(c, pool, *plugins, {out, o.jobs, o.eval_limits}, printer, &stop);
   int bad = 0;
   for (const CampaignStep& s : c.steps)
     if (states.at(s.id) != StepState::done) ++bad;
@@ -95,6 +97,7 @@ void register_campaign(CLI::App& app) {
   cmd->add_option("--jobs", o->jobs, "Training jobs side by side (default: as many as workers)")
       ->check(CLI::Range(0, 256));
   cmd->add_flag("--quiet", o->quiet, "No per-iteration lines, only step changes");
+  add_eval_limit_options(cmd, o->eval_limits);
   cmd->callback([o] {
     const int code = campaign(*o);
     if (code != 0) throw CLI::RuntimeError(code);

@@ -9,6 +9,7 @@
 #include "core/json_intake.h"
 #include "core/plugin_registry.h"
 #include "server/cli/commands.h"
+#include "server/cli/eval_limit_options.h"
 #include "server/evaluation/evaluation_output.h"
 #include "server/evaluation/evaluation_table.h"
 #include "server/execution/controller_assembly.h"
@@ -23,6 +24,7 @@ struct EvalArgs {
   std::string robot;  // replaces the plan's robot when given
   int workers = 0;
   bool json = false;
+  EvalLimits limits;
 };
 
 void print_progress(const EvalPlan& plan, size_t done, size_t total, const EvalRollout& r) {
@@ -37,9 +39,9 @@ void print_progress(const EvalPlan& plan, size_t done, size_t total, const EvalR
 }
 
 void evaluate(const EvalArgs& a) {
-  EvalPlan plan = read_eval_plan(a.plan);
+  EvalPlan plan = read_eval_plan(a.plan, a.limits);
   // The report names files as the plan does, wherever it runs (the job server's reports too).
-  EvalPlan written = parse_eval_plan(read_json_file(a.plan), a.plan, names_as_written());
+  EvalPlan written = parse_eval_plan(read_json_file(a.plan), a.plan, names_as_written(), a.limits);
   if (!a.robot.empty()) plan.robot = written.robot = a.robot;
   const std::string out = a.out.empty() ? "out/eval/" + plan.name : a.out;
   LocalPool executor(std::make_shared<const PluginRegistry>(PluginRegistry::load_default()), a.workers);
@@ -63,7 +65,8 @@ void evaluate(const EvalArgs& a) {
       plan, executor, [&](size_t done, size_t total, const EvalRollout& r) { print_progress(plan, done, total, r); },
       std::max<size_t>(kEvalBatch, 4 * size_t(executor.workers())));
   const EvalReport report_files = write_evaluation_report(
-      out, written, rollouts, learning, [](const std::string& w) { std::fprintf(stderr, "warning: %s\n", w.c_str()); });
+      out, written, rollouts, learning, [](const std::string& w) { std::fprintf(stderr, "warning: %s\n", w.c_str()); },
+      a.limits.recording_bytes);
   const nlohmann::json& report = report_files.json;
   if (a.json) {
     std::printf("%s\n", nlohmann::json({{"out", out}, {"summary", report["summary"]}}).dump().c_str());
@@ -89,6 +92,7 @@ void register_eval(CLI::App& app) {
   cmd->add_option("--robot", a->robot, "Robot name (robots/NAME.json) or robot file, instead of the plan's \"robot\"");
   cmd->add_option("--workers", a->workers, "Worker threads (default: one per core)")->check(CLI::Range(0, 1024));
   cmd->add_flag("--json", a->json, "Print the summary as one JSON object instead of the table");
+  add_eval_limit_options(cmd, a->limits);
   cmd->callback([a] { evaluate(*a); });
 }
 

@@ -11,6 +11,7 @@
 #include <spdlog/spdlog.h>
 
 #include "server/cli/commands.h"
+#include "server/cli/eval_limit_options.h"
 #include "server/cli/stop_signals.h"
 #include "server/cluster/redis_executor.h"
 #include "server/execution/local_pool.h"
@@ -33,6 +34,7 @@ struct ServeOptions {
   std::string redis;
   std::string token;
   bool durable = false;
+  EvalLimits eval_limits;
 };
 
 void split_listen(const std::string& listen, std::string& host, int& port) {
@@ -84,6 +86,7 @@ void serve(ServeOptions o) {
   EvalServiceOptions eo;
   eo.data_dir = o.data;
   eo.durable = o.durable;
+  eo.limits = o.eval_limits;  // evaluation steps of campaigns too
   eo.on_change = [&events](const nlohmann::json& e) { events.publish("eval", e); };
   EvalService evals(eo, service);  // after the job service, whose executor it uses: stops first
   CampaignService campaigns(service, o.data, &evals);
@@ -126,6 +129,7 @@ void register_serve(CLI::App& app) {
   cmd->add_option("--redis", o->redis, "redis://HOST:PORT: run rollouts on `locomod worker` processes");
   cmd->add_option("--token", o->token, "Bearer token every request must carry (default: $LOCOMOD_TOKEN)");
   cmd->add_flag("--durable", o->durable, "Sync every iteration's commit to disk (survives power loss; slower)");
+  add_eval_limit_options(cmd, o->eval_limits);
   cmd->callback([o] { serve(*o); });
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -23,9 +24,11 @@ struct EvalReport {
 
 /// Summarises the rollouts and writes every file of the report into `out` (created if needed),
 /// each atomically. Pages that cannot be made (no template, no plotting library) are told to
-/// `warn`; report.json and report.csv are always written.
+/// `warn`; report.json and report.csv are always written. Recordings and their replay pages stop
+/// at `recording_quota` bytes in all: one that would pass it is left out, and `warn` told.
 EvalReport write_evaluation_report(const std::string& out, const EvalPlan& plan, const std::vector<EvalRollout>& rollouts,
                                    const std::vector<LearningCurves>& learning,
-                                   const std::function<void(const std::string&)>& warn);
+                                   const std::function<void(const std::string&)>& warn,
+                                   double recording_quota = std::numeric_limits<double>::infinity());
 
 }  // namespace locomod

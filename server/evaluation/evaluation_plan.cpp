@@ -282,15 +282,18 @@ PlanNames names_as_written() {
   return names;
 }
 
-EvalPlan parse_eval_plan(const nlohmann::json& j, const std::string& origin, const std::string& folder) {
-  return parse_eval_plan(j, origin, local_plan_names(folder));
+EvalPlan parse_eval_plan(const nlohmann::json& j, const std::string& origin, const std::string& folder,
+                         const EvalLimits& limits) {
+  return parse_eval_plan(j, origin, local_plan_names(folder), limits);
 }
 
-EvalPlan parse_eval_plan(const nlohmann::json& j, const std::string& origin, const PlanNames& names) {
+EvalPlan parse_eval_plan(const nlohmann::json& j, const std::string& origin, const PlanNames& names,
+                         const EvalLimits& limits) {
   const JsonFields f(j, origin);
   check_keys(j, f,
              {"format", "version", "name", "robot", "label", "controller", "modules", "baseline", "cases", "learning"});
   f.check_format(kFormat, kVersion);
+  check_eval_cost(j, origin, limits);  // before any list of seeds, points or scenes is made
   EvalPlan plan;
   plan.path = origin;
   plan.name = f.has("name") ? f.string("name") : fs::path(origin).stem().string();
@@ -330,8 +333,8 @@ EvalPlan parse_eval_plan(const nlohmann::json& j, const std::string& origin, con
   return plan;
 }
 
-EvalPlan read_eval_plan(const std::string& path) {
-  return parse_eval_plan(read_json_file(path), path, fs::path(path).parent_path().string());
+EvalPlan read_eval_plan(const std::string& path, const EvalLimits& limits) {
+  return parse_eval_plan(read_json_file(path), path, fs::path(path).parent_path().string(), limits);
 }
 
 }  // namespace locomod

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "server/evaluation/evaluation_cost.h"
 #include "sim/robot_config.h"
 
 namespace locomod {
@@ -93,14 +94,17 @@ PlanNames local_plan_names(const std::string& folder);
 /// it was submitted.
 PlanNames names_as_written();
 
-/// Checks {"format": "locomod.eval", "version": 1, ...} and resolves its names with `names`.
+/// Checks {"format": "locomod.eval", "version": 1, ...}, then its cost against `limits`
+/// (check_eval_cost, before anything is built), and resolves its names with `names`.
 /// Scenes are loaded with every sweep point so that a bad parameter fails here. Throws
 /// std::runtime_error naming `origin` and the field ("plan.json: cases[1].set.plate_height[2]:
 /// expected a number").
-EvalPlan parse_eval_plan(const nlohmann::json& j, const std::string& origin, const PlanNames& names);
+EvalPlan parse_eval_plan(const nlohmann::json& j, const std::string& origin, const PlanNames& names,
+                         const EvalLimits& limits = {});
 /// With local_plan_names(folder).
-EvalPlan parse_eval_plan(const nlohmann::json& j, const std::string& origin, const std::string& folder);
+EvalPlan parse_eval_plan(const nlohmann::json& j, const std::string& origin, const std::string& folder,
+                         const EvalLimits& limits = {});
 /// Reads and parses a plan file; its name defaults to the file's stem.
-EvalPlan read_eval_plan(const std::string& path);
+EvalPlan read_eval_plan(const std::string& path, const EvalLimits& limits = {});
 
 }  // namespace locomod

@@ -1,6 +1,7 @@
 #include "server/jobs/campaign_service.h"
 #include "server/jobs/http_routes.h"
 #include "server/jobs/http_support.h"
+#include "server/jobs/storage_full.h"
 
 namespace locomod::http {
 
@@ -17,6 +18,8 @@ void add_campaign_routes(httplib::Server& s, CampaignService& campaigns) {
       reply(res, 201, {{"id", campaigns.submit(*body)}});
     } catch (const JobError& e) {
       reply(res, 400, {{"error", "invalid campaign"}, {"problems", e.problems()}});
+    } catch (const StorageFull&) {
+      error(res, 507, kStorageFullAnswer);
     }
   });
   s.Get("/campaigns", [&campaigns](const httplib::Request&, httplib::Response& res) {

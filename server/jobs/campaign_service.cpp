@@ -9,6 +9,7 @@
 #include "core/json_intake.h"
 #include "core/weight_set_io.h"
 #include "server/jobs/eval_service.h"
+#include "server/jobs/storage_full.h"
 
 namespace locomod {
 
@@ -45,16 +46,17 @@ CampaignService::~CampaignService() {
   driver_.join();
 }
 
-Campaign CampaignService::parse(const nlohmann::json& file) const {
+Campaign CampaignService::parse(const nlohmann::json& file, bool check_costs) const {
   const DefinitionReader inline_only = [](const std::string&, JobPaths&) -> nlohmann::json {
     throw std::runtime_error("a campaign sent to the server carries its files inline (`locomod submit` does that)");
   };
+  const EvalLimits limits = evals_ ? evals_->limits() : EvalLimits{};
   return parse_campaign(file, "submitted campaign", jobs_.plugins(), JobPaths{{locomod_home()}, true, data_dir_},
-                        inline_only);
+                        inline_only, check_costs ? &limits : nullptr);
 }
 
 std::string CampaignService::submit(const nlohmann::json& file) {
-  Campaign c = parse(file);
+  Campaign c = parse(file, true);
   const std::string id = new_job_id();  // the same form: an id names a job or a campaign
   store_.create(id, c.name, file);
   {
@@ -67,7 +69,7 @@ std::string CampaignService::submit(const nlohmann::json& file) {
 
 const Campaign& CampaignService::campaign(const StoredCampaign& stored) {
   auto it = parsed_.find(stored.id);
-  if (it == parsed_.end()) it = parsed_.emplace(stored.id, parse(stored.file)).first;
+  if (it == parsed_.end()) it = parsed_.emplace(stored.id, parse(stored.file, false)).first;
   return it->second;
 }
 
@@ -86,12 +88,17 @@ nlohmann::json CampaignService::advance(const StoredCampaign& stored, bool submi
   nlohmann::json steps = nlohmann::json::array();
   int done = 0;
   bool busy = false;
+  std::string failures;  // "step 'x': why; ...": the campaign's error when it ends failed
   for (const CampaignStep& s : c.steps) {
     const bool inputs_done = std::all_of(s.after.begin(), s.after.end(), [&](const auto& a) { return state[a] == "done"; });
     const bool input_dead = std::any_of(s.after.begin(), s.after.end(), [&](const auto& a) { return dead(state[a]); });
     std::string st = input_dead ? "skipped" : "waiting", error;
     nlohmann::json job, eval;
-    if (s.kind == StepKind::derive) {
+    const std::string key = stored.id + "/" + s.id;
+    if (const auto refused = refused_.find(key); refused != refused_.end()) {
+      st = "failed";
+      error = refused->second;
+    } else if (s.kind == StepKind::derive) {
       if (inputs_done) st = "done";
     } else if (s.kind == StepKind::eval && !evals_) {
       st = "failed";
@@ -109,9 +116,11 @@ nlohmann::json CampaignService::advance(const StoredCampaign& stored, bool submi
                          "campaign step " + s.id, eid);
           st = "queued";
           eval = eid;
+        } catch (const StorageFull&) {
+          throw;  // passing: the next pass tries again
         } catch (const std::exception& e) {
           st = "failed";
-          error = e.what();
+          error = refused_[key] = without_server_folders(e.what(), data_dir_);
         }
       }
     } else if (const std::string jid = step_job_id(stored.id, s.id); const auto summary = jobs_.get(jid)) {
@@ -126,21 +135,26 @@ nlohmann::json CampaignService::advance(const StoredCampaign& stored, bool submi
       } catch (const JobError& e) {
         st = "failed";
         for (const std::string& p : e.problems()) error += (error.empty() ? "" : "; ") + p;
+        refused_[key] = error;
       }
     }
     state[s.id] = st;
+    if (st == "failed")
+      failures += (failures.empty() ? "" : "; ") + std::string("step '") + s.id + "': " +
+                  (error.empty() ? "failed" : error);
     done += st == "done";
     busy = busy || in_progress(st) || (st == "waiting" && inputs_done);
     steps.push_back({{"id", s.id}, {"kind", to_string(s.kind)}, {"state", st}, {"after", s.after}, {"job", job},
                      {"eval", eval}, {"error", error}});
   }
-  std::string campaign_state = stored.state;
+  std::string campaign_state = stored.state, campaign_error = stored.error;
   if (submit_ready && stored.state == "running" && !busy) {
     campaign_state = done == static_cast<int>(c.steps.size()) ? "done" : "failed";
-    store_.set_state(stored.id, campaign_state);
+    if (campaign_state == "failed") campaign_error = failures.empty() ? "a step was cancelled" : failures;
+    store_.set_state(stored.id, campaign_state, campaign_error);
     spdlog::info("campaign {}: {} ({} of {} steps done)", stored.id, campaign_state, done, c.steps.size());
   }
-  return {{"id", stored.id},       {"name", stored.name},  {"state", campaign_state},  {"error", stored.error},
+  return {{"id", stored.id},       {"name", stored.name},  {"state", campaign_state},  {"error", campaign_error},
           {"steps", steps},        {"steps_done", done},   {"steps_total", c.steps.size()},
           {"created", stored.created}, {"updated", stored.updated}};
 }
@@ -188,6 +202,8 @@ bool CampaignService::remove(const std::string& id) {
     if (evals_) evals_->remove(step_job_id(id, s.id));
   }
   parsed_.erase(id);
+  for (auto it = refused_.lower_bound(id + "/"); it != refused_.end() && it->first.rfind(id + "/", 0) == 0;)
+    it = refused_.erase(it);
   return store_.remove(id);
 }
 
@@ -202,8 +218,10 @@ void CampaignService::drive() {
     for (const StoredCampaign& stored : running) {
       try {
         advance(stored, true);
+      } catch (const StorageFull& e) {
+        spdlog::warn("campaign {}: waits for room to store: {}", stored.id, e.what());  // the next pass tries again
       } catch (const std::exception& e) {
-        store_.set_state(stored.id, "failed", e.what());
+        store_.set_state(stored.id, "failed", without_server_folders(e.what(), data_dir_));
         spdlog::error("campaign {}: failed: {}", stored.id, e.what());
       }
     }

@@ -33,8 +33,8 @@ class CampaignService {
   CampaignService(const CampaignService&) = delete;
   CampaignService& operator=(const CampaignService&) = delete;
 
-  /// Validates a campaign whose jobs are inline (paths confined as for submitted jobs) and starts
-  /// it; returns its id. Throws JobError (kind "campaign") listing every problem.
+  /// Validates a campaign whose jobs are inline (paths confined as for submitted jobs; each
+  /// evaluation step's cost within the evaluation service's limits) and starts it; returns its id. Throws JobError (kind "campaign") listing every problem.
   std::string submit(const nlohmann::json& file);
   /// What GET /campaigns/{id} answers: the campaign and each step's state, job and error.
   std::optional<nlohmann::json> status(const std::string& id);
@@ -47,7 +47,9 @@ class CampaignService {
 
  private:
   const Campaign& campaign(const StoredCampaign& stored);
-  Campaign parse(const nlohmann::json& file) const;
+  /// A submitted campaign is checked whole (`check_costs`); one read back is not, so that a
+  /// step that cannot run under this server's limits fails as it starts, saying why.
+  Campaign parse(const nlohmann::json& file, bool check_costs) const;
   /// One pass over a running campaign: submits what is ready, records an end. Returns its status.
   nlohmann::json advance(const StoredCampaign& stored, bool submit_ready);
   nlohmann::json output(const std::string& campaign_id, const Campaign& c, const std::string& step);
@@ -57,8 +59,11 @@ class CampaignService {
   EvalService* evals_;
   std::string data_dir_;
   CampaignStore store_;
-  std::mutex mutex_;  // guards parsed_, stopping_; held while a campaign is advanced
+  std::mutex mutex_;  // guards parsed_, refused_, stopping_; held while a campaign is advanced
   std::map<std::string, Campaign> parsed_;
+  /// "campaign/step" -> why the step's job or evaluation was refused: no job holds that reason.
+  /// After a restart the campaign's own error keeps it.
+  std::map<std::string, std::string> refused_;
   bool stopping_ = false;
   std::condition_variable wake_;
   std::thread driver_;  // last: stops before the rest goes

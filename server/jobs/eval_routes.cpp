@@ -8,6 +8,7 @@
 #include "core/json_intake.h"
 #include "server/jobs/http_routes.h"
 #include "server/jobs/http_support.h"
+#include "server/jobs/storage_full.h"
 
 namespace locomod::http {
 
@@ -42,6 +43,8 @@ void add_eval_routes(httplib::Server& s, EvalService& evals) {
       reply(res, 201, {{"id", evals.submit(*body, path)}});
     } catch (const PlanError& e) {
       refused(res, e);
+    } catch (const StorageFull&) {
+      error(res, 507, kStorageFullAnswer);
     }
   });
   s.Get("/evals", [&evals](const httplib::Request&, httplib::Response& res) {
@@ -98,6 +101,8 @@ void add_eval_routes(httplib::Server& s, EvalService& evals) {
       reply(res, 201, {{"id", *eval}});
     } catch (const PlanError& e) {
       refused(res, e);
+    } catch (const StorageFull&) {
+      error(res, 507, kStorageFullAnswer);
     }
   });
 }

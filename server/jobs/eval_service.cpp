@@ -12,6 +12,7 @@
 #include "server/evaluation/evaluation_plan.h"
 #include "server/execution/evaluation_work.h"
 #include "server/execution/training_job.h"
+#include "server/jobs/storage_full.h"
 
 namespace locomod {
 
@@ -20,8 +21,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr const char* kJobPrefix = "job:";
-/// More rollouts than any plan of docs/plans has by far; a plan beyond is a mistake or an attack.
-constexpr size_t kMaxRollouts = 100000;
 /// Where a plan named by its path may be: plans are documents, not weights.
 const std::vector<std::string> kPlanFolders = {"docs/plans", "jobs"};
 const std::vector<std::string> kReportFiles = {"report.html", "report.json", "report.csv"};
@@ -101,11 +100,6 @@ std::vector<LearningCurves> learning_from_json(const nlohmann::json& j) {
   return out;
 }
 
-/// A message as the tree names files: without this machine's LOCOMOD_HOME or data folder.
-std::string as_tree_names(const std::string& message, const std::string& data_dir) {
-  return without_folder(without_folder(message, data_dir), locomod_home());  // the data folder may lie in the tree
-}
-
 }  // namespace
 
 PlanError::PlanError(std::vector<std::string> problems)
@@ -144,12 +138,9 @@ std::string EvalService::submit(const nlohmann::json& plan_json, const std::stri
   std::string name;
   size_t total = 0;
   try {
-    const EvalPlan files = parse_eval_plan(plan_json, origin, server_names(jobs_, options_.data_dir));
+    const EvalPlan files = parse_eval_plan(plan_json, origin, server_names(jobs_, options_.data_dir), options_.limits);
     const EvaluationWork work = evaluation_work(files);
     total = work.rollouts().size();
-    if (total > kMaxRollouts)
-      throw std::runtime_error(origin + ": field 'cases': " + std::to_string(total) + " rollouts, at most " +
-                               std::to_string(kMaxRollouts));
     // Assembled once here so that a plugin missing or weights that do not fit are a 400, not a
     // failed evaluation. The registry outlives this context: the job service owns it.
     const std::shared_ptr<const PluginRegistry> unowned(std::shared_ptr<const PluginRegistry>(), &jobs_.plugins());
@@ -159,7 +150,7 @@ std::string EvalService::submit(const nlohmann::json& plan_json, const std::stri
     eval.work = to_json(work);
     eval.learning = learning_json(files, written, jobs_);
   } catch (const std::exception& e) {
-    throw PlanError({as_tree_names(e.what(), options_.data_dir)});
+    throw PlanError({without_server_folders(e.what(), options_.data_dir)});
   }
   const std::string id = given_id.empty() ? new_job_id() : given_id;
   store_.create(id, name, eval, int(total));
@@ -184,7 +175,7 @@ std::optional<std::string> EvalService::evaluate_job(const std::string& job_id, 
     try {
       p = read_json_file(file);
     } catch (const std::exception& e) {
-      throw PlanError({"field 'plan': " + as_tree_names(e.what(), options_.data_dir)});
+      throw PlanError({"field 'plan': " + without_server_folders(e.what(), options_.data_dir)});
     }
   }
   if (!p.is_object()) throw PlanError({"field 'plan': expected an evaluation plan or the path of one"});
@@ -268,7 +259,8 @@ void EvalService::run(const std::string& id, Active& active) {
   Executor& executor = jobs_.executor();
   try {
     StoredEval stored = store_.load(id);
-    const EvalPlan plan = parse_eval_plan(stored.plan, stored.origin, names_as_written());
+    // Checked again: a plan stored under higher limits fails here, saying why, before it is built.
+    const EvalPlan plan = parse_eval_plan(stored.plan, stored.origin, names_as_written(), options_.limits);
     const EvaluationWork work = evaluation_work_from_json(stored.work);
     store_.set_status(id, JobStatus::running);
     changed(id);
@@ -285,14 +277,47 @@ void EvalService::run(const std::string& id, Active& active) {
       store_.set_status(id, JobStatus::cancelled);
     } else {
       write_evaluation_report(report_dir(id), plan, eval_rollouts(plan, work, done), learning_from_json(stored.learning),
-                              [&](const std::string& w) { spdlog::warn("evaluation {}: {}", id, w); });
+                              [&](const std::string& w) { spdlog::warn("evaluation {}: {}", id, w); },
+                              options_.limits.recording_bytes);
       store_.set_status(id, JobStatus::done);
       spdlog::info("evaluation {}: done, {} rollouts", id, done.size());
     }
+  } catch (const StorageFull& e) {
+    executor.forget(id);
+    retry_later(id, active, e.what());
+    return;
   } catch (const std::exception& e) {
     executor.forget(id);
-    store_.set_status(id, JobStatus::failed, as_tree_names(e.what(), options_.data_dir));
     spdlog::error("evaluation {}: failed: {}", id, e.what());
+    try {
+      store_.set_status(id, JobStatus::failed, without_server_folders(e.what(), options_.data_dir));
+    } catch (const StorageFull& full) {
+      return retry_later(id, active, full.what());
+    }
+  }
+  changed(id);
+}
+
+void EvalService::retry_later(const std::string& id, Active& active, const std::string& why) {
+  spdlog::warn("evaluation {}: paused, no room to store ({}); tries again in {} s", id, why, options_.storage_retry_s);
+  // This runner waits out the pause (the disk is full: nothing else would get far), a cancel or
+  // a shutdown ending the wait. The evaluation stays unfinished in the database meanwhile.
+  const auto until = std::chrono::steady_clock::now() +
+                     std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                         std::chrono::duration<double>(options_.storage_retry_s));
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (!stopping_ && !active.stop && std::chrono::steady_clock::now() < until)
+    wake_.wait_for(lock, std::chrono::milliseconds(100));
+  if (stopping_) return;
+  if (!active.cancelled) {
+    queue_.push_back(id);
+    return;
+  }
+  lock.unlock();
+  try {
+    store_.set_status(id, JobStatus::cancelled);
+  } catch (const StorageFull&) {
+    // Still full: the evaluation stays unfinished and resumes at the next start.
   }
   changed(id);
 }

@@ -39,6 +39,8 @@ struct EvalServiceOptions {
   int max_running = 2;                    // evaluations run at once, beside the training jobs
   bool durable = false;                   // sync each commit to disk (see JobStore)
   size_t batch = kEvalBatch;              // rollouts per executor call and per commit
+  EvalLimits limits;                      // a plan that costs more is refused (PlanError)
+  double storage_retry_s = 5;             // an evaluation that found no room to store tries again after
   /// Told to_json(summary) after every change of state or progress, from the thread that made it
   /// (a runner, or the caller of submit or cancel).
   std::function<void(const nlohmann::json&)> on_change;
@@ -56,8 +58,9 @@ class EvalService {
   EvalService(const EvalService&) = delete;
   EvalService& operator=(const EvalService&) = delete;
 
-  /// Validates a plan (the format of `locomod eval`; paths confined like a submitted job's,
-  /// scenes and robots by name) and queues it; returns its id. `origin` names the plan in
+  /// Validates a plan (the format of `locomod eval`; its cost within the limits, reckoned before
+  /// anything is built; paths confined like a submitted job's, scenes and robots by name) and
+  /// queues it; returns its id. `origin` names the plan in
   /// messages and in report.json. Throws PlanError; nothing is stored then.
   /// A caller that gives the `id` (is_job_id's form) may submit again: an evaluation that exists
   /// under it is kept as it is.
@@ -69,6 +72,8 @@ class EvalService {
   /// Nothing when there is no such job; throws PlanError.
   std::optional<std::string> evaluate_job(const std::string& job_id, const nlohmann::json& plan);
 
+  /// What a plan may cost here: the campaign service checks its evaluation steps against these.
+  const EvalLimits& limits() const { return options_.limits; }
   std::vector<EvalSummary> list() { return store_.list(); }
   std::optional<EvalSummary> get(const std::string& id) { return store_.get(id); }
   /// A file of a finished evaluation's report: report.html, report.json, report.csv or one of
@@ -86,6 +91,8 @@ class EvalService {
   };
   void runner();
   void run(const std::string& id, Active& active);
+  /// After StorageFull: waits storage_retry_s (or a cancel, or shutdown), then queues it again.
+  void retry_later(const std::string& id, Active& active, const std::string& why);
   void changed(const std::string& id);
   std::string report_dir(const std::string& id) const;
 

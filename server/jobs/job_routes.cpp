@@ -4,6 +4,7 @@
 #include "core/plugin_json.h"
 #include "server/jobs/http_routes.h"
 #include "server/jobs/http_support.h"
+#include "server/jobs/storage_full.h"
 
 namespace locomod {
 
@@ -52,6 +53,8 @@ void add_job_routes(httplib::Server& s, JobService& jobs) {
       reply(res, 201, {{"id", jobs.submit(*body)}});
     } catch (const JobError& e) {
       reply(res, 400, {{"error", "invalid job"}, {"problems", e.problems()}});
+    } catch (const StorageFull&) {
+      error(res, 507, kStorageFullAnswer);
     }
   });
   s.Get("/jobs", [&jobs](const httplib::Request&, httplib::Response& res) {

@@ -12,6 +12,7 @@
 
 #include "core/home.h"
 #include "server/execution/rollout_task.h"
+#include "server/jobs/storage_full.h"
 #include "server/training/training_loop.h"
 #include "sim/robot_model.h"
 #include "sim/scene_loader.h"
@@ -84,8 +85,11 @@ JobService::JobService(JobServiceOptions options, std::shared_ptr<const PluginRe
       if (!stored.state.is_null()) weights_.write_now(restore(id, stored, *plugins_));
       queue_.push_back(id);
       spdlog::info("job {}: resuming", id);
+    } catch (const StorageFull& e) {
+      queue_.push_back(id);  // the files follow once there is room: the job pauses until then
+      spdlog::warn("job {}: resuming without its weight files: {}", id, e.what());
     } catch (const std::exception& e) {
-      set_status(id, JobStatus::failed, std::string("cannot resume: ") + e.what());
+      set_status(id, JobStatus::failed, "cannot resume: " + without_server_folders(e.what(), options_.data_dir));
     }
   }
   for (int i = 0; i < std::max(1, options_.max_running); ++i) runners_.emplace_back([this] { runner(); });
@@ -104,6 +108,10 @@ JobService::~JobService() {
 bool is_job_id(const std::string& s) {
   const auto hex = [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); };
   return s.size() == 16 && std::all_of(s.begin(), s.end(), hex);
+}
+
+std::string without_server_folders(const std::string& message, const std::string& data_dir) {
+  return without_folder(without_folder(message, data_dir), locomod_home());  // the data folder may lie in the tree
 }
 
 std::string new_job_id() {
@@ -146,9 +154,62 @@ std::optional<nlohmann::json> JobService::definition(const std::string& id) {
   }
 }
 
+std::vector<JobSummary> JobService::list() {
+  std::vector<JobSummary> out = store_.list();
+  for (JobSummary& j : out) j = shown(std::move(j));
+  return out;
+}
+
+std::optional<JobSummary> JobService::get(const std::string& id) {
+  auto job = store_.get(id);
+  if (job) job = shown(std::move(*job));
+  return job;
+}
+
+JobSummary JobService::shown(JobSummary job) {
+  std::lock_guard<std::mutex> lock(paused_mutex_);
+  if (const auto it = paused_.find(job.id); it != paused_.end()) {
+    job.status = JobStatus::paused;
+    job.error = it->second.reason;
+  }
+  return job;
+}
+
+void JobService::pause(const std::string& id, const std::string& why) {
+  char every[32];
+  std::snprintf(every, sizeof every, "%g", options_.storage_retry_s);
+  {
+    std::lock_guard<std::mutex> lock(paused_mutex_);
+    paused_[id] = {"paused: no room to store its progress (" + without_server_folders(why, options_.data_dir) +
+                       "); tries again every " + every + " s",
+                   std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                          std::chrono::duration<double>(options_.storage_retry_s))};
+  }
+  spdlog::warn("job {}: paused, no room to store: {}", id, why);
+  announce(id);
+  wake_.notify_all();  // a runner waits for the retry
+}
+
+std::optional<std::chrono::steady_clock::time_point> JobService::requeue_due() {
+  std::lock_guard<std::mutex> lock(paused_mutex_);
+  std::optional<std::chrono::steady_clock::time_point> next;
+  const auto now = std::chrono::steady_clock::now();
+  for (auto it = paused_.begin(); it != paused_.end();) {
+    // Only once no runner has it: a job pauses from inside train().
+    if (it->second.retry <= now && !active_.count(it->first)) {
+      queue_.push_back(it->first);
+      it = paused_.erase(it);
+      continue;
+    }
+    if (!next || it->second.retry < *next) next = it->second.retry;
+    ++it;
+  }
+  return next;
+}
+
 void JobService::announce(const std::string& id) {
   if (!events_.changed) return;
-  if (const auto job = store_.get(id)) events_.changed(*job);
+  if (const auto job = get(id)) events_.changed(*job);
 }
 
 void JobService::set_status(const std::string& id, JobStatus status, const std::string& error) {
@@ -165,8 +226,13 @@ std::optional<std::string> JobService::weights_file(const std::string& id, const
 bool JobService::cancel(const std::string& id) {
   std::unique_lock<std::mutex> lock(mutex_);
   const auto queued = std::find(queue_.begin(), queue_.end(), id);
-  if (queued != queue_.end()) {
-    queue_.erase(queued);
+  bool was_paused = false;
+  {
+    std::lock_guard<std::mutex> p(paused_mutex_);
+    was_paused = paused_.erase(id) > 0;
+  }
+  if (queued != queue_.end() || (was_paused && !active_.count(id))) {
+    if (queued != queue_.end()) queue_.erase(queued);
     set_status(id, JobStatus::cancelled);
     return true;
   }
@@ -175,6 +241,11 @@ bool JobService::cancel(const std::string& id) {
     it->second->cancelled = true;
     it->second->stop = true;
     finished_.wait(lock, [&] { return !active_.count(id); });
+    std::unique_lock<std::mutex> p(paused_mutex_);
+    if (paused_.erase(id) > 0 || was_paused) {  // it paused on its way out: the cancel still holds
+      p.unlock();
+      set_status(id, JobStatus::cancelled);
+    }
     return true;
   }
   return store_.get(id).has_value();
@@ -194,8 +265,13 @@ void JobService::runner() {
     std::shared_ptr<Active> active = std::make_shared<Active>();
     {
       std::unique_lock<std::mutex> lock(mutex_);
-      wake_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
-      if (stopping_) return;
+      for (;;) {
+        const auto next_retry = requeue_due();
+        if (stopping_) return;
+        if (!queue_.empty()) break;
+        if (next_retry) wake_.wait_until(lock, *next_retry);
+        else wake_.wait(lock);
+      }
       id = queue_.front();
       queue_.pop_front();
       active_[id] = active;
@@ -225,10 +301,17 @@ void JobService::train(const std::string& id, Active& active) {
     if (run.iteration() > 0) weights_.write_now(run);
     set_status(id, finished ? JobStatus::done : JobStatus::cancelled);
     spdlog::info("job {}: {} after {} iterations", id, finished ? "done" : "cancelled", run.iteration());
+  } catch (const StorageFull& e) {
+    executor_->forget(id);
+    pause(id, e.what());  // stays unfinished in the database: a retry or a restart resumes it
   } catch (const std::exception& e) {
     executor_->forget(id);
-    set_status(id, JobStatus::failed, e.what());
     spdlog::error("job {}: failed: {}", id, e.what());
+    try {
+      set_status(id, JobStatus::failed, without_server_folders(e.what(), options_.data_dir));
+    } catch (const StorageFull& full) {
+      pause(id, full.what());  // not even the failure could be stored: try the job again later
+    }
   }
 }
 

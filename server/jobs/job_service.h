@@ -3,6 +3,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <functional>
@@ -24,6 +25,7 @@ struct JobServiceOptions {
   std::string data_dir = "locomod-data";  // locomod.db and weights/
   int max_running = 4;                    // jobs trained at once; they share the executor's workers
   bool durable = false;                   // sync each commit to disk (see JobStore)
+  double storage_retry_s = 5;             // how often a job paused by a full disk tries again
 };
 
 /// What a JobService tells as its jobs change, e.g. to the event stream. Each callback runs in the
@@ -39,6 +41,9 @@ struct JobEvents {
 /// Whether `s` has the form of the ids JobService gives jobs (16 lowercase hex digits): nothing
 /// else can name a job, so a caller may refuse it before using it anywhere.
 bool is_job_id(const std::string& s);
+/// `message` without the data folder's path or LOCOMOD_HOME's (given or canonical): what the
+/// server stores and answers names files as the tree does, never where this machine keeps them.
+std::string without_server_folders(const std::string& message, const std::string& data_dir);
 /// A fresh id of that form. Random, not sequential: ids also name Redis keys, which outlive a
 /// data folder. Evaluations and campaigns take theirs from here too.
 std::string new_job_id();
@@ -46,7 +51,9 @@ std::string new_job_id();
 /// Owns the job store and a few runner threads. Each runner takes the oldest queued job and
 /// drives run_training() on it with an observer that commits every finished iteration in one
 /// transaction. Jobs left queued or running by an earlier process are resumed from their last
-/// committed iteration when the service starts.
+/// committed iteration when the service starts. A job whose commit finds no room (StorageFull)
+/// is paused, not failed: it shows as paused with the reason, and tries again from its last
+/// committed iteration every storage_retry_s until the write succeeds.
 class JobService {
  public:
   JobService(JobServiceOptions options, std::shared_ptr<const PluginRegistry> plugins,
@@ -59,9 +66,10 @@ class JobService {
   /// Validates a job file's JSON (paths confined to LOCOMOD_HOME) and queues it; returns its
   /// id. Throws JobError listing every bad field; nothing is stored then. A caller that gives
   /// the `id` (is_job_id's form) may submit again: a job that exists under it is kept as it is.
+  /// StorageFull when the database has no room for it.
   std::string submit(const nlohmann::json& job_file, const std::string& id = "");
-  std::vector<JobSummary> list() { return store_.list(); }
-  std::optional<JobSummary> get(const std::string& id) { return store_.get(id); }
+  std::vector<JobSummary> list();
+  std::optional<JobSummary> get(const std::string& id);
   nlohmann::json curve(const std::string& id) { return store_.curve(id); }
   /// The stored job: {"job": the resolved job, "submitted": the job file}, if there is one.
   std::optional<nlohmann::json> definition(const std::string& id);
@@ -76,6 +84,9 @@ class JobService {
 
   const PluginRegistry& plugins() const { return *plugins_; }
   Executor& executor() { return *executor_; }
+  /// Caps locomod.db at about `bytes` (0: no cap): beyond, writes fail as on a full disk. A
+  /// quota for the jobs' data, and how tests fill the disk.
+  void limit_storage(int64_t bytes) { store_.limit_size(bytes); }
 
  private:
   struct Active {
@@ -87,6 +98,12 @@ class JobService {
   /// Tells events_.changed the job's summary, if it still exists.
   void announce(const std::string& id);
   void set_status(const std::string& id, JobStatus status, const std::string& error = "");
+  /// The summary as a client sees it: a paused job's status and reason are held here, not stored.
+  JobSummary shown(JobSummary job);
+  void pause(const std::string& id, const std::string& why);
+  /// Moves the paused jobs whose retry is due to the queue; returns when the next one is due.
+  /// Call with mutex_ held.
+  std::optional<std::chrono::steady_clock::time_point> requeue_due();
 
   JobServiceOptions options_;
   std::shared_ptr<const PluginRegistry> plugins_;
@@ -98,6 +115,12 @@ class JobService {
   std::condition_variable wake_, finished_;
   std::deque<std::string> queue_;
   std::map<std::string, std::shared_ptr<Active>> active_;
+  struct Paused {
+    std::string reason;
+    std::chrono::steady_clock::time_point retry;
+  };
+  std::map<std::string, Paused> paused_;  // guarded by paused_mutex_, taken after mutex_ when both are
+  std::mutex paused_mutex_;               // apart from mutex_: announce() runs with mutex_ held
   bool stopping_ = false;
   std::vector<std::thread> runners_;
 };

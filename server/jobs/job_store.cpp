@@ -1,13 +1,49 @@
 #include "server/jobs/job_store.h"
 
 #include <chrono>
+#include <filesystem>
 #include <stdexcept>
 
 namespace locomod {
 
 namespace {
 
-const char* const kStatusNames[] = {"queued", "running", "done", "failed", "cancelled"};
+const char* const kStatusNames[] = {"queued", "running", "done", "failed", "cancelled", "paused"};
+constexpr int kStatusCount = 6;
+/// PRAGMA application_id of locomod.db ("LCMD"): marks the file as ours for the next start.
+constexpr int64_t kApplicationId = 0x4c434d44;
+
+/// `path`, unless it is a file of zero bytes: SQLite would take that for a new database and the
+/// server would start empty while the jobs' weight files are still on disk.
+const std::string& not_empty(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec) && std::filesystem::file_size(path, ec) == 0)
+    throw std::runtime_error(path + ": an empty file (0 bytes), not a locomod database; if the jobs are to go, "
+                             "delete it; else restore it from a backup");
+  return path;
+}
+
+/// Refuses a file that is not SQLite, is damaged, or is another program's database: the server
+/// would otherwise start on nothing, or fail at the first query. A file without the mark (made
+/// before there was one) is ours when every table in it is one of ours; it gets the mark.
+void check_own_database(SqliteDb& db, bool existed) {
+  int64_t mark = 0;
+  if (existed) {
+    db.check_intact();
+    SqliteStatement id(db, "PRAGMA application_id");
+    id.step();
+    mark = id.integer(0);
+    SqliteStatement others(db,
+                           "SELECT group_concat(name, ', ') FROM sqlite_master WHERE type = 'table' AND name NOT IN "
+                           "('jobs', 'iterations', 'rollouts', 'evals', 'eval_rollouts', 'campaigns')");
+    others.step();
+    if (id.integer(0) != kApplicationId && (id.integer(0) != 0 || !others.is_null(0)))
+      throw std::runtime_error(db.path() + ": another program's database (application_id " +
+                               std::to_string(id.integer(0)) + (others.is_null(0) ? "" : ", tables " + others.text(0)) +
+                               "), not locomod's; give `serve --data` a folder of its own");
+  }
+  if (mark != kApplicationId) db.exec("PRAGMA application_id = " + std::to_string(kApplicationId));
+}
 
 double now_seconds() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
@@ -102,14 +138,16 @@ nlohmann::json outcome_terms(const RolloutOutcome& o) {
 const char* to_string(JobStatus s) { return kStatusNames[static_cast<int>(s)]; }
 
 JobStatus job_status_from_string(const std::string& s) {
-  for (int i = 0; i < 5; ++i)
+  for (int i = 0; i < kStatusCount; ++i)
     if (s == kStatusNames[i]) return static_cast<JobStatus>(i);
   throw std::invalid_argument("unknown job status '" + s + "'");
 }
 
 bool is_final(JobStatus s) { return s == JobStatus::done || s == JobStatus::failed || s == JobStatus::cancelled; }
 
-JobStore::JobStore(const std::string& path, bool durable) : db_(path) {
+JobStore::JobStore(const std::string& path, bool durable)
+    : existed_(std::filesystem::exists(not_empty(path))), db_(path) {
+  check_own_database(db_, existed_);
   db_.exec("PRAGMA journal_mode=WAL");
   // In WAL mode NORMAL loses nothing on a process crash; FULL also syncs for power loss.
   db_.exec(durable ? "PRAGMA synchronous=FULL" : "PRAGMA synchronous=NORMAL");
@@ -225,6 +263,11 @@ nlohmann::json JobStore::rollouts(const std::string& id, int iteration) {
     out.push_back({{"k", s.integer(0)}, {"reward", s.real(1)}, {"terms", nlohmann::json::parse(s.text(2))},
                    {"failure", s.text(3)}});
   return out;
+}
+
+void JobStore::limit_size(int64_t bytes) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  db_.limit_size(bytes);
 }
 
 bool JobStore::remove(const std::string& id) {

@@ -15,7 +15,9 @@
 
 namespace locomod {
 
-enum class JobStatus { queued, running, done, failed, cancelled };
+/// paused: held back by a full disk (StorageFull) and retried; never stored, as the disk has no
+/// room for it: the database keeps the job queued or running, and a restart resumes it.
+enum class JobStatus { queued, running, done, failed, cancelled, paused };
 const char* to_string(JobStatus s);
 JobStatus job_status_from_string(const std::string& s);
 /// done, failed or cancelled: the job will not run again.
@@ -48,7 +50,11 @@ class JobStore {
  public:
   /// Opens or creates the database; `durable` syncs every commit to disk (survives power loss,
   /// at one fsync per iteration) instead of only at WAL checkpoints (survives a process crash).
+  /// Refuses (runtime_error naming the file) a file of zero bytes, one that is not an intact
+  /// SQLite database, and another program's database; a missing file is a fresh database.
   explicit JobStore(const std::string& path, bool durable = false);
+  /// Caps the database at about `bytes` (0: no cap); writes beyond throw StorageFull, as on a full disk.
+  void limit_size(int64_t bytes);
 
   void create(const std::string& id, const TrainingJob& job, const nlohmann::json& submitted);
   std::optional<JobSummary> get(const std::string& id);
@@ -71,6 +77,7 @@ class JobStore {
 
  private:
   std::mutex mutex_;
+  bool existed_;  // before this store opened it
   SqliteDb db_;
 };
 

@@ -2,9 +2,24 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <stdexcept>
 
+#include "server/jobs/storage_full.h"
+
 namespace locomod {
+
+namespace {
+
+/// The largest max_page_count SQLite takes: the cap lifted.
+constexpr int64_t kNoPageCap = 4294967294;
+
+[[noreturn]] void throw_for(int code, const std::string& message) {
+  if (code == SQLITE_FULL) throw StorageFull(message);
+  throw std::runtime_error(message);
+}
+
+}  // namespace
 
 SqliteDb::SqliteDb(const std::string& path) : path_(path) {
   const int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX;
@@ -19,16 +34,40 @@ SqliteDb::SqliteDb(const std::string& path) : path_(path) {
 SqliteDb::~SqliteDb() { sqlite3_close(db_); }
 
 void SqliteDb::fail(const std::string& what) const {
-  throw std::runtime_error(path_ + ": " + what + ": " + sqlite3_errmsg(db_));
+  throw_for(sqlite3_errcode(db_), path_ + ": " + what + ": " + sqlite3_errmsg(db_));
 }
 
 void SqliteDb::exec(const std::string& sql) {
   char* err = nullptr;
-  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
+  const int rc = sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err);
+  if (rc != SQLITE_OK) {
     const std::string msg = err ? err : "unknown error";
     sqlite3_free(err);
-    throw std::runtime_error(path_ + ": " + msg + " in: " + sql.substr(0, 80));
+    throw_for(rc, path_ + ": " + msg + " in: " + sql.substr(0, 80));
   }
+}
+
+void SqliteDb::check_intact() {
+  sqlite3_stmt* stmt = nullptr;
+  int rc = sqlite3_prepare_v2(db_, "PRAGMA quick_check(1)", -1, &stmt, nullptr);
+  std::string verdict;
+  if (rc == SQLITE_OK && (rc = sqlite3_step(stmt)) == SQLITE_ROW)
+    verdict = reinterpret_cast<const char*>(sqlite3_column_text(stmt, 0));
+  const std::string why = rc == SQLITE_ROW ? verdict : sqlite3_errmsg(db_);
+  sqlite3_finalize(stmt);
+  if (rc != SQLITE_ROW || verdict != "ok")
+    throw std::runtime_error(path_ + ": not an intact SQLite database (" + why + ")");
+}
+
+void SqliteDb::limit_size(int64_t bytes) {
+  int64_t pages = kNoPageCap;
+  if (bytes > 0) {
+    SqliteStatement size(*this, "PRAGMA page_size");
+    size.step();
+    pages = std::max<int64_t>(1, bytes / std::max<int64_t>(1, size.integer(0)));
+  }
+  SqliteStatement cap(*this, "PRAGMA max_page_count = " + std::to_string(pages));
+  cap.run();
 }
 
 int SqliteDb::changes() const { return sqlite3_changes(db_); }

@@ -10,7 +10,8 @@ struct sqlite3_stmt;
 
 namespace locomod {
 
-/// One open database file. Errors are std::runtime_error naming the file and what failed.
+/// One open database file. Errors are std::runtime_error naming the file and what failed;
+/// StorageFull (storage_full.h) when a write found no room.
 class SqliteDb {
  public:
   explicit SqliteDb(const std::string& path);
@@ -23,6 +24,12 @@ class SqliteDb {
   /// Rows changed by the last INSERT, UPDATE or DELETE.
   int changes() const;
   const std::string& path() const { return path_; }
+  /// Throws, naming the file, unless SQLite finds it intact (PRAGMA quick_check): a file that is
+  /// not a database, or one damaged, fails here rather than at the first query that touches it.
+  void check_intact();
+  /// Caps the file at about `bytes` (PRAGMA max_page_count; never below its size now), so that
+  /// writes beyond fail as on a full disk; 0 lifts the cap.
+  void limit_size(int64_t bytes);
   sqlite3* handle() const { return db_; }
   [[noreturn]] void fail(const std::string& what) const;
 

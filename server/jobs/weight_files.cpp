@@ -6,10 +6,19 @@
 #include <spdlog/spdlog.h>
 
 #include "core/weight_set_io.h"
+#include "server/jobs/storage_full.h"
 
 namespace locomod {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+/// Less room than this left after a failed write: the disk was full (ENOSPC does not survive
+/// write_file_atomically's message; a weight set is a few kB).
+constexpr std::uintmax_t kFullBelowBytes = 1 << 20;
+
+}  // namespace
 
 WeightFiles::WeightFiles(std::string root) : root_(std::move(root)), thread_([this] { work(); }) {
   fs::create_directories(root_);
@@ -31,10 +40,17 @@ std::string WeightFiles::path(const std::string& job_id, const std::string& kind
 }
 
 void WeightFiles::write(const std::string& job_id, const Sets& s) const {
-  fs::create_directories(root_ + "/" + job_id);
-  write_weight_set(path(job_id, "latest"), s.latest);
-  write_weight_set(path(job_id, "best_mean"), s.best_mean);
-  write_weight_set(path(job_id, "best_max"), s.best_max);
+  try {
+    fs::create_directories(root_ + "/" + job_id);
+    write_weight_set(path(job_id, "latest"), s.latest);
+    write_weight_set(path(job_id, "best_mean"), s.best_mean);
+    write_weight_set(path(job_id, "best_max"), s.best_max);
+  } catch (const std::exception& e) {
+    std::error_code ec;
+    const fs::space_info room = fs::space(root_, ec);
+    if (!ec && room.available < kFullBelowBytes) throw StorageFull(e.what());
+    throw;
+  }
 }
 
 void WeightFiles::write_later(const TrainingRun& run) {

@@ -24,7 +24,8 @@ class WeightFiles {
 
   /// Queues the run's current weight sets, replacing any older ones pending for the job.
   void write_later(const TrainingRun& run);
-  /// Writes the run's weight sets before returning (and drops older pending ones).
+  /// Writes the run's weight sets before returning (and drops older pending ones); StorageFull
+  /// when a write failed with its file system full.
   void write_now(const TrainingRun& run);
   /// Drops the job's pending writes and deletes its folder.
   void remove(const std::string& job_id);

@@ -51,3 +51,12 @@ add_custom_target(bench_deploy_timing
   DEPENDS locomod locomod_plugins
   USES_TERMINAL
   COMMENT "locomod run at 60 Hz for 120 s: deadline misses, lateness and compute percentiles")
+
+# Refusals by cost: the largest plans and campaigns under the body limit against `locomod serve`,
+# time to the 400 and the server's peak memory growth (docs/server.md, "Limits").
+# `cmake --build <build> --target bench_refusals_run`.
+add_executable(bench_refusals bench_refusals.cpp)
+target_link_libraries(bench_refusals PRIVATE locomod_server PkgConfig::HTTPLIB)
+target_compile_definitions(bench_refusals PRIVATE LOCOMOD_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(bench_refusals locomod locomod_plugins)
+add_custom_target(bench_refusals_run COMMAND $<TARGET_FILE:bench_refusals> DEPENDS bench_refusals USES_TERMINAL)

@@ -25,9 +25,14 @@
 #include "server/evaluation/evaluation_replay.h"
 #include "server/execution/controller_assembly.h"
 #include "server/execution/training_job.h"
+#include "server/campaigns/campaign.h"
+#include "server/jobs/campaign_service.h"
+#include "server/jobs/eval_service.h"
 #include "server/jobs/http_api.h"
 #include "sim/robot_config.h"
 #include "sim/scene_loader.h"
+// Last: httplib brings glibc's <resolv.h>, whose macros break the Eigen headers above.
+#include "server/jobs/http_support.h"
 
 using namespace locomod;
 namespace fs = std::filesystem;
@@ -206,6 +211,116 @@ TEST_CASE("fuzz: mutated HTTP requests get an answer below 500 and leave the ser
   CHECK(raw_status(port, "GET /health HTTP/1.1\r\nHost: x\r\n\r\n") == 200);
   // Whatever was accepted is a job that parses and trains; nothing else was stored.
   for (const JobSummary& j : service.list()) CHECK_FALSE(j.behaviour.empty());
+  api.stop();
+  server.join();
+}
+
+namespace {
+
+/// Rollouts that wait until they are abandoned: plans the fuzzer gets accepted stay queued or
+/// running, costing nothing, until the services stop.
+class IdleExecutor : public Executor {
+ public:
+  std::vector<RolloutOutcome> run(const std::string&, const RolloutJob&, const std::vector<RolloutTask>&,
+                                  const std::atomic<bool>* abandon) override {
+    while (!(abandon && abandon->load())) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    return {};
+  }
+  void forget(const std::string&) override {}
+  int workers() const override { return 1; }
+};
+
+/// A plan of `cases` cases, each swept over `params` parameters of `values` values: the sizes
+/// the arithmetic must refuse without building anything.
+nlohmann::json swept_plan(size_t cases, size_t params, size_t values, size_t seeds) {
+  nlohmann::json set = nlohmann::json::object();
+  for (size_t p = 0; p < params; ++p)
+    for (size_t v = 0; v < values; ++v) set["plate_height" + std::to_string(p)].push_back(0.01 + 1e-4 * v);
+  nlohmann::json c = nlohmann::json::array();
+  for (size_t i = 0; i < cases; ++i)
+    c.push_back({{"name", "c" + std::to_string(i)}, {"scene", "obstacle"}, {"set", set},
+                 {"seeds", {{"from", 0}, {"count", seeds}}}});
+  return {{"format", "locomod.eval"}, {"version", 1}, {"controller", "weights/morf/base.json"}, {"cases", c}};
+}
+
+}  // namespace
+
+TEST_CASE("fuzz: mutated, huge and deep plans and campaigns get an answer below 500", "[fuzz]") {
+  const test::TempDir dir("fuzz-plans");
+  JobServiceOptions options;
+  options.data_dir = dir.path() + "/data";
+  JobService jobs(options, test::plugins(), std::make_shared<IdleExecutor>());
+  EvalServiceOptions eo;
+  eo.data_dir = options.data_dir;
+  EvalService evals(eo, jobs);
+  CampaignService campaigns(jobs, options.data_dir, &evals);
+  ApiServices services{jobs};
+  services.evals = &evals;
+  services.campaigns = &campaigns;
+  HttpApi api(services, "");
+  const int port = api.bind("127.0.0.1", 0);
+  std::thread server([&] { api.serve(); });
+  httplib::Client client("127.0.0.1", port);
+  client.set_read_timeout(5, 0);
+  REQUIRE(test::eventually([&] { return bool(client.Get("/health")); }));
+
+  fuzz::JsonMutator m(kSeed ^ 0x9a11);
+  const std::vector<std::string> plans = corpus("docs/plans");
+  const std::string campaign_file = inline_campaign_file(std::string(LOCOMOD_TEST_SOURCE_DIR) + "/jobs/morf/campaign.json").dump();
+  const int n = int(600 * kScale);
+  int requests = 0, accepted = 0, refused = 0, failures = 0;
+  const auto send = [&](const std::string& route, const std::string& body) {
+    ++requests;
+    const auto r = client.Post(route.c_str(), body, "application/json");
+    if (!r || r->status >= 500) {
+      ++failures;
+      INFO(route << " (seed " << kSeed << "): " << printable(body, 600));
+      FAIL_CHECK((r ? "answered " + std::to_string(r->status) : std::string("no answer within 5 s")));
+      return;
+    }
+    (r->status < 300 ? accepted : refused)++;
+  };
+  for (int i = 0; i < n; ++i) {
+    const std::string plan = m.mutate(plans[m.pick(plans.size())]);
+    switch (m.pick(4)) {
+      case 0: send("/campaigns", m.mutate(campaign_file)); break;
+      case 1: {  // a mutated plan as a campaign's evaluation step
+        nlohmann::json c = nlohmann::json::parse(campaign_file);
+        const nlohmann::json p = nlohmann::json::parse(plan, nullptr, false);
+        c["steps"].push_back({{"id", "eval"}, {"eval", p.is_discarded() ? nlohmann::json(plan) : p}});
+        send("/campaigns", c.dump());
+        break;
+      }
+      default: send("/evals", plan); break;
+    }
+  }
+  // Huge: the largest sweeps and seed counts that fit the body limit, alone and as campaign steps.
+  const std::vector<nlohmann::json> huge = {swept_plan(1, 4, 56, 1), swept_plan(1, 4, 25000, 100000),
+                                            swept_plan(100, 1, 1, 100000), swept_plan(3000, 2, 3, 3)};
+  for (const nlohmann::json& p : huge) {
+    REQUIRE(p.dump().size() < http::kMaxBody);
+    send("/evals", p.dump());
+    nlohmann::json c = nlohmann::json::parse(campaign_file);
+    c["steps"].push_back({{"id", "eval"}, {"eval", p}});
+    if (c.dump().size() < http::kMaxBody) send("/campaigns", c.dump());
+  }
+  // Deep: nesting where a plan or a campaign takes an object or an array.
+  for (const size_t depth : {10, 100, 1000, 100000}) {
+    const std::string deep = std::string(depth, '[') + std::string(depth, ']');
+    if (depth <= 1000) {  // within what this side's JSON can hold; the server refuses deeper text itself
+      nlohmann::json p = swept_plan(1, 1, 2, 1);
+      p["cases"][0]["set"]["plate_height0"] = nlohmann::json::parse(deep);
+      send("/evals", p.dump());
+    }
+    send("/evals", R"({"format": "locomod.eval", "version": 1, "cases": )" + deep + "}");
+    send("/campaigns", R"({"format": "locomod.campaign", "version": 1, "steps": [{"id": "e", "eval": )" + deep + "}]}");
+  }
+  std::printf("fuzz plans and campaigns: %d requests (seed %llu): %d accepted, %d refused, %d crashes, hangs or 5xx\n",
+              requests, static_cast<unsigned long long>(kSeed), accepted, refused, failures);
+  CHECK(requests >= n + int(huge.size()) + 11);  // each campaign with a huge step too, where it fits the limit
+  CHECK(failures == 0);
+  CHECK(refused > 0);
+  CHECK(client.Get("/health")->status == 200);
   api.stop();
   server.join();
 }

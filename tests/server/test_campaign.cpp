@@ -22,7 +22,8 @@ Campaign parse(const nlohmann::json& j) {
   const DefinitionReader no_files = [](const std::string& path, JobPaths&) -> nlohmann::json {
     throw std::runtime_error("no such file: " + path);
   };
-  return parse_campaign(j, "c.json", plugins(), kHome, no_files);
+  const EvalLimits limits;
+  return parse_campaign(j, "c.json", plugins(), kHome, no_files, &limits);
 }
 std::string problems_of(const nlohmann::json& j) {
   try {

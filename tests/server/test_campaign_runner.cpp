@@ -20,7 +20,7 @@ Campaign parse(nlohmann::json steps) {
   const nlohmann::json j = {{"format", "locomod.campaign"}, {"version", 1}, {"name", "t"}, {"steps", std::move(steps)}};
   return parse_campaign(j, "c.json", *plugins(), kHome, [](const std::string& p, JobPaths&) -> nlohmann::json {
     throw std::runtime_error(p);
-  });
+  }, nullptr);
 }
 /// Counts iterations and step changes; can stop the run after a given number of iterations.
 struct Recorder : CampaignProgress {

@@ -5,6 +5,7 @@
 #include "core/weight_set_io.h"
 #include "server/execution/local_pool.h"
 #include "server/jobs/campaign_service.h"
+#include "server/jobs/campaign_store.h"
 #include "server/jobs/eval_service.h"
 #include "server_test_support.h"
 // Last: httplib brings glibc's <resolv.h>, whose macros break the Eigen headers above.
@@ -34,6 +35,19 @@ const nlohmann::json kCampaign = {
       {{"id", "obstacle"}, {"job", job("obstacle")}, {"with", {{"base", "@base"}}}},
       {{"id", "gait"}, {"damped_gait", {{"base", "@base"}, {"damping", 0.5}, {"behaviour", "wall"}}}},
       {{"id", "wall"}, {"job", job("wall")}, {"with", {{"base", "@base"}, {"initial", "@gait"}, {"modules", {"@obstacle"}}}}}}}};
+
+/// An evaluation step "big" after a one-iteration base job, running `plan` on its weights.
+nlohmann::json campaign_evaluating(nlohmann::json plan) {
+  plan["format"] = "locomod.eval";
+  plan["version"] = 1;
+  plan["controller"] = "@base";
+  return {{"format", "locomod.campaign"},
+          {"version", 1},
+          {"name", "big"},
+          {"steps",
+           {{{"id", "base"}, {"job", {{"behaviour", "base"}, {"iterations", 1}, {"rollouts", 2}, {"rollout_seconds", 0.5}}}},
+            {{"id", "big"}, {"eval", plan}}}}};
+}
 
 bool ends(CampaignService& c, const std::string& id, const std::string& state) {
   return test::eventually([&] { return c.status(id)->at("state") == state; }, 20000ms);
@@ -173,4 +187,56 @@ TEST_CASE("campaign service: an evaluation step runs on the eval service with th
   const auto report = evals.report_file(walk["eval"], "report.json");
   REQUIRE(report);
   CHECK(read_json_file(*report)["rollouts"].size() == 2);
+}
+
+TEST_CASE("campaign service: an evaluation step too big to run is refused with the campaign, naming its field",
+          "[campaign_service]") {
+  test::TempDir dir("campaigns");
+  JobService jobs(options(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>());
+  EvalServiceOptions eo;
+  eo.data_dir = dir.path();
+  EvalService evals(eo, jobs);
+  CampaignService campaigns(jobs, dir.path(), &evals);
+  // The audit's: 100 cases x 100,000 seeds, each case within the seed limit.
+  nlohmann::json cases = nlohmann::json::array();
+  for (int i = 0; i < 100; ++i)
+    cases.push_back({{"name", "c" + std::to_string(i)}, {"scene", "base"}, {"seeds", {{"from", 0}, {"count", 100000}}}});
+  try {
+    campaigns.submit(campaign_evaluating({{"cases", cases}}));
+    FAIL("accepted");
+  } catch (const JobError& e) {
+    REQUIRE(e.problems().size() == 1);
+    CHECK_THAT(e.problems()[0], Catch::Contains("field 'steps[1].eval.cases': 10000000 rollouts in all, at most 100000"));
+  }
+  CHECK(campaigns.list().empty());
+  CHECK(jobs.list().empty());
+}
+
+TEST_CASE("campaign service: a stored step that cannot run fails with its reason and the server goes on",
+          "[campaign_service]") {
+  test::TempDir dir("campaigns");
+  // 4 x 56 sweep values (9.8 M points): stored by a server with no limits, read by one with them.
+  // The parameters are no scene's: were the plan built before its cost is checked, the step
+  // would fail on them (or take the server's memory).
+  nlohmann::json set = nlohmann::json::object();
+  for (const char* p : {"a", "b", "c", "d"})
+    for (int i = 0; i < 56; ++i) set[p].push_back(i);
+  const nlohmann::json file = campaign_evaluating({{"cases", {{{"scene", "base"}, {"seeds", {1}}, {"set", set}}}}});
+  CampaignStore(dir.path() + "/locomod.db").create("00000000000000aa", "big", file);
+  JobService jobs(options(dir.path()), test::plugins(), std::make_shared<LocalPool>(test::plugins(), 2));
+  EvalServiceOptions eo;
+  eo.data_dir = dir.path();
+  EvalService evals(eo, jobs);
+  CampaignService campaigns(jobs, dir.path(), &evals);
+  REQUIRE(ends(campaigns, "00000000000000aa", "failed"));
+  const nlohmann::json status = *campaigns.status("00000000000000aa");
+  CHECK(status["steps"][0]["state"] == "done");
+  CHECK(status["steps"][1]["state"] == "failed");
+  CHECK_THAT(status["steps"][1]["error"].get<std::string>(), Catch::Contains("9834496 sweep points"));
+  CHECK_THAT(status["error"].get<std::string>(), Catch::StartsWith("step 'big': "));
+  CHECK_THAT(status["error"].get<std::string>(), Catch::Contains("rollouts, at most 100000"));
+  // Alive: a campaign within the limits still runs to the end.
+  const std::string ok = campaigns.submit(campaign_evaluating(
+      {{"cases", {{{"scene", "base"}, {"seconds", 0.5}, {"seeds", {1}}}}}}));
+  CHECK(ends(campaigns, ok, "done"));
 }

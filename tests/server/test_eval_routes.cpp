@@ -145,3 +145,23 @@ TEST_CASE("eval routes: an API given no evaluation service has no /evals", "[eva
   api.stop();
   serving.join();
 }
+
+TEST_CASE("eval routes: a plan whose sweep makes 9.8 million rollouts is refused by its count, naming the case",
+          "[eval_routes]") {
+  Fixture f;
+  // The audit's 3 kB plan, with parameters no scene has: a server that built the sweep before
+  // counting it would answer about those (or die of memory); this one counts first.
+  nlohmann::json plan = test::tree_plan();
+  nlohmann::json set = nlohmann::json::object();
+  for (const char* p : {"a", "b", "c", "d"})
+    for (int i = 0; i < 56; ++i) set[p].push_back(0.001 * i);
+  plan["cases"] = {{{"scene", "obstacle"}, {"seeds", {1}}, {"set", set}}};
+  CHECK(plan.dump().size() < 4000);
+  const auto r = f.post("/evals", plan);
+  REQUIRE(r->status == 400);
+  const nlohmann::json b = Fixture::body(r);
+  REQUIRE(b["problems"].size() == 1);
+  CHECK_THAT(b["problems"][0].get<std::string>(),
+             Catch::Contains("field 'cases[0]': 2 controllers x 9834496 sweep points x 1 seeds = 19668992 rollouts"));
+  CHECK(Fixture::body(f.client->Get("/evals"))["evals"].empty());
+}

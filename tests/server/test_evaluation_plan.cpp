@@ -173,3 +173,27 @@ TEST_CASE("a plan's names go through its PlanNames: as written, or refused namin
   };
   CHECK_THROWS_WITH(parse_eval_plan(j, "plan.json", refusing), Catch::Contains("cases[1].scene': no posture here"));
 }
+
+TEST_CASE("a plan over the limits is refused by its cost before a scene or a seed list is made") {
+  PlanFixture f;
+  using J = nlohmann::json;
+  // 4 x 56 swept values of parameters no scene has, in a scene that does not exist: building
+  // anything first would fail on the scene (or take gigabytes); the cost is what is refused.
+  const auto huge = [](J& j) {
+    J set = J::object();
+    for (const char* p : {"a", "b", "c", "d"}) {
+      set[p] = J::array();
+      for (int i = 0; i < 56; ++i) set[p].push_back(i);
+    }
+    j["cases"][0] = {{"scene", "moon"}, {"seeds", {{"from", 0}, {"count", 100000}}}, {"set", set}};
+  };
+  check_error(f, huge, {"'cases[0]'", "rollouts, at most 100000"});
+  // The limits are the caller's: the same plan within raised ones fails on what it names.
+  nlohmann::json j = test::twelve_rollout_plan();
+  j["cases"][0]["seeds"] = {{"from", 0}, {"count", 3000}};  // 2 x 3000 + 6 rollouts
+  CHECK_THROWS_WITH(parse_eval_plan(j, "plan.json", f.dir.path(), EvalLimits{6005, 1e9, 1e9}),
+                    Catch::Contains("6006 rollouts in all, at most 6005"));
+  CHECK(parse_eval_plan(j, "plan.json", f.dir.path(), EvalLimits{6006, 1e9, 1e9}).cases[0].seeds.size() == 3000);
+  check_error(f, [](J& j) { j["cases"][0]["record"] = {101, 102, 103}; j["cases"][0]["seconds"] = 3600; },
+              {"'cases[0]'", "bytes of recordings"});
+}

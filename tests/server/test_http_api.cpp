@@ -421,3 +421,17 @@ TEST_CASE("http api: Range headers are ignored, the answer is the whole JSON", "
     CHECK(r->body == plugins);
   }
 }
+
+TEST_CASE("http api: with no room to store, a submission answers 507 and the server goes on", "[http_api]") {
+  Fixture f;
+  f.service.limit_storage(1);  // the pages there are: a few jobs fit in their free room, then none
+  int status = 0;
+  for (int i = 0; i < 200 && status != 507; ++i) status = f.client->Post("/jobs", kJob, "application/json")->status;
+  REQUIRE(status == 507);
+  const auto r = f.client->Post("/jobs", kJob, "application/json");
+  CHECK(r->status == 507);
+  CHECK(f.body(r)["error"] == "the server has no room to store this now (disk full); try again later");
+  CHECK(f.client->Get("/health")->status == 200);
+  f.service.limit_storage(0);
+  CHECK(f.client->Post("/jobs", kJob, "application/json")->status == 201);
+}

@@ -1,11 +1,13 @@
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <condition_variable>
 #include <mutex>
 
 #include "core/home.h"
 #include "core/weight_set_io.h"
 #include "server/jobs/job_service.h"
+#include "server/jobs/storage_full.h"
 #include "server_test_support.h"
 
 using namespace locomod;
@@ -213,4 +215,104 @@ TEST_CASE("job service: a job's definition is its resolved job and the file as s
   CHECK((*d)["job"]["iterations"] == 8);
   CHECK((*d)["job"]["robot"] == "morf");
   CHECK_FALSE(service.definition("0123456789abcdef").has_value());
+}
+
+namespace {
+
+/// Fake rollouts that wait for open(): lets a test change the disk while a job is running.
+class GatedExecutor : public test::FakeExecutor {
+ public:
+  std::vector<RolloutOutcome> run(const std::string& id, const RolloutJob& job, const std::vector<RolloutTask>& tasks,
+                                  const std::atomic<bool>* abandon) override {
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (!open_ && !(abandon && abandon->load())) opened_.wait_for(lock, 10ms);
+    lock.unlock();
+    return FakeExecutor::run(id, job, tasks, abandon);
+  }
+  void open() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    open_ = true;
+    opened_.notify_all();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable opened_;
+  bool open_ = false;
+};
+
+/// 64 rollout rows per iteration: more than the free room in the pages there are.
+const nlohmann::json kWideJob =
+    nlohmann::json::parse(R"({"behaviour": "base", "iterations": 4, "rollouts": 64, "seed": 7})");
+
+}  // namespace
+
+TEST_CASE("job service: a full disk pauses a job with the reason shown, and it ends done once there is room",
+          "[job_service]") {
+  test::TempDir dir("service");
+  JobServiceOptions o = options(dir.path());
+  o.storage_retry_s = 0.05;
+  std::vector<JobSummary> seen;
+  std::mutex seen_mutex;
+  JobEvents events;
+  events.changed = [&](const JobSummary& j) {
+    std::lock_guard<std::mutex> lock(seen_mutex);
+    seen.push_back(j);
+  };
+  auto executor = std::make_shared<GatedExecutor>();
+  JobService service(o, test::plugins(), executor, events);
+  const std::string id = service.submit(kWideJob);
+  REQUIRE(reaches(service, id, JobStatus::running));
+  service.limit_storage(1);
+  executor->open();
+  REQUIRE(reaches(service, id, JobStatus::paused));
+  const JobSummary paused = *service.get(id);
+  CHECK_THAT(paused.error, Catch::StartsWith("paused: no room to store its progress ("));
+  CHECK_THAT(paused.error, Catch::Contains("tries again every 0.05 s"));
+  CHECK_THAT(paused.error, !Catch::Contains(std::filesystem::absolute(dir.path()).string()));
+  CHECK_THAT(paused.error, !Catch::Contains(dir.path() + "/"));
+  CHECK(service.list()[0].status == JobStatus::paused);
+  {
+    std::lock_guard<std::mutex> lock(seen_mutex);
+    CHECK(std::any_of(seen.begin(), seen.end(), [](const JobSummary& j) { return j.status == JobStatus::paused; }));
+  }
+  service.limit_storage(0);  // room again: the next retry goes on from the last committed iteration
+  REQUIRE(reaches(service, id, JobStatus::done));
+  CHECK(service.get(id)->iteration == 4);
+  CHECK(service.get(id)->error.empty());
+  CHECK(service.curve(id).size() == 4);
+}
+
+TEST_CASE("job service: a paused job can be cancelled", "[job_service]") {
+  test::TempDir dir("service");
+  JobServiceOptions o = options(dir.path());
+  o.storage_retry_s = 3600;  // no retry within the test
+  auto executor = std::make_shared<GatedExecutor>();
+  JobService service(o, test::plugins(), executor);
+  const std::string id = service.submit(kWideJob);
+  REQUIRE(reaches(service, id, JobStatus::running));
+  service.limit_storage(1);
+  executor->open();
+  REQUIRE(reaches(service, id, JobStatus::paused));
+  service.limit_storage(0);
+  CHECK(service.cancel(id));
+  CHECK(service.get(id)->status == JobStatus::cancelled);
+}
+
+TEST_CASE("job service: a submission that finds no room is StorageFull and stores nothing", "[job_service]") {
+  test::TempDir dir("service");
+  JobService service(options(dir.path()), test::plugins(), std::make_shared<GatedExecutor>());
+  service.limit_storage(1);  // the pages there are: a few jobs fit in their free room, then none
+  size_t stored = 0;
+  bool full = false;
+  for (int i = 0; i < 200 && !full; ++i) {
+    try {
+      service.submit(kJob);
+      ++stored;
+    } catch (const StorageFull&) {
+      full = true;
+    }
+  }
+  CHECK(full);
+  CHECK(service.list().size() == stored);
 }

@@ -1,6 +1,10 @@
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+#include <fstream>
+
 #include "server/jobs/job_store.h"
+#include "server/jobs/storage_full.h"
 #include "server/training/training_run.h"
 #include "server_test_support.h"
 
@@ -111,11 +115,13 @@ TEST_CASE("job store: unfinished jobs in submission order - remove cascades", "[
 }
 
 TEST_CASE("job store: status names round-trip and unknown ones are refused", "[job_store]") {
-  for (JobStatus s : {JobStatus::queued, JobStatus::running, JobStatus::done, JobStatus::failed, JobStatus::cancelled})
+  for (JobStatus s : {JobStatus::queued, JobStatus::running, JobStatus::done, JobStatus::failed, JobStatus::cancelled,
+                     JobStatus::paused})
     CHECK(job_status_from_string(to_string(s)) == s);
-  CHECK_THROWS_WITH(job_status_from_string("paused"), Catch::Contains("paused"));
+  CHECK_THROWS_WITH(job_status_from_string("sleeping"), Catch::Contains("sleeping"));
   CHECK(is_final(JobStatus::cancelled));
   CHECK_FALSE(is_final(JobStatus::running));
+  CHECK_FALSE(is_final(JobStatus::paused));
 }
 
 TEST_CASE("job store: the summary names the robot, load gives the submitted file, curves start where asked", "[job_store]") {
@@ -132,4 +138,75 @@ TEST_CASE("job store: the summary names the robot, load gives the submitted file
   REQUIRE(tail.size() == 2);
   CHECK(tail[0] == store.curve("r")[1]);
   CHECK(store.curve("r", 3).empty());
+}
+
+TEST_CASE("job store: an empty, foreign or damaged locomod.db is refused naming it; a missing one is made",
+          "[job_store]") {
+  test::TempDir dir("store");
+  const std::string path = dir.path() + "/locomod.db";
+  const auto refusal = [&] {
+    try {
+      JobStore store(path);
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string("opened");
+  };
+  CHECK(refusal() == "opened");  // fresh: made, with its tables
+  {
+    JobStore store(path);
+    store.create("0123456789abcdef", tiny_job(), nlohmann::json::object());
+  }
+  CHECK(refusal() == "opened");
+  CHECK(JobStore(path).list().size() == 1);
+
+  std::ofstream(path, std::ios::trunc).close();  // zero bytes, as a full disk or a bad copy leaves it
+  CHECK_THAT(refusal(), Catch::StartsWith(path) && Catch::Contains("empty file (0 bytes)"));
+  CHECK(std::filesystem::file_size(path) == 0);  // left as it was
+
+  std::ofstream(path, std::ios::trunc) << std::string(4096, 'x');  // not SQLite
+  CHECK_THAT(refusal(), Catch::StartsWith(path) && Catch::Contains("not an intact SQLite database"));
+
+  std::filesystem::remove(path);
+  {
+    SqliteDb other(path);  // another program's database
+    other.exec("CREATE TABLE users (name TEXT); INSERT INTO users VALUES ('x')");
+  }
+  CHECK_THAT(refusal(), Catch::StartsWith(path) && Catch::Contains("another program's database") &&
+                            Catch::Contains("users"));
+  std::filesystem::remove(path);
+  {
+    SqliteDb other(path);
+    other.exec("PRAGMA application_id = 42; CREATE TABLE jobs (id TEXT)");
+  }
+  CHECK_THAT(refusal(), Catch::Contains("application_id 42"));
+}
+
+TEST_CASE("job store: a database of an earlier version (no mark, our tables) is ours", "[job_store]") {
+  test::TempDir dir("store");
+  const std::string path = dir.path() + "/locomod.db";
+  {
+    JobStore store(path);
+    store.create("0123456789abcdef", tiny_job(), nlohmann::json::object());
+  }
+  SqliteDb(path).exec("PRAGMA application_id = 0");
+  CHECK(JobStore(path).list().size() == 1);
+}
+
+TEST_CASE("job store: past its size cap a commit is StorageFull and changes nothing", "[job_store]") {
+  test::TempDir dir("store");
+  JobStore store(dir.path() + "/locomod.db");
+  // 64 rollout rows: more than the free room in the pages there are, so the commit needs new ones.
+  const TrainingJob job = parse_job(nlohmann::json::parse(R"({"behaviour": "base", "rollouts": 64, "iterations": 3})"),
+                                    "test", *test::plugins(), {});
+  store.create("0123456789abcdef", job, nlohmann::json::object());
+  TrainingRun run("0123456789abcdef", job);
+  store.limit_size(1);
+  const IterationRecord r = step(run);
+  CHECK_THROWS_AS(store.commit_iteration(run_progress(run), r, 1.0), StorageFull);
+  CHECK(store.get("0123456789abcdef")->iteration == 0);
+  CHECK_THROWS_AS(store.create("0123456789abcdee", tiny_job(), nlohmann::json(std::string(100000, 'j'))), StorageFull);
+  store.limit_size(0);
+  store.commit_iteration(run_progress(run), r, 1.0);
+  CHECK(store.get("0123456789abcdef")->iteration == 1);
 }
