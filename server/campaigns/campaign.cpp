@@ -216,11 +216,15 @@ Campaign parse_campaign(const nlohmann::json& j, const std::string& origin, cons
   if (!j.is_object()) throw JobError(origin, {"top level: expected a JSON object"}, "campaign");
   Problems p;
   check_keys(j, kCampaignKeys, "", p);
-  if (j.value("format", "") != "locomod.campaign") p.add("format", "expected \"locomod.campaign\"");
-  if (j.value("version", 0) != 1) p.add("version", "expected 1");
+  // Compared as JSON: j.value() would throw on a value of another type (a 500 on the server).
+  if (!j.contains("format") || j["format"] != "locomod.campaign") p.add("format", "expected \"locomod.campaign\"");
+  if (!j.contains("version") || j["version"] != 1) p.add("version", "expected 1");
   Campaign c;
-  c.name = j.value("name", std::filesystem::path(origin).stem().string());
-  c.description = j.value("description", "");
+  for (const char* key : {"name", "description"})
+    if (j.contains(key) && !j[key].is_string()) p.add(key, "expected a string");
+  c.name = j.contains("name") && j["name"].is_string() ? j["name"].get<std::string>()
+                                                       : std::filesystem::path(origin).stem().string();
+  c.description = j.contains("description") && j["description"].is_string() ? j["description"].get<std::string>() : "";
   const nlohmann::json& steps = j.value("steps", nlohmann::json());
   if (!steps.is_array() || steps.empty() || steps.size() > kMaxSteps)
     p.add("steps", "expected a list of 1 to " + std::to_string(kMaxSteps) + " steps");

@@ -32,6 +32,7 @@
 #include "sim/robot_config.h"
 #include "sim/scene_loader.h"
 // Last: httplib brings glibc's <resolv.h>, whose macros break the Eigen headers above.
+#include "../server/api_test_support.h"
 #include "server/jobs/http_support.h"
 
 using namespace locomod;
@@ -258,16 +259,15 @@ TEST_CASE("fuzz: mutated, huge and deep plans and campaigns get an answer below 
   services.evals = &evals;
   services.campaigns = &campaigns;
   HttpApi api(services, "");
-  const int port = api.bind("127.0.0.1", 0);
-  std::thread server([&] { api.serve(); });
-  httplib::Client client("127.0.0.1", port);
+  test::Serving serving(api);
+  httplib::Client client("127.0.0.1", serving.port());
   client.set_read_timeout(5, 0);
   REQUIRE(test::eventually([&] { return bool(client.Get("/health")); }));
 
   fuzz::JsonMutator m(kSeed ^ 0x9a11);
   const std::vector<std::string> plans = corpus("docs/plans");
   const std::string campaign_file = inline_campaign_file(std::string(LOCOMOD_TEST_SOURCE_DIR) + "/jobs/morf/campaign.json").dump();
-  const int n = int(600 * kScale);
+  const int n = int(1500 * kScale);
   int requests = 0, accepted = 0, refused = 0, failures = 0;
   const auto send = [&](const std::string& route, const std::string& body) {
     ++requests;
@@ -288,14 +288,14 @@ TEST_CASE("fuzz: mutated, huge and deep plans and campaigns get an answer below 
         nlohmann::json c = nlohmann::json::parse(campaign_file);
         const nlohmann::json p = nlohmann::json::parse(plan, nullptr, false);
         c["steps"].push_back({{"id", "eval"}, {"eval", p.is_discarded() ? nlohmann::json(plan) : p}});
-        send("/campaigns", c.dump());
+        send("/campaigns", c.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
         break;
       }
       default: send("/evals", plan); break;
     }
   }
   // Huge: the largest sweeps and seed counts that fit the body limit, alone and as campaign steps.
-  const std::vector<nlohmann::json> huge = {swept_plan(1, 4, 56, 1), swept_plan(1, 4, 25000, 100000),
+  const std::vector<nlohmann::json> huge = {swept_plan(1, 4, 56, 1), swept_plan(1, 4, 20000, 100000),
                                             swept_plan(100, 1, 1, 100000), swept_plan(3000, 2, 3, 3)};
   for (const nlohmann::json& p : huge) {
     REQUIRE(p.dump().size() < http::kMaxBody);
@@ -321,6 +321,4 @@ TEST_CASE("fuzz: mutated, huge and deep plans and campaigns get an answer below 
   CHECK(failures == 0);
   CHECK(refused > 0);
   CHECK(client.Get("/health")->status == 200);
-  api.stop();
-  server.join();
 }

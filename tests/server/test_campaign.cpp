@@ -59,7 +59,7 @@ TEST_CASE("a resolved step has its with-fields and its references replaced by ou
 }
 
 TEST_CASE("campaign problems are all reported, each naming its field") {
-  const std::string p = problems_of({{"format", "locomod.campaign"}, {"version", 2}, {"colour", 1},
+  const std::string p = problems_of({{"format", "locomod.campaign"}, {"version", 2}, {"colour", 1}, {"description", {}},
                                      {"steps", {{{"id", "a"}, {"job", short_job("base")}},
                                                 {{"id", "a"}, {"job", short_job("base")}},
                                                 {{"id", "Bad Id"}, {"job", short_job("base")}},
@@ -67,6 +67,7 @@ TEST_CASE("campaign problems are all reported, each naming its field") {
                                                 {{"id", "two"}, {"job", short_job("base")}, {"eval", nlohmann::json::object()}}}}});
   CHECK_THAT(p, Catch::Contains("field 'version'"));
   CHECK_THAT(p, Catch::Contains("field 'colour': unknown key"));
+  CHECK_THAT(p, Catch::Contains("field 'description': expected a string"));  // a 500 on the server before
   CHECK_THAT(p, Catch::Contains("field 'steps[1].id': 'a' is also steps[0]"));
   CHECK_THAT(p, Catch::Contains("field 'steps[2].id'"));
   CHECK_THAT(p, Catch::Contains("field 'steps[3]': names no step 'ghost'"));

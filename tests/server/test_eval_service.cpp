@@ -207,7 +207,7 @@ TEST_CASE("a bad plan is refused naming the field, and nothing is stored", "[eva
                                                                      Contains("plate_colour") &&
                                                                      !Contains(locomod_home() + "/"));
   CHECK_THAT(refusal(evals, with("/cases/0/seeds", {{"from", 0}, {"count", 60000}})),
-             Contains("field 'cases'") && Contains("at most 100000"));
+             Contains("field 'cases[0]'") && Contains("240000 rollouts, at most 100000"));
   CHECK_THAT(refusal(evals, with("/version", 2)), Contains("version"));
   CHECK(evals.list().empty());
   CHECK_FALSE(std::filesystem::exists(dir.path() + "/data/evals"));
