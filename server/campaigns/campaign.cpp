@@ -211,15 +211,20 @@ WeightSet derive_weights(const CampaignStep& step, const nlohmann::json& resolve
 }
 
 Campaign parse_campaign(const nlohmann::json& j, const std::string& origin, const PluginRegistry& plugins,
-                        const JobPaths& inline_paths, const DefinitionReader& read) {
+                        const JobPaths& inline_paths, const DefinitionReader& read,
+                        const EvalLimits* eval_limits) {
   if (!j.is_object()) throw JobError(origin, {"top level: expected a JSON object"}, "campaign");
   Problems p;
   check_keys(j, kCampaignKeys, "", p);
-  if (j.value("format", "") != "locomod.campaign") p.add("format", "expected \"locomod.campaign\"");
-  if (j.value("version", 0) != 1) p.add("version", "expected 1");
+  // Compared as JSON: j.value() would throw on a value of another type (a 500 on the server).
+  if (!j.contains("format") || j["format"] != "locomod.campaign") p.add("format", "expected \"locomod.campaign\"");
+  if (!j.contains("version") || j["version"] != 1) p.add("version", "expected 1");
   Campaign c;
-  c.name = j.value("name", std::filesystem::path(origin).stem().string());
-  c.description = j.value("description", "");
+  for (const char* key : {"name", "description"})
+    if (j.contains(key) && !j[key].is_string()) p.add(key, "expected a string");
+  c.name = j.contains("name") && j["name"].is_string() ? j["name"].get<std::string>()
+                                                       : std::filesystem::path(origin).stem().string();
+  c.description = j.contains("description") && j["description"].is_string() ? j["description"].get<std::string>() : "";
   const nlohmann::json& steps = j.value("steps", nlohmann::json());
   if (!steps.is_array() || steps.empty() || steps.size() > kMaxSteps)
     p.add("steps", "expected a list of 1 to " + std::to_string(kMaxSteps) + " steps");
@@ -267,6 +272,9 @@ Campaign parse_campaign(const nlohmann::json& j, const std::string& origin, cons
       if (s.kind == StepKind::job) parse_job(resolved, origin + ": " + s.field, plugins, s.paths);
       if (s.kind == StepKind::derive && !is_reference(s.definition.at("base"))) derive_weights(s, resolved);
       if (s.kind == StepKind::eval && !resolved.is_object()) p.add(s.field + ".eval", "expected an evaluation plan");
+      else if (s.kind == StepKind::eval && eval_limits)
+        if (const auto problem = eval_cost_problem(resolved, *eval_limits, s.field + ".eval."))
+          p.list.push_back(s.field + " (" + s.id + "): " + *problem);
     } catch (const JobError& e) {
       for (const std::string& problem : e.problems()) p.list.push_back(s.field + " (" + s.id + "): " + problem);
     }
@@ -292,9 +300,9 @@ DefinitionReader reader_beside(const std::string& campaign_path) {
 
 }  // namespace
 
-Campaign read_campaign_file(const std::string& path, const PluginRegistry& plugins) {
+Campaign read_campaign_file(const std::string& path, const PluginRegistry& plugins, const EvalLimits& eval_limits) {
   const JobPaths campaign_paths{{std::filesystem::path(path).parent_path().string(), ".", locomod_home()}, false, ""};
-  return parse_campaign(read_json_file(path), path, plugins, campaign_paths, reader_beside(path));
+  return parse_campaign(read_json_file(path), path, plugins, campaign_paths, reader_beside(path), &eval_limits);
 }
 
 nlohmann::json inline_campaign_file(const std::string& path) {

@@ -12,6 +12,7 @@
 #include <spdlog/spdlog.h>
 
 #include "server/cli/commands.h"
+#include "server/cli/eval_limit_options.h"
 #include "server/cli/stop_signals.h"
 #include "server/cluster/redis_executor.h"
 #include "server/execution/local_pool.h"
@@ -36,6 +37,7 @@ struct ServeOptions {
   bool durable = false;
   HttpOptions http;
   int header_timeout_s = 10, keep_alive_timeout_s = 5;
+  EvalLimits eval_limits;
 };
 
 void split_listen(const std::string& listen, std::string& host, int& port) {
@@ -87,6 +89,7 @@ void serve(ServeOptions o) {
   EvalServiceOptions eo;
   eo.data_dir = o.data;
   eo.durable = o.durable;
+  eo.limits = o.eval_limits;  // evaluation steps of campaigns too
   eo.on_change = [&events](const nlohmann::json& e) { events.publish("eval", e); };
   EvalService evals(eo, service);  // after the job service, whose executor it uses: stops first
   CampaignService campaigns(service, o.data, &evals);
@@ -150,6 +153,7 @@ void register_serve(CLI::App& app) {
       ->check(CLI::Range(1, 4096))
       ->capture_default_str();
   cmd->add_flag("--durable", o->durable, "Sync every iteration's commit to disk (survives power loss; slower)");
+  add_eval_limit_options(cmd, o->eval_limits);
   cmd->callback([o] { serve(*o); });
 }
 

@@ -58,3 +58,11 @@ add_custom_target(bench_deploy_timing
 add_executable(bench_robot_file bench_robot_file.cpp)
 target_link_libraries(bench_robot_file PRIVATE locomod_sim)
 add_custom_target(bench_robot_file_run COMMAND $<TARGET_FILE:bench_robot_file> DEPENDS bench_robot_file USES_TERMINAL)
+# Refusals by cost: the largest plans and campaigns under the body limit against `locomod serve`,
+# time to the 400 and the server's peak memory growth (docs/server.md, "Limits").
+# `cmake --build <build> --target bench_refusals_run`.
+add_executable(bench_refusals bench_refusals.cpp)
+target_link_libraries(bench_refusals PRIVATE locomod_server PkgConfig::HTTPLIB)
+target_compile_definitions(bench_refusals PRIVATE LOCOMOD_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(bench_refusals locomod locomod_plugins)
+add_custom_target(bench_refusals_run COMMAND $<TARGET_FILE:bench_refusals> DEPENDS bench_refusals USES_TERMINAL)
