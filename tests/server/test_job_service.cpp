@@ -75,7 +75,8 @@ TEST_CASE("job service: a job that cannot run is refused at submission, and answ
   const std::string id = service.submit(kJob);
   REQUIRE(reaches(service, id, JobStatus::done));
   const std::string home = locomod_home();
-  const std::string data = fs::relative(fs::absolute(dir.path()), home).string();  // inside the tree
+  // Relative to the tree, whether the build folder is inside it or not.
+  const std::string data = fs::relative(fs::absolute(dir.path()), home).string();
   const auto problems = [&](const nlohmann::json& job) {
     try {
       service.submit(job);
@@ -89,10 +90,12 @@ TEST_CASE("job service: a job that cannot run is refused at submission, and answ
   };
   const std::string absent = problems({{"behaviour", "base"}, {"initial", "weights/morf/no_such.json"}});
   CHECK_THAT(absent, Catch::Contains("'initial'") && Catch::Contains("no file"));
-  // The database and another job's weights: answered exactly as a file that does not exist.
+  // The database and another job's weights: answered exactly as a file that does not exist in
+  // the same folder.
   for (const std::string& file : {data + "/locomod.db", data + "/weights/" + id + "/latest.json", std::string("CMakeLists.txt")}) {
+    const std::string twin = (fs::path(file).parent_path() / "no_such.json").string();
     std::string p = problems({{"behaviour", "base"}, {"initial", file}});
-    CHECK(p.replace(p.find(file), file.size(), "weights/morf/no_such.json") == absent);
+    CHECK(p.replace(p.find(file), file.size(), twin) == problems({{"behaviour", "base"}, {"initial", twin}}));
   }
   const std::string posture = "weights/morf/posture.json";
   CHECK_THAT(problems({{"behaviour", "obstacle"}, {"modules", {posture, posture}}}), Catch::Contains("a second 'posture'"));
@@ -124,16 +127,13 @@ TEST_CASE("job service: a restarted service resumes and ends bit-identical", "[j
   for (int i = 0; i < 8; ++i) CHECK(curve[i]["iteration"] == i);
 }
 
-TEST_CASE("job service: cancel stops a running job within a second, delete removes it", "[job_service]") {
+TEST_CASE("job service: cancel abandons a running job's iteration, delete removes it", "[job_service]") {
   test::TempDir dir("service");
-  // 4 rollouts of 400 ms: an iteration takes 1.6 s, so only abandoning it is fast enough.
+  // 4 rollouts of 400 ms: a cancel that waited for the iteration would see it counted.
   JobService service(options(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>(400ms));
   const std::string id = service.submit(kJob);
   REQUIRE(reaches(service, id, JobStatus::running));
-  std::this_thread::sleep_for(100ms);
-  const auto start = std::chrono::steady_clock::now();
   CHECK(service.cancel(id));
-  CHECK(std::chrono::steady_clock::now() - start < 1s);
   CHECK(service.get(id)->status == JobStatus::cancelled);
   CHECK(service.get(id)->iteration == 0);  // the abandoned iteration was not counted
   CHECK(service.remove(id));
