@@ -59,6 +59,7 @@ nlohmann::json report_json(const EvalPlan& plan, const std::vector<EvalRollout>&
                             {"successes", g.successes},
                             {"failed", g.failed},
                             {"success_rate", g.success_rate},
+                            {"success_ci95", {g.success_ci95.lo, g.success_ci95.hi}},
                             {"metrics", metrics}});
   }
   for (const EvalRollout& r : rollouts)

@@ -12,10 +12,11 @@
 namespace locomod {
 
 /// {"format": "locomod.eval-report", "version": 1, "plan", "controllers", "cases" (with their
-/// sweep points), "summary" (per controller, case and point: success rate, mean/sd of the
-/// summary metrics), "rollouts" (every rollout's metrics), "learning", "recordings" (per
-/// recorded rollout: controller, case, point, seed and its files under recordings/)}. No
-/// times or host names: the same plan gives the same document.
+/// sweep points), "summary" (per controller, case and point: success rate and its 95 % Wilson
+/// interval "success_ci95" [lo, hi], mean/sd of the summary metrics), "rollouts" (every
+/// rollout's metrics), "learning", "recordings" (per recorded rollout: controller, case, point,
+/// seed and its files under recordings/)}. No times or host names: the same plan gives the
+/// same document.
 nlohmann::json report_json(const EvalPlan& plan, const std::vector<EvalRollout>& rollouts,
                            const std::vector<EvalGroup>& groups, const std::vector<LearningCurves>& learning);
 

@@ -35,6 +35,7 @@ std::vector<EvalGroup> summarise(const std::vector<EvalRollout>& rollouts) {
         row.push_back(m[name].is_number() ? m[name].get<double>() : NAN);
     }
     g.success_rate = static_cast<double>(g.successes) / g.rollouts;
+    g.success_ci95 = wilson_interval(g.successes, g.rollouts);
     const CurveBand band = mean_and_sd(rows);
     for (size_t i = 0; i < summary_metrics().size(); ++i)
       g.metrics.emplace_back(summary_metrics()[i],

@@ -8,6 +8,7 @@
 
 #include "core/types.h"
 #include "server/evaluation/evaluation_runner.h"
+#include "server/evaluation/wilson_interval.h"
 
 namespace locomod {
 
@@ -20,12 +21,14 @@ struct MetricStats {
   double mean = 0, sd = 0;
 };
 
-/// The rollouts of one controller in one case at one sweep point, summarised. Metric
-/// statistics leave out rollouts whose physics failed (their metrics mean nothing).
+/// The rollouts of one controller in one case at one sweep point, summarised: the success rate
+/// with its 95 % Wilson interval. Metric statistics leave out rollouts whose physics failed
+/// (their metrics mean nothing).
 struct EvalGroup {
   size_t controller = 0, case_index = 0, point = 0;
   int rollouts = 0, successes = 0, failed = 0;
   double success_rate = 0;
+  RateInterval success_ci95;
   std::vector<std::pair<std::string, MetricStats>> metrics;  // summary_metrics() order
 };
 

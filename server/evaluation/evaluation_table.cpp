@@ -36,18 +36,18 @@ std::string report_table(const EvalPlan& plan, const std::vector<EvalGroup>& gro
     size_t point_width = 8;
     for (const SweepPoint& p : points) point_width = std::max(point_width, point_label(p).size() + 2);
     out += "case " + c.name + " (" + c.scene + ", " + std::to_string(c.seeds.size()) + " seeds)\n  ";
-    out += pad("point", point_width) + pad("controller", label_width) + pad("success", 18);
+    out += pad("point", point_width) + pad("controller", label_width) + pad("success [95% CI]", 30);
     for (const std::string& m : metrics) out += pad(m, 22);
     out += "\n";
     for (const EvalGroup& g : groups) {
       if (g.case_index != ci) continue;
-      // Failed rollouts are left out of the metric means, so say how many there were.
-      if (g.failed > 0)
-        std::snprintf(buf, sizeof buf, "%d/%d (%d failed)", g.successes, g.rollouts, g.failed);
-      else
-        std::snprintf(buf, sizeof buf, "%d/%d", g.successes, g.rollouts);
+      // The rate with its 95 % Wilson interval; failed rollouts are left out of the metric
+      // means, so say how many there were.
+      int n = std::snprintf(buf, sizeof buf, "%d/%d [%.0f-%.0f%%]", g.successes, g.rollouts, 100 * g.success_ci95.lo,
+                            100 * g.success_ci95.hi);
+      if (g.failed > 0) std::snprintf(buf + n, sizeof buf - n, " (%d failed)", g.failed);
       out += "  " + pad(point_label(points[g.point]), point_width) + pad(controllers[g.controller].label, label_width) +
-             pad(buf, 18);
+             pad(buf, 30);
       for (const std::string& m : metrics) {
         const auto it = std::find_if(g.metrics.begin(), g.metrics.end(), [&](const auto& s) { return s.first == m; });
         if (g.failed == g.rollouts)

@@ -10,8 +10,9 @@
 
 namespace locomod {
 
-/// One block per case: "point  controller  success  <metric mean +- sd>...", the metrics being
-/// the case's "plot" list (success_rate is the success column) and distance_m.
+/// One block per case: "point  controller  success [95% CI]  <metric mean +- sd>...", success
+/// as "9/10 [60-98%]" (the Wilson interval), the metrics being the case's "plot" list
+/// (success_rate is the success column) and distance_m.
 std::string report_table(const EvalPlan& plan, const std::vector<EvalGroup>& groups);
 
 }  // namespace locomod

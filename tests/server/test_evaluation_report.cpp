@@ -46,6 +46,10 @@ TEST_CASE("report.json carries every rollout and the summary, labelled") {
   CHECK(j["rollouts"][1]["failure"] == "physics blew up");
   REQUIRE(j["summary"].size() == 2);
   CHECK(j["summary"][0]["success_rate"] == 1.0);
+  REQUIRE(j["summary"][0]["success_ci95"].size() == 2);
+  CHECK(j["summary"][0]["success_ci95"][0].get<double>() == Approx(0.2065).margin(5e-4));  // 1/1
+  CHECK(j["summary"][0]["success_ci95"][1] == 1.0);
+  CHECK(j["summary"][1]["success_ci95"][0] == 0.0);
   CHECK(j["summary"][1]["failed"] == 1);
   CHECK(j["summary"][1]["metrics"]["distance_m"]["mean"].is_null());  // NaN: no valid rollout
 }

@@ -43,8 +43,12 @@ TEST_CASE("groups count successes and leave failed physics out of the statistics
   CHECK(g[0].successes == 1);
   CHECK(g[0].failed == 1);
   CHECK(g[0].success_rate == Approx(0.25));
+  CHECK(g[0].success_ci95.lo == Approx(wilson_interval(1, 4).lo));  // 1 of 4: [0.046, 0.699]
+  CHECK(g[0].success_ci95.hi == Approx(0.6994).margin(5e-4));
   CHECK(metric(g[0], "distance_m") == Approx(0.3));  // 0.4, 0.2, 0.3 without the failed 99
   CHECK(g[1].success_rate == 1.0);
+  CHECK(g[1].success_ci95.hi == 1.0);
+  CHECK(g[1].success_ci95.lo == Approx(wilson_interval(2, 2).lo));
   CHECK(metric(g[1], "distance_m") == Approx(0.6));
   CHECK(g[1].metrics.size() == summary_metrics().size());
 }

@@ -33,7 +33,8 @@ TEST_CASE("the table has a block per case with its plotted metrics and success c
   CHECK_THAT(t, Catch::Contains("case plates (obstacle, 2 seeds)"));
   CHECK_THAT(t, Catch::Contains("height_gained_m") && Catch::Contains("distance_m"));
   CHECK_THAT(t, Catch::Contains("plate_height=0.04") && Catch::Contains("2/2"));
-  CHECK_THAT(t, Catch::Contains("plate_height=0.06") && Catch::Contains("1/2"));
+  CHECK_THAT(t, Catch::Contains("plate_height=0.06") && Catch::Contains("1/2 [9-91%]"));  // Wilson, 95 %
+  CHECK_THAT(t, Catch::Contains("2/2 [34-100%]"));
   CHECK_THAT(t, Catch::Contains("0.025 +-"));  // mean height gained at 0.06: (0.02 + 0.03) / 2
 }
 
@@ -47,7 +48,7 @@ TEST_CASE("the table counts failed rollouts and shows no metric where every roll
     if (i != 0) r[i].failure = "fell off the scene";
   }
   const std::string t = report_table(plan, summarise(r));
-  CHECK_THAT(t, Catch::Contains("0/2 (1 failed)") && Catch::Contains("0/2 (2 failed)"));
+  CHECK_THAT(t, Catch::Contains("0/2 [0-66%] (1 failed)") && Catch::Contains("0/2 [0-66%] (2 failed)"));
   CHECK_THAT(t, Catch::Contains("2 +- "));  // the one sane rollout of gap 0.3
   CHECK_THAT(t, !Catch::Contains("nan"));
 }

@@ -22,6 +22,11 @@
     const parts = Object.keys(p).filter((k) => k !== skip).map((k) => k + '=' + p[k]);
     return parts.length ? parts.join(', ') : '';
   }
+  // " [77–96%]": the 95 % Wilson interval of the success rate (reports made before it have none).
+  function ciLabel(group) {
+    const ci = group.success_ci95;
+    return ci ? ' [' + Math.round(100 * ci[0]) + '–' + Math.round(100 * ci[1]) + '%]' : '';
+  }
   function stat(group, metric) {
     if (metric === 'success_rate') return { mean: group.success_rate, sd: null };
     return group.metrics[metric] || { mean: null, sd: null };
@@ -57,8 +62,9 @@
     Object.entries(c.remove_at).forEach(([m, t]) => extra.push(m + ' removed at ' + t + ' s'));
     root.appendChild(el('h3', { text: c.name + ' (' + c.scene + ', ' + c.seconds + ' s, ' + c.seeds.length + ' seeds' +
       (extra.length ? '; ' + extra.join('; ') : '') + ')' }));
-    root.appendChild(table(['point', 'controller', 'success', ''].concat(metrics.map((m) => m + ' (mean ± SD)')),
-      groups.map((g) => [pointLabel(g.point) || '–', g.controller, g.successes + '/' + g.rollouts,
+    root.appendChild(table(['point', 'controller', 'success [95% CI]', ''].concat(
+      metrics.map((m) => m + ' (mean ± SD)')),
+      groups.map((g) => [pointLabel(g.point) || '–', g.controller, g.successes + '/' + g.rollouts + ciLabel(g),
         el('span', { class: 'bar', style: 'width:' + Math.round(80 * g.success_rate) + 'px' })].concat(
         metrics.map((m) => fmt(stat(g, m).mean) + ' ± ' + fmt(stat(g, m).sd, 2))))));
   });
