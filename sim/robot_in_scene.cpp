@@ -81,8 +81,11 @@ std::string fell_off(const World& world, double lowest) {
 
 }  // namespace
 
-RobotInScene::RobotInScene(const RobotModel& robot, const Scene& scene, const Eigen::Vector3d& com_offset)
-    : scene_(scene), world_(robot, scene, com_offset) {
+RobotInScene::RobotInScene(const RobotModel& robot, const Scene& scene, const Eigen::Vector3d& com_offset,
+                           const RobotVariation& variation)
+    : scene_(scene),
+      variation_(variation),
+      world_(robot, scene, com_offset + Eigen::Vector3d(variation.com_offset.data()), variation.body_mass_scale) {
   ground_z_ = ground_below(world_, scene.start_position[0], scene.start_position[1], kProbeTop);
   control_dt_ = 1.0 / robot.config.physics.controller_rate_hz;
   lowest_surface_ = world_.scene().lowest_z();
@@ -96,7 +99,7 @@ void RobotInScene::place(const std::vector<double>& q) {
   start_ = drop_pose(world_, scene_, q);
   world_.reset_pose(start_, q);
   world_.hold_body(start_);
-  servos_ = std::make_unique<JointServos>(world_);
+  servos_ = std::make_unique<JointServos>(world_, variation_.servo_gain_scale, variation_.servo_latency_steps);
   sensors_ = std::make_unique<Sensors>(world_);
 }
 

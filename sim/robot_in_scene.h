@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sim/robot_model.h"
+#include "sim/rollout_randomisation.h"
 #include "sim/scene.h"
 #include "sim/sensors.h"
 #include "sim/servo.h"
@@ -20,8 +21,11 @@ namespace locomod::sim {
 /// read_hanging(), place() with those targets, then read() and advance() once per control step.
 class RobotInScene {
  public:
-  /// com_offset shifts the body's centre of mass (the scene's noise, drawn by the caller).
-  RobotInScene(const RobotModel& robot, const Scene& scene, const Eigen::Vector3d& com_offset);
+  /// com_offset shifts the body's centre of mass (the scene's noise, drawn by the caller);
+  /// `variation` changes the robot itself for this rollout (rollout_randomisation.h), its
+  /// com_offset added to the noise.
+  RobotInScene(const RobotModel& robot, const Scene& scene, const Eigen::Vector3d& com_offset,
+               const RobotVariation& variation = {});
 
   /// Puts the robot above its start with every joint at 0; returns where its body is.
   Eigen::Vector3d hang();
@@ -44,6 +48,7 @@ class RobotInScene {
 
  private:
   const Scene& scene_;
+  RobotVariation variation_;
   World world_;
   double ground_z_ = 0;
   double control_dt_ = 0;

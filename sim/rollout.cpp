@@ -1,6 +1,7 @@
 #include "sim/rollout.h"
 
 #include <cmath>
+#include <optional>
 #include <random>
 #include <stdexcept>
 
@@ -11,8 +12,14 @@
 
 namespace locomod::sim {
 
-RolloutResult run_rollout(const RobotModel& robot, const Scene& scene, Controller& controller,
+RolloutResult run_rollout(const RobotModel& robot, const Scene& given_scene, Controller& controller,
                           const RolloutOptions& options) {
+  // Only a randomised rollout copies its scene: the others run on the caller's as they always did.
+  const RolloutVariation variation = draw_variation(options.randomise, options.seed);
+  std::optional<Scene> varied;
+  if (options.randomise.any()) varied = varied_scene(given_scene, variation);
+  const Scene& scene = varied ? *varied : given_scene;
+
   if (controller.layout().leg_count() != robot.leg_count() ||
       controller.layout().joint_count() != robot.joint_count())
     throw std::invalid_argument("rollout: the controller drives " + std::to_string(controller.layout().leg_count()) +
@@ -31,7 +38,7 @@ RolloutResult run_rollout(const RobotModel& robot, const Scene& scene, Controlle
     for (int i = 0; i < 3; ++i) com_offset[i] = noise(rng);
   }
 
-  RobotInScene robot_in_scene(robot, scene, com_offset);
+  RobotInScene robot_in_scene(robot, scene, com_offset, variation.robot);
   const int steps = static_cast<int>(std::lround(options.seconds / robot_in_scene.control_dt()));
 
   activation.start(controller);

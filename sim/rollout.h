@@ -8,6 +8,7 @@
 #include "core/controller.h"
 #include "core/types.h"
 #include "sim/robot_model.h"
+#include "sim/rollout_randomisation.h"
 #include "sim/scene.h"
 
 namespace locomod::sim {
@@ -32,6 +33,8 @@ struct RolloutOptions {
   double settle_s = 1.3;
   std::vector<ModuleEvent> events;
   bool stop_at_goal = false;  // end once the body is in the scene's goal region: a course is done there
+  /// What this rollout draws from its seed beyond the scene (start pose, friction, mass, servos).
+  RolloutRandomisation randomise;
   Recorder* recorder = nullptr;  // when set, records every control step (costs nothing when not)
 };
 

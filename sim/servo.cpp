@@ -8,13 +8,28 @@
 
 namespace locomod::sim {
 
-JointServos::JointServos(World& world)
-    : world_(world), targets_(world.robot().joint_count()), setpoints_(world.robot().joint_count()) {
+JointServos::JointServos(World& world, double gain_scale, int latency_steps)
+    : world_(world),
+      gain_scale_(gain_scale),
+      latency_steps_(latency_steps),
+      targets_(world.robot().joint_count()),
+      setpoints_(world.robot().joint_count()) {
   sync();
+}
+
+void JointServos::command(const std::vector<double>& targets) {
+  if (latency_steps_ == 0) {
+    targets_ = targets;
+    return;
+  }
+  delayed_.push_back(targets);
+  targets_ = std::move(delayed_.front());
+  delayed_.pop_front();
 }
 
 void JointServos::sync() {
   for (size_t j = 0; j < targets_.size(); ++j) setpoints_[j] = targets_[j] = world_.joint_position(int(j));
+  delayed_.assign(latency_steps_, targets_);
 }
 
 void JointServos::apply() {
@@ -23,7 +38,8 @@ void JointServos::apply() {
   const double max_move = s.max_speed * world_.dt();
   for (int j = 0; j < static_cast<int>(targets_.size()); ++j) {
     setpoints_[j] += std::clamp(targets_[j] - setpoints_[j], -max_move, max_move);
-    const double torque = s.kp * (setpoints_[j] - world_.joint_position(j)) - s.kd * world_.joint_velocity(j);
+    const double torque =
+        gain_scale_ * (s.kp * (setpoints_[j] - world_.joint_position(j)) - s.kd * world_.joint_velocity(j));
     body.addJointTorque(world_.robot().joint_link[j] - 1, std::clamp(torque, -s.max_torque, s.max_torque));
   }
 }

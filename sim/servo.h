@@ -3,6 +3,7 @@
 // PD torque, limited to the stall torque, tracks the set-point.
 #pragma once
 
+#include <deque>
 #include <vector>
 
 #include "core/types.h"
@@ -16,11 +17,14 @@ class World;
 /// they made the solver several times slower (docs/simulation.md, "Speed").
 class JointServos {
  public:
-  /// Starts with targets at the current joint positions.
-  explicit JointServos(World& world);
+  /// Starts with targets at the current joint positions. gain_scale multiplies kp and kd;
+  /// latency_steps delays every command by that many calls (a slower bus or servo firmware),
+  /// the servos holding their start targets meanwhile.
+  explicit JointServos(World& world, double gain_scale = 1, int latency_steps = 0);
 
-  /// New position targets (sim convention, rad, already clamped), held until the next call.
-  void command(const std::vector<double>& targets) { targets_ = targets; }
+  /// New position targets (sim convention, rad, already clamped), held until the next call
+  /// (or applied latency_steps calls later).
+  void command(const std::vector<double>& targets);
   const std::vector<double>& targets() const { return targets_; }
   /// Puts the set-points at the current joint positions (after World::reset_pose).
   void sync();
@@ -30,8 +34,11 @@ class JointServos {
 
  private:
   World& world_;
+  double gain_scale_;
+  int latency_steps_;
   std::vector<double> targets_;
   std::vector<double> setpoints_;
+  std::deque<std::vector<double>> delayed_;  // commands not yet applied, oldest first
 };
 
 }  // namespace locomod::sim

@@ -71,7 +71,7 @@ Eigen::Vector3d with_armature(const UrdfLink& l, const Eigen::Vector3d& axis_in_
 
 }  // namespace
 
-World::World(const RobotModel& robot, const Scene& scene, const Eigen::Vector3d& com_offset)
+World::World(const RobotModel& robot, const Scene& scene, const Eigen::Vector3d& com_offset, double body_mass_scale)
     : robot_(robot),
       dt_(1.0 / robot.config.physics.rate_hz),
       substeps_(static_cast<int>(std::lround(robot.config.physics.rate_hz / robot.config.physics.controller_rate_hz))) {
@@ -90,7 +90,7 @@ World::World(const RobotModel& robot, const Scene& scene, const Eigen::Vector3d&
   info.m_minimumSolverBatchSize = 0;
   info.m_leastSquaresResidualThreshold = p.least_squares_residual;
   scene_ = std::make_unique<SceneBodies>(scene, *world_);
-  build_robot(com_offset);
+  build_robot(com_offset, body_mass_scale);
 }
 
 World::~World() {
@@ -99,7 +99,7 @@ World::~World() {
   scene_.reset();
 }
 
-void World::build_robot(const Eigen::Vector3d& com_offset) {
+void World::build_robot(const Eigen::Vector3d& com_offset, double body_mass_scale) {
   const std::vector<UrdfLink>& links = robot_.urdf.links;
   com_.clear();
   for (const UrdfLink& l : links) com_.push_back(l.com);
@@ -107,7 +107,8 @@ void World::build_robot(const Eigen::Vector3d& com_offset) {
 
   const int n = static_cast<int>(links.size()) - 1;
   const double armature = robot_.config.servo.armature;
-  body_ = std::make_unique<btMultiBody>(n, links[0].mass, bt(links[0].inertia), false, false);
+  const double body_mass = body_mass_scale * links[0].mass;
+  body_ = std::make_unique<btMultiBody>(n, body_mass, bt(body_mass_scale * links[0].inertia), false, false);
   for (int i = 1; i <= n; ++i) {
     const UrdfLink& l = links[i];
     // Bullet's multibody links live in centre-of-mass frames.

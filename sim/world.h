@@ -28,8 +28,10 @@ namespace locomod::sim {
 /// millisecond), so every rollout builds its own: nothing is shared between threads.
 class World {
  public:
-  /// com_offset shifts the body's centre of mass (link frame, m): the paper's S1 noise.
-  World(const RobotModel& robot, const Scene& scene, const Eigen::Vector3d& com_offset = Eigen::Vector3d::Zero());
+  /// com_offset shifts the body's centre of mass (link frame, m): the paper's S1 noise;
+  /// body_mass_scale multiplies the body link's mass and inertia (a payload).
+  World(const RobotModel& robot, const Scene& scene, const Eigen::Vector3d& com_offset = Eigen::Vector3d::Zero(),
+        double body_mass_scale = 1);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
@@ -66,7 +68,7 @@ class World {
   static constexpr int kRobotGroup = 1 << 6;
 
  private:
-  void build_robot(const Eigen::Vector3d& com_offset);
+  void build_robot(const Eigen::Vector3d& com_offset, double body_mass_scale);
 
   const RobotModel& robot_;
   double dt_;

@@ -105,6 +105,9 @@ void train(const TrainOptions& o) {
     std::fprintf(stderr, "done: %s/best_mean.json (mean reward %.4f at iteration %d), %s/latest.json\n",
                  folder.c_str(), run.best_mean().provenance.reward, run.best_mean().provenance.iteration,
                  folder.c_str());
+    if (const std::optional<WeightSet> held = run.best_holdout())
+      std::fprintf(stderr, "      %s/best_holdout.json (held-out mean reward %.4f at iteration %d)\n", folder.c_str(),
+                   held->provenance.reward, held->provenance.iteration);
   }
   if (o.runs > 1) write_summary(out, curves, seeds);
 }

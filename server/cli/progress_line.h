@@ -7,8 +7,8 @@
 
 namespace locomod::cli {
 
-/// Prints "LABEL iteration  3/100  reward mean ... max ... sigma ... [failed rollouts N]  T s left"
-/// to stderr.
+/// Prints "LABEL iteration  3/100  reward mean ... max ... sigma ... [failed rollouts N]
+/// [held-out mean ... (goal S/H)]  T s left" to stderr.
 void print_iteration(const std::string& label, const IterationRecord& record, int iterations, double seconds_left);
 
 }  // namespace locomod::cli

@@ -155,7 +155,8 @@ EvalCase eval_case(const nlohmann::json& j, const std::string& origin, size_t in
   c.field = "cases[" + std::to_string(index) + "]";
   const JsonFields f(j, origin, c.field);
   check_keys(j, f,
-             {"name", "scene", "seconds", "stop_at_goal", "seeds", "set", "without", "remove_at", "plot", "record"});
+             {"name", "scene", "seconds", "stop_at_goal", "seeds", "set", "without", "remove_at", "plot", "record",
+              "randomise"});
   c.scene = f.string("scene");
   c.name = f.has("name") ? f.string("name") : c.scene;
   if (f.has("seconds")) c.seconds = f.number("seconds");
@@ -178,6 +179,11 @@ EvalCase eval_case(const nlohmann::json& j, const std::string& origin, size_t in
       if (!is_report_metric(c.plot[i])) f.fail("plot[" + std::to_string(i) + "]", "unknown metric '" + c.plot[i] + "'");
   }
   if (f.has("record")) c.record = recorded_seeds(f, c.seeds);
+  if (f.has("randomise")) {
+    std::vector<sim::RandomisationProblem> problems;
+    c.randomise = sim::randomisation_from_json(f.at("randomise"), "randomise", problems);
+    if (!problems.empty()) f.fail(problems.front().first, problems.front().second);
+  }
   try {
     names.scene(c.scene);
     sim::load_scene(c.scene, {}, robot);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sim/robot_config.h"
+#include "sim/rollout_randomisation.h"
 
 namespace locomod {
 
@@ -41,6 +42,7 @@ struct EvalCase {
   std::map<std::string, double> remove_at;  // module -> time (s)
   std::vector<std::string> plot;            // metrics the report plots first
   std::vector<uint64_t> record;             // seeds whose rollouts are recorded (a subset of seeds)
+  sim::RolloutRandomisation randomise;      // what each rollout draws from its seed, as in a job
 
   /// The grid of the sweep (one empty point when nothing is swept), last parameter fastest.
   std::vector<SweepPoint> points() const;

@@ -10,17 +10,19 @@ namespace locomod {
 namespace {
 
 nlohmann::json case_json(const EvalCase& c) {
-  return {{"name", c.name},
-          {"scene", c.scene},
-          {"seconds", c.seconds},
-          {"stop_at_goal", c.stop_at_goal},
-          {"seeds", c.seeds},
-          {"sweep", c.sweep},
-          {"points", c.points()},
-          {"without", c.without},
-          {"remove_at", c.remove_at},
-          {"plot", c.plot},
-          {"record", c.record}};
+  nlohmann::json j = {{"name", c.name},
+                      {"scene", c.scene},
+                      {"seconds", c.seconds},
+                      {"stop_at_goal", c.stop_at_goal},
+                      {"seeds", c.seeds},
+                      {"sweep", c.sweep},
+                      {"points", c.points()},
+                      {"without", c.without},
+                      {"remove_at", c.remove_at},
+                      {"plot", c.plot},
+                      {"record", c.record}};
+  if (c.randomise.any()) j["randomise"] = sim::to_json(c.randomise);  // reports of other plans stay as they were
+  return j;
 }
 
 /// NaN (no valid rollout) as null, as the file will hold it, so that reports compare equal.

@@ -51,6 +51,7 @@ EvaluationSetup setup(const EvalPlan& plan, const EvalCase& c, ControllerSpec sp
   s.stop_at_goal = c.stop_at_goal;
   s.seeds = c.seeds;
   s.record = c.record;
+  s.randomise = c.randomise;
   return s;
 }
 

@@ -48,7 +48,7 @@ bool is_evaluation_work(const nlohmann::json& j) { return j.is_object() && j.val
 
 nlohmann::json to_json(const EvaluationWork& work) {
   nlohmann::json setups = nlohmann::json::array();
-  for (const EvaluationSetup& s : work.setups)
+  for (const EvaluationSetup& s : work.setups) {
     setups.push_back({{"controller", to_json(s.controller)},
                       {"remove_at", s.remove_at},
                       {"scene", s.scene},
@@ -57,6 +57,8 @@ nlohmann::json to_json(const EvaluationWork& work) {
                       {"stop_at_goal", s.stop_at_goal},
                       {"seeds", s.seeds},
                       {"record", s.record}});
+    if (s.randomise.any()) setups.back()["randomise"] = sim::to_json(s.randomise);
+  }
   return {{"format", kFormat}, {"robot", work.robot}, {"setups", setups}};
 }
 
@@ -74,6 +76,12 @@ EvaluationWork evaluation_work_from_json(const nlohmann::json& j) {
       e.stop_at_goal = s.at("stop_at_goal").get<bool>();
       e.seeds = s.at("seeds").get<std::vector<uint64_t>>();
       e.record = s.at("record").get<std::vector<uint64_t>>();
+      if (s.contains("randomise")) {
+        std::vector<sim::RandomisationProblem> problems;
+        e.randomise = sim::randomisation_from_json(s["randomise"], "randomise", problems);
+        if (!problems.empty())
+          throw std::runtime_error("evaluation work: " + problems.front().first + ": " + problems.front().second);
+      }
       work.setups.push_back(std::move(e));
     }
     return work;
@@ -122,6 +130,7 @@ RolloutOutcome EvaluationContext::run(const RolloutTask& task) const {
     options.seconds = s.seconds;
     options.stop_at_goal = s.stop_at_goal;
     options.seed = r.seed;
+    options.randomise = s.randomise;
     sim::Recorder recorder;
     if (std::count(s.record.begin(), s.record.end(), r.seed)) options.recorder = &recorder;
     const ScoredRollout scored =

@@ -13,6 +13,7 @@
 
 #include "server/execution/controller_assembly.h"
 #include "server/execution/rollout_job.h"
+#include "sim/rollout_randomisation.h"
 
 namespace locomod {
 
@@ -31,6 +32,7 @@ struct EvaluationSetup {
   bool stop_at_goal = false;
   std::vector<uint64_t> seeds;
   std::vector<uint64_t> record;  // seeds whose rollouts come back with their recording
+  sim::RolloutRandomisation randomise;
 };
 
 /// Which rollout: a setup, one of its sweep points and one of its seeds.

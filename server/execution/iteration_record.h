@@ -2,6 +2,7 @@
 // hands its observers and what the job store commits, without the learner itself.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,15 @@
 #include "server/execution/rollout_task.h"
 
 namespace locomod {
+
+/// How an iteration's mean candidate did on the job's held-out seeds. Failed rollouts rank with
+/// the worst sane one, as in training.
+struct HoldoutScore {
+  double mean = 0;    // of the total rewards
+  int rollouts = 0;
+  int failures = 0;   // rollouts that blew up or fell off the scene
+  int successes = 0;  // rollouts that reached the scene's goal without falling
+};
 
 /// One finished iteration, as logged and committed.
 struct IterationRecord {
@@ -21,6 +31,7 @@ struct IterationRecord {
   std::vector<double> term_mean, term_max, term_min;
   int failures = 0;                      // rollouts that blew up or fell off the scene
   std::vector<double> theta;             // the learner's parameters after the update
+  std::optional<HoldoutScore> holdout;   // when this iteration was scored on the held-out seeds
 };
 
 /// A training run just after an iteration: what the job row records besides the iteration.

@@ -57,6 +57,7 @@ RolloutOutcome TrainingContext::run(const RolloutTask& task) const {
     sim::RolloutOptions options;
     options.seconds = job_.rollout_seconds;
     options.seed = task.seed;
+    options.randomise = job_.randomise;
     std::optional<sim::Scene> drawn;
     if (!job_.scene_ranges.empty()) drawn = sim::load_scene(job_.scene, rollout_scene_params(job_, task.seed), world_->robot->scene_variables());
     const ScoredRollout r = run_scored_rollout(controller, *world_->robot, drawn ? *drawn : world_->scene, options);

@@ -10,6 +10,7 @@
 #include "core/json_intake.h"
 #include "core/plugin_params.h"
 #include "core/weight_set_io.h"
+#include "server/execution/rollout_task.h"
 #include "sim/robot_model.h"
 
 namespace locomod {
@@ -27,10 +28,12 @@ JobError::JobError(const std::string& origin, std::vector<std::string> problems,
 namespace {
 
 const std::set<std::string> kKeys = {"name",    "behaviour", "robot",      "base",   "modules",
-                                     "initial", "scene",     "scene_params", "scene_ranges", "params", "iterations",
-                                     "rollouts", "noise",    "decay",      "rollout_seconds", "seed", "learn"};
+                                     "initial", "scene",     "scene_params", "scene_ranges", "randomise", "params",
+                                     "iterations", "rollouts", "noise", "decay", "rollout_seconds", "seed", "learn",
+                                     "holdout"};
 
 constexpr size_t kMaxNameLength = 200;  // a label for logs and folders, not a document
+constexpr uint64_t kMaxHoldoutSeeds = 256;  // as many as an iteration's rollouts may be
 
 /// Collects the problems of one job file instead of stopping at the first.
 class Checker {
@@ -66,6 +69,57 @@ class Checker {
       return fallback;
     }
     return static_cast<T>(x);
+  }
+
+  /// The held-out set: {"seeds": [..] or {"from": N, "count": K}, "every": N}.
+  HoldoutSet holdout(int iterations) {
+    const nlohmann::json& h = j_["holdout"];
+    HoldoutSet out;
+    if (!h.is_object()) {
+      problem("holdout", "expected {\"seeds\": [seeds] or {\"from\": N, \"count\": K}, \"every\": N}");
+      return out;
+    }
+    for (const auto& [key, value] : h.items())
+      if (key != "seeds" && key != "every") problem("holdout." + key, "unknown key (known: seeds, every)");
+    const auto seed = [](const nlohmann::json& v, uint64_t& x) {
+      if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<int64_t>() >= 0)) return false;
+      x = v.get<uint64_t>();
+      return true;
+    };
+    const std::string seeds_form = "expected an array of seeds (integers >= 0) or {\"from\": N, \"count\": K}";
+    if (!h.contains("seeds")) {
+      problem("holdout.seeds", "missing");
+    } else if (const nlohmann::json& s = h["seeds"]; s.is_array()) {
+      for (const nlohmann::json& v : s) {
+        uint64_t x = 0;
+        if (!seed(v, x)) {
+          problem("holdout.seeds", seeds_form);
+          return {};
+        }
+        out.seeds.push_back(x);
+      }
+    } else {
+      uint64_t from = 0, count = 0;
+      if (!s.is_object() || s.size() != 2 || !s.contains("from") || !s.contains("count") || !seed(s["from"], from) ||
+          !seed(s["count"], count) || count > kMaxHoldoutSeeds || from > UINT64_MAX - count) {
+        problem("holdout.seeds", seeds_form);
+        return {};
+      }
+      for (uint64_t i = 0; i < count; ++i) out.seeds.push_back(from + i);
+    }
+    if (h.contains("seeds") && (out.seeds.empty() || out.seeds.size() > kMaxHoldoutSeeds))
+      problem("holdout.seeds", "expected 1 to " + std::to_string(kMaxHoldoutSeeds) + " seeds");
+    else if (std::set<uint64_t>(out.seeds.begin(), out.seeds.end()).size() != out.seeds.size())
+      problem("holdout.seeds", "a seed is listed twice");
+    if (h.contains("every")) {
+      const nlohmann::json& e = h["every"];
+      const bool ok = (e.is_number_unsigned() || e.is_number_integer()) && e.get<int64_t>() >= 1 &&
+                      e.get<int64_t>() <= iterations;
+      if (!ok)
+        problem("holdout.every", "expected an integer in [1, " + std::to_string(iterations) + "] (the iterations)");
+      else out.every = e.get<int>();
+    }
+    return out;
   }
 
   double number(const std::string& f, double fallback, double lo, double hi, bool open_lo) {
@@ -191,7 +245,8 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
   for (const auto& [key, value] : j.items())
     if (!kKeys.count(key))
       c.problem(key, "unknown key (known: behaviour, name, robot, base, modules, initial, scene, scene_params, "
-                     "scene_ranges, params, iterations, rollouts, noise, decay, rollout_seconds, seed, learn)");
+                     "scene_ranges, randomise, params, iterations, rollouts, noise, decay, rollout_seconds, seed, "
+                     "learn, holdout)");
   TrainingJob job;
   job.behaviour = c.string("behaviour", "");
   if (!c.has("behaviour")) c.problem("behaviour", "missing");
@@ -230,6 +285,10 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
   job.noise = c.number("noise", plugin ? plugin->noise_sigma : 0.02, 0.0, 10.0, true);
   job.rollout_seconds = c.number("rollout_seconds", plugin ? plugin->rollout_seconds : 6.0, 0.0, 600.0, true);
   job.scene = c.string("scene", plugin ? plugin->scene : "");
+  if (c.has("holdout")) {
+    job.holdout = c.holdout(job.iterations);
+    if (const std::string why = holdout_overlap(job); !why.empty()) c.problem("holdout.seeds", why);
+  }
   if (c.has("learn")) {
     const nlohmann::json& l = j["learn"];
     std::set<std::string> groups;
@@ -268,6 +327,11 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
           c.problem("scene_ranges." + k, "is also fixed in scene_params; give it in one of them");
         else job.scene_ranges[k] = {v[0].get<double>(), v[1].get<double>()};
       }
+  }
+  if (c.has("randomise")) {
+    std::vector<sim::RandomisationProblem> problems;
+    job.randomise = sim::randomisation_from_json(j["randomise"], "randomise", problems);
+    for (const auto& [field, what] : problems) c.problem(field, what);
   }
   if (c.has("params")) job.param_overrides = j["params"];
   if (plugin) {
@@ -351,6 +415,22 @@ WeightSet read_weights_field(const nlohmann::json& value, const std::string& fie
   return w;
 }
 
+bool TrainingJob::holdout_due(int iteration) const {
+  return !holdout.seeds.empty() && ((iteration + 1) % holdout.every == 0 || iteration + 1 == iterations);
+}
+
+std::string holdout_overlap(const TrainingJob& job) {
+  if (job.holdout.seeds.empty()) return "";
+  const std::set<uint64_t> held(job.holdout.seeds.begin(), job.holdout.seeds.end());
+  for (int i = 0; i < job.iterations; ++i)
+    for (int k = 0; k < job.rollouts; ++k)
+      if (const uint64_t s = rollout_seed(job.seed, i, k); held.count(s))
+        return "seed " + std::to_string(s) + " is also the seed of training rollout " + std::to_string(k) +
+               " of iteration " + std::to_string(i) + " (job seed " + std::to_string(job.seed) +
+               "); held-out seeds must be disjoint from the training seeds";
+  return "";
+}
+
 TrainingJob read_job_file(const std::string& path, const PluginRegistry& plugins, const std::string& robot) {
   const JobPaths paths{{fs::path(path).parent_path().string(), ".", locomod_home()}, false, ""};
   nlohmann::json j = read_json_file(path);
@@ -361,26 +441,31 @@ TrainingJob read_job_file(const std::string& path, const PluginRegistry& plugins
 nlohmann::json to_json(const TrainingJob& job) {
   nlohmann::json modules = nlohmann::json::array();
   for (const WeightSet& w : job.modules) modules.push_back(to_json(w));
-  return {{"format", "locomod.training_job"},
-          {"version", 1},
-          {"name", job.name},
-          {"behaviour", job.behaviour},
-          {"robot", job.robot},
-          {"scene", job.scene},
-          {"scene_params", job.scene_params},
-          {"scene_ranges", job.scene_ranges},
-          {"params", job.param_overrides},
-          {"base", job.learns_base() ? nlohmann::json() : to_json(job.base)},
-          {"modules", modules},
-          {"initial", to_json(job.initial)},
-          {"sources", job.sources},
-          {"iterations", job.iterations},
-          {"rollouts", job.rollouts},
-          {"noise", job.noise},
-          {"decay", job.decay},
-          {"rollout_seconds", job.rollout_seconds},
-          {"seed", job.seed},
-          {"learn", job.learn}};
+  nlohmann::json j = {{"format", "locomod.training_job"},
+                      {"version", 1},
+                      {"name", job.name},
+                      {"behaviour", job.behaviour},
+                      {"robot", job.robot},
+                      {"scene", job.scene},
+                      {"scene_params", job.scene_params},
+                      {"scene_ranges", job.scene_ranges},
+                      {"params", job.param_overrides},
+                      {"base", job.learns_base() ? nlohmann::json() : to_json(job.base)},
+                      {"modules", modules},
+                      {"initial", to_json(job.initial)},
+                      {"sources", job.sources},
+                      {"iterations", job.iterations},
+                      {"rollouts", job.rollouts},
+                      {"noise", job.noise},
+                      {"decay", job.decay},
+                      {"rollout_seconds", job.rollout_seconds},
+                      {"seed", job.seed},
+                      {"learn", job.learn}};
+  // Only a job that randomises says so: every other job's job.json stays as it was (a campaign
+  // compares it to continue a step).
+  if (job.randomise.any()) j["randomise"] = sim::to_json(job.randomise);
+  if (!job.holdout.seeds.empty()) j["holdout"] = {{"seeds", job.holdout.seeds}, {"every", job.holdout.every}};
+  return j;
 }
 
 TrainingJob training_job_from_json(const nlohmann::json& j, const PluginRegistry& plugins) {
@@ -396,6 +481,11 @@ TrainingJob training_job_from_json(const nlohmann::json& j, const PluginRegistry
   // Jobs stored before scene ranges existed have none.
   if (f.has("scene_ranges"))
     job.scene_ranges = f.at("scene_ranges").get<std::map<std::string, std::pair<double, double>>>();
+  if (f.has("randomise")) {
+    std::vector<sim::RandomisationProblem> problems;
+    job.randomise = sim::randomisation_from_json(f.at("randomise"), "randomise", problems);
+    if (!problems.empty()) f.fail(problems.front().first, problems.front().second);
+  }
   job.param_overrides = f.at("params");
   const Behaviour& behaviour = plugins.get(job.behaviour);
   job.kind = behaviour.kind;
@@ -414,6 +504,11 @@ TrainingJob training_job_from_json(const nlohmann::json& j, const PluginRegistry
   job.rollout_seconds = f.number("rollout_seconds");
   job.seed = f.unsigned64("seed");
   if (f.has("learn")) job.learn = f.at("learn").get<std::vector<std::string>>();  // jobs stored before it: all
+  if (f.has("holdout")) {
+    const JsonFields h = f.object("holdout");
+    job.holdout.seeds = h.at("seeds").get<std::vector<uint64_t>>();
+    job.holdout.every = int(h.integer("every"));
+  }
   return job;
 }
 

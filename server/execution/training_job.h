@@ -13,6 +13,7 @@
 #include "core/plugin_registry.h"
 #include "core/weight_set.h"
 #include "sim/robot_config.h"
+#include "sim/rollout_randomisation.h"
 
 namespace locomod {
 
@@ -54,6 +55,15 @@ bool is_scene_name(const std::string& s);
 /// A robot a request may name: a robot under robots/ (letters, digits, '_', '-').
 bool is_robot_name(const std::string& s);
 
+/// Seeds on which every `every`-th iteration's mean candidate (the weights the iteration's
+/// rollouts explore around) is scored apart from training, and the last iteration's always:
+/// what a campaign keeps is then chosen by how it does off its training rollouts. A held-out
+/// seed is a rollout's seed as an eval plan's seeds are, never one a training rollout uses.
+struct HoldoutSet {
+  std::vector<uint64_t> seeds;  // none: no held-out scoring
+  int every = 1;
+};
+
 /// A validated job with its weight sets loaded: self-contained, so that it serialises to one
 /// JSON document that any worker can run without the job's files.
 struct TrainingJob {
@@ -66,6 +76,9 @@ struct TrainingJob {
   /// Scene parameters drawn anew for every rollout, uniformly from [lo, hi] (domain
   /// randomisation, e.g. of the start pose), so the learned gait must cope with all of them.
   std::map<std::string, std::pair<double, double>> scene_ranges;
+  /// What else every rollout draws from its seed: start pose, friction, body mass and centre of
+  /// mass, servo gains and latency (sim/rollout_randomisation.h). None by default.
+  sim::RolloutRandomisation randomise;
   nlohmann::json param_overrides = nlohmann::json::object();  // the job's "params"
   std::vector<double> params;    // the plugin's parameter values, overrides applied
   WeightSet base;                // frozen base controller (module jobs)
@@ -83,8 +96,11 @@ struct TrainingJob {
   /// Joint groups whose weights PI^BB explores (names of the robot's joint_groups, all by
   /// default); the others keep their initial values.
   std::vector<std::string> learn;
+  HoldoutSet holdout;
 
   bool learns_base() const { return kind == "base"; }
+  /// Whether iteration i's mean candidate is scored on the held-out seeds.
+  bool holdout_due(int iteration) const;
   /// The learned set holding `weights`: the behaviour, robot and joints of the initial set, the
   /// job's params, and (for a module) the base it was learned on. No provenance.
   WeightSet learned_set(const std::vector<double>& weights) const;
@@ -94,6 +110,10 @@ struct TrainingJob {
 /// Throws JobError listing every bad field, each named.
 TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const PluginRegistry& plugins,
                       const JobPaths& paths);
+/// Why the job's held-out seeds are not disjoint from its training seeds (rollout_seed(seed,
+/// i, k) of every iteration i and rollout k), or "" when they are.
+std::string holdout_overlap(const TrainingJob& job);
+
 /// Reads and parses a job file; relative paths resolve against its folder, then LOCOMOD_HOME.
 /// A non-empty `robot` (name or robot file) replaces the job's "robot".
 TrainingJob read_job_file(const std::string& path, const PluginRegistry& plugins, const std::string& robot = "");

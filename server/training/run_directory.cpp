@@ -31,6 +31,7 @@ void RunDirectory::iteration_done(const TrainingRun& run, const IterationRecord&
   if (!header_written_) {
     log_ << "iteration,sigma,reward_mean,reward_max,reward_min,failures";
     for (const std::string& t : r.term_names) log_ << ',' << t << "_mean," << t << "_max," << t << "_min";
+    if (run.has_holdout()) log_ << ",holdout_mean,holdout_failures,holdout_successes";
     log_ << '\n';
     header_written_ = true;
   }
@@ -43,11 +44,14 @@ void RunDirectory::iteration_done(const TrainingRun& run, const IterationRecord&
        << r.failures;
   for (size_t t = 0; t < r.term_names.size(); ++t)
     log_ << ',' << num(r.term_mean[t]) << ',' << num(r.term_max[t]) << ',' << num(r.term_min[t]);
+  if (r.holdout) log_ << ',' << num(r.holdout->mean) << ',' << r.holdout->failures << ',' << r.holdout->successes;
+  else if (run.has_holdout()) log_ << ",,,";  // an iteration between held-out scores
   log_ << '\n';
   log_.flush();
   write_weight_set(folder_ + "/latest.json", run.latest());
   write_weight_set(folder_ + "/best_mean.json", run.best_mean());
   write_weight_set(folder_ + "/best_max.json", run.best_max());
+  if (const std::optional<WeightSet> held = run.best_holdout()) write_weight_set(folder_ + "/best_holdout.json", *held);
   write_file_atomically(folder_ + "/state.json", run.state().dump() + "\n");
 }
 

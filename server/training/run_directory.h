@@ -9,8 +9,10 @@
 namespace locomod {
 
 /// Writes a run's folder as it goes: job.json (the resolved job), log.csv (one row per
-/// iteration: sigma, mean/max/min reward and of each named term), latest.json, best_mean.json,
-/// best_max.json and state.json (to continue the run), each weight file replaced atomically.
+/// iteration: sigma, mean/max/min reward and of each named term, and for a job with held-out
+/// seeds the held-out mean, failures and successes), latest.json, best_mean.json, best_max.json,
+/// best_holdout.json (once an iteration was scored on held-out seeds) and state.json (to
+/// continue the run), each weight file replaced atomically.
 class RunDirectory : public TrainingObserver {
  public:
   /// Creates the folder (and parents). An existing log.csv there is replaced, or with

@@ -29,10 +29,53 @@ PibbConfig pibb_config(const TrainingJob& job) {
 nlohmann::json best_json(const std::vector<double>& w, int iteration, double reward, int failures) {
   return {{"weights", w}, {"iteration", iteration}, {"reward", reward}, {"failures", failures}};
 }
+
+/// The rewards of `outcomes` with each failed rollout (blown up, fell off the scene) ranked with
+/// the worst sane one: it has no meaningful reward, so it neither attracts the update nor
+/// poisons the normalisation. `sane` tells whether any rollout stayed sane.
+std::vector<double> ranked_rewards(const std::vector<RolloutOutcome>& outcomes, int& failures, bool& sane) {
+  double worst = 0;
+  sane = false;
+  for (const RolloutOutcome& o : outcomes)
+    if (o.failure.empty()) {
+      worst = sane ? std::min(worst, o.reward.total) : o.reward.total;
+      sane = true;
+    }
+  std::vector<double> rewards(outcomes.size());
+  failures = 0;
+  for (size_t k = 0; k < outcomes.size(); ++k) {
+    failures += !outcomes[k].failure.empty();
+    rewards[k] = outcomes[k].failure.empty() ? outcomes[k].reward.total : worst;
+  }
+  return rewards;
+}
+
+HoldoutScore holdout_score(const std::vector<RolloutOutcome>& outcomes) {
+  HoldoutScore s;
+  bool sane = false;
+  const std::vector<double> rewards = ranked_rewards(outcomes, s.failures, sane);
+  s.rollouts = static_cast<int>(outcomes.size());
+  for (double r : rewards) s.mean += r / rewards.size();
+  for (const RolloutOutcome& o : outcomes)
+    s.successes += o.failure.empty() && o.metrics.reached_goal && !o.metrics.fell;
+  return s;
+}
+
+/// Whether an iteration with this mean and these failures beats `best`: the fewest failed
+/// rollouts first, then the best mean (a failed rollout counts as the worst sane one, so an
+/// iteration where most failed can show a high mean: with one sane rollout the mean is its reward).
+template <typename Best>
+bool beats(const Best& best, double mean, int failures) {
+  return best.iteration < 0 || failures < best.failures || (failures == best.failures && mean > best.reward);
+}
 }  // namespace
 
 TrainingRun::TrainingRun(std::string job_id, TrainingJob job)
-    : id_(std::move(job_id)), job_(std::move(job)), pibb_(as_vector(job_.initial), pibb_config(job_)) {}
+    : id_(std::move(job_id)), job_(std::move(job)), pibb_(as_vector(job_.initial), pibb_config(job_)) {
+  // A run's seed may differ from its job file's (`train --runs`): check it again.
+  if (const std::string why = holdout_overlap(job_); !why.empty())
+    throw std::invalid_argument("job '" + job_.name + "': " + why);
+}
 
 TrainingRun TrainingRun::resume(std::string job_id, TrainingJob job, const nlohmann::json& state) {
   TrainingRun run(std::move(job_id), std::move(job));
@@ -46,6 +89,7 @@ TrainingRun TrainingRun::resume(std::string job_id, TrainingJob job, const nlohm
   };
   read_best("best_mean", run.best_mean_);
   read_best("best_max", run.best_max_);
+  if (state.contains("best_holdout")) read_best("best_holdout", run.best_holdout_);
   run.last_mean_ = state.at("last_mean").get<double>();
   return run;
 }
@@ -57,32 +101,32 @@ std::vector<RolloutTask> TrainingRun::tasks() {
   for (size_t k = 0; k < out.size(); ++k)
     out[k] = {id_, pibb_.iteration(), static_cast<int>(k), pending_[k],
               rollout_seed(job_.seed, pibb_.iteration(), static_cast<int>(k))};
+  // The held-out rollouts go with the iteration's own, so that they run in parallel and an
+  // abandoned iteration drops both; they follow at k >= K.
+  if (job_.holdout_due(pibb_.iteration()))
+    for (const uint64_t seed : job_.holdout.seeds)
+      out.push_back({id_, pibb_.iteration(), static_cast<int>(out.size()), pibb_.theta(), seed});
   return out;
 }
 
 IterationRecord TrainingRun::complete(std::vector<RolloutOutcome> outcomes) {
   if (pending_.empty()) throw std::logic_error("complete() without tasks()");
-  if (outcomes.size() != pending_.size())
-    throw std::invalid_argument("expected " + std::to_string(pending_.size()) + " outcomes, got " +
+  const size_t held = job_.holdout_due(pibb_.iteration()) ? job_.holdout.seeds.size() : 0;
+  if (outcomes.size() != pending_.size() + held)
+    throw std::invalid_argument("expected " + std::to_string(pending_.size() + held) + " outcomes, got " +
                                 std::to_string(outcomes.size()));
   IterationRecord rec;
   rec.iteration = pibb_.iteration();
   rec.sigma = pibb_.sigma();
-
-  // A failed rollout (blown up, fell off the scene) has no meaningful reward: it ranks with the
-  // worst sane one, so it neither attracts the update nor poisons the normalisation.
-  double worst = 0;
-  bool any_sane = false;
-  for (const RolloutOutcome& o : outcomes)
-    if (o.failure.empty()) {
-      worst = any_sane ? std::min(worst, o.reward.total) : o.reward.total;
-      any_sane = true;
-    }
-  std::vector<double> rewards(outcomes.size());
-  for (size_t k = 0; k < outcomes.size(); ++k) {
-    rec.failures += !outcomes[k].failure.empty();
-    rewards[k] = outcomes[k].failure.empty() ? outcomes[k].reward.total : worst;
+  if (held) {
+    rec.holdout = holdout_score({outcomes.end() - long(held), outcomes.end()});
+    outcomes.resize(pending_.size());
+    if (beats(best_holdout_, rec.holdout->mean, rec.holdout->failures))
+      best_holdout_ = {pibb_.theta(), rec.iteration, rec.holdout->mean, rec.holdout->failures};
   }
+
+  bool any_sane = false;
+  const std::vector<double> rewards = ranked_rewards(outcomes, rec.failures, any_sane);
 
   rec.mean = 0;
   rec.max = rewards[0];
@@ -115,12 +159,7 @@ IterationRecord TrainingRun::complete(std::vector<RolloutOutcome> outcomes) {
   }
   for (double& m : rec.term_mean) m = sane ? m / sane : 0;
 
-  // A failed rollout counts as the worst sane one, so an iteration where most rollouts failed can
-  // show a high mean (one sane rollout: the mean is its reward). best_mean therefore takes the
-  // fewest failures first and the mean second.
-  if (best_mean_.iteration < 0 || rec.failures < best_mean_.failures ||
-      (rec.failures == best_mean_.failures && rec.mean > best_mean_.reward))
-    best_mean_ = {pibb_.theta(), rec.iteration, rec.mean, rec.failures};
+  if (beats(best_mean_, rec.mean, rec.failures)) best_mean_ = {pibb_.theta(), rec.iteration, rec.mean, rec.failures};
   if (any_sane && (best_max_.iteration < 0 || rec.max > best_max_.reward))
     best_max_ = {pending_[best_k], rec.iteration, rec.max, rec.failures};
 
@@ -133,11 +172,16 @@ IterationRecord TrainingRun::complete(std::vector<RolloutOutcome> outcomes) {
 }
 
 nlohmann::json TrainingRun::state() const {
-  return {{"pibb", pibb_.state()},
-          {"best_mean",
-           best_json(best_mean_.weights, best_mean_.iteration, best_mean_.reward, best_mean_.failures)},
-          {"best_max", best_json(best_max_.weights, best_max_.iteration, best_max_.reward, best_max_.failures)},
-          {"last_mean", last_mean_}};
+  nlohmann::json j = {
+      {"pibb", pibb_.state()},
+      {"best_mean", best_json(best_mean_.weights, best_mean_.iteration, best_mean_.reward, best_mean_.failures)},
+      {"best_max", best_json(best_max_.weights, best_max_.iteration, best_max_.reward, best_max_.failures)},
+      {"last_mean", last_mean_}};
+  // Only a job with held-out seeds has one: the states of other jobs stay as they were.
+  if (has_holdout())
+    j["best_holdout"] =
+        best_json(best_holdout_.weights, best_holdout_.iteration, best_holdout_.reward, best_holdout_.failures);
+  return j;
 }
 
 WeightSet TrainingRun::weight_set(const std::vector<double>& w, int iteration, double reward) const {
@@ -152,6 +196,10 @@ WeightSet TrainingRun::latest() const { return weight_set(pibb_.theta(), pibb_.i
 WeightSet TrainingRun::best_mean() const {
   return weight_set(best_mean_.weights.empty() ? pibb_.theta() : best_mean_.weights, best_mean_.iteration,
                     best_mean_.reward);
+}
+std::optional<WeightSet> TrainingRun::best_holdout() const {
+  if (best_holdout_.iteration < 0) return std::nullopt;
+  return weight_set(best_holdout_.weights, best_holdout_.iteration, best_holdout_.reward);
 }
 WeightSet TrainingRun::best_max() const {
   return weight_set(best_max_.weights.empty() ? pibb_.theta() : best_max_.weights, best_max_.iteration,

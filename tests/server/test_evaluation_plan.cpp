@@ -173,3 +173,15 @@ TEST_CASE("a plan's names go through its PlanNames: as written, or refused namin
   };
   CHECK_THROWS_WITH(parse_eval_plan(j, "plan.json", refusing), Catch::Contains("cases[1].scene': no posture here"));
 }
+
+TEST_CASE("a case may randomise its rollouts as a training job does, bad bounds named") {
+  PlanFixture f;
+  nlohmann::json j = test::twelve_rollout_plan();
+  j["cases"][1]["randomise"] = {{"start_yaw_deg", 10}, {"friction_scale", {0.8, 1.2}}};
+  const EvalPlan plan = f.parse(j);
+  CHECK_FALSE(plan.cases[0].randomise.any());
+  CHECK(plan.cases[1].randomise.start_yaw_deg == 10);
+  CHECK(plan.cases[1].randomise.friction_scale == std::array<double, 2>{0.8, 1.2});
+  check_error(f, [](nlohmann::json& p) { p["cases"][0]["randomise"] = {{"friction_scale", {0.8, 9}}}; },
+              {"cases[0].randomise.friction_scale", "0.1 <= lo <= hi <= 3"});
+}

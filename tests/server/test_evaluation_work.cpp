@@ -40,6 +40,12 @@ TEST_CASE("evaluation work survives JSON with its weights inline and is told fro
   const EvaluationWork back = evaluation_work_from_json(j);
   CHECK(to_json(back) == to_json(work));
   CHECK(back.setups[0].controller.modules.at(0).weights.weights == work.setups[0].controller.modules.at(0).weights.weights);
+  CHECK_FALSE(j["setups"][0].contains("randomise"));  // work that randomises nothing says nothing of it
+  EvaluationWork randomised = work;
+  randomised.setups[1].randomise.servo_latency_steps = {1, 2};
+  const EvaluationWork randomised_back = evaluation_work_from_json(nlohmann::json::parse(to_json(randomised).dump()));
+  CHECK(randomised_back.setups[1].randomise == randomised.setups[1].randomise);
+  CHECK_FALSE(randomised_back.setups[0].randomise.any());
   nlohmann::json broken = j;
   broken["setups"][0].erase("seeds");
   CHECK_THROWS_WITH(evaluation_work_from_json(broken), Catch::Contains("seeds"));

@@ -62,17 +62,17 @@ TEST_CASE("run directory: a folder that cannot be made is an error naming it", "
   }
 }
 
-TEST_CASE("run directory: a resumed run keeps the log of the iterations its state holds and continues it",
-          "[run_directory]") {
-  test::TempDir dir("run-dir");
-  const TrainingJob job = parse_job(nlohmann::json::parse(R"({"behaviour": "base", "iterations": 4, "rollouts": 4})"),
-                                    "test", *test::plugins(), {});
+namespace {
+
+/// Runs `job` whole into <dir>/whole and, stopped after two iterations and resumed from its
+/// state.json, into <dir>/parts; returns the folder of the parts.
+std::string run_whole_and_in_parts(const TrainingJob& job, const std::string& dir) {
   test::FakeExecutor executor;
   TrainingRun whole("run", job);
-  RunDirectory whole_dir(dir.path() + "/whole", job);
+  RunDirectory whole_dir(dir + "/whole", job);
   REQUIRE(run_training(whole, executor, whole_dir));
 
-  const std::string folder = dir.path() + "/parts";
+  const std::string folder = dir + "/parts";
   {
     TrainingRun first("run", job);
     RunDirectory out(folder, job);
@@ -92,6 +92,39 @@ TEST_CASE("run directory: a resumed run keeps the log of the iterations its stat
   TrainingRun rest = TrainingRun::resume("run", job, nlohmann::json::parse(test::read_text(folder + "/state.json")));
   RunDirectory out(folder, job, rest.iteration());
   REQUIRE(run_training(rest, executor, out));
+  return folder;
+}
+
+}  // namespace
+
+TEST_CASE("run directory: a resumed run keeps the log of the iterations its state holds and continues it",
+          "[run_directory]") {
+  test::TempDir dir("run-dir");
+  const TrainingJob job = parse_job(nlohmann::json::parse(R"({"behaviour": "base", "iterations": 4, "rollouts": 4})"),
+                                    "test", *test::plugins(), {});
+  const std::string folder = run_whole_and_in_parts(job, dir.path());
   CHECK(lines_of(folder + "/log.csv") == lines_of(dir.path() + "/whole/log.csv"));
   CHECK(test::read_text(folder + "/best_mean.json") == test::read_text(dir.path() + "/whole/best_mean.json"));
+  CHECK_FALSE(std::filesystem::exists(folder + "/best_holdout.json"));  // a job without held-out seeds
+}
+
+TEST_CASE("run directory: held-out scores go to the log and best_holdout.json, the same after a resume",
+          "[run_directory]") {
+  test::TempDir dir("run-dir");
+  const TrainingJob job = parse_job(nlohmann::json::parse(R"({"behaviour": "base", "iterations": 5, "rollouts": 4,
+                                                              "holdout": {"seeds": [9001, 9002], "every": 2}})"),
+                                    "test", *test::plugins(), {});
+  const std::string folder = run_whole_and_in_parts(job, dir.path());
+  const std::vector<std::string> log = lines_of(folder + "/log.csv");
+  REQUIRE(log.size() == 6);
+  CHECK_THAT(log[0], Catch::EndsWith(",holdout_mean,holdout_failures,holdout_successes"));
+  CHECK_THAT(log[1], Catch::EndsWith(",,,"));  // iteration 0: not scored with every 2
+  CHECK_THAT(log[2], !Catch::EndsWith(",,,") && Catch::EndsWith(",0,0"));  // scored: no failure, no goal
+  CHECK_THAT(log[5], !Catch::EndsWith(",,,"));  // the last iteration is always scored
+  CHECK(log == lines_of(dir.path() + "/whole/log.csv"));
+  REQUIRE(std::filesystem::exists(folder + "/best_holdout.json"));
+  CHECK(test::read_text(folder + "/best_holdout.json") == test::read_text(dir.path() + "/whole/best_holdout.json"));
+  CHECK(test::read_text(folder + "/state.json") == test::read_text(dir.path() + "/whole/state.json"));
+  const WeightSet held = read_weight_set(folder + "/best_holdout.json");
+  CHECK((held.provenance.iteration == 1 || held.provenance.iteration == 3 || held.provenance.iteration == 4));
 }

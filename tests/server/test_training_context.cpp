@@ -55,3 +55,18 @@ TEST_CASE("a training context runs the same task to the same outcome - bad weigh
   const RolloutOutcome bad = context.run(short_task);
   CHECK_THAT(bad.failure, Catch::Contains("10 weights, expected 60"));
 }
+
+TEST_CASE("a training context randomises every rollout from its seed when the job asks", "[training_context]") {
+  const TrainingJob plain = short_base_job();
+  TrainingJob job = plain;
+  job.randomise.start_yaw_deg = 10;
+  job.randomise.servo_gain_scale = {0.8, 1.2};
+  TrainingRun run("randomised", job);
+  const std::vector<RolloutTask> tasks = run.tasks();
+  const TrainingContext context(job, test::plugins());
+  const RolloutOutcome a = context.run(tasks[0]);
+  REQUIRE(a.failure.empty());
+  CHECK(to_json(a) == to_json(TrainingContext(job, test::plugins()).run(tasks[0])));  // another worker, same result
+  CHECK(to_json(a) != to_json(TrainingContext(plain, test::plugins()).run(tasks[0])));
+  CHECK(to_json(a) != to_json(context.run(tasks[1])));
+}

@@ -7,6 +7,7 @@
 
 #include "core/weight_set_io.h"
 #include "evaluation_test_support.h"
+#include "server/execution/rollout_task.h"
 #include "server/execution/training_job.h"
 
 using namespace locomod;
@@ -110,6 +111,63 @@ TEST_CASE("scene ranges are lo-hi pairs, each bad one named, none also fixed in 
   CHECK(mentions(p, "scene_ranges.friction"));
   CHECK(p.size() == 4);
   CHECK(mentions(problems_of({{"behaviour", "pipe"}, {"scene_ranges", {-1, 1}}}), "scene_ranges"));
+}
+
+TEST_CASE("a job's randomisation is read with its bounds, each bad field named with them") {
+  const TrainingJob job = parse_job({{"behaviour", "pipe"},
+                                     {"randomise",
+                                      {{"start_xy_m", 0.05},
+                                       {"start_yaw_deg", 10},
+                                       {"friction_scale", {0.8, 1.2}},
+                                       {"servo_latency_steps", {0, 2}}}}},
+                                    "job.json", plugins(), home_paths());
+  CHECK(job.randomise.start_xy_m == 0.05);
+  CHECK(job.randomise.friction_scale == std::array<double, 2>{0.8, 1.2});
+  CHECK(job.randomise.servo_latency_steps == std::array<int, 2>{0, 2});
+  CHECK(job.randomise.mass_scale == std::array<double, 2>{1, 1});
+  CHECK_FALSE(parse_job({{"behaviour", "pipe"}}, "job.json", plugins(), home_paths()).randomise.any());
+
+  const std::vector<std::string> p = problems_of({{"behaviour", "pipe"},
+                                                  {"randomise",
+                                                   {{"start_xy_m", -0.1},
+                                                    {"friction_scale", {1.2, 0.8}},
+                                                    {"mass_scale", {0.9, 5}},
+                                                    {"servo_latency_steps", {0, 1.5}},
+                                                    {"gravity", 2}}}});
+  CHECK(p.size() == 5);
+  CHECK(mentions(p, "randomise.start_xy_m"));
+  CHECK(mentions(p, "randomise.gravity"));
+  CHECK(mentions(p, "randomise.servo_latency_steps"));
+  bool bounds = false;
+  for (const std::string& x : p)
+    bounds |= x.find("'randomise.mass_scale': expected [lo, hi] with 0.5 <= lo <= hi <= 2") != std::string::npos;
+  CHECK(bounds);
+  CHECK(mentions(problems_of({{"behaviour", "pipe"}, {"randomise", {0.1}}}), "randomise"));
+}
+
+TEST_CASE("held-out seeds are a list or a range, each at most once, never a training seed") {
+  const TrainingJob list = parse_job({{"behaviour", "base"}, {"iterations", 10}, {"holdout", {{"seeds", {5, 9}}}}},
+                                     "job.json", plugins(), home_paths());
+  CHECK(list.holdout.seeds == std::vector<uint64_t>{5, 9});
+  CHECK(list.holdout.every == 1);
+  const TrainingJob range = parse_job(
+      {{"behaviour", "base"}, {"holdout", {{"seeds", {{"from", 9001}, {"count", 3}}}, {"every", 5}}}}, "job.json",
+      plugins(), home_paths());
+  CHECK(range.holdout.seeds == std::vector<uint64_t>{9001, 9002, 9003});
+  CHECK(range.holdout.every == 5);
+
+  CHECK(mentions(problems_of({{"behaviour", "base"}, {"holdout", {{"seeds", {1, 1}}}}}), "holdout.seeds"));
+  CHECK(mentions(problems_of({{"behaviour", "base"}, {"holdout", {{"seeds", nlohmann::json::array()}}}}),
+                 "holdout.seeds"));
+  CHECK(mentions(problems_of({{"behaviour", "base"}, {"holdout", {{"seeds", {-1}}}}}), "holdout.seeds"));
+  CHECK(mentions(problems_of({{"behaviour", "base"}, {"holdout", {{"every", 2}}}}), "holdout.seeds"));  // missing
+  CHECK(mentions(problems_of({{"behaviour", "base"}, {"iterations", 10}, {"holdout", {{"seeds", {1}}, {"every", 11}}}}),
+                 "holdout.every"));
+  CHECK(mentions(problems_of({{"behaviour", "base"}, {"holdout", {{"seeds", {1}}, {"on", 1}}}}), "holdout.on"));
+  const std::vector<std::string> overlap = problems_of(
+      {{"behaviour", "base"}, {"seed", 4}, {"holdout", {{"seeds", {7, rollout_seed(4, 99, 7)}}}}});
+  REQUIRE(overlap.size() == 1);
+  CHECK_THAT(overlap[0], Catch::Contains("'holdout.seeds'") && Catch::Contains("rollout 7 of iteration 99"));
 }
 
 TEST_CASE("a job may learn only some joint groups, by default all three") {
@@ -274,7 +332,9 @@ TEST_CASE("the resolved job is self-contained and reads back identically") {
   TrainingJob job = parse_job({{"behaviour", "obstacle"},
                                {"seed", 7},
                                {"params", {{"w_slip", 0.25}}},
-                               {"scene_ranges", {{"plate_height", {0.03, 0.05}}}}},
+                               {"scene_ranges", {{"plate_height", {0.03, 0.05}}}},
+                               {"randomise", {{"start_yaw_deg", 5}, {"servo_gain_scale", {0.9, 1.1}}}},
+                               {"holdout", {{"seeds", {11, 12}}, {"every", 4}}}},
                               "job.json", plugins(), home_paths());
   job.initial.weights[3] = 0.125;
   const TrainingJob back = training_job_from_json(nlohmann::json::parse(to_json(job).dump()), plugins());
@@ -283,8 +343,15 @@ TEST_CASE("the resolved job is self-contained and reads back identically") {
   CHECK(back.sources == job.sources);
   CHECK(back.params == job.params);
   CHECK(back.scene_ranges == job.scene_ranges);
+  CHECK(back.randomise == job.randomise);
+  CHECK(back.holdout.seeds == job.holdout.seeds);
+  CHECK(back.holdout.every == 4);
   CHECK(back.initial.weights == job.initial.weights);
   CHECK(to_json(back) == to_json(job));
+  // Jobs without them say nothing of either: their job.json stays as it was.
+  const nlohmann::json plain = to_json(parse_job({{"behaviour", "base"}}, "job.json", plugins(), home_paths()));
+  CHECK_FALSE(plain.contains("randomise"));
+  CHECK_FALSE(plain.contains("holdout"));
 }
 
 TEST_CASE("every committed job file parses, and its weights are committed under its name") {

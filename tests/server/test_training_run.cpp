@@ -137,3 +137,66 @@ TEST_CASE("complete() checks it gets one outcome per task") {
   out.pop_back();
   CHECK_THROWS_AS(run.complete(out), std::invalid_argument);
 }
+
+TEST_CASE("held-out seeds add the mean candidate's rollouts to the iterations they score") {
+  TrainingJob job = small_job();
+  job.iterations = 5;
+  job.holdout = {{9001, 9002, 9003}, 2};
+  CHECK_FALSE(job.holdout_due(0));
+  CHECK(job.holdout_due(1));
+  CHECK(job.holdout_due(4));  // the last iteration always
+  TrainingRun run("h", job);
+  const std::vector<RolloutTask> first = run.tasks();
+  CHECK(first.size() == 4);
+  CHECK_FALSE(run.complete(evaluate(first)).holdout);
+  CHECK_FALSE(run.best_holdout());
+  const std::vector<double> mean = nlohmann::json::parse(run.state().dump())["pibb"]["theta"];
+  const std::vector<RolloutTask> second = run.tasks();
+  REQUIRE(second.size() == 7);
+  for (size_t h = 0; h < 3; ++h) {
+    CHECK(second[4 + h].k == int(4 + h));
+    CHECK(second[4 + h].seed == job.holdout.seeds[h]);  // as an eval plan's seed: no derivation
+    CHECK(second[4 + h].weights == mean);               // the mean candidate, not an explored one
+  }
+  std::vector<RolloutOutcome> out = evaluate(second);
+  out[5].failure = "fell off the scene";
+  out[6].metrics.reached_goal = true;
+  CHECK_THROWS_AS(run.complete({out.begin(), out.begin() + 4}), std::invalid_argument);
+  const IterationRecord r = run.complete(out);
+  REQUIRE(r.holdout);
+  CHECK(r.outcomes.size() == 4);  // the held-out rollouts never reach the learner's record
+  CHECK(r.holdout->rollouts == 3);
+  CHECK(r.holdout->failures == 1);
+  CHECK(r.holdout->successes == 1);
+  CHECK(r.holdout->mean == Approx(out[4].reward.total));  // every held-out rollout of one candidate scores alike here
+  REQUIRE(run.best_holdout());
+  CHECK(run.best_holdout()->weights == mean);
+  CHECK(run.best_holdout()->provenance.iteration == 1);
+  CHECK(run.best_holdout()->provenance.reward == r.holdout->mean);
+}
+
+TEST_CASE("a run with held-out seeds resumed from its state keeps the same best_holdout") {
+  TrainingJob job = small_job();
+  job.holdout = {{9001, 9002}, 1};
+  TrainingRun straight("j", job);
+  while (!straight.finished()) straight.complete(evaluate(straight.tasks()));
+
+  TrainingRun first("j", job);
+  for (int i = 0; i < 5; ++i) first.complete(evaluate(first.tasks()));
+  TrainingRun resumed = TrainingRun::resume("j", job, nlohmann::json::parse(first.state().dump()));
+  while (!resumed.finished()) resumed.complete(evaluate(resumed.tasks()));
+  REQUIRE(resumed.best_holdout());
+  CHECK(resumed.best_holdout()->weights == straight.best_holdout()->weights);
+  CHECK(resumed.best_holdout()->provenance.iteration == straight.best_holdout()->provenance.iteration);
+  CHECK(resumed.state() == straight.state());
+  CHECK_FALSE(TrainingRun("k", small_job()).state().contains("best_holdout"));  // other jobs' states as they were
+}
+
+TEST_CASE("a run whose seed makes a held-out seed a training seed is refused") {
+  TrainingJob job = small_job();
+  job.holdout = {{rollout_seed(job.seed, 3, 2)}, 1};
+  CHECK_THAT(holdout_overlap(job), Catch::Contains("rollout 2 of iteration 3"));
+  CHECK_THROWS_WITH(TrainingRun("j", job), Catch::Contains("disjoint from the training seeds"));
+  job.seed += 1000;  // (seed + 1 would not do: rollout_seed(s + 1, i, k) == rollout_seed(s, i + 1, k))
+  CHECK(holdout_overlap(job).empty());
+}

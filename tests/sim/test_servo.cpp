@@ -65,3 +65,20 @@ TEST_CASE("a large step moves at the servo's speed, not at once", "[servo]") {
   const double limit = robot_model("morf").config.servo.max_speed;
   CHECK(h.world.joint_position(1) == Approx(limit * 0.5).margin(0.1));
 }
+
+TEST_CASE("servo latency delays each command by its steps, holding the start targets meanwhile") {
+  World world{robot_model("morf"), Scene{}};
+  JointServos servos(world, 1.0, 2);
+  const std::vector<double> start = servos.targets(), a(18, 0.1), b(18, 0.2), c(18, 0.3);
+  servos.command(a);
+  CHECK(servos.targets() == start);
+  servos.command(b);
+  CHECK(servos.targets() == start);
+  servos.command(c);
+  CHECK(servos.targets() == a);
+  servos.command(c);
+  CHECK(servos.targets() == b);
+  JointServos prompt(world);
+  prompt.command(a);
+  CHECK(prompt.targets() == a);
+}
