@@ -200,3 +200,15 @@ TEST_CASE("a plan over the limits is refused by its cost before a scene or a see
   check_error(f, [](J& j) { j["cases"][0]["record"] = {101, 102, 103}; j["cases"][0]["seconds"] = 3600; },
               {"'cases[0]'", "bytes of recordings"});
 }
+
+TEST_CASE("a case may randomise its rollouts as a training job does, bad bounds named") {
+  PlanFixture f;
+  nlohmann::json j = test::twelve_rollout_plan();
+  j["cases"][1]["randomise"] = {{"start_yaw_deg", 10}, {"friction_scale", {0.8, 1.2}}};
+  const EvalPlan plan = f.parse(j);
+  CHECK_FALSE(plan.cases[0].randomise.any());
+  CHECK(plan.cases[1].randomise.start_yaw_deg == 10);
+  CHECK(plan.cases[1].randomise.friction_scale == std::array<double, 2>{0.8, 1.2});
+  check_error(f, [](nlohmann::json& p) { p["cases"][0]["randomise"] = {{"friction_scale", {0.8, 9}}}; },
+              {"cases[0].randomise.friction_scale", "0.1 <= lo <= hi <= 3"});
+}
