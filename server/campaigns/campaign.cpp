@@ -228,6 +228,20 @@ Campaign parse_campaign(const nlohmann::json& j, const std::string& origin, cons
   const nlohmann::json& steps = j.value("steps", nlohmann::json());
   if (!steps.is_array() || steps.empty() || steps.size() > kMaxSteps)
     p.add("steps", "expected a list of 1 to " + std::to_string(kMaxSteps) + " steps");
+  // The evaluation steps' costs first, on the file as it is: a campaign too big to run is
+  // refused before its steps are copied, resolved and checked (each of those walks the file).
+  if (eval_limits && steps.is_array()) {
+    const size_t before = p.list.size();
+    for (size_t i = 0; i < steps.size() && i < kMaxSteps; ++i) {
+      const nlohmann::json& s = steps[i];
+      if (!s.is_object() || !s.contains("eval") || !s["eval"].is_object()) continue;
+      const std::string field = "steps[" + std::to_string(i) + "]";
+      if (const auto problem = eval_cost_problem(s["eval"], s.contains("with") ? s["with"] : nlohmann::json(),
+                                                 *eval_limits, field + ".eval."))
+        p.list.push_back(field + ": " + *problem);
+    }
+    if (p.list.size() > before) throw JobError(origin, p.list, "campaign");
+  }
   std::vector<CampaignStep> read_steps;
   std::map<std::string, std::string> field_of;  // id -> its step's field
   for (size_t i = 0; steps.is_array() && i < steps.size() && i < kMaxSteps; ++i) {

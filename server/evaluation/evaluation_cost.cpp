@@ -65,12 +65,32 @@ std::string factors(const CaseCost& k, bool recorded) {
 
 double recording_bytes(double seconds) { return kRecordingCopies * kRecordingBytesPerSecond * seconds + kReplayPageBytes; }
 
-EvalCost eval_plan_cost(const nlohmann::json& plan) {
+namespace {
+
+/// The plan's cases and whether it has a baseline, `with`'s where it has them.
+struct PlanShape {
+  const nlohmann::json* cases = nullptr;  // an array, or nothing
+  double controllers = 1;
+};
+
+PlanShape shape_of(const nlohmann::json& plan, const nlohmann::json& with) {
+  PlanShape s;
+  if (!plan.is_object()) return s;
+  const auto field = [&](const char* key) -> const nlohmann::json* {
+    if (with.is_object() && with.contains(key)) return &with[key];
+    return plan.contains(key) ? &plan[key] : nullptr;
+  };
+  const nlohmann::json* cases = field("cases");
+  if (cases && cases->is_array()) s.cases = cases;
+  s.controllers = field("baseline") ? 2 : 1;
+  return s;
+}
+
+EvalCost cost_of(const PlanShape& s) {
   EvalCost total;
-  if (!plan.is_object() || !plan.contains("cases") || !plan["cases"].is_array()) return total;
-  const double controllers = plan.contains("baseline") ? 2 : 1;
-  for (const nlohmann::json& c : plan["cases"]) {
-    const EvalCost k = case_cost(c, controllers).cost;
+  if (!s.cases) return total;
+  for (const nlohmann::json& c : *s.cases) {
+    const EvalCost k = case_cost(c, s.controllers).cost;
     total.rollouts += k.rollouts;
     total.sim_seconds += k.sim_seconds;
     total.recording_bytes += k.recording_bytes;
@@ -78,9 +98,8 @@ EvalCost eval_plan_cost(const nlohmann::json& plan) {
   return total;
 }
 
-std::optional<std::string> eval_cost_problem(const nlohmann::json& plan, const EvalLimits& limits,
-                                             const std::string& field_prefix) {
-  const EvalCost total = eval_plan_cost(plan);
+std::optional<std::string> problem_of(const PlanShape& s, const EvalLimits& limits, const std::string& field_prefix) {
+  const EvalCost total = cost_of(s);
   struct Limit {
     double EvalCost::*value;
     double limit;
@@ -96,9 +115,8 @@ std::optional<std::string> eval_cost_problem(const nlohmann::json& plan, const E
     // The case that alone passes the limit, if one does: the field to fix.
     std::string field = "cases", how;
     double shown = total.*l.value;
-    const nlohmann::json& cases = plan["cases"];
-    for (size_t i = 0; i < cases.size(); ++i) {
-      const CaseCost k = case_cost(cases[i], plan.contains("baseline") ? 2 : 1);
+    for (size_t i = 0; i < s.cases->size(); ++i) {
+      const CaseCost k = case_cost((*s.cases)[i], s.controllers);
       if (k.cost.*l.value > l.limit) {
         field = "cases[" + std::to_string(i) + "]";
         how = factors(k, l.value == &EvalCost::recording_bytes);
@@ -113,6 +131,20 @@ std::optional<std::string> eval_cost_problem(const nlohmann::json& plan, const E
            (field == "cases" ? " in all" : "") + ", at most " + number(l.limit) + " (" + l.flag + ")";
   }
   return std::nullopt;
+}
+
+}  // namespace
+
+EvalCost eval_plan_cost(const nlohmann::json& plan) { return cost_of(shape_of(plan, nlohmann::json())); }
+
+std::optional<std::string> eval_cost_problem(const nlohmann::json& plan, const EvalLimits& limits,
+                                             const std::string& field_prefix) {
+  return problem_of(shape_of(plan, nlohmann::json()), limits, field_prefix);
+}
+
+std::optional<std::string> eval_cost_problem(const nlohmann::json& plan, const nlohmann::json& with,
+                                             const EvalLimits& limits, const std::string& field_prefix) {
+  return problem_of(shape_of(plan, with), limits, field_prefix);
 }
 
 void check_eval_cost(const nlohmann::json& plan, const std::string& origin, const EvalLimits& limits) {

@@ -45,6 +45,10 @@ EvalCost eval_plan_cost(const nlohmann::json& plan);
 /// the case that alone passes it, else "cases"; `field_prefix` goes before it ("steps[3].eval.").
 std::optional<std::string> eval_cost_problem(const nlohmann::json& plan, const EvalLimits& limits,
                                              const std::string& field_prefix = "");
+/// The same for `plan` with the fields of `with` put in its place (a campaign step's "with"),
+/// without copying either.
+std::optional<std::string> eval_cost_problem(const nlohmann::json& plan, const nlohmann::json& with,
+                                             const EvalLimits& limits, const std::string& field_prefix);
 /// Throws std::runtime_error "<origin>: " + eval_cost_problem() when there is one.
 void check_eval_cost(const nlohmann::json& plan, const std::string& origin, const EvalLimits& limits);
 

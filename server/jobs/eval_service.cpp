@@ -134,6 +134,8 @@ EvalService::~EvalService() {
 std::string EvalService::submit(const nlohmann::json& plan_json, const std::string& origin, const std::string& given_id) {
   if (!given_id.empty() && !is_job_id(given_id)) throw std::invalid_argument("not an evaluation id: " + given_id);
   if (!given_id.empty() && store_.get(given_id)) return given_id;
+  // First, before even a copy: a plan that would cost too much is refused on its counts alone.
+  if (const auto problem = eval_cost_problem(plan_json, options_.limits)) throw PlanError({origin + ": " + *problem});
   StoredEval eval{origin, plan_json, {}, {}, {}};
   std::string name;
   size_t total = 0;

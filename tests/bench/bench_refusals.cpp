@@ -34,13 +34,25 @@ nlohmann::json plan_of(nlohmann::json cases) {
           {"baseline", "weights/morf/base.json"}, {"cases", std::move(cases)}};
 }
 
-/// One case swept over `params` parameters with as many values as fit in `bytes` of JSON.
-nlohmann::json swept_case(size_t params, size_t bytes) {
+/// One case swept over `params` parameters of `values` values each.
+nlohmann::json swept_case(size_t params, size_t values) {
   nlohmann::json set = nlohmann::json::object();
-  const size_t values = bytes / params / 8;  // "0.0123," and the like
   for (size_t p = 0; p < params; ++p)
-    for (size_t v = 0; v < values; ++v) set["plate_height" + std::to_string(p)].push_back(0.01 + 1e-6 * double(v));
+    for (size_t v = 0; v < values; ++v) set["plate_height" + std::to_string(p)].push_back(v);
   return {{"scene", "obstacle"}, {"seeds", {1}}, {"set", set}};
+}
+
+/// make(n) with the largest n (to 1 %) whose JSON has at most `bytes` bytes.
+template <typename Make>
+nlohmann::json largest(size_t bytes, Make make) {
+  size_t hi = 2;  // doubled up to the first too big: a guess from above could need gigabytes
+  while (make(hi).dump().size() <= bytes) hi *= 2;
+  size_t lo = hi / 2;
+  while (hi - lo > lo / 100 + 1) {
+    const size_t mid = (lo + hi) / 2;
+    (make(mid).dump().size() <= bytes ? lo : hi) = mid;
+  }
+  return make(lo);
 }
 
 nlohmann::json campaign_of(const std::vector<nlohmann::json>& plans) {
@@ -61,23 +73,26 @@ std::vector<Load> loads() {
   const size_t room = http::kMaxBody - 4096;
   std::vector<Load> out;
   // The audit's 3 kB plan: 4 x 56 sweep values, 9.8 M points.
-  out.push_back({"plan, 4 x 56 sweep values", "/evals", plan_of({swept_case(4, 4 * 56 * 8)}).dump()});
-  out.push_back({"plan, 4 sweeps filling 1 MB", "/evals", plan_of({swept_case(4, room)}).dump()});
+  out.push_back({"plan, 4 x 56 sweep values", "/evals", plan_of({swept_case(4, 56)}).dump()});
+  out.push_back({"plan, 4 sweeps filling 1 MB", "/evals",
+                 largest(room, [](size_t n) { return plan_of({swept_case(4, n)}); }).dump()});
   nlohmann::json seeds = nlohmann::json::array();
   for (int i = 0; i < 100; ++i)
     seeds.push_back({{"name", std::to_string(i)}, {"scene", "base"}, {"seeds", {{"from", 0}, {"count", 100000}}}});
   out.push_back({"plan, 100 cases x 100,000 seeds", "/evals", plan_of(seeds).dump()});
   nlohmann::json over = plan_of({{{"scene", "base"}, {"seeds", {{"from", 0}, {"count", 50001}}}}});
   out.push_back({"plan, 100,002 rollouts (just over)", "/evals", over.dump()});
-  nlohmann::json recorded = nlohmann::json::array();
-  for (int i = 0; i < 20000; ++i) recorded.push_back(i);
-  out.push_back({"plan, 20,000 recorded 3600 s seeds", "/evals",
-                 plan_of({{{"scene", "base"}, {"seconds", 3600}, {"seeds", recorded}, {"record", recorded}}}).dump()});
+  out.push_back({"plan, recorded seeds filling 1 MB", "/evals", largest(room, [](size_t n) {
+                   nlohmann::json seeds = nlohmann::json::array();
+                   for (size_t i = 0; i < n; ++i) seeds.push_back(i);
+                   return plan_of({{{"scene", "base"}, {"seconds", 3600}, {"seeds", seeds}, {"record", seeds}}});
+                 }).dump()});
   // Campaigns: one evaluation step of the largest plan, and 255 steps sharing the body.
   out.push_back({"campaign, 1 step of 4 sweeps filling 1 MB", "/campaigns",
-                 campaign_of({plan_of({swept_case(4, room - 1000)})}).dump()});
-  std::vector<nlohmann::json> many(255, plan_of({swept_case(4, room / 255 - 400)}));
-  out.push_back({"campaign, 255 steps of 4 sweeps", "/campaigns", campaign_of(many).dump()});
+                 largest(room, [](size_t n) { return campaign_of({plan_of({swept_case(4, n)})}); }).dump()});
+  out.push_back({"campaign, 255 steps of 4 sweeps", "/campaigns", largest(room, [](size_t n) {
+                   return campaign_of(std::vector<nlohmann::json>(255, plan_of({swept_case(4, n)})));
+                 }).dump()});
   out.push_back({"campaign, 100 cases x 100,000 seeds", "/campaigns", campaign_of({plan_of(seeds)}).dump()});
   return out;
 }
