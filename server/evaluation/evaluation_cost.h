@@ -25,11 +25,11 @@ struct EvalCost {
 
 /// About what one recorded rollout stores per simulated second in each of its copies (the
 /// eval_rollouts row, recordings/<stem>.json, and the replay page that embeds it), and what its
-/// replay page adds once: measured on MORF (the robot with the most links in robots/) with margin;
-/// a test holds a real recording under it.
-constexpr double kRecordingBytesPerSecond = 400e3;
+/// replay page adds once (three.js and uPlot inline): measured on MORF, 112 kB per second and
+/// 2.97 MB, with margin; a test holds a real recording under it.
+constexpr double kRecordingBytesPerSecond = 150e3;
 constexpr double kRecordingCopies = 3;
-constexpr double kReplayPageBytes = 2e6;
+constexpr double kReplayPageBytes = 4e6;
 
 /// What one recorded rollout of `seconds` simulated seconds stores, by the constants above.
 double recording_bytes(double seconds);

@@ -1,5 +1,9 @@
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+
+#include "core/json_intake.h"
+
 #include "evaluation_test_support.h"
 #include "recording_test_support.h"
 #include "server/evaluation/evaluation_cost.h"
@@ -109,4 +113,15 @@ TEST_CASE("eval cost: a real recording and its replay page stay under the estima
   // Three copies (the stored row, the file, the page's), the page's own code once.
   CHECK(2 * file + page <= recording_bytes(seconds));
   CHECK(page - file < kReplayPageBytes);
+}
+
+TEST_CASE("eval cost: every plan of docs/plans fits the default limits", "[evaluation_cost]") {
+  int plans = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(LOCOMOD_TEST_SOURCE_DIR) + "/docs/plans"))
+    if (e.path().extension() == ".json") {
+      ++plans;
+      INFO(e.path().filename().string());
+      CHECK_FALSE(eval_cost_problem(read_json_file(e.path().string()), EvalLimits{}));
+    }
+  CHECK(plans > 10);
 }
