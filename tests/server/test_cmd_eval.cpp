@@ -101,3 +101,14 @@ TEST_CASE("locomod eval writes the recordings a plan asks for and plots them in 
   CHECK(page["recordings"][1]["trace"]["modules"].empty());
   CHECK_THAT(html, Catch::Contains("recordings/obstacle-plate_height_0.05-controller-103.html"));
 }
+
+TEST_CASE("locomod eval refuses a plan over its --max-eval-rollouts before running anything") {
+  test::TempDir dir("cmd-eval");
+  test::write_weight_files(dir.path());
+  const std::string file = test::write_json(dir.path() + "/plan.json", test::twelve_rollout_plan());
+  const std::string log = dir.path() + "/eval.log";
+  CHECK(test::run_locomod({"eval", file, "--out", dir.path() + "/out", "--max-eval-rollouts", "11"}, log) == 1);
+  CHECK_THAT(test::read_text(log), Catch::Contains("plan.json: field 'cases': 12 rollouts in all, at most 11 "
+                                                   "(--max-eval-rollouts)"));
+  CHECK_FALSE(std::filesystem::exists(dir.path() + "/out"));
+}

@@ -154,3 +154,23 @@ TEST_CASE("serve: with --token, requests without it get 401", "[cmd_serve][e2e]"
   }
   CHECK(ApiClient(url, "tok-123").get("/jobs")["jobs"].empty());
 }
+
+TEST_CASE("serve: an empty or foreign locomod.db is refused at start, naming it; a fresh folder starts",
+          "[cmd_serve][e2e]") {
+  test::TempDir dir("serve-db");
+  const std::string data = dir.path() + "/data", log = dir.path() + "/serve.log";
+  std::filesystem::create_directories(data);
+  std::ofstream(data + "/locomod.db").close();  // zero bytes
+  const std::vector<std::string> serve = {"serve", "--listen", "127.0.0.1:" + std::to_string(test::free_port()),
+                                          "--data", data};
+  CHECK(test::run_locomod(serve, log, 20s) == 1);
+  CHECK_THAT(test::read_text(log), Catch::Contains(data + "/locomod.db: an empty file (0 bytes)"));
+  CHECK(std::filesystem::file_size(data + "/locomod.db") == 0);
+  std::ofstream(data + "/locomod.db") << std::string(4096, 'x');
+  CHECK(test::run_locomod(serve, log, 20s) == 1);
+  CHECK_THAT(test::read_text(log), Catch::Contains(data + "/locomod.db: not an intact SQLite database"));
+  // A missing file is a fresh database: the server starts.
+  std::filesystem::remove(data + "/locomod.db");
+  test::Child server(serve, log);
+  CHECK(test::wait_for_server(std::stoi(serve[2].substr(serve[2].rfind(':') + 1))));
+}
