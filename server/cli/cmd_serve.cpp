@@ -62,9 +62,9 @@ void serve(ServeOptions o) {
   split_listen(o.listen, host, port);
 
   const StopSignals signals;
-  // One malloc arena per core, not glibc's eight: each of the 256 request threads would
+  // One malloc arena per core, not glibc's eight per core: each of the 256 request threads would
   // otherwise keep the peak of the largest body it parsed (+217 MB after 160 refused 1 MB
-  // requests, +32 MB with this; bench_refusals, docs/server.md).
+  // requests, +31 MB with this; bench_refusals, docs/server.md).
   mallopt(M_ARENA_MAX, static_cast<int>(std::max(2u, std::thread::hardware_concurrency())));
 
   auto plugins = std::make_shared<const PluginRegistry>(PluginRegistry::load_default());
