@@ -25,11 +25,11 @@ struct EvalCost {
 
 /// About what one recorded rollout stores per simulated second in each of its copies (the
 /// eval_rollouts row, recordings/<stem>.json, and the replay page that embeds it), and what its
-/// replay page adds once: measured on MORF (the robot with the most links in robots/) with margin;
-/// a test holds a real recording under it.
-constexpr double kRecordingBytesPerSecond = 400e3;
+/// replay page adds once (three.js and uPlot inline): measured on MORF, 112 kB per second and
+/// 2.97 MB, with margin; a test holds a real recording under it.
+constexpr double kRecordingBytesPerSecond = 150e3;
 constexpr double kRecordingCopies = 3;
-constexpr double kReplayPageBytes = 2e6;
+constexpr double kReplayPageBytes = 4e6;
 
 /// What one recorded rollout of `seconds` simulated seconds stores, by the constants above.
 double recording_bytes(double seconds);
@@ -45,6 +45,10 @@ EvalCost eval_plan_cost(const nlohmann::json& plan);
 /// the case that alone passes it, else "cases"; `field_prefix` goes before it ("steps[3].eval.").
 std::optional<std::string> eval_cost_problem(const nlohmann::json& plan, const EvalLimits& limits,
                                              const std::string& field_prefix = "");
+/// The same for `plan` with the fields of `with` put in its place (a campaign step's "with"),
+/// without copying either.
+std::optional<std::string> eval_cost_problem(const nlohmann::json& plan, const nlohmann::json& with,
+                                             const EvalLimits& limits, const std::string& field_prefix);
 /// Throws std::runtime_error "<origin>: " + eval_cost_problem() when there is one.
 void check_eval_cost(const nlohmann::json& plan, const std::string& origin, const EvalLimits& limits);
 
