@@ -64,9 +64,14 @@ HoldoutScore holdout_score(const std::vector<RolloutOutcome>& outcomes) {
 /// Whether an iteration with this mean and these failures beats `best`: the fewest failed
 /// rollouts first, then the best mean (a failed rollout counts as the worst sane one, so an
 /// iteration where most failed can show a high mean: with one sane rollout the mean is its reward).
+/// With `successes` (held-out scores) the most rollouts at the goal come before both: on a scene
+/// with a goal that is what the candidate is for, and a pipe run's held-out failures picked an
+/// iteration with 1 of 8 at the goal over one with 4 (docs/results-advanced.md).
 template <typename Best>
-bool beats(const Best& best, double mean, int failures) {
-  return best.iteration < 0 || failures < best.failures || (failures == best.failures && mean > best.reward);
+bool beats(const Best& best, double mean, int failures, int successes = 0) {
+  if (best.iteration < 0) return true;
+  if (successes != best.successes) return successes > best.successes;
+  return failures < best.failures || (failures == best.failures && mean > best.reward);
 }
 }  // namespace
 
@@ -86,6 +91,7 @@ TrainingRun TrainingRun::resume(std::string job_id, TrainingJob job, const nlohm
     b.iteration = j.at("iteration").get<int>();
     b.reward = j.at("reward").get<double>();
     b.failures = j.value("failures", 0);  // absent in states written before it was kept
+    b.successes = j.value("successes", 0);
   };
   read_best("best_mean", run.best_mean_);
   read_best("best_max", run.best_max_);
@@ -121,8 +127,9 @@ IterationRecord TrainingRun::complete(std::vector<RolloutOutcome> outcomes) {
   if (held) {
     rec.holdout = holdout_score({outcomes.end() - long(held), outcomes.end()});
     outcomes.resize(pending_.size());
-    if (beats(best_holdout_, rec.holdout->mean, rec.holdout->failures))
-      best_holdout_ = {pibb_.theta(), rec.iteration, rec.holdout->mean, rec.holdout->failures};
+    if (beats(best_holdout_, rec.holdout->mean, rec.holdout->failures, rec.holdout->successes))
+      best_holdout_ = {pibb_.theta(), rec.iteration, rec.holdout->mean, rec.holdout->failures,
+                       rec.holdout->successes};
   }
 
   bool any_sane = false;
@@ -178,9 +185,11 @@ nlohmann::json TrainingRun::state() const {
       {"best_max", best_json(best_max_.weights, best_max_.iteration, best_max_.reward, best_max_.failures)},
       {"last_mean", last_mean_}};
   // Only a job with held-out seeds has one: the states of other jobs stay as they were.
-  if (has_holdout())
+  if (has_holdout()) {
     j["best_holdout"] =
         best_json(best_holdout_.weights, best_holdout_.iteration, best_holdout_.reward, best_holdout_.failures);
+    j["best_holdout"]["successes"] = best_holdout_.successes;
+  }
   return j;
 }
 

@@ -41,9 +41,9 @@ class TrainingRun {
   WeightSet latest() const;     // the learner's current parameters
   WeightSet best_mean() const;  // the iteration with the fewest failed rollouts, then the best mean reward
   WeightSet best_max() const;   // the single best rollout's weights
-  /// The mean candidate of the iteration that did best on the held-out seeds (fewest failed
-  /// rollouts, then the best mean reward; the reward recorded is that held-out mean), once an
-  /// iteration was scored there.
+  /// The mean candidate of the iteration that did best on the held-out seeds (most rollouts at
+  /// the scene's goal, then the fewest failed, then the best mean reward; the reward recorded is
+  /// that held-out mean), once an iteration was scored there.
   std::optional<WeightSet> best_holdout() const;
   bool has_holdout() const { return !job_.holdout.seeds.empty(); }
 
@@ -59,6 +59,7 @@ class TrainingRun {
     int iteration = -1;
     double reward = 0;
     int failures = 0;  // failed rollouts of that iteration (best_mean prefers fewer)
+    int successes = 0;  // held-out rollouts at the goal (best_holdout prefers more)
   } best_mean_, best_max_, best_holdout_;
   double last_mean_ = 0;  // mean reward of the last finished iteration
 };

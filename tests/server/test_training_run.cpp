@@ -200,3 +200,22 @@ TEST_CASE("a run whose seed makes a held-out seed a training seed is refused") {
   job.seed += 1000;  // (seed + 1 would not do: rollout_seed(s + 1, i, k) == rollout_seed(s, i + 1, k))
   CHECK(holdout_overlap(job).empty());
 }
+
+TEST_CASE("best_holdout takes the iteration with the most held-out rollouts at the goal, then the fewest failures") {
+  TrainingJob job = small_job();
+  job.iterations = 3;
+  job.holdout = {{9001, 9002, 9003, 9004}, 1};
+  TrainingRun run("h", job);
+  const auto iterate = [&](int goals, int failures) {
+    std::vector<RolloutOutcome> out = evaluate(run.tasks());
+    for (int h = 0; h < goals; ++h) out[4 + h].metrics.reached_goal = true;
+    for (int h = 0; h < failures; ++h) out[7 - h].failure = "fell off the scene";
+    run.complete(out);
+  };
+  iterate(1, 0);
+  iterate(3, 1);  // more at the goal wins despite a failure
+  iterate(3, 0);  // as many at the goal and fewer failures wins
+  REQUIRE(run.best_holdout());
+  CHECK(run.best_holdout()->provenance.iteration == 2);
+  CHECK(run.state()["best_holdout"]["successes"] == 3);
+}
