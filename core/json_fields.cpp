@@ -1,5 +1,6 @@
 #include "core/json_fields.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -90,11 +91,47 @@ std::vector<std::string> JsonFields::strings(const std::string& field) const {
   return out;
 }
 
+namespace {
+
+// Edits (insertions, deletions, substitutions) between two keys.
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+// The known key nearest a typo ("zero" -> "zero_deg"): within two edits, or one that the typo
+// begins (a unit suffix left off). Empty when none is near.
+std::string nearest_key(const std::string& key, std::initializer_list<const char*> allowed) {
+  std::string best;
+  size_t best_distance = 3;
+  for (const char* candidate : allowed) {
+    const std::string c = candidate;
+    size_t d = edit_distance(key, c);
+    if (key.size() >= 3 && c.rfind(key + "_", 0) == 0) d = std::min<size_t>(d, 1);
+    if (d < best_distance) best_distance = d, best = c;
+  }
+  return best;
+}
+
+}  // namespace
+
 void JsonFields::check_keys(std::initializer_list<const char*> allowed) const {
   for (const auto& item : j_.items()) {
     bool known = false;
     for (const char* key : allowed) known = known || item.key() == key;
-    if (!known) fail(printable(item.key(), 64), "unknown key");
+    if (known) continue;
+    const std::string near = item.key().size() > 64 ? "" : nearest_key(item.key(), allowed);
+    fail(printable(item.key(), 64), "unknown key" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
   }
 }
 

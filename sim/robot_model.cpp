@@ -36,18 +36,17 @@ std::vector<double> stance_positions(const RobotModel& m) {
   return q;
 }
 
-// Hip to foot along the leg's joints, fully stretched: the distances between consecutive joint
+// Hip to foot along the leg's chain, fully stretched: the distances between consecutive joint
 // origins plus the last joint to the foot shape's far end.
 double leg_length(const RobotModel& m, const std::vector<Eigen::Isometry3d>& poses, int leg) {
-  const int groups = m.layout.joints_per_leg();
+  const std::vector<int> chain = m.leg_chain(leg);
   double length = 0;
-  for (int g = 1; g < groups; ++g)
-    length += (poses[m.joint_link[leg * groups + g]].translation() -
-               poses[m.joint_link[leg * groups + g - 1]].translation()).norm();
+  for (size_t i = 1; i < chain.size(); ++i)
+    length += (poses[chain[i]].translation() - poses[chain[i - 1]].translation()).norm();
   const int foot = m.foot_link[leg];
   const UrdfShape& shape = m.urdf.links[foot].shapes[m.foot_shape[leg]];
   const Eigen::Isometry3d at = poses[foot] * shape.origin;
-  const Eigen::Vector3d last = poses[m.joint_link[leg * groups + groups - 1]].translation();
+  const Eigen::Vector3d last = poses[chain.back()].translation();
   const Eigen::Vector3d out = (at.translation() - last).normalized();
   return length + (farthest_point(shape, at, out) - last).norm();
 }
@@ -144,7 +143,7 @@ void measure_stance(RobotModel& m, const std::vector<Eigen::Isometry3d>& poses) 
   l.height_m = d.height.value_or(s.height);
   l.leg_length_m = 0;
   for (int leg = 0; leg < m.leg_count(); ++leg) {
-    l.legs[leg].tags.hip_x_m = poses[m.joint_link[leg * l.joints_per_leg()]].translation().x();
+    l.legs[leg].tags.hip_x_m = poses[m.leg_chain(leg).front()].translation().x();
     l.leg_length_m += leg_length(m, poses, leg) / m.leg_count();
   }
   m.head_x = d.head_x.value_or(s.head_x);
@@ -160,6 +159,13 @@ std::map<std::string, double> RobotModel::scene_variables() const {
           {"robot_walk_height", layout.walk_height_m},
           {"robot_width", layout.width_m},
           {"robot_height", layout.height_m}};
+}
+
+std::vector<int> RobotModel::leg_chain(int leg) const {
+  const int groups = layout.joints_per_leg();
+  std::vector<int> links(joint_link.begin() + leg * groups, joint_link.begin() + (leg + 1) * groups);
+  std::sort(links.begin(), links.end());  // parents come before their children
+  return links;
 }
 
 void RobotModel::to_sim(const JointTargets& targets, std::vector<double>& q) const {

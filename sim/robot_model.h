@@ -53,6 +53,9 @@ struct RobotModel {
   std::map<std::string, double> scene_variables() const;
   int joint_count() const { return static_cast<int>(joint_link.size()); }
   int leg_count() const { return static_cast<int>(foot_link.size()); }
+  /// The links of a leg's joints from the body out (the URDF's order, which is the joint
+  /// groups' order only when the file lists them so).
+  std::vector<int> leg_chain(int leg) const;
   /// Controller-convention targets -> clamped URDF-convention joint positions, into q.
   void to_sim(const JointTargets& targets, std::vector<double>& q) const;
   /// A URDF-convention joint position in controller convention (unclamped).

@@ -126,13 +126,14 @@ struct Context {
 
 // A mesh file named by a URDF: absolute, relative to the URDF, or package://PKG/PATH, where PKG is
 // the URDF's folder or one of its ancestors (or a folder of that name beside one of them), as
-// ROS lays packages out. Empty when not found.
-std::filesystem::path mesh_file(const Context& c, const std::string& uri) {
+// ROS lays packages out. Empty when not found; `tried` lists the places looked in.
+std::filesystem::path mesh_file(const Context& c, const std::string& uri, std::vector<std::string>& tried) {
   namespace fs = std::filesystem;
   std::string file = uri;
   if (file.rfind("file://", 0) == 0) file = file.substr(7);
   if (file.rfind("package://", 0) != 0) {
     const fs::path p = fs::path(file).is_absolute() ? fs::path(file) : c.folder / file;
+    tried.push_back(p.string());
     return fs::is_regular_file(p) ? p : fs::path();
   }
   file = file.substr(10);
@@ -140,7 +141,10 @@ std::filesystem::path mesh_file(const Context& c, const std::string& uri) {
   const std::string package = file.substr(0, slash), rest = slash == std::string::npos ? "" : file.substr(slash + 1);
   for (fs::path d = fs::absolute(c.folder); !d.empty(); d = d.parent_path()) {
     for (const fs::path& root : {d, d / package})
-      if (root.filename() == package && fs::is_regular_file(root / rest)) return root / rest;
+      if (root.filename() == package) {
+        tried.push_back((root / rest).string());
+        if (fs::is_regular_file(root / rest)) return root / rest;
+      }
     if (d == d.parent_path()) break;
   }
   return fs::path();
@@ -170,8 +174,13 @@ UrdfShape shape(const Context& c, const std::string& where, const urdf::Collisio
       break;
     case urdf::Geometry::MESH: {
       const auto& mesh = static_cast<const urdf::Mesh&>(*col.geometry);
-      const std::filesystem::path file = mesh_file(c, mesh.filename);
-      if (file.empty()) c.fail(where, "mesh '" + mesh.filename + "' not found");
+      std::vector<std::string> tried;
+      const std::filesystem::path file = mesh_file(c, mesh.filename, tried);
+      if (file.empty()) {
+        std::string places;
+        for (const std::string& t : tried) places += (places.empty() ? "" : ", ") + t;
+        c.fail(where, "mesh '" + mesh.filename + "' not found (looked in: " + places + ")");
+      }
       std::string ext = file.extension().string();
       std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char ch) { return std::tolower(ch); });
       if (ext != ".stl") c.fail(where, "mesh '" + mesh.filename + "': only STL meshes are supported (as convex hulls)");
@@ -260,6 +269,17 @@ void add_link(const Context& c, const urdf::Link& link, int parent, UrdfModel& m
       out.axis = {j->axis.x, j->axis.y, j->axis.z};
       if (!out.axis.allFinite() || out.axis.norm() < 1e-9) c.fail(where + " axis", "not a unit vector");
       out.axis.normalize();
+      if (j->type == urdf::Joint::REVOLUTE && j->limits) {
+        c.finite(where + " limit", j->limits->lower);
+        c.finite(where + " limit", j->limits->upper);
+        out.limit = {j->limits->lower, j->limits->upper};
+      }
+      if (j->limits) {
+        c.finite(where + " limit", j->limits->effort);
+        c.finite(where + " limit", j->limits->velocity);
+        out.effort = std::max(0.0, j->limits->effort);
+        out.velocity = std::max(0.0, j->limits->velocity);
+      }
     }
   }
   const int index = static_cast<int>(m.links.size());

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -41,6 +43,9 @@ struct UrdfLink {
   bool revolute = false;                                              // false: fixed
   Eigen::Isometry3d parent_to_joint = Eigen::Isometry3d::Identity();  // parent link frame -> this link frame at q = 0
   Eigen::Vector3d axis{0, 0, 1};                                      // in this link's frame
+  /// The joint's URDF limits (rad); unbounded for a continuous joint.
+  std::array<double, 2> limit{-INFINITY, INFINITY};
+  double effort = 0, velocity = 0;  // the URDF's limits (N m, rad/s), 0 when not given
 };
 
 /// A robot's kinematic tree; links[0] is the root, every parent index is below its child's.

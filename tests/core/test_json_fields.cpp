@@ -32,3 +32,19 @@ TEST_CASE("typed fields and their errors", "[json_fields]") {
   const nlohmann::json array = nlohmann::json::array();
   require_error([&] { JsonFields(array, "a.json"); }, {"a.json", "object"});
 }
+
+TEST_CASE("an unknown key suggests the nearest known one, and only a near one", "[json_fields]") {
+  const auto error_of = [](const nlohmann::json& j) {
+    try {
+      JsonFields(j, "robot.json").check_keys({"urdf", "sign", "zero_deg", "clamp_deg"});
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK(error_of({{"zero", 1}}) == "robot.json: field 'zero': unknown key (did you mean 'zero_deg'?)");
+  CHECK(error_of({{"clamp_dg", 1}}) == "robot.json: field 'clamp_dg': unknown key (did you mean 'clamp_deg'?)");
+  CHECK(error_of({{"sing", 1}}) == "robot.json: field 'sing': unknown key (did you mean 'sign'?)");
+  CHECK(error_of({{"colour", 1}}) == "robot.json: field 'colour': unknown key");
+  CHECK(error_of({{"urdf", 1}}) == "no error");
+}

@@ -73,3 +73,64 @@ TEST_CASE("locomod robot check and rollout --robot refuse the same out-of-bounds
   CHECK(test::run_locomod({"robot", "check", "morf", "--seconds", "nan"}, log) != 0);
   CHECK_THAT(test::read_text(log), Catch::Contains("'nan' is not a number in [0.1, 60]"));
 }
+
+TEST_CASE("locomod robot check stops on a mapping error, lists warnings, and --strict fails on them", "[cmd_robot]") {
+  test::TempDir dir("cmd-robot-mapping");
+  const std::string home = locomod_home() + "/robots/";
+  std::filesystem::copy_file(home + "morf.urdf", dir.path() + "/morf.urdf");
+  const auto edited = [&](const std::string& name, const std::string& from, const std::string& to) {
+    std::string text = test::read_text(home + "morf.json");
+    text.replace(text.find(from), from.size(), to);
+    std::ofstream(dir.path() + "/" + name) << text;
+    return dir.path() + "/" + name;
+  };
+  const std::string log = dir.path() + "/check.log";
+  // A foot on another leg: an error, and no stand test.
+  CHECK(test::run_locomod({"robot", "check", edited("foot.json", "\"tibia0\"", "\"tibia3\"")}, log) != 0);
+  CHECK_THAT(test::read_text(log), Catch::Contains("foot.json: field 'legs[0].foot.link': link 'tibia3' is not at the end") &&
+                                       Catch::Contains("1 mapping error(s)") && !Catch::Contains("stand test"));
+  // A stance beyond the clamps: a warning; the robot stands, so only --strict fails.
+  const std::string clamped = edited("clamped.json", "[0, 0.35, -0.04]", "[0, 0.45, -0.04]");
+  CHECK(test::run_locomod({"robot", "check", clamped}, log) == 0);
+  CHECK_THAT(test::read_text(log), Catch::Contains("warning: ") && Catch::Contains("field 'stance_weights[1]'") &&
+                                       Catch::Contains("it stands"));
+  CHECK(test::run_locomod({"robot", "check", clamped, "--strict"}, log) != 0);
+  CHECK_THAT(test::read_text(log), Catch::Contains("6 warning(s), listed above (--strict)"));
+  CHECK(test::run_locomod({"robot", "check", "morf", "--strict"}, log) == 0);
+  // A key without its unit, and a missing clamp, name the field.
+  CHECK(test::run_locomod({"robot", "check", edited("zero.json", "{\"urdf\": \"CF0\", \"sign\": 1,",
+                                                    "{\"urdf\": \"CF0\", \"sign\": 1, \"zero\": 0,")},
+                          log) != 0);
+  CHECK_THAT(test::read_text(log), Catch::Contains("field 'legs[0].joints[1].zero': unknown key (did you mean 'zero_deg'?)"));
+  CHECK(test::run_locomod({"robot", "check", edited("noclamp.json", "{\"urdf\": \"BC0\", \"sign\": 1, \"clamp_deg\": [-110, 22]}",
+                                                    "{\"urdf\": \"BC0\", \"sign\": 1}")},
+                          log) != 0);
+  CHECK_THAT(test::read_text(log), Catch::Contains("field 'legs[0].joints[0].clamp_deg': missing"));
+}
+
+TEST_CASE("locomod robot check --picture draws the stance with every leg labelled", "[cmd_robot]") {
+  test::TempDir dir("cmd-robot-picture");
+  const std::string svg = dir.path() + "/quad.svg", log = dir.path() + "/check.log";
+  REQUIRE(test::run_locomod({"robot", "check", "quad", "--picture", svg}, log) == 0);
+  const std::string picture = test::read_text(svg);
+  CHECK_THAT(picture, Catch::StartsWith("<svg ") && Catch::EndsWith("</svg>\n") && Catch::Contains("from above") &&
+                          Catch::Contains("from the side") && Catch::Contains("IMU") && Catch::Contains("optic"));
+  for (const std::string label : {"0 front_left (left front, phase 0)", "1 front_right (right front, phase 0.5)",
+                                  "2 hind_left (left hind, phase 0.5)", "3 hind_right (right hind, phase 0)"})
+    CHECK_THAT(picture, Catch::Contains(label));
+}
+
+TEST_CASE("locomod robot init drafts a robot file, says why, and refuses to overwrite one", "[cmd_robot]") {
+  test::TempDir dir("cmd-robot-init");
+  const std::string home = locomod_home() + "/robots/";
+  std::filesystem::copy_file(home + "quad.urdf", dir.path() + "/quad.urdf");
+  const std::string log = dir.path() + "/init.log", file = dir.path() + "/quad.json";
+  REQUIRE(test::run_locomod({"robot", "init", dir.path() + "/quad.urdf"}, log) == 0);
+  const std::string out = test::read_text(log);
+  CHECK_THAT(out, Catch::Contains("wrote " + file) && Catch::Contains("4 legs of 3 revolute joints") &&
+                      Catch::Contains("gait trot") && Catch::Contains("confirm on the real robot:") &&
+                      Catch::Contains("clamp_deg: the real servos' limits") && Catch::Contains("check: 0 warning(s)"));
+  CHECK(test::run_locomod({"robot", "check", file, "--strict"}, log) == 0);
+  CHECK(test::run_locomod({"robot", "init", dir.path() + "/quad.urdf"}, log) != 0);
+  CHECK_THAT(test::read_text(log), Catch::Contains("quad.json: exists; give --force"));
+}

@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -40,6 +41,12 @@ TEST_CASE("the MORF URDF reads as 19 links, parents first, 4.2 kg", "[urdf]") {
   CHECK(m.links[tibia].name == "tibia3");
   CHECK(m.links[tibia].shapes.size() == 2);
   CHECK(m.joint_link_index("nope") == -1);
+  // Limits as written: <limit lower="-3.1416" upper="0.1745" effort="4.1" velocity="4.8"/>.
+  CHECK(m.links[tibia].limit[0] == Approx(-3.1416));
+  CHECK(m.links[tibia].limit[1] == Approx(0.1745));
+  CHECK(m.links[tibia].effort == Approx(4.1));
+  CHECK(m.links[tibia].velocity == Approx(4.8));
+  CHECK(std::isinf(m.links[0].limit[0]));
 }
 
 TEST_CASE("an STL collision mesh becomes a convex hull, found through package:// as ROS lays it out", "[urdf]") {
@@ -91,6 +98,13 @@ TEST_CASE("a broken URDF fails with an error naming the file and the element", "
     const std::string path = edited("bad_mesh.urdf", "<sphere radius=\"0.012\"/>", "<mesh filename=\"foot.stl\"/>");
     CHECK_THROWS_WITH(read_urdf(path), Catch::Contains(path) && Catch::Contains("link 'tibia0'") &&
                                            Catch::Contains("mesh 'foot.stl' not found"));
+  }
+  SECTION("missing package mesh: the error lists where it looked") {
+    const std::string path =
+        edited("bad_package.urdf", "<sphere radius=\"0.012\"/>", "<mesh filename=\"package://legs/meshes/foot.stl\"/>");
+    const std::string folder = std::filesystem::absolute(std::filesystem::path(path).parent_path()).string();
+    CHECK_THROWS_WITH(read_urdf(path), Catch::Contains("mesh 'package://legs/meshes/foot.stl' not found (looked in: " +
+                                                       folder + "/legs/meshes/foot.stl, "));
   }
   SECTION("bad number") {
     const std::string path = edited("bad_number.urdf", "<mass value=\"2.4\"/>", "<mass value=\"two\"/>");
