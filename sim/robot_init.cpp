@@ -31,9 +31,9 @@ constexpr double kKpPerTorque = 15;
 constexpr double kMorfKp = 60, kMorfKd = 0.3;
 constexpr double kMorfLegInertia = 2.56e-3;  // kg m^2: robot init's measure of robots/morf.urdf
 constexpr double kArmaturePerTorque = 0.005 / 4;
-// Without URDF effort limits, the torque scales with the weight the legs hold times their
-// length, from MORF's 4 N m for its 3.52 kg on 0.20 m legs.
-constexpr double kTorquePerKgM = 4.0 / (3.52 * 0.20);
+// Without URDF effort limits, the torque scales with the mass the legs hold times their reach,
+// from MORF's 4 N m for its 4.2 kg, feet 0.198 m from the hips in the stance.
+constexpr double kTorquePerKgM = 4.0 / (4.2 * 0.198);
 
 // A mammal-style leg's stance: the foot under its first flexing joint at this fraction of the
 // flexing part's stretched length.
@@ -216,7 +216,8 @@ struct Drafter {
       const Eigen::Vector3d tibia = tip_point(bent, l) - bent[l.chain[2]].translation();
       l.zero[2] = rounded(angle_towards(axis(bent, l.chain[2]), tibia, -l.outward), 0.1 * kDeg);
     }
-    const char* const rules[] = {"positive moves the foot backwards", "positive lifts the leg",
+    const char* const rules[] = {"positive moves the foot backwards",
+                                 insect ? "positive lifts the leg" : "positive moves the foot outward (an abduction)",
                                  "positive lowers the foot", "positive swings the foot backwards"};
     for (size_t g = 0; g < n; ++g) {
       std::string line = groups[g] + ": " + rules[int(legs[0].rule[g])] + "; signs";
@@ -388,7 +389,7 @@ RobotDraft draft_robot(const std::string& urdf_path, const std::string& out_path
       // Rounded inward to 0.1 deg, so that the clamp stays inside the limits.
       const double lo = std::isfinite(link.limit[0]) ? std::ceil(link.limit[0] / kDeg * 10 - 1e-6) / 10 : -180;
       const double hi = std::isfinite(link.limit[1]) ? std::floor(link.limit[1] / kDeg * 10 + 1e-6) / 10 : 180;
-      joints.push_back({{"urdf", link.joint}, {"sign", l.sign[g]}, {"zero_deg", rounded(l.zero[g] / kDeg, 0.1)},
+      joints.push_back({{"urdf", link.joint}, {"sign", static_cast<int>(l.sign[g])}, {"zero_deg", rounded(l.zero[g] / kDeg, 0.1)},
                         {"clamp_deg", {lo, hi}}});
     }
     nlohmann::ordered_json foot = {{"link", urdf.links[l.foot].name}};
@@ -401,18 +402,29 @@ RobotDraft draft_robot(const std::string& urdf_path, const std::string& out_path
   d.confirm.push_back("clamp_deg: the real servos' limits, which are often narrower than the URDF's");
   f["servo"] = dr.servo(stance);
   // The optic sensor sits at the front of the body; init_robot aims it once the stance is measured.
+  // Both sensors go on the body: the heaviest of the root and the links fixed to it (a root such
+  // as base_footprint lies on the ground, far from where an IMU sits).
   double head = -1e300;
+  int body = 0;
   for (size_t i = 0; i < urdf.links.size(); ++i) {
-    bool body = true;
-    for (int k = static_cast<int>(i); k > 0 && body; k = urdf.links[k].parent) body = !urdf.links[k].revolute;
-    if (!body) continue;
+    bool fixed = true;
+    for (int k = static_cast<int>(i); k > 0 && fixed; k = urdf.links[k].parent) fixed = !urdf.links[k].revolute;
+    if (!fixed) continue;
+    if (urdf.links[i].mass > urdf.links[body].mass) body = static_cast<int>(i);
     for (const UrdfShape& s : urdf.links[i].shapes)
       head = std::max(head, farthest_point(s, rest[i] * s.origin, Eigen::Vector3d::UnitX()).x());
   }
-  if (head < -1e299) head = 0;
-  f["sensors"] = {{"imu", {{"link", urdf.links[0].name}, {"xyz", {0, 0, 0}}}},
-                  {"optic", {{"link", urdf.links[0].name}, {"xyz", {rounded(head, 0.001), 0, 0}}, {"forward_of_down_deg", 30}}}};
-  d.notes.push_back("sensors: the IMU at the root's origin, the optic sensor at the front of the body's shapes " +
+  const Eigen::Vector3d centre = rest[body].translation();
+  if (head < -1e299) head = centre.x();
+  const Eigen::Vector3d optic = rest[body].inverse() * Eigen::Vector3d(head, centre.y(), centre.z());
+  const std::string& body_name = urdf.links[body].name;
+  f["sensors"] = {{"imu", {{"link", body_name}, {"xyz", {0, 0, 0}}}},
+                  {"optic",
+                   {{"link", body_name},
+                    {"xyz", {rounded(optic.x(), 0.001), rounded(optic.y(), 0.001), rounded(optic.z(), 0.001)}},
+                    {"forward_of_down_deg", 30}}}};
+  d.notes.push_back("sensors: the IMU at the origin of '" + body_name +
+                    "' (the heaviest link of the body), the optic sensor at the front of the body's shapes " +
                     fmt("(x %.3f m)", head));
   d.confirm.push_back("sensors: where the real IMU and distance sensor are mounted");
   const PhysicsConfig p;
@@ -437,8 +449,9 @@ RobotDraft init_robot(const std::string& urdf_path, const std::string& out_path)
   const RobotModel m = load_robot_model(out_path);
   double front = m.head_x;
   for (const Eigen::Vector3d& foot : m.stance.feet) front = std::max(front, foot.x());
-  const double mount = d.file["sensors"]["optic"]["xyz"][0].get<double>();
-  const double ahead = front + 0.25 * m.layout.leg_length_m - mount;
+  const Eigen::Vector3d mount = link_poses(m.urdf, std::vector<double>(m.urdf.links.size(), 0.0))[m.optic_link] *
+                                Eigen::Vector3d(m.config.optic.mount.xyz.data());
+  const double ahead = front + 0.25 * m.layout.leg_length_m - mount.x();
   const double angle = std::clamp(std::atan2(ahead, m.layout.walk_height_m) / kDeg, 20.0, 70.0);
   d.file["sensors"]["optic"]["forward_of_down_deg"] = rounded(angle, 1);
   d.notes.push_back(fmt("optic ray %.0f deg forward of down: it meets the ground %.3f m ahead of the front feet with "

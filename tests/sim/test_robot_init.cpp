@@ -111,6 +111,23 @@ TEST_CASE("robot init drafts a hexapod with its legs round a circle that checks 
   CHECK(stand_test(m, 1.0).stands);
 }
 
+TEST_CASE("robot init puts the sensors on the body, not on a base_footprint root", "[robot_init]") {
+  const std::string dir = test_dir("footprint");
+  std::string urdf = test::text_of(test::write_ring_hexapod(dir));
+  const std::string root = "<link name=\"base_link\">";
+  urdf.replace(urdf.find(root), 0,
+               "<link name=\"base_footprint\"/><joint name=\"footprint\" type=\"fixed\"><parent link=\"base_footprint\"/>"
+               "<child link=\"base_link\"/><origin xyz=\"0 0 0.08\"/></joint>\n");
+  std::ofstream(dir + "/footprint.urdf") << urdf;
+  init_robot(dir + "/footprint.urdf", dir + "/footprint.json");
+  const RobotModel m = load_robot_model(dir + "/footprint.json");
+  CHECK(m.config.base_link == "base_footprint");
+  CHECK(m.config.imu.link == "base_link");
+  CHECK(m.config.optic.mount.link == "base_link");
+  CHECK(m.config.optic.mount.xyz[0] == Approx(0.11));
+  CHECK(findings_of(m) == "");
+}
+
 TEST_CASE("robot init refuses a URDF without legs, naming it", "[robot_init]") {
   const std::string dir = test_dir("legless");
   std::ofstream(dir + "/box.urdf") << "<robot name=\"box\"><link name=\"b\"><inertial><mass value=\"1\"/><inertia ixx=\"1\" "
