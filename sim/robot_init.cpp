@@ -142,10 +142,12 @@ struct Drafter {
       lo = std::min(lo, l.hip.x()), hi = std::max(hi, l.hip.x());
     }
     for (Leg& l : legs) {
-      if (std::abs(l.hip.y()) < 1e-3)
-        throw std::runtime_error(urdf.path + ": joint '" + joint(l.chain.front()) +
-                                 "' is on the body's midline (y = 0): a leg must be on the left (+y) or the right (-y)");
-      l.side = l.hip.y() > 0 ? 1 : -1;
+      // A hip on the midline: the side the foot is on.
+      const double y = std::abs(l.hip.y()) >= 1e-3 ? l.hip.y() : tip_point(rest, l).y();
+      if (std::abs(y) < 1e-3)
+        throw std::runtime_error(urdf.path + ": joint '" + joint(l.chain.front()) + "' and its foot are on the body's " +
+                                 "midline (y = 0): a leg must be on the left (+y) or the right (-y)");
+      l.side = y > 0 ? 1 : -1;
       const double t = hi - lo < 1e-6 ? 0 : (l.hip.x() - 0.5 * (lo + hi)) / (0.5 * (hi - lo));
       l.position = t > 1.0 / 3 ? LOCOMOD_LEG_FRONT : t < -1.0 / 3 ? LOCOMOD_LEG_HIND : LOCOMOD_LEG_MIDDLE;
       // Outward: along the first link when it leaves the body sideways, else straight to the side.
@@ -164,7 +166,8 @@ struct Drafter {
       const std::string base = std::string(positions[l.position]) + (l.side > 0 ? "_left" : "_right");
       l.name = base + (used[base]++ ? "_" + std::to_string(used[base]) : "");
       note(l.name + ": hip joint '" + joint(l.chain.front()) + fmt("' at x %+.3f, y %+.3f m", l.hip.x(), l.hip.y()) +
-           " (left is +y; front, middle, hind by thirds of the hips' x span), foot link '" + urdf.links[l.foot].name + "'");
+           " (left is +y, or the foot's y for a hip on the midline; front, middle, hind by thirds of the hips' x span), "
+           "foot link '" + urdf.links[l.foot].name + "'");
     }
   }
 

@@ -99,8 +99,11 @@ struct Checker {
     const double centre = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
     for (int leg = 0; leg < r.leg_count(); ++leg) {
       const LegConfig& l = r.config.legs[leg];
-      const double y = hips[leg].y();
-      const std::string at = format("its hip is at x %+.3f, y %+.3f m", hips[leg].x(), y);
+      // A hip on the midline: the side its foot stands on.
+      const bool midline = std::abs(hips[leg].y()) < 1e-3;
+      const double y = midline ? r.stance.feet[leg].y() : hips[leg].y();
+      const std::string at = format("its hip is at x %+.3f, y %+.3f m", hips[leg].x(), hips[leg].y()) +
+                             (midline ? format(" and its foot at y %+.3f m", y) : "");
       if (std::abs(y) < 1e-3)
         warning(leg_field(leg) + ".side", "tagged " + std::string(l.side > 0 ? "left" : "right") + " but " + at +
                                               ", on the midline");

@@ -39,8 +39,9 @@ inline void write_stl_box(const std::string& path, double a, double b, double c,
   out << "endsolid box\n";
 }
 
-/// dir/mammal_description/{urdf/mammal.urdf, meshes/*.stl}; returns the URDF's path.
-inline std::string write_mammal_quadruped(const std::string& dir) {
+/// dir/mammal_description/{urdf/mammal.urdf, meshes/*.stl}, the HAA joints `hip_y` to the side
+/// of the midline; returns the URDF's path.
+inline std::string write_mammal_quadruped(const std::string& dir, double hip_y = 0.1) {
   namespace fs = std::filesystem;
   const fs::path package = fs::path(dir) / "mammal_description";
   fs::create_directories(package / "urdf");
@@ -51,7 +52,7 @@ inline std::string write_mammal_quadruped(const std::string& dir) {
   u += "<link name=\"base\">" + inertial(6.0, 0.05) +
        "<collision><geometry><box size=\"0.5 0.22 0.1\"/></geometry></collision></link>\n";
   for (const std::string leg : {"LF", "RF", "LH", "RH"}) {
-    const double x = leg[1] == 'F' ? 0.22 : -0.22, y = leg[0] == 'L' ? 0.1 : -0.1;
+    const double x = leg[1] == 'F' ? 0.22 : -0.22, y = leg[0] == 'L' ? hip_y : -hip_y;
     const std::string limit = "<limit lower=\"-2.5\" upper=\"2.5\" effort=\"25\" velocity=\"10\"/>";
     u += "<link name=\"" + leg + "_HIP\">" + inertial(0.4, 5e-4) + "</link>\n";
     u += "<link name=\"" + leg + "_THIGH\">" + inertial(0.6, 2e-3) +
@@ -63,7 +64,7 @@ inline std::string write_mammal_quadruped(const std::string& dir) {
          "_HIP\"/><origin xyz=\"" + xyz(x, y, 0) + "\"/><axis xyz=\"1 0 0\"/><limit lower=\"-0.7\" upper=\"0.7\" effort=\"25\" "
          "velocity=\"10\"/></joint>\n";
     u += "<joint name=\"" + leg + "_HFE\" type=\"revolute\"><parent link=\"" + leg + "_HIP\"/><child link=\"" + leg +
-         "_THIGH\"/><origin xyz=\"" + xyz(0, y > 0 ? 0.06 : -0.06, 0) + "\"/><axis xyz=\"0 1 0\"/>" + limit + "</joint>\n";
+         "_THIGH\"/><origin xyz=\"" + xyz(0, leg[0] == 'L' ? 0.06 : -0.06, 0) + "\"/><axis xyz=\"0 1 0\"/>" + limit + "</joint>\n";
     u += "<joint name=\"" + leg + "_KFE\" type=\"revolute\"><parent link=\"" + leg + "_THIGH\"/><child link=\"" + leg +
          "_SHANK\"/><origin xyz=\"0 0 -0.2\"/><axis xyz=\"0 1 0\"/>" + limit + "</joint>\n";
     u += "<joint name=\"" + leg + "_shank_fixed_" + leg + "_FOOT\" type=\"fixed\"><parent link=\"" + leg +

@@ -92,6 +92,19 @@ TEST_CASE("robot init drafts a mammal-style quadruped with STL meshes under pack
   CHECK(!d.confirm.empty());
 }
 
+TEST_CASE("robot init and check take the side of a leg whose hip is on the midline from its foot", "[robot_init]") {
+  const std::string dir = test_dir("midline");
+  const std::string file = dir + "/mammal.json";
+  init_robot(test::write_mammal_quadruped(dir, 0.0), file);
+  const RobotModel m = load_robot_model(file);
+  REQUIRE(m.leg_count() == 4);
+  CHECK(m.config.legs[0].joints[0].urdf == "LF_HAA");
+  CHECK(m.config.legs[0].side == 1);
+  CHECK(m.config.legs[2].joints[0].urdf == "RF_HAA");
+  CHECK(m.config.legs[2].side == -1);
+  CHECK(findings_of(m) == "");
+}
+
 TEST_CASE("robot init drafts a hexapod with its legs round a circle that checks clean and stands", "[robot_init]") {
   const std::string dir = test_dir("ring");
   const std::string file = dir + "/ring_hexapod.json";
