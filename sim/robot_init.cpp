@@ -45,8 +45,10 @@ std::string fmt(const char* f, double a = 0, double b = 0, double c = 0, double 
   return text;
 }
 
-double rounded(double v, double step) {
-  const double r = std::round(v / step) * step;
+// `v` to `decimals` places, written as the shortest decimal ("5.1", not "5.1000000000000005").
+double rounded(double v, int decimals) {
+  const double scale = std::pow(10.0, decimals);
+  const double r = std::round(v * scale) / scale;
   return r == 0 ? 0.0 : r;  // no "-0"
 }
 
@@ -212,12 +214,12 @@ struct Drafter {
       // Zeros: CF 0 with the femur hanging straight down, FT 0 with the tibia pointing in
       // toward the body (MORF's zeros); the yaw keeps the URDF's mounting angle.
       const Eigen::Vector3d femur = rest[l.chain[2]].translation() - rest[l.chain[1]].translation();
-      l.zero[1] = rounded(angle_towards(axis(rest, l.chain[1]), femur, -Eigen::Vector3d::UnitZ()), 0.1 * kDeg);
+      l.zero[1] = rounded(angle_towards(axis(rest, l.chain[1]), femur, -Eigen::Vector3d::UnitZ()) / kDeg, 1) * kDeg;
       std::vector<double> q(urdf.links.size(), 0.0);
       q[l.chain[1]] = l.zero[1];
       const std::vector<Eigen::Isometry3d> bent = link_poses(urdf, q);
       const Eigen::Vector3d tibia = tip_point(bent, l) - bent[l.chain[2]].translation();
-      l.zero[2] = rounded(angle_towards(axis(bent, l.chain[2]), tibia, -l.outward), 0.1 * kDeg);
+      l.zero[2] = rounded(angle_towards(axis(bent, l.chain[2]), tibia, -l.outward) / kDeg, 1) * kDeg;
     }
     const char* const rules[] = {"positive moves the foot backwards",
                                  insect ? "positive lifts the leg" : "positive moves the foot outward (an abduction)",
@@ -290,7 +292,7 @@ struct Drafter {
       note("stance_weights all 0: no stance with the feet under the hips fits inside the URDF's limits");
       return;
     }
-    for (size_t g = 0; g < n; ++g) stance[g] = rounded(best_c[g] / mean_kernel_sum(), 0.001);
+    for (size_t g = 0; g < n; ++g) stance[g] = rounded(best_c[g] / mean_kernel_sum(), 3);
     std::string angles;
     for (size_t g : swing) angles += (angles.empty() ? "" : ", ") + groups[g] + fmt(" %.0f deg", best_c[g] / kDeg);
     note("stance_weights: each foot under its hip at " + fmt("%.0f%%", 100 * kStandOfLeg) +
@@ -346,9 +348,9 @@ struct Drafter {
          fmt("), %.2f rad/s (0.375 of the URDF's velocity, MORF's loaded ratio), kp %.1f = 15 x torque, ", speed, kp) +
          fmt("kd %.3f for MORF's damping ratio with a leg inertia of %.2e kg m^2 about its hip", kd, inertia));
     d.confirm.push_back("servo: the real servos' stall torque, loaded speed and gains (the URDF's limits are often placeholders)");
-    return {{"max_torque_nm", rounded(torque, 0.01)},   {"max_speed_rad_s", rounded(speed, 0.01)},
-            {"kp_nm_per_rad", rounded(kp, 0.1)},         {"kd_nm_s_per_rad", rounded(kd, 0.001)},
-            {"armature_kg_m2", rounded(kArmaturePerTorque * torque, 1e-4)}};
+    return {{"max_torque_nm", rounded(torque, 2)},   {"max_speed_rad_s", rounded(speed, 2)},
+            {"kp_nm_per_rad", rounded(kp, 1)},       {"kd_nm_s_per_rad", rounded(kd, 3)},
+            {"armature_kg_m2", rounded(kArmaturePerTorque * torque, 4)}};
   }
 };
 
@@ -390,9 +392,9 @@ RobotDraft draft_robot(const std::string& urdf_path, const std::string& out_path
     for (size_t g = 0; g < l.chain.size(); ++g) {
       const UrdfLink& link = urdf.links[l.chain[g]];
       // Rounded inward to 0.1 deg, so that the clamp stays inside the limits.
-      const double lo = std::isfinite(link.limit[0]) ? std::ceil(link.limit[0] / kDeg * 10 - 1e-6) / 10 : -180;
-      const double hi = std::isfinite(link.limit[1]) ? std::floor(link.limit[1] / kDeg * 10 + 1e-6) / 10 : 180;
-      joints.push_back({{"urdf", link.joint}, {"sign", static_cast<int>(l.sign[g])}, {"zero_deg", rounded(l.zero[g] / kDeg, 0.1)},
+      const double lo = std::isfinite(link.limit[0]) ? std::ceil(link.limit[0] / kDeg * 10 - 1e-6) / 10 : -180.0;
+      const double hi = std::isfinite(link.limit[1]) ? std::floor(link.limit[1] / kDeg * 10 + 1e-6) / 10 : 180.0;
+      joints.push_back({{"urdf", link.joint}, {"sign", static_cast<int>(l.sign[g])}, {"zero_deg", rounded(l.zero[g] / kDeg, 1)},
                         {"clamp_deg", {lo, hi}}});
     }
     nlohmann::ordered_json foot = {{"link", urdf.links[l.foot].name}};
@@ -424,7 +426,7 @@ RobotDraft draft_robot(const std::string& urdf_path, const std::string& out_path
   f["sensors"] = {{"imu", {{"link", body_name}, {"xyz", {0, 0, 0}}}},
                   {"optic",
                    {{"link", body_name},
-                    {"xyz", {rounded(optic.x(), 0.001), rounded(optic.y(), 0.001), rounded(optic.z(), 0.001)}},
+                    {"xyz", {rounded(optic.x(), 3), rounded(optic.y(), 3), rounded(optic.z(), 3)}},
                     {"forward_of_down_deg", 30}}}};
   d.notes.push_back("sensors: the IMU at the origin of '" + body_name +
                     "' (the heaviest link of the body), the optic sensor at the front of the body's shapes " +
@@ -456,10 +458,10 @@ RobotDraft init_robot(const std::string& urdf_path, const std::string& out_path)
                                 Eigen::Vector3d(m.config.optic.mount.xyz.data());
   const double ahead = front + 0.25 * m.layout.leg_length_m - mount.x();
   const double angle = std::clamp(std::atan2(ahead, m.layout.walk_height_m) / kDeg, 20.0, 70.0);
-  d.file["sensors"]["optic"]["forward_of_down_deg"] = rounded(angle, 1);
+  d.file["sensors"]["optic"]["forward_of_down_deg"] = rounded(angle, 0);
   d.notes.push_back(fmt("optic ray %.0f deg forward of down: it meets the ground %.3f m ahead of the front feet with "
                         "the body at the walking height %.3f m",
-                        rounded(angle, 1), 0.25 * m.layout.leg_length_m, m.layout.walk_height_m));
+                        rounded(angle, 0), 0.25 * m.layout.leg_length_m, m.layout.walk_height_m));
   save();
   return d;
 }

@@ -68,6 +68,11 @@ TEST_CASE("robot init's servo rule gives MORF's gains on MORF's URDF", "[robot_i
   CHECK(servo["kp_nm_per_rad"].get<double>() == Approx(60).epsilon(0.05));
   CHECK(servo["kd_nm_s_per_rad"].get<double>() == Approx(0.3).epsilon(0.05));
   CHECK(servo["max_torque_nm"].get<double>() == Approx(4.0).epsilon(0.05));
+  // Numbers are written as a person would (5.1, not 5.1000000000000005).
+  const std::string dir = test_dir("numbers");
+  init_robot(locomod_home() + "/robots/quad.urdf", dir + "/quad.json");
+  const std::string text = test::text_of(dir + "/quad.json");
+  CHECK_THAT(text, Catch::Contains("\"max_torque_nm\": 5.1,") && !Catch::Contains("00000") && !Catch::Contains("99999"));
 }
 
 TEST_CASE("robot init drafts a mammal-style quadruped with STL meshes under package:// that checks clean and stands",
