@@ -95,7 +95,8 @@ TEST_CASE("locomod robot check stops on a mapping error, lists warnings, and --s
   CHECK_THAT(test::read_text(log), Catch::Contains("warning: ") && Catch::Contains("field 'stance_weights[1]'") &&
                                        Catch::Contains("it stands"));
   CHECK(test::run_locomod({"robot", "check", clamped, "--strict"}, log) != 0);
-  CHECK_THAT(test::read_text(log), Catch::Contains("6 warning(s), listed above (--strict)"));
+  // Six joints stand clamped, and so the body hangs too low: seven warnings.
+  CHECK_THAT(test::read_text(log), Catch::Contains("too low to step") && Catch::Contains("7 warning(s), listed above (--strict)"));
   CHECK(test::run_locomod({"robot", "check", "morf", "--strict"}, log) == 0);
   // A key without its unit, and a missing clamp, name the field.
   CHECK(test::run_locomod({"robot", "check", edited("zero.json", "{\"urdf\": \"CF0\", \"sign\": 1,",
