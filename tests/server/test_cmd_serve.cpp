@@ -155,7 +155,7 @@ TEST_CASE("serve: with --token, requests without it get 401", "[cmd_serve][e2e]"
   CHECK(ApiClient(url, "tok-123").get("/jobs")["jobs"].empty());
 }
 
-TEST_CASE("serve: an empty or foreign locomod.db is refused at start, naming it; a fresh folder starts",
+TEST_CASE("serve: an empty or foreign locomod.db is refused at start, naming it - a fresh folder starts",
           "[cmd_serve][e2e]") {
   test::TempDir dir("serve-db");
   const std::string data = dir.path() + "/data", log = dir.path() + "/serve.log";

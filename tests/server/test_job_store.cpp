@@ -140,7 +140,7 @@ TEST_CASE("job store: the summary names the robot, load gives the submitted file
   CHECK(store.curve("r", 3).empty());
 }
 
-TEST_CASE("job store: an empty, foreign or damaged locomod.db is refused naming it; a missing one is made",
+TEST_CASE("job store: an empty, foreign or damaged locomod.db is refused naming it - a missing one is made",
           "[job_store]") {
   test::TempDir dir("store");
   const std::string path = dir.path() + "/locomod.db";
