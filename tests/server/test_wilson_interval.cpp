@@ -15,7 +15,7 @@ TEST_CASE("the Wilson interval matches published values") {
   CHECK(b.hi == Approx(0.9433).margin(5e-4));
 }
 
-TEST_CASE("the Wilson interval is not empty at the edges and stays inside [0, 1]") {
+TEST_CASE("the Wilson interval is not empty at the edges and stays between 0 and 1") {
   const RateInterval none = wilson_interval(0, 10), all = wilson_interval(10, 10);
   CHECK(none.lo == 0.0);
   CHECK(none.hi == Approx(0.2775).margin(5e-4));
