@@ -39,37 +39,42 @@ std::string printable(std::string_view text, size_t max) {
 
 namespace {
 
-/// A first, DOM-free pass over a text: nesting depth and NUL bytes. Not the DOM parser's callback,
-/// which at the end of every object scans the enclosing array for discarded values: quadratic in
-/// the array's length (a robot file of 10^6 empty legs took minutes).
-class IntakeCheck : public nlohmann::json_sax<nlohmann::json> {
+/// nlohmann's DOM builder behind two checks, in one pass: nesting depth, before a deep value
+/// exists, and NUL bytes. Not the DOM parser's callback, which at the end of every object scans
+/// the enclosing array for discarded values: quadratic in the array's length (a robot file of
+/// 10^6 empty legs took minutes).
+class CheckedDomBuilder {
  public:
-  IntakeCheck(const std::string& origin, int max_depth) : origin_(origin), max_depth_(max_depth) {}
+  using json = nlohmann::json;
+  CheckedDomBuilder(json& result, const std::string& origin, int max_depth)
+      : dom_(result), origin_(origin), max_depth_(max_depth) {}
 
-  bool null() override { return scalar(); }
-  bool boolean(bool) override { return scalar(); }
-  bool number_integer(number_integer_t) override { return scalar(); }
-  bool number_unsigned(number_unsigned_t) override { return scalar(); }
-  bool number_float(number_float_t, const string_t&) override { return scalar(); }
-  bool binary(binary_t&) override { return scalar(); }
-  bool string(string_t& text) override {
+  bool null() { return scalar() && dom_.null(); }
+  bool boolean(bool v) { return scalar() && dom_.boolean(v); }
+  bool number_integer(json::number_integer_t v) { return scalar() && dom_.number_integer(v); }
+  bool number_unsigned(json::number_unsigned_t v) { return scalar() && dom_.number_unsigned(v); }
+  bool number_float(json::number_float_t v, const json::string_t& text) { return scalar() && dom_.number_float(v, text); }
+  bool binary(json::binary_t& v) { return scalar() && dom_.binary(v); }
+  bool string(json::string_t& text) {
     no_nul(text, "field '" + printable(key_, 64) + "'");
-    return scalar();
+    return scalar() && dom_.string(text);
   }
-  bool key(string_t& text) override {
+  bool key(json::string_t& text) {
     no_nul(text, "a key");
     key_ = text;
-    return scalar();
+    return scalar() && dom_.key(text);
   }
-  bool start_object(std::size_t) override { return open(); }
-  bool start_array(std::size_t) override { return open(); }
-  bool end_object() override { return close(); }
-  bool end_array() override { return close(); }
-  // The DOM parse that follows reports the error with its line and column.
-  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
+  bool start_object(std::size_t n) { return open() && dom_.start_object(n); }
+  bool start_array(std::size_t n) { return open() && dom_.start_array(n); }
+  bool end_object() { return close() && dom_.end_object(); }
+  bool end_array() { return close() && dom_.end_array(); }
+  template <typename Exception>
+  bool parse_error(std::size_t at, const std::string& token, const Exception& e) {
+    return dom_.parse_error(at, token, e);  // throws e: its message has the line and column
+  }
 
  private:
-  // The depth of an event is the number of containers open around it, as the DOM parser counts.
+  // The depth of an event is the number of containers open around it.
   bool scalar() const {
     if (depth_ > max_depth_)
       throw std::runtime_error(origin_ + ": nested deeper than " + std::to_string(max_depth_) + " levels");
@@ -89,6 +94,7 @@ class IntakeCheck : public nlohmann::json_sax<nlohmann::json> {
     if (text.find('\0') != std::string::npos) throw std::runtime_error(origin_ + ": " + where + " holds a NUL byte (\\u0000)");
   }
 
+  nlohmann::detail::json_sax_dom_parser<json> dom_;
   const std::string& origin_;
   const int max_depth_;
   int depth_ = 0;
@@ -102,13 +108,14 @@ nlohmann::json parse_json_text(std::string_view text, const std::string& origin,
     throw std::runtime_error(origin + ": larger than " + std::to_string(limits.max_bytes) + " bytes");
   // The parser itself is iterative, but copying or comparing a parsed value recurses once per
   // level: a deep document must be refused before it exists.
-  IntakeCheck check(origin, limits.max_depth);
+  nlohmann::json result;
+  CheckedDomBuilder builder(result, origin, limits.max_depth);
   try {
-    nlohmann::json::sax_parse(text.begin(), text.end(), &check);
-    return nlohmann::json::parse(text.begin(), text.end());
+    nlohmann::json::sax_parse(text.begin(), text.end(), &builder);
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(origin + ": not valid JSON (" + parse_error_message(e) + ")");
   }
+  return result;
 }
 
 nlohmann::json read_json_file(const std::string& path, JsonLimits limits) {
