@@ -12,6 +12,7 @@ packages=(
   # ROS 1 for `locomod run --bridge ros` and `locomod sim-robot` (docs/deploy.md); the build
   # leaves the bridge out where these are missing.
   ros-core libroscpp-dev libsensor-msgs-dev libros-rosgraph-msgs-dev libstd-msgs-dev
+  libnav-msgs-dev libtrajectory-msgs-dev python3-sensor-msgs python3-roslaunch
 )
 
 # npm folders: the libraries that `locomod eval`, `locomod view` and the dashboard inline into

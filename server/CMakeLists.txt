@@ -25,11 +25,14 @@ locomod_room(NAME jobs DEPENDS campaigns training evaluation execution sim core
              LIBS spdlog::spdlog SQLite::SQLite3 PkgConfig::HTTPLIB Threads::Threads)
 locomod_room(NAME deploy DEPENDS execution sim core)
 # The ROS 1 bridge of `locomod run` and `locomod sim-robot`, only where Debian's ROS is installed
-# (ros-core libroscpp-dev libsensor-msgs-dev libros-rosgraph-msgs-dev): the rest builds without it.
+# (ros-core libroscpp-dev libsensor-msgs-dev libros-rosgraph-msgs-dev libnav-msgs-dev
+# libtrajectory-msgs-dev): the rest builds without it.
 pkg_check_modules(ROSCPP IMPORTED_TARGET GLOBAL roscpp)
 find_path(SENSOR_MSGS_INCLUDE sensor_msgs/JointState.h)
 find_path(ROSGRAPH_MSGS_INCLUDE rosgraph_msgs/Clock.h)
-if(ROSCPP_FOUND AND SENSOR_MSGS_INCLUDE AND ROSGRAPH_MSGS_INCLUDE)
+find_path(NAV_MSGS_INCLUDE nav_msgs/Odometry.h)
+find_path(TRAJECTORY_MSGS_INCLUDE trajectory_msgs/JointTrajectory.h)
+if(ROSCPP_FOUND AND SENSOR_MSGS_INCLUDE AND ROSGRAPH_MSGS_INCLUDE AND NAV_MSGS_INCLUDE AND TRAJECTORY_MSGS_INCLUDE)
   set(LOCOMOD_WITH_ROS ON PARENT_SCOPE)
   set(LOCOMOD_WITH_ROS ON)
   locomod_room(NAME ros_bridge DEPENDS deploy sim core)

@@ -99,7 +99,9 @@ void read_leg(const JsonFields& f, size_t groups, std::vector<std::string>& prob
 }
 
 void read_deploy(const JsonFields& f, DeployConfig& d) {
-  f.check_keys({"topics", "joystick"});
+  f.check_keys({"topics", "joystick", "output", "attitude"});
+  if (f.has("output")) d.output = f.string("output");
+  if (f.has("attitude")) d.attitude = f.string("attitude");
   if (f.has("topics")) {
     const JsonFields topics = f.object("topics");
     for (const auto& [role, name] : f.at("topics").items()) {
@@ -141,8 +143,8 @@ void read_deploy(const JsonFields& f, DeployConfig& d) {
 }  // namespace
 
 const std::vector<std::string>& deploy_topic_roles() {
-  static const std::vector<std::string> roles = {"imu",     "range",  "joy",           "heading",
-                                                 "command", "status", "joint_targets", "joint_states"};
+  static const std::vector<std::string> roles = {"imu",    "odometry", "range",         "joy",         "heading",
+                                                 "command", "status",  "joint_targets", "joint_states"};
   return roles;
 }
 

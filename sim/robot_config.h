@@ -97,9 +97,11 @@ struct JoystickConfig {
 /// How the robot is reached when a learned controller runs on it (`locomod run`, docs/deploy.md):
 /// the bridge's topic names by role, and the joystick's mapping. Every part is optional.
 struct DeployConfig {
-  /// Topic per role: imu, range, joy, heading, command, status, joint_targets, joint_states.
+  /// Topic per role: imu, odometry, range, joy, heading, command, status, joint_targets, joint_states.
   std::map<std::string, std::string> topics;
   std::optional<JoystickConfig> joystick;  // empty: axis 0, button k toggles the k-th module
+  std::string output;    // the targets' message (server/deploy/message_kinds.h); empty = joint_state
+  std::string attitude;  // "imu" or "odometry"; empty = imu
 };
 
 /// The topic roles a robot file's deploy.topics may name.

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "server/deploy/message_kinds.h"
 #include "server/deploy/topic_names.h"
 #if LOCOMOD_WITH_ROS
 #include "server/ros_bridge/ros_robot_link.h"
@@ -16,7 +17,8 @@ void check_kind(const BridgeOptions& o) {
 #if !LOCOMOD_WITH_ROS
   throw std::runtime_error(
       "--bridge ros: this locomod was built without ROS. Install Debian's ROS 1 (apt-get install ros-core "
-      "libroscpp-dev libsensor-msgs-dev libros-rosgraph-msgs-dev; scripts/install-deps.sh does) and build again");
+      "libroscpp-dev libsensor-msgs-dev libros-rosgraph-msgs-dev libstd-msgs-dev libnav-msgs-dev "
+      "libtrajectory-msgs-dev; scripts/install-deps.sh does) and build again");
 #endif
 }
 
@@ -25,9 +27,16 @@ void check_kind(const BridgeOptions& o) {
 void add_bridge_options(CLI::App* cmd, BridgeOptions& o, const std::string& other_side) {
   cmd->add_option("--bridge", o.kind, "How the " + other_side + " is reached: " + bridge_kinds() + " (default ros)");
   cmd->add_option("--topic", o.topics,
-                  "Topic of a role, ROLE=NAME (roles: imu range joy heading command status joint_targets "
+                  "Topic of a role, ROLE=NAME (roles: imu odometry range joy heading command status joint_targets "
                   "joint_states); over the robot file's deploy.topics; repeatable");
   cmd->add_option("--ros-master", o.ros_master, "ROS master URI (default: ROS_MASTER_URI)");
+  cmd->add_option("--output", o.output,
+                  "The joint targets' message: joint_state (sensor_msgs/JointState), float64_array "
+                  "(std_msgs/Float64MultiArray, ros_control's position controllers) or trajectory "
+                  "(trajectory_msgs/JointTrajectory); default the robot file's deploy.output, else joint_state");
+  cmd->add_option("--attitude", o.attitude,
+                  "Where the attitude comes from: imu (sensor_msgs/Imu) or odometry (nav_msgs/Odometry, a tracking "
+                  "camera); default the robot file's deploy.attitude, else imu");
 }
 
 std::string bridge_kinds() {
@@ -43,7 +52,7 @@ std::unique_ptr<deploy::RobotLink> open_robot_link(const BridgeOptions& o, const
 #if LOCOMOD_WITH_ROS
   return std::make_unique<ros_bridge::RosRobotLink>(
       ros_bridge::RosSessionOptions{o.node_name, o.ros_master, 10, o.use_sim_time}, robot,
-      deploy::topic_names(robot.config, o.topics));
+      deploy::topic_names(robot.config, o.topics), deploy::message_kinds(robot.config, o.output, o.attitude));
 #else
   (void)robot;
   return nullptr;
@@ -54,7 +63,8 @@ std::unique_ptr<deploy::SimLink> open_sim_link(const BridgeOptions& o, const sim
   check_kind(o);
 #if LOCOMOD_WITH_ROS
   return std::make_unique<ros_bridge::RosSimLink>(ros_bridge::RosSessionOptions{o.node_name, o.ros_master, 10, false},
-                                                  robot, deploy::topic_names(robot.config, o.topics));
+                                                  robot, deploy::topic_names(robot.config, o.topics),
+                                                  deploy::message_kinds(robot.config, o.output, o.attitude));
 #else
   (void)robot;
   return nullptr;

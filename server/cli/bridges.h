@@ -20,9 +20,11 @@ struct BridgeOptions {
   std::string ros_master;  // empty: ROS_MASTER_URI
   bool use_sim_time = false;
   std::string node_name;
+  std::string output, attitude;  // empty: the robot file's deploy.output and deploy.attitude
 };
 
-/// --bridge, --topic and --ros-master, the same on both commands; `other_side` is who is reached.
+/// --bridge, --topic, --ros-master, --output and --attitude, the same on both commands;
+/// `other_side` is who is reached.
 void add_bridge_options(CLI::App* cmd, BridgeOptions& o, const std::string& other_side);
 
 /// The bridge kinds of this build, for --help ("ros", or none).

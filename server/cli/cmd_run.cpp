@@ -1,10 +1,5 @@
 // `locomod run`: a learned controller on a robot in real time, through a bridge (docs/deploy.md).
-#include <sched.h>
-#include <sys/mman.h>
 #include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
 
 #include <atomic>
 #include <cstdio>
@@ -20,6 +15,8 @@
 #include "server/cli/stop_signals.h"
 #include "server/cli/terminal_commands.h"
 #include "server/deploy/controller_runtime.h"
+#include "server/deploy/learned_on.h"
+#include "server/deploy/realtime.h"
 #include "server/deploy/runtime_command.h"
 #include "sim/robot_model.h"
 
@@ -38,28 +35,23 @@ struct RunArgs {
   bool realtime = false;
 };
 
-/// SCHED_FIFO and locked memory for the calling thread and those it starts; says why not when refused.
-void go_realtime() {
-  if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
-    std::fprintf(stderr, "run: --realtime: memory not locked (%s)\n", std::strerror(errno));
-  sched_param p{};
-  p.sched_priority = 50;
-  if (sched_setscheduler(0, SCHED_FIFO, &p) != 0)
-    std::fprintf(stderr, "run: --realtime: SCHED_FIFO refused (%s): running at normal priority\n", std::strerror(errno));
-  else
-    std::fprintf(stderr, "run: --realtime: SCHED_FIFO priority 50\n");
-}
-
 int run(const RunArgs& a) {
   static StopSignals signals;  // before any thread starts (stop_signals.h)
   const sim::RobotModel& robot = sim::robot_model(a.robot);
   const PluginRegistry plugins = PluginRegistry::load_default();
   const ControllerSpec spec = read_controller_spec(a.controller, a.modules);
+  // Before connecting: a controller of another robot is refused before anything moves.
+  deploy::require_learned_on(spec, robot.config.name, a.runtime.allow_other_robot);
   warn_other_robot(spec, robot.config.name);
   BridgeOptions bridge = a.bridge;
   if (bridge.node_name.empty()) bridge.node_name = "locomod_run";
-  // Before the bridge starts its threads: they deliver the sensors and the clock, and inherit it.
-  if (a.realtime) go_realtime();
+  // Before the bridge starts its threads: they deliver the sensors and the clock, and inherit the
+  // bridge's priority; the loop goes above them once they run (deploy/realtime.h).
+  if (a.realtime) {
+    const std::string why = deploy::go_realtime(deploy::kBridgePriority);
+    std::fprintf(stderr, "run: --realtime: %s\n",
+                 why.empty() ? "SCHED_FIFO, memory locked" : (why + ": running at normal priority").c_str());
+  }
   std::unique_ptr<deploy::RobotLink> link = open_robot_link(bridge, robot);
 
   const bool tty = isatty(STDERR_FILENO) != 0;
@@ -82,6 +74,12 @@ int run(const RunArgs& a) {
   if (a.keys) {
     console = std::make_unique<TerminalCommands>(runtime.modules(), [&](const std::string& c) { runtime.post(c); });
     std::fprintf(stderr, "%s\n", console->help().c_str());
+  }
+  if (a.realtime) {
+    const std::string why = deploy::raise_this_thread(deploy::kLoopPriority);
+    if (why.empty())
+      std::fprintf(stderr, "run: --realtime: the loop at SCHED_FIFO %d, the bridge's threads at %d\n",
+                   deploy::kLoopPriority, deploy::kBridgePriority);
   }
   runtime.run([] { return !stop.load(); },
               [&] {
@@ -128,6 +126,11 @@ void register_run(CLI::App& app) {
       ->check(positive_up_to(100));
   cmd->add_option("--require", a->runtime.required_sensors,
                   "Sensors without which the robot holds its neutral stance: imu, range (default imu)");
+  cmd->add_flag("--allow-other-robot", a->runtime.allow_other_robot,
+                "Run weight sets learned on another robot (refused otherwise: its joints mean something else here)");
+  cmd->add_flag("!--no-joint-states", a->runtime.wait_joint_states,
+                "The robot publishes no joint states: start from the neutral stance instead of ramping from the "
+                "measured joints (stand it in its stance first)");
   cmd->add_option("--summary", a->summary, "Also write the end-of-run summary as JSON to this file");
   cmd->add_flag("--quiet", a->quiet, "No status line every second");
   cmd->add_flag("!--no-keys", a->keys, "Do not read commands from the terminal");

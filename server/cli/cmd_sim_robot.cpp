@@ -11,6 +11,7 @@
 #include "server/cli/commands.h"
 #include "server/cli/option_checks.h"
 #include "server/cli/stop_signals.h"
+#include "server/deploy/realtime.h"
 #include "server/deploy/simulated_robot.h"
 #include "sim/robot_model.h"
 #include "sim/scene_loader.h"
@@ -25,6 +26,7 @@ struct SimRobotArgs {
   BridgeOptions bridge;
   deploy::SimRobotOptions options;
   bool run_on = false;
+  bool realtime = false;
   std::string out;
 };
 
@@ -40,6 +42,12 @@ int sim_robot(const SimRobotArgs& a) {
   for (const std::string& f : a.faults) options.faults.push_back(deploy::parse_sensor_fault(f));
   BridgeOptions bridge = a.bridge;
   if (bridge.node_name.empty()) bridge.node_name = "locomod_sim_robot";
+  if (a.realtime) {
+    const std::string why = deploy::go_realtime(deploy::kSimulatorPriority);
+    std::fprintf(stderr, "sim-robot: --realtime: %s\n",
+                 why.empty() ? ("SCHED_FIFO " + std::to_string(deploy::kSimulatorPriority) + ", memory locked").c_str()
+                             : (why + ": running at normal priority").c_str());
+  }
   std::unique_ptr<deploy::SimLink> link = open_sim_link(bridge, robot);
 
   static std::atomic<bool> stop{false};
@@ -90,6 +98,9 @@ void register_sim_robot(CLI::App& app) {
                   "A sensor fault, KIND@FROM[:TO] in simulated seconds; KIND is silent, imu-silent, range-silent or "
                   "imu-nan; repeatable");
   cmd->add_flag("--stop-runtime", a->options.stop_runtime, "Send the runtime 'stop' at the end");
+  cmd->add_flag("--realtime", a->realtime,
+                "Simulate at SCHED_FIFO priority (below the runtime's) with locked memory, so that a loaded machine "
+                "does not starve the robot's sensors (needs CAP_SYS_NICE)");
   cmd->add_option("--out", a->out, "Also write the result (metrics, path, link counts) as JSON to this file");
   cmd->callback([a] {
     const int code = sim_robot(*a);

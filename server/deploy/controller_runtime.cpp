@@ -1,13 +1,17 @@
 #include "server/deploy/controller_runtime.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <random>
 #include <stdexcept>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
+#include "server/deploy/learned_on.h"
 #include "server/deploy/monotonic_clock.h"
 #include "server/deploy/runtime_command.h"
 
@@ -25,10 +29,25 @@ uint64_t heard(const std::string& sensor, const SensorSnapshot& s) {
   return sensor == "imu" ? s.imu.count : s.range.count;
 }
 
-/// One sensor of the snapshot judged by `w`: fresh, silent, or carrying NaN.
-SensorVerdict judge(const SensorWatchdog& w, const std::string& sensor, const SensorSnapshot& s, double now_s) {
-  if (sensor == "imu") return w.judge("imu", s.imu.count, s.imu.received_s, usable(s.imu.value), now_s);
-  return w.judge("range", s.range.count, s.range.received_s, !std::isnan(s.range.value), now_s);
+/// One sensor of the snapshot judged by `w`: fresh, silent, or carrying NaN; `label` names it.
+SensorVerdict judge(const SensorWatchdog& w, const std::string& sensor, const std::string& label,
+                    const SensorSnapshot& s, double now_s) {
+  if (sensor == "imu") return w.judge(label, s.imu.count, s.imu.received_s, usable(s.imu.value), now_s);
+  return w.judge(label, s.range.count, s.range.received_s, !std::isnan(s.range.value), now_s);
+}
+
+/// The wall clock now, local time to the millisecond: a hold's or a pause's duration is read
+/// between two events (controller time stands still meanwhile).
+std::string wall_text() {
+  const auto now = std::chrono::system_clock::now();
+  const std::time_t t = std::chrono::system_clock::to_time_t(now);
+  const long ms = long(std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000);
+  std::tm local{};
+  localtime_r(&t, &local);
+  char text[48];
+  std::snprintf(text, sizeof text, "%04d-%02d-%02d %02d:%02d:%02d.%03ld", local.tm_year + 1900, local.tm_mon + 1,
+                local.tm_mday, local.tm_hour, local.tm_min, local.tm_sec, ms);
+  return text;
 }
 
 std::string seconds_text(double s) {
@@ -42,6 +61,7 @@ std::string seconds_text(double s) {
 const char* state_name(ControllerRuntime::State s) {
   switch (s) {
     case ControllerRuntime::State::Waiting: return "waiting";
+    case ControllerRuntime::State::Ramping: return "ramping";
     case ControllerRuntime::State::Running: return "running";
     case ControllerRuntime::State::Holding: return "holding";
     case ControllerRuntime::State::Paused: return "paused";
@@ -74,7 +94,10 @@ ControllerRuntime::ControllerRuntime(const sim::RobotModel& robot, ControllerSpe
           throw std::runtime_error(robot.config.path + ": deploy.joystick: " + e.what());
         }
       }()),
-      stance_(robot.stance.joints) {
+      stance_(robot.stance.joints),
+      reporter_([&link](const std::string& json) { link.send_status(json); }) {
+  require_learned_on(spec, robot.config.name, options_.allow_other_robot);
+  for (const char* role : {"imu", "range", "joint_states"}) labels_[role] = std::string(role) + " on " + link_.topic(role);
   for (const std::string& s : options_.required_sensors) {
     const auto& known = behaviour_sensors();
     if (std::find(known.begin(), known.end(), s) == known.end())
@@ -122,11 +145,6 @@ void ControllerRuntime::apply(const std::string& text) {
   const RuntimeCommand c = parse_runtime_command(text);
   Controller& controller = assembled_.controller;
   using K = RuntimeCommand::Kind;
-  auto note = [&](const std::string& what) {
-    const std::string line = "at " + seconds_text(controller_time_s_) + ": " + what;
-    events_log_.push_back(line);
-    log_(line);
-  };
   switch (c.kind) {
     case K::Enable:
     case K::Disable:
@@ -167,9 +185,16 @@ void ControllerRuntime::apply(const std::string& text) {
       note("module " + m.name + " activation " + std::to_string(m.activation));
       break;
     }
-    case K::Heading: heading_target_ = c.value; break;
-    case K::Turn: heading_target_ = wrap_angle(last_yaw_ + c.value); break;
-    case K::HeadingOff: heading_target_.reset(); break;
+    case K::Heading:
+    case K::Turn:
+    case K::HeadingOff:
+    case K::HeadingFollow:
+      if (c.kind == K::Heading) heading_.heading(c.value);
+      if (c.kind == K::Turn) heading_.turn(c.value, last_yaw_);
+      if (c.kind == K::HeadingOff) heading_.off();
+      if (c.kind == K::HeadingFollow) heading_.follow();
+      note(std::string("heading: the ") + source_name(heading_.source()) + "'s (" + text + ")");
+      break;
     case K::Pause:
       if (state_ != State::Stopping && state_ != State::Stopped) {
         state_ = State::Paused;
@@ -178,7 +203,7 @@ void ControllerRuntime::apply(const std::string& text) {
       break;
     case K::Resume:
       if (state_ == State::Paused) {
-        state_ = started_s_ < 0 ? State::Waiting : State::Running;
+        state_ = started_s_ < 0 ? (limiter_.started() ? State::Ramping : State::Waiting) : State::Running;
         note("resumed");
       }
       break;
@@ -193,12 +218,52 @@ void ControllerRuntime::apply(const std::string& text) {
   }
 }
 
+void ControllerRuntime::note(const std::string& what) {
+  const std::string line = "at " + seconds_text(controller_time_s_) + " (" + wall_text() + "): " + what;
+  events_log_.push_back(line);
+  log_(line);
+}
+
+const std::string& ControllerRuntime::label(const std::string& sensor) const { return labels_.at(sensor); }
+
 std::optional<std::string> ControllerRuntime::hold_reason(const SensorSnapshot& s, double now_s) const {
   for (const std::string& sensor : options_.required_sensors) {
-    const SensorVerdict v = judge(watchdog_, sensor, s, now_s);
+    const SensorVerdict v = judge(watchdog_, sensor, label(sensor), s, now_s);
     if (!v.fresh()) return v.reason;
   }
+  // Targets sent to nobody would walk nothing while the status said "running".
+  if (!link_.targets_taken()) return "no subscriber on " + link_.topic("joint_targets");
   return std::nullopt;
+}
+
+void ControllerRuntime::wait_for(const std::string& why) {
+  if (why != wait_why_) log_(std::string(state_name(state_)) + ": " + why);
+  wait_why_ = why;
+}
+
+void ControllerRuntime::prepare(const SensorSnapshot& s, double now_s, std::optional<std::string> why) {
+  if (state_ == State::Waiting) {
+    if (!why && options_.wait_joint_states && s.joints.count == 0) why = label("joint_states") + " never heard from";
+    if (!why) {
+      // Each topic connects on its own: the modules' sensors get a moment to speak too.
+      if (first_heard_s_ < 0) first_heard_s_ = now_s;
+      if (!module_sensors_heard(s) && now_s - first_heard_s_ < kStartGrace_s) why = "the modules' sensors";
+    }
+    if (why) return wait_for(*why);
+    limiter_.start(options_.wait_joint_states ? s.joints.value : stance_);
+    state_ = State::Ramping;
+    char text[96];
+    std::snprintf(text, sizeof text, "at %.1f rad/s", limiter_.max_step() / period_s_);
+    note(std::string(options_.wait_joint_states ? "ramping from the measured joints" : "starting from") +
+         " to the neutral stance " + text);
+  }
+  send(stance_);  // the stance is where a hold goes too: the ramp goes on whatever waits
+  if (why) return wait_for(*why);
+  if (!limiter_.reached(stance_)) return;
+  state_ = State::Running;
+  started_s_ = now_s;
+  wait_why_.clear();
+  note("in the neutral stance, sensors live: the controller starts");
 }
 
 bool ControllerRuntime::module_sensors_heard(const SensorSnapshot& s) const {
@@ -213,15 +278,12 @@ void ControllerRuntime::disable_modules_without_sensors(const SensorSnapshot& s,
   for (Module& m : modules_) {
     if (!m.present || !m.enabled || !m.behaviour) continue;
     for (const std::string& sensor : m.behaviour->sensors) {
-      const SensorVerdict v = judge(module_watchdog_, sensor, s, now_s);
+      const SensorVerdict v = judge(module_watchdog_, sensor, label(sensor), s, now_s);
       if (v.fresh()) continue;
       assembled_.controller.set_enabled(m.name, false);
       m.enabled = false;
       m.off_because = v.reason;
-      const std::string line = "at " + seconds_text(controller_time_s_) + ": module " + m.name + " disabled: " +
-                               v.reason + " ('enable " + m.name + "' when it is back)";
-      events_log_.push_back(line);
-      log_(line);
+      note("module " + m.name + " disabled: " + v.reason + " ('enable " + m.name + "' when it is back)");
       break;
     }
   }
@@ -236,14 +298,14 @@ SensorFrame ControllerRuntime::frame_from(const SensorSnapshot& s) {
   f.pitch = a.pitch;
   f.yaw = unwrap_(a.yaw);
   last_yaw_ = a.yaw;
-  const std::optional<double> target = joystick_steer_ ? std::optional<double>(a.yaw + *joystick_steer_) : heading_target_;
+  const std::optional<double> target = heading_.target(a.yaw);
   heading_error_.reset();
   if (target) {
     f.has_target = 1;
     f.heading_error = *(heading_error_ = heading_error(a.yaw, *target));
   }
   const double cutoff = robot_.optic_cutoff;
-  const bool range_fresh = judge(watchdog_, "range", s, last_now_s_).fresh();
+  const bool range_fresh = judge(watchdog_, "range", label("range"), s, last_now_s_).fresh();
   f.optic_hit = range_fresh && std::isfinite(s.range.value) && s.range.value < cutoff ? 1 : 0;
   f.optic_distance = f.optic_hit ? s.range.value : cutoff;
   return f;
@@ -260,21 +322,21 @@ void ControllerRuntime::step(double now_s) {
   ++steps_;
   if (state_ == State::Stopped) return;
   const State before = state_;
-  std::deque<std::string> commands;
-  {
-    std::lock_guard<std::mutex> lock(posted_mutex_);
-    commands.swap(posted_);
-  }
+  std::vector<std::string>& commands = commands_;
+  commands.clear();
+  // The terminal's commands; when its thread holds them just now, they wait for the next step.
+  if (std::unique_lock<std::mutex> lock(posted_mutex_, std::try_to_lock); lock.owns_lock()) commands.swap(posted_);
   for (std::string& c : link_.take_commands()) commands.push_back(std::move(c));
-  const SensorSnapshot s = link_.sensors();
+  link_.read_sensors(snapshot_);
+  const SensorSnapshot& s = snapshot_;
   if (s.joy.count != joy_count_) {
     joy_count_ = s.joy.count;
     for (const std::string& c : joystick_.pressed(s.joy.value)) commands.push_back(c);
-    joystick_steer_ = joystick_.steering(s.joy.value);
+    heading_.joystick(joystick_.steering(s.joy.value));
   }
   if (s.heading.count != heading_count_) {
     heading_count_ = s.heading.count;
-    heading_target_ = std::isfinite(s.heading.value) ? std::optional<double>(s.heading.value) : std::nullopt;
+    heading_.topic(std::isfinite(s.heading.value) ? std::optional<double>(s.heading.value) : std::nullopt);
   }
   bool changed = !commands.empty();
   for (const std::string& c : commands) {
@@ -291,32 +353,24 @@ void ControllerRuntime::step(double now_s) {
     publish_status(changed || state_ != before);
     return;
   }
-  if (const std::optional<std::string> why = hold_reason(s, now_s)) {
-    if (state_ != State::Waiting) {
-      if (state_ != State::Holding) {
-        ++holds_;
-        const std::string line = "at " + seconds_text(controller_time_s_) + ": holding the neutral stance: " + *why;
-        events_log_.push_back(line);
-        log_(line);
-        state_ = State::Holding;
-      }
-      hold_why_ = *why;
-      send_stance();
-    }
+  const std::optional<std::string> why = hold_reason(s, now_s);
+  if (state_ == State::Waiting || state_ == State::Ramping) {
+    prepare(s, now_s, why);
     publish_status(changed || state_ != before);
     return;
   }
-  if (state_ == State::Holding) log_("at " + seconds_text(controller_time_s_) + ": sensors back: the controller runs on");
-  if (state_ == State::Waiting) {
-    // Each topic connects on its own: the modules' sensors get a moment to speak too.
-    if (first_heard_s_ < 0) first_heard_s_ = now_s;
-    if (!module_sensors_heard(s) && now_s - first_heard_s_ < kStartGrace_s) {
-      publish_status(changed);
-      return;
+  if (why) {
+    if (state_ != State::Holding) {
+      ++holds_;
+      note("holding the neutral stance: " + *why);
+      state_ = State::Holding;
     }
-    started_s_ = now_s;
-    log_("sensors live: the controller starts");
+    hold_why_ = *why;
+    send_stance();
+    publish_status(changed || state_ != before);
+    return;
   }
+  if (state_ == State::Holding) note("the hold is over (" + hold_why_ + "): the controller runs on");
   state_ = State::Running;
   hold_why_.clear();
   disable_modules_without_sensors(s, now_s);
@@ -328,7 +382,6 @@ void ControllerRuntime::step(double now_s) {
   }
   const JointTargets& targets = assembled_.controller.step(frame_from(s));
   robot_.to_sim(targets, q_);
-  if (!limiter_.started() && s.joints.count > 0 && s.joints.value.size() == q_.size()) limiter_.start(s.joints.value);
   send(q_);
   controller_time_s_ += period_s_;
   ++controller_steps_;
@@ -337,7 +390,35 @@ void ControllerRuntime::step(double now_s) {
 }
 
 void ControllerRuntime::publish_status(bool changed) {
-  if (changed || steps_ % 6 == 0) link_.send_status(status_json());
+  if (changed || steps_ % 6 == 0) status_due_ = true;
+  if (!status_due_) return;
+  fill_status(status_);
+  if (reporter_.offer(status_)) status_due_ = false;
+}
+
+void ControllerRuntime::fill_status(RuntimeStatus& s) const {
+  s.state = state_name(state_);
+  s.time_s = controller_time_s_;
+  s.steps = steps_;
+  s.deadline_misses = misses_;
+  s.holds = holds_;
+  if (state_ == State::Holding) s.hold_reason = hold_why_;
+  else s.hold_reason.clear();
+  if (state_ == State::Waiting || state_ == State::Ramping) s.waiting_for = wait_why_;
+  else s.waiting_for.clear();
+  s.heading_error_deg.reset();
+  if (heading_error_) s.heading_error_deg = *heading_error_ * kRad;
+  s.heading_source = source_name(heading_.source());
+  s.modules.resize(modules_.size());
+  for (size_t i = 0; i < modules_.size(); ++i) {
+    const Module& m = modules_[i];
+    ModuleStatus& out = s.modules[i];
+    out.name = m.name;
+    out.present = m.present;
+    out.enabled = m.enabled;
+    out.activation = m.activation;
+    out.off_because = m.off_because;
+  }
 }
 
 void ControllerRuntime::run(const std::function<bool()>& keep_going, const std::function<void()>& tick) {
@@ -358,11 +439,12 @@ void ControllerRuntime::run(const std::function<bool()>& keep_going, const std::
       stop_posted = true;
     }
   };
-  // Until the sensors speak, poll on the wall clock: a simulator's clock may wait for the first targets.
-  while (state_ == State::Waiting && link_.ok()) {
+  // The hand-over polls on the wall clock: a simulator's clock may wait for the controller's start.
+  auto preparing = [&] { return state_ == State::Waiting || state_ == State::Ramping; };
+  while (preparing() && link_.ok()) {
     check_stop();
     step(link_.now_s());
-    if (state_ == State::Waiting) monotonic_sleep_until(monotonic_now_s() + period_s_);
+    if (preparing()) monotonic_sleep_until(monotonic_now_s() + period_s_);
     maybe_tick();
   }
   double next = link_.now_s() + period_s_;
@@ -388,26 +470,16 @@ void ControllerRuntime::run(const std::function<bool()>& keep_going, const std::
     }
     maybe_tick();
   }
+  // The last status (stopped) goes for sure: a simulator waits for it.
+  fill_status(status_);
+  while (!reporter_.offer(status_)) std::this_thread::yield();
+  reporter_.flush();
 }
 
 std::string ControllerRuntime::status_json() const {
-  nlohmann::json j;
-  j["state"] = state_name(state_);
-  j["time_s"] = controller_time_s_;
-  j["steps"] = steps_;
-  j["deadline_misses"] = misses_;
-  j["holds"] = holds_;
-  if (state_ == State::Holding) j["hold_reason"] = hold_why_;
-  j["heading_error_deg"] = heading_error_ ? nlohmann::json(*heading_error_ * kRad) : nlohmann::json(nullptr);
-  nlohmann::json modules = nlohmann::json::array();
-  for (const Module& m : modules_)
-    modules.push_back({{"name", m.name},
-                       {"present", m.present},
-                       {"enabled", m.enabled},
-                       {"activation", m.activation},
-                       {"off_because", m.off_because}});
-  j["modules"] = modules;
-  return j.dump();
+  RuntimeStatus st;
+  fill_status(st);
+  return deploy::status_json(st);
 }
 
 std::string ControllerRuntime::status_line() const {
@@ -424,6 +496,7 @@ std::string ControllerRuntime::status_line() const {
                 heading_error_ ? (std::to_string(std::lround(*heading_error_ * kRad)) + " deg").c_str() : "-");
   std::string line = text;
   if (state_ == State::Holding) line += " | " + hold_why_;
+  if (!wait_why_.empty() && (state_ == State::Waiting || state_ == State::Ramping)) line += " | " + wait_why_;
   return line;
 }
 

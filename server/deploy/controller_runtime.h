@@ -3,8 +3,8 @@
 #pragma once
 
 #include <cstdint>
-#include <deque>
 #include <functional>
+#include <map>
 #include <mutex>
 #include <optional>
 #include <set>
@@ -13,10 +13,12 @@
 
 #include "core/attitude.h"
 #include "core/plugin_registry.h"
+#include "server/deploy/heading_arbiter.h"
 #include "server/deploy/joystick_map.h"
 #include "server/deploy/robot_link.h"
 #include "server/deploy/sensor_watchdog.h"
 #include "server/deploy/setpoint_limiter.h"
+#include "server/deploy/status_reporter.h"
 #include "server/deploy/timing_stats.h"
 #include "server/execution/controller_assembly.h"
 #include "sim/robot_model.h"
@@ -35,19 +37,26 @@ struct RuntimeOptions {
   double max_joint_speed = 0;   // set-point speed limit, rad/s; 0 = the servo's max_speed_rad_s
   /// Sensors without which the robot holds its stance (a module's own sensors only disable it).
   std::vector<std::string> required_sensors = {"imu"};
+  /// Wait for measured joint states and ramp from them to the stance before the first step;
+  /// false for a robot without them (the limiter then starts from the stance).
+  bool wait_joint_states = true;
+  /// Run weight sets learned on another robot (learned_on.h); refused otherwise.
+  bool allow_other_robot = false;
 };
 
 /// A controller running on one robot. step() is one control period and may be driven by a test's
 /// clock; run() drives it at the robot's controller rate. Everything it sends passes the
-/// set-point limiter; while a required sensor is silent or invalid, paused or stopping, it sends
+/// set-point limiter. Before the first step it waits for the sensors, the measured joints and a
+/// taker of its targets, then ramps from the measured joints to the neutral stance; while a
+/// required sensor is silent or invalid, nobody takes the targets, paused or stopping, it sends
 /// the neutral stance and the controller is frozen.
 class ControllerRuntime {
  public:
-  enum class State { Waiting, Running, Holding, Paused, Stopping, Stopped };
+  enum class State { Waiting, Ramping, Running, Holding, Paused, Stopping, Stopped };
   using Log = std::function<void(const std::string&)>;
 
-  /// Throws std::runtime_error naming the file when the controller does not fit the robot or a
-  /// joystick button's command does not parse.
+  /// Throws std::runtime_error naming the file when the controller does not fit the robot, was
+  /// learned on another (unless allowed) or a joystick button's command does not parse.
   ControllerRuntime(const sim::RobotModel& robot, ControllerSpec spec, const PluginRegistry& plugins, RobotLink& link,
                     RuntimeOptions options, Log log);
 
@@ -65,6 +74,8 @@ class ControllerRuntime {
   double period_s() const { return period_s_; }
   /// State, modules, heading error and timing, one JSON document (sent on the status topic).
   std::string status_json() const;
+  /// Blocks until the statuses offered so far have gone to the link (they go from a thread).
+  void flush_status() { reporter_.flush(); }
   /// One line for the terminal: time, measured rate, state, misses, active modules, heading error.
   std::string status_line() const;
   /// The end-of-run report: steps, misses, lateness and compute percentiles, holds.
@@ -94,12 +105,20 @@ class ControllerRuntime {
   Module& module(const std::string& name);
   std::string module_names() const;
   std::optional<std::string> hold_reason(const SensorSnapshot& s, double now_s) const;
+  /// Waiting and ramping: the hand-over before the controller's first step.
+  void prepare(const SensorSnapshot& s, double now_s, std::optional<std::string> why);
+  void wait_for(const std::string& why);
+  void note(const std::string& what);
+  /// "imu on /robot/imu": a sensor and where it comes from.
+  const std::string& label(const std::string& sensor) const;
   bool module_sensors_heard(const SensorSnapshot& s) const;
   void disable_modules_without_sensors(const SensorSnapshot& s, double now_s);
   SensorFrame frame_from(const SensorSnapshot& s);
   void send_stance();
   void send(const std::vector<double>& q);
   void publish_status(bool changed);
+  /// The status now, into `s`'s storage.
+  void fill_status(RuntimeStatus& s) const;
 
   const sim::RobotModel& robot_;
   RobotLink& link_;
@@ -117,10 +136,12 @@ class ControllerRuntime {
   std::vector<double> stance_;  // URDF convention
 
   std::mutex posted_mutex_;
-  std::deque<std::string> posted_;
+  std::vector<std::string> posted_, commands_;  // swapped each step: their storage is kept
+  SensorSnapshot snapshot_;
 
   State state_ = State::Waiting;
-  std::string hold_why_;
+  std::string hold_why_, wait_why_;
+  std::map<std::string, std::string> labels_;
   double controller_time_s_ = 0;
   double started_s_ = -1;      // link time of the first controller step
   double first_heard_s_ = -1;  // link time the required sensors first spoke
@@ -129,9 +150,8 @@ class ControllerRuntime {
   static constexpr double kStartGrace_s = 2.0;
   double last_now_s_ = 0;
   double stop_started_s_ = 0;
-  std::optional<double> heading_target_;  // world yaw, rad
+  HeadingArbiter heading_;
   uint64_t heading_count_ = 0, joy_count_ = 0;
-  std::optional<double> joystick_steer_;
   YawUnwrapper unwrap_;
   double last_yaw_ = 0;
   std::optional<double> heading_error_;  // the last frame's, rad; empty without a target
@@ -140,6 +160,9 @@ class ControllerRuntime {
   double rate_hz_ = 0;  // steps per wall second over the last second of run()
   TimingStats lateness_, compute_;
   std::vector<std::string> events_log_;  // module changes and holds, for the summary
+  RuntimeStatus status_;
+  bool status_due_ = false;
+  StatusReporter reporter_;  // last: its thread ends before the rest goes
 };
 
 /// "running", "holding", ...

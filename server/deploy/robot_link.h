@@ -20,13 +20,19 @@ class RobotLink {
   virtual bool sleep_until(double t_s) = 0;
   /// False once the connection is gone (a ROS shutdown, Ctrl-C).
   virtual bool ok() = 0;
-  virtual SensorSnapshot sensors() = 0;
+  /// The newest of every sensor into `into`, whose storage is reused (the loop must not allocate).
+  virtual void read_sensors(SensorSnapshot& into) = 0;
   /// Commands received since the last call (runtime_command.h's language), oldest first.
   virtual std::vector<std::string> take_commands() = 0;
   /// Joint position targets: URDF convention, controller order (the robot file's joint names).
   virtual void send_targets(const std::vector<double>& q) = 0;
   /// The runtime's state as one JSON document (ControllerRuntime::status_json()).
   virtual void send_status(const std::string& json) = 0;
+  /// Whether anyone takes the joint targets (a subscriber on the targets topic).
+  virtual bool targets_taken() = 0;
+  /// Where a role's messages come from or go to ("/morf/imu"), named in the runtime's messages;
+  /// the role itself where a bridge has no names.
+  virtual std::string topic(const std::string& role) const { return role; }
 };
 
 }  // namespace locomod::deploy

@@ -60,8 +60,8 @@ RuntimeCommand parse_runtime_command(const std::string& text) {
   }
   if (verb == "heading" || verb == "turn") {
     arity(1, 1);
-    if (verb == "heading" && w[1] == "off") {
-      c.kind = K::HeadingOff;
+    if (verb == "heading" && (w[1] == "off" || w[1] == "follow")) {
+      c.kind = w[1] == "off" ? K::HeadingOff : K::HeadingFollow;
       return c;
     }
     c.kind = verb == "heading" ? K::Heading : K::Turn;
@@ -75,7 +75,8 @@ const char* runtime_command_help() {
   return "enable M | disable M | toggle M     a module contributes, or not (its filter keeps running)\n"
          "remove M | add M                    a module out of the network (a sensor fault), or back in\n"
          "activate M [VALUE] | deactivate M   an advanced module's high-level command (default 1)\n"
-         "heading DEG | turn DEG | heading off  target heading: world yaw, or DEG left of now; none\n"
+         "heading DEG | turn DEG | heading off  the operator's heading: world yaw, DEG left of now, none\n"
+         "heading follow                      follow the heading topic again (an operator's heading overrides it)\n"
          "pause | resume | toggle-pause       the neutral stance with the controller frozen, or walk on\n"
          "stop                                the neutral stance, then the runtime ends\n";
 }

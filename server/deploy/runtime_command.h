@@ -20,6 +20,7 @@ struct RuntimeCommand {
     Heading,      // heading DEG: target heading, world yaw
     Turn,         // turn DEG: target heading DEG to the left of where the robot faces now
     HeadingOff,   // heading off: no target; the direction module rests
+    HeadingFollow,  // heading follow: the heading topic's target again (heading_arbiter.h)
     Pause,        // pause: the neutral stance, the controller frozen
     Resume,       // resume: walk on from where it was
     TogglePause,  // toggle-pause: pause or resume

@@ -152,17 +152,25 @@ SimRobotResult SimulatedRobot::run(const std::function<bool()>& keep_going) {
   const double wait_until = monotonic_now_s() + options_.wait_s;
   uint64_t count = 0;
   std::optional<std::vector<double>> q = link_.latest_targets(&count);
-  // No joint states yet: the hanging pose is the simulator's, not one a robot could be in, and
-  // the runtime would ramp its first targets from it.
+  // The hanging robot's measured joints: the hanging pose, then the targets it got (servos in
+  // the air reach them), so that the runtime's ramp from measured joints runs in every session.
   RobotReadings hanging_readings = readings(hanging_obs, target, 0.0);
-  hanging_readings.publish_joints = false;
   // The operator also sets the modules as the path starts them before the robot is put down (a
   // moment with every advanced module on wedges MORF at the advanced course's narrow entry).
   const double waited_from = monotonic_now_s();
   auto waited = [&] { return (monotonic_now_s() - waited_from) * options_.speed; };
+  // The robot is put down when the runtime's status says the controller started: not while it
+  // waits or ramps, nor before a status came (the targets' topic may connect first); at the end of
+  // the wait with whatever targets came.
+  auto preparing = [](const nlohmann::json& status) {
+    const std::string state = status.is_object() ? status.value("state", "") : "";
+    return state.empty() || state == "waiting" || state == "ramping";
+  };
   while (link_.ok() && keep_going() && monotonic_now_s() < wait_until) {
-    const bool set = reconciled(status_now(), waited()) || waited() > kSetModulesFor_s;
-    if (q && set) break;
+    const nlohmann::json status = status_now();
+    const bool set = reconciled(status, waited()) || waited() > kSetModulesFor_s;
+    if (q && set && !preparing(status)) break;
+    if (q && q->size() == hanging_readings.joints.size()) hanging_readings.joints = *q;
     link_.publish(hanging_readings);
     monotonic_sleep_until(monotonic_now_s() + dt / options_.speed);
     q = link_.latest_targets(&count);

@@ -7,6 +7,7 @@ namespace locomod::deploy {
 
 TopicNames topic_names(const sim::RobotConfig& robot, const std::vector<std::string>& overrides) {
   TopicNames names = {{"imu", "imu"},
+                      {"odometry", "odom"},
                       {"range", "range"},
                       {"joy", "joy"},
                       {"heading", "locomod/heading"},

@@ -10,6 +10,8 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
+#include <vector>
 
 namespace locomod::ros_bridge {
 
@@ -22,7 +24,9 @@ struct RosSessionOptions {
   bool use_sim_time = false;
 };
 
-/// The process's ROS node. Not copyable; one per process (roscpp allows one init).
+/// The process's ROS node. Not copyable; one per process (roscpp allows one init). It watches
+/// the master: when one restarted forgot this node, the node's topics are registered again (the
+/// connections between nodes outlive a master; a node started afterwards could not find them).
 class RosSession {
  public:
   /// Throws std::runtime_error when no master answers within connect_timeout_s.
@@ -43,9 +47,26 @@ class RosSession {
   bool sleep_until(double t_s, const std::function<void()>& idle = {});
   /// A message stamp for now: /clock, or the wall time.
   ros::Time stamp() const;
+  /// Remembers a topic this node publishes or subscribes (resolved name, message type), to
+  /// register it again with a restarted master.
+  void keep_registered(const std::string& topic, const std::string& type, bool publishes);
 
  private:
+  struct Registration {
+    std::string topic, type;
+    bool publishes;
+  };
   void on_clock(const rosgraph_msgs::Clock::ConstPtr& m);
+  /// Every 0.5 s: is the master there, and does it know this node? Runs at normal priority.
+  void watch_master();
+  bool register_again();
+
+  std::mutex registrations_mutex_;
+  std::vector<Registration> registrations_;
+  std::mutex watch_mutex_;
+  std::condition_variable watch_stop_;
+  bool stopping_ = false;
+  std::thread watcher_;
 
   std::unique_ptr<ros::NodeHandle> node_;
   std::unique_ptr<ros::AsyncSpinner> spinner_;

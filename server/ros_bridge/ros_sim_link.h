@@ -1,15 +1,18 @@
 // The simulated robot's SimLink over ROS 1: it publishes what a real robot's drivers would
 // (sensor_msgs Imu, Range, JointState; the operator's heading) plus /clock, and takes
-// sensor_msgs/JointState targets.
+// joint targets in the message the runtime sends them in (message_kinds.h).
 #pragma once
 
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
+#include <std_msgs/Float64MultiArray.h>
 #include <std_msgs/String.h>
+#include <trajectory_msgs/JointTrajectory.h>
 
 #include <memory>
 #include <mutex>
 
+#include "server/deploy/message_kinds.h"
 #include "server/deploy/sim_link.h"
 #include "server/deploy/topic_names.h"
 #include "server/ros_bridge/joint_names.h"
@@ -21,7 +24,8 @@ namespace locomod::ros_bridge {
 class RosSimLink : public deploy::SimLink {
  public:
   /// Connects to the master (RosSession throws when none answers).
-  RosSimLink(const RosSessionOptions& session, const sim::RobotModel& robot, const deploy::TopicNames& topics);
+  RosSimLink(const RosSessionOptions& session, const sim::RobotModel& robot, const deploy::TopicNames& topics,
+             deploy::MessageKinds kinds);
   ~RosSimLink() override { session_.stop_callbacks(); }
 
   bool ok() override { return session_.ok(); }
@@ -32,12 +36,16 @@ class RosSimLink : public deploy::SimLink {
   void send_command(const std::string& command) override;
 
  private:
-  void on_targets(const sensor_msgs::JointState::ConstPtr& m);
+  void on_joint_state(const sensor_msgs::JointState::ConstPtr& m);
+  void on_array(const std_msgs::Float64MultiArray::ConstPtr& m);
+  void on_trajectory(const trajectory_msgs::JointTrajectory::ConstPtr& m);
+  void take(std::optional<std::vector<double>> q);
   void on_status(const std_msgs::String::ConstPtr& m);
 
   std::unique_ptr<RosSession> owned_session_;
   RosSession& session_;
   JointOrder joints_;
+  deploy::MessageKinds kinds_;
   std::string imu_frame_, range_frame_;
   double range_max_;
   ros::Publisher imu_, range_, joint_states_, heading_, command_, clock_;

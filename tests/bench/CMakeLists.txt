@@ -50,4 +50,9 @@ add_custom_target(bench_deploy_timing
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_deploy_timing.sh $<TARGET_FILE:locomod>
   DEPENDS locomod locomod_plugins
   USES_TERMINAL
-  COMMENT "locomod run at 60 Hz for 120 s: deadline misses, lateness and compute percentiles")
+  COMMENT "locomod run at 60 Hz for 10 min beside two busy processes: deadline misses, lateness and compute")
+add_custom_target(bench_launch_hil
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_launch_hil.sh $<TARGET_FILE:locomod>
+  DEPENDS locomod locomod_plugins
+  USES_TERMINAL
+  COMMENT "roslaunch of launch/morf_hil.launch: MORF on the primitive course to the goal")

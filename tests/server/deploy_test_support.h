@@ -20,6 +20,9 @@ class FakeRobotLink : public deploy::RobotLink {
   std::vector<std::vector<double>> sent;
   std::vector<double> sent_at;
   std::vector<std::string> statuses;
+  bool taken = true;  // someone subscribes to the targets
+  bool record = true;  // keep every target sent (false: only the last, without allocating)
+  std::vector<double> last;
 
   double now_s() override { return now; }
   bool sleep_until(double t) override {
@@ -27,17 +30,21 @@ class FakeRobotLink : public deploy::RobotLink {
     return true;
   }
   bool ok() override { return true; }
-  deploy::SensorSnapshot sensors() override { return snapshot; }
+  void read_sensors(deploy::SensorSnapshot& into) override { into = snapshot; }
   std::vector<std::string> take_commands() override {
     std::vector<std::string> c;
     c.swap(commands);
     return c;
   }
   void send_targets(const std::vector<double>& q) override {
+    last = q;
+    if (!record) return;
     sent.push_back(q);
     sent_at.push_back(now);
   }
   void send_status(const std::string& json) override { statuses.push_back(json); }
+  bool targets_taken() override { return taken; }
+  std::string topic(const std::string& role) const override { return "/robot/" + role; }
 
   /// An IMU message now: level, facing `yaw`; NaN everywhere when `nan`.
   void imu(double yaw = 0, bool nan = false) {
@@ -45,6 +52,12 @@ class FakeRobotLink : public deploy::RobotLink {
     if (nan) snapshot.imu.value.orientation.coeffs().setConstant(std::numeric_limits<double>::quiet_NaN());
     snapshot.imu.received_s = now;
     ++snapshot.imu.count;
+  }
+  /// Measured joints now (URDF convention, controller order).
+  void joints(const std::vector<double>& q) {
+    snapshot.joints.value = q;
+    snapshot.joints.received_s = now;
+    ++snapshot.joints.count;
   }
   void range(double r = std::numeric_limits<double>::infinity()) {
     snapshot.range.value = r;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdlib>
+#include <memory>
 #include <string>
 
 #include "process_support.h"
@@ -20,18 +21,26 @@ inline bool have_ros() {
 /// rosmaster on a free loopback port; uri() is what --ros-master takes.
 class RosMaster {
  public:
-  explicit RosMaster(const std::string& log) : port_(free_port()), master_("rosmaster", {"--core", "-p", std::to_string(port_)}, log) {
-    // Up once its port answers (rosmaster takes about a second).
-    for (int i = 0; i < 100 && !port_open(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
+  explicit RosMaster(const std::string& log) : port_(free_port()), log_(log) { start(); }
   std::string uri() const { return "http://127.0.0.1:" + std::to_string(port_); }
+  /// Kills the master (every registration is lost) and starts a new one on the same port.
+  void restart() {
+    master_.reset();
+    start();
+  }
 
  private:
   bool port_open() const {
     return std::system(("bash -c 'exec 3<>/dev/tcp/127.0.0.1/" + std::to_string(port_) + "' 2>/dev/null").c_str()) == 0;
   }
+  void start() {
+    master_ = std::make_unique<Child>("rosmaster", std::vector<std::string>{"--core", "-p", std::to_string(port_)}, log_);
+    // Up once its port answers (rosmaster takes about a second).
+    for (int i = 0; i < 100 && !port_open(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
   int port_;
-  Child master_;
+  std::string log_;
+  std::unique_ptr<Child> master_;
 };
 
 }  // namespace locomod::test

@@ -15,6 +15,7 @@ TEST_CASE("runtime commands parse into their kind, module and value", "[runtime_
   CHECK(parse_runtime_command("heading 90").value == Approx(M_PI / 2));
   CHECK(parse_runtime_command("turn -15").kind == K::Turn);
   CHECK(parse_runtime_command("heading off").kind == K::HeadingOff);
+  CHECK(parse_runtime_command("heading follow").kind == K::HeadingFollow);
   CHECK(parse_runtime_command("toggle-pause").kind == K::TogglePause);
   CHECK(parse_runtime_command("stop").kind == K::Stop);
 }

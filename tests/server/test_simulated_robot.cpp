@@ -52,6 +52,7 @@ TEST_CASE("a simulated robot publishes a robot's readings each step and runs on 
   const sim::Scene scene = sim::load_scene("base", {}, robot.scene_variables());
   FakeSimLink link;
   link.stance = robot.stance.joints;
+  link.status = R"({"state": "running", "modules": []})";
   SimRobotOptions o = fast(1.5);
   o.faults = {parse_sensor_fault("imu-silent@0.5:0.6"), parse_sensor_fault("imu-nan@1:1.1")};
   o.commands = {parse_timed_command("0.25:disable obstacle")};
@@ -125,6 +126,33 @@ TEST_CASE("a simulated robot without a controller ends saying so", "[simulated_r
   const SimRobotResult r = session.run([] { return true; });
   CHECK(r.failure.find("no joint targets within") != std::string::npos);
   CHECK_FALSE(link.published.empty());  // it published the hanging robot's readings while it waited
+}
+
+TEST_CASE("the hanging robot publishes measured joints, and is put down only once the runtime's status says "
+          "the controller started",
+          "[simulated_robot]") {
+  const sim::RobotModel& robot = sim::robot_model("morf");
+  const sim::Scene scene = sim::load_scene("base", {}, robot.scene_variables());
+  struct Ramping : FakeSimLink {
+    size_t polls = 0;
+    std::optional<std::string> latest_status(double* received_s) override {
+      if (received_s) *received_s = 0;
+      // No status, then "ramping" for a while, then "running".
+      ++polls;
+      if (polls < 5) return std::nullopt;
+      return std::string(polls < 30 ? R"({"state": "ramping"})" : R"({"state": "running"})");
+    }
+  };
+  Ramping link;
+  link.stance = robot.stance.joints;
+  SimulatedRobot session(robot, scene, link, fast(0.1), [](const std::string&) {});
+  const SimRobotResult r = session.run([] { return true; });
+  CHECK(r.failure.empty());
+  // Hanging: every message carries the joints, where the targets it got put them.
+  REQUIRE(link.published.size() > 20);
+  CHECK(link.published[0].publish_joints);
+  CHECK(link.published[0].joints == robot.stance.joints);
+  CHECK(link.published.size() - r.steps >= 20);  // the polls while it said "ramping"
 }
 
 TEST_CASE("sensor faults and timed commands parse, or say what was expected", "[simulated_robot]") {
