@@ -254,8 +254,9 @@ void ControllerRuntime::prepare(const SensorSnapshot& s, double now_s, std::opti
     state_ = State::Ramping;
     char text[96];
     std::snprintf(text, sizeof text, "at %.1f rad/s", limiter_.max_step() / period_s_);
-    note(std::string(options_.wait_joint_states ? "ramping from the measured joints" : "starting from") +
-         " to the neutral stance " + text);
+    note(std::string(options_.wait_joint_states ? "ramping from the measured joints to the neutral stance "
+                                                : "starting from the neutral stance (no joint states) ") +
+         text);
   }
   send(stance_);  // the stance is where a hold goes too: the ramp goes on whatever waits
   if (why) return wait_for(*why);
