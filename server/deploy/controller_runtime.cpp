@@ -260,6 +260,7 @@ void ControllerRuntime::prepare(const SensorSnapshot& s, double now_s, std::opti
   }
   send(stance_);  // the stance is where a hold goes too: the ramp goes on whatever waits
   if (why) return wait_for(*why);
+  wait_why_.clear();  // nothing waits now: the status shows the ramp, not an old reason
   if (!limiter_.reached(stance_)) return;
   state_ = State::Running;
   started_s_ = now_s;
