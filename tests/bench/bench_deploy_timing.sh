@@ -4,7 +4,8 @@
 # `locomod sim-robot --realtime` on flat ground (base) over a loopback roscore, the runtime on
 # core 1 and the simulator on core 0 (hil_session.sh), with two busy processes (`yes`) beside
 # them, one per core. Prints deadline misses, wake-up lateness and compute per step (p50, p99,
-# max) and says whether it passes: 0 misses and a max lateness under 5 ms.
+# max) and says whether it passes: 0 misses and a max lateness under 5 ms; then probes the
+# machine's own wake-up stalls under the same load (wakeup_probe.py at SCHED_FIFO 99).
 # Usage: bench_deploy_timing.sh LOCOMOD [OUT_DIR]
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -21,6 +22,11 @@ for cpu in 0 1; do
   busy+=($!)
 done
 trap 'kill "${busy[@]}" 2>/dev/null || true' EXIT
+pin() {  # pin CPU COMMAND...: on that core where asked and taskset is there
+  local cpu="$1"
+  shift
+  if [ -n "$cpu" ] && command -v taskset > /dev/null; then taskset -c "$cpu" "$@"; else "$@"; fi
+}
 # The simulator runs on past the goal (--run-on) for as long as the runtime does; the operator
 # turns the robot round every minute, or in 10 minutes it would walk past the simulator's 50 m
 # blow-up bound.
@@ -29,6 +35,10 @@ for ((t = 60; t < seconds; t += 60)); do turns+=(--at "$t:turn 180"); done
 "$here/hil_session.sh" "$locomod" 11621 "$out/timing" morf base 101 "$root/weights/morf/primitive.json" \
   --seconds "$((seconds + 5))" --run-on --realtime "${turns[@]}" -- --seconds "$seconds" --realtime
 grep "realtime" "$out/timing.log" || true
+# The machine's own stalls, under the same load: a probe at SCHED_FIFO 99 on the runtime's core.
+if command -v chrt > /dev/null; then
+  pin "${HIL_RUN_CPU:-}" chrt -f 99 python3 "$here/wakeup_probe.py" "${PROBE_SECONDS:-90}" || true
+fi
 python3 - "$out/timing.run.json" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
