@@ -258,14 +258,38 @@ void ControllerRuntime::prepare(const SensorSnapshot& s, double now_s, std::opti
                                                 : "starting from the neutral stance (no joint states) ") +
          text);
   }
-  send(stance_);  // the stance is where a hold goes too: the ramp goes on whatever waits
+  if (why) first_targets_ = false;  // a hold goes to the stance; the first targets are computed anew
+  send(first_targets_ ? q_ : stance_);  // the ramp goes on whatever waits
   if (why) return wait_for(*why);
   wait_why_.clear();  // nothing waits now: the status shows the ramp, not an old reason
-  if (!limiter_.reached(stance_)) return;
+  if (!first_targets_) {
+    if (!limiter_.reached(stance_)) return;
+    // The controller's first targets are far from the stance (a CPG starts mid-swing): a robot put
+    // down in the stance and only then driven to them lands on legs out of step (MORF flips over).
+    // As a rollout places the robot in them, the ramp goes on to them before the controller runs.
+    advance_controller(s, now_s);
+    first_targets_ = true;
+    note("in the neutral stance: ramping to the controller's first targets");
+    return;
+  }
+  if (!limiter_.reached(q_)) return;
   state_ = State::Running;
   started_s_ = now_s;
-  wait_why_.clear();
-  note("in the neutral stance, sensors live: the controller starts");
+  note("in the controller's first targets, sensors live: the controller starts");
+}
+
+void ControllerRuntime::advance_controller(const SensorSnapshot& s, double now_s) {
+  disable_modules_without_sensors(s, now_s);
+  while (next_event_ < schedule_.size() && schedule_[next_event_].time_s <= controller_time_s_ + 1e-9) {
+    const sim::ModuleEvent& e = schedule_[next_event_++];
+    Module& m = module(e.module);
+    m.activation = e.action == sim::ModuleEvent::Action::Activate ? 1.0 : 0.0;
+    if (m.present) assembled_.controller.set_activation(m.name, m.activation);
+  }
+  const JointTargets& targets = assembled_.controller.step(frame_from(s));
+  robot_.to_sim(targets, q_);
+  controller_time_s_ += period_s_;
+  ++controller_steps_;
 }
 
 bool ControllerRuntime::module_sensors_heard(const SensorSnapshot& s) const {
@@ -375,18 +399,8 @@ void ControllerRuntime::step(double now_s) {
   if (state_ == State::Holding) note("the hold is over (" + hold_why_ + "): the controller runs on");
   state_ = State::Running;
   hold_why_.clear();
-  disable_modules_without_sensors(s, now_s);
-  while (next_event_ < schedule_.size() && schedule_[next_event_].time_s <= controller_time_s_ + 1e-9) {
-    const sim::ModuleEvent& e = schedule_[next_event_++];
-    Module& m = module(e.module);
-    m.activation = e.action == sim::ModuleEvent::Action::Activate ? 1.0 : 0.0;
-    if (m.present) assembled_.controller.set_activation(m.name, m.activation);
-  }
-  const JointTargets& targets = assembled_.controller.step(frame_from(s));
-  robot_.to_sim(targets, q_);
+  advance_controller(s, now_s);
   send(q_);
-  controller_time_s_ += period_s_;
-  ++controller_steps_;
   if (options_.seconds > 0 && now_s - started_s_ >= options_.seconds - 1e-9) apply("stop");
   publish_status(changed || state_ != before);
 }

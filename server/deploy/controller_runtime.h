@@ -107,6 +107,8 @@ class ControllerRuntime {
   std::optional<std::string> hold_reason(const SensorSnapshot& s, double now_s) const;
   /// Waiting and ramping: the hand-over before the controller's first step.
   void prepare(const SensorSnapshot& s, double now_s, std::optional<std::string> why);
+  /// One controller step on `s` into q_ (not sent): the module events due, then the network.
+  void advance_controller(const SensorSnapshot& s, double now_s);
   void wait_for(const std::string& why);
   void note(const std::string& what);
   /// "imu on /robot/imu": a sensor and where it comes from.
@@ -141,6 +143,7 @@ class ControllerRuntime {
 
   State state_ = State::Waiting;
   std::string hold_why_, wait_why_;
+  bool first_targets_ = false;  // the ramp goes on from the stance to the controller's first targets (q_)
   std::map<std::string, std::string> labels_;
   double controller_time_s_ = 0;
   double started_s_ = -1;      // link time of the first controller step

@@ -78,10 +78,7 @@ TEST_CASE("locomod run names the bridges there are", "[cmd_run]") {
 
 TEST_CASE("hardware in the loop on sim time: MORF walks the primitive course through ROS as in-process, 3 times "
           "faster than real time, and takes the fallback path when the obstacle module is disabled online",
-          "[cmd_run][!mayfail]") {
-  // KNOWN REGRESSION (2026-12-23, branch h/deploy): since the hand-over (the robot put down after the
-  // runtime's ramp), on sim time MORF lands upside down (roll ~150 deg) in most sessions, with an IMU
-  // or odometry alike; on wall time it walks (the other sessions here). Not understood yet.
+          "[cmd_run]") {
   if (!test::have_ros()) {
     WARN("skipped: this build has no ROS bridge or rosmaster is not on PATH (scripts/install-deps.sh installs ROS)");
     return;
@@ -155,7 +152,7 @@ TEST_CASE("hardware in the loop: the runtime ramps from the hanging robot's meas
   CHECK(hil.sim["failure"] == "");
   CHECK(hil.sim["fell"] == false);
   CHECK(has_event(hil.run, "ramping from the measured joints to the neutral stance at 1.8 rad/s"));
-  CHECK(has_event(hil.run, "in the neutral stance, sensors live: the controller starts"));
+  CHECK(has_event(hil.run, "in the controller's first targets, sensors live: the controller starts"));
   // The hanging robot's joints are straight (0): the stance is most of a second away at 1.8 rad/s,
   // and none of it is controller time.
   CHECK(hil.run["steps"].get<int>() - hil.run["controller_steps"].get<int>() >= 20);

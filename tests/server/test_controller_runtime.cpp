@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <new>
@@ -184,13 +185,15 @@ TEST_CASE("the controller starts once every module's sensor spoke, or 2 s after 
   late.walk(0, 30, 0.3, /*imu=*/true, /*range=*/false);
   CHECK(late.runtime.state() == ControllerRuntime::State::Waiting);
   late.walk(30, 31);  // the range topic connected half a second after the IMU's
+  CHECK(late.runtime.state() == ControllerRuntime::State::Ramping);  // to the controller's first targets
+  late.walk(31, 60);
   CHECK(late.runtime.state() == ControllerRuntime::State::Running);
   CHECK(late.module_status("obstacle")["enabled"] == true);
 
   Session never("primitive.json");
   never.walk(0, 119, 0.3, /*imu=*/true, /*range=*/false);
   CHECK(never.runtime.state() == ControllerRuntime::State::Waiting);
-  never.walk(119, 125, 0.3, /*imu=*/true, /*range=*/false);
+  never.walk(119, 160, 0.3, /*imu=*/true, /*range=*/false);
   CHECK(never.runtime.state() == ControllerRuntime::State::Running);
   CHECK(never.module_status("obstacle")["enabled"] == false);
   CHECK(never.logged("module obstacle disabled: range on /robot/range never heard from"));
@@ -232,7 +235,7 @@ TEST_CASE("online commands switch, remove and re-add modules, steer, pause and s
 
 TEST_CASE("the joystick steers the heading and its buttons toggle modules once per press", "[controller_runtime]") {
   Session s("primitive.json");
-  s.walk(0, 10);
+  s.walk(0, 40);  // the hand-over: to the stance, then to the first targets
   auto joy = [&](float axis, int button0) {
     s.link.snapshot.joy.value.axes = {axis};
     s.link.snapshot.joy.value.buttons = {button0};
@@ -240,16 +243,16 @@ TEST_CASE("the joystick steers the heading and its buttons toggle modules once p
     ++s.link.snapshot.joy.count;
   };
   joy(0.5f, 1);  // default mapping: axis 0 steers, button 0 toggles the first module (obstacle)
-  s.walk(10, 11);
+  s.walk(40, 41);
   CHECK(s.status()["heading_error_deg"].get<double>() == Approx(-45));  // the target 45 deg to the left
   CHECK(s.module_status("obstacle")["enabled"] == false);
   joy(0.5f, 1);  // still held: no second toggle
-  s.walk(11, 12);
+  s.walk(41, 42);
   CHECK(s.module_status("obstacle")["enabled"] == false);
   joy(0.0f, 0);
-  s.walk(12, 13);
+  s.walk(42, 43);
   joy(0.0f, 1);
-  s.walk(13, 14);
+  s.walk(43, 44);
   CHECK(s.module_status("obstacle")["enabled"] == true);
   CHECK(s.status()["heading_error_deg"].is_null());  // centred: no target
 }
@@ -301,16 +304,19 @@ TEST_CASE("the hand-over: the runtime waits for the measured joints naming their
     s.runtime.step(s.link.now);
   }
   REQUIRE(s.runtime.state() == ControllerRuntime::State::Running);
-  CHECK(s.runtime.controller_steps() == 0);
+  // One controller step made the first targets, the ramp's end (the robot starts in them, as in a rollout).
+  CHECK(s.runtime.controller_steps() == 1);
   REQUIRE(s.link.sent.size() >= 10);
   const double step = 1.8 * s.period();
   CHECK(distance(s.link.sent[0], hanging) <= step + 1e-12);  // from the measured joints, not a jump
   for (size_t i = 1; i < s.link.sent.size(); ++i) CHECK(distance(s.link.sent[i], s.link.sent[i - 1]) <= step + 1e-12);
-  CHECK(s.link.sent.back() == stance);
+  CHECK(std::find(s.link.sent.begin(), s.link.sent.end(), stance) != s.link.sent.end());
+  CHECK(s.link.sent.back() != stance);
   CHECK(s.logged("ramping from the measured joints to the neutral stance at 1.8 rad/s"));
-  CHECK(s.logged("in the neutral stance, sensors live: the controller starts"));
+  CHECK(s.logged("in the neutral stance: ramping to the controller's first targets"));
+  CHECK(s.logged("in the controller's first targets, sensors live: the controller starts"));
   s.walk(k, k + 5);
-  CHECK(s.runtime.controller_steps() == 5);
+  CHECK(s.runtime.controller_steps() == 6);
 }
 
 TEST_CASE("with nobody taking the targets the runtime waits, and holds mid-run, naming the topic",
@@ -340,28 +346,28 @@ TEST_CASE("the heading rule: the topic is followed until an operator speaks, the
           "holds until 'heading follow'",
           "[controller_runtime]") {
   Session s("primitive.json");
-  s.walk(0, 10);
+  s.walk(0, 40);  // the hand-over: to the stance, then to the first targets
   auto topic = [&](double deg) {
     s.link.snapshot.heading.value = deg * M_PI / 180;
     s.link.snapshot.heading.received_s = s.link.now;
     ++s.link.snapshot.heading.count;
   };
   topic(30);
-  s.walk(10, 11);
+  s.walk(40, 41);
   CHECK(s.status()["heading_error_deg"].get<double>() == Approx(-30));
   CHECK(s.status()["heading_source"] == "topic");
   s.runtime.post("turn 90");
-  s.walk(11, 12);
+  s.walk(41, 42);
   topic(30);  // the topic goes on at its rate: not followed now
-  s.walk(12, 20);
+  s.walk(42, 50);
   CHECK(s.status()["heading_error_deg"].get<double>() == Approx(-90));
   CHECK(s.status()["heading_source"] == "operator");
   s.runtime.post("heading off");
   topic(30);
-  s.walk(20, 21);
+  s.walk(50, 51);
   CHECK(s.status()["heading_error_deg"].is_null());  // off means off, whatever the topic says
   s.runtime.post("heading follow");
-  s.walk(21, 22);
+  s.walk(51, 52);
   CHECK(s.status()["heading_error_deg"].get<double>() == Approx(-30));
   CHECK(s.status()["heading_source"] == "topic");
 }
