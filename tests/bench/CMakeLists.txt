@@ -66,3 +66,9 @@ target_link_libraries(bench_refusals PRIVATE locomod_server PkgConfig::HTTPLIB)
 target_compile_definitions(bench_refusals PRIVATE LOCOMOD_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(bench_refusals locomod locomod_plugins)
 add_custom_target(bench_refusals_run COMMAND $<TARGET_FILE:bench_refusals> DEPENDS bench_refusals USES_TERMINAL)
+  COMMENT "locomod run at 60 Hz for 10 min beside two busy processes: deadline misses, lateness and compute")
+add_custom_target(bench_launch_hil
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_launch_hil.sh $<TARGET_FILE:locomod>
+  DEPENDS locomod locomod_plugins
+  USES_TERMINAL
+  COMMENT "roslaunch of launch/morf_hil.launch: MORF on the primitive course to the goal")
