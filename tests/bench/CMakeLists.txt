@@ -51,7 +51,7 @@ add_custom_target(bench_deploy_timing
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_deploy_timing.sh $<TARGET_FILE:locomod>
   DEPENDS locomod locomod_plugins
   USES_TERMINAL
-  COMMENT "locomod run at 60 Hz for 120 s: deadline misses, lateness and compute percentiles")
+  COMMENT "locomod run at 60 Hz for 10 min beside two busy processes: deadline misses, lateness and compute")
 
 # The largest robot files under the body limit, refused: milliseconds and memory growth
 # (docs/robots.md, "Bounds"). `cmake --build <build> --target bench_robot_file_run`.
@@ -66,7 +66,8 @@ target_link_libraries(bench_refusals PRIVATE locomod_server PkgConfig::HTTPLIB)
 target_compile_definitions(bench_refusals PRIVATE LOCOMOD_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}")
 add_dependencies(bench_refusals locomod locomod_plugins)
 add_custom_target(bench_refusals_run COMMAND $<TARGET_FILE:bench_refusals> DEPENDS bench_refusals USES_TERMINAL)
-  COMMENT "locomod run at 60 Hz for 10 min beside two busy processes: deadline misses, lateness and compute")
+
+# roslaunch of the shipped HIL launch file (docs/deploy.md). `cmake --build <build> --target bench_launch_hil`.
 add_custom_target(bench_launch_hil
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_launch_hil.sh $<TARGET_FILE:locomod>
   DEPENDS locomod locomod_plugins
