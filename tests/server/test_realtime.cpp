@@ -9,7 +9,7 @@
 
 using namespace locomod::deploy;
 
-TEST_CASE("the loop's priority is above the bridge's, above the simulator's; a refusal says why", "[realtime]") {
+TEST_CASE("the loop's priority is above the bridge's, above the simulator's, and a refusal says why", "[realtime]") {
   static_assert(kLoopPriority > kBridgePriority && kBridgePriority > kSimulatorPriority);
   // In a thread of its own: the test's main thread keeps its scheduling.
   std::string why;
