@@ -3,9 +3,11 @@
 
 #include <cstdlib>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "process_support.h"
+#include "server_test_support.h"
 
 namespace locomod::test {
 
@@ -36,7 +38,8 @@ class RosMaster {
   void start() {
     master_ = std::make_unique<Child>("rosmaster", std::vector<std::string>{"--core", "-p", std::to_string(port_)}, log_);
     // Up once its port answers (rosmaster takes about a second).
-    for (int i = 0; i < 100 && !port_open(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (!eventually([&] { return port_open(); }, std::chrono::seconds(30)))
+      throw std::runtime_error("rosmaster did not open port " + std::to_string(port_) + " in 30 s (log: " + log_ + ")");
   }
   int port_;
   std::string log_;

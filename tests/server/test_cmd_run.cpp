@@ -51,14 +51,10 @@ bool has_event(const nlohmann::json& run, const std::string& part) {
   return false;
 }
 
-/// Waits up to `seconds` for `part` to appear in the file `log`.
-bool logged_within(const std::string& log, const std::string& part, double seconds) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(int(seconds * 1000));
-  while (std::chrono::steady_clock::now() < end) {
-    if (test::read_text(log).find(part) != std::string::npos) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  return false;
+/// Whether `part` appears in the file `log` within `seconds`.
+bool logged_within(const std::string& log, const std::string& part, int seconds) {
+  return test::eventually([&] { return test::read_text(log).find(part) != std::string::npos; },
+                          std::chrono::seconds(seconds));
 }
 
 #define SKIP_WITHOUT_ROS()                                                                                         \
