@@ -193,6 +193,10 @@ TEST_CASE("job service: its events tell every change - submitted, running, each 
   JobService service(options(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>(), events);
   const std::string id = service.submit(kJob);
   REQUIRE(reaches(service, id, JobStatus::done));
+  REQUIRE(test::eventually([&] {  // the event follows the state that get() sees
+    std::lock_guard<std::mutex> lock(mutex);
+    return !states.empty() && states.back() == "done 8";
+  }));
   const nlohmann::json curve = service.curve(id);
   REQUIRE(service.remove(id));
   std::lock_guard<std::mutex> lock(mutex);
@@ -272,10 +276,11 @@ TEST_CASE("job service: a full disk pauses a job with the reason shown, and it e
   CHECK_THAT(paused.error, !Catch::Contains(std::filesystem::absolute(dir.path()).string()));
   CHECK_THAT(paused.error, !Catch::Contains(dir.path() + "/"));
   CHECK(service.list()[0].status == JobStatus::paused);
-  {
+  // The event is delivered after the state is visible to get(): wait for it rather than race it.
+  CHECK(test::eventually([&] {
     std::lock_guard<std::mutex> lock(seen_mutex);
-    CHECK(std::any_of(seen.begin(), seen.end(), [](const JobSummary& j) { return j.status == JobStatus::paused; }));
-  }
+    return std::any_of(seen.begin(), seen.end(), [](const JobSummary& j) { return j.status == JobStatus::paused; });
+  }));
   service.limit_storage(0);  // room again: the next retry goes on from the last committed iteration
   REQUIRE(reaches(service, id, JobStatus::done));
   CHECK(service.get(id)->iteration == 4);
