@@ -8,6 +8,7 @@ packages=(
   libbullet-dev libeigen3-dev liburdfdom-dev libtinyxml-dev
   nlohmann-json3-dev libspdlog-dev libcli11-dev catch2
   libcpp-httplib-dev libsqlite3-dev libhiredis-dev redis-server zlib1g-dev
+  universal-ctags python3  # scripts/check_function_length.py (a ctest)
   chromium
   # ROS 1 for `locomod run --bridge ros` and `locomod sim-robot` (docs/deploy.md); the build
   # leaves the bridge out where these are missing.

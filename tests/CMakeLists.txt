@@ -33,3 +33,8 @@ add_test(NAME catch_test_names_are_ctest_safe
 add_test(NAME readme_commands_run_as_written
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/readme_commands.sh ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 set_tests_properties(readme_commands_run_as_written PROPERTIES TIMEOUT 900)
+
+# No function over 60 lines in core/, sim/ and server/ (folders being shortened elsewhere are
+# reported, not failed: the script's REPORT_ONLY list).
+add_test(NAME functions_are_at_most_60_lines
+         COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/check_function_length.py --root ${CMAKE_SOURCE_DIR})

@@ -1,0 +1,71 @@
+#!/usr/bin/env python3
+"""Fails when a C++ function in core/, sim/ or server/ is longer than the limit.
+
+A function's length is its definition from its first to its last line, as universal-ctags
+finds them (lambdas count towards the function they are written in). Folders in REPORT_ONLY are
+being shortened on another branch: their long functions are listed but do not fail the check.
+
+usage: check_function_length.py [--limit N] [--root DIR]
+"""
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+FOLDERS = ["core", "sim", "server"]
+# Report, do not fail, until the branch shortening them is merged: then empty this list.
+REPORT_ONLY = ["server/jobs/", "server/evaluation/", "server/campaigns/",
+               "server/cli/cmd_serve.cpp", "server/cli/cmd_campaign.cpp", "server/cli/cmd_eval.cpp",
+               "server/execution/training_job.cpp", "server/training/",
+               # shortened on this branch, one step at a time
+               "server/deploy/controller_runtime.cpp", "server/deploy/simulated_robot.cpp", "sim/robot_config.cpp",
+               "sim/robot_init.cpp", "sim/robot_picture.cpp", "sim/rollout.cpp"]
+
+
+def functions(root):
+    """(path, name, first line, last line) of every C++ function defined in FOLDERS."""
+    ctags = shutil.which("ctags")
+    if ctags is None:
+        sys.exit("check_function_length: universal-ctags not found (scripts/install-deps.sh installs it)")
+    out = subprocess.run([ctags, "--output-format=json", "--fields=+ne", "--kinds-C++=f", "--languages=C++",
+                          "--exclude=node_modules", "-R", "-o", "-"] + FOLDERS,
+                         cwd=root, check=True, capture_output=True, text=True).stdout
+    for line in out.splitlines():
+        tag = json.loads(line)
+        if tag.get("_type") != "tag" or "end" not in tag:
+            continue
+        if tag["name"].startswith("__anon"):  # a lambda: part of the function around it
+            continue
+        scope = tag.get("scope", "")
+        name = scope + "::" + tag["name"] if scope else tag["name"]
+        yield tag["path"], name, tag["line"], tag["end"]
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--limit", type=int, default=60)
+    parser.add_argument("--root", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+    args = parser.parse_args()
+    failing, reported = [], []
+    for path, name, first, last in sorted(functions(args.root)):
+        length = last - first + 1
+        if length <= args.limit:
+            continue
+        entry = f"{path}:{first}: {name} is {length} lines (limit {args.limit})"
+        (reported if any(path.startswith(p) for p in REPORT_ONLY) else failing).append(entry)
+    for entry in reported:
+        print("report only: " + entry)
+    for entry in failing:
+        print("too long: " + entry)
+    if failing:
+        print(f"{len(failing)} function(s) over {args.limit} lines: split them (one job each)")
+        return 1
+    print(f"every function in {', '.join(FOLDERS)} is at most {args.limit} lines"
+          + (f" ({len(reported)} in folders still being shortened reported above)" if reported else ""))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
