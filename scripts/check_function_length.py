@@ -18,10 +18,7 @@ FOLDERS = ["core", "sim", "server"]
 # Report, do not fail, until the branch shortening them is merged: then empty this list.
 REPORT_ONLY = ["server/jobs/", "server/evaluation/", "server/campaigns/",
                "server/cli/cmd_serve.cpp", "server/cli/cmd_campaign.cpp", "server/cli/cmd_eval.cpp",
-               "server/execution/training_job.cpp", "server/training/",
-               # shortened on this branch, one step at a time
-               "server/deploy/controller_runtime.cpp", "server/deploy/simulated_robot.cpp", "sim/robot_config.cpp",
-               "sim/robot_init.cpp", "sim/robot_picture.cpp", "sim/rollout.cpp"]
+               "server/execution/training_job.cpp", "server/training/"]
 
 
 def functions(root):

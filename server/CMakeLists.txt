@@ -1,7 +1,7 @@
 # server/: everything that knows about processes, job files, HTTP, SQLite and Redis, in rooms
 # (cmake/LocomodRooms.cmake). A room includes only the rooms and layers in its DEPENDS:
 #
-#   execution   a job, its rollouts, and where they run (Executor, LocalPool), controller assembly
+#   execution   a job, its rollouts, and where they run (Executor, LocalPool)
 #   training    the PI^BB run and the loop shared by `locomod train` and the job server
 #   campaigns   campaign files and their local run (`locomod campaign`)
 #   evaluation  `locomod eval` and `locomod view`: plans, runner, reports, pages (web/)
@@ -23,7 +23,7 @@ locomod_room(NAME evaluation DEPENDS execution sim core)
 locomod_room(NAME cluster DEPENDS execution core LIBS spdlog::spdlog PkgConfig::HIREDIS)
 locomod_room(NAME jobs DEPENDS campaigns training evaluation execution sim core
              LIBS spdlog::spdlog SQLite::SQLite3 PkgConfig::HTTPLIB Threads::Threads)
-locomod_room(NAME deploy DEPENDS execution sim core)
+locomod_room(NAME deploy DEPENDS sim core)
 # The ROS 1 bridge of `locomod run` and `locomod sim-robot`, only where Debian's ROS is installed
 # (ros-core libroscpp-dev libsensor-msgs-dev libros-rosgraph-msgs-dev libnav-msgs-dev
 # libtrajectory-msgs-dev): the rest builds without it.

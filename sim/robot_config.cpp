@@ -129,57 +129,6 @@ void read_leg(const JsonFields& f, size_t groups, std::vector<std::string>& prob
   });
 }
 
-void read_deploy(const JsonFields& f, DeployConfig& d) {
-  f.check_keys({"topics", "joystick", "output", "attitude"});
-  if (f.has("output")) d.output = f.string("output");
-  if (f.has("attitude")) d.attitude = f.string("attitude");
-  if (f.has("topics")) {
-    const JsonFields topics = f.object("topics");
-    for (const auto& [role, name] : f.at("topics").items()) {
-      const auto& roles = deploy_topic_roles();
-      if (std::find(roles.begin(), roles.end(), role) == roles.end()) {
-        std::string known;
-        for (const std::string& r : roles) known += (known.empty() ? "" : ", ") + r;
-        topics.fail(role, "unknown topic role (known: " + known + ")");
-      }
-      const std::string topic = topics.string(role);
-      const bool legal = !topic.empty() && std::all_of(topic.begin(), topic.end(), [](char c) {
-        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '/' || c == '~';
-      });
-      if (!legal) topics.fail(role, "a topic name is letters, digits, '_', '/' and '~', got \"" + printable(topic, 40) + "\"");
-      d.topics[role] = topic;
-    }
-  }
-  if (f.has("joystick")) {
-    const JsonFields joy = f.object("joystick");
-    joy.check_keys({"heading_axis", "heading_range_deg", "deadzone", "buttons"});
-    JoystickConfig j;
-    if (joy.has("heading_axis")) j.heading_axis = joy.integer("heading_axis");
-    if (j.heading_axis < 0) joy.fail("heading_axis", "must not be negative");
-    if (joy.has("heading_range_deg")) j.heading_range = positive(joy, "heading_range_deg", 180) * kDeg;
-    if (joy.has("deadzone")) j.deadzone = joy.number("deadzone");
-    if (!(j.deadzone >= 0 && j.deadzone < 1)) joy.fail("deadzone", "must be in [0, 1)");
-    if (joy.has("buttons")) {
-      const nlohmann::json& buttons = joy.at("buttons");
-      if (!buttons.is_array()) joy.fail("buttons", "expected an array of commands, one per button (\"\" for none)");
-      for (size_t i = 0; i < buttons.size(); ++i) {
-        if (!buttons[i].is_string()) joy.fail("buttons[" + std::to_string(i) + "]", "expected a command string");
-        j.buttons.push_back(buttons[i].get<std::string>());
-      }
-    }
-    d.joystick = j;
-  }
-}
-
-}  // namespace
-
-const std::vector<std::string>& deploy_topic_roles() {
-  static const std::vector<std::string> roles = {"imu",    "odometry", "range",         "joy",         "heading",
-                                                 "command", "status",  "joint_targets", "joint_states"};
-  return roles;
-}
-
-namespace {
 std::string joined(const std::vector<std::string>& lines) {
   std::string out;
   for (const std::string& l : lines) out += (out.empty() ? "" : "\n") + l;
@@ -190,13 +139,10 @@ std::string joined(const std::vector<std::string>& lines) {
 RobotFileError::RobotFileError(std::vector<std::string> problems)
     : std::runtime_error(joined(problems)), problems_(std::move(problems)) {}
 
-RobotConfig read_robot_config(const std::string& path) {
-  const nlohmann::json j = read_json_file(path, {kMaxRobotFileBytes, 16});
-  const JsonFields f(j, path);
-  f.check_format("locomod.robot", 2);
-  RobotConfig c;
-  c.path = path;
-  std::vector<std::string> problems;
+namespace {
+
+/// Name, description, URDF, base link, joint groups and stance.
+void read_identity(const JsonFields& f, const std::string& path, std::vector<std::string>& problems, RobotConfig& c) {
   part(problems, [&] {
     f.check_keys({"format", "version", "name", "description", "urdf", "base_link", "joint_groups", "gait", "stance_weights",
                   "legs", "sizes", "servo", "sensors", "physics", "deploy"});
@@ -215,82 +161,111 @@ RobotConfig read_robot_config(const std::string& path) {
     for (double w : c.stance)
       if (std::abs(w) > 1) f.fail("stance_weights", g(w) + " is beyond +-1 (a joint at 6.24 rad)");
   });
+}
+
+/// The gait's name into `c`, its phases into `phases` (kept even when one is out of range, so
+/// that the legs' count is checked too).
+void read_gait(const JsonFields& gait, RobotConfig& c, std::vector<double>& phases) {
+  gait.check_keys({"name", "phases"});
+  c.gait = gait.string("name");
+  phases = gait.numbers("phases");
+  for (size_t i = 0; i < phases.size(); ++i)
+    if (!(phases[i] >= 0 && phases[i] < 1)) gait.fail("phases[" + std::to_string(i) + "]", "must be in [0, 1)");
+}
+
+void read_legs(const JsonFields& f, const std::vector<double>& phases, std::vector<std::string>& problems,
+               RobotConfig& c) {
+  const nlohmann::json& legs = f.at("legs");
+  if (!legs.is_array() || legs.empty() || legs.size() > LOCOMOD_MAX_LEGS)
+    f.fail("legs", "expected an array of 1 to " + std::to_string(LOCOMOD_MAX_LEGS) + " legs");
+  c.legs.resize(legs.size());
+  for (size_t i = 0; i < legs.size(); ++i) {
+    part(problems, [&] { read_leg(f.element("legs", i), c.joint_groups.size(), problems, c.legs[i]); });
+  }
+  if (!phases.empty() && phases.size() != legs.size())
+    f.fail("gait.phases", std::to_string(phases.size()) + " phases for " + std::to_string(legs.size()) +
+                              " legs: give one phase per leg");
+  for (size_t i = 0; i < c.legs.size() && i < phases.size(); ++i) c.legs[i].phase = phases[i];
+}
+
+DeclaredSizes declared_sizes(const JsonFields& sizes) {
+  sizes.check_keys({"walk_height_m", "width_m", "height_m", "head_x_m"});
+  DeclaredSizes d;
+  d.walk_height = optional_positive(sizes, "walk_height_m");
+  d.width = optional_positive(sizes, "width_m");
+  d.height = optional_positive(sizes, "height_m");
+  if (sizes.has("head_x_m")) d.head_x = within(sizes, "head_x_m", -kMaxOffsetM, kMaxOffsetM);
+  return d;
+}
+
+ServoConfig servo_config(const JsonFields& servo) {
+  servo.check_keys({"max_torque_nm", "max_speed_rad_s", "kp_nm_per_rad", "kd_nm_s_per_rad", "armature_kg_m2"});
+  ServoConfig s;
+  s.max_torque = positive(servo, "max_torque_nm", 1e4);
+  s.max_speed = positive(servo, "max_speed_rad_s", 1e3);
+  s.kp = positive(servo, "kp_nm_per_rad", 1e6);
+  s.kd = positive(servo, "kd_nm_s_per_rad", 1e5);
+  s.armature = within(servo, "armature_kg_m2", 0, 1e3);
+  return s;
+}
+
+void read_sensors(const JsonFields& sensors, RobotConfig& c) {
+  sensors.check_keys({"imu", "optic"});
+  const JsonFields imu = sensors.object("imu");
+  imu.check_keys({"link", "xyz"});
+  c.imu = mount(imu);
+  const JsonFields optic = sensors.object("optic");
+  optic.check_keys({"link", "xyz", "forward_of_down_deg", "cutoff_m"});
+  c.optic.mount = mount(optic);
+  c.optic.forward_of_down = optic.number("forward_of_down_deg") * kDeg;
+  if (!(std::abs(c.optic.forward_of_down) < M_PI / 2))
+    optic.fail("forward_of_down_deg", "must be within (-90, 90): the ray must point down");
+  c.optic.cutoff = optional_positive(optic, "cutoff_m");
+}
+
+PhysicsConfig physics_config(const JsonFields& physics) {
+  physics.check_keys({"rate_hz", "controller_rate_hz", "solver_iterations", "friction", "link_damping", "erp2",
+                      "linear_slop", "least_squares_residual"});
+  PhysicsConfig p;
+  p.rate_hz = positive(physics, "rate_hz", kMaxPhysicsHz);
+  p.controller_rate_hz = positive(physics, "controller_rate_hz", kMaxControllerHz);
+  const double substeps = p.rate_hz / p.controller_rate_hz;
+  if (std::abs(substeps - std::round(substeps)) > 1e-9 || substeps < 0.5)
+    physics.fail("rate_hz", "must be a whole multiple of controller_rate_hz");
+  if (substeps > kMaxSubsteps) physics.fail("rate_hz", "more than " + g(kMaxSubsteps) + " physics steps per controller step");
+  p.solver_iterations = physics.integer("solver_iterations");
+  if (p.solver_iterations < 1 || p.solver_iterations > 1000) physics.fail("solver_iterations", "must be in [1, 1000]");
+  p.friction = positive(physics, "friction", 100);
+  p.link_damping = within(physics, "link_damping", 0, 10);
+  p.erp2 = positive(physics, "erp2", 1);
+  p.linear_slop = positive(physics, "linear_slop", 1);
+  p.least_squares_residual = positive(physics, "least_squares_residual", 1);
+  return p;
+}
+
+}  // namespace
+
+RobotConfig read_robot_config(const std::string& path) {
+  const nlohmann::json j = read_json_file(path, {kMaxRobotFileBytes, 16});
+  const JsonFields f(j, path);
+  f.check_format("locomod.robot", 2);
+  RobotConfig c;
+  c.path = path;
+  std::vector<std::string> problems;
+  read_identity(f, path, problems, c);
   std::vector<double> phases;
+  part(problems, [&] { read_gait(f.object("gait"), c, phases); });
+  part(problems, [&] { read_legs(f, phases, problems, c); });
   part(problems, [&] {
-    const JsonFields gait = f.object("gait");
-    gait.check_keys({"name", "phases"});
-    c.gait = gait.string("name");
-    phases = gait.numbers("phases");
-    for (size_t i = 0; i < phases.size(); ++i)
-      if (!(phases[i] >= 0 && phases[i] < 1)) gait.fail("phases[" + std::to_string(i) + "]", "must be in [0, 1)");
+    if (f.has("sizes")) c.sizes = declared_sizes(f.object("sizes"));
   });
+  part(problems, [&] { c.servo = servo_config(f.object("servo")); });
+  part(problems, [&] { read_sensors(f.object("sensors"), c); });
+  part(problems, [&] { c.physics = physics_config(f.object("physics")); });
   part(problems, [&] {
-    const nlohmann::json& legs = f.at("legs");
-    if (!legs.is_array() || legs.empty() || legs.size() > LOCOMOD_MAX_LEGS)
-      f.fail("legs", "expected an array of 1 to " + std::to_string(LOCOMOD_MAX_LEGS) + " legs");
-    c.legs.resize(legs.size());
-    for (size_t i = 0; i < legs.size(); ++i) {
-      part(problems, [&] { read_leg(f.element("legs", i), c.joint_groups.size(), problems, c.legs[i]); });
-    }
-    if (!phases.empty() && phases.size() != legs.size())
-      f.fail("gait.phases", std::to_string(phases.size()) + " phases for " + std::to_string(legs.size()) +
-                                " legs: give one phase per leg");
-    for (size_t i = 0; i < c.legs.size() && i < phases.size(); ++i) c.legs[i].phase = phases[i];
-  });
-  part(problems, [&] {
-    if (!f.has("sizes")) return;
-    const JsonFields sizes = f.object("sizes");
-    sizes.check_keys({"walk_height_m", "width_m", "height_m", "head_x_m"});
-    c.sizes.walk_height = optional_positive(sizes, "walk_height_m");
-    c.sizes.width = optional_positive(sizes, "width_m");
-    c.sizes.height = optional_positive(sizes, "height_m");
-    if (sizes.has("head_x_m")) c.sizes.head_x = within(sizes, "head_x_m", -kMaxOffsetM, kMaxOffsetM);
-  });
-  part(problems, [&] {
-    const JsonFields servo = f.object("servo");
-    servo.check_keys({"max_torque_nm", "max_speed_rad_s", "kp_nm_per_rad", "kd_nm_s_per_rad", "armature_kg_m2"});
-    c.servo.max_torque = positive(servo, "max_torque_nm", 1e4);
-    c.servo.max_speed = positive(servo, "max_speed_rad_s", 1e3);
-    c.servo.kp = positive(servo, "kp_nm_per_rad", 1e6);
-    c.servo.kd = positive(servo, "kd_nm_s_per_rad", 1e5);
-    c.servo.armature = within(servo, "armature_kg_m2", 0, 1e3);
-  });
-  part(problems, [&] {
-    const JsonFields sensors = f.object("sensors");
-    sensors.check_keys({"imu", "optic"});
-    const JsonFields imu = sensors.object("imu");
-    imu.check_keys({"link", "xyz"});
-    c.imu = mount(imu);
-    const JsonFields optic = sensors.object("optic");
-    optic.check_keys({"link", "xyz", "forward_of_down_deg", "cutoff_m"});
-    c.optic.mount = mount(optic);
-    c.optic.forward_of_down = optic.number("forward_of_down_deg") * kDeg;
-    if (!(std::abs(c.optic.forward_of_down) < M_PI / 2))
-      optic.fail("forward_of_down_deg", "must be within (-90, 90): the ray must point down");
-    c.optic.cutoff = optional_positive(optic, "cutoff_m");
-  });
-  part(problems, [&] {
-    const JsonFields physics = f.object("physics");
-    physics.check_keys({"rate_hz", "controller_rate_hz", "solver_iterations", "friction", "link_damping", "erp2",
-                        "linear_slop", "least_squares_residual"});
-    c.physics.rate_hz = positive(physics, "rate_hz", kMaxPhysicsHz);
-    c.physics.controller_rate_hz = positive(physics, "controller_rate_hz", kMaxControllerHz);
-    const double substeps = c.physics.rate_hz / c.physics.controller_rate_hz;
-    if (std::abs(substeps - std::round(substeps)) > 1e-9 || substeps < 0.5)
-      physics.fail("rate_hz", "must be a whole multiple of controller_rate_hz");
-    if (substeps > kMaxSubsteps)
-      physics.fail("rate_hz", "more than " + g(kMaxSubsteps) + " physics steps per controller step");
-    c.physics.solver_iterations = physics.integer("solver_iterations");
-    if (c.physics.solver_iterations < 1 || c.physics.solver_iterations > 1000)
-      physics.fail("solver_iterations", "must be in [1, 1000]");
-    c.physics.friction = positive(physics, "friction", 100);
-    c.physics.link_damping = within(physics, "link_damping", 0, 10);
-    c.physics.erp2 = positive(physics, "erp2", 1);
-    c.physics.linear_slop = positive(physics, "linear_slop", 1);
-    c.physics.least_squares_residual = positive(physics, "least_squares_residual", 1);
-  });
-  part(problems, [&] {
-    if (f.has("deploy")) read_deploy(f.object("deploy"), c.deploy);
+    if (!f.has("deploy")) return;
+    f.object("deploy");  // an object; its fields are the deploy room's (server/deploy/deploy_config.h)
+    c.deploy = f.at("deploy");
   });
   if (!problems.empty()) throw RobotFileError(problems);
   return c;

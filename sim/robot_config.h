@@ -5,11 +5,12 @@
 
 #include <array>
 #include <cmath>
-#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "core/plugin_api.h"
 
@@ -85,28 +86,6 @@ struct PhysicsConfig {
   double least_squares_residual = 1e-7;
 };
 
-/// A joystick as the paper's operator used it: one axis steers (the heading target lies up to
-/// heading_range to the side), each button sends a runtime command ("toggle obstacle", "pause").
-struct JoystickConfig {
-  int heading_axis = 0;
-  double heading_range = M_PI / 2;  // rad at full deflection
-  double deadzone = 0.1;            // deflections below this leave the heading free
-  std::vector<std::string> buttons;  // command per button index; "" = none
-};
-
-/// How the robot is reached when a learned controller runs on it (`locomod run`, docs/deploy.md):
-/// the bridge's topic names by role, and the joystick's mapping. Every part is optional.
-struct DeployConfig {
-  /// Topic per role: imu, odometry, range, joy, heading, command, status, joint_targets, joint_states.
-  std::map<std::string, std::string> topics;
-  std::optional<JoystickConfig> joystick;  // empty: axis 0, button k toggles the k-th module
-  std::string output;    // the targets' message (server/deploy/message_kinds.h); empty = joint_state
-  std::string attitude;  // "imu" or "odometry"; empty = imu
-};
-
-/// The topic roles a robot file's deploy.topics may name.
-const std::vector<std::string>& deploy_topic_roles();
-
 /// The parsed robots/<name>.json.
 struct RobotConfig {
   std::string name;
@@ -125,7 +104,9 @@ struct RobotConfig {
   SensorMount imu;
   OpticConfig optic;
   PhysicsConfig physics;
-  DeployConfig deploy;
+  /// The deploy section as written (null when absent): the deploy room reads it
+  /// (server/deploy/deploy_config.h), as nothing here needs it.
+  nlohmann::json deploy;
 };
 
 /// Every problem found in a robot file or its URDF, one line each ("<file>: field '...': ...").

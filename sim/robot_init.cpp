@@ -1,6 +1,7 @@
 #include "sim/robot_init.h"
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -235,6 +236,39 @@ struct Drafter {
 
   double joint_q(const Leg& l, size_t g, double controller) const { return l.sign[g] * controller + l.zero[g]; }
 
+  // Each leg's length from its first swinging joint (group `first_swing`) to its tip, at rest.
+  std::vector<double> swing_reach(const std::vector<Eigen::Isometry3d>& rest, size_t first_swing) const {
+    std::vector<double> reach(legs.size(), 0.0);
+    for (size_t i = 0; i < legs.size(); ++i) {
+      const Leg& l = legs[i];
+      for (size_t k = first_swing + 1; k < groups.size(); ++k)
+        reach[i] += (rest[l.chain[k]].translation() - rest[l.chain[k - 1]].translation()).norm();
+      reach[i] += (tip_point(rest, l) - rest[l.chain.back()].translation()).norm();
+    }
+    return reach;
+  }
+
+  // How far the stance of controller angles `c` puts the feet from under their hips at
+  // kStandOfLeg of `reach`; empty when a joint would leave the URDF's limits.
+  std::optional<double> stance_cost(const std::vector<double>& c, const std::vector<size_t>& swing,
+                                    const std::vector<double>& reach) const {
+    std::vector<double> q(urdf.links.size(), 0.0);
+    for (const Leg& l : legs)
+      for (size_t g = 0; g < groups.size(); ++g) {
+        q[l.chain[g]] = joint_q(l, g, c[g]);
+        const auto& lim = urdf.links[l.chain[g]].limit;
+        if (!(q[l.chain[g]] >= lim[0] && q[l.chain[g]] <= lim[1])) return std::nullopt;
+      }
+    const std::vector<Eigen::Isometry3d> poses = link_poses(urdf, q);
+    double cost = 0;
+    for (size_t i = 0; i < legs.size(); ++i) {
+      const Eigen::Vector3d hip = poses[legs[i].chain[swing[0]]].translation(), foot = tip_point(poses, legs[i]);
+      cost += std::pow(foot.x() - hip.x(), 2) + std::pow(foot.z() - (hip.z() - kStandOfLeg * reach[i]), 2);
+    }
+    for (size_t g : swing) cost += 1e-6 * c[g] * c[g];  // of equal stances, the least bent
+    return cost;
+  }
+
   // Mammal-style legs stand with each foot under its first swinging joint at kStandOfLeg of the
   // swinging part's length: a grid search over the swinging groups' angles inside the clamps.
   void find_stance(const std::vector<Eigen::Isometry3d>& rest) {
@@ -252,13 +286,7 @@ struct Drafter {
       note("stance_weights all 0: the rest pose (no swinging joints to stand on)");
       return;
     }
-    std::vector<double> reach(legs.size(), 0.0);
-    for (size_t i = 0; i < legs.size(); ++i) {
-      const Leg& l = legs[i];
-      for (size_t k = swing[0] + 1; k < n; ++k)
-        reach[i] += (rest[l.chain[k]].translation() - rest[l.chain[k - 1]].translation()).norm();
-      reach[i] += (tip_point(rest, l) - rest[l.chain.back()].translation()).norm();
-    }
+    const std::vector<double> reach = swing_reach(rest, swing[0]);
     const double step = (swing.size() == 3 ? 6 : 2) * kDeg;
     const int steps = static_cast<int>(std::round(2 * 150 * kDeg / step));
     std::vector<double> c(n, 0.0), best_c;
@@ -266,24 +294,8 @@ struct Drafter {
     std::vector<int> at(swing.size(), 0);
     for (;;) {
       for (size_t s = 0; s < swing.size(); ++s) c[swing[s]] = -150 * kDeg + at[s] * step;
-      std::vector<double> q(urdf.links.size(), 0.0);
-      bool inside = true;
-      for (const Leg& l : legs)
-        for (size_t g = 0; g < n; ++g) {
-          q[l.chain[g]] = joint_q(l, g, c[g]);
-          const auto& lim = urdf.links[l.chain[g]].limit;
-          inside = inside && q[l.chain[g]] >= lim[0] && q[l.chain[g]] <= lim[1];
-        }
-      if (inside) {
-        const std::vector<Eigen::Isometry3d> poses = link_poses(urdf, q);
-        double cost = 0;
-        for (size_t i = 0; i < legs.size(); ++i) {
-          const Eigen::Vector3d hip = poses[legs[i].chain[swing[0]]].translation(), foot = tip_point(poses, legs[i]);
-          cost += std::pow(foot.x() - hip.x(), 2) + std::pow(foot.z() - (hip.z() - kStandOfLeg * reach[i]), 2);
-        }
-        for (size_t g : swing) cost += 1e-6 * c[g] * c[g];  // of equal stances, the least bent
-        if (cost < best) best = cost, best_c = c;
-      }
+      const std::optional<double> cost = stance_cost(c, swing, reach);
+      if (cost && *cost < best) best = *cost, best_c = c;
       size_t s = 0;
       while (s < at.size() && ++at[s] > steps) at[s++] = 0;
       if (s == at.size()) break;
@@ -356,6 +368,63 @@ struct Drafter {
 
 }  // namespace
 
+namespace {
+
+// Each leg's joints (sign, zero, clamp inside the URDF's limits), tags and foot.
+nlohmann::ordered_json legs_json(const Drafter& dr, const UrdfModel& urdf) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  static const char* const positions[] = {"front", "middle", "hind"};
+  for (const Leg& l : dr.legs) {
+    nlohmann::ordered_json joints = nlohmann::ordered_json::array();
+    for (size_t g = 0; g < l.chain.size(); ++g) {
+      const UrdfLink& link = urdf.links[l.chain[g]];
+      // Rounded inward to 0.1 deg, so that the clamp stays inside the limits.
+      const double lo = std::isfinite(link.limit[0]) ? std::ceil(link.limit[0] / kDeg * 10 - 1e-6) / 10 : -180.0;
+      const double hi = std::isfinite(link.limit[1]) ? std::floor(link.limit[1] / kDeg * 10 + 1e-6) / 10 : 180.0;
+      joints.push_back({{"urdf", link.joint}, {"sign", static_cast<int>(l.sign[g])}, {"zero_deg", rounded(l.zero[g] / kDeg, 1)},
+                        {"clamp_deg", {lo, hi}}});
+    }
+    nlohmann::ordered_json foot = {{"link", urdf.links[l.foot].name}};
+    const std::string& shape = urdf.links[l.foot].shapes[l.tip].name;
+    if (!shape.empty()) foot["collision"] = shape;
+    out.push_back({{"name", l.name}, {"side", l.side > 0 ? "left" : "right"}, {"position", positions[l.position]},
+                   {"joints", joints}, {"foot", foot}});
+  }
+  return out;
+}
+
+// The IMU and the optic sensor on the body (the optic ray's angle is set by init_robot).
+nlohmann::ordered_json sensors_json(const UrdfModel& urdf, const std::vector<Eigen::Isometry3d>& rest, RobotDraft& d) {
+  // The optic sensor sits at the front of the body; init_robot aims it once the stance is measured.
+  // Both sensors go on the body: the heaviest of the root and the links fixed to it (a root such
+  // as base_footprint lies on the ground, far from where an IMU sits).
+  double head = -1e300;
+  int body = 0;
+  for (size_t i = 0; i < urdf.links.size(); ++i) {
+    bool fixed = true;
+    for (int k = static_cast<int>(i); k > 0 && fixed; k = urdf.links[k].parent) fixed = !urdf.links[k].revolute;
+    if (!fixed) continue;
+    if (urdf.links[i].mass > urdf.links[body].mass) body = static_cast<int>(i);
+    for (const UrdfShape& s : urdf.links[i].shapes)
+      head = std::max(head, farthest_point(s, rest[i] * s.origin, Eigen::Vector3d::UnitX()).x());
+  }
+  const Eigen::Vector3d centre = rest[body].translation();
+  if (head < -1e299) head = centre.x();
+  const Eigen::Vector3d optic = rest[body].inverse() * Eigen::Vector3d(head, centre.y(), centre.z());
+  const std::string& body_name = urdf.links[body].name;
+  d.notes.push_back("sensors: the IMU at the origin of '" + body_name +
+                    "' (the heaviest link of the body), the optic sensor at the front of the body's shapes " +
+                    fmt("(x %.3f m)", head));
+  d.confirm.push_back("sensors: where the real IMU and distance sensor are mounted");
+  return {{"imu", {{"link", body_name}, {"xyz", {0, 0, 0}}}},
+          {"optic",
+           {{"link", body_name},
+            {"xyz", {rounded(optic.x(), 3), rounded(optic.y(), 3), rounded(optic.z(), 3)}},
+            {"forward_of_down_deg", 30}}}};
+}
+
+}  // namespace
+
 RobotDraft draft_robot(const std::string& urdf_path, const std::string& out_path) {
   const UrdfModel urdf = read_urdf(urdf_path);
   RobotDraft d;
@@ -385,53 +454,11 @@ RobotDraft draft_robot(const std::string& urdf_path, const std::string& out_path
   for (const Leg& l : dr.legs) phases.push_back(l.phase);
   f["gait"] = {{"name", gait}, {"phases", phases}};
   f["stance_weights"] = dr.stance;
-  f["legs"] = nlohmann::ordered_json::array();
-  static const char* const positions[] = {"front", "middle", "hind"};
-  for (const Leg& l : dr.legs) {
-    nlohmann::ordered_json joints = nlohmann::ordered_json::array();
-    for (size_t g = 0; g < l.chain.size(); ++g) {
-      const UrdfLink& link = urdf.links[l.chain[g]];
-      // Rounded inward to 0.1 deg, so that the clamp stays inside the limits.
-      const double lo = std::isfinite(link.limit[0]) ? std::ceil(link.limit[0] / kDeg * 10 - 1e-6) / 10 : -180.0;
-      const double hi = std::isfinite(link.limit[1]) ? std::floor(link.limit[1] / kDeg * 10 + 1e-6) / 10 : 180.0;
-      joints.push_back({{"urdf", link.joint}, {"sign", static_cast<int>(l.sign[g])}, {"zero_deg", rounded(l.zero[g] / kDeg, 1)},
-                        {"clamp_deg", {lo, hi}}});
-    }
-    nlohmann::ordered_json foot = {{"link", urdf.links[l.foot].name}};
-    const std::string& shape = urdf.links[l.foot].shapes[l.tip].name;
-    if (!shape.empty()) foot["collision"] = shape;
-    f["legs"].push_back({{"name", l.name}, {"side", l.side > 0 ? "left" : "right"}, {"position", positions[l.position]},
-                         {"joints", joints}, {"foot", foot}});
-  }
+  f["legs"] = legs_json(dr, urdf);
   d.notes.push_back("clamps: the URDF's joint limits (continuous joints +-180 deg)");
   d.confirm.push_back("clamp_deg: the real servos' limits, which are often narrower than the URDF's");
   f["servo"] = dr.servo(stance);
-  // The optic sensor sits at the front of the body; init_robot aims it once the stance is measured.
-  // Both sensors go on the body: the heaviest of the root and the links fixed to it (a root such
-  // as base_footprint lies on the ground, far from where an IMU sits).
-  double head = -1e300;
-  int body = 0;
-  for (size_t i = 0; i < urdf.links.size(); ++i) {
-    bool fixed = true;
-    for (int k = static_cast<int>(i); k > 0 && fixed; k = urdf.links[k].parent) fixed = !urdf.links[k].revolute;
-    if (!fixed) continue;
-    if (urdf.links[i].mass > urdf.links[body].mass) body = static_cast<int>(i);
-    for (const UrdfShape& s : urdf.links[i].shapes)
-      head = std::max(head, farthest_point(s, rest[i] * s.origin, Eigen::Vector3d::UnitX()).x());
-  }
-  const Eigen::Vector3d centre = rest[body].translation();
-  if (head < -1e299) head = centre.x();
-  const Eigen::Vector3d optic = rest[body].inverse() * Eigen::Vector3d(head, centre.y(), centre.z());
-  const std::string& body_name = urdf.links[body].name;
-  f["sensors"] = {{"imu", {{"link", body_name}, {"xyz", {0, 0, 0}}}},
-                  {"optic",
-                   {{"link", body_name},
-                    {"xyz", {rounded(optic.x(), 3), rounded(optic.y(), 3), rounded(optic.z(), 3)}},
-                    {"forward_of_down_deg", 30}}}};
-  d.notes.push_back("sensors: the IMU at the origin of '" + body_name +
-                    "' (the heaviest link of the body), the optic sensor at the front of the body's shapes " +
-                    fmt("(x %.3f m)", head));
-  d.confirm.push_back("sensors: where the real IMU and distance sensor are mounted");
+  f["sensors"] = sensors_json(urdf, rest, d);
   const PhysicsConfig p;
   f["physics"] = {{"rate_hz", p.rate_hz},         {"controller_rate_hz", p.controller_rate_hz},
                   {"solver_iterations", p.solver_iterations}, {"friction", p.friction},

@@ -47,30 +47,10 @@ struct View {
   }
 };
 
-}  // namespace
-
-std::string stance_picture(const RobotModel& r) {
-  std::vector<double> q(r.urdf.links.size(), 0.0);
-  for (int j = 0; j < r.joint_count(); ++j) q[r.joint_link[j]] = r.stance.joints[j];
-  const std::vector<Eigen::Isometry3d> poses = link_poses(r.urdf, q);
-  const BodyExtent e = body_extent(r.urdf, poses);
-  // One scale for both views, so that lengths compare.
-  const double span = std::max({e.max.x() - e.min.x(), e.max.y() - e.min.y(), e.max.z() - e.min.z(), 1e-3});
-  const double scale = kPanel / (1.3 * span);
-  const double pad = 0.15 * span;
-  const View top{kMargin, kMargin, scale, e.min.x() - pad, e.max.y() + pad};
-  const View side{2 * kMargin + kPanel, kMargin, scale, e.min.x() - pad, e.max.z() + pad};
-  const double ground = e.min.z();
-
-  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(3 * kMargin + 2 * kPanel) + "\" height=\"" +
-                    num(2 * kMargin + kPanel) + "\" font-family=\"sans-serif\" font-size=\"11\">\n";
-  svg += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  svg += "<text x=\"" + num(kMargin) + "\" y=\"20\" font-size=\"14\">" + escaped(r.config.name) +
-         " in its neutral stance: from above (x forward, y left) and from the left side (left legs only; x forward, z up)</text>\n";
-  svg += top.text(top.h0, top.v1 + 0.02 * span, "from above");
-  svg += side.text(side.h0, side.v1 + 0.02 * span, "from the side");
-  svg += side.line(side.h0, ground, side.h0 + 1.3 * span, ground, "stroke=\"#8a6\" stroke-width=\"2\"");
-  // The body: its shapes' outline in each view.
+// The body: its shapes' outline in each view.
+std::string body_svg(const RobotModel& r, const std::vector<Eigen::Isometry3d>& poses, const View& top,
+                     const View& side, double scale) {
+  std::string svg;
   for (size_t i = 0; i < r.urdf.links.size(); ++i) {
     bool body = true;
     for (int k = static_cast<int>(i); k > 0 && body; k = r.urdf.links[k].parent) body = !r.urdf.links[k].revolute;
@@ -88,7 +68,13 @@ std::string stance_picture(const RobotModel& r) {
              "\" height=\"" + num((z1 - z0) * scale) + "\" " + style + "/>\n";
     }
   }
-  // Legs: hip to foot through each joint, left legs blue, right legs red.
+  return svg;
+}
+
+// Legs: hip to foot through each joint, left legs blue, right legs red.
+std::string legs_svg(const RobotModel& r, const std::vector<Eigen::Isometry3d>& poses, const View& top,
+                     const View& side) {
+  std::string svg;
   static const char* const positions[] = {"front", "middle", "hind"};
   for (int leg = 0; leg < r.leg_count(); ++leg) {
     const LocomodLeg& t = r.layout.legs[leg].tags;
@@ -112,7 +98,13 @@ std::string stance_picture(const RobotModel& r) {
     svg += "<text x=\"" + num(top.x(foot.x())) + "\" y=\"" + num(top.y(foot.y()) + (t.side > 0 ? -9 : 16)) +
            "\" text-anchor=\"middle\" fill=\"" + colour + "\">" + escaped(label) + "</text>\n";
   }
-  // Sensors: the IMU, and the optic ray to the ground with the body where it stands.
+  return svg;
+}
+
+// Sensors: the IMU, and the optic ray to the ground with the body where it stands.
+std::string sensors_svg(const RobotModel& r, const std::vector<Eigen::Isometry3d>& poses, const View& top,
+                        const View& side, double ground, double span) {
+  std::string svg;
   const Eigen::Vector3d imu = poses[r.imu_link] * Eigen::Vector3d(r.config.imu.xyz.data());
   const Eigen::Vector3d optic = poses[r.optic_link] * Eigen::Vector3d(r.config.optic.mount.xyz.data());
   for (const View* v : {&top, &side}) {
@@ -125,6 +117,35 @@ std::string stance_picture(const RobotModel& r) {
   svg += side.line(optic.x(), optic.z(), optic.x() + reach, ground, "stroke=\"#e90\" stroke-dasharray=\"4 3\"");
   svg += side.dot(optic.x(), optic.z(), 4, "fill=\"#e90\"") + side.text(optic.x(), optic.z() + 0.04 * span, "optic", "middle");
   svg += top.line(optic.x(), optic.y(), optic.x() + reach, optic.y(), "stroke=\"#e90\" stroke-dasharray=\"4 3\"");
+  return svg;
+}
+
+}  // namespace
+
+std::string stance_picture(const RobotModel& r) {
+  std::vector<double> q(r.urdf.links.size(), 0.0);
+  for (int j = 0; j < r.joint_count(); ++j) q[r.joint_link[j]] = r.stance.joints[j];
+  const std::vector<Eigen::Isometry3d> poses = link_poses(r.urdf, q);
+  const BodyExtent e = body_extent(r.urdf, poses);
+  // One scale for both views, so that lengths compare.
+  const double span = std::max({e.max.x() - e.min.x(), e.max.y() - e.min.y(), e.max.z() - e.min.z(), 1e-3});
+  const double scale = kPanel / (1.3 * span);
+  const double pad = 0.15 * span;
+  const View top{kMargin, kMargin, scale, e.min.x() - pad, e.max.y() + pad};
+  const View side{2 * kMargin + kPanel, kMargin, scale, e.min.x() - pad, e.max.z() + pad};
+  const double ground = e.min.z();
+
+  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(3 * kMargin + 2 * kPanel) + "\" height=\"" +
+                    num(2 * kMargin + kPanel) + "\" font-family=\"sans-serif\" font-size=\"11\">\n";
+  svg += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  svg += "<text x=\"" + num(kMargin) + "\" y=\"20\" font-size=\"14\">" + escaped(r.config.name) +
+         " in its neutral stance: from above (x forward, y left) and from the left side (left legs only; x forward, z up)</text>\n";
+  svg += top.text(top.h0, top.v1 + 0.02 * span, "from above");
+  svg += side.text(side.h0, side.v1 + 0.02 * span, "from the side");
+  svg += side.line(side.h0, ground, side.h0 + 1.3 * span, ground, "stroke=\"#8a6\" stroke-width=\"2\"");
+  svg += body_svg(r, poses, top, side, scale);
+  svg += legs_svg(r, poses, top, side);
+  svg += sensors_svg(r, poses, top, side, ground, span);
   svg += "</svg>\n";
   return svg;
 }

@@ -11,6 +11,29 @@
 #include "sim/robot_in_scene.h"
 
 namespace locomod::sim {
+namespace {
+
+void require_fit(const Controller& controller, const RobotModel& robot) {
+  if (controller.layout().leg_count() == robot.leg_count() && controller.layout().joint_count() == robot.joint_count())
+    return;
+  throw std::invalid_argument("rollout: the controller drives " + std::to_string(controller.layout().leg_count()) +
+                              " legs of " + std::to_string(controller.layout().joints_per_leg()) + " joints, robot '" +
+                              robot.config.name + "' has " + std::to_string(robot.leg_count()) + " legs and " +
+                              std::to_string(robot.joint_count()) + " joints");
+}
+
+}  // namespace
+
+StartDraws start_draws(uint64_t seed, double com_noise_std) {
+  std::mt19937_64 rng(seed);
+  StartDraws d;
+  d.warmup_steps = 300 + std::uniform_int_distribution<int>(1, 300)(rng);
+  if (com_noise_std > 0) {
+    std::normal_distribution<double> noise(0.0, com_noise_std);
+    for (int i = 0; i < 3; ++i) d.com_offset[i] = noise(rng);
+  }
+  return d;
+}
 
 RolloutResult run_rollout(const RobotModel& robot, const Scene& given_scene, Controller& controller,
                           const RolloutOptions& options) {
@@ -20,25 +43,11 @@ RolloutResult run_rollout(const RobotModel& robot, const Scene& given_scene, Con
   if (options.randomise.any()) varied = varied_scene(given_scene, variation);
   const Scene& scene = varied ? *varied : given_scene;
 
-  if (controller.layout().leg_count() != robot.leg_count() ||
-      controller.layout().joint_count() != robot.joint_count())
-    throw std::invalid_argument("rollout: the controller drives " + std::to_string(controller.layout().leg_count()) +
-                                " legs of " + std::to_string(controller.layout().joints_per_leg()) +
-                                " joints, robot '" + robot.config.name + "' has " + std::to_string(robot.leg_count()) +
-                                " legs and " + std::to_string(robot.joint_count()) + " joints");
+  require_fit(controller, robot);
   ActivationSchedule activation(scene, options.events, controller);
-
-  // The seed fixes the CPG start phase (the original drew 300 + U{1..300} warm-up steps) and
-  // the centre-of-mass noise.
-  std::mt19937_64 rng(options.seed);
-  controller.reset(300 + std::uniform_int_distribution<int>(1, 300)(rng));
-  Eigen::Vector3d com_offset = Eigen::Vector3d::Zero();
-  if (scene.com_noise_std > 0) {
-    std::normal_distribution<double> noise(0.0, scene.com_noise_std);
-    for (int i = 0; i < 3; ++i) com_offset[i] = noise(rng);
-  }
-
-  RobotInScene robot_in_scene(robot, scene, com_offset, variation.robot);
+  const StartDraws start = start_draws(options.seed, scene.com_noise_std);
+  controller.reset(start.warmup_steps);
+  RobotInScene robot_in_scene(robot, scene, start.com_offset, variation.robot);
   const int steps = static_cast<int>(std::lround(options.seconds / robot_in_scene.control_dt()));
 
   activation.start(controller);

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "core/controller.h"
 #include "core/types.h"
 #include "sim/robot_model.h"
@@ -43,6 +45,16 @@ struct RolloutResult {
   RolloutMetrics metrics{};
   std::string failure;
 };
+
+/// What a rollout draws from its seed first, in this order: the CPG's warm-up steps (the
+/// original drew 300 + U{1..300}: a random start phase), then the body's centre-of-mass offset
+/// (zero without noise). `locomod run` and `sim-robot` draw the same, so that a session of a seed
+/// starts as the rollout of that seed.
+struct StartDraws {
+  int warmup_steps = 0;
+  Eigen::Vector3d com_offset = Eigen::Vector3d::Zero();
+};
+StartDraws start_draws(uint64_t seed, double com_noise_std);
 
 /// Runs one rollout. Deterministic: the same robot, scene, controller state and options give
 /// bit-identical metrics on any thread. A physics blow-up ends it with metrics.failed = 1.

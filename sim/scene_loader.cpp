@@ -10,6 +10,7 @@
 
 #include "core/home.h"
 #include "core/json_fields.h"
+#include "core/text_number.h"
 #include "core/expression.h"
 
 namespace locomod::sim {
@@ -329,11 +330,9 @@ std::pair<std::string, double> parse_scene_override(const std::string& assignmen
   if (eq == std::string::npos || !is_identifier(name))
     throw std::runtime_error("--set " + assignment + ": expected name=value");
   const std::string text = assignment.substr(eq + 1);
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(value))
-    throw std::runtime_error("--set " + assignment + ": value is not a number");
-  return {name, value};
+  const std::optional<double> value = text_number(text);
+  if (!value) throw std::runtime_error("--set " + assignment + ": value is not a number");
+  return {name, *value};
 }
 
 }  // namespace locomod::sim

@@ -1,5 +1,6 @@
 #include "sim/urdf_model.h"
 
+#include "core/text_number.h"
 #include "sim/stl_mesh.h"
 
 #include <console_bridge/console.h>
@@ -48,9 +49,7 @@ bool all_numbers(const std::string& text) {
   std::string token;
   bool any = false;
   while (in >> token) {
-    char* end = nullptr;
-    const double v = std::strtod(token.c_str(), &end);
-    if (*end != '\0' || !std::isfinite(v)) return false;
+    if (!text_number(token)) return false;
     any = true;
   }
   return any;

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "server/deploy/deploy_config.h"
 #include "server/deploy/message_kinds.h"
 #include "server/deploy/topic_names.h"
 #if LOCOMOD_WITH_ROS
@@ -50,9 +51,10 @@ std::string bridge_kinds() {
 std::unique_ptr<deploy::RobotLink> open_robot_link(const BridgeOptions& o, const sim::RobotModel& robot) {
   check_kind(o);
 #if LOCOMOD_WITH_ROS
+  const deploy::DeployConfig d = deploy::read_deploy_config(robot.config);
   return std::make_unique<ros_bridge::RosRobotLink>(
       ros_bridge::RosSessionOptions{o.node_name, o.ros_master, 10, o.use_sim_time}, robot,
-      deploy::topic_names(robot.config, o.topics), deploy::message_kinds(robot.config, o.output, o.attitude));
+      deploy::topic_names(d, o.topics), deploy::message_kinds(d, o.output, o.attitude));
 #else
   (void)robot;
   return nullptr;
@@ -62,9 +64,10 @@ std::unique_ptr<deploy::RobotLink> open_robot_link(const BridgeOptions& o, const
 std::unique_ptr<deploy::SimLink> open_sim_link(const BridgeOptions& o, const sim::RobotModel& robot) {
   check_kind(o);
 #if LOCOMOD_WITH_ROS
+  const deploy::DeployConfig d = deploy::read_deploy_config(robot.config);
   return std::make_unique<ros_bridge::RosSimLink>(ros_bridge::RosSessionOptions{o.node_name, o.ros_master, 10, false},
-                                                  robot, deploy::topic_names(robot.config, o.topics),
-                                                  deploy::message_kinds(robot.config, o.output, o.attitude));
+                                                  robot, deploy::topic_names(d, o.topics),
+                                                  deploy::message_kinds(d, o.output, o.attitude));
 #else
   (void)robot;
   return nullptr;

@@ -12,7 +12,7 @@
 #include "server/cli/eval_limit_options.h"
 #include "server/evaluation/evaluation_output.h"
 #include "server/evaluation/evaluation_table.h"
-#include "server/execution/controller_assembly.h"
+#include "sim/controller_assembly.h"
 #include "server/execution/local_pool.h"
 
 namespace locomod::cli {

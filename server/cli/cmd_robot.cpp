@@ -10,6 +10,7 @@
 
 #include "server/cli/commands.h"
 #include "server/cli/option_checks.h"
+#include "server/deploy/deploy_config.h"
 #include "sim/robot_check.h"
 #include "sim/robot_init.h"
 #include "sim/robot_mapping_check.h"
@@ -80,6 +81,7 @@ void register_robot(CLI::App& app) {
       throw std::runtime_error(sim::robot_file(*file) + ": " + std::to_string(e.problems().size()) +
                                " problem(s), listed above");
     }
+    deploy::read_deploy_config(model.config);  // the deploy section, as `locomod run` reads it
     if (!picture->empty()) {
       std::ofstream out(*picture);
       out << sim::stance_picture(model);

@@ -9,7 +9,7 @@
 #include "core/plugin_registry.h"
 #include "server/cli/commands.h"
 #include "server/cli/option_checks.h"
-#include "server/execution/controller_assembly.h"
+#include "sim/controller_assembly.h"
 #include "server/execution/rollout_service.h"
 #include "sim/recorder.h"
 #include "sim/robot_model.h"

@@ -4,7 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <stdexcept>
+
+#include "core/text_number.h"
 
 namespace locomod::cli {
 
@@ -16,19 +19,12 @@ std::string g(double x) {
   return buf;
 }
 
-/// The number `text` holds, or NaN when it is not exactly one number.
-double number_of(const std::string& text) {
-  char* end = nullptr;
-  const double x = std::strtod(text.c_str(), &end);
-  return text.empty() || *end != '\0' ? NAN : x;
-}
-
 CLI::Validator range_check(double lo, bool open_lo, double hi) {
   const std::string range = std::string(open_lo ? "(" : "[") + g(lo) + ", " + g(hi) + "]";
   return CLI::Validator(
       [=](std::string& text) -> std::string {
-        const double x = number_of(text);
-        const bool ok = std::isfinite(x) && (open_lo ? x > lo : x >= lo) && x <= hi;
+        const std::optional<double> x = text_number(text);
+        const bool ok = x && (open_lo ? *x > lo : *x >= lo) && *x <= hi;
         return ok ? "" : "'" + text + "' is not a number in " + range;
       },
       "NUMBER in " + range);
@@ -52,10 +48,10 @@ CLI::Validator seed_value() {
 }
 
 double parse_finite(const std::string& text, double lo, double hi, const std::string& what) {
-  const double x = number_of(text);
-  if (!std::isfinite(x) || x < lo || x > hi)
+  const std::optional<double> x = text_number(text);
+  if (!x || *x < lo || *x > hi)
     throw std::runtime_error(what + ": '" + text + "' is not a number in [" + g(lo) + ", " + g(hi) + "]");
-  return x;
+  return *x;
 }
 
 }  // namespace locomod::cli

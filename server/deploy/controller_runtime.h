@@ -5,22 +5,24 @@
 #include <cstdint>
 #include <functional>
 #include <map>
-#include <mutex>
 #include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
 #include "core/attitude.h"
 #include "core/plugin_registry.h"
+#include "server/deploy/command_intake.h"
+#include "server/deploy/control_loop.h"
 #include "server/deploy/heading_arbiter.h"
-#include "server/deploy/joystick_map.h"
 #include "server/deploy/robot_link.h"
+#include "server/deploy/runtime_command.h"
+#include "server/deploy/runtime_modules.h"
+#include "server/deploy/runtime_report.h"
 #include "server/deploy/sensor_watchdog.h"
 #include "server/deploy/setpoint_limiter.h"
 #include "server/deploy/status_reporter.h"
 #include "server/deploy/timing_stats.h"
-#include "server/execution/controller_assembly.h"
+#include "sim/controller_assembly.h"
 #include "sim/robot_model.h"
 
 namespace locomod::deploy {
@@ -50,7 +52,7 @@ struct RuntimeOptions {
 /// taker of its targets, then ramps from the measured joints to the neutral stance; while a
 /// required sensor is silent or invalid, nobody takes the targets, paused or stopping, it sends
 /// the neutral stance and the controller is frozen.
-class ControllerRuntime {
+class ControllerRuntime : private SteppedSystem {
  public:
   enum class State { Waiting, Ramping, Running, Holding, Paused, Stopping, Stopped };
   using Log = std::function<void(const std::string&)>;
@@ -61,16 +63,16 @@ class ControllerRuntime {
                     RuntimeOptions options, Log log);
 
   /// Queues a command from another thread (the terminal); applied at the next step.
-  void post(const std::string& command);
+  void post(const std::string& command) { intake_.post(command); }
   /// One control period at the link's time now_s: commands, sensors, safety, controller, targets.
-  void step(double now_s);
+  void step(double now_s) override;
   /// Steps at the controller rate on the link's clock until stopped, the run time is over or the
   /// link closes; keep_going is asked every step (Ctrl-C), tick is called about once a second.
   void run(const std::function<bool()>& keep_going, const std::function<void()>& tick);
 
   State state() const { return state_; }
   /// The controller's modules in order (present or not): the terminal's keys 1-9.
-  std::vector<std::string> modules() const;
+  std::vector<std::string> modules() const { return modules_.names(); }
   double period_s() const { return period_s_; }
   /// State, modules, heading error and timing, one JSON document (sent on the status topic).
   std::string status_json() const;
@@ -82,39 +84,32 @@ class ControllerRuntime {
   std::string summary() const;
   /// The same as JSON (status_json() plus timing percentiles and the module and hold events).
   std::string summary_json() const;
-  const TimingStats& lateness() const { return lateness_; }
-  const TimingStats& compute() const { return compute_; }
-  int64_t deadline_misses() const { return misses_; }
+  const TimingStats& lateness() const { return timing_.lateness; }
+  const TimingStats& compute() const { return timing_.compute; }
+  int64_t deadline_misses() const { return timing_.misses; }
   int64_t holds() const { return holds_; }
   /// Control steps the controller ran (not held, not paused).
   int64_t controller_steps() const { return controller_steps_; }
 
  private:
-  struct Module {
-    std::string name;
-    const Behaviour* behaviour = nullptr;
-    std::vector<double> params;
-    WeightSet weights;
-    bool present = true;
-    bool enabled = true;
-    double activation = 1.0;
-    std::string off_because;  // why it is disabled or removed: "command", "range silent ..."
-  };
-
+  bool preparing() const override { return state_ == State::Waiting || state_ == State::Ramping; }
+  bool stopped() const override { return state_ == State::Stopped; }
+  void request_stop() override { post("stop"); }
+  /// One command: a module's goes to the modules, a heading's to the arbiter, the rest to the state.
   void apply(const std::string& text);
-  Module& module(const std::string& name);
-  std::string module_names() const;
+  void apply_heading(const RuntimeCommand& c, const std::string& text);
+  void apply_state(const RuntimeCommand& c);
   std::optional<std::string> hold_reason(const SensorSnapshot& s, double now_s) const;
   /// Waiting and ramping: the hand-over before the controller's first step.
   void prepare(const SensorSnapshot& s, double now_s, std::optional<std::string> why);
+  /// Waiting: true once the sensors, the joints and the modules' sensors are there and the ramp began.
+  bool start_ramp(const SensorSnapshot& s, double now_s, std::optional<std::string>& why);
+  /// Holding while `why`, running on once it is over.
+  void hold_or_run(const SensorSnapshot& s, double now_s, const std::optional<std::string>& why);
   /// One controller step on `s` into q_ (not sent): the module events due, then the network.
   void advance_controller(const SensorSnapshot& s, double now_s);
   void wait_for(const std::string& why);
-  void note(const std::string& what);
-  /// "imu on /robot/imu": a sensor and where it comes from.
-  const std::string& label(const std::string& sensor) const;
-  bool module_sensors_heard(const SensorSnapshot& s) const;
-  void disable_modules_without_sensors(const SensorSnapshot& s, double now_s);
+  void note(const std::string& what) { events_.note(controller_time_s_, what); }
   SensorFrame frame_from(const SensorSnapshot& s);
   void send_stance();
   void send(const std::vector<double>& q);
@@ -125,26 +120,22 @@ class ControllerRuntime {
   const sim::RobotModel& robot_;
   RobotLink& link_;
   RuntimeOptions options_;
-  Log log_;
   double period_s_;
+  EventLog events_;  // module changes and holds: logged, and kept for the summary
   AssembledController assembled_;
-  std::vector<Module> modules_;
-  std::vector<sim::ModuleEvent> schedule_;  // the controller file's activation intervals, by time
-  size_t next_event_ = 0;
+  RuntimeModules modules_;
   SensorWatchdog watchdog_;         // required sensors, and what a frame may use
   SensorWatchdog module_watchdog_;  // a module's own sensors
   SetpointLimiter limiter_;
-  JoystickMap joystick_;
+  CommandIntake intake_;
   std::vector<double> stance_;  // URDF convention
-
-  std::mutex posted_mutex_;
-  std::vector<std::string> posted_, commands_;  // swapped each step: their storage is kept
   SensorSnapshot snapshot_;
+  /// "imu on /robot/imu" by sensor: a sensor and where it comes from.
+  std::map<std::string, std::string> labels_;
 
   State state_ = State::Waiting;
   std::string hold_why_, wait_why_;
   bool first_targets_ = false;  // the ramp goes on from the stance to the controller's first targets (q_)
-  std::map<std::string, std::string> labels_;
   double controller_time_s_ = 0;
   double started_s_ = -1;      // link time of the first controller step
   double first_heard_s_ = -1;  // link time the required sensors first spoke
@@ -152,17 +143,13 @@ class ControllerRuntime {
   /// still without theirs are disabled and the controller starts.
   static constexpr double kStartGrace_s = 2.0;
   double last_now_s_ = 0;
-  double stop_started_s_ = 0;
   HeadingArbiter heading_;
-  uint64_t heading_count_ = 0, joy_count_ = 0;
   YawUnwrapper unwrap_;
   double last_yaw_ = 0;
   std::optional<double> heading_error_;  // the last frame's, rad; empty without a target
   std::vector<double> q_;
-  int64_t steps_ = 0, misses_ = 0, holds_ = 0, controller_steps_ = 0;
-  double rate_hz_ = 0;  // steps per wall second over the last second of run()
-  TimingStats lateness_, compute_;
-  std::vector<std::string> events_log_;  // module changes and holds, for the summary
+  int64_t steps_ = 0, holds_ = 0, controller_steps_ = 0;
+  LoopTiming timing_;
   RuntimeStatus status_;
   bool status_due_ = false;
   StatusReporter reporter_;  // last: its thread ends before the rest goes

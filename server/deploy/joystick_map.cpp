@@ -8,7 +8,7 @@
 
 namespace locomod::deploy {
 
-JoystickMap::JoystickMap(sim::JoystickConfig config) : config_(std::move(config)) {
+JoystickMap::JoystickMap(JoystickConfig config) : config_(std::move(config)) {
   for (size_t i = 0; i < config_.buttons.size(); ++i) {
     if (config_.buttons[i].empty()) continue;
     try {
@@ -19,8 +19,8 @@ JoystickMap::JoystickMap(sim::JoystickConfig config) : config_(std::move(config)
   }
 }
 
-sim::JoystickConfig JoystickMap::default_config(const std::vector<std::string>& modules) {
-  sim::JoystickConfig c;
+JoystickConfig JoystickMap::default_config(const std::vector<std::string>& modules) {
+  JoystickConfig c;
   for (const std::string& m : modules) c.buttons.push_back("toggle " + m);
   return c;
 }

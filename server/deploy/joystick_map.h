@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "server/deploy/sensor_snapshot.h"
-#include "sim/robot_config.h"
+#include "server/deploy/deploy_config.h"
 
 namespace locomod::deploy {
 
@@ -15,9 +15,9 @@ namespace locomod::deploy {
 class JoystickMap {
  public:
   /// Throws std::invalid_argument naming the button whose command does not parse.
-  explicit JoystickMap(sim::JoystickConfig config);
+  explicit JoystickMap(JoystickConfig config);
   /// The robot file's mapping, or by default: axis 0 steers, button k toggles modules[k].
-  static sim::JoystickConfig default_config(const std::vector<std::string>& modules);
+  static JoystickConfig default_config(const std::vector<std::string>& modules);
 
   /// Commands of the buttons pressed since the previous message (each press once).
   std::vector<std::string> pressed(const JoyMessage& m);
@@ -26,7 +26,7 @@ class JoystickMap {
   std::optional<double> steering(const JoyMessage& m) const;
 
  private:
-  sim::JoystickConfig config_;
+  JoystickConfig config_;
   std::vector<int32_t> last_buttons_;
 };
 

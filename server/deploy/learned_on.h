@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "server/execution/controller_assembly.h"
+#include "sim/controller_assembly.h"
 
 namespace locomod::deploy {
 

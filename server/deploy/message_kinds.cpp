@@ -19,11 +19,10 @@ AttitudeMessage parse_attitude(const std::string& text, const std::string& where
 
 }  // namespace
 
-MessageKinds message_kinds(const sim::RobotConfig& robot, const std::string& output, const std::string& attitude) {
+MessageKinds message_kinds(const DeployConfig& deploy, const std::string& output, const std::string& attitude) {
   MessageKinds k;
-  if (!robot.deploy.output.empty()) k.targets = parse_output(robot.deploy.output, robot.path + ": deploy.output");
-  if (!robot.deploy.attitude.empty())
-    k.attitude = parse_attitude(robot.deploy.attitude, robot.path + ": deploy.attitude");
+  if (!deploy.output.empty()) k.targets = parse_output(deploy.output, deploy.path + ": deploy.output");
+  if (!deploy.attitude.empty()) k.attitude = parse_attitude(deploy.attitude, deploy.path + ": deploy.attitude");
   if (!output.empty()) k.targets = parse_output(output, "--output");
   if (!attitude.empty()) k.attitude = parse_attitude(attitude, "--attitude");
   return k;

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "sim/robot_config.h"
+#include "server/deploy/deploy_config.h"
 
 namespace locomod::deploy {
 
@@ -23,7 +23,7 @@ struct MessageKinds {
 
 /// The robot file's deploy.output and deploy.attitude, then the command line's (empty = the
 /// file's). Throws std::invalid_argument naming the option and the values there are.
-MessageKinds message_kinds(const sim::RobotConfig& robot, const std::string& output, const std::string& attitude);
+MessageKinds message_kinds(const DeployConfig& deploy, const std::string& output, const std::string& attitude);
 
 /// "joint_state", "float64_array", "trajectory"; "imu", "odometry".
 const char* output_name(TargetMessage m);

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "server/deploy/text_number.h"
+#include "core/text_number.h"
 
 namespace locomod::deploy {
 namespace {

@@ -10,32 +10,14 @@
 #include <vector>
 
 #include "core/types.h"
+#include "server/deploy/sensor_faults.h"
 #include "server/deploy/sim_link.h"
+#include "server/deploy/sim_operator.h"
 #include "sim/robot_model.h"
 #include "sim/scene.h"
+#include "sim/sensors.h"
 
 namespace locomod::deploy {
-
-/// A sensor fault injected from one simulated time to another: a topic falls silent (Silent:
-/// IMU, range and joint states), or the IMU sends NaN.
-struct SensorFault {
-  enum class Kind { Silent, ImuSilent, RangeSilent, ImuNan };
-  Kind kind = Kind::Silent;
-  double from_s = 0;
-  double to_s = 1e300;
-};
-
-/// Parses "silent@3", "imu-nan@3:3.5" (KIND@FROM[:TO], seconds). Throws std::invalid_argument.
-SensorFault parse_sensor_fault(const std::string& text);
-
-/// An operator's command at a simulated time ("disable obstacle" at 5 s).
-struct TimedCommand {
-  double time_s = 0;
-  std::string command;
-};
-
-/// Parses "5:disable obstacle" (SECONDS:COMMAND). Throws std::invalid_argument.
-TimedCommand parse_timed_command(const std::string& text);
 
 struct SimRobotOptions {
   uint64_t seed = 0;           // the centre-of-mass noise, drawn as a rollout of this seed draws it
@@ -66,7 +48,8 @@ struct SimRobotResult {
   std::vector<std::string> events;
 };
 
-/// One session of a robot in a scene.
+/// One session of a robot in a scene: the simulation, stepped in paced time, composed with an
+/// operator (sim_operator.h) and sensor faults (sensor_faults.h).
 class SimulatedRobot {
  public:
   using Log = std::function<void(const std::string&)>;
@@ -76,6 +59,18 @@ class SimulatedRobot {
   SimRobotResult run(const std::function<bool()>& keep_going);
 
  private:
+  struct Session;
+  RobotReadings readings(const Session& s, const sim::Observation& o, double t) const;
+  /// Hanging above the start, publishing the hanging pose, until the runtime's targets come and
+  /// its controller started (or the wait ends); empty when no usable targets came.
+  std::string wait_for_targets(Session& s, const std::function<bool()>& keep_going) const;
+  /// Steps the placed robot until the goal, the time limit, a failure or the link closing.
+  void walk(Session& s, SimRobotResult& result, const std::function<bool()>& keep_going) const;
+  /// Reads the runtime's status at step time `t`: the operator's switches, fallbacks, the hold.
+  void watch_status(Session& s, SimRobotResult& result, double t) const;
+  /// Tells the runtime to stop and lives on until it says it stopped (at most a few seconds).
+  void stop_runtime(Session& s, int step) const;
+
   const sim::RobotModel& robot_;
   const sim::Scene& scene_;
   SimLink& link_;

@@ -5,7 +5,7 @@
 
 namespace locomod::deploy {
 
-TopicNames topic_names(const sim::RobotConfig& robot, const std::vector<std::string>& overrides) {
+TopicNames topic_names(const DeployConfig& deploy, const std::vector<std::string>& overrides) {
   TopicNames names = {{"imu", "imu"},
                       {"odometry", "odom"},
                       {"range", "range"},
@@ -15,8 +15,8 @@ TopicNames topic_names(const sim::RobotConfig& robot, const std::vector<std::str
                       {"status", "locomod/status"},
                       {"joint_targets", "joint_targets"},
                       {"joint_states", "joint_states"}};
-  for (const auto& [role, topic] : robot.deploy.topics) names[role] = topic;
-  const std::vector<std::string>& roles = sim::deploy_topic_roles();
+  for (const auto& [role, topic] : deploy.topics) names[role] = topic;
+  const std::vector<std::string>& roles = deploy_topic_roles();
   for (const std::string& o : overrides) {
     const size_t eq = o.find('=');
     const std::string role = o.substr(0, eq);

@@ -6,15 +6,15 @@
 #include <string>
 #include <vector>
 
-#include "sim/robot_config.h"
+#include "server/deploy/deploy_config.h"
 
 namespace locomod::deploy {
 
 /// Role -> topic name. Relative names resolve in the bridge's namespace (ROS_NAMESPACE).
 using TopicNames = std::map<std::string, std::string>;
 
-/// Every role of sim::deploy_topic_roles() named. Throws std::invalid_argument for an override
+/// Every role of deploy_topic_roles() named. Throws std::invalid_argument for an override
 /// that is not ROLE=NAME or names an unknown role.
-TopicNames topic_names(const sim::RobotConfig& robot, const std::vector<std::string>& overrides);
+TopicNames topic_names(const DeployConfig& deploy, const std::vector<std::string>& overrides);
 
 }  // namespace locomod::deploy

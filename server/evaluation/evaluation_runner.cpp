@@ -7,7 +7,7 @@
 #include <thread>
 
 #include "core/weight_set_io.h"
-#include "server/execution/controller_assembly.h"
+#include "sim/controller_assembly.h"
 
 namespace locomod {
 

@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "server/execution/controller_assembly.h"
+#include "sim/controller_assembly.h"
 #include "server/execution/rollout_job.h"
 #include "sim/rollout_randomisation.h"
 

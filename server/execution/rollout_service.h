@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/types.h"
-#include "server/execution/controller_assembly.h"
+#include "sim/controller_assembly.h"
 #include "sim/robot_model.h"
 #include "sim/rollout.h"
 #include "sim/scene.h"

@@ -4,7 +4,7 @@
 #include <optional>
 #include <stdexcept>
 
-#include "server/execution/controller_assembly.h"
+#include "sim/controller_assembly.h"
 #include "server/execution/rollout_service.h"
 #include "sim/robot_model.h"
 #include "sim/scene_loader.h"

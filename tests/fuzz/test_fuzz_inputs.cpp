@@ -24,7 +24,7 @@
 #include "json_mutator.h"
 #include "server/evaluation/evaluation_plan.h"
 #include "server/evaluation/evaluation_replay.h"
-#include "server/execution/controller_assembly.h"
+#include "sim/controller_assembly.h"
 #include "server/execution/training_job.h"
 #include "server/jobs/event_hub.h"
 #include "server/campaigns/campaign.h"

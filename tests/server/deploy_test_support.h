@@ -1,14 +1,17 @@
-// A RobotLink on a test's own clock: the test writes sensor messages and reads what was sent.
+// A RobotLink on a test's own clock (the test writes sensor messages and reads what was sent), and
+// a SimLink played by a test as the controller's side.
 #pragma once
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "server/deploy/robot_link.h"
+#include "server/deploy/sim_link.h"
 
 namespace locomod::test {
 
@@ -64,6 +67,29 @@ class FakeRobotLink : public deploy::RobotLink {
     snapshot.range.received_s = now;
     ++snapshot.range.count;
   }
+};
+
+/// The controller's side of a SimLink: the neutral stance as targets, a status the test sets,
+/// and every reading and command kept.
+struct FakeSimLink : deploy::SimLink {
+  std::vector<deploy::RobotReadings> published;
+  std::vector<std::string> commands;
+  std::vector<double> stance;
+  std::string status;
+  uint64_t count = 0;
+  bool ok() override { return true; }
+  void publish(const deploy::RobotReadings& r) override { published.push_back(r); }
+  void publish_clock(double) override {}
+  std::optional<std::vector<double>> latest_targets(uint64_t* n) override {
+    *n = ++count;
+    return stance;
+  }
+  std::optional<std::string> latest_status(double* received_s) override {
+    if (received_s) *received_s = 0;
+    if (status.empty()) return std::nullopt;
+    return status;
+  }
+  void send_command(const std::string& c) override { commands.push_back(c); }
 };
 
 }  // namespace locomod::test

@@ -8,7 +8,7 @@ using namespace locomod;
 using namespace locomod::deploy;
 
 TEST_CASE("a joystick's buttons send their command once per press, its axis steers", "[joystick_map]") {
-  sim::JoystickConfig c;
+  JoystickConfig c;
   c.heading_axis = 1;
   c.buttons = {"", "toggle posture", "pause"};
   JoystickMap j(c);
@@ -21,7 +21,7 @@ TEST_CASE("a joystick's buttons send their command once per press, its axis stee
 }
 
 TEST_CASE("a joystick mapping refuses a command that does not parse, naming the button", "[joystick_map]") {
-  sim::JoystickConfig c;
+  JoystickConfig c;
   c.buttons = {"stop", "jump"};
   CHECK_THROWS_WITH(JoystickMap(c), Catch::Contains("joystick button 1: unknown command 'jump'"));
   CHECK(JoystickMap::default_config({"obstacle", "posture"}).buttons ==

@@ -7,13 +7,13 @@ using namespace locomod::deploy;
 
 TEST_CASE("the targets' and the attitude's messages come from the robot file, then the command line",
           "[message_kinds]") {
-  sim::RobotConfig robot;
+  DeployConfig robot;
   robot.path = "robots/x.json";
   MessageKinds k = message_kinds(robot, "", "");
   CHECK(k.targets == TargetMessage::JointState);
   CHECK(k.attitude == AttitudeMessage::Imu);
-  robot.deploy.output = "float64_array";
-  robot.deploy.attitude = "odometry";
+  robot.output = "float64_array";
+  robot.attitude = "odometry";
   k = message_kinds(robot, "", "");
   CHECK(k.targets == TargetMessage::Float64Array);
   CHECK(k.attitude == AttitudeMessage::Odometry);
@@ -22,6 +22,6 @@ TEST_CASE("the targets' and the attitude's messages come from the robot file, th
   CHECK(std::string(attitude_name(k.attitude)) == "imu");
   CHECK_THROWS_WITH(message_kinds(robot, "position", ""),
                     "--output 'position': expected joint_state, float64_array or trajectory");
-  robot.deploy.attitude = "gps";
+  robot.attitude = "gps";
   CHECK_THROWS_WITH(message_kinds(robot, "", ""), "robots/x.json: deploy.attitude 'gps': expected imu or odometry");
 }

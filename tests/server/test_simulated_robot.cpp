@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "deploy_test_support.h"
 #include "server/deploy/simulated_robot.h"
 #include "sim/scene_loader.h"
 
@@ -15,27 +16,7 @@ using namespace locomod::deploy;
 
 namespace {
 
-// The controller's side played by the test: the neutral stance as targets, a status it sets.
-struct FakeSimLink : SimLink {
-  std::vector<RobotReadings> published;
-  std::vector<std::string> commands;
-  std::vector<double> stance;
-  std::string status;
-  uint64_t count = 0;
-  bool ok() override { return true; }
-  void publish(const RobotReadings& r) override { published.push_back(r); }
-  void publish_clock(double) override {}
-  std::optional<std::vector<double>> latest_targets(uint64_t* n) override {
-    *n = ++count;
-    return stance;
-  }
-  std::optional<std::string> latest_status(double* received_s) override {
-    if (received_s) *received_s = 0;
-    if (status.empty()) return std::nullopt;
-    return status;
-  }
-  void send_command(const std::string& c) override { commands.push_back(c); }
-};
+using test::FakeSimLink;
 
 SimRobotOptions fast(double seconds) {
   SimRobotOptions o;
@@ -153,17 +134,4 @@ TEST_CASE("the hanging robot publishes measured joints, and is put down only onc
   CHECK(link.published[0].publish_joints);
   CHECK(link.published[0].joints == robot.stance.joints);
   CHECK(link.published.size() - r.steps >= 20);  // the polls while it said "ramping"
-}
-
-TEST_CASE("sensor faults and timed commands parse, or say what was expected", "[simulated_robot]") {
-  const SensorFault f = parse_sensor_fault("imu-nan@3:3.5");
-  CHECK(f.kind == SensorFault::Kind::ImuNan);
-  CHECK(f.from_s == 3);
-  CHECK(f.to_s == 3.5);
-  CHECK(parse_sensor_fault("silent@2").to_s > 1e100);
-  CHECK_THROWS_WITH(parse_sensor_fault("melt@2"), Catch::Contains("kind is silent, imu-silent"));
-  CHECK_THROWS_WITH(parse_sensor_fault("silent@3:2"), Catch::Contains("must end after it starts"));
-  CHECK_THROWS_WITH(parse_sensor_fault("silent"), Catch::Contains("expected KIND@FROM"));
-  CHECK(parse_timed_command("5:disable obstacle").command == "disable obstacle");
-  CHECK_THROWS_WITH(parse_timed_command("soon:stop"), Catch::Contains("not a time in seconds"));
 }

@@ -5,14 +5,14 @@
 using namespace locomod;
 
 TEST_CASE("topic names come from the defaults, the robot file, then the command line", "[topic_names]") {
-  sim::RobotConfig robot;
-  robot.deploy.topics["imu"] = "/morf/imu";
-  robot.deploy.topics["range"] = "/morf/range";
+  deploy::DeployConfig robot;
+  robot.topics["imu"] = "/morf/imu";
+  robot.topics["range"] = "/morf/range";
   const deploy::TopicNames t = deploy::topic_names(robot, {"range=/head/range"});
   CHECK(t.at("imu") == "/morf/imu");
   CHECK(t.at("range") == "/head/range");
   CHECK(t.at("joint_targets") == "joint_targets");
-  CHECK(t.size() == sim::deploy_topic_roles().size());
+  CHECK(t.size() == deploy::deploy_topic_roles().size());
   CHECK_THROWS_WITH(deploy::topic_names(robot, {"lidar=/x"}), Catch::Contains("unknown role 'lidar'"));
   CHECK_THROWS_WITH(deploy::topic_names(robot, {"imu"}), Catch::Contains("expected ROLE=NAME"));
 }

@@ -31,19 +31,18 @@ TEST_CASE("robots/morf.json reads legs, tags, phases, joints, servo and sensor s
   CHECK(c.physics.rate_hz / c.physics.controller_rate_hz == Approx(4));
 }
 
-TEST_CASE("a robot file's deploy section names topics and a joystick mapping", "[robot_config]") {
+TEST_CASE("a robot file's deploy section is kept as written, for the deploy room", "[robot_config]") {
   const std::string json = test::edited_robot(
       "r_deploy", {test::RobotEdit{"json", "\"base_link\": \"body\",",
-                                   "\"base_link\": \"body\", \"deploy\": {\"topics\": {\"imu\": \"/morf/imu\"}, "
-                                   "\"joystick\": {\"heading_axis\": 2, \"heading_range_deg\": 45, \"buttons\": [\"\", \"pause\"]}},"}},
+                                   "\"base_link\": \"body\", \"deploy\": {\"topics\": {\"imu\": \"/morf/imu\"}},"}},
       "quad");  // MORF's file has a deploy section of its own
   const RobotConfig c = read_robot_config(json);
-  CHECK(c.deploy.topics.at("imu") == "/morf/imu");
-  REQUIRE(c.deploy.joystick);
-  CHECK(c.deploy.joystick->heading_axis == 2);
-  CHECK(c.deploy.joystick->heading_range == Approx(M_PI / 4));
-  CHECK(c.deploy.joystick->buttons == std::vector<std::string>{"", "pause"});
-  CHECK_FALSE(read_robot_config(locomod_home() + "/robots/quad.json").deploy.joystick);
+  CHECK(c.deploy["topics"]["imu"] == "/morf/imu");
+  CHECK(read_robot_config(locomod_home() + "/robots/quad.json").deploy.is_null());
+  const std::string list = test::edited_robot(
+      "r_deploy_list", {test::RobotEdit{"json", "\"base_link\": \"body\",", "\"base_link\": \"body\", \"deploy\": [],"}},
+      "quad");
+  CHECK_THROWS_WITH(read_robot_config(list), Catch::Contains("field 'deploy': expected a JSON object"));
 }
 
 TEST_CASE("the quadruped leaves its feet and sizes to be found", "[robot_config]") {
@@ -86,11 +85,6 @@ TEST_CASE("broken robot files fail naming the file and the field", "[robot_confi
       {"r_rate", {"json", "\"rate_hz\": 240", "\"rate_hz\": 250"}, "physics.rate_hz", "multiple"},
       {"r_optic", {"json", "\"forward_of_down_deg\": 30", "\"forward_of_down_deg\": 95"},
        "sensors.optic.forward_of_down_deg", "point down"},
-      {"r_topic_role", {"json", "\"range\": \"/morf/head_range\"", "\"lidar\": \"x\""}, "deploy.topics.lidar",
-       "unknown topic role"},
-      {"r_topic_name", {"json", "\"range\": \"/morf/head_range\"", "\"range\": \"my range\""}, "deploy.topics.range",
-       "a topic name is"},
-      {"r_joy_axis", {"json", "\"heading_axis\": 0", "\"heading_axis\": -1"}, "deploy.joystick.heading_axis", "negative"},
       {"r_huge_rate", {"json", "\"rate_hz\": 240", "\"rate_hz\": 600000000"}, "physics.rate_hz", "above 20000"},
       {"r_substeps", {"json", "\"rate_hz\": 240", "\"rate_hz\": 12000"}, "physics.rate_hz", "more than 100"},
       {"r_huge_gain", {"json", "\"kp_nm_per_rad\": 60", "\"kp_nm_per_rad\": 1e300"}, "servo.kp_nm_per_rad", "above"},

@@ -205,3 +205,17 @@ TEST_CASE("a robot holding its legs above its body starts on its lowest shape, n
   CHECK(lowest_foot > 0.1);                     // the stance this test is about: the feet are up
   CHECK(lowest == Approx(0.002).margin(0.001));  // the drop clearance (recorded poses have 5 decimals)
 }
+
+TEST_CASE("a seed's start draws: the warm-up in 301..600, then the centre-of-mass noise", "[rollout]") {
+  const StartDraws a = start_draws(7, 0.01), b = start_draws(7, 0.01), other = start_draws(8, 0.01);
+  CHECK(a.warmup_steps == b.warmup_steps);
+  CHECK(a.com_offset == b.com_offset);
+  CHECK(a.warmup_steps >= 301);
+  CHECK(a.warmup_steps <= 600);
+  CHECK(a.com_offset.norm() > 0);
+  CHECK((a.com_offset != other.com_offset));
+  // Without noise the warm-up is the same draw: a session without noise starts as the rollout.
+  const StartDraws quiet = start_draws(7, 0);
+  CHECK(quiet.warmup_steps == a.warmup_steps);
+  CHECK(quiet.com_offset.isZero());
+}

@@ -1,8 +1,8 @@
 #include <catch2/catch.hpp>
 #include <cstring>
 
-#include "evaluation_test_support.h"
-#include "server/execution/controller_assembly.h"
+#include "../server/evaluation_test_support.h"
+#include "sim/controller_assembly.h"
 #include "sim/robot_model.h"
 
 using namespace locomod;

@@ -1,4 +1,4 @@
-#include "server/execution/controller_assembly.h"
+#include "sim/controller_assembly.h"
 
 #include <algorithm>
 #include <cstdio>
