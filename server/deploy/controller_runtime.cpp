@@ -56,6 +56,7 @@ ControllerRuntime::ControllerRuntime(const sim::RobotModel& robot, ControllerSpe
       limiter_(robot.joint_clamp,
                (options_.max_joint_speed > 0 ? options_.max_joint_speed : robot.config.servo.max_speed) * period_s_),
       intake_(joystick_for(robot, spec, plugins)),
+      frames_(robot),
       stance_(robot.stance.joints),
       reporter_([&link](const std::string& json) { link.send_status(json); }) {
   require_learned_on(spec, robot.config.name, options_.allow_other_robot);
@@ -88,7 +89,7 @@ void ControllerRuntime::apply(const std::string& text) {
 void ControllerRuntime::apply_heading(const RuntimeCommand& c, const std::string& text) {
   using K = RuntimeCommand::Kind;
   if (c.kind == K::Heading) heading_.heading(c.value);
-  if (c.kind == K::Turn) heading_.turn(c.value, last_yaw_);
+  if (c.kind == K::Turn) heading_.turn(c.value, frames_.last_yaw());
   if (c.kind == K::HeadingOff) heading_.off();
   if (c.kind == K::HeadingFollow) heading_.follow();
   note(std::string("heading: the ") + source_name(heading_.source()) + "'s (" + text + ")");
@@ -168,32 +169,11 @@ void ControllerRuntime::prepare(const SensorSnapshot& s, double now_s, std::opti
 void ControllerRuntime::advance_controller(const SensorSnapshot& s, double now_s) {
   modules_.disable_without_sensors(module_watchdog_, labels_, s, now_s, assembled_.controller);
   modules_.run_schedule(controller_time_s_, assembled_.controller);
-  const JointTargets& targets = assembled_.controller.step(frame_from(s));
+  const bool range_fresh = judge_sensor(watchdog_, "range", labels_.at("range"), s, last_now_s_).fresh();
+  const JointTargets& targets = assembled_.controller.step(frames_.frame(s, controller_time_s_, heading_, range_fresh));
   robot_.to_sim(targets, q_);
   controller_time_s_ += period_s_;
   ++controller_steps_;
-}
-
-SensorFrame ControllerRuntime::frame_from(const SensorSnapshot& s) {
-  SensorFrame f{};
-  f.time_s = controller_time_s_;
-  f.leg_count = static_cast<uint32_t>(robot_.leg_count());
-  const Attitude a = attitude_of(s.imu.value.orientation.normalized().toRotationMatrix());
-  f.roll = a.roll;
-  f.pitch = a.pitch;
-  f.yaw = unwrap_(a.yaw);
-  last_yaw_ = a.yaw;
-  const std::optional<double> target = heading_.target(a.yaw);
-  heading_error_.reset();
-  if (target) {
-    f.has_target = 1;
-    f.heading_error = *(heading_error_ = heading_error(a.yaw, *target));
-  }
-  const double cutoff = robot_.optic_cutoff;
-  const bool range_fresh = judge_sensor(watchdog_, "range", labels_.at("range"), s, last_now_s_).fresh();
-  f.optic_hit = range_fresh && std::isfinite(s.range.value) && s.range.value < cutoff ? 1 : 0;
-  f.optic_distance = f.optic_hit ? s.range.value : cutoff;
-  return f;
 }
 
 void ControllerRuntime::send(const std::vector<double>& q) { link_.send_targets(limiter_.limit(q)); }
@@ -265,7 +245,7 @@ void ControllerRuntime::fill_status(RuntimeStatus& s) const {
   if (preparing()) s.waiting_for = wait_why_;
   else s.waiting_for.clear();
   s.heading_error_deg.reset();
-  if (heading_error_) s.heading_error_deg = *heading_error_ * kRad;
+  if (frames_.heading_error()) s.heading_error_deg = *frames_.heading_error() * kRad;
   s.heading_source = source_name(heading_.source());
   modules_.fill(s.modules);
 }

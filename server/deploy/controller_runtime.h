@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "core/attitude.h"
 #include "core/plugin_registry.h"
 #include "server/deploy/command_intake.h"
 #include "server/deploy/control_loop.h"
+#include "server/deploy/frame_builder.h"
 #include "server/deploy/heading_arbiter.h"
 #include "server/deploy/robot_link.h"
 #include "server/deploy/runtime_command.h"
@@ -110,7 +110,6 @@ class ControllerRuntime : private SteppedSystem {
   void advance_controller(const SensorSnapshot& s, double now_s);
   void wait_for(const std::string& why);
   void note(const std::string& what) { events_.note(controller_time_s_, what); }
-  SensorFrame frame_from(const SensorSnapshot& s);
   void send_stance();
   void send(const std::vector<double>& q);
   void publish_status(bool changed);
@@ -128,6 +127,7 @@ class ControllerRuntime : private SteppedSystem {
   SensorWatchdog module_watchdog_;  // a module's own sensors
   SetpointLimiter limiter_;
   CommandIntake intake_;
+  FrameBuilder frames_;
   std::vector<double> stance_;  // URDF convention
   SensorSnapshot snapshot_;
   /// "imu on /robot/imu" by sensor: a sensor and where it comes from.
@@ -144,9 +144,6 @@ class ControllerRuntime : private SteppedSystem {
   static constexpr double kStartGrace_s = 2.0;
   double last_now_s_ = 0;
   HeadingArbiter heading_;
-  YawUnwrapper unwrap_;
-  double last_yaw_ = 0;
-  std::optional<double> heading_error_;  // the last frame's, rad; empty without a target
   std::vector<double> q_;
   int64_t steps_ = 0, holds_ = 0, controller_steps_ = 0;
   LoopTiming timing_;
