@@ -6,8 +6,6 @@
 #include <stdexcept>
 #include <thread>
 
-#include <nlohmann/json.hpp>
-
 #include "server/deploy/learned_on.h"
 #include "sim/rollout.h"
 

@@ -1,6 +1,5 @@
 #include "server/deploy/simulated_robot.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
