@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "core/plugin_api.h"
+#include "core/plugin_code.h"
 
 namespace locomod {
 
@@ -41,7 +41,11 @@ struct Behaviour {
   std::string kind;  // "base" | "primitive" | "advanced"
   std::string description;  // one sentence
   std::string notes;        // why it is built as it is: sources, choices, measurements
-  std::string scene;  // training scene under environments/
+  /// Training scene: a path when the behaviour's folder holds it, else a name under
+  /// environments/ (as the manifest writes it).
+  std::string scene;
+  /// Evaluation plans the manifest names, as paths (its folder first, then the tree).
+  std::vector<std::string> plans;
   double rollout_seconds = 0.0;
   double noise_sigma = 0.0;  // PI^BB's initial exploration noise
   std::vector<std::string> inhibits;  // modules silenced while this one is active
@@ -51,7 +55,7 @@ struct Behaviour {
   std::vector<BehaviourParam> params;
   std::vector<RewardTerm> reward;
   FilterSource filter = FilterSource::None;
-  const LocomodPlugin* code = nullptr;
+  const PluginCode* code = nullptr;
   std::string manifest_file;
   std::string library_file;  // empty without code
 

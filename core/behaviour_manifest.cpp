@@ -74,7 +74,7 @@ Behaviour read_manifest(const std::string& path) {
   const nlohmann::json j = read_json_file(path);
   const JsonFields f(j, path);
   f.check_format("locomod.behaviour", 1);
-  f.check_keys({"format", "version", "name", "aliases", "kind", "description", "notes", "training", "inhibits", "sensors", "filter", "parameters", "reward"});
+  f.check_keys({"format", "version", "name", "aliases", "kind", "description", "notes", "training", "inhibits", "sensors", "filter", "parameters", "reward", "plans"});
   Behaviour b;
   b.manifest_file = path;
   b.name = name_field(f, "name");
@@ -116,6 +116,7 @@ Behaviour read_manifest(const std::string& path) {
       b.sensors.push_back(sensors[i].get<std::string>());
     }
   }
+  if (f.has("plans")) b.plans = f.strings("plans");
   b.filter = filter_source(f, b.kind);
   b.params = read_params(f);
   b.reward = read_reward(f);

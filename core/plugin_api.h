@@ -7,11 +7,14 @@
  * sees read-only sensor data and returns numbers; it never reaches into the simulator (Gazebo's
  * narrow system interfaces). This header is plain C so that a plugin needs nothing else.
  *
- * Bump LOCOMOD_PLUGIN_ABI_VERSION on any change of a struct below; the loader rejects a plugin
- * built against another version. ABI 3 made plugins robot-independent (the robot is passed to
- * every callback, signals are one per leg, legs are known by their tags); ABI 4 moved every
- * number and name into the manifest, so the descriptor holds code only and parameters are read
- * by name. */
+ * The descriptor can grow: it records its own size (LOCOMOD_PLUGIN_HEADER fills abi_version and
+ * struct_size), new callbacks are only ever appended, and the host reads every field past a
+ * plugin's struct_size as zero (NULL), so a plugin built before a callback existed keeps loading.
+ * Bump LOCOMOD_PLUGIN_ABI_VERSION only when an existing field changes meaning. ABI 3 made plugins
+ * robot-independent (the robot is passed to every callback, signals are one per leg, legs are
+ * known by their tags); ABI 4 moved every number and name into the manifest, so the descriptor
+ * holds code only and parameters are read by name; ABI 5 added struct_size and lets filter_reset
+ * refuse a robot. The host still loads ABI 4 libraries (their filter_reset cannot refuse). */
 #ifndef LOCOMOD_CORE_PLUGIN_API_H
 #define LOCOMOD_CORE_PLUGIN_API_H
 
@@ -21,7 +24,7 @@
 extern "C" {
 #endif
 
-#define LOCOMOD_PLUGIN_ABI_VERSION 4u
+#define LOCOMOD_PLUGIN_ABI_VERSION 5u
 #define LOCOMOD_PLUGIN_ENTRY locomod_plugin_entry
 #define LOCOMOD_PLUGIN_ENTRY_NAME "locomod_plugin_entry"
 /* The most legs a robot may have: the capacity of the sensor frame's per-leg arrays, so that a
@@ -124,26 +127,51 @@ static inline double locomod_param(const LocomodParams* params, const char* name
   return params->value(params, name);
 }
 
+/* Where filter_reset writes why it refuses a robot: a NUL-terminated sentence of at most
+ * `size` bytes, the terminator included (the host passes 256), such as "needs a middle leg on
+ * each side". The host shows it naming the behaviour and the robot. */
+typedef struct LocomodMessage {
+  char* text;
+  uint32_t size;
+} LocomodMessage;
+
+/* Writes `text` (cut to fit) into `message` and returns 1: `return locomod_refuse(why, "...");`. */
+static inline int locomod_refuse(LocomodMessage* message, const char* text) {
+  uint32_t i = 0;
+  for (; message->size > 0 && i + 1 < message->size && text[i] != '\0'; ++i) message->text[i] = text[i];
+  if (message->size > 0) message->text[i] = '\0';
+  return 1;
+}
+
 /* The code half of a behaviour. The manifest beside the library (manifest.json: name, kind,
  * training defaults, inhibits, parameters, reward terms) says everything else; a behaviour whose
- * filter and reward the host provides has no library at all. */
+ * filter and reward the host provides has no library at all. Fill it by field name, starting
+ * with LOCOMOD_PLUGIN_HEADER; a callback left out is NULL. */
 typedef struct LocomodPlugin {
   uint32_t abi_version;  /* LOCOMOD_PLUGIN_ABI_VERSION */
+  uint32_t struct_size;  /* sizeof(LocomodPlugin) as the plugin was compiled */
   const char* name;      /* the manifest's name */
   /* Signal filter, used when the manifest's "filter" is "code". The host allocates
    * filter_state_size zeroed bytes per rollout, calls filter_reset (may be NULL) once, then
-   * filter_step every control step. activation is the module's high-level command (advanced
-   * modules: 0 or 1 from the schedule; others: 1). The filter writes one signal S_n per leg,
+   * filter_step every control step. filter_reset returns 0 to accept the robot, or non-zero to
+   * refuse it (a filter that cannot drive it) after writing why into `refusal`
+   * (locomod_refuse). activation is the module's high-level command (advanced modules: 0 or 1
+   * from the schedule; others: 1). The filter writes one signal S_n per leg,
    * robot->leg_count of them, which the host passes zeroed. */
   uint32_t filter_state_size;
-  void (*filter_reset)(void* state, const LocomodParams* params, const LocomodRobot* robot);
+  int (*filter_reset)(void* state, const LocomodParams* params, const LocomodRobot* robot,
+                      LocomodMessage* refusal);
   void (*filter_step)(void* state, const LocomodRobot* robot, const LocomodSensorFrame* frame,
                       double activation, double* signal);
   /* Reward terms the manifest marks "code": the signed contribution of `term` to the reward of
    * one rollout on `robot`. May be NULL when the manifest writes every term as a formula. */
   double (*reward_term)(const char* term, const LocomodRolloutMetrics* metrics,
                         const LocomodParams* params, const LocomodRobot* robot);
+  /* New callbacks go here, after every existing one. */
 } LocomodPlugin;
+
+/* The first two fields of every descriptor: `{LOCOMOD_PLUGIN_HEADER, .name = "...", ...}`. */
+#define LOCOMOD_PLUGIN_HEADER .abi_version = LOCOMOD_PLUGIN_ABI_VERSION, .struct_size = sizeof(LocomodPlugin)
 
 typedef const LocomodPlugin* (*LocomodPluginEntryFn)(void);
 

@@ -19,10 +19,12 @@ namespace locomod {
 class SignalFilter {
  public:
   /// `params` as from resolve_params(); throws std::invalid_argument on a count mismatch.
-  /// Calls reset().
+  /// Calls reset(), so a robot the filter refuses fails here.
   SignalFilter(const Behaviour& behaviour, std::vector<double> params, std::shared_ptr<const RobotView> robot);
 
   /// Zeroes the state and calls the library's filter_reset, as at the start of a rollout.
+  /// Throws std::invalid_argument naming the behaviour, its library and the robot when the
+  /// filter refuses the robot, with the reason it gave.
   void reset();
   /// One control step; activation is the module's high-level command (1 for sensory modules).
   /// Writes one signal per leg into `signal`, which must have that size.

@@ -21,6 +21,7 @@ nlohmann::json describe_plugin(const Behaviour& b) {
           {"description", b.description},
           {"notes", b.notes},
           {"scene", b.scene},
+          {"plans", b.plans},
           {"rollout_seconds", b.rollout_seconds},
           {"noise_sigma", b.noise_sigma},
           {"inhibits", b.inhibits},

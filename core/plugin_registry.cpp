@@ -8,6 +8,7 @@
 
 #include "core/behaviour_manifest.h"
 #include "core/plugin_filter.h"
+#include "core/plugin_package.h"
 #include "core/plugin_reward.h"
 
 namespace locomod {
@@ -61,15 +62,15 @@ std::vector<std::string> PluginRegistry::default_folders() {
 
 PluginRegistry PluginRegistry::load_default() { return load_from(default_folders()); }
 
-PluginRegistry PluginRegistry::load_from(const std::vector<std::string>& folders) {
+PluginRegistry PluginRegistry::load_from(const std::vector<std::string>& folders, const PluginChecks& checks) {
   PluginRegistry registry;
   registry.folders_ = folders;
-  for (const std::string& folder : folders) registry.load_folder(folder);
+  for (const std::string& folder : folders) registry.load_folder(folder, checks);
   return registry;
 }
 
-void PluginRegistry::load_folder(const std::string& folder) {
-  if (holds_manifest(folder)) return add(folder);
+void PluginRegistry::load_folder(const std::string& folder, const PluginChecks& checks) {
+  if (holds_manifest(folder)) return add(folder, checks);
   std::error_code error;
   fs::directory_iterator it(folder, error);
   if (error) {
@@ -81,34 +82,40 @@ void PluginRegistry::load_folder(const std::string& folder) {
     if (entry.is_directory() && holds_manifest(entry.path())) children.push_back(entry.path().string());
   }
   std::sort(children.begin(), children.end());
-  for (const std::string& child : children) add(child);
+  for (const std::string& child : children) add(child, checks);
 }
 
-Behaviour PluginRegistry::load(const std::string& folder) {
+Behaviour PluginRegistry::load(const std::string& folder, const PluginChecks& checks, std::string& name) {
   Behaviour b = read_manifest((fs::path(folder) / "manifest.json").string());
+  name = b.name;
+  resolve_package_files(b, folder, checks);
   const fs::path library = fs::path(folder) / ("lib" + b.name + ".so");
   std::error_code error;
   if (fs::exists(library, error)) {
     libraries_.push_back(PluginLibrary::open(library.string()));
-    b.code = &libraries_.back().descriptor();
+    b.code = &libraries_.back().code();
     b.library_file = library.string();
-    if (b.name != b.code->name)
-      throw PluginLoadError(b.library_file + ": name: '" + b.code->name + "', its manifest says '" + b.name + "'");
+    if (b.name != b.code->abi().name)
+      throw PluginLoadError(b.library_file + ": name: '" + b.code->abi().name + "', its manifest says '" + b.name + "'");
   } else if (needs_code(b)) {
     throw PluginLoadError(b.manifest_file + ": asks for code (a \"code\" filter or term), but " + library.string() +
                           " does not exist");
   }
-  if (b.filter == FilterSource::Code && !b.code->filter_step)
+  if (b.filter == FilterSource::Code && !b.code->abi().filter_step)
     throw PluginLoadError(b.library_file + ": filter_step: NULL, but the manifest's filter is \"code\"");
-  std::vector<std::string> problems = reward_problems(b, probe_robot());
-  for (const std::string& name : undeclared_filter_params(b, probe_robot()))
-    problems.push_back("filter: the library's filter_reset reads parameter '" + name + "', which the manifest does not declare");
+  const PluginChecks::Probe probe = [&b] {
+    std::vector<std::string> problems = reward_problems(b, probe_robot());
+    for (const std::string& param : undeclared_filter_params(b, probe_robot()))
+      problems.push_back("filter: the library's filter_reset reads parameter '" + param + "', which the manifest does not declare");
+    return problems;
+  };
+  const std::vector<std::string> problems = b.code ? checks.run_probe(b.library_file, probe) : probe();
   if (!problems.empty()) throw PluginLoadError(b.manifest_file + ": " + problems.front() +
                                                (problems.size() > 1 ? " (and " + std::to_string(problems.size() - 1) + " more)" : ""));
   return b;
 }
 
-void PluginRegistry::add(const std::string& folder) {
+void PluginRegistry::add(const std::string& folder, const PluginChecks& checks) {
   // The same folder may be listed twice (build folder also on LOCOMOD_PLUGIN_PATH): not a clash.
   std::error_code error;
   const std::string canonical = fs::weakly_canonical(folder, error).string();
@@ -117,8 +124,10 @@ void PluginRegistry::add(const std::string& folder) {
   seen_folders_.push_back(key);
   const size_t libraries = libraries_.size();
   const auto close_new = [&] { libraries_.erase(libraries_.begin() + libraries, libraries_.end()); };
+  std::string name = fs::path(folder).lexically_normal().filename().string();
+  if (name.empty()) name = fs::path(folder).lexically_normal().parent_path().filename().string();
   try {
-    Behaviour b = load(folder);
+    Behaviour b = load(folder, checks, name);
     if (const Behaviour* earlier = find(b.name)) {
       diagnostics_.push_back(b.manifest_file + ": duplicate behaviour name '" + b.name + "', already loaded from " +
                              earlier->manifest_file + "; ignored");
@@ -127,6 +136,7 @@ void PluginRegistry::add(const std::string& folder) {
     behaviours_.push_back(std::move(b));
   } catch (const std::exception& e) {
     diagnostics_.push_back(e.what());
+    failed_.emplace_back(name, e.what());
     close_new();
   }
 }
@@ -143,7 +153,13 @@ const Behaviour* PluginRegistry::find(const std::string& name) const {
 
 const Behaviour& PluginRegistry::get(const std::string& name) const {
   if (const Behaviour* b = find(name)) return *b;
-  throw std::invalid_argument("unknown behaviour plugin '" + name + "' (loaded: " + known_names() + ")");
+  throw std::invalid_argument(why_missing(name));
+}
+
+std::string PluginRegistry::why_missing(const std::string& name) const {
+  for (const auto& [failed, diagnostic] : failed_)
+    if (failed == name) return "behaviour '" + name + "' did not load: " + diagnostic;
+  return "unknown behaviour '" + name + "' (loaded: " + known_names() + ")";
 }
 
 std::string PluginRegistry::known_names() const {

@@ -52,7 +52,7 @@ class RewardScope {
 double term_value(const Behaviour& b, const RewardTerm& term, RewardScope& scope, const RolloutMetrics& m,
                   const ParamView& params, const RobotView& robot) {
   if (!term.code) return scope.evaluate(term.formula);
-  return b.code->reward_term(term.name.c_str(), &m, params.get(), robot.get());
+  return b.code->abi().reward_term(term.name.c_str(), &m, params.get(), robot.get());
 }
 
 }  // namespace
@@ -96,7 +96,7 @@ std::vector<std::string> reward_problems(const Behaviour& behaviour, const Robot
   for (size_t i = 0; i < behaviour.reward.size(); ++i) {
     const RewardTerm& term = behaviour.reward[i];
     const std::string where = "reward[" + std::to_string(i) + "] (" + term.name + ")";
-    if (term.code && (!behaviour.code || !behaviour.code->reward_term)) {
+    if (term.code && (!behaviour.code || !behaviour.code->abi().reward_term)) {
       problems.push_back(where + ": marked code, but the behaviour's library has no reward_term");
       continue;
     }

@@ -23,7 +23,7 @@ void RobotLayout::check() const {
   }
 }
 
-RobotView::RobotView(const RobotLayout& layout) {
+RobotView::RobotView(const RobotLayout& layout) : name_(layout.robot) {
   for (const LegLayout& leg : layout.legs) legs_.push_back(leg.tags);
   robot_.leg_count = static_cast<uint32_t>(legs_.size());
   robot_.legs = legs_.data();

@@ -46,8 +46,11 @@ class RobotView {
   RobotView(const RobotView&) = delete;
   RobotView& operator=(const RobotView&) = delete;
   const LocomodRobot* get() const { return &robot_; }
+  /// The layout's robot name, for messages.
+  const std::string& name() const { return name_; }
 
  private:
+  std::string name_;
   std::vector<LocomodLeg> legs_;
   LocomodRobot robot_{};
 };

@@ -9,6 +9,8 @@
 #   deploy      `locomod run` and `locomod sim-robot`: a controller in real time on a robot, safety,
 #               online commands, the simulator as a robot; bridges (ros_bridge) implement its links
 #   jobs        the job server: job and evaluation services, SQLite stores, weight files, HTTP API, client
+#   plugin_checks  the load checks every command gives its plugins: code probed in a child process,
+#               scenes loaded
 #   cli         the locomod executable, which may use every room
 find_package(SQLite3 REQUIRED)
 pkg_check_modules(HIREDIS REQUIRED IMPORTED_TARGET GLOBAL hiredis)
@@ -24,6 +26,7 @@ locomod_room(NAME cluster DEPENDS execution core LIBS spdlog::spdlog PkgConfig::
 locomod_room(NAME jobs DEPENDS campaigns training evaluation execution sim core
              LIBS spdlog::spdlog SQLite::SQLite3 PkgConfig::HTTPLIB Threads::Threads)
 locomod_room(NAME deploy DEPENDS execution sim core)
+locomod_room(NAME plugin_checks DEPENDS sim core)
 # The ROS 1 bridge of `locomod run` and `locomod sim-robot`, only where Debian's ROS is installed
 # (ros-core libroscpp-dev libsensor-msgs-dev libros-rosgraph-msgs-dev libnav-msgs-dev
 # libtrajectory-msgs-dev): the rest builds without it.
@@ -53,7 +56,7 @@ endif()
 # Every room, for the executable and the tests.
 add_library(locomod_server INTERFACE)
 target_link_libraries(locomod_server INTERFACE locomod_execution locomod_training locomod_campaigns locomod_evaluation
-                      locomod_cluster locomod_jobs locomod_deploy)
+                      locomod_cluster locomod_jobs locomod_deploy locomod_plugin_checks)
 
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(locomod ${cli_sources})
@@ -66,4 +69,5 @@ target_include_directories(locomod PRIVATE ${CMAKE_SOURCE_DIR})
 add_dependencies(locomod locomod_plugins)
 set_target_properties(locomod PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 locomod_check_includes(NAME cli DIR ${CMAKE_CURRENT_SOURCE_DIR}/cli
-                       ALLOWED execution training campaigns evaluation cluster jobs deploy ros_bridge sim core TARGETS locomod)
+                       ALLOWED execution training campaigns evaluation cluster jobs deploy plugin_checks ros_bridge sim core
+                       TARGETS locomod)

@@ -8,13 +8,15 @@ typedef struct {
   double y;
 } State;
 
-static void filter_reset(void* state, const LocomodParams* p, const LocomodRobot* robot) {
+static int filter_reset(void* state, const LocomodParams* p, const LocomodRobot* robot, LocomodMessage* refusal) {
   (void)robot;
+  (void)refusal;
   State* s = (State*)state;
   LK_READ(s, p, error_gain);
   LK_READ(s, p, lpf_a);
   LK_READ(s, p, signal_limit);
   LK_READ(s, p, start_time_s);
+  return 0;
 }
 
 static void filter_step(void* state, const LocomodRobot* robot, const LocomodSensorFrame* frame,
@@ -26,6 +28,7 @@ static void filter_step(void* state, const LocomodRobot* robot, const LocomodSen
     signal[leg] = activation * lk_clip(robot->legs[leg].side > 0 ? -s->y : s->y, -s->signal_limit, s->signal_limit);
 }
 
-static const LocomodPlugin plugin = {LOCOMOD_PLUGIN_ABI_VERSION, "direction", sizeof(State), filter_reset, filter_step, 0};
+static const LocomodPlugin plugin = {LOCOMOD_PLUGIN_HEADER, .name = "direction", .filter_state_size = sizeof(State),
+                                     .filter_reset = filter_reset, .filter_step = filter_step};
 
 LK_EXPORT const LocomodPlugin* LOCOMOD_PLUGIN_ENTRY(void) { return &plugin; }

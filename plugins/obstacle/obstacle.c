@@ -9,13 +9,15 @@ typedef struct {
   double y[3];
 } State;
 
-static void filter_reset(void* state, const LocomodParams* p, const LocomodRobot* robot) {
+static int filter_reset(void* state, const LocomodParams* p, const LocomodRobot* robot, LocomodMessage* refusal) {
   (void)robot;
+  (void)refusal;
   State* s = (State*)state;
   LK_READ(s, p, hit_value);
   LK_READ(s, p, lpf_a1);
   LK_READ(s, p, lpf_a2);
   LK_READ(s, p, lpf_a3);
+  return 0;
 }
 
 static void filter_step(void* state, const LocomodRobot* robot, const LocomodSensorFrame* frame,
@@ -28,6 +30,7 @@ static void filter_step(void* state, const LocomodRobot* robot, const LocomodSen
     signal[leg] = robot->legs[leg].position == LOCOMOD_LEG_FRONT ? activation * s->y[2] : 0.0;
 }
 
-static const LocomodPlugin plugin = {LOCOMOD_PLUGIN_ABI_VERSION, "obstacle", sizeof(State), filter_reset, filter_step, 0};
+static const LocomodPlugin plugin = {LOCOMOD_PLUGIN_HEADER, .name = "obstacle", .filter_state_size = sizeof(State),
+                                     .filter_reset = filter_reset, .filter_step = filter_step};
 
 LK_EXPORT const LocomodPlugin* LOCOMOD_PLUGIN_ENTRY(void) { return &plugin; }

@@ -12,12 +12,14 @@ typedef struct {
   double y;
 } State;
 
-static void filter_reset(void* state, const LocomodParams* p, const LocomodRobot* robot) {
+static int filter_reset(void* state, const LocomodParams* p, const LocomodRobot* robot, LocomodMessage* refusal) {
   (void)robot;
+  (void)refusal;
   State* s = (State*)state;
   LK_READ(s, p, roll_gain);
   LK_READ(s, p, lpf_a);
   LK_READ(s, p, counter_gain);
+  return 0;
 }
 
 static void filter_step(void* state, const LocomodRobot* robot, const LocomodSensorFrame* frame,
@@ -32,6 +34,7 @@ static void filter_step(void* state, const LocomodRobot* robot, const LocomodSen
     signal[leg] = activation * (robot->legs[leg].side > 0 ? left : right);
 }
 
-static const LocomodPlugin plugin = {LOCOMOD_PLUGIN_ABI_VERSION, "posture", sizeof(State), filter_reset, filter_step, 0};
+static const LocomodPlugin plugin = {LOCOMOD_PLUGIN_HEADER, .name = "posture", .filter_state_size = sizeof(State),
+                                     .filter_reset = filter_reset, .filter_step = filter_step};
 
 LK_EXPORT const LocomodPlugin* LOCOMOD_PLUGIN_ENTRY(void) { return &plugin; }

@@ -1,6 +1,8 @@
-// `locomod plugins [--json]`: which behaviour plugins loaded, their defaults, and why others did not.
+// `locomod plugins [--json] [--strict]`: which behaviour plugins loaded, their defaults, and why
+// others did not.
 #include <cstdio>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "core/plugin_json.h"
@@ -25,6 +27,7 @@ void print_plugin(const nlohmann::json& p) {
   std::printf("  training  scene %s, rollout %g s, noise sigma %g, inhibits %s\n",
               p["scene"].get<std::string>().c_str(), p["rollout_seconds"].get<double>(),
               p["noise_sigma"].get<double>(), inhibits.empty() ? "none" : inhibits.c_str());
+  for (const auto& plan : p["plans"]) std::printf("  plan      %s\n", plan.get<std::string>().c_str());
   std::printf("  reward    %s\n", terms.c_str());
   std::printf("  params\n");
   for (const auto& param : p["params"]) {
@@ -33,12 +36,7 @@ void print_plugin(const nlohmann::json& p) {
   }
 }
 
-void run_plugins(bool json) {
-  const nlohmann::json listing = describe_registry(PluginRegistry::load_default());
-  if (json) {
-    std::printf("%s\n", listing.dump(2).c_str());
-    return;
-  }
+void print_listing(const nlohmann::json& listing) {
   std::string folders;
   for (const auto& folder : listing["folders"]) folders += (folders.empty() ? "" : ":") + folder.get<std::string>();
   std::printf("%zu behaviour plugins loaded from %s\n", listing["plugins"].size(), folders.c_str());
@@ -51,6 +49,18 @@ void run_plugins(bool json) {
   }
 }
 
+void run_plugins(bool json, bool strict) {
+  const nlohmann::json listing = describe_registry(PluginRegistry::load_default());
+  if (json)
+    std::printf("%s\n", listing.dump(2).c_str());
+  else
+    print_listing(listing);
+  const size_t problems = listing["diagnostics"].size();
+  if (strict && problems > 0)
+    throw std::runtime_error(std::to_string(problems) + " behaviour folder" + (problems == 1 ? "" : "s") +
+                             " did not load (--strict)");
+}
+
 }  // namespace
 
 void register_plugins(CLI::App& app) {
@@ -59,8 +69,10 @@ void register_plugins(CLI::App& app) {
                  "LOCOMOD_PLUGIN_PATH (colon-separated), with their defaults; report those that "
                  "failed to load");
   auto json = std::make_shared<bool>(false);
+  auto strict = std::make_shared<bool>(false);
   cmd->add_flag("--json", *json, "Print one JSON object {folders, plugins, diagnostics}");
-  cmd->callback([json] { run_plugins(*json); });
+  cmd->add_flag("--strict", *strict, "Exit with status 1 when any behaviour folder did not load");
+  cmd->callback([json, strict] { run_plugins(*json, *strict); });
 }
 
 }  // namespace locomod::cli

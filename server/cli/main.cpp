@@ -3,8 +3,10 @@
 #include <exception>
 
 #include "server/cli/commands.h"
+#include "server/plugin_checks/plugin_isolation.h"
 
 int main(int argc, char** argv) {
+  locomod::install_default_plugin_checks(locomod::isolated_plugin_checks());  // before any thread
   CLI::App app{"locomod: learn and run modular CPG-RBF locomotion controllers in Bullet"};
   app.require_subcommand(1);
   app.set_version_flag("--version", LOCOMOD_VERSION);

@@ -253,7 +253,7 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
   const Behaviour* plugin = job.behaviour.empty() ? nullptr : plugins.find(job.behaviour);
   if (plugin) job.kind = plugin->kind;
   if (!job.behaviour.empty() && !plugin)
-    c.problem("behaviour", "unknown behaviour '" + job.behaviour + "' (loaded: " + plugins.known_names() + ")");
+    c.problem("behaviour", plugins.why_missing(job.behaviour));
   job.name = c.string("name", job.behaviour);
   if (job.name.size() > kMaxNameLength)
     c.problem("name", "expected at most " + std::to_string(kMaxNameLength) + " characters");

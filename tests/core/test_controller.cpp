@@ -60,10 +60,11 @@ struct CounterState {
   int steps;
   double gain;
 };
-void counter_reset(void* state, const LocomodParams* params, const LocomodRobot*) {
+int counter_reset(void* state, const LocomodParams* params, const LocomodRobot*, LocomodMessage*) {
   auto* s = static_cast<CounterState*>(state);
   s->steps = 0;
   s->gain = locomod_param(params, "gain");
+  return 0;
 }
 void counter_step(void* state, const LocomodRobot* robot, const LocomodSensorFrame* frame, double activation,
                   double* signal) {
@@ -71,8 +72,8 @@ void counter_step(void* state, const LocomodRobot* robot, const LocomodSensorFra
   ++s->steps;
   for (uint32_t l = 0; l < robot->leg_count; ++l) signal[l] = s->gain * activation * frame->roll + 0.001 * s->steps;
 }
-const LocomodPlugin kCounterCode = {LOCOMOD_PLUGIN_ABI_VERSION, "counter", sizeof(CounterState), counter_reset,
-                                    counter_step, nullptr};
+const PluginCode kCounterCode = PluginCode::from_descriptor({LOCOMOD_PLUGIN_ABI_VERSION, sizeof(LocomodPlugin), "counter",
+                                                             sizeof(CounterState), counter_reset, counter_step, nullptr});
 
 Behaviour test_plugin(const char* name, const char* kind, std::vector<std::string> inhibits) {
   Behaviour b;

@@ -20,8 +20,9 @@ struct Counter {
   double garbage_check;
 };
 
-void counter_reset(void* state, const LocomodParams* p, const LocomodRobot*) {
+int counter_reset(void* state, const LocomodParams* p, const LocomodRobot*, LocomodMessage*) {
   static_cast<Counter*>(state)->count = locomod_param(p, "start");
+  return 0;
 }
 
 void counter_step(void* state, const LocomodRobot* robot, const LocomodSensorFrame* frame, double activation,
@@ -32,10 +33,10 @@ void counter_step(void* state, const LocomodRobot* robot, const LocomodSensorFra
   signal[robot->leg_count - 1] = frame->roll;
 }
 
-const LocomodPlugin kCounterCode = {LOCOMOD_PLUGIN_ABI_VERSION, "counter", sizeof(Counter), counter_reset, counter_step,
-                                    nullptr};
+const locomod::PluginCode kCounterCode = locomod::PluginCode::from_descriptor(
+    {LOCOMOD_PLUGIN_ABI_VERSION, sizeof(LocomodPlugin), "counter", sizeof(Counter), counter_reset, counter_step, nullptr});
 
-Behaviour behaviour(FilterSource filter, const LocomodPlugin* code = nullptr) {
+Behaviour behaviour(FilterSource filter, const locomod::PluginCode* code = nullptr) {
   Behaviour b;
   b.name = "counter";
   b.kind = filter == FilterSource::None ? "base" : "primitive";
@@ -97,4 +98,23 @@ TEST_CASE("undeclared_filter_params names what filter_reset reads beyond the man
   CHECK(undeclared_filter_params(b, *hexapod_view()).empty());
   b.params = {{"begin", 1.0, "doc"}};
   CHECK(undeclared_filter_params(b, *hexapod_view()) == std::vector<std::string>{"start"});
+}
+
+TEST_CASE("a filter that refuses a robot fails naming the behaviour, its library, the robot and why",
+          "[plugin_filter]") {
+  const locomod::PluginRegistry compat = locomod::PluginRegistry::load_from({LOCOMOD_TEST_FIXTURE_DIR "/compat"});
+  const Behaviour& picky = compat.get("fixture_six_legs");  // the 4-leg probe robot's refusal is no load error
+  CHECK(SignalFilter(picky, {2.0, 1.0}, hexapod_view()).step(LocomodSensorFrame{}, 1.0) == LegSignals(6, 2.0));
+  CHECK_THROWS_WITH(SignalFilter(picky, {2.0, 1.0}, locomod::test::view_of(locomod::test::quadruped())),
+                    "behaviour 'fixture_six_legs' (" + picky.library_file +
+                        ") refuses robot 'quadruped': needs six legs");
+}
+
+TEST_CASE("an ABI 4 library's filter is reset and stepped like a current one", "[plugin_filter]") {
+  const locomod::PluginRegistry compat = locomod::PluginRegistry::load_from({LOCOMOD_TEST_FIXTURE_DIR "/compat"});
+  CHECK(compat.diagnostics().empty());
+  const Behaviour& old = compat.get("fixture_abi4");
+  REQUIRE(old.code->abi_version() == 4);
+  SignalFilter filter(old, {3.0, 1.0}, hexapod_view());
+  CHECK(filter.step(LocomodSensorFrame{}, 0.5) == LegSignals(6, 1.5));
 }

@@ -11,6 +11,7 @@ using locomod::PluginLoadError;
 namespace {
 
 const std::string kMixed = LOCOMOD_TEST_FIXTURE_DIR "/mixed";
+const std::string kCompat = LOCOMOD_TEST_FIXTURE_DIR "/compat";
 
 std::string load_error(const std::string& file) {
   try {
@@ -27,6 +28,7 @@ void filter_stub(void*, const LocomodRobot*, const LocomodSensorFrame*, double, 
 LocomodPlugin valid_descriptor() {
   LocomodPlugin p{};
   p.abi_version = LOCOMOD_PLUGIN_ABI_VERSION;
+  p.struct_size = sizeof(LocomodPlugin);
   p.name = "probe";
   p.filter_step = filter_stub;
   return p;
@@ -36,9 +38,10 @@ LocomodPlugin valid_descriptor() {
 
 TEST_CASE("a well-formed fixture library opens and exposes its code", "[plugin_loader]") {
   const PluginLibrary library = PluginLibrary::open(kMixed + "/fixture/libfixture.so");
-  CHECK(std::string(library.descriptor().name) == "fixture");
-  CHECK(library.descriptor().filter_step != nullptr);
-  CHECK(library.descriptor().reward_term != nullptr);
+  CHECK(std::string(library.code().abi().name) == "fixture");
+  CHECK(library.code().abi_version() == LOCOMOD_PLUGIN_ABI_VERSION);
+  CHECK(library.code().abi().filter_step != nullptr);
+  CHECK(library.code().abi().reward_term != nullptr);
   CHECK(library.file() == kMixed + "/fixture/libfixture.so");
 }
 
@@ -51,9 +54,27 @@ TEST_CASE("a wrong ABI version is rejected naming the file and both versions", "
   CHECK(error.find("ABI " + std::to_string(LOCOMOD_PLUGIN_ABI_VERSION)) != std::string::npos);
 }
 
+TEST_CASE("a library built against ABI 4 (no struct_size, a reset that cannot refuse) still opens",
+          "[plugin_loader]") {
+  const PluginLibrary library = PluginLibrary::open(kCompat + "/fixture_abi4/libfixture_abi4.so");
+  CHECK(library.code().abi_version() == 4);
+  CHECK(std::string(library.code().abi().name) == "fixture_abi4");
+  CHECK(library.code().has_filter_reset());
+  CHECK(library.code().abi().filter_reset == nullptr);  // its reset has another type: reset() calls it
+  CHECK(library.code().abi().filter_step != nullptr);
+  CHECK(library.code().abi().reward_term != nullptr);
+}
+
+TEST_CASE("an ABI 5 descriptor shorter than the host's reads the fields it lacks as NULL", "[plugin_loader]") {
+  const PluginLibrary library = PluginLibrary::open(kCompat + "/fixture_short/libfixture_short.so");
+  CHECK(std::string(library.code().abi().name) == "fixture_short");
+  CHECK(library.code().abi().filter_step != nullptr);
+  CHECK(library.code().abi().reward_term == nullptr);  // past its struct_size, whatever follows in memory
+}
+
 TEST_CASE("a library of ABI 3 is told what ABI 4 moved into the manifest", "[plugin_loader]") {
   const std::string error = load_error(kMixed + "/fixture_old_abi/libfixture_old_abi.so");
-  CHECK(error.find("built for ABI 3, this locomod speaks ABI 4") != std::string::npos);
+  CHECK(error.find("built for ABI 3, this locomod speaks ABI 5 (and 4)") != std::string::npos);
   CHECK(error.find("manifest.json") != std::string::npos);
   CHECK(error.find("locomod_param()") != std::string::npos);
 }
@@ -84,6 +105,9 @@ TEST_CASE("descriptor_problem accepts a valid descriptor and names each broken f
   CHECK(problem([](LocomodPlugin& p) { p.name = nullptr; }).rfind("name:", 0) == 0);
   CHECK(problem([](LocomodPlugin& p) { p.name = "has space"; }).rfind("name:", 0) == 0);
   CHECK(problem([](LocomodPlugin& p) { p.abi_version = 2; }).rfind("abi_version:", 0) == 0);
+  CHECK(problem([](LocomodPlugin& p) { p.struct_size = 0; }).rfind("struct_size:", 0) == 0);
+  CHECK(problem([](LocomodPlugin& p) { p.struct_size = 1u << 20; }).rfind("struct_size:", 0) == 0);
+  CHECK(problem([](LocomodPlugin& p) { p.struct_size = sizeof(LocomodPlugin) + 64; }).empty());  // a newer plugin
   CHECK(problem([](LocomodPlugin& p) {
           p.filter_step = nullptr;
           p.filter_state_size = 8;

@@ -96,7 +96,7 @@ TEST_CASE("get of an unknown behaviour names the known ones", "[plugin_registry]
   const PluginRegistry registry = PluginRegistry::load_from({kPath});
   CHECK(registry.find("walk") == nullptr);
   CHECK_THROWS_WITH(registry.get("walk"),
-                    "unknown behaviour plugin 'walk' (loaded: fixture_on_path)");
+                    "unknown behaviour 'walk' (loaded: fixture_on_path)");
   CHECK(PluginRegistry::load_from({}).known_names() == "none");
 }
 
@@ -105,7 +105,7 @@ TEST_CASE("behaviours and their code stay valid when the registry is moved", "[p
   const Behaviour* before = first.find("fixture_on_path");
   const PluginRegistry moved = std::move(first);
   CHECK(moved.find("fixture_on_path") == before);
-  CHECK(std::string(before->code->name) == "fixture_on_path");
+  CHECK(std::string(before->code->abi().name) == "fixture_on_path");
 }
 
 TEST_CASE("a behaviour is found by its aliases too, its own name first", "[plugin_registry]") {

@@ -17,7 +17,8 @@ double code_term(const char* term, const LocomodRolloutMetrics* m, const Locomod
   (void)robot;
   return std::string(term) == "lateral" ? -locomod_param(p, "w_lateral") * m->lateral_m : 0.0;
 }
-const LocomodPlugin kCode = {LOCOMOD_PLUGIN_ABI_VERSION, "probe", 0, nullptr, nullptr, code_term};
+const locomod::PluginCode kCode = locomod::PluginCode::from_descriptor(
+    {LOCOMOD_PLUGIN_ABI_VERSION, sizeof(LocomodPlugin), "probe", 0, nullptr, nullptr, code_term});
 
 Behaviour probe() {
   Behaviour b;

@@ -1,22 +1,25 @@
-// What every shipped behaviour shares: it loads with its scene file, its reward is the sum of its
+// What every shipped behaviour shares: it loads with a scene of the tree, its reward is the sum of its
 // signed terms, and the common instability (core/plugin_reward.cpp) is capped and in radians.
 #include <catch2/catch.hpp>
 
+#include <filesystem>
 #include <string>
+
+#include "core/home.h"
 
 #include "tests/plugins/shipped_plugins.h"
 
 using namespace locomod;
 using namespace locomod::test;
 
-TEST_CASE("every shipped plugin loads cleanly with its scene file", "[shipped]") {
+TEST_CASE("every shipped plugin loads cleanly with a scene of environments/", "[shipped]") {
   CHECK(shipped_plugins().diagnostics().empty());
   CHECK(shipped_plugins().behaviours().size() == shipped_names().size());
   CHECK(shipped_names().size() >= 9);  // the paper's nine at least
   for (const std::string& name : shipped_names()) {
     INFO(name);
     REQUIRE(shipped_plugins().find(name) != nullptr);
-    CHECK(std::string(shipped(name).scene) == name + ".json");
+    CHECK(std::filesystem::is_regular_file(locomod::resolve_data_file(shipped(name).scene, "environments")));
   }
 }
 

@@ -11,6 +11,8 @@ target_link_libraries(test_server PRIVATE locomod_server locomod_test_main ZLIB:
 target_compile_definitions(test_server PRIVATE LOCOMOD_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # The end-to-end tests start the locomod executable (serve, worker, client commands).
 add_dependencies(test_server locomod_plugins locomod)
+get_property(plugin_fixtures GLOBAL PROPERTY LOCOMOD_PLUGIN_FIXTURES)  # test_plugin_isolation.cpp loads them
+add_dependencies(test_server ${plugin_fixtures})
 # The ROS bridge's own tests, and the hardware-in-the-loop sessions, where it is built.
 if(LOCOMOD_WITH_ROS)
   target_link_libraries(test_server PRIVATE locomod_ros_bridge)
