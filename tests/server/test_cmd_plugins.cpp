@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <cstdlib>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -36,4 +37,20 @@ TEST_CASE("locomod plugins prints one block per behaviour with its training defa
   CHECK_THAT(text, Catch::Contains("9 behaviour plugins loaded from"));
   CHECK_THAT(text, Catch::Contains("wall (advanced)") && Catch::Contains("inhibits direction,obstacle\n"));
   CHECK_THAT(text, Catch::Contains("base (base)") && Catch::Contains("inhibits none"));
+}
+
+TEST_CASE("locomod plugins --strict passes a clean set and fails on any plugin that did not load", "[cmd_plugins]") {
+  test::TempDir dir("cmd-plugins");
+  const std::string log = dir.path() + "/plugins.log";
+  CHECK(test::run_locomod({"plugins", "--strict"}, log) == 0);
+  // The crashing fixture: probed in a child, reported, and the shipped nine still listed.
+  setenv("LOCOMOD_PLUGIN_PATH", LOCOMOD_TEST_BINARY_DIR "/tests/plugins/fixtures/crashing", 1);
+  const int plain = test::run_locomod({"plugins"}, log);
+  const std::string listed = test::read_text(log);
+  const int strict = test::run_locomod({"plugins", "--strict"}, log);
+  unsetenv("LOCOMOD_PLUGIN_PATH");
+  CHECK(plain == 0);
+  CHECK_THAT(listed, Catch::Contains("9 behaviour plugins loaded from") && Catch::Contains("crashed with SIGSEGV"));
+  CHECK(strict == 1);
+  CHECK_THAT(test::read_text(log), Catch::Contains("1 behaviour folder did not load (--strict)"));
 }

@@ -43,6 +43,6 @@ TEST_CASE("a scene that is no valid scene is reported naming the manifest field"
   const PluginRegistry registry = PluginRegistry::load_from({kFixtures + "/bad_scene"}, checks);
   CHECK(registry.behaviours().empty());
   REQUIRE(registry.diagnostics().size() == 1);
-  CHECK(registry.diagnostics()[0].find("fixture_bad_scene/manifest.json: training.scene: ") == 0);
+  CHECK(registry.diagnostics()[0].find(kFixtures + "/bad_scene/fixture_bad_scene/manifest.json: training.scene: ") == 0);
   CHECK(registry.diagnostics()[0].find("field.json") != std::string::npos);
 }
