@@ -41,6 +41,9 @@ foreach(name ${plugin_names})
 endforeach()
 locomod_check_includes(NAME plugins DIR ${CMAKE_SOURCE_DIR}/plugins ALLOWED core TARGETS ${plugin_libraries})
 add_subdirectory(server)
+add_subdirectory(python)
+
+include(cmake/LocomodInstall.cmake)
 
 include(CTest)
 if(BUILD_TESTING)

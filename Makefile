@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 LOCOMOD = $(BUILD)/locomod
 
-.PHONY: deps build run test bench clean
+.PHONY: deps build run test bench package clean
 
 deps:
 	bash scripts/install-deps.sh
@@ -28,7 +28,11 @@ test: build
 # (hardware in the loop against in-process, and the runtime's timing at 60 Hz).
 bench: build
 	cmake --build $(BUILD) --target bench_sim bench_training bench_server_run bench_http_run bench_refusals_run \
-	  bench_robot_file_run bench_campaign bench_hil bench_deploy_timing
+	  bench_robot_file_run bench_campaign bench_hil bench_deploy_timing bench_python_threads
+
+# The Debian package (docs/install.md): $(BUILD)/locomod_<version>_<arch>.deb.
+package: build
+	cd $(BUILD) && cpack
 
 clean:
 	rm -rf $(BUILD)

@@ -1,4 +1,4 @@
-// Where locomod's data folders (robots/, environments/, weights/) are found.
+// Where locomod's data folders (robots/, environments/, weights/, jobs/) and plugins are found.
 #pragma once
 
 #include <string>
@@ -6,16 +6,31 @@
 
 namespace locomod {
 
-/// LOCOMOD_HOME when set, else the source tree this binary was built from.
+/// LOCOMOD_HOME when set; else, installed, <prefix>/share/locomod; else the source tree this
+/// binary was built from. The last place data is looked for (see data_search_path()).
 std::string locomod_home();
+
+/// Where the shipped behaviours are: <prefix>/lib/locomod/plugins installed, else the build's
+/// plugin folder.
+std::string plugin_home();
+
+/// The install prefix this code runs from (the folder above bin/ or lib/ that holds
+/// share/locomod), or "" when it runs from a build tree.
+std::string install_prefix();
+
+/// The folders a bare data name is looked for in, first match wins: the current folder, each
+/// entry of LOCOMOD_PATH (':'-separated), $XDG_DATA_HOME/locomod (~/.local/share/locomod), then
+/// locomod_home(). Users keep their own robots/, environments/, jobs/ and weights/ before the
+/// shipped ones.
+std::vector<std::string> data_search_path();
 
 /// `message` with every "<folder>/" (as given and with links resolved) removed, so that what a
 /// server answers names files as its tree does, not where this machine keeps that tree.
 std::string without_folder(std::string message, const std::string& folder);
 
-/// `name_or_path` itself when it names an existing file or contains a '/', else
-/// <home>/<folder>/<name_or_path>[.json]: lets commands take "obstacle" for
-/// environments/obstacle.json.
+/// `name_or_path` itself when it names an existing file or contains a '/', else the first
+/// <root>/<folder>/<name_or_path>[.json] over data_search_path() (the one under locomod_home()
+/// when none exists): lets commands take "obstacle" for environments/obstacle.json.
 std::string resolve_data_file(const std::string& name_or_path, const std::string& folder);
 
 /// Where a path written in a job, plan or other input file points: itself when absolute, else

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/behaviour_manifest.h"
+#include "core/home.h"
 #include "core/plugin_filter.h"
 #include "core/plugin_reward.h"
 
@@ -48,7 +49,7 @@ const RobotView& probe_robot() {
 }  // namespace
 
 std::vector<std::string> PluginRegistry::default_folders() {
-  std::vector<std::string> folders{LOCOMOD_BUILD_PLUGIN_DIR};
+  std::vector<std::string> folders{plugin_home()};
   if (const char* path = std::getenv("LOCOMOD_PLUGIN_PATH")) {
     std::stringstream list(path);
     std::string folder;

@@ -15,8 +15,8 @@ namespace locomod {
 /// point into libraries that stay open for the registry's life.
 class PluginRegistry {
  public:
-  /// The build's plugin folder (LOCOMOD_BUILD_PLUGIN_DIR), then each folder of the
-  /// colon-separated LOCOMOD_PLUGIN_PATH environment variable.
+  /// The shipped behaviours (plugin_home(): the build's plugin folder, or the installed one),
+  /// then each folder of the colon-separated LOCOMOD_PLUGIN_PATH environment variable.
   static PluginRegistry load_default();
   /// Each folder in the given order: the behaviour it is (it holds manifest.json), or the
   /// behaviours of its sub-folders, sorted by name; for a duplicate name the first one wins.

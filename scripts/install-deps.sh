@@ -9,6 +9,9 @@ packages=(
   nlohmann-json3-dev libspdlog-dev libcli11-dev catch2
   libcpp-httplib-dev libsqlite3-dev libhiredis-dev redis-server zlib1g-dev
   chromium
+  # The Python module (docs/python.md) and its tests; CPack's Debian package needs dpkg-dev's
+  # dpkg-shlibdeps (in build-essential).
+  python3-dev python3-pybind11 pybind11-dev python3-numpy python3-pytest
   # ROS 1 for `locomod run --bridge ros` and `locomod sim-robot` (docs/deploy.md); the build
   # leaves the bridge out where these are missing.
   ros-core libroscpp-dev libsensor-msgs-dev libros-rosgraph-msgs-dev libstd-msgs-dev

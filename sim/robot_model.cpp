@@ -210,7 +210,7 @@ RobotModel load_robot_model(const std::string& json_path) {
 std::string robot_file(const std::string& name_or_path) {
   const bool path = name_or_path.find('/') != std::string::npos ||
                     (name_or_path.size() > 5 && name_or_path.compare(name_or_path.size() - 5, 5, ".json") == 0);
-  return path ? name_or_path : locomod_home() + "/robots/" + name_or_path + ".json";
+  return path ? name_or_path : resolve_data_file(name_or_path, "robots");
 }
 
 const RobotModel& robot_model(const std::string& name_or_path) {

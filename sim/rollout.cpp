@@ -12,6 +12,17 @@
 
 namespace locomod::sim {
 
+RolloutStart draw_rollout_start(uint64_t seed, double com_noise_std) {
+  std::mt19937_64 rng(seed);
+  RolloutStart start;
+  start.warmup_steps = 300 + std::uniform_int_distribution<int>(1, 300)(rng);
+  if (com_noise_std > 0) {
+    std::normal_distribution<double> noise(0.0, com_noise_std);
+    for (int i = 0; i < 3; ++i) start.com_offset[i] = noise(rng);
+  }
+  return start;
+}
+
 RolloutResult run_rollout(const RobotModel& robot, const Scene& given_scene, Controller& controller,
                           const RolloutOptions& options) {
   // Only a randomised rollout copies its scene: the others run on the caller's as they always did.
@@ -28,17 +39,9 @@ RolloutResult run_rollout(const RobotModel& robot, const Scene& given_scene, Con
                                 " legs and " + std::to_string(robot.joint_count()) + " joints");
   ActivationSchedule activation(scene, options.events, controller);
 
-  // The seed fixes the CPG start phase (the original drew 300 + U{1..300} warm-up steps) and
-  // the centre-of-mass noise.
-  std::mt19937_64 rng(options.seed);
-  controller.reset(300 + std::uniform_int_distribution<int>(1, 300)(rng));
-  Eigen::Vector3d com_offset = Eigen::Vector3d::Zero();
-  if (scene.com_noise_std > 0) {
-    std::normal_distribution<double> noise(0.0, scene.com_noise_std);
-    for (int i = 0; i < 3; ++i) com_offset[i] = noise(rng);
-  }
-
-  RobotInScene robot_in_scene(robot, scene, com_offset, variation.robot);
+  const RolloutStart start = draw_rollout_start(options.seed, scene.com_noise_std);
+  controller.reset(start.warmup_steps);
+  RobotInScene robot_in_scene(robot, scene, start.com_offset, variation.robot);
   const int steps = static_cast<int>(std::lround(options.seconds / robot_in_scene.control_dt()));
 
   activation.start(controller);

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "core/controller.h"
 #include "core/types.h"
 #include "sim/robot_model.h"
@@ -43,6 +45,15 @@ struct RolloutResult {
   RolloutMetrics metrics{};
   std::string failure;
 };
+
+/// What a rollout's seed decides before its first step: the CPG's warm-up steps (its start
+/// phase; the original drew 300 + U{1..300}) and the body's centre-of-mass offset (the scene's
+/// noise). Anything that steps a robot itself (the Python module's Env) draws the same.
+struct RolloutStart {
+  int warmup_steps = 0;
+  Eigen::Vector3d com_offset = Eigen::Vector3d::Zero();
+};
+RolloutStart draw_rollout_start(uint64_t seed, double com_noise_std);
 
 /// Runs one rollout. Deterministic: the same robot, scene, controller state and options give
 /// bit-identical metrics on any thread. A physics blow-up ends it with metrics.failed = 1.

@@ -8,7 +8,7 @@ target_compile_definitions(locomod_test_main PUBLIC
   LOCOMOD_TEST_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared"
   LOCOMOD_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}")
 
-foreach(layer build core sim plugins server fuzz browser)
+foreach(layer build core sim plugins server fuzz browser python package)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

@@ -8,6 +8,7 @@
 
 #include "server/campaigns/campaign_runner.h"
 #include "server/cli/commands.h"
+#include "server/cli/data_path.h"
 #include "server/cli/eval_limit_options.h"
 #include "server/cli/progress_line.h"
 #include "server/cli/stop_signals.h"
@@ -91,7 +92,7 @@ void register_campaign(CLI::App& app) {
       "campaign", "Run a campaign: training jobs, derived weight sets and their dependencies (docs/campaigns.md)");
   cmd->add_option("file", o->file, "Campaign file (JSON, \"format\": \"locomod.campaign\")")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->transform(data_file());
   cmd->add_option("--out", o->out, "Output folder: a folder per step (default: out/campaigns/<name>)");
   cmd->add_option("--workers", o->workers, "Worker threads (default: one per core)")->check(CLI::Range(0, 1024));
   cmd->add_option("--jobs", o->jobs, "Training jobs side by side (default: as many as workers)")

@@ -9,6 +9,7 @@
 #include "core/json_intake.h"
 #include "core/plugin_registry.h"
 #include "server/cli/commands.h"
+#include "server/cli/data_path.h"
 #include "server/cli/eval_limit_options.h"
 #include "server/evaluation/evaluation_output.h"
 #include "server/evaluation/evaluation_table.h"
@@ -87,7 +88,7 @@ void register_eval(CLI::App& app) {
       app.add_subcommand("eval", "Evaluate a controller over scenes, seeds and parameter sweeps; write reports");
   cmd->add_option("plan", a->plan, "Evaluation plan (JSON, format locomod.eval); see docs/evaluation.md")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->transform(data_file());
   cmd->add_option("--out", a->out, "Output folder (default: out/eval/<plan name>)");
   cmd->add_option("--robot", a->robot, "Robot name (robots/NAME.json) or robot file, instead of the plan's \"robot\"");
   cmd->add_option("--workers", a->workers, "Worker threads (default: one per core)")->check(CLI::Range(0, 1024));

@@ -5,16 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "core/metrics_json.h"
 #include "core/plugin_registry.h"
 #include "server/cli/commands.h"
 #include "server/cli/option_checks.h"
-#include "server/execution/controller_assembly.h"
-#include "server/execution/rollout_service.h"
+#include "server/execution/rollout_request.h"
 #include "sim/recorder.h"
-#include "sim/robot_model.h"
-#include "sim/rollout.h"
-#include "sim/scene_loader.h"
 
 namespace locomod::cli {
 namespace {
@@ -22,12 +17,9 @@ namespace {
 constexpr double kMaxSeconds = 3600;  // an hour of simulated time: longer is a typo
 
 struct RolloutArgs {
-  std::string robot = sim::kDefaultRobot;
-  std::string scene, controller, record;
-  std::vector<std::string> modules, sets, removals;
-  double seconds = 6;
-  uint64_t seed = 0;
-  bool stop_at_goal = false;
+  RolloutRequest request;
+  std::vector<std::string> sets, removals;
+  std::string record;
   bool json = false;
 };
 
@@ -40,9 +32,9 @@ sim::ModuleEvent parse_removal(const std::string& arg) {
   return {t, sim::ModuleEvent::Action::Remove, arg.substr(0, at)};
 }
 
-void print_human(const sim::Scene& scene, const ScoredRollout& r) {
+void print_human(const std::string& scene, const ScoredRollout& r) {
   const RolloutMetrics& m = r.metrics;
-  std::printf("scene %s, %.2f s (%d steps)%s\n", scene.name.c_str(), m.duration_s, m.steps, m.failed ? ", FAILED" : "");
+  std::printf("scene %s, %.2f s (%d steps)%s\n", scene.c_str(), m.duration_s, m.steps, m.failed ? ", FAILED" : "");
   if (!r.failure.empty()) std::printf("failure: %s\n", r.failure.c_str());
   std::printf("distance %.3f m, lateral %.3f m, heading change %.1f deg, heading error %.1f deg\n", m.distance_m,
               m.lateral_m, m.heading_change_deg, m.heading_error_deg);
@@ -56,44 +48,27 @@ void print_human(const sim::Scene& scene, const ScoredRollout& r) {
               m.final_position[2], m.reached_goal ? "yes" : "no", m.fell ? "yes" : "no");
 }
 
-void run(const RolloutArgs& a) {
-  const sim::RobotModel& robot = sim::robot_model(a.robot);
-  sim::SceneOverrides overrides;
-  for (const std::string& s : a.sets) overrides.insert(sim::parse_scene_override(s));
-  const sim::Scene scene = sim::load_scene(a.scene, overrides, robot.scene_variables());
-  const PluginRegistry plugins = PluginRegistry::load_default();
-  const ControllerSpec spec = read_controller_spec(a.controller, a.modules);
-  warn_other_robot(spec, robot.config.name);
-  const AssembledController assembled = make_controller(spec, plugins, robot.layout);
-  sim::RolloutOptions options;
-  options.seconds = a.seconds;
-  options.seed = a.seed;
-  options.stop_at_goal = a.stop_at_goal;
-  for (const std::string& r : a.removals) options.events.push_back(parse_removal(r));
+void run(RolloutArgs a) {
+  for (const std::string& s : a.sets) a.request.overrides.insert(sim::parse_scene_override(s));
+  for (const std::string& r : a.removals) a.request.removals.push_back(parse_removal(r));
   sim::Recorder recorder;
-  if (!a.record.empty()) options.recorder = &recorder;
-
-  const ScoredRollout r = run_scored_rollout(assembled, robot, scene, options);
+  const RequestedRollout r = run_rollout_request(a.request, PluginRegistry::load_default(),
+                                                 a.record.empty() ? nullptr : &recorder);
   if (!a.record.empty()) {
     std::ofstream out(a.record);
     out << recorder.to_json().dump() << "\n";
     if (!out) throw std::runtime_error(a.record + ": cannot write the recording");
   }
-  const nlohmann::json rewards = rewards_json(r);
   if (a.json) {
-    nlohmann::json j = to_json(r.metrics);
-    j["failure"] = r.failure;
-    j["scene"] = scene.name;
-    j["seed"] = a.seed;
-    j["rewards"] = rewards;
-    std::printf("%s\n", j.dump().c_str());
-  } else {
-    print_human(scene, r);
-    for (const auto& [name, reward] : rewards.items()) {
-      std::string terms;
-      for (const auto& [term, value] : reward["terms"].items()) terms += (terms.empty() ? "" : ", ") + term + " " + std::to_string(value.get<double>());
-      std::printf("reward of %s %.4f (%s)\n", name.c_str(), reward["total"].get<double>(), terms.c_str());
-    }
+    std::printf("%s\n", r.to_json().dump().c_str());
+    return;
+  }
+  print_human(r.scene, r.result);
+  const nlohmann::json rewards = rewards_json(r.result);
+  for (const auto& [name, reward] : rewards.items()) {
+    std::string terms;
+    for (const auto& [term, value] : reward["terms"].items()) terms += (terms.empty() ? "" : ", ") + term + " " + std::to_string(value.get<double>());
+    std::printf("reward of %s %.4f (%s)\n", name.c_str(), reward["total"].get<double>(), terms.c_str());
   }
 }
 
@@ -103,21 +78,21 @@ void register_rollout(CLI::App& app) {
   auto args = std::make_shared<RolloutArgs>();
   CLI::App* cmd = app.add_subcommand("rollout", "Run one rollout of a controller in a scene and print its metrics and "
                                                 "each behaviour's reward with its terms");
-  cmd->add_option("--robot", args->robot, "Robot name (robots/NAME.json) or robot file (default morf)");
-  cmd->add_option("--scene", args->scene, "Scene file, or a bare name looked up in environments/ (\"obstacle\")")
+  cmd->add_option("--robot", args->request.robot, "Robot name (robots/NAME.json) or robot file (default morf)");
+  cmd->add_option("--scene", args->request.scene, "Scene file, or a bare name looked up in environments/ (\"obstacle\")")
       ->required();
-  cmd->add_option("--controller", args->controller,
+  cmd->add_option("--controller", args->request.controller,
                   "Controller file, or one weight set used as the base (locomod format or an original RL_job_*.json)")
       ->required();
-  cmd->add_option("--module", args->modules, "Add a module weight set (its behaviour names the plugin); repeatable");
-  cmd->add_option("--seconds", args->seconds, "Simulated seconds (default 6)")->check(positive_up_to(kMaxSeconds));
-  cmd->add_option("--seed", args->seed, "Seed of the CPG start phase and the centre-of-mass noise (default 0)")
+  cmd->add_option("--module", args->request.modules, "Add a module weight set (its behaviour names the plugin); repeatable");
+  cmd->add_option("--seconds", args->request.seconds, "Simulated seconds (default 6)")->check(positive_up_to(kMaxSeconds));
+  cmd->add_option("--seed", args->request.seed, "Seed of the CPG start phase and the centre-of-mass noise (default 0)")
       ->check(seed_value());
   cmd->add_option("--set", args->sets, "Override a scene parameter, name=value; repeatable");
   cmd->add_option("--record", args->record, "Write every control step (poses, joint targets and positions, module contributions) to this JSON file; `locomod view` replays it");
   cmd->add_option("--remove-module", args->removals,
                   "Remove a module at a time, NAME@SECONDS (a sensor fault); repeatable");
-  cmd->add_flag("--stop-at-goal", args->stop_at_goal, "End the rollout when the body reaches the scene's goal region");
+  cmd->add_flag("--stop-at-goal", args->request.stop_at_goal, "End the rollout when the body reaches the scene's goal region");
   cmd->add_flag("--json", args->json, "Print one JSON object with every metric and, under \"rewards\", each behaviour's reward and terms");
   cmd->callback([args] { run(*args); });
 }

@@ -8,6 +8,7 @@
 #include "core/atomic_file.h"
 #include "core/learning_curve.h"
 #include "server/cli/commands.h"
+#include "server/cli/data_path.h"
 #include "server/cli/progress_line.h"
 #include "server/execution/local_pool.h"
 #include "server/execution/rollout_task.h"
@@ -119,7 +120,7 @@ void register_train(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("train", "Learn a behaviour with PI^BB: base controller or a module on top of it");
   cmd->add_option("job", o->job_file, "Job file (JSON): {\"behaviour\": \"base\"} is the smallest; see docs/training.md")
       ->required()
-      ->check(CLI::ExistingFile);
+      ->transform(data_file());
   cmd->add_option("--runs", o->runs, "Independent runs with derived seeds (run 1 keeps the job's seed)")
       ->check(CLI::Range(1, 1000));
   cmd->add_option("--workers", o->workers, "Worker threads (default: one per core)")->check(CLI::Range(0, 1024));

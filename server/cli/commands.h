@@ -6,6 +6,7 @@
 
 namespace locomod::cli {
 
+void register_home(CLI::App& app);     // where data and plugins are found
 void register_plugins(CLI::App& app);
 void register_rollout(CLI::App& app);
 void register_bench(CLI::App& app);

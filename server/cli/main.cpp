@@ -8,6 +8,7 @@ int main(int argc, char** argv) {
   CLI::App app{"locomod: learn and run modular CPG-RBF locomotion controllers in Bullet"};
   app.require_subcommand(1);
   app.set_version_flag("--version", LOCOMOD_VERSION);
+  locomod::cli::register_home(app);
   locomod::cli::register_plugins(app);
   locomod::cli::register_rollout(app);
   locomod::cli::register_bench(app);

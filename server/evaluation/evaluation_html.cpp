@@ -17,7 +17,11 @@ constexpr const char* kLibraryCss = "node_modules/uplot/dist/uPlot.min.css";
 
 }  // namespace
 
-std::string default_web_folder() { return locomod_home() + "/server/evaluation/web"; }
+std::string default_web_folder() {
+  // Installed, the pages lie in share/locomod/web; in a source tree, beside this code.
+  const std::string installed = locomod_home() + "/web";
+  return std::filesystem::is_directory(installed) ? installed : locomod_home() + "/server/evaluation/web";
+}
 
 std::string read_web_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -73,3 +73,11 @@ add_custom_target(bench_launch_hil
   DEPENDS locomod locomod_plugins
   USES_TERMINAL
   COMMENT "roslaunch of launch/morf_hil.launch: MORF on the primitive course to the goal")
+
+# Rollouts from two Python threads against one (docs/python.md): the GIL released.
+if(TARGET locomod_python)
+  add_custom_target(bench_python_threads
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python
+            ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_python_threads.py 8
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DEPENDS locomod_python USES_TERMINAL)
+endif()

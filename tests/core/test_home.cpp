@@ -48,3 +48,33 @@ TEST_CASE("messages can name files relative to a folder") {
   CHECK(without_folder("/some/home/a.json", "/some/./home") == "a.json");
   CHECK(without_folder("/other/home/a.json", "/some/home") == "/other/home/a.json");
 }
+
+TEST_CASE("data is looked for in the current folder, LOCOMOD_PATH, the XDG data home, then the home") {
+  setenv("LOCOMOD_PATH", "/lab/a::/lab/b", 1);
+  setenv("XDG_DATA_HOME", "/xdg", 1);
+  setenv("LOCOMOD_HOME", "/shipped", 1);
+  CHECK(data_search_path() == std::vector<std::string>{".", "/lab/a", "/lab/b", "/xdg/locomod", "/shipped"});
+  unsetenv("XDG_DATA_HOME");
+  setenv("HOME", "/home/user", 1);
+  unsetenv("LOCOMOD_PATH");
+  CHECK(data_search_path() == std::vector<std::string>{".", "/home/user/.local/share/locomod", "/shipped"});
+  unsetenv("LOCOMOD_HOME");
+}
+
+TEST_CASE("a user's data folder comes before the shipped one for bare names") {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::temp_directory_path() / ("locomod_test_search_" + std::to_string(::getpid()));
+  fs::create_directories(root / "environments");
+  std::ofstream(root / "environments" / "obstacle.json") << "{}";
+  setenv("LOCOMOD_PATH", root.c_str(), 1);
+  CHECK(resolve_data_file("obstacle", "environments") == (root / "environments" / "obstacle.json").string());
+  // Not there: the shipped one, as before.
+  CHECK(resolve_data_file("base", "environments") == std::string(LOCOMOD_DEFAULT_HOME) + "/environments/base.json");
+  unsetenv("LOCOMOD_PATH");
+  fs::remove_all(root);
+}
+
+TEST_CASE("run from a build tree, locomod uses the source tree and the build's plugins") {
+  CHECK(install_prefix().empty());
+  CHECK(plugin_home() == LOCOMOD_BUILD_PLUGIN_DIR);
+}

@@ -1,0 +1,41 @@
+"""locomod.Env driven by locomod.Controller from Python walks as the in-process rollout does."""
+import numpy as np
+import pytest
+
+from conftest import locomod
+
+
+def test_the_base_controller_fed_from_python_matches_the_rollout():
+    env = locomod.Env("morf", "base", seconds=10)
+    controller = locomod.Controller("weights/morf/base.json", robot="morf")
+    seed = 5
+    frame, info = env.reset(seed)
+    controller.reset(seed)
+    truncated = terminated = False
+    steps = 0
+    while not (terminated or truncated):
+        frame, reward, terminated, truncated, info = env.step(controller.step(frame))
+        steps += 1
+    assert not terminated, info["failure"]
+    walked = env.metrics()["distance_m"]
+    expected = locomod.rollout("weights/morf/base.json", "base", seconds=10, seed=seed)["distance_m"]
+    assert expected > 0.5
+    assert walked == pytest.approx(expected, rel=0.01)
+    assert steps == round(10 / env.control_dt)
+
+
+def test_wrong_target_count_is_refused():
+    env = locomod.Env("quad", "base")
+    env.reset(0)
+    with pytest.raises(ValueError, match="targets, robot 'quad' has 12 joints"):
+        env.step(np.zeros(5))
+
+
+def test_robots_scenes_and_weights_as_objects():
+    robot = locomod.robot("morf")
+    assert (robot.legs, robot.joints) == (6, 18)
+    assert len(robot.joint_names) == 18
+    w = locomod.weights("weights/morf/base.json")
+    assert w.behaviour == "base" and w.weights.shape == (60,)
+    scene = locomod.scene("obstacle", set={"plate_height": 0.05})
+    assert scene.parameters["plate_height"] == 0.05
