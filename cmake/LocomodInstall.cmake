@@ -27,6 +27,7 @@ install(FILES ${web}/node_modules/three/build/three.core.js ${web}/node_modules/
         DESTINATION ${LOCOMOD_INSTALL_SHARE}/web/node_modules/three/build OPTIONAL)
 install(FILES ${web}/node_modules/three/examples/jsm/controls/OrbitControls.js
         DESTINATION ${LOCOMOD_INSTALL_SHARE}/web/node_modules/three/examples/jsm/controls OPTIONAL)
+install(FILES README.md docs/install.md docs/python.md docs/plugins.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES core/plugin_api.h plugins/common/plugin_kit.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/locomod)
 
 configure_package_config_file(cmake/locomodConfig.cmake.in ${CMAKE_BINARY_DIR}/locomodConfig.cmake
@@ -35,13 +36,17 @@ write_basic_package_version_file(${CMAKE_BINARY_DIR}/locomodConfigVersion.cmake 
 install(FILES ${CMAKE_BINARY_DIR}/locomodConfig.cmake ${CMAKE_BINARY_DIR}/locomodConfigVersion.cmake
         cmake/locomod_add_behaviour.cmake DESTINATION ${LOCOMOD_INSTALL_CMAKE})
 
-# systemd units: the server, and one worker per instance name (locomod-worker@1 ...).
-set(LOCOMOD_INSTALLED_BIN ${CMAKE_INSTALL_FULL_BINDIR}/locomod)
-foreach(unit locomod-serve.service locomod-worker@.service)
-  configure_file(packaging/${unit}.in ${CMAKE_BINARY_DIR}/packaging/${unit} @ONLY)
-  install(FILES ${CMAKE_BINARY_DIR}/packaging/${unit} DESTINATION lib/systemd/system)
-endforeach()
-install(FILES packaging/locomod.default DESTINATION ${CMAKE_INSTALL_SYSCONFDIR}/default RENAME locomod)
+# systemd units: the server, and one worker per instance name (locomod-worker@1 ...). Written at
+# install time, so that they name the binary under the prefix installed to (CPack's /usr too).
+install(CODE "
+  set(LOCOMOD_INSTALLED_BIN \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}/locomod\")
+  set(LOCOMOD_INSTALLED_DOC \"\${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_DOCDIR}\")
+  foreach(unit locomod-serve.service locomod-worker@.service)
+    configure_file(${CMAKE_SOURCE_DIR}/packaging/\${unit}.in ${CMAKE_BINARY_DIR}/packaging/\${unit} @ONLY)
+  endforeach()")
+install(FILES ${CMAKE_BINARY_DIR}/packaging/locomod-serve.service ${CMAKE_BINARY_DIR}/packaging/locomod-worker@.service
+        DESTINATION lib/systemd/system)
+install(FILES packaging/locomod.default DESTINATION /etc/default RENAME locomod)
 
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME locomod)

@@ -17,6 +17,9 @@ set_target_properties(locomod_python PROPERTIES OUTPUT_NAME locomod LIBRARY_OUTP
 target_include_directories(locomod_python PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(locomod_python PRIVATE locomod_server)
 add_dependencies(locomod_python locomod_plugins)
+# A front end like the command line: the rooms it uses, and nothing of the job server.
+locomod_check_includes(NAME python DIR ${CMAKE_CURRENT_SOURCE_DIR} ALLOWED execution training evaluation sim core
+                       TARGETS locomod_python)
 set(LOCOMOD_WITH_PYTHON ON PARENT_SCOPE)
 # Debian's own place for Python modules, whichever Python 3 it is.
 install(TARGETS locomod_python LIBRARY DESTINATION lib/python3/dist-packages)
