@@ -4,9 +4,10 @@
 # reach: `robot check`, the README's main job (train base-from-stance, eval), `serve` answering
 # /health, and a behaviour built from an empty folder with find_package(locomod) +
 # locomod_add_behaviour that `plugins` lists and `train` trains.
-# Usage: package_test.sh BUILD_DIR
+# Usage: package_test.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
 build="$(cd "$1" && pwd)"
+src="$(cd "$2" && pwd)"
 scratch="$(mktemp -d)"
 trap 'kill $(jobs -p) 2>/dev/null; wait 2>/dev/null; rm -rf "$scratch"' EXIT
 step() { echo "== $*"; }
@@ -39,7 +40,11 @@ step "main job"
 "$L" eval plans/base.json --out out/eval/base > eval.txt
 cat eval.txt
 test -s out/eval/base/report.html
-grep -q "No plots" out/eval/base/report.html && { echo "report.html without its plotting library"; exit 1; }
+# The page inlines uPlot wherever npm installed it into the tree the package was built from.
+if [ -f "$src/server/evaluation/web/node_modules/uplot/dist/uPlot.iife.min.js" ] &&
+   grep -q "No plots" out/eval/base/report.html; then
+  echo "report.html lacks the plotting library the package should carry"; exit 1
+fi
 
 step "serve"
 port=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
