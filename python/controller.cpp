@@ -6,7 +6,7 @@
 #include "python/bindings.h"
 #include "python/sensor_frame.h"
 #include "python/shared_plugins.h"
-#include "server/execution/controller_assembly.h"
+#include "sim/controller_assembly.h"
 #include "sim/rollout.h"
 
 namespace py = pybind11;
@@ -21,7 +21,7 @@ class PythonController {
       : controller_(make_controller(read_controller_spec(file, modules), *shared_plugins(),
                                     sim::robot_model(robot).layout)
                         .controller) {}
-  void reset(uint64_t seed) { controller_.reset(sim::draw_rollout_start(seed, 0).warmup_steps); }
+  void reset(uint64_t seed) { controller_.reset(sim::start_draws(seed, 0).warmup_steps); }
   py::array_t<double> step(const py::dict& frame) {
     const JointTargets& t = controller_.step(dict_to_frame(frame));
     return py::array_t<double>(t.size(), t.data());

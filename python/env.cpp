@@ -30,7 +30,7 @@ class Env {
         max_steps_(seconds > 0 ? static_cast<int>(std::lround(seconds * robot_.config.physics.controller_rate_hz)) : 0) {}
 
   py::tuple reset(uint64_t seed) {
-    const sim::RolloutStart start = sim::draw_rollout_start(seed, scene_.com_noise_std);
+    const sim::StartDraws start = sim::start_draws(seed, scene_.com_noise_std);
     world_ = std::make_unique<sim::RobotInScene>(robot_, scene_, start.com_offset);
     tracker_.emplace(scene_);
     switches_ = py::list();

@@ -11,16 +11,28 @@
 #include "sim/robot_in_scene.h"
 
 namespace locomod::sim {
+namespace {
 
-RolloutStart draw_rollout_start(uint64_t seed, double com_noise_std) {
+void require_fit(const Controller& controller, const RobotModel& robot) {
+  if (controller.layout().leg_count() == robot.leg_count() && controller.layout().joint_count() == robot.joint_count())
+    return;
+  throw std::invalid_argument("rollout: the controller drives " + std::to_string(controller.layout().leg_count()) +
+                              " legs of " + std::to_string(controller.layout().joints_per_leg()) + " joints, robot '" +
+                              robot.config.name + "' has " + std::to_string(robot.leg_count()) + " legs and " +
+                              std::to_string(robot.joint_count()) + " joints");
+}
+
+}  // namespace
+
+StartDraws start_draws(uint64_t seed, double com_noise_std) {
   std::mt19937_64 rng(seed);
-  RolloutStart start;
-  start.warmup_steps = 300 + std::uniform_int_distribution<int>(1, 300)(rng);
+  StartDraws d;
+  d.warmup_steps = 300 + std::uniform_int_distribution<int>(1, 300)(rng);
   if (com_noise_std > 0) {
     std::normal_distribution<double> noise(0.0, com_noise_std);
-    for (int i = 0; i < 3; ++i) start.com_offset[i] = noise(rng);
+    for (int i = 0; i < 3; ++i) d.com_offset[i] = noise(rng);
   }
-  return start;
+  return d;
 }
 
 RolloutResult run_rollout(const RobotModel& robot, const Scene& given_scene, Controller& controller,
@@ -31,15 +43,9 @@ RolloutResult run_rollout(const RobotModel& robot, const Scene& given_scene, Con
   if (options.randomise.any()) varied = varied_scene(given_scene, variation);
   const Scene& scene = varied ? *varied : given_scene;
 
-  if (controller.layout().leg_count() != robot.leg_count() ||
-      controller.layout().joint_count() != robot.joint_count())
-    throw std::invalid_argument("rollout: the controller drives " + std::to_string(controller.layout().leg_count()) +
-                                " legs of " + std::to_string(controller.layout().joints_per_leg()) +
-                                " joints, robot '" + robot.config.name + "' has " + std::to_string(robot.leg_count()) +
-                                " legs and " + std::to_string(robot.joint_count()) + " joints");
+  require_fit(controller, robot);
   ActivationSchedule activation(scene, options.events, controller);
-
-  const RolloutStart start = draw_rollout_start(options.seed, scene.com_noise_std);
+  const StartDraws start = start_draws(options.seed, scene.com_noise_std);
   controller.reset(start.warmup_steps);
   RobotInScene robot_in_scene(robot, scene, start.com_offset, variation.robot);
   const int steps = static_cast<int>(std::lround(options.seconds / robot_in_scene.control_dt()));

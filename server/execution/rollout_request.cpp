@@ -1,7 +1,7 @@
 #include "server/execution/rollout_request.h"
 
 #include "core/metrics_json.h"
-#include "server/execution/controller_assembly.h"
+#include "sim/controller_assembly.h"
 
 namespace locomod {
 
