@@ -79,9 +79,11 @@ cat > sway/sway/sway.c <<'C'
 
 typedef struct { double gain; } State;
 
-static void filter_reset(void* state, const LocomodParams* p, const LocomodRobot* robot) {
+static int filter_reset(void* state, const LocomodParams* p, const LocomodRobot* robot, LocomodMessage* refusal) {
   (void)robot;
+  (void)refusal;
   LK_READ((State*)state, p, gain);
+  return 0;
 }
 
 static void filter_step(void* state, const LocomodRobot* robot, const LocomodSensorFrame* frame, double activation,
@@ -91,7 +93,8 @@ static void filter_step(void* state, const LocomodRobot* robot, const LocomodSen
     signal[leg] = activation * lk_clip(s->gain * frame->roll * robot->legs[leg].side, -0.5, 0.5);
 }
 
-static const LocomodPlugin plugin = {LOCOMOD_PLUGIN_ABI_VERSION, "sway", sizeof(State), filter_reset, filter_step, 0};
+static const LocomodPlugin plugin = {LOCOMOD_PLUGIN_HEADER, .name = "sway", .filter_state_size = sizeof(State),
+                                     .filter_reset = filter_reset, .filter_step = filter_step};
 
 LK_EXPORT const LocomodPlugin* LOCOMOD_PLUGIN_ENTRY(void) { return &plugin; }
 C
