@@ -56,6 +56,37 @@ void split_listen(const std::string& listen, std::string& host, int& port) {
   }
 }
 
+/// Where the rollouts run, and what GET /workers tells of the workers (Redis only).
+struct Workers {
+  std::shared_ptr<Executor> executor;
+  std::function<nlohmann::json()> heartbeats;
+};
+
+Workers make_workers(const ServeOptions& o, const std::shared_ptr<const PluginRegistry>& plugins) {
+  if (o.redis.empty()) return {std::make_shared<LocalPool>(plugins, o.workers), {}};
+  auto redis = std::make_shared<RedisExecutor>(o.redis);
+  return {redis, [redis] {
+            nlohmann::json out = nlohmann::json::array();
+            for (const WorkerHeartbeat& w : redis->heartbeats())
+              out.push_back({{"name", w.name}, {"last_seen", w.last_seen}, {"alive", w.alive}});
+            return out;
+          }};
+}
+
+/// Serves until a stop signal, which ends the event streams at once and then the API.
+void serve_until_stopped(HttpApi& api, EventHub& events, const StopSignals& signals) {
+  std::thread waiter([&] {
+    const int sig = signals.wait();
+    spdlog::info("locomod serve: signal {}, stopping (unfinished jobs resume on the next start)", sig);
+    events.close();
+    api.stop();
+  });
+  api.serve();
+  // serve() also returns when listening fails; make the waiter return in every case.
+  kill(getpid(), SIGTERM);
+  waiter.join();
+}
+
 void serve(ServeOptions o) {
   if (o.token.empty()) {
     if (const char* env = std::getenv("LOCOMOD_TOKEN")) o.token = env;
@@ -71,20 +102,8 @@ void serve(ServeOptions o) {
   mallopt(M_ARENA_MAX, static_cast<int>(std::max(2u, std::thread::hardware_concurrency())));
 
   auto plugins = std::make_shared<const PluginRegistry>(PluginRegistry::load_default());
-  std::shared_ptr<Executor> executor;
-  std::function<nlohmann::json()> heartbeats;
-  if (o.redis.empty()) {
-    executor = std::make_shared<LocalPool>(plugins, o.workers);
-  } else {
-    auto redis = std::make_shared<RedisExecutor>(o.redis);
-    heartbeats = [redis] {
-      nlohmann::json out = nlohmann::json::array();
-      for (const WorkerHeartbeat& w : redis->heartbeats())
-        out.push_back({{"name", w.name}, {"last_seen", w.last_seen}, {"alive", w.alive}});
-      return out;
-    };
-    executor = redis;
-  }
+  const Workers workers = make_workers(o, plugins);
+  const std::shared_ptr<Executor>& executor = workers.executor;
   JobServiceOptions so;
   so.data_dir = o.data;
   so.max_running = o.max_running;
@@ -104,7 +123,7 @@ void serve(ServeOptions o) {
   services.evals = &evals;
   services.campaigns = &campaigns;
   services.events = &events;
-  services.worker_heartbeats = heartbeats;
+  services.worker_heartbeats = workers.heartbeats;
   o.http.connections.header_timeout = std::chrono::seconds(o.header_timeout_s);
   o.http.connections.keep_alive_timeout = std::chrono::seconds(o.keep_alive_timeout_s);
   HttpApi api(services, o.token, o.http);
@@ -112,16 +131,7 @@ void serve(ServeOptions o) {
   spdlog::info("locomod serve: listening on http://{}:{} (data {}, {}{})", host, port, o.data,
                o.redis.empty() ? "local pool of " + std::to_string(executor->workers()) + " workers" : "redis " + o.redis,
                o.token.empty() ? ", no token: loopback only" : ", bearer token required");
-  std::thread waiter([&] {
-    const int sig = signals.wait();
-    spdlog::info("locomod serve: signal {}, stopping (unfinished jobs resume on the next start)", sig);
-    events.close();  // ends the open event streams at once
-    api.stop();
-  });
-  api.serve();
-  // serve() also returns when listening fails; make the waiter return in every case.
-  kill(getpid(), SIGTERM);
-  waiter.join();
+  serve_until_stopped(api, events, signals);
 }
 
 }  // namespace

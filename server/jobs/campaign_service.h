@@ -1,15 +1,12 @@
 // Campaigns on the job server: each step becomes a job of the JobService once the steps it
-// needs are done, with their best weights inline. A step's job id follows from the campaign's
+// needs are done, with their best weights inline. A step's job (or evaluation) id follows from the campaign's
 // and the step's, so a restarted server neither loses nor repeats a step.
 #pragma once
 
-#include <condition_variable>
 #include <map>
-#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 
 #include "server/campaigns/campaign.h"
 #include "server/jobs/campaign_store.h"
@@ -19,11 +16,15 @@ namespace locomod {
 
 class EvalService;
 
-/// The id of the job that trains `step` of campaign `campaign` (is_job_id's form).
+/// The id of the job that trains `step` of campaign `campaign`: a job id (is_id), bare for a
+/// campaign stored with a bare id, so that its steps' jobs are found again.
 std::string step_job_id(const std::string& campaign, const std::string& step);
+/// The same for the evaluation of an evaluation step.
+std::string step_eval_id(const std::string& campaign, const std::string& step);
 
-/// Owns the campaigns table and a thread that moves every running campaign on: it submits the
-/// jobs whose inputs are done and marks campaigns done or failed. Campaigns left running by an
+/// Owns the campaigns table and a lane on the job service's pool that moves a running campaign on
+/// (submits the steps whose inputs are done, marks the campaign done or failed) when it is
+/// submitted and whenever a job or evaluation leaves the pool. Campaigns left running by an
 /// earlier process go on when the service starts.
 class CampaignService {
  public:
@@ -46,27 +47,42 @@ class CampaignService {
   bool remove(const std::string& id);
 
  private:
+  /// A step as GET /campaigns/{id} shows it; an empty state: not started ("waiting" or "skipped").
+  struct StepView {
+    std::string state, error;
+    nlohmann::json job, eval;
+  };
   const Campaign& campaign(const StoredCampaign& stored);
   /// A submitted campaign is checked whole (`check_costs`); one read back is not, so that a
   /// step that cannot run under this server's limits fails as it starts, saying why.
   Campaign parse(const nlohmann::json& file, bool check_costs) const;
-  /// One pass over a running campaign: submits what is ready, records an end. Returns its status.
+  /// One pass over a campaign: with `submit_ready`, submits what is ready and records an end.
+  /// Returns its status. Call with mutex_ held.
   nlohmann::json advance(const StoredCampaign& stored, bool submit_ready);
+  /// The step's state from its job or evaluation, submitting it first when `ready`.
+  StepView step(const StoredCampaign& stored, const Campaign& c, const CampaignStep& s, bool inputs_done, bool ready);
+  StepView job_step(const StoredCampaign& stored, const Campaign& c, const CampaignStep& s, bool ready);
+  StepView eval_step(const StoredCampaign& stored, const CampaignStep& s, bool ready);
+  /// Stores the campaign's end once nothing of it is busy; returns its state and error.
+  std::pair<std::string, std::string> conclude(const StoredCampaign& stored, bool over, int done, size_t steps,
+                                               const std::string& failures);
   nlohmann::json output(const std::string& campaign_id, const Campaign& c, const std::string& step);
-  void drive();
+  /// The pool's run of a campaign: one pass that submits what is ready; returns why to try
+  /// again when there was no room to store.
+  std::optional<std::string> move_on(const std::string& id);
+  /// Queues a pass over every running campaign (one already queued is not queued twice).
+  void queue_running();
 
   JobService& jobs_;
   EvalService* evals_;
   std::string data_dir_;
   CampaignStore store_;
-  std::mutex mutex_;  // guards parsed_, refused_, stopping_; held while a campaign is advanced
+  std::mutex mutex_;  // guards parsed_ and refused_; held while a campaign is advanced
   std::map<std::string, Campaign> parsed_;
   /// "campaign/step" -> why the step's job or evaluation was refused: no job holds that reason.
   /// After a restart the campaign's own error keeps it.
   std::map<std::string, std::string> refused_;
-  bool stopping_ = false;
-  std::condition_variable wake_;
-  std::thread driver_;  // last: stops before the rest goes
+  RunnerPool::Lane lane_;  // last: stops before the rest goes
 };
 
 }  // namespace locomod

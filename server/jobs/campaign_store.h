@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "server/jobs/sqlite_db.h"
+#include "server/jobs/store_table.h"
 
 namespace locomod {
 
@@ -24,22 +25,14 @@ struct StoredCampaign {
   double created = 0, updated = 0;  // Unix seconds
 };
 
-/// All access to the campaigns table (its own connection to locomod.db). Thread-safe.
-class CampaignStore {
+/// All access to the campaigns table (its own connection to locomod.db); unfinished() lists the
+/// running campaigns. Thread-safe.
+class CampaignStore : public StoreTable<StoredCampaign> {
  public:
   explicit CampaignStore(const std::string& path);
 
   void create(const std::string& id, const std::string& name, const nlohmann::json& file);
-  std::optional<StoredCampaign> get(const std::string& id);
-  /// Every campaign, oldest first.
-  std::vector<StoredCampaign> list();
   void set_state(const std::string& id, const std::string& state, const std::string& error = "");
-  /// False when there was no such campaign.
-  bool remove(const std::string& id);
-
- private:
-  std::mutex mutex_;
-  SqliteDb db_;
 };
 
 }  // namespace locomod

@@ -9,6 +9,7 @@
 #include "server/jobs/http_routes.h"
 #include "server/jobs/http_support.h"
 #include "server/jobs/storage_full.h"
+#include "server/jobs/work_routes.h"
 
 namespace locomod::http {
 
@@ -16,7 +17,6 @@ namespace {
 
 constexpr size_t kMaxPlanPath = 200;
 
-void no_eval(httplib::Response& res, const std::string& id) { error(res, 404, "no evaluation '" + id + "'"); }
 
 void refused(httplib::Response& res, const PlanError& e) {
   reply(res, 400, {{"error", "invalid evaluation plan"}, {"problems", e.problems()}});
@@ -27,9 +27,8 @@ const char* content_type(const std::string& name) {
   return ext == "html" ? "text/html; charset=utf-8" : ext == "csv" ? "text/csv; charset=utf-8" : "application/json";
 }
 
-}  // namespace
-
-void add_eval_routes(httplib::Server& s, EvalService& evals) {
+/// Submitting a plan, alone or for a job's weights.
+void add_eval_submissions(httplib::Server& s, EvalService& evals) {
   s.Post("/evals", [&evals](const httplib::Request& req, httplib::Response& res, const httplib::ContentReader& read) {
     const std::optional<nlohmann::json> body = read_json_body(req, read, res);
     if (!body) return;
@@ -47,50 +46,11 @@ void add_eval_routes(httplib::Server& s, EvalService& evals) {
       error(res, 507, kStorageFullAnswer);
     }
   });
-  s.Get("/evals", [&evals](const httplib::Request&, httplib::Response& res) {
-    nlohmann::json list = nlohmann::json::array();
-    for (const EvalSummary& e : evals.list()) list.push_back(to_json(e));
-    reply(res, 200, {{"evals", list}});
-  });
-  s.Get("/evals/([^/]+)", [&evals](const httplib::Request& req, httplib::Response& res) {
-    const auto id = path_id(req, res, "evaluation");
-    if (!id) return;
-    const auto e = evals.get(*id);
-    if (!e) return no_eval(res, *id);
-    reply(res, 200, to_json(*e));
-  });
-  s.Get("/evals/([^/]+)/(report\\.html|report\\.json|report\\.csv|recordings/[^/]+)",
-        [&evals](const httplib::Request& req, httplib::Response& res) {
-          const auto id = path_id(req, res, "evaluation");
-          if (!id) return;
-          if (!evals.get(*id)) return no_eval(res, *id);
-          const std::string name = req.matches[2];
-          const auto file = evals.report_file(*id, name);
-          if (!file) return error(res, 404, "evaluation '" + *id + "' has no such report file (yet)");
-          std::ifstream in(*file, std::ios::binary);
-          res.set_content(std::string(std::istreambuf_iterator<char>(in), {}), content_type(name));
-        });
-  s.Post("/evals/([^/]+)/cancel", [&evals](const httplib::Request& req, httplib::Response& res,
-                                          const httplib::ContentReader& read) {
-    if (!read_body(req, read, res)) return;  // unused, but read within the limit like any other
-    const auto id = path_id(req, res, "evaluation");
-    if (!id) return;
-    if (!evals.cancel(*id)) return no_eval(res, *id);
-    const auto e = evals.get(*id);
-    if (!e) return no_eval(res, *id);  // deleted meanwhile
-    reply(res, 200, to_json(*e));
-  });
-  s.Delete("/evals/([^/]+)", [&evals](const httplib::Request& req, httplib::Response& res) {
-    const auto id = path_id(req, res, "evaluation");
-    if (!id) return;
-    if (!evals.remove(*id)) return no_eval(res, *id);
-    reply(res, 200, {{"deleted", *id}});
-  });
   s.Post("/jobs/([^/]+)/evaluate", [&evals](const httplib::Request& req, httplib::Response& res,
                                            const httplib::ContentReader& read) {
     const std::optional<nlohmann::json> body = read_json_body(req, read, res);
     if (!body) return;
-    const auto id = path_id(req, res, "job");
+    const auto id = path_id(req, res, IdKind::job);
     if (!id) return;
     if (!body->is_object() || !body->contains("plan") || body->size() != 1)
       return reply(res, 400, {{"error", "invalid request"},
@@ -105,6 +65,29 @@ void add_eval_routes(httplib::Server& s, EvalService& evals) {
       error(res, 507, kStorageFullAnswer);
     }
   });
+}
+
+/// An evaluation's report files.
+void add_eval_reports(httplib::Server& s, EvalService& evals) {
+  s.Get("/evals/([^/]+)/(report\\.html|report\\.json|report\\.csv|recordings/[^/]+)",
+        [&evals](const httplib::Request& req, httplib::Response& res) {
+          const auto id = path_id(req, res, IdKind::eval);
+          if (!id) return;
+          if (!evals.get(*id)) return no_such(res, IdKind::eval, *id);
+          const std::string name = req.matches[2];
+          const auto file = evals.report_file(*id, name);
+          if (!file) return error(res, 404, "evaluation '" + *id + "' has no such report file (yet)");
+          std::ifstream in(*file, std::ios::binary);
+          res.set_content(std::string(std::istreambuf_iterator<char>(in), {}), content_type(name));
+        });
+}
+
+}  // namespace
+
+void add_eval_routes(httplib::Server& s, EvalService& evals) {
+  add_eval_submissions(s, evals);
+  add_work_routes(s, "/evals", IdKind::eval, summaries_of(evals));
+  add_eval_reports(s, evals);
 }
 
 }  // namespace locomod::http

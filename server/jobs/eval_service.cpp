@@ -20,6 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
+constexpr const char* kEvalWork = "eval";
 constexpr const char* kJobPrefix = "job:";
 /// Where a plan named by its path may be: plans are documents, not weights.
 const std::vector<std::string> kPlanFolders = {"docs/plans", "jobs"};
@@ -43,7 +44,7 @@ std::vector<double> job_curve(JobService& jobs, const std::string& id) {
 PlanNames server_names(JobService& jobs, const std::string& data_dir) {
   const JobPaths paths{{locomod_home()}, true, data_dir};
   const auto job = [&jobs](const std::string& id) {
-    if (!is_job_id(id) || !jobs.get(id)) throw std::runtime_error("no job '" + printable(id) + "' on this server");
+    if (!is_id(IdKind::job, id) || !jobs.get(id)) throw std::runtime_error("no job '" + printable(id) + "' on this server");
     return id;
   };
   PlanNames names;
@@ -113,26 +114,19 @@ PlanError::PlanError(std::vector<std::string> problems)
 EvalService::EvalService(EvalServiceOptions options, JobService& jobs)
     : options_(std::move(options)),
       jobs_(jobs),
-      store_(options_.data_dir + "/locomod.db", options_.durable) {  // the job service made the folder
+      store_(options_.data_dir + "/locomod.db", options_.durable),  // the job service made the folder
+      lane_(jobs_.pool().add_lane(kEvalWork, options_.max_running, options_.storage_retry_s,
+                                  [this](const std::string& id, const RunControl& control) { return run(id, control); })) {
   for (const std::string& id : store_.unfinished()) {
-    queue_.push_back(id);
+    jobs_.pool().queue(kEvalWork, id);
     spdlog::info("evaluation {}: resuming", id);
   }
-  for (int i = 0; i < std::max(1, options_.max_running); ++i) runners_.emplace_back([this] { runner(); });
 }
 
-EvalService::~EvalService() {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    stopping_ = true;
-    for (auto& [id, active] : active_) active->stop = true;
-  }
-  wake_.notify_all();
-  for (std::thread& t : runners_) t.join();
-}
+EvalService::~EvalService() = default;
 
 std::string EvalService::submit(const nlohmann::json& plan_json, const std::string& origin, const std::string& given_id) {
-  if (!given_id.empty() && !is_job_id(given_id)) throw std::invalid_argument("not an evaluation id: " + given_id);
+  if (!given_id.empty() && !is_id(IdKind::eval, given_id)) throw std::invalid_argument("not an evaluation id: " + given_id);
   if (!given_id.empty() && store_.get(given_id)) return given_id;
   // First, before even a copy: a plan that would cost too much is refused on its counts alone.
   if (const auto problem = eval_cost_problem(plan_json, options_.limits)) throw PlanError({origin + ": " + *problem});
@@ -154,19 +148,15 @@ std::string EvalService::submit(const nlohmann::json& plan_json, const std::stri
   } catch (const std::exception& e) {
     throw PlanError({without_server_folders(e.what(), options_.data_dir)});
   }
-  const std::string id = given_id.empty() ? new_job_id() : given_id;
+  const std::string id = given_id.empty() ? new_id(IdKind::eval) : given_id;
   store_.create(id, name, eval, int(total));
   changed(id);  // before a runner can take it: listeners see it queued first
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    queue_.push_back(id);
-  }
-  wake_.notify_one();
+  jobs_.pool().queue(kEvalWork, id);
   return id;
 }
 
 std::optional<std::string> EvalService::evaluate_job(const std::string& job_id, const nlohmann::json& plan) {
-  if (!is_job_id(job_id) || !jobs_.get(job_id)) return std::nullopt;
+  if (!is_id(IdKind::job, job_id) || !jobs_.get(job_id)) return std::nullopt;
   nlohmann::json p = plan;
   std::string origin = "submitted plan";
   if (plan.is_string()) {
@@ -206,22 +196,27 @@ std::optional<std::string> EvalService::report_file(const std::string& id, const
 }
 
 bool EvalService::cancel(const std::string& id) {
-  {
-    std::unique_lock<std::mutex> lock(mutex_);
-    const auto queued = std::find(queue_.begin(), queue_.end(), id);
-    if (queued != queue_.end()) {
-      queue_.erase(queued);
-      store_.set_status(id, JobStatus::cancelled);
-    } else if (const auto it = active_.find(id); it != active_.end()) {
-      it->second->cancelled = true;
-      it->second->stop = true;
-      finished_.wait(lock, [&] { return !active_.count(id); });
-    } else {
-      return store_.get(id).has_value();
-    }
+  switch (jobs_.pool().cancel(kEvalWork, id)) {
+    case Cancelled::waiting:
+      mark_cancelled(id);
+      jobs_.pool().left(kEvalWork, id);
+      return true;
+    case Cancelled::stopped:
+      changed(id);
+      return true;
+    case Cancelled::not_held:
+      break;
+  }
+  return store_.get(id).has_value();
+}
+
+void EvalService::mark_cancelled(const std::string& id) {
+  try {
+    store_.set_status(id, JobStatus::cancelled);
+  } catch (const StorageFull&) {
+    return;  // still full: the evaluation stays unfinished and resumes at the next start
   }
   changed(id);
-  return true;
 }
 
 bool EvalService::remove(const std::string& id) {
@@ -236,28 +231,7 @@ void EvalService::changed(const std::string& id) {
   if (const auto e = store_.get(id)) options_.on_change(to_json(*e));
 }
 
-void EvalService::runner() {
-  for (;;) {
-    std::string id;
-    auto active = std::make_shared<Active>();
-    {
-      std::unique_lock<std::mutex> lock(mutex_);
-      wake_.wait(lock, [this] { return stopping_ || !queue_.empty(); });
-      if (stopping_) return;
-      id = queue_.front();
-      queue_.pop_front();
-      active_[id] = active;
-    }
-    run(id, *active);
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      active_.erase(id);
-    }
-    finished_.notify_all();
-  }
-}
-
-void EvalService::run(const std::string& id, Active& active) {
+std::optional<std::string> EvalService::run(const std::string& id, const RunControl& control) {
   Executor& executor = jobs_.executor();
   try {
     StoredEval stored = store_.load(id);
@@ -272,56 +246,39 @@ void EvalService::run(const std::string& id, Active& active) {
                                                    store_.commit_rollouts(id, outcomes);
                                                    changed(id);
                                                  },
-                                                 &active.stop);
-    if (!finished && !active.cancelled) return;  // shutdown: resumes at the next start
-    if (!finished) {
+                                                 &control.stop);
+    if (!finished && !control.cancelled) return std::nullopt;  // shutdown: resumes at the next start
+    if (finished) {
+      finish(id, plan, work, stored.learning, done);
+    } else {
       executor.forget(id);
       store_.set_status(id, JobStatus::cancelled);
-    } else {
-      write_evaluation_report(report_dir(id), plan, eval_rollouts(plan, work, done), learning_from_json(stored.learning),
-                              [&](const std::string& w) { spdlog::warn("evaluation {}: {}", id, w); },
-                              options_.limits.recording_bytes);
-      store_.set_status(id, JobStatus::done);
-      spdlog::info("evaluation {}: done, {} rollouts", id, done.size());
     }
   } catch (const StorageFull& e) {
     executor.forget(id);
-    retry_later(id, active, e.what());
-    return;
+    spdlog::warn("evaluation {}: paused, no room to store ({}); tries again in {} s", id, e.what(),
+                 options_.storage_retry_s);
+    return std::string(e.what());  // stays unfinished in the database meanwhile
   } catch (const std::exception& e) {
     executor.forget(id);
     spdlog::error("evaluation {}: failed: {}", id, e.what());
     try {
       store_.set_status(id, JobStatus::failed, without_server_folders(e.what(), options_.data_dir));
     } catch (const StorageFull& full) {
-      return retry_later(id, active, full.what());
+      return std::string(full.what());
     }
   }
   changed(id);
+  return std::nullopt;
 }
 
-void EvalService::retry_later(const std::string& id, Active& active, const std::string& why) {
-  spdlog::warn("evaluation {}: paused, no room to store ({}); tries again in {} s", id, why, options_.storage_retry_s);
-  // This runner waits out the pause (the disk is full: nothing else would get far), a cancel or
-  // a shutdown ending the wait. The evaluation stays unfinished in the database meanwhile.
-  const auto until = std::chrono::steady_clock::now() +
-                     std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                         std::chrono::duration<double>(options_.storage_retry_s));
-  std::unique_lock<std::mutex> lock(mutex_);
-  while (!stopping_ && !active.stop && std::chrono::steady_clock::now() < until)
-    wake_.wait_for(lock, std::chrono::milliseconds(100));
-  if (stopping_) return;
-  if (!active.cancelled) {
-    queue_.push_back(id);
-    return;
-  }
-  lock.unlock();
-  try {
-    store_.set_status(id, JobStatus::cancelled);
-  } catch (const StorageFull&) {
-    // Still full: the evaluation stays unfinished and resumes at the next start.
-  }
-  changed(id);
+void EvalService::finish(const std::string& id, const EvalPlan& plan, const EvaluationWork& work,
+                         const nlohmann::json& learning, const std::map<int, RolloutOutcome>& done) {
+  write_evaluation_report(report_dir(id), plan, eval_rollouts(plan, work, done), learning_from_json(learning),
+                          [&](const std::string& w) { spdlog::warn("evaluation {}: {}", id, w); },
+                          options_.limits.recording_bytes);
+  store_.set_status(id, JobStatus::done);
+  spdlog::info("evaluation {}: done, {} rollouts", id, done.size());
 }
 
 }  // namespace locomod

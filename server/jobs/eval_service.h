@@ -3,22 +3,17 @@
 // same report files as `locomod eval`.
 #pragma once
 
-#include <atomic>
-#include <condition_variable>
-#include <deque>
 #include <functional>
 #include <map>
-#include <memory>
-#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "server/evaluation/evaluation_runner.h"
+#include "server/execution/evaluation_work.h"
 #include "server/jobs/eval_store.h"
 #include "server/jobs/job_service.h"
 
@@ -46,8 +41,8 @@ struct EvalServiceOptions {
   std::function<void(const nlohmann::json&)> on_change;
 };
 
-/// Owns the evaluation tables and a few runner threads next to a JobService, whose executor,
-/// plugins and jobs it uses: a plan's "job:<id>" names that job's best_mean weights (a
+/// Owns the evaluation tables and a lane of max_running runners on a JobService's pool, whose
+/// executor, plugins and jobs it uses: a plan's "job:<id>" names that job's best_mean weights (a
 /// controller, baseline, module or replace entry) or its learning curve (a learning run).
 /// Evaluations left queued or running by an earlier process resume when the service starts.
 class EvalService {
@@ -62,7 +57,7 @@ class EvalService {
   /// anything is built; paths confined like a submitted job's, scenes and robots by name) and
   /// queues it; returns its id. `origin` names the plan in
   /// messages and in report.json. Throws PlanError; nothing is stored then.
-  /// A caller that gives the `id` (is_job_id's form) may submit again: an evaluation that exists
+  /// A caller that gives the `id` (an evaluation id, is_id) may submit again: an evaluation that exists
   /// under it is kept as it is.
   std::string submit(const nlohmann::json& plan, const std::string& origin = "submitted plan",
                      const std::string& id = "");
@@ -85,26 +80,22 @@ class EvalService {
   bool remove(const std::string& id);
 
  private:
-  struct Active {
-    std::atomic<bool> stop{false};
-    std::atomic<bool> cancelled{false};
-  };
-  void runner();
-  void run(const std::string& id, Active& active);
-  /// After StorageFull: waits storage_retry_s (or a cancel, or shutdown), then queues it again.
-  void retry_later(const std::string& id, Active& active, const std::string& why);
+  /// One run of the evaluation on the pool: batches until done, cancelled or stopped; returns
+  /// why to try again later when a batch found no room.
+  std::optional<std::string> run(const std::string& id, const RunControl& control);
+  /// Writes the report of a finished evaluation and marks it done.
+  void finish(const std::string& id, const EvalPlan& plan, const EvaluationWork& work, const nlohmann::json& learning,
+              const std::map<int, RolloutOutcome>& done);
+  /// Marks an evaluation cancelled while it waited; one that cannot be stored stays unfinished
+  /// and resumes at the next start.
+  void mark_cancelled(const std::string& id);
   void changed(const std::string& id);
   std::string report_dir(const std::string& id) const;
 
   EvalServiceOptions options_;
   JobService& jobs_;
   EvalStore store_;
-  std::mutex mutex_;
-  std::condition_variable wake_, finished_;
-  std::deque<std::string> queue_;
-  std::map<std::string, std::shared_ptr<Active>> active_;
-  bool stopping_ = false;
-  std::vector<std::thread> runners_;
+  RunnerPool::Lane lane_;  // after what its runs use: stops first
 };
 
 }  // namespace locomod

@@ -1,15 +1,10 @@
 #include "server/jobs/eval_store.h"
 
-#include <chrono>
 #include <stdexcept>
 
 namespace locomod {
 
 namespace {
-
-double now_seconds() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
 
 const char* const kSchema = R"(
 CREATE TABLE IF NOT EXISTS evals (
@@ -61,46 +56,20 @@ nlohmann::json to_json(const EvalSummary& e) {
   return j;
 }
 
-EvalStore::EvalStore(const std::string& path, bool durable) : db_(path) {
-  db_.exec("PRAGMA journal_mode=WAL");
-  db_.exec(durable ? "PRAGMA synchronous=FULL" : "PRAGMA synchronous=NORMAL");
-  db_.exec("PRAGMA foreign_keys=ON");
-  db_.exec(kSchema);
+EvalStore::EvalStore(const std::string& path, bool durable)
+    : StoreTable(path, "evals", kSummaryColumns, summary_from, "'queued', 'running'") {
+  open_tables(db_, kSchema, durable);
 }
 
 void EvalStore::create(const std::string& id, const std::string& name, const StoredEval& eval, int total) {
   std::lock_guard<std::mutex> lock(mutex_);
-  const double now = now_seconds();
+  const double now = unix_now();
   SqliteStatement s(db_,
                     "INSERT INTO evals (id, seq, name, status, origin, plan, work, learning, total, created, updated) "
                     "VALUES (?, (SELECT coalesce(max(seq), 0) + 1 FROM evals), ?, 'queued', ?, ?, ?, ?, ?, ?, ?)");
   s.bind(1, id).bind(2, name).bind(3, eval.origin).bind(4, eval.plan.dump()).bind(5, eval.work.dump());
   s.bind(6, eval.learning.dump()).bind(7, int64_t(total)).bind(8, now).bind(9, now);
   s.run();
-}
-
-std::optional<EvalSummary> EvalStore::get(const std::string& id) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  SqliteStatement s(db_, std::string("SELECT ") + kSummaryColumns + " FROM evals WHERE id = ?");
-  s.bind(1, id);
-  if (!s.step()) return std::nullopt;
-  return summary_from(s);
-}
-
-std::vector<EvalSummary> EvalStore::list() {
-  std::lock_guard<std::mutex> lock(mutex_);
-  SqliteStatement s(db_, std::string("SELECT ") + kSummaryColumns + " FROM evals ORDER BY seq");
-  std::vector<EvalSummary> out;
-  while (s.step()) out.push_back(summary_from(s));
-  return out;
-}
-
-std::vector<std::string> EvalStore::unfinished() {
-  std::lock_guard<std::mutex> lock(mutex_);
-  SqliteStatement s(db_, "SELECT id FROM evals WHERE status IN ('queued', 'running') ORDER BY seq");
-  std::vector<std::string> out;
-  while (s.step()) out.push_back(s.text(0));
-  return out;
 }
 
 StoredEval EvalStore::load(const std::string& id) {
@@ -117,10 +86,7 @@ StoredEval EvalStore::load(const std::string& id) {
 }
 
 void EvalStore::set_status(const std::string& id, JobStatus status, const std::string& error) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  SqliteStatement s(db_, "UPDATE evals SET status = ?, error = ?, updated = ? WHERE id = ?");
-  s.bind(1, std::string(to_string(status))).bind(2, error).bind(3, now_seconds()).bind(4, id);
-  s.run();
+  set_status_text(id, to_string(status), error);
 }
 
 void EvalStore::commit_rollouts(const std::string& id, const std::vector<RolloutOutcome>& outcomes) {
@@ -135,18 +101,10 @@ void EvalStore::commit_rollouts(const std::string& id, const std::vector<Rollout
   SqliteStatement e(db_,
                     "UPDATE evals SET done = (SELECT count(*) FROM eval_rollouts WHERE eval = ?), updated = ? "
                     "WHERE id = ?");
-  e.bind(1, id).bind(2, now_seconds()).bind(3, id);
+  e.bind(1, id).bind(2, unix_now()).bind(3, id);
   e.run();
   if (db_.changes() != 1) throw std::runtime_error(db_.path() + ": evaluation '" + id + "' is gone");
   tx.commit();
-}
-
-bool EvalStore::remove(const std::string& id) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  SqliteStatement s(db_, "DELETE FROM evals WHERE id = ?");
-  s.bind(1, id);
-  s.run();
-  return db_.changes() == 1;
 }
 
 }  // namespace locomod

@@ -14,6 +14,7 @@
 #include "server/execution/rollout_task.h"
 #include "server/jobs/job_store.h"
 #include "server/jobs/sqlite_db.h"
+#include "server/jobs/store_table.h"
 
 namespace locomod {
 
@@ -41,26 +42,16 @@ struct StoredEval {
 
 /// All access to the evaluation tables. Thread-safe: its own connection behind a mutex, beside
 /// JobStore's on the same file (WAL; SqliteDb waits for the other's commits).
-class EvalStore {
+class EvalStore : public StoreTable<EvalSummary> {
  public:
   explicit EvalStore(const std::string& path, bool durable = false);
 
   void create(const std::string& id, const std::string& name, const StoredEval& eval, int total);
-  std::optional<EvalSummary> get(const std::string& id);
-  std::vector<EvalSummary> list();
-  /// Queued and running evaluations, oldest first: what a starting server resumes.
-  std::vector<std::string> unfinished();
   StoredEval load(const std::string& id);
   void set_status(const std::string& id, JobStatus status, const std::string& error = "");
   /// Stores a batch of finished rollouts and the new count in one transaction. A rollout stored
   /// before (a batch run again after a crash) keeps its first outcome, which is the same.
   void commit_rollouts(const std::string& id, const std::vector<RolloutOutcome>& outcomes);
-  /// Removes the evaluation and its rollouts; false when there was none.
-  bool remove(const std::string& id);
-
- private:
-  std::mutex mutex_;
-  SqliteDb db_;
 };
 
 }  // namespace locomod

@@ -25,6 +25,43 @@ httplib::Server::HandlerResponse refuse(httplib::Response& res, int status, cons
   return httplib::Server::HandlerResponse::Handled;
 }
 
+/// The gate every request passes before its route: host, token, method, origin, a sane length.
+/// Answers the refusal (Handled) or lets the request on (Unhandled).
+httplib::Server::HandlerResponse screen(const httplib::Request& req, httplib::Response& res, const std::string& token,
+                                        const RequestOriginCheck& origins) {
+  // The page at GET / holds no data and no secret: it asks its user for the token and sends it
+  // with every request it makes. A browser cannot send a bearer header when it opens a URL,
+  // so the page must load without one; everything else stays behind the token.
+  const bool page = (req.method == "GET" || req.method == "HEAD") && req.path == "/";
+  // Host first: a page that rebinds its name to this server learns nothing, not even whether
+  // a token is needed.
+  if (const std::optional<Refusal> r = origins.check_host(req)) return refuse(res, r->status, r->message);
+  if (!page && !token.empty() && !same_token(req.get_header_value("Authorization"), "Bearer " + token)) {
+    res.set_header("WWW-Authenticate", "Bearer");
+    return refuse(res, 401, "missing or wrong bearer token");
+  }
+  // httplib reads the body of a PUT, PATCH or PRI whole before it looks for a route, and none
+  // has one: refuse them before their body is read.
+  if (req.method != "GET" && req.method != "HEAD" && req.method != "POST" && req.method != "DELETE") {
+    res.set_header("Allow", "GET, HEAD, POST, DELETE");
+    return refuse(res, 405, "method not allowed");
+  }
+  if (const std::optional<Refusal> r = origins.check_change(req)) return refuse(res, r->status, r->message);
+  // httplib reads "-1" or "1e9" as a huge length and waits for a body that never comes.
+  if (req.has_header("Content-Length")) {
+    const std::string length = req.get_header_value("Content-Length");
+    if (length.empty() || length.size() > 18 || length.find_first_not_of("0123456789") != std::string::npos ||
+        req.get_header_value_count("Content-Length") > 1)
+      return refuse(res, 400, "Content-Length is not one byte count");
+  }
+  // Every answer (a JSON document, a report page, the dashboard, an event stream) is whole or
+  // useless. httplib would cut it to each range listed (a 4 kB header made 25 MB of multipart
+  // from /plugins) or answer 416 without a body; a server may ignore Range (RFC 9110 14.2). The
+  // Request behind the const is httplib's own.
+  const_cast<httplib::Request&>(req).ranges.clear();
+  return httplib::Server::HandlerResponse::Unhandled;
+}
+
 }  // namespace
 
 /// httplib's request handling without its own listening and connection threads: the front
@@ -80,37 +117,7 @@ void HttpApi::stop() {
 void HttpApi::routes() {
   httplib::Server& s = *server_;
   s.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
-    // The page at GET / holds no data and no secret: it asks its user for the token and sends it
-    // with every request it makes. A browser cannot send a bearer header when it opens a URL,
-    // so the page must load without one; everything else stays behind the token.
-    const bool page = (req.method == "GET" || req.method == "HEAD") && req.path == "/";
-    // Host first: a page that rebinds its name to this server learns nothing, not even whether
-    // a token is needed.
-    if (const std::optional<Refusal> r = origins_.check_host(req)) return refuse(res, r->status, r->message);
-    if (!page && !token_.empty() && !same_token(req.get_header_value("Authorization"), "Bearer " + token_)) {
-      res.set_header("WWW-Authenticate", "Bearer");
-      return refuse(res, 401, "missing or wrong bearer token");
-    }
-    // httplib reads the body of a PUT, PATCH or PRI whole before it looks for a route, and none
-    // has one: refuse them before their body is read.
-    if (req.method != "GET" && req.method != "HEAD" && req.method != "POST" && req.method != "DELETE") {
-      res.set_header("Allow", "GET, HEAD, POST, DELETE");
-      return refuse(res, 405, "method not allowed");
-    }
-    if (const std::optional<Refusal> r = origins_.check_change(req)) return refuse(res, r->status, r->message);
-    // httplib reads "-1" or "1e9" as a huge length and waits for a body that never comes.
-    if (req.has_header("Content-Length")) {
-      const std::string length = req.get_header_value("Content-Length");
-      if (length.empty() || length.size() > 18 || length.find_first_not_of("0123456789") != std::string::npos ||
-          req.get_header_value_count("Content-Length") > 1)
-        return refuse(res, 400, "Content-Length is not one byte count");
-    }
-    // Every answer (a JSON document, a report page, the dashboard, an event stream) is whole or
-    // useless. httplib would cut it to each range listed (a 4 kB header made 25 MB of multipart
-    // from /plugins) or answer 416 without a body; a server may ignore Range (RFC 9110 14.2). The
-    // Request behind the const is httplib's own.
-    const_cast<httplib::Request&>(req).ranges.clear();
-    return httplib::Server::HandlerResponse::Unhandled;
+    return screen(req, res, token_, origins_);
   });
   s.set_exception_handler([](const httplib::Request& req, httplib::Response& res, std::exception_ptr ep) {
     std::string what = "unknown error";

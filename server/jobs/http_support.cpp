@@ -1,7 +1,7 @@
 #include "server/jobs/http_support.h"
 
 #include "core/json_intake.h"
-#include "server/jobs/job_service.h"
+#include "server/jobs/work_ids.h"
 
 namespace locomod::http {
 
@@ -64,12 +64,16 @@ std::optional<nlohmann::json> read_json_body(const httplib::Request& req, const 
   }
 }
 
-std::optional<std::string> path_id(const httplib::Request& req, httplib::Response& res, const std::string& what,
-                                   int index) {
+std::optional<std::string> path_id(const httplib::Request& req, httplib::Response& res, IdKind kind, int index) {
   const std::string id = req.matches[index];
-  if (is_job_id(id)) return id;
-  error(res, 404, "no such " + what + ": " + what + " ids are 16 hex digits");
+  if (is_id(kind, id)) return id;
+  const std::string what = id_kind_name(kind);
+  error(res, 404, "no such " + what + ": " + what + " ids are '" + id_prefix(kind) + "' and 16 hex digits");
   return std::nullopt;
+}
+
+void no_such(httplib::Response& res, IdKind kind, const std::string& id) {
+  error(res, 404, std::string("no ") + id_kind_name(kind) + " '" + id + "'");
 }
 
 nlohmann::json optional(const std::optional<double>& x) { return x ? nlohmann::json(*x) : nlohmann::json(); }

@@ -10,6 +10,8 @@
 #include <httplib.h>
 #include <nlohmann/json.hpp>
 
+#include "server/jobs/work_ids.h"
+
 namespace locomod::http {
 
 /// A request body: a job file with inline paths is a few kB, a campaign of inlined job files or
@@ -31,11 +33,13 @@ std::optional<std::string> read_body(const httplib::Request& req, const httplib:
 std::optional<nlohmann::json> read_json_body(const httplib::Request& req, const httplib::ContentReader& read,
                                              httplib::Response& res);
 
-/// Path segment `index` when it has the form of the ids the server gives (16 hex digits), or
-/// nothing after a 404 that names `what` ("job", "campaign"). A segment that no id can be is
-/// not echoed: it holds whatever bytes the client chose.
-std::optional<std::string> path_id(const httplib::Request& req, httplib::Response& res, const std::string& what,
-                                   int index = 1);
+/// Path segment `index` when it has the form of the ids of `kind` (is_id), or nothing after a
+/// 404 that names the kind. A segment that no id can be is not echoed: it holds whatever bytes
+/// the client chose.
+std::optional<std::string> path_id(const httplib::Request& req, httplib::Response& res, IdKind kind, int index = 1);
+
+/// Answers 404 "no job 'ID'" (evaluation, campaign): an id of the kind's form that names nothing.
+void no_such(httplib::Response& res, IdKind kind, const std::string& id);
 
 /// null for nothing, else the number.
 nlohmann::json optional(const std::optional<double>& x);

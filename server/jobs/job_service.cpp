@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <random>
 
 #include <spdlog/spdlog.h>
 
@@ -68,6 +67,8 @@ TrainingRun restore(const std::string& id, const StoredJob& stored, const Plugin
   return TrainingRun::resume(id, std::move(job), stored.state);
 }
 
+constexpr const char* kJobWork = "job";
+
 }  // namespace
 
 JobService::JobService(JobServiceOptions options, std::shared_ptr<const PluginRegistry> plugins,
@@ -77,52 +78,34 @@ JobService::JobService(JobServiceOptions options, std::shared_ptr<const PluginRe
       executor_(std::move(executor)),
       events_(std::move(events)),
       store_(database_in(options_.data_dir), options_.durable),
-      weights_(options_.data_dir + "/weights") {
+      weights_(options_.data_dir + "/weights"),
+      lane_(pool_.add_lane(kJobWork, options_.max_running, options_.storage_retry_s,
+                           [this](const std::string& id, const RunControl& control) { return train(id, control); },
+                           {[this](const std::string& id) { announce(id); }, {}})) {
   for (const std::string& id : store_.unfinished()) {
     // The files may lag the database by the iteration that was being written at the crash.
     try {
       const StoredJob stored = store_.load(id);
       if (!stored.state.is_null()) weights_.write_now(restore(id, stored, *plugins_));
-      queue_.push_back(id);
+      pool_.queue(kJobWork, id);
       spdlog::info("job {}: resuming", id);
     } catch (const StorageFull& e) {
-      queue_.push_back(id);  // the files follow once there is room: the job pauses until then
+      pool_.queue(kJobWork, id);  // the files follow once there is room: the job pauses until then
       spdlog::warn("job {}: resuming without its weight files: {}", id, e.what());
     } catch (const std::exception& e) {
       set_status(id, JobStatus::failed, "cannot resume: " + without_server_folders(e.what(), options_.data_dir));
     }
   }
-  for (int i = 0; i < std::max(1, options_.max_running); ++i) runners_.emplace_back([this] { runner(); });
 }
 
-JobService::~JobService() {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    stopping_ = true;
-    for (auto& [id, active] : active_) active->stop = true;
-  }
-  wake_.notify_all();
-  for (std::thread& t : runners_) t.join();
-}
-
-bool is_job_id(const std::string& s) {
-  const auto hex = [](char c) { return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f'); };
-  return s.size() == 16 && std::all_of(s.begin(), s.end(), hex);
-}
+JobService::~JobService() = default;
 
 std::string without_server_folders(const std::string& message, const std::string& data_dir) {
   return without_folder(without_folder(message, data_dir), locomod_home());  // the data folder may lie in the tree
 }
 
-std::string new_job_id() {
-  static thread_local std::mt19937_64 rng(std::random_device{}());
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(rng()));
-  return buf;
-}
-
 std::string JobService::submit(const nlohmann::json& job_file, const std::string& given_id) {
-  if (!given_id.empty() && !is_job_id(given_id)) throw std::invalid_argument("not a job id: " + given_id);
+  if (!given_id.empty() && !is_id(IdKind::job, given_id)) throw std::invalid_argument("not a job id: " + given_id);
   if (!given_id.empty() && store_.get(given_id)) return given_id;
   const std::string origin = "submitted job";
   TrainingJob job;
@@ -134,14 +117,10 @@ std::string JobService::submit(const nlohmann::json& job_file, const std::string
   } catch (const std::exception& e) {
     throw JobError(origin, {e.what()});
   }
-  const std::string id = given_id.empty() ? new_job_id() : given_id;
+  const std::string id = given_id.empty() ? new_id(IdKind::job) : given_id;
   store_.create(id, job, job_file);
   announce(id);
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    queue_.push_back(id);
-  }
-  wake_.notify_one();
+  pool_.queue(kJobWork, id);
   return id;
 }
 
@@ -167,44 +146,18 @@ std::optional<JobSummary> JobService::get(const std::string& id) {
 }
 
 JobSummary JobService::shown(JobSummary job) {
-  std::lock_guard<std::mutex> lock(paused_mutex_);
-  if (const auto it = paused_.find(job.id); it != paused_.end()) {
+  if (auto why = pool_.paused(kJobWork, job.id)) {
     job.status = JobStatus::paused;
-    job.error = it->second.reason;
+    job.error = std::move(*why);
   }
   return job;
 }
 
-void JobService::pause(const std::string& id, const std::string& why) {
+std::string JobService::pause_reason(const std::string& why) const {
   char every[32];
   std::snprintf(every, sizeof every, "%g", options_.storage_retry_s);
-  {
-    std::lock_guard<std::mutex> lock(paused_mutex_);
-    paused_[id] = {"paused: no room to store its progress (" + without_server_folders(why, options_.data_dir) +
-                       "); tries again every " + every + " s",
-                   std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                          std::chrono::duration<double>(options_.storage_retry_s))};
-  }
-  spdlog::warn("job {}: paused, no room to store: {}", id, why);
-  announce(id);
-  wake_.notify_all();  // a runner waits for the retry
-}
-
-std::optional<std::chrono::steady_clock::time_point> JobService::requeue_due() {
-  std::lock_guard<std::mutex> lock(paused_mutex_);
-  std::optional<std::chrono::steady_clock::time_point> next;
-  const auto now = std::chrono::steady_clock::now();
-  for (auto it = paused_.begin(); it != paused_.end();) {
-    // Only once no runner has it: a job pauses from inside train().
-    if (it->second.retry <= now && !active_.count(it->first)) {
-      queue_.push_back(it->first);
-      it = paused_.erase(it);
-      continue;
-    }
-    if (!next || it->second.retry < *next) next = it->second.retry;
-    ++it;
-  }
-  return next;
+  return "paused: no room to store its progress (" + without_server_folders(why, options_.data_dir) +
+         "); tries again every " + every + " s";
 }
 
 void JobService::announce(const std::string& id) {
@@ -224,29 +177,15 @@ std::optional<std::string> JobService::weights_file(const std::string& id, const
 }
 
 bool JobService::cancel(const std::string& id) {
-  std::unique_lock<std::mutex> lock(mutex_);
-  const auto queued = std::find(queue_.begin(), queue_.end(), id);
-  bool was_paused = false;
-  {
-    std::lock_guard<std::mutex> p(paused_mutex_);
-    was_paused = paused_.erase(id) > 0;
-  }
-  if (queued != queue_.end() || (was_paused && !active_.count(id))) {
-    if (queued != queue_.end()) queue_.erase(queued);
-    set_status(id, JobStatus::cancelled);
-    return true;
-  }
-  const auto it = active_.find(id);
-  if (it != active_.end()) {
-    it->second->cancelled = true;
-    it->second->stop = true;
-    finished_.wait(lock, [&] { return !active_.count(id); });
-    std::unique_lock<std::mutex> p(paused_mutex_);
-    if (paused_.erase(id) > 0 || was_paused) {  // it paused on its way out: the cancel still holds
-      p.unlock();
+  switch (pool_.cancel(kJobWork, id)) {
+    case Cancelled::waiting:
       set_status(id, JobStatus::cancelled);
-    }
-    return true;
+      pool_.left(kJobWork, id);
+      return true;
+    case Cancelled::stopped:
+      return true;
+    case Cancelled::not_held:
+      break;
   }
   return store_.get(id).has_value();
 }
@@ -259,33 +198,7 @@ bool JobService::remove(const std::string& id) {
   return true;
 }
 
-void JobService::runner() {
-  for (;;) {
-    std::string id;
-    std::shared_ptr<Active> active = std::make_shared<Active>();
-    {
-      std::unique_lock<std::mutex> lock(mutex_);
-      for (;;) {
-        const auto next_retry = requeue_due();
-        if (stopping_) return;
-        if (!queue_.empty()) break;
-        if (next_retry) wake_.wait_until(lock, *next_retry);
-        else wake_.wait(lock);
-      }
-      id = queue_.front();
-      queue_.pop_front();
-      active_[id] = active;
-    }
-    train(id, *active);
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      active_.erase(id);
-    }
-    finished_.notify_all();
-  }
-}
-
-void JobService::train(const std::string& id, Active& active) {
+std::optional<std::string> JobService::train(const std::string& id, const RunControl& control) {
   try {
     TrainingRun run = restore(id, store_.load(id), *plugins_);
     set_status(id, JobStatus::running);
@@ -294,8 +207,8 @@ void JobService::train(const std::string& id, Active& active) {
         for (const nlohmann::json& point : store_.curve(id, iteration)) events_.iteration(id, point);
       announce(id);
     });
-    const bool finished = run_training(run, *executor_, observer, &active.stop);
-    if (!finished && !active.cancelled) return;  // shutdown: resumes on the next start
+    const bool finished = run_training(run, *executor_, observer, &control.stop);
+    if (!finished && !control.cancelled) return std::nullopt;  // shutdown: resumes on the next start
     if (!finished) executor_->forget(id);
     // Final files first, so that a job marked done or cancelled always has them complete.
     if (run.iteration() > 0) weights_.write_now(run);
@@ -303,16 +216,18 @@ void JobService::train(const std::string& id, Active& active) {
     spdlog::info("job {}: {} after {} iterations", id, finished ? "done" : "cancelled", run.iteration());
   } catch (const StorageFull& e) {
     executor_->forget(id);
-    pause(id, e.what());  // stays unfinished in the database: a retry or a restart resumes it
+    spdlog::warn("job {}: paused, no room to store: {}", id, e.what());
+    return pause_reason(e.what());  // stays unfinished in the database: a retry or a restart resumes it
   } catch (const std::exception& e) {
     executor_->forget(id);
     spdlog::error("job {}: failed: {}", id, e.what());
     try {
       set_status(id, JobStatus::failed, without_server_folders(e.what(), options_.data_dir));
     } catch (const StorageFull& full) {
-      pause(id, full.what());  // not even the failure could be stored: try the job again later
+      return pause_reason(full.what());  // not even the failure could be stored: try the job again later
     }
   }
+  return std::nullopt;
 }
 
 }  // namespace locomod

@@ -2,22 +2,17 @@
 // loop, commits every iteration, and resumes unfinished jobs after a restart.
 #pragma once
 
-#include <atomic>
-#include <chrono>
-#include <condition_variable>
-#include <deque>
 #include <functional>
-#include <map>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "server/execution/executor.h"
 #include "server/jobs/job_store.h"
+#include "server/jobs/runner_pool.h"
 #include "server/jobs/weight_files.h"
+#include "server/jobs/work_ids.h"
 
 namespace locomod {
 
@@ -38,18 +33,12 @@ struct JobEvents {
   std::function<void(const std::string& id)> removed;
 };
 
-/// Whether `s` has the form of the ids JobService gives jobs (16 lowercase hex digits): nothing
-/// else can name a job, so a caller may refuse it before using it anywhere.
-bool is_job_id(const std::string& s);
 /// `message` without the data folder's path or LOCOMOD_HOME's (given or canonical): what the
 /// server stores and answers names files as the tree does, never where this machine keeps them.
 std::string without_server_folders(const std::string& message, const std::string& data_dir);
-/// A fresh id of that form. Random, not sequential: ids also name Redis keys, which outlive a
-/// data folder. Evaluations and campaigns take theirs from here too.
-std::string new_job_id();
 
-/// Owns the job store and a few runner threads. Each runner takes the oldest queued job and
-/// drives run_training() on it with an observer that commits every finished iteration in one
+/// Owns the job store and the server's RunnerPool, on which its lane of max_running runners
+/// (evaluations and campaigns add theirs) takes the oldest queued job and drives run_training() on it with an observer that commits every finished iteration in one
 /// transaction. Jobs left queued or running by an earlier process are resumed from their last
 /// committed iteration when the service starts. A job whose commit finds no room (StorageFull)
 /// is paused, not failed: it shows as paused with the reason, and tries again from its last
@@ -65,7 +54,7 @@ class JobService {
 
   /// Validates a job file's JSON (paths confined to LOCOMOD_HOME) and queues it; returns its
   /// id. Throws JobError listing every bad field; nothing is stored then. A caller that gives
-  /// the `id` (is_job_id's form) may submit again: a job that exists under it is kept as it is.
+  /// the `id` (a job id, is_id) may submit again: a job that exists under it is kept as it is.
   /// StorageFull when the database has no room for it.
   std::string submit(const nlohmann::json& job_file, const std::string& id = "");
   std::vector<JobSummary> list();
@@ -83,27 +72,24 @@ class JobService {
   bool remove(const std::string& id);
 
   const PluginRegistry& plugins() const { return *plugins_; }
+  /// The one pool of the server: evaluations and campaigns run their work on it too.
+  RunnerPool& pool() { return pool_; }
   Executor& executor() { return *executor_; }
   /// Caps locomod.db at about `bytes` (0: no cap): beyond, writes fail as on a full disk. A
   /// quota for the jobs' data, and how tests fill the disk.
   void limit_storage(int64_t bytes) { store_.limit_size(bytes); }
 
  private:
-  struct Active {
-    std::atomic<bool> stop{false};  // abandon the iteration in progress
-    std::atomic<bool> cancelled{false};  // ...because of a cancel, not a shutdown
-  };
-  void runner();
-  void train(const std::string& id, Active& active);
+  /// One run of the job on the pool: trains until done, cancelled or stopped; returns why to
+  /// try again later when its progress found no room.
+  std::optional<std::string> train(const std::string& id, const RunControl& control);
+  /// The reason shown while the job waits for room to store its progress.
+  std::string pause_reason(const std::string& why) const;
   /// Tells events_.changed the job's summary, if it still exists.
   void announce(const std::string& id);
   void set_status(const std::string& id, JobStatus status, const std::string& error = "");
-  /// The summary as a client sees it: a paused job's status and reason are held here, not stored.
+  /// The summary as a client sees it: a paused job's status and reason are held by the pool, not stored.
   JobSummary shown(JobSummary job);
-  void pause(const std::string& id, const std::string& why);
-  /// Moves the paused jobs whose retry is due to the queue; returns when the next one is due.
-  /// Call with mutex_ held.
-  std::optional<std::chrono::steady_clock::time_point> requeue_due();
 
   JobServiceOptions options_;
   std::shared_ptr<const PluginRegistry> plugins_;
@@ -111,18 +97,8 @@ class JobService {
   JobEvents events_;
   JobStore store_;
   WeightFiles weights_;
-  std::mutex mutex_;
-  std::condition_variable wake_, finished_;
-  std::deque<std::string> queue_;
-  std::map<std::string, std::shared_ptr<Active>> active_;
-  struct Paused {
-    std::string reason;
-    std::chrono::steady_clock::time_point retry;
-  };
-  std::map<std::string, Paused> paused_;  // guarded by paused_mutex_, taken after mutex_ when both are
-  std::mutex paused_mutex_;               // apart from mutex_: announce() runs with mutex_ held
-  bool stopping_ = false;
-  std::vector<std::thread> runners_;
+  RunnerPool pool_;
+  RunnerPool::Lane lane_;  // after what its runs use: stops first
 };
 
 }  // namespace locomod

@@ -1,6 +1,5 @@
 #include "server/jobs/job_store.h"
 
-#include <chrono>
 #include <filesystem>
 #include <stdexcept>
 
@@ -43,10 +42,6 @@ void check_own_database(SqliteDb& db, bool existed) {
                                "), not locomod's; give `serve --data` a folder of its own");
   }
   if (mark != kApplicationId) db.exec("PRAGMA application_id = " + std::to_string(kApplicationId));
-}
-
-double now_seconds() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
 const char* const kSchema = R"(
@@ -146,48 +141,20 @@ JobStatus job_status_from_string(const std::string& s) {
 bool is_final(JobStatus s) { return s == JobStatus::done || s == JobStatus::failed || s == JobStatus::cancelled; }
 
 JobStore::JobStore(const std::string& path, bool durable)
-    : existed_(std::filesystem::exists(not_empty(path))), db_(path) {
-  check_own_database(db_, existed_);
-  db_.exec("PRAGMA journal_mode=WAL");
-  // In WAL mode NORMAL loses nothing on a process crash; FULL also syncs for power loss.
-  db_.exec(durable ? "PRAGMA synchronous=FULL" : "PRAGMA synchronous=NORMAL");
-  db_.exec("PRAGMA foreign_keys=ON");
-  db_.exec(kSchema);
+    : StoreTable(not_empty(path), "jobs", kSummaryColumns, summary_from, "'queued', 'running'") {
+  check_own_database(db_, existed());
+  open_tables(db_, kSchema, durable);
 }
 
 void JobStore::create(const std::string& id, const TrainingJob& job, const nlohmann::json& submitted) {
   std::lock_guard<std::mutex> lock(mutex_);
-  const double now = now_seconds();
+  const double now = unix_now();
   SqliteStatement s(db_,
                     "INSERT INTO jobs (id, seq, name, behaviour, status, submitted, job, iterations, sigma, created, "
                     "updated) VALUES (?, (SELECT coalesce(max(seq), 0) + 1 FROM jobs), ?, ?, 'queued', ?, ?, ?, ?, ?, ?)");
   s.bind(1, id).bind(2, job.name).bind(3, job.behaviour).bind(4, submitted.dump()).bind(5, to_json(job).dump());
   s.bind(6, int64_t(job.iterations)).bind(7, job.noise).bind(8, now).bind(9, now);
   s.run();
-}
-
-std::optional<JobSummary> JobStore::get(const std::string& id) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  SqliteStatement s(db_, std::string("SELECT ") + kSummaryColumns + " FROM jobs WHERE id = ?");
-  s.bind(1, id);
-  if (!s.step()) return std::nullopt;
-  return summary_from(s);
-}
-
-std::vector<JobSummary> JobStore::list() {
-  std::lock_guard<std::mutex> lock(mutex_);
-  SqliteStatement s(db_, std::string("SELECT ") + kSummaryColumns + " FROM jobs ORDER BY seq");
-  std::vector<JobSummary> out;
-  while (s.step()) out.push_back(summary_from(s));
-  return out;
-}
-
-std::vector<std::string> JobStore::unfinished() {
-  std::lock_guard<std::mutex> lock(mutex_);
-  SqliteStatement s(db_, "SELECT id FROM jobs WHERE status IN ('queued', 'running') ORDER BY seq");
-  std::vector<std::string> out;
-  while (s.step()) out.push_back(s.text(0));
-  return out;
 }
 
 StoredJob JobStore::load(const std::string& id) {
@@ -203,10 +170,7 @@ StoredJob JobStore::load(const std::string& id) {
 }
 
 void JobStore::set_status(const std::string& id, JobStatus status, const std::string& error) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  SqliteStatement s(db_, "UPDATE jobs SET status = ?, error = ?, updated = ? WHERE id = ?");
-  s.bind(1, std::string(to_string(status))).bind(2, error).bind(3, now_seconds()).bind(4, id);
-  s.run();
+  set_status_text(id, to_string(status), error);
 }
 
 void JobStore::commit_iteration(const RunProgress& run, const IterationRecord& r, double seconds) {
@@ -218,7 +182,7 @@ void JobStore::commit_iteration(const RunProgress& run, const IterationRecord& r
                       "best_max_reward = ?, state = ?, updated = ? WHERE id = ? AND iteration = ?");
   job.bind(1, int64_t(run.iteration)).bind(2, run.sigma).bind(3, r.mean);
   job.bind(4, run.best_mean_reward).bind(5, run.best_max_reward);
-  job.bind(6, run.state.dump()).bind(7, now_seconds()).bind(8, run.job_id).bind(9, int64_t(r.iteration));
+  job.bind(6, run.state.dump()).bind(7, unix_now()).bind(8, run.job_id).bind(9, int64_t(r.iteration));
   job.run();
   if (db_.changes() != 1)
     throw std::runtime_error(db_.path() + ": job '" + run.job_id + "' is gone or not at iteration " +
@@ -268,14 +232,6 @@ nlohmann::json JobStore::rollouts(const std::string& id, int iteration) {
 void JobStore::limit_size(int64_t bytes) {
   std::lock_guard<std::mutex> lock(mutex_);
   db_.limit_size(bytes);
-}
-
-bool JobStore::remove(const std::string& id) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  SqliteStatement s(db_, "DELETE FROM jobs WHERE id = ?");
-  s.bind(1, id);
-  s.run();
-  return db_.changes() == 1;
 }
 
 }  // namespace locomod

@@ -12,6 +12,7 @@
 #include "server/execution/iteration_record.h"
 #include "server/execution/training_job.h"
 #include "server/jobs/sqlite_db.h"
+#include "server/jobs/store_table.h"
 
 namespace locomod {
 
@@ -45,8 +46,9 @@ struct StoredJob {
   nlohmann::json submitted;  // the job file's JSON
 };
 
-/// All access to locomod.db. Thread-safe: one connection behind a mutex (commits are small).
-class JobStore {
+/// All access to the job tables of locomod.db. Thread-safe: one connection behind a mutex
+/// (commits are small).
+class JobStore : public StoreTable<JobSummary> {
  public:
   /// Opens or creates the database; `durable` syncs every commit to disk (survives power loss,
   /// at one fsync per iteration) instead of only at WAL checkpoints (survives a process crash).
@@ -57,10 +59,6 @@ class JobStore {
   void limit_size(int64_t bytes);
 
   void create(const std::string& id, const TrainingJob& job, const nlohmann::json& submitted);
-  std::optional<JobSummary> get(const std::string& id);
-  std::vector<JobSummary> list();
-  /// Queued and running jobs, oldest first: what a starting server resumes.
-  std::vector<std::string> unfinished();
   StoredJob load(const std::string& id);
   void set_status(const std::string& id, JobStatus status, const std::string& error = "");
 
@@ -72,13 +70,6 @@ class JobStore {
   nlohmann::json curve(const std::string& id, int first_iteration = 0);
   /// The rollouts of one iteration (reward, terms, failure), in rollout order.
   nlohmann::json rollouts(const std::string& id, int iteration);
-  /// Removes the job with its iterations and rollouts; false when there was no such job.
-  bool remove(const std::string& id);
-
- private:
-  std::mutex mutex_;
-  bool existed_;  // before this store opened it
-  SqliteDb db_;
 };
 
 }  // namespace locomod

@@ -82,7 +82,7 @@ try {
     await page.fill('#job-text', JSON.stringify(job));
     await page.click('#submit-job');
     const id = await until('the submitted job id', async () => {
-      const m = /job ([0-9a-f]{16})/.exec(await page.textContent('#submit-message'));
+      const m = /job (job-[0-9a-f]{16})/.exec(await page.textContent('#submit-message'));
       return m && m[1];
     }, 10);
     const row = `#jobs tr[data-job="${id}"]`;

@@ -155,9 +155,15 @@ TEST_CASE("campaign service: cancel stops the campaign's jobs and delete removes
 }
 
 TEST_CASE("step job ids are fixed by the campaign and the step, in the form of job ids", "[campaign_service]") {
-  CHECK(step_job_id("a", "b") == step_job_id("a", "b"));
-  CHECK(step_job_id("a", "b") != step_job_id("a", "c"));
-  CHECK(is_job_id(step_job_id("0123456789abcdef", "wall-hold")));
+  const std::string campaign = "campaign-0123456789abcdef";
+  CHECK(step_job_id(campaign, "b") == step_job_id(campaign, "b"));
+  CHECK(step_job_id(campaign, "b") != step_job_id(campaign, "c"));
+  CHECK(is_id(IdKind::job, step_job_id(campaign, "wall-hold")));
+  CHECK_FALSE(is_id(IdKind::job, step_eval_id(campaign, "wall-hold")));
+  CHECK(is_id(IdKind::eval, step_eval_id(campaign, "wall-hold")));
+  // A campaign stored before ids had kinds finds its steps' jobs under their old bare ids.
+  // (The id the step had before, FNV-1a of "0123456789abcdef/wall-hold".)
+  CHECK(step_job_id("0123456789abcdef", "wall-hold") == "b33e05ca5be4d83c");
 }
 
 TEST_CASE("campaign service: an evaluation step runs on the eval service with the job's best weights",
@@ -183,7 +189,7 @@ TEST_CASE("campaign service: an evaluation step runs on the eval service with th
   REQUIRE(ends(campaigns, id, "done"));
   const nlohmann::json walk = campaigns.status(id)->at("steps")[1];
   CHECK(walk["kind"] == "eval");
-  CHECK(walk["eval"] == step_job_id(id, "walk"));
+  CHECK(walk["eval"] == step_eval_id(id, "walk"));
   const auto report = evals.report_file(walk["eval"], "report.json");
   REQUIRE(report);
   CHECK(read_json_file(*report)["rollouts"].size() == 2);

@@ -51,7 +51,7 @@ TEST_CASE("eval routes: submit a plan, follow it, fetch its reports, delete it",
   const auto created = f.post("/evals?path=docs%2Fplans%2Ftree.json", test::tree_plan());
   REQUIRE(created->status == 201);
   const std::string id = Fixture::body(created)["id"];
-  CHECK(is_job_id(id));
+  CHECK(is_id(IdKind::eval, id));
   REQUIRE(test::eventually([&] { return Fixture::body(f.client->Get(("/evals/" + id).c_str()))["state"] == "done"; },
                            30000ms));
   const nlohmann::json e = Fixture::body(f.client->Get(("/evals/" + id).c_str()));

@@ -100,7 +100,7 @@ TEST_CASE("an evaluation through the service gives the report.json and report.cs
   };
   EvalService evals(o, jobs);
   const std::string id = evals.submit(test::tree_plan(), "plan.json");
-  CHECK(is_job_id(id));
+  CHECK(is_id(IdKind::eval, id));
   REQUIRE(ends(evals, id, JobStatus::done));
   CHECK(report_of(dir.path() + "/data", id) == json);
   CHECK(report_of(dir.path() + "/data", id, "report.csv") == csv);

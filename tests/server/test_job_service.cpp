@@ -160,15 +160,19 @@ TEST_CASE("job service: running jobs share the executor - extra jobs wait queued
   CHECK(service.get(c)->status == JobStatus::cancelled);
 }
 
-TEST_CASE("job service: ids are 16 lowercase hex digits and is_job_id accepts only those", "[job_service]") {
+TEST_CASE("job service: ids are job- and 16 lowercase hex digits, and name no other kind", "[job_service]") {
   test::TempDir dir("service");
   JobService service(options(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>());
-  for (int i = 0; i < 20; ++i) CHECK(is_job_id(service.submit(kJob)));
-  CHECK(is_job_id("0123456789abcdef"));
+  for (int i = 0; i < 20; ++i) {
+    const std::string id = service.submit(kJob);
+    CHECK(id.rfind("job-", 0) == 0);
+    CHECK(is_id(IdKind::job, id));
+    CHECK_FALSE(is_id(IdKind::eval, id));
+  }
   const std::vector<std::string> bad = {"", "0123456789abcde", "0123456789abcdef0", "0123456789ABCDEF",
                                        "0123456789abcdeg", "../../etc/passwd", "0123456789abcde\xff",
                                        std::string("0123456789abcde\0", 16)};
-  for (const std::string& b : bad) CHECK_FALSE(is_job_id(b));
+  for (const std::string& b : bad) CHECK_FALSE(is_id(IdKind::job, "job-" + b));
 }
 
 TEST_CASE("job service: its events tell every change - submitted, running, each iteration, done, removed", "[job_service]") {
