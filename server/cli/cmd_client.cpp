@@ -77,7 +77,7 @@ std::string clock_time(const nlohmann::json& epoch_s) {
   return buf;
 }
 
-constexpr const char* kJobRow = "%-16s  %-9s  %9s  %10s  %10s  %8s  %13s  %-19s  %s\n";
+constexpr const char* kJobRow = "%-20s  %-9s  %9s  %10s  %10s  %8s  %13s  %-19s  %s\n";
 
 void print_header() {
   std::printf(kJobRow, "ID", "STATE", "ITERATION", "MEAN", "BEST MEAN", "SIGMA", "LEFT", "UPDATED", "NAME");
@@ -105,7 +105,7 @@ void show(const nlohmann::json& j, bool json) {
   print_job(j);
 }
 
-constexpr const char* kStepRow = "  %-20s  %-9s  %-16s  %s\n";
+constexpr const char* kStepRow = "  %-20s  %-9s  %-21s  %s\n";
 
 /// A campaign and a line per step: its state, its job and what went wrong.
 void print_campaign(const nlohmann::json& c) {
@@ -145,7 +145,7 @@ void submit_campaign(const ClientOptions& o, ApiClient& api) {
   }
 }
 
-constexpr const char* kEvalRow = "%-16s  %-9s  %13s  %-19s  %s\n";
+constexpr const char* kEvalRow = "%-21s  %-9s  %13s  %-19s  %s\n";
 
 void print_eval_header() { std::printf(kEvalRow, "ID", "STATE", "ROLLOUTS", "UPDATED", "NAME"); }
 

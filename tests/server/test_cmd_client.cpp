@@ -10,6 +10,13 @@
 using namespace locomod;
 using namespace std::chrono_literals;
 
+namespace {
+
+/// What `submit` prints first: the id.
+std::string first_word(const std::string& text) { return text.substr(0, text.find_first_of(" \n")); }
+
+}  // namespace
+
 TEST_CASE("client commands: submit --wait, jobs, status, weights, cancel, over a token", "[cmd_client][e2e]") {
   test::TempDir dir("client");
   const int port = test::free_port();
@@ -31,7 +38,7 @@ TEST_CASE("client commands: submit --wait, jobs, status, weights, cancel, over a
   const std::string submitted = test::read_text(dir.path() + "/submit.log");
   CHECK(submitted.find("done") != std::string::npos);
   CHECK(submitted.find("base iteration   3/3  reward mean") != std::string::npos);  // progress, as train prints it
-  const std::string id = submitted.substr(0, 16);
+  const std::string id = first_word(submitted);
 
   REQUIRE(cmd({"jobs"}, "jobs.log") == 0);
   const std::string listed = test::read_text(dir.path() + "/jobs.log");
@@ -52,7 +59,7 @@ TEST_CASE("client commands: submit --wait, jobs, status, weights, cancel, over a
   CHECK(test::read_text(dir.path() + "/bad.log").find("iterations") != std::string::npos);
 
   REQUIRE(cmd({"submit", big}, "big.log") == 0);
-  const std::string long_id = test::read_text(dir.path() + "/big.log").substr(0, 16);
+  const std::string long_id = first_word(test::read_text(dir.path() + "/big.log"));
   REQUIRE(cmd({"cancel", long_id}, "cancel.log") == 0);
   CHECK(test::read_text(dir.path() + "/cancel.log").find("cancelled") != std::string::npos);
 
@@ -80,7 +87,7 @@ TEST_CASE("submit PLAN.json --wait: the server's report.json is the one locomod 
 
   REQUIRE(test::run_locomod({"submit", plan, "--wait", "--server", url}, dir.path() + "/submit.log") == 0);
   const std::string printed = test::read_text(dir.path() + "/submit.log");
-  const std::string id = printed.substr(0, 16);
+  const std::string id = first_word(printed);
   CHECK_THAT(printed, Catch::Contains("tree rollouts 12/12") && Catch::Contains("ROLLOUTS"));
   CHECK_THAT(printed, Catch::Contains("report.json: " + url + "/evals/" + id + "/report.json"));
   httplib::Client client("127.0.0.1", port);
