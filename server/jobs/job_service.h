@@ -38,8 +38,8 @@ struct JobEvents {
 std::string without_server_folders(const std::string& message, const std::string& data_dir);
 
 /// Owns the job store and the server's RunnerPool, on which its lane of max_running runners
-/// (evaluations and campaigns add theirs) takes the oldest queued job and drives run_training() on it with an observer that commits every finished iteration in one
-/// transaction. Jobs left queued or running by an earlier process are resumed from their last
+/// (evaluations and campaigns add theirs) takes the oldest queued job and drives run_training()
+/// on it with an observer that commits every finished iteration in one transaction. Jobs left queued or running by an earlier process are resumed from their last
 /// committed iteration when the service starts. A job whose commit finds no room (StorageFull)
 /// is paused, not failed: it shows as paused with the reason, and tries again from its last
 /// committed iteration every storage_retry_s until the write succeeds.
@@ -47,7 +47,8 @@ class JobService {
  public:
   JobService(JobServiceOptions options, std::shared_ptr<const PluginRegistry> plugins,
              std::shared_ptr<Executor> executor, JobEvents events = {});
-  /// Abandons the iterations in progress; their jobs stay unfinished and resume next start.
+  /// Abandons the iterations in progress; their jobs stay unfinished and resume next start. The
+  /// services with lanes on its pool must be gone first.
   ~JobService();
   JobService(const JobService&) = delete;
   JobService& operator=(const JobService&) = delete;
