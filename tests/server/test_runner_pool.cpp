@@ -26,7 +26,7 @@ struct Recorder {
         ran.push_back(id);
       }
       ++running;
-      while (!release && !control.stop) std::this_thread::yield();
+      while (!release && !control.stop) std::this_thread::sleep_for(std::chrono::milliseconds(1));
       --running;
       return std::nullopt;
     };
