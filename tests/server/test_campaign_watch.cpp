@@ -81,8 +81,9 @@ TEST_CASE("campaign watch: a campaign over is not told again, and the watch stop
   CampaignService campaigns(jobs, dir.path());
   const std::string id = campaigns.submit(kCampaign);
   REQUIRE(test::eventually([&] { return campaigns.status(id)->at("state") == "done"; }, 20000ms));
-  auto watch = std::make_unique<CampaignWatch>(campaigns, hub, 20ms);
+  // Subscribed first: the watch's first look may come before this thread runs again.
   auto events = hub.subscribe();
+  auto watch = std::make_unique<CampaignWatch>(campaigns, hub, 20ms);
   // A watch started afterwards tells the campaign once, then nothing more.
   const auto first = campaign_events(*events, [](const nlohmann::json&) { return true; });
   REQUIRE(first.size() == 1);

@@ -36,7 +36,7 @@ class ThingStore : public StoreTable<Row> {
 
 }  // namespace
 
-TEST_CASE("store table: rows by id, in order of seq, unfinished by status; status set and rows removed",
+TEST_CASE("store table: rows by id, in order of seq, unfinished by status, status set and rows removed",
           "[store_table]") {
   test::TempDir dir("store-table");
   {

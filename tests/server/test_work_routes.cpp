@@ -60,7 +60,7 @@ struct Fixture {
 
 }  // namespace
 
-TEST_CASE("work routes: list, get, cancel and delete by id of the kind; other ids are 404", "[work_routes]") {
+TEST_CASE("work routes: list, get, cancel and delete by id of the kind, other ids are 404", "[work_routes]") {
   Fixture f;
   httplib::Client c("127.0.0.1", f.port);
   CHECK(f.answer(c.Get("/things"), 200)["things"] == nlohmann::json{"job-0123456789abcdef"});
