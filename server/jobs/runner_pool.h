@@ -56,7 +56,6 @@ class RunnerPool {
   /// and paused work dropped) when the lane is destroyed.
   class Lane {
    public:
-    Lane(RunnerPool& pool, std::string kind) : pool_(&pool), kind_(std::move(kind)) {}
     ~Lane();
     Lane(Lane&& other) noexcept : pool_(std::exchange(other.pool_, nullptr)), kind_(std::move(other.kind_)) {}
     Lane(const Lane&) = delete;
@@ -64,6 +63,9 @@ class RunnerPool {
     Lane& operator=(Lane&&) = delete;
 
    private:
+    friend class RunnerPool;  // add_lane() makes lanes
+    Lane(RunnerPool& pool, std::string kind) : pool_(&pool), kind_(std::move(kind)) {}
+
     RunnerPool* pool_;
     std::string kind_;
   };
