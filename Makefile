@@ -16,7 +16,7 @@ build: deps
 # a minute on 2 cores), then evaluate it on seeds never used in training.
 run: build
 	$(LOCOMOD) train jobs/morf/base-from-stance.json --out out/base
-	$(LOCOMOD) eval docs/plans/base.json --out out/eval/base
+	$(LOCOMOD) eval plans/base.json --out out/eval/base
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -16,7 +16,7 @@ set(LOCOMOD_INSTALL_CMAKE ${CMAKE_INSTALL_LIBDIR}/cmake/locomod)
 install(TARGETS locomod RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${LOCOMOD_PLUGIN_DIR}/ DESTINATION ${LOCOMOD_INSTALL_PLUGINS} USE_SOURCE_PERMISSIONS)
 install(DIRECTORY robots environments weights jobs DESTINATION ${LOCOMOD_INSTALL_SHARE})
-install(DIRECTORY docs/plans/ DESTINATION ${LOCOMOD_INSTALL_SHARE}/plans)
+install(DIRECTORY plans/ DESTINATION ${LOCOMOD_INSTALL_SHARE}/plans)
 # The report and replay pages, with the parts of uPlot and three.js they inline (when npm put them there).
 set(web ${CMAKE_SOURCE_DIR}/server/evaluation/web)
 install(DIRECTORY ${web}/ DESTINATION ${LOCOMOD_INSTALL_SHARE}/web FILES_MATCHING PATTERN "*.js" PATTERN "*.html"

@@ -2,8 +2,7 @@
 """Fails when a C++ function in core/, sim/ or server/ is longer than the limit.
 
 A function's length is its definition from its first to its last line, as universal-ctags
-finds them (lambdas count towards the function they are written in). Folders in REPORT_ONLY are
-being shortened on another branch: their long functions are listed but do not fail the check.
+finds them (lambdas count towards the function they are written in).
 
 usage: check_function_length.py [--limit N] [--root DIR]
 """
@@ -15,10 +14,6 @@ import subprocess
 import sys
 
 FOLDERS = ["core", "sim", "server"]
-# Report, do not fail, until the branch shortening them is merged: then empty this list.
-REPORT_ONLY = ["server/jobs/", "server/evaluation/", "server/campaigns/",
-               "server/cli/cmd_serve.cpp", "server/cli/cmd_campaign.cpp", "server/cli/cmd_eval.cpp",
-               "server/execution/training_job.cpp", "server/training/"]
 
 
 def functions(root):
@@ -45,22 +40,18 @@ def main():
     parser.add_argument("--limit", type=int, default=60)
     parser.add_argument("--root", default=os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
     args = parser.parse_args()
-    failing, reported = [], []
+    failing = []
     for path, name, first, last in sorted(functions(args.root)):
         length = last - first + 1
         if length <= args.limit:
             continue
-        entry = f"{path}:{first}: {name} is {length} lines (limit {args.limit})"
-        (reported if any(path.startswith(p) for p in REPORT_ONLY) else failing).append(entry)
-    for entry in reported:
-        print("report only: " + entry)
+        failing.append(f"{path}:{first}: {name} is {length} lines (limit {args.limit})")
     for entry in failing:
         print("too long: " + entry)
     if failing:
         print(f"{len(failing)} function(s) over {args.limit} lines: split them (one job each)")
         return 1
-    print(f"every function in {', '.join(FOLDERS)} is at most {args.limit} lines"
-          + (f" ({len(reported)} in folders still being shortened reported above)" if reported else ""))
+    print(f"every function in {', '.join(FOLDERS)} is at most {args.limit} lines")
     return 0
 
 

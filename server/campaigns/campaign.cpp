@@ -210,38 +210,97 @@ WeightSet derive_weights(const CampaignStep& step, const nlohmann::json& resolve
   }
 }
 
-Campaign parse_campaign(const nlohmann::json& j, const std::string& origin, const PluginRegistry& plugins,
-                        const JobPaths& inline_paths, const DefinitionReader& read,
-                        const EvalLimits* eval_limits) {
-  if (!j.is_object()) throw JobError(origin, {"top level: expected a JSON object"}, "campaign");
-  Problems p;
+namespace {
+
+/// format, version, name and description.
+void read_header(const nlohmann::json& j, const std::string& origin, Campaign& c, Problems& p) {
   check_keys(j, kCampaignKeys, "", p);
   // Compared as JSON: j.value() would throw on a value of another type (a 500 on the server).
   if (!j.contains("format") || j["format"] != "locomod.campaign") p.add("format", "expected \"locomod.campaign\"");
   if (!j.contains("version") || j["version"] != 1) p.add("version", "expected 1");
-  Campaign c;
   for (const char* key : {"name", "description"})
     if (j.contains(key) && !j[key].is_string()) p.add(key, "expected a string");
   c.name = j.contains("name") && j["name"].is_string() ? j["name"].get<std::string>()
                                                        : std::filesystem::path(origin).stem().string();
   c.description = j.contains("description") && j["description"].is_string() ? j["description"].get<std::string>() : "";
+}
+
+/// The evaluation steps' costs, on the file as it is: a campaign too big to run is refused
+/// before its steps are copied, resolved and checked (each of those walks the file).
+void refuse_costly_evaluations(const nlohmann::json& steps, const EvalLimits& limits, const std::string& origin,
+                               Problems& p) {
+  const size_t before = p.list.size();
+  for (size_t i = 0; i < steps.size() && i < kMaxSteps; ++i) {
+    const nlohmann::json& s = steps[i];
+    if (!s.is_object() || !s.contains("eval") || !s["eval"].is_object()) continue;
+    const std::string field = "steps[" + std::to_string(i) + "]";
+    if (const auto problem = eval_cost_problem(s["eval"], s.contains("with") ? s["with"] : nlohmann::json(), limits,
+                                               field + ".eval."))
+      p.list.push_back(field + ": " + *problem);
+  }
+  if (p.list.size() > before) throw JobError(origin, p.list, "campaign");
+}
+
+/// Unique ids, dependencies on steps that exist, and no cycle; the steps in dependency order.
+std::vector<CampaignStep> ordered_steps(std::vector<CampaignStep> read_steps,
+                                        const std::map<std::string, std::string>& field_of, Problems& p) {
+  for (const CampaignStep& s : read_steps)
+    for (const std::string& a : s.after) {
+      if (a == s.id) p.add(s.field, "depends on itself");
+      else if (!field_of.count(a)) p.add(s.field, "names no step '" + a + "'");
+    }
+  std::vector<CampaignStep> steps = in_dependency_order(std::move(read_steps));
+  std::set<std::string> placed;
+  for (const CampaignStep& s : steps) {
+    const bool ready = std::all_of(s.after.begin(), s.after.end(), [&](const std::string& a) { return placed.count(a); });
+    placed.insert(s.id);
+    if (!ready && std::all_of(s.after.begin(), s.after.end(), [&](const std::string& a) { return field_of.count(a); }))
+      p.add(s.field, "is part of a dependency cycle");
+  }
+  return steps;
+}
+
+/// Each job and derived step as it will run, its references stood in by weight sets of the
+/// behaviour and robot their steps make: a typo in the last step fails now, not hours later.
+void check_as_run(const CampaignStep& s, const std::map<std::string, StepOutput>& outputs, const std::string& origin,
+                  const PluginRegistry& plugins, const EvalLimits* eval_limits, Problems& p) {
+  std::vector<std::string> bad;
+  const auto output = [&](const std::string& id) {
+    const StepOutput& o = outputs.at(id);
+    if (o.behaviour.empty()) {
+      bad.push_back(id);
+      return nlohmann::json("@" + id);
+    }
+    return s.kind == StepKind::eval ? nlohmann::json("@" + id) : stand_in(o);
+  };
+  const nlohmann::json resolved = resolve_step(s, output);
+  for (const std::string& id : bad) p.add(s.field, "uses '" + id + "', an evaluation, which makes no weight set");
+  if (!bad.empty()) return;
+  try {
+    if (s.kind == StepKind::job) parse_job(resolved, origin + ": " + s.field, plugins, s.paths);
+    if (s.kind == StepKind::derive && !is_reference(s.definition.at("base"))) derive_weights(s, resolved);
+    if (s.kind == StepKind::eval && !resolved.is_object()) p.add(s.field + ".eval", "expected an evaluation plan");
+    else if (s.kind == StepKind::eval && eval_limits)
+      if (const auto problem = eval_cost_problem(resolved, *eval_limits, s.field + ".eval."))
+        p.list.push_back(s.field + " (" + s.id + "): " + *problem);
+  } catch (const JobError& e) {
+    for (const std::string& problem : e.problems()) p.list.push_back(s.field + " (" + s.id + "): " + problem);
+  }
+}
+
+}  // namespace
+
+Campaign parse_campaign(const nlohmann::json& j, const std::string& origin, const PluginRegistry& plugins,
+                        const JobPaths& inline_paths, const DefinitionReader& read,
+                        const EvalLimits* eval_limits) {
+  if (!j.is_object()) throw JobError(origin, {"top level: expected a JSON object"}, "campaign");
+  Problems p;
+  Campaign c;
+  read_header(j, origin, c, p);
   const nlohmann::json& steps = j.value("steps", nlohmann::json());
   if (!steps.is_array() || steps.empty() || steps.size() > kMaxSteps)
     p.add("steps", "expected a list of 1 to " + std::to_string(kMaxSteps) + " steps");
-  // The evaluation steps' costs first, on the file as it is: a campaign too big to run is
-  // refused before its steps are copied, resolved and checked (each of those walks the file).
-  if (eval_limits && steps.is_array()) {
-    const size_t before = p.list.size();
-    for (size_t i = 0; i < steps.size() && i < kMaxSteps; ++i) {
-      const nlohmann::json& s = steps[i];
-      if (!s.is_object() || !s.contains("eval") || !s["eval"].is_object()) continue;
-      const std::string field = "steps[" + std::to_string(i) + "]";
-      if (const auto problem = eval_cost_problem(s["eval"], s.contains("with") ? s["with"] : nlohmann::json(),
-                                                 *eval_limits, field + ".eval."))
-        p.list.push_back(field + ": " + *problem);
-    }
-    if (p.list.size() > before) throw JobError(origin, p.list, "campaign");
-  }
+  if (eval_limits && steps.is_array()) refuse_costly_evaluations(steps, *eval_limits, origin, p);
   std::vector<CampaignStep> read_steps;
   std::map<std::string, std::string> field_of;  // id -> its step's field
   for (size_t i = 0; steps.is_array() && i < steps.size() && i < kMaxSteps; ++i) {
@@ -252,47 +311,9 @@ Campaign parse_campaign(const nlohmann::json& j, const std::string& origin, cons
   }
   std::map<std::string, StepOutput> outputs;
   for (const CampaignStep& s : read_steps) outputs[s.id] = output_of(s);
-  for (const CampaignStep& s : read_steps)
-    for (const std::string& a : s.after) {
-      if (a == s.id) p.add(s.field, "depends on itself");
-      else if (!field_of.count(a)) p.add(s.field, "names no step '" + a + "'");
-    }
-  c.steps = in_dependency_order(std::move(read_steps));
-  std::set<std::string> placed;
-  for (const CampaignStep& s : c.steps) {
-    const bool ready = std::all_of(s.after.begin(), s.after.end(), [&](const std::string& a) { return placed.count(a); });
-    placed.insert(s.id);
-    if (!ready && std::all_of(s.after.begin(), s.after.end(), [&](const std::string& a) { return field_of.count(a); }))
-      p.add(s.field, "is part of a dependency cycle");
-  }
+  c.steps = ordered_steps(std::move(read_steps), field_of, p);
   if (!p.list.empty()) throw JobError(origin, p.list, "campaign");
-
-  // Each job and derived step as it will run, its references stood in by weight sets of the
-  // behaviour and robot their steps make: a typo in the last step fails now, not hours later.
-  for (const CampaignStep& s : c.steps) {
-    std::vector<std::string> bad;
-    const auto output = [&](const std::string& id) {
-      const StepOutput& o = outputs.at(id);
-      if (o.behaviour.empty()) {
-        bad.push_back(id);
-        return nlohmann::json("@" + id);
-      }
-      return s.kind == StepKind::eval ? nlohmann::json("@" + id) : stand_in(o);
-    };
-    const nlohmann::json resolved = resolve_step(s, output);
-    for (const std::string& id : bad) p.add(s.field, "uses '" + id + "', an evaluation, which makes no weight set");
-    if (!bad.empty()) continue;
-    try {
-      if (s.kind == StepKind::job) parse_job(resolved, origin + ": " + s.field, plugins, s.paths);
-      if (s.kind == StepKind::derive && !is_reference(s.definition.at("base"))) derive_weights(s, resolved);
-      if (s.kind == StepKind::eval && !resolved.is_object()) p.add(s.field + ".eval", "expected an evaluation plan");
-      else if (s.kind == StepKind::eval && eval_limits)
-        if (const auto problem = eval_cost_problem(resolved, *eval_limits, s.field + ".eval."))
-          p.list.push_back(s.field + " (" + s.id + "): " + *problem);
-    } catch (const JobError& e) {
-      for (const std::string& problem : e.problems()) p.list.push_back(s.field + " (" + s.id + "): " + problem);
-    }
-  }
+  for (const CampaignStep& s : c.steps) check_as_run(s, outputs, origin, plugins, eval_limits, p);
   if (!p.list.empty()) throw JobError(origin, p.list, "campaign");
   return c;
 }

@@ -236,18 +236,16 @@ WeightSet weights_field(Checker& c, const std::string& field, const nlohmann::js
   }
 }
 
-}  // namespace
-
-TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const PluginRegistry& plugins,
-                      const JobPaths& paths) {
-  if (!j.is_object()) throw JobError(origin, {"top level: expected a JSON object"});
-  Checker c(j);
+void check_unknown_keys(const nlohmann::json& j, Checker& c) {
   for (const auto& [key, value] : j.items())
     if (!kKeys.count(key))
       c.problem(key, "unknown key (known: behaviour, name, robot, base, modules, initial, scene, scene_params, "
                      "scene_ranges, randomise, params, iterations, rollouts, noise, decay, rollout_seconds, seed, "
                      "learn, holdout)");
-  TrainingJob job;
+}
+
+/// behaviour (the plugin that learns it, or nullptr) and name.
+const Behaviour* read_behaviour(Checker& c, const PluginRegistry& plugins, TrainingJob& job) {
   job.behaviour = c.string("behaviour", "");
   if (!c.has("behaviour")) c.problem("behaviour", "missing");
   const Behaviour* plugin = job.behaviour.empty() ? nullptr : plugins.find(job.behaviour);
@@ -257,27 +255,35 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
   job.name = c.string("name", job.behaviour);
   if (job.name.size() > kMaxNameLength)
     c.problem("name", "expected at most " + std::to_string(kMaxNameLength) + " characters");
-  job.robot = c.string("robot", sim::kDefaultRobot);
-  const RobotLayout* layout = nullptr;
-  const bool robot_name = is_robot_name(job.robot);
-  if (paths.confined && !robot_name) {
-    c.problem("robot", "expected the name of a robot under the server tree's robots/ (letters, digits, '_', '-')");
-  } else {
-    try {
-      layout = &sim::robot_model(job.robot).layout;
-    } catch (const std::exception& e) {
-      c.problem("robot", paths.confined ? without_folder(e.what(), paths.folders.front()) : e.what());
-    }
-  }
-  // A set fits when it drives legs like this robot's and was learned on it.
-  const auto misfit = [&](const WeightSet& w) -> std::string {
-    if (!layout) return "";
-    const std::string why = layout_mismatch(w, *layout);
-    if (!why.empty()) return why;
-    if (w.robot != layout->robot) return "was learned on robot '" + w.robot + "', not '" + layout->robot + "'";
-    return "";
-  };
+  return plugin;
+}
 
+/// robot: the layout of the robot it names, or nullptr when it names none that loads.
+const RobotLayout* read_robot(Checker& c, const JobPaths& paths, TrainingJob& job) {
+  job.robot = c.string("robot", sim::kDefaultRobot);
+  if (paths.confined && !is_robot_name(job.robot)) {
+    c.problem("robot", "expected the name of a robot under the server tree's robots/ (letters, digits, '_', '-')");
+    return nullptr;
+  }
+  try {
+    return &sim::robot_model(job.robot).layout;
+  } catch (const std::exception& e) {
+    c.problem("robot", paths.confined ? without_folder(e.what(), paths.folders.front()) : e.what());
+    return nullptr;
+  }
+}
+
+/// Why a set does not fit the robot: it must drive legs like this robot's and be learned on it.
+std::string misfit(const RobotLayout* layout, const WeightSet& w) {
+  if (!layout) return "";
+  const std::string why = layout_mismatch(w, *layout);
+  if (!why.empty()) return why;
+  if (w.robot != layout->robot) return "was learned on robot '" + w.robot + "', not '" + layout->robot + "'";
+  return "";
+}
+
+/// iterations, rollouts, seed, decay, noise, rollout_seconds, scene and holdout.
+void read_schedule(Checker& c, const Behaviour* plugin, TrainingJob& job) {
   job.iterations = c.integer<int>("iterations", 100, 1, 10000);
   job.rollouts = c.integer<int>("rollouts", 8, 2, 256);
   job.seed = c.integer<uint64_t>("seed", 1, 0, UINT64_MAX);
@@ -289,6 +295,10 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
     job.holdout = c.holdout(job.iterations);
     if (const std::string why = holdout_overlap(job); !why.empty()) c.problem("holdout.seeds", why);
   }
+}
+
+/// learn: the joint groups the job learns (every group of the robot by default).
+void read_learn(Checker& c, const nlohmann::json& j, const RobotLayout* layout, TrainingJob& job) {
   if (c.has("learn")) {
     const nlohmann::json& l = j["learn"];
     std::set<std::string> groups;
@@ -304,7 +314,10 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
   } else if (layout) {
     job.learn = layout->joint_groups;
   }
+}
 
+/// scene_params, scene_ranges and randomise: what every rollout meets.
+void read_variation(Checker& c, const nlohmann::json& j, TrainingJob& job) {
   if (c.has("scene_params")) {
     const nlohmann::json& sp = j["scene_params"];
     if (!sp.is_object()) c.problem("scene_params", "expected an object {name: number}");
@@ -333,6 +346,10 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
     job.randomise = sim::randomisation_from_json(j["randomise"], "randomise", problems);
     for (const auto& [field, what] : problems) c.problem(field, what);
   }
+}
+
+/// params, checked against the plugin's.
+void read_params(Checker& c, const nlohmann::json& j, const Behaviour* plugin, TrainingJob& job) {
   if (c.has("params")) job.param_overrides = j["params"];
   if (plugin) {
     try {
@@ -341,59 +358,70 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
       c.problem("params", e.what());
     }
   }
+}
 
-  const bool base = job.learns_base();
-  if (base && c.has("base")) c.problem("base", "a base job learns the base itself; use 'initial' to start elsewhere");
-  if (base && c.has("modules")) c.problem("modules", "a base job runs without modules");
-  if (!base) {
-    const std::string default_base = "weights/" + (layout ? layout->robot : job.robot) + "/base.json";
-    job.base = weights_field(c, "base", c.has("base") ? j["base"] : nlohmann::json(default_base), paths, "base", job);
-    const Behaviour* base_behaviour = plugins.find(job.base.behaviour);
-    if (!job.base.behaviour.empty() && !(base_behaviour && base_behaviour->is_base()))
-      c.problem("base", "is a '" + job.base.behaviour + "' weight set, not a base");
-    else if (const std::string why = job.base.behaviour.empty() ? "" : misfit(job.base); !why.empty())
-      c.problem("base", why);
-  }
-  if (c.has("modules")) {
-    const nlohmann::json& m = j["modules"];
-    std::map<std::string, std::string> taken;  // behaviour -> the field that brought it
-    const std::string base_id = job.base.behaviour.empty() ? "" : weight_fingerprint(job.base);
-    if (!m.is_array()) c.problem("modules", "expected an array of weight sets (paths or objects)");
-    else if (m.size() + 2 > plugins.behaviours().size())
-      c.problem("modules", "expected at most " + std::to_string(plugins.behaviours().size() - 2) +
-                               " modules: one per loaded behaviour other than the base and this job's");
-    else
-      for (size_t i = 0; i < m.size(); ++i) {
-        const std::string field = "modules[" + std::to_string(i) + "]";
-        WeightSet w = weights_field(c, field, m[i], paths, "", job);
-        if (w.behaviour.empty()) continue;
-        const Behaviour* plugin = plugins.find(w.behaviour);
-        if (plugin) w.behaviour = plugin->name;  // the set may name it by an alias
-        if (!plugin) c.problem(field, "no plugin for behaviour '" + w.behaviour + "'");
-        else if (w.behaviour == job.behaviour || plugin->is_base())
-          c.problem(field, "'" + w.behaviour + "' cannot be a frozen module of this job");
-        else if (taken.count(w.behaviour))
-          c.problem(field, "a second '" + w.behaviour + "' module (the first is " + taken[w.behaviour] + ")");
-        else if (const std::string why = misfit(w); !why.empty())
-          c.problem(field, why);
-        else if (!w.learned_on.empty() && !base_id.empty() && w.learned_on != base_id)
-          c.problem(field, "was learned on another base (" + w.learned_on + "), not on this job's base (" + base_id + ")");
-        else try {
-            learned_params(*plugin, w, job.sources.at(field));  // checked here so that no rollout fails on it
-            taken[w.behaviour] = field;
-            job.modules.push_back(std::move(w));
-          } catch (const std::invalid_argument& e) {
-            c.problem(field, e.what());
-          }
-      }
-  }
+/// base: the set a module job learns on (the robot's committed base by default).
+void read_base(Checker& c, const nlohmann::json& j, const PluginRegistry& plugins, const JobPaths& paths,
+               const RobotLayout* layout, TrainingJob& job) {
+  const std::string default_base = "weights/" + (layout ? layout->robot : job.robot) + "/base.json";
+  job.base = weights_field(c, "base", c.has("base") ? j["base"] : nlohmann::json(default_base), paths, "base", job);
+  const Behaviour* base_behaviour = plugins.find(job.base.behaviour);
+  if (!job.base.behaviour.empty() && !(base_behaviour && base_behaviour->is_base()))
+    c.problem("base", "is a '" + job.base.behaviour + "' weight set, not a base");
+  else if (const std::string why = job.base.behaviour.empty() ? "" : misfit(layout, job.base); !why.empty())
+    c.problem("base", why);
+}
+
+/// One frozen module of modules[i], added to the job when it fits.
+void read_module(Checker& c, const nlohmann::json& m, const std::string& field, const PluginRegistry& plugins,
+                 const JobPaths& paths, const RobotLayout* layout, std::map<std::string, std::string>& taken,
+                 TrainingJob& job) {
+  const std::string base_id = job.base.behaviour.empty() ? "" : weight_fingerprint(job.base);
+  WeightSet w = weights_field(c, field, m, paths, "", job);
+  if (w.behaviour.empty()) return;
+  const Behaviour* plugin = plugins.find(w.behaviour);
+  if (plugin) w.behaviour = plugin->name;  // the set may name it by an alias
+  if (!plugin) c.problem(field, "no plugin for behaviour '" + w.behaviour + "'");
+  else if (w.behaviour == job.behaviour || plugin->is_base())
+    c.problem(field, "'" + w.behaviour + "' cannot be a frozen module of this job");
+  else if (taken.count(w.behaviour))
+    c.problem(field, "a second '" + w.behaviour + "' module (the first is " + taken[w.behaviour] + ")");
+  else if (const std::string why = misfit(layout, w); !why.empty())
+    c.problem(field, why);
+  else if (!w.learned_on.empty() && !base_id.empty() && w.learned_on != base_id)
+    c.problem(field, "was learned on another base (" + w.learned_on + "), not on this job's base (" + base_id + ")");
+  else try {
+      learned_params(*plugin, w, job.sources.at(field));  // checked here so that no rollout fails on it
+      taken[w.behaviour] = field;
+      job.modules.push_back(std::move(w));
+    } catch (const std::invalid_argument& e) {
+      c.problem(field, e.what());
+    }
+}
+
+/// modules: the frozen modules the job learns beside.
+void read_modules(Checker& c, const nlohmann::json& m, const PluginRegistry& plugins, const JobPaths& paths,
+                  const RobotLayout* layout, TrainingJob& job) {
+  std::map<std::string, std::string> taken;  // behaviour -> the field that brought it
+  if (!m.is_array()) c.problem("modules", "expected an array of weight sets (paths or objects)");
+  else if (m.size() + 2 > plugins.behaviours().size())
+    c.problem("modules", "expected at most " + std::to_string(plugins.behaviours().size() - 2) +
+                             " modules: one per loaded behaviour other than the base and this job's");
+  else
+    for (size_t i = 0; i < m.size(); ++i)
+      read_module(c, m[i], "modules[" + std::to_string(i) + "]", plugins, paths, layout, taken, job);
+}
+
+/// initial: where PI^BB starts (a base from the robot's neutral stance, a module from nothing).
+void read_initial(Checker& c, const nlohmann::json& j, const JobPaths& paths, const RobotLayout* layout,
+                  TrainingJob& job) {
   if (c.has("initial")) {
     job.initial = weights_field(c, "initial", j["initial"], paths, job.behaviour, job);
     const std::string why = layout && !job.initial.weights.empty() ? layout_mismatch(job.initial, *layout) : "";
     if (!why.empty()) c.problem("initial", why);
   } else if (layout) {
-    // A base starts from the robot's neutral stance, a module from nothing.
-    job.initial.weights = base ? stance_set(*layout).weights : std::vector<double>(layout->weights_per_set(), 0.0);
+    job.initial.weights =
+        job.learns_base() ? stance_set(*layout).weights : std::vector<double>(layout->weights_per_set(), 0.0);
   }
   job.initial.behaviour = job.behaviour;
   if (layout) {
@@ -401,6 +429,28 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
     job.initial.joint_groups = layout->joint_groups;
   }
   job.initial.provenance = {};
+}
+
+}  // namespace
+
+TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const PluginRegistry& plugins,
+                      const JobPaths& paths) {
+  if (!j.is_object()) throw JobError(origin, {"top level: expected a JSON object"});
+  Checker c(j);
+  check_unknown_keys(j, c);
+  TrainingJob job;
+  const Behaviour* plugin = read_behaviour(c, plugins, job);
+  const RobotLayout* layout = read_robot(c, paths, job);
+  read_schedule(c, plugin, job);
+  read_learn(c, j, layout, job);
+  read_variation(c, j, job);
+  read_params(c, j, plugin, job);
+  const bool base = job.learns_base();
+  if (base && c.has("base")) c.problem("base", "a base job learns the base itself; use 'initial' to start elsewhere");
+  if (base && c.has("modules")) c.problem("modules", "a base job runs without modules");
+  if (!base) read_base(c, j, plugins, paths, layout, job);
+  if (c.has("modules")) read_modules(c, j["modules"], plugins, paths, layout, job);
+  read_initial(c, j, paths, layout, job);
   if (!c.problems().empty()) throw JobError(origin, c.problems());
   return job;
 }

@@ -45,7 +45,7 @@ inline const std::vector<std::string> kConfinedFolders = {"weights", "jobs", "en
 
 /// The file (with `want_folder`, the folder) a submitted request's relative path `p` names
 /// under paths.folders[0], when it lies inside one of `roots` (folders of the tree such as
-/// "weights" or "docs/plans"), also after following links, and outside paths.hidden; "" when it
+/// "weights" or "plans"), also after following links, and outside paths.hidden; "" when it
 /// is absent or forbidden alike, so that an answer tells nothing about other files.
 std::string confined_path(const std::string& p, const JobPaths& paths,
                           const std::vector<std::string>& roots = kConfinedFolders, bool want_folder = false);

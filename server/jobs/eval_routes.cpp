@@ -54,7 +54,7 @@ void add_eval_submissions(httplib::Server& s, EvalService& evals) {
     if (!id) return;
     if (!body->is_object() || !body->contains("plan") || body->size() != 1)
       return reply(res, 400, {{"error", "invalid request"},
-                              {"problems", {"top level: expected {\"plan\": <plan or path under docs/plans/>}"}}});
+                              {"problems", {"top level: expected {\"plan\": <plan or path under plans/>}"}}});
     try {
       const auto eval = evals.evaluate_job(*id, body->at("plan"));
       if (!eval) return error(res, 404, "no job '" + *id + "'");

@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 constexpr const char* kEvalWork = "eval";
 constexpr const char* kJobPrefix = "job:";
 /// Where a plan named by its path may be: plans are documents, not weights.
-const std::vector<std::string> kPlanFolders = {"docs/plans", "jobs"};
+const std::vector<std::string> kPlanFolders = {"plans", "jobs"};
 const std::vector<std::string> kReportFiles = {"report.html", "report.json", "report.csv"};
 
 /// The job a "job:<id>" name stands for, or nothing for a name of another kind.
@@ -163,7 +163,7 @@ std::optional<std::string> EvalService::evaluate_job(const std::string& job_id, 
     origin = plan.get<std::string>();
     const std::string file = confined_path(origin, JobPaths{{locomod_home()}, true, options_.data_dir}, kPlanFolders);
     if (file.empty())
-      throw PlanError({"field 'plan': no plan '" + printable(origin) + "' under the server tree's docs/plans/ or jobs/"});
+      throw PlanError({"field 'plan': no plan '" + printable(origin) + "' under the server tree's plans/ or jobs/"});
     try {
       p = read_json_file(file);
     } catch (const std::exception& e) {

@@ -62,7 +62,7 @@ class EvalService {
   std::string submit(const nlohmann::json& plan, const std::string& origin = "submitted plan",
                      const std::string& id = "");
   /// "Evaluate this job's best weights with this plan": `plan` is a plan or the path of one
-  /// under docs/plans/ or jobs/ of LOCOMOD_HOME; the job's best_mean joins the plan's
+  /// under plans/ or jobs/ of LOCOMOD_HOME; the job's best_mean joins the plan's
   /// controller (a base replaces its base, a module its module of that behaviour or is added).
   /// Nothing when there is no such job; throws PlanError.
   std::optional<std::string> evaluate_job(const std::string& job_id, const nlohmann::json& plan);

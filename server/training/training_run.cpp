@@ -115,6 +115,36 @@ std::vector<RolloutTask> TrainingRun::tasks() {
   return out;
 }
 
+namespace {
+
+/// Each reward term's mean, max and min over the rollouts that did not fail, named as the first
+/// of them names them.
+void add_term_statistics(const std::vector<RolloutOutcome>& outcomes, IterationRecord& rec) {
+  for (const RolloutOutcome& o : outcomes)
+    if (o.failure.empty()) {
+      for (const auto& term : o.reward.terms) rec.term_names.push_back(term.first);
+      break;
+    }
+  const size_t n_terms = rec.term_names.size();
+  rec.term_mean.assign(n_terms, 0);
+  rec.term_max.assign(n_terms, -1e300);
+  rec.term_min.assign(n_terms, 1e300);
+  int sane = 0;
+  for (const RolloutOutcome& o : outcomes) {
+    if (!o.failure.empty() || o.reward.terms.size() != n_terms) continue;
+    ++sane;
+    for (size_t t = 0; t < n_terms; ++t) {
+      const double v = o.reward.terms[t].second;
+      rec.term_mean[t] += v;
+      rec.term_max[t] = std::max(rec.term_max[t], v);
+      rec.term_min[t] = std::min(rec.term_min[t], v);
+    }
+  }
+  for (double& m : rec.term_mean) m = sane ? m / sane : 0;
+}
+
+}  // namespace
+
 IterationRecord TrainingRun::complete(std::vector<RolloutOutcome> outcomes) {
   if (pending_.empty()) throw std::logic_error("complete() without tasks()");
   const size_t held = job_.holdout_due(pibb_.iteration()) ? job_.holdout.seeds.size() : 0;
@@ -144,27 +174,7 @@ IterationRecord TrainingRun::complete(std::vector<RolloutOutcome> outcomes) {
     if (rewards[k] > rec.max) rec.max = rewards[k], best_k = k;
     rec.min = std::min(rec.min, rewards[k]);
   }
-  for (const RolloutOutcome& o : outcomes)
-    if (o.failure.empty()) {
-      for (const auto& term : o.reward.terms) rec.term_names.push_back(term.first);
-      break;
-    }
-  const size_t n_terms = rec.term_names.size();
-  rec.term_mean.assign(n_terms, 0);
-  rec.term_max.assign(n_terms, -1e300);
-  rec.term_min.assign(n_terms, 1e300);
-  int sane = 0;
-  for (const RolloutOutcome& o : outcomes) {
-    if (!o.failure.empty() || o.reward.terms.size() != n_terms) continue;
-    ++sane;
-    for (size_t t = 0; t < n_terms; ++t) {
-      const double v = o.reward.terms[t].second;
-      rec.term_mean[t] += v;
-      rec.term_max[t] = std::max(rec.term_max[t], v);
-      rec.term_min[t] = std::min(rec.term_min[t], v);
-    }
-  }
-  for (double& m : rec.term_mean) m = sane ? m / sane : 0;
+  add_term_statistics(outcomes, rec);
 
   if (beats(best_mean_, rec.mean, rec.failures)) best_mean_ = {pibb_.theta(), rec.iteration, rec.mean, rec.failures};
   if (any_sane && (best_max_.iteration < 0 || rec.max > best_max_.reward))

@@ -3,7 +3,7 @@
 # course on seeds 101-110 with every module, and with the obstacle module disabled online by a
 # command at 5 s (before plate 1), each seed once through `locomod sim-robot` + `locomod run` over
 # a loopback roscore in real time and once in-process (`locomod rollout`, which is what
-# `locomod eval docs/plans/primitive_course.json` runs). The two cases run side by side, each on
+# `locomod eval plans/primitive_course.json` runs). The two cases run side by side, each on
 # its own roscore. Then a short session of every robot in robots/ with its own weights.
 # Usage: bench_hil.sh LOCOMOD [OUT_DIR]
 set -euo pipefail

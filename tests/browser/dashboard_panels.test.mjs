@@ -112,10 +112,10 @@ try {
       body: JSON.stringify({ behaviour: 'base', iterations: 2, rollouts: 2, rollout_seconds: 1 }) }).then((r) => r.json());
     await page.click(`#jobs tr[data-job="${submitted.id}"] td:nth-child(2)`);
     await page.waitForSelector('#evaluate:not([hidden])');
-    await page.fill('#eval-plan', 'docs/plans/primitive_course.json');
+    await page.fill('#eval-plan', 'plans/primitive_course.json');
     await page.click('#evaluate-job');
     await page.waitForFunction(() => document.getElementById('evaluate-message').textContent.includes('e1e1e1e1e1e1e1e1'));
-    check(evaluateBody && evaluateBody.plan === 'docs/plans/primitive_course.json', 'evaluate sends the plan named');
+    check(evaluateBody && evaluateBody.plan === 'plans/primitive_course.json', 'evaluate sends the plan named');
 
     check(unauthorised === 0, 'the page sent the token with every campaign and evaluation request');
     check(errors.length === 0, `no script errors${errors.length ? ': ' + errors.join('; ') : ''}`);

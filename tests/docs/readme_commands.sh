@@ -13,7 +13,7 @@ build="$2"
 scratch="$(mktemp -d)"
 trap 'kill $(jobs -p) 2>/dev/null; wait 2>/dev/null; rm -rf "$scratch"' EXIT
 cd "$scratch" || exit 1
-for d in jobs weights docs environments robots; do ln -s "$src/$d" "$d"; done
+for d in jobs weights docs plans environments robots; do ln -s "$src/$d" "$d"; done
 ln -s "$build" build
 export LOCOMOD_HOME="$src"
 port=$(python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')

@@ -175,7 +175,7 @@ TEST_CASE("fuzz: mutated input files end in success or an error naming the file"
     total += t.cases;
   };
   run("job", corpus("jobs/morf", "behaviour"), "job.json", [&](const std::string& p) { read_job_file(p, plugins); });
-  run("plan", corpus("docs/plans"), "plan.json", [](const std::string& p) { read_eval_plan(p); });
+  run("plan", corpus("plans"), "plan.json", [](const std::string& p) { read_eval_plan(p); });
   run("scene", corpus("environments"), "scene.json", [](const std::string& p) { sim::load_scene(p, {}, sim::robot_model("morf").scene_variables()); });
   // The whole model, so that what the robot file says is checked against its URDF too.
   run("robot", corpus("robots"), "robot.json", [](const std::string& p) { sim::load_robot_model(p); });
@@ -453,7 +453,7 @@ TEST_CASE("fuzz: mutated, huge and deep plans and campaigns get an answer below 
   REQUIRE(test::eventually([&] { return bool(client.Get("/health")); }));
 
   fuzz::JsonMutator m(kSeed ^ 0x9a11);
-  const std::vector<std::string> plans = corpus("docs/plans");
+  const std::vector<std::string> plans = corpus("plans");
   const std::string campaign_file = inline_campaign_file(std::string(LOCOMOD_TEST_SOURCE_DIR) + "/jobs/morf/campaign.json").dump();
   const int n = int(1500 * kScale);
   int requests = 0, accepted = 0, refused = 0, failures = 0;

@@ -83,7 +83,7 @@ TEST_CASE("locomod rollout --robot runs another robot, and names a robot it cann
   CHECK_THAT(test::read_text(log), Catch::Contains("learned on robot 'morf'") && Catch::Contains("'quad'"));
   CHECK(test::run_locomod({"rollout", "--robot", "nope", "--scene", "base", "--controller", weights + "quad/base.json"}, log) != 0);
   CHECK_THAT(test::read_text(log), Catch::Contains("nope.json"));
-  CHECK(test::run_locomod({"eval", std::string(LOCOMOD_TEST_SOURCE_DIR) + "/docs/plans/robots/quad_base.json", "--robot",
+  CHECK(test::run_locomod({"eval", std::string(LOCOMOD_TEST_SOURCE_DIR) + "/plans/robots/quad_base.json", "--robot",
                            "nope", "--out", dir.path() + "/eval"},
                           log) != 0);
   CHECK_THAT(test::read_text(log), Catch::Contains("nope.json"));

@@ -67,7 +67,7 @@ TEST_CASE("eval routes: submit a plan, follow it, fetch its reports, delete it",
   REQUIRE(report->status == 200);
   CHECK(report->get_header_value("Content-Type") == "application/json");
   CHECK(report->body == test::read_text(f.dir.path() + "/evals/" + id + "/report.json"));
-  CHECK(Fixture::body(report)["plan"]["path"] == "docs/plans/tree.json");  // the name the client gave
+  CHECK(Fixture::body(report)["plan"]["path"] == "plans/tree.json");  // the name the client gave
   const auto csv = f.client->Get(("/evals/" + id + "/report.csv").c_str());
   REQUIRE(csv->status == 200);
   CHECK_THAT(csv->get_header_value("Content-Type"), Catch::Contains("text/csv"));
@@ -115,14 +115,14 @@ TEST_CASE("eval routes: evaluate a job's best weights with a plan named by its p
   const std::string id = Fixture::body(job)["id"];
   REQUIRE(test::eventually([&] { return f.jobs.get(id)->status == JobStatus::done; }, 30000ms));
   const std::string at = "/jobs/" + id + "/evaluate";
-  const auto missing = f.post(at, {{"plans", "docs/plans/base_walk.json"}});
+  const auto missing = f.post(at, {{"plans", "plans/base_walk.json"}});
   REQUIRE(missing->status == 400);
   CHECK_THAT(Fixture::body(missing)["problems"][0].get<std::string>(), Catch::Contains("\"plan\""));
   const auto outside = f.post(at, {{"plan", "README.md"}});
   REQUIRE(outside->status == 400);
   CHECK_THAT(Fixture::body(outside)["problems"][0].get<std::string>(), Catch::Contains("field 'plan'"));
 
-  const auto evaluated = f.post(at, {{"plan", "docs/plans/base_walk.json"}});
+  const auto evaluated = f.post(at, {{"plan", "plans/base_walk.json"}});
   REQUIRE(evaluated->status == 201);
   const std::string eval = Fixture::body(evaluated)["id"];
   const auto cancelled = f.client->Post(("/evals/" + eval + "/cancel").c_str(), "", "application/json");

@@ -248,7 +248,7 @@ TEST_CASE("a plan names server jobs: job:<id> weights and curves, and evaluate t
   CHECK_FALSE(evals.evaluate_job("0123456789abcdef", plain));
   CHECK_THROWS_AS(evals.evaluate_job(job, "../README.md"), PlanError);
   CHECK_THROWS_AS(evals.evaluate_job(job, "weights/morf/base.json"), PlanError);  // not a plan folder
-  const auto from_file = evals.evaluate_job(job, "docs/plans/obstacle_height.json");
+  const auto from_file = evals.evaluate_job(job, "plans/obstacle_height.json");
   REQUIRE(from_file);
   CHECK(evals.get(*from_file)->total == 120);
   CHECK(evals.cancel(*from_file));
@@ -260,18 +260,18 @@ TEST_CASE("a plan names server jobs: job:<id> weights and curves, and evaluate t
   CHECK_FALSE(evals.cancel(named));
 }
 
-TEST_CASE("the plans of docs/plans are accepted except the one of what make run writes into out/",
+TEST_CASE("the plans of plans are accepted except the one of what make run writes into out/",
           "[eval_service]") {
   test::TempDir dir("eval-service");
   JobService jobs(job_options(dir.path() + "/data"), test::plugins(), std::make_shared<test::FakeExecutor>());
   EvalService evals(eval_options(dir.path() + "/data"), jobs);
   int accepted = 0;
-  for (const auto& entry : std::filesystem::recursive_directory_iterator(locomod_home() + "/docs/plans")) {
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(locomod_home() + "/plans")) {
     if (entry.path().extension() != ".json") continue;
     const std::string plan = std::filesystem::relative(entry.path(), locomod_home()).string();
     INFO(plan);
     const nlohmann::json j = read_json_file(entry.path().string());
-    if (plan == "docs/plans/base.json") {  // out/base/, which `make run` writes, is no folder a request may read
+    if (plan == "plans/base.json") {  // out/base/, which `make run` writes, is no folder a request may read
       CHECK_THROWS_WITH(evals.submit(j, plan), Catch::Contains("field 'controller'") && Catch::Contains("out/base"));
       continue;
     }

@@ -115,9 +115,9 @@ TEST_CASE("eval cost: a real recording and its replay page stay under the estima
   CHECK(page - file < kReplayPageBytes);
 }
 
-TEST_CASE("eval cost: every plan of docs/plans fits the default limits", "[evaluation_cost]") {
+TEST_CASE("eval cost: every plan of plans fits the default limits", "[evaluation_cost]") {
   int plans = 0;
-  for (const auto& e : std::filesystem::directory_iterator(std::string(LOCOMOD_TEST_SOURCE_DIR) + "/docs/plans"))
+  for (const auto& e : std::filesystem::directory_iterator(std::string(LOCOMOD_TEST_SOURCE_DIR) + "/plans"))
     if (e.path().extension() == ".json") {
       ++plans;
       INFO(e.path().filename().string());

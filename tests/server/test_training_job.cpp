@@ -391,12 +391,12 @@ TEST_CASE("a job's weight fields take a weight set inline as well as a path") {
 TEST_CASE("confined_path reads only inside the roots given, files or folders, and scene and robot names have no path") {
   const JobPaths paths = home_paths(true);
   CHECK(confined_path("weights/morf/base.json", paths) != "");
-  CHECK(confined_path("docs/plans/obstacle_height.json", paths) == "");  // not a root by default
-  const std::vector<std::string> plans = {"docs/plans"};
-  CHECK(confined_path("docs/plans/obstacle_height.json", paths, plans) != "");
+  CHECK(confined_path("plans/obstacle_height.json", paths) == "");  // not a root by default
+  const std::vector<std::string> plans = {"plans"};
+  CHECK(confined_path("plans/obstacle_height.json", paths, plans) != "");
   CHECK(confined_path("docs/server.md", paths, plans) == "");
-  CHECK(confined_path("docs/plans/../server.md", paths, plans) == "");
-  CHECK(confined_path("docs/plans", paths, plans, true) == "");  // the root itself is no entry of it
+  CHECK(confined_path("plans/../server.md", paths, plans) == "");
+  CHECK(confined_path("plans", paths, plans, true) == "");  // the root itself is no entry of it
   CHECK(confined_path("weights/morf", paths, kConfinedFolders, true) != "");
   CHECK(confined_path("weights/morf", paths) == "");  // a folder is not a file
   CHECK(confined_path("/etc/passwd", paths) == "");
