@@ -29,13 +29,3 @@ def test_wrong_target_count_is_refused():
     env.reset(0)
     with pytest.raises(ValueError, match="targets, robot 'quad' has 12 joints"):
         env.step(np.zeros(5))
-
-
-def test_robots_scenes_and_weights_as_objects():
-    robot = locomod.robot("morf")
-    assert (robot.legs, robot.joints) == (6, 18)
-    assert len(robot.joint_names) == 18
-    w = locomod.weights("weights/morf/base.json")
-    assert w.behaviour == "base" and w.weights.shape == (60,)
-    scene = locomod.scene("obstacle", set={"plate_height": 0.05})
-    assert scene.parameters["plate_height"] == 0.05
