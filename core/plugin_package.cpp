@@ -20,11 +20,19 @@ std::string beside(const std::string& folder, const std::string& name) {
   return !error && fs::is_regular_file(p, error) ? p.string() : "";
 }
 
+// The tree's scene of that name. Not resolve_data_file(), which prefers a file of the name in the
+// working folder: a weight file called obstacle.json there must not stand in for the scene.
+std::string tree_scene(const std::string& name) {
+  fs::path p = fs::path(locomod_home()) / "environments" / name;
+  if (p.extension() != ".json") p += ".json";
+  return p.string();
+}
+
 std::string resolve_scene(const Behaviour& b, const std::string& folder, const PluginChecks& checks) {
   std::string path = beside(folder, b.scene);
   const bool in_folder = !path.empty();
   std::error_code error;
-  if (!in_folder) path = resolve_data_file(b.scene, "environments");
+  if (!in_folder) path = tree_scene(b.scene);
   if (!fs::is_regular_file(path, error))
     throw std::runtime_error(b.manifest_file + ": training.scene: '" + b.scene + "' is neither in " + folder +
                              " nor in " + (fs::path(locomod_home()) / "environments").string());

@@ -94,3 +94,22 @@ TEST_CASE("a plan that is missing or no evaluation plan names its index", "[plug
   CHECK(error.find("plans[0]: ") != std::string::npos);
   CHECK(error.find("format") != std::string::npos);
 }
+
+TEST_CASE("a file of the scene's name in the working folder does not stand in for the tree's scene",
+          "[plugin_package]") {
+  const Folder folder, work;
+  work.write("obstacle.json", R"({"format": "locomod.weights"})");  // e.g. `locomod weights ... > obstacle.json`
+  const fs::path before = fs::current_path();
+  fs::current_path(work.path);
+  std::string checked;
+  PluginChecks checks;
+  checks.scene_problem = [&checked](const std::string& path) {
+    checked = path;
+    return "";
+  };
+  Behaviour b = manifest_in(folder, "obstacle.json");
+  resolve_package_files(b, folder.path.string(), checks);
+  fs::current_path(before);
+  CHECK(checked == (fs::path(locomod::locomod_home()) / "environments" / "obstacle.json").string());
+  CHECK(b.scene == "obstacle.json");
+}
