@@ -90,8 +90,7 @@ AssembledController make_controller(const ControllerSpec& spec, const PluginRegi
     const std::string where = (spec.path == m.path ? "" : spec.path + ": ") + m.path;
     const Behaviour* plugin = plugins.find(m.name);
     if (!plugin)
-      throw std::runtime_error(where + ": behaviour '" + m.name + "' has no loaded plugin (loaded: " +
-                               plugins.known_names() + ")");
+      throw std::runtime_error(where + ": " + plugins.why_missing(m.name));
     // Known by the behaviour's own name, also when the weight file used an alias.
     const std::string& name = plugin->name;
     out.behaviours.push_back({name, plugin, learned_params(*plugin, m.weights, where)});
