@@ -3,7 +3,7 @@
 # unpacked into an empty root, and run from a folder outside the tree with nothing of the tree in
 # reach: `robot check`, the README's main job (train base-from-stance, eval), `serve` answering
 # /health, and a behaviour built from an empty folder with find_package(locomod) +
-# locomod_add_behaviour that `plugins` lists and `train` trains.
+# locomod_add_behaviour that `plugins` lists and `train` trains; the systemd units verified.
 # Usage: package_test.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
 build="$(cd "$1" && pwd)"
@@ -31,6 +31,18 @@ step "home"
 grep -q "installed under $prefix" home.txt
 grep -q "$prefix/share/locomod" home.txt
 grep -q "$prefix/lib/locomod/plugins: base" home.txt
+
+step "systemd units"
+# As installed they name /usr/bin/locomod, which `systemd-analyze verify` wants to exist: checked
+# with the unpacked binary's path in its place (the only difference).
+if command -v systemd-analyze > /dev/null; then
+  mkdir units
+  for unit in locomod-serve.service locomod-worker@.service; do
+    sed "s#/usr/bin/locomod#$L#" "$prefix/lib/systemd/system/$unit" > "units/$unit"
+  done
+  cp units/locomod-worker@.service units/locomod-worker@1.service
+  systemd-analyze verify units/locomod-serve.service units/locomod-worker@1.service
+fi
 
 step "robot check"
 "$L" robot check quad
