@@ -44,6 +44,23 @@ if command -v systemd-analyze > /dev/null; then
   systemd-analyze verify units/locomod-serve.service units/locomod-worker@1.service
 fi
 
+step "docs/install.md"
+# Every command of the page's sh blocks is run here, or stands for a step this script runs in
+# its place: the build is the suite's, the package this script's cpack, `apt-get install` the
+# unpacking, `systemctl enable` the units' verification. A command of another kind fails the test.
+awk '/^```sh$/ {inside = 1; next} /^```$/ {inside = 0; next} inside { sub(/[[:space:]]+#.*$/, ""); print }' \
+    "$src/docs/install.md" > install-commands.txt
+while IFS= read -r cmd; do
+  case "$cmd" in
+    "cmake -S . -B build"* | "cmake --build build"*) echo "as the suite's build: $cmd" ;;
+    "cd build && cpack"*) echo "as this script's cpack: $cmd" ;;
+    "sudo apt-get install ./build/locomod_"*.deb) echo "as the unpacking into $scratch/root: $cmd" ;;
+    "sudo systemctl enable --now "*) echo "as the units' verification: $cmd" ;;
+    "locomod "*) echo "run: $cmd"; eval "\"\$L\" ${cmd#locomod }" > /dev/null ;;
+    *) echo "docs/install.md: a command this test neither runs nor stands in for: $cmd"; exit 1 ;;
+  esac
+done < install-commands.txt
+
 step "robot check"
 "$L" robot check quad
 
