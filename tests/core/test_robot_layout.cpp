@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "core/robot_layout.h"
+#include "core/types.h"
 
 using namespace locomod;
 
