@@ -48,7 +48,7 @@ struct Fixture {
 
 TEST_CASE("eval routes: submit a plan, follow it, fetch its reports, delete it", "[eval_routes]") {
   Fixture f;
-  const auto created = f.post("/evals?path=docs%2Fplans%2Ftree.json", test::tree_plan());
+  const auto created = f.post("/evals?path=plans%2Ftree.json", test::tree_plan());
   REQUIRE(created->status == 201);
   const std::string id = Fixture::body(created)["id"];
   CHECK(is_id(IdKind::eval, id));

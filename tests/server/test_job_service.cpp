@@ -93,7 +93,9 @@ TEST_CASE("job service: a job that cannot run is refused at submission, and answ
   // The database and another job's weights: answered exactly as a file that does not exist in
   // the same folder.
   for (const std::string& file : {data + "/locomod.db", data + "/weights/" + id + "/latest.json", std::string("CMakeLists.txt")}) {
-    const std::string twin = (fs::path(file).parent_path() / "no_such.json").string();
+    // A twin of the same length: a long path is shortened in messages, and must be alike.
+    const std::string name = fs::path(file).filename().string();
+    const std::string twin = (fs::path(file).parent_path() / (std::string(name.size() - 5, 'x') + ".json")).string();
     std::string p = problems({{"behaviour", "base"}, {"initial", file}});
     CHECK(p.replace(p.find(file), file.size(), twin) == problems({{"behaviour", "base"}, {"initial", twin}}));
   }

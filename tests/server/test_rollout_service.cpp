@@ -13,7 +13,7 @@ TEST_CASE("a scored rollout runs a copy of its controller and scores it by every
   const AssembledController prototype =
       make_controller(read_controller_spec(dir.path() + "/base.json", {dir.path() + "/obstacle.json"}),
                       *test::plugins(), robot.layout);
-  const sim::Scene scene = sim::load_scene("obstacle");
+  const sim::Scene scene = sim::load_scene("obstacle", {}, robot.scene_variables());
   sim::RolloutOptions options;
   options.seconds = 1;
   options.seed = 5;
