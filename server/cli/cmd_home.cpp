@@ -17,13 +17,14 @@ namespace fs = std::filesystem;
 /// The data folders `locomod home` reports, as resolve_data_file and job paths use them.
 const char* const kDataFolders[] = {"robots", "environments", "jobs", "weights", "plans"};
 
-/// The names under root/folder (files without ".json", or sub-folders), sorted.
+/// The names under a folder: its JSON files without ".json", and its sub-folders; sorted.
 std::vector<std::string> names_in(const fs::path& dir) {
   std::set<std::string> names;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
     const fs::path p = entry.path();
-    names.insert(p.extension() == ".json" ? p.stem().string() : p.filename().string());
+    if (p.extension() == ".json") names.insert(p.stem().string());
+    else if (entry.is_directory()) names.insert(p.filename().string());  // jobs/morf/, a behaviour
   }
   return {names.begin(), names.end()};
 }
