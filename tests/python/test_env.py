@@ -17,10 +17,12 @@ def test_the_base_controller_fed_from_python_matches_the_rollout():
         frame, reward, terminated, truncated, info = env.step(controller.step(frame))
         steps += 1
     assert not terminated, info["failure"]
-    walked = env.metrics()["distance_m"]
-    expected = locomod.rollout("weights/morf/base.json", "base", seconds=10, seed=seed)["distance_m"]
-    assert expected > 0.5
-    assert walked == pytest.approx(expected, rel=0.01)
+    walked = env.metrics()
+    rollout = locomod.rollout("weights/morf/base.json", "base", seconds=10, seed=seed)
+    assert rollout["distance_m"] > 0.5
+    assert walked["distance_m"] == pytest.approx(rollout["distance_m"], rel=0.01)
+    # Stepped in run_rollout's order, the episode is the rollout itself, metric for metric.
+    assert walked == {k: v for k, v in rollout.items() if k in walked}
     assert steps == round(10 / env.control_dt)
 
 
