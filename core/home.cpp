@@ -57,6 +57,12 @@ std::vector<std::string> data_search_path() {
   return roots;
 }
 
+std::vector<std::string> input_folders(const std::string& file_folder) {
+  std::vector<std::string> folders{file_folder};
+  for (std::string& root : data_search_path()) folders.push_back(std::move(root));
+  return folders;
+}
+
 std::string without_folder(std::string message, const std::string& folder) {
   std::error_code ec;
   const std::string given = fs::path(folder).lexically_normal().string();

@@ -24,6 +24,10 @@ std::string install_prefix();
 /// shipped ones.
 std::vector<std::string> data_search_path();
 
+/// Where a relative path written in an input file (a job, plan or campaign) is looked for: the
+/// file's own folder, then data_search_path().
+std::vector<std::string> input_folders(const std::string& file_folder);
+
 /// `message` with every "<folder>/" (as given and with links resolved) removed, so that what a
 /// server answers names files as its tree does, not where this machine keeps that tree.
 std::string without_folder(std::string message, const std::string& folder);

@@ -5,10 +5,9 @@
 
 #include <optional>
 
-#include "core/json_intake.h"
 #include "python/bindings.h"
 #include "python/shared_plugins.h"
-#include "server/evaluation/evaluation_output.h"
+#include "server/evaluation/plan_evaluation.h"
 #include "server/execution/local_pool.h"
 #include "server/execution/training_job.h"
 #include "server/training/run_directory.h"
@@ -71,18 +70,13 @@ py::dict train(const std::string& job_file, const std::string& out, const std::s
 
 py::object evaluate(const std::string& plan_file, const std::string& out_given, const std::string& robot,
                     int workers) {
-  EvalPlan plan = read_eval_plan(plan_file);
-  EvalPlan written = parse_eval_plan(read_json_file(plan_file), plan_file, names_as_written(), {});
-  if (!robot.empty()) plan.robot = written.robot = robot;
-  const std::string out = out_given.empty() ? "out/eval/" + plan.name : out_given;
+  const PlanFile file = read_plan_file(plan_file, robot, {});
+  const std::string out = out_given.empty() ? "out/eval/" + file.plan.name : out_given;
   nlohmann::json report;
   {
     py::gil_scoped_release free;
     LocalPool pool(shared_plugins(), workers);
-    const std::vector<EvalRollout> rollouts =
-        run_evaluation(plan, pool, {}, std::max<size_t>(kEvalBatch, 4 * size_t(pool.workers())));
-    report = write_evaluation_report(out, written, rollouts, plan_learning(plan, written), [](const std::string&) {})
-                 .json;
+    report = evaluate_plan(file, out, pool, {}, [](const std::string&) {}, EvalLimits{}.recording_bytes).json;
   }
   py::dict result = to_python(report);
   result["out"] = out;

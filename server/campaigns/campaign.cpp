@@ -321,14 +321,13 @@ Campaign parse_campaign(const nlohmann::json& j, const std::string& origin, cons
 namespace {
 
 /// Reads a step's file as read_campaign_file() and inline_campaign_file() find it: relative to
-/// the campaign's folder, then the working directory, then LOCOMOD_HOME.
+/// the campaign's folder, then the data search path (core/home.h).
 DefinitionReader reader_beside(const std::string& campaign_path) {
-  const std::vector<std::string> folders = {std::filesystem::path(campaign_path).parent_path().string(), ".",
-                                            locomod_home()};
+  const std::vector<std::string> folders = input_folders(std::filesystem::path(campaign_path).parent_path().string());
   return [folders](const std::string& file, JobPaths& paths) {
     const std::string found = find_in_folders(file, folders);
     if (found.empty()) throw std::runtime_error("no such file: " + file);
-    paths = JobPaths{{std::filesystem::path(found).parent_path().string(), ".", locomod_home()}, false, ""};
+    paths = JobPaths{input_folders(std::filesystem::path(found).parent_path().string()), false, ""};
     return read_json_file(found);
   };
 }
@@ -336,7 +335,7 @@ DefinitionReader reader_beside(const std::string& campaign_path) {
 }  // namespace
 
 Campaign read_campaign_file(const std::string& path, const PluginRegistry& plugins, const EvalLimits& eval_limits) {
-  const JobPaths campaign_paths{{std::filesystem::path(path).parent_path().string(), ".", locomod_home()}, false, ""};
+  const JobPaths campaign_paths{input_folders(std::filesystem::path(path).parent_path().string()), false, ""};
   return parse_campaign(read_json_file(path), path, plugins, campaign_paths, reader_beside(path), &eval_limits);
 }
 

@@ -1,17 +1,15 @@
 // `locomod eval PLAN.json`: run a controller (and a baseline) over the plan's cases, seeds and
 // sweeps; write report.json, report.csv, a self-contained report.html and the recordings
 // (with replay pages) of the rollouts the plan records.
-#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <optional>
 
-#include "core/json_intake.h"
 #include "core/plugin_registry.h"
 #include "server/cli/commands.h"
 #include "server/cli/data_path.h"
 #include "server/cli/eval_limit_options.h"
-#include "server/evaluation/evaluation_output.h"
+#include "server/evaluation/plan_evaluation.h"
 #include "server/evaluation/evaluation_table.h"
 #include "sim/controller_assembly.h"
 #include "server/execution/local_pool.h"
@@ -40,13 +38,10 @@ void print_progress(const EvalPlan& plan, size_t done, size_t total, const EvalR
 }
 
 void evaluate(const EvalArgs& a) {
-  EvalPlan plan = read_eval_plan(a.plan, a.limits);
-  // The report names files as the plan does, wherever it runs (the job server's reports too).
-  EvalPlan written = parse_eval_plan(read_json_file(a.plan), a.plan, names_as_written(), a.limits);
-  if (!a.robot.empty()) plan.robot = written.robot = a.robot;
+  const PlanFile file = read_plan_file(a.plan, a.robot, a.limits);
+  const EvalPlan& plan = file.plan;
   const std::string out = a.out.empty() ? "out/eval/" + plan.name : a.out;
   LocalPool executor(std::make_shared<const PluginRegistry>(PluginRegistry::load_default()), a.workers);
-  const std::vector<LearningCurves> learning = plan_learning(plan, written);
 
   std::fprintf(stderr, "evaluating plan '%s' on %d workers -> %s\n", plan.name.c_str(), executor.workers(), out.c_str());
   // The files as found (plan folder, working directory, LOCOMOD_HOME), so a run says what it ran.
@@ -61,13 +56,10 @@ void evaluate(const EvalArgs& a) {
       if (!params.empty()) std::fprintf(stderr, "    %s runs with%s\n", m.name.c_str(), params.c_str());
     }
   }
-  // Batches of a few rollouts per worker keep every worker busy to a batch's last rollouts.
-  const std::vector<EvalRollout> rollouts = run_evaluation(
-      plan, executor, [&](size_t done, size_t total, const EvalRollout& r) { print_progress(plan, done, total, r); },
-      std::max<size_t>(kEvalBatch, 4 * size_t(executor.workers())));
-  const EvalReport report_files = write_evaluation_report(
-      out, written, rollouts, learning, [](const std::string& w) { std::fprintf(stderr, "warning: %s\n", w.c_str()); },
-      a.limits.recording_bytes);
+  const EvalReport report_files = evaluate_plan(
+      file, out, executor,
+      [&](size_t done, size_t total, const EvalRollout& r) { print_progress(plan, done, total, r); },
+      [](const std::string& w) { std::fprintf(stderr, "warning: %s\n", w.c_str()); }, a.limits.recording_bytes);
   const nlohmann::json& report = report_files.json;
   if (a.json) {
     std::printf("%s\n", nlohmann::json({{"out", out}, {"summary", report["summary"]}}).dump().c_str());

@@ -266,7 +266,7 @@ bool is_report_metric(const std::string& name) {
 }
 
 PlanNames local_plan_names(const std::string& folder) {
-  const std::vector<std::string> folders = {folder, ".", locomod_home()};
+  const std::vector<std::string> folders = input_folders(folder);
   PlanNames names;
   names.file = [folders](const std::string& p) {
     const std::string found = find_in_folders(p, folders);

@@ -89,7 +89,7 @@ struct PlanNames {
   std::function<void(const std::string&)> robot;                // may refuse a robot name
 };
 
-/// `locomod eval`'s: paths against `folder`, then the working directory, then LOCOMOD_HOME; a
+/// `locomod eval`'s: paths against `folder`, then the data search path (core/home.h); a
 /// learning run is a folder holding log.csv; any scene or robot.
 PlanNames local_plan_names(const std::string& folder);
 /// Every name as written, nothing looked up: to read back a plan whose names were checked when

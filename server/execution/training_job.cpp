@@ -482,7 +482,7 @@ std::string holdout_overlap(const TrainingJob& job) {
 }
 
 TrainingJob read_job_file(const std::string& path, const PluginRegistry& plugins, const std::string& robot) {
-  const JobPaths paths{{fs::path(path).parent_path().string(), ".", locomod_home()}, false, ""};
+  const JobPaths paths{input_folders(fs::path(path).parent_path().string()), false, ""};
   nlohmann::json j = read_json_file(path);
   if (!robot.empty() && j.is_object()) j["robot"] = robot;
   return parse_job(j, path, plugins, paths);

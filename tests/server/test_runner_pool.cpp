@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <atomic>
+#include <condition_variable>
 #include <mutex>
 #include <set>
 #include <vector>
@@ -16,17 +17,34 @@ namespace {
 struct Recorder {
   std::mutex mutex;
   std::vector<std::string> ran, left;
-  std::atomic<bool> release{false};
+  std::condition_variable released;
+  bool release = false;  // under mutex
   std::atomic<int> running{0};
+  std::atomic<bool> overstayed{false};
+
+  /// Lets every run, held or to come, end.
+  void let_go() {
+    std::lock_guard<std::mutex> lock(mutex);
+    release = true;
+    released.notify_all();
+  }
 
   WorkRun run() {
     return [this](const std::string& id, const RunControl& control) -> std::optional<std::string> {
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        ran.push_back(id);
-      }
+      std::unique_lock<std::mutex> lock(mutex);
+      ran.push_back(id);
       ++running;
-      while (!release && !control.stop) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      // Woken by let_go(); the pool's stop is a flag with no notification (real runs poll it
+      // between rollouts too), so the wait looks at it every millisecond. A run held past the
+      // deadline is the failure, not a hang.
+      const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+      while (!release && !control.stop)
+        if (released.wait_until(lock, std::min(deadline, std::chrono::steady_clock::now() + std::chrono::milliseconds(1))) ==
+                std::cv_status::timeout &&
+            std::chrono::steady_clock::now() >= deadline) {
+          overstayed = true;
+          break;
+        }
       --running;
       return std::nullopt;
     };
@@ -56,10 +74,13 @@ TEST_CASE("runner pool: each kind's work runs on its own lane, oldest first, and
   pool.queue("job", "b");  // queued already: runs once
   pool.queue("eval", "a");  // the same id of another kind is other work
   REQUIRE(test::eventually([&] { return jobs.running == 1 && evals.running == 1; }));
-  jobs.release = evals.release = true;
+  jobs.let_go();
+  evals.let_go();
   REQUIRE(test::eventually([&] { return jobs.count_left() == 3 && evals.count_left() == 3; }));
   CHECK(jobs.ran == std::vector<std::string>{"a", "b"});
   CHECK(evals.ran == std::vector<std::string>{"a"});
+  CHECK_FALSE(jobs.overstayed);
+  CHECK_FALSE(evals.overstayed);
   CHECK(std::set<std::string>(jobs.left.begin(), jobs.left.end()) == std::set<std::string>{"job:a", "job:b", "eval:a"});
 }
 
@@ -76,6 +97,7 @@ TEST_CASE("runner pool: cancel drops queued work and stops running work, telling
   CHECK(pool.cancel("eval", "running") == Cancelled::not_held);
   REQUIRE(test::eventually([&] { return r.count_left() == 1; }));  // the stopped run; the dropped one is its service's to tell
   CHECK(r.ran == std::vector<std::string>{"running"});
+  CHECK_FALSE(r.overstayed);  // the cancel stopped it, not the deadline
 }
 
 TEST_CASE("runner pool: a run that asks to retry is paused with its reason, then runs again", "[runner_pool]") {
