@@ -37,6 +37,7 @@ const std::pair<const char*, double M::*> kNumbers[] = {
     {"height_max_m", &M::height_max_m},
     {"obstacle_touch", &M::obstacle_touch},
     {"optic_hit_fraction", &M::optic_hit_fraction},
+    {"tilt_max_deg", &M::tilt_max_deg},
 };
 const std::pair<const char*, int32_t M::*> kFlags[] = {
     {"reached_goal", &M::reached_goal}, {"fell", &M::fell}, {"failed", &M::failed}};

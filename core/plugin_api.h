@@ -113,6 +113,10 @@ typedef struct LocomodRolloutMetrics {
   int32_t fell;                   /* 1 when the body ended upside down or on its back */
   int32_t failed;                 /* 1 when the rollout ended early: physics blew up (NaN, body
                                    * flung) or the robot fell off the scene; metrics then invalid */
+  double tilt_max_deg;            /* largest angle between body z and world z after settling: a
+                                   * rollover shows here even when the robot rights itself.
+                                   * Appended last, so that plugins built before it read the
+                                   * fields before it unchanged */
 } LocomodRolloutMetrics;
 
 /* A behaviour's parameter values for one rollout: its manifest's defaults with a job file's

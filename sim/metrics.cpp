@@ -62,6 +62,7 @@ void MetricsAccumulator::add(const Observation& o) {
   if (f.has_target) heading_error_.add(f.heading_error);
   height_.add(height);
   tilt_.add(o.tilt);
+  tilt_max_ = std::max(tilt_max_, o.tilt);
   roll_.add(f.roll);
   pitch_.add(f.pitch);
   width_.add(o.box_width);
@@ -94,6 +95,7 @@ RolloutMetrics MetricsAccumulator::finish(const Observation& end, int steps) con
   m.height_gained_m = have_first_height_ ? m.height_final_m - first_height_ : 0.0;
   m.tilt_abs_mean_deg = tilt_.abs_mean() * kDeg;
   m.tilt_std_deg = tilt_.std() * kDeg;
+  m.tilt_max_deg = tilt_max_ * kDeg;
   m.roll_abs_mean_deg = roll_.abs_mean() * kDeg;
   m.roll_std_deg = roll_.std() * kDeg;
   m.pitch_abs_mean_deg = pitch_.abs_mean() * kDeg;

@@ -48,7 +48,7 @@ class MetricsAccumulator {
   bool have_first_height_ = false;
   double first_height_ = 0;
   RunningStat yaw_, heading_error_, height_, tilt_, roll_, pitch_, width_, box_height_;
-  double width_max_ = 0, box_height_max_ = 0;
+  double width_max_ = 0, box_height_max_ = 0, tilt_max_ = 0;
   bool dropped_ = false;
   double distance_before_drop_ = 0;
   long slip_steps_ = 0, touch_steps_ = 0, optic_steps_ = 0;

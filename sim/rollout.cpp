@@ -44,7 +44,9 @@ RolloutResult run_rollout(const RobotModel& robot, const Scene& given_scene, Con
   const Scene& scene = varied ? *varied : given_scene;
 
   require_fit(controller, robot);
-  ActivationSchedule activation(scene, options.events, controller);
+  std::vector<ModuleEvent> events = options.events;
+  for (const std::string& module : variation.modules_off) events.push_back({0.0, ModuleEvent::Action::Disable, module});
+  ActivationSchedule activation(scene, events, controller);
   const StartDraws start = start_draws(options.seed, scene.com_noise_std);
   controller.reset(start.warmup_steps);
   RobotInScene robot_in_scene(robot, scene, start.com_offset, variation.robot);

@@ -16,12 +16,15 @@ uint64_t splitmix(uint64_t x) {
 }
 
 /// The quantities drawn, each a stream of its own; new ones go at the end so that old draws stay.
-enum Stream { kStartX, kStartY, kStartYaw, kFriction, kMass, kComX, kComY, kComZ, kGain, kLatency };
+enum Stream { kStartX, kStartY, kStartYaw, kFriction, kMass, kComX, kComY, kComZ, kGain, kLatency, kModuleOff };
 
 /// Uniform in [0, 1) from the rollout's seed and one stream.
 double uniform(uint64_t seed, Stream s) {
   return double(splitmix(splitmix(seed) ^ (0xD1B54A32D192ED03ull * (uint64_t(s) + 1))) >> 11) * 0x1.0p-53;
 }
+
+/// Uniform in [0, 1) for the n-th module of modules_off: a stream each, past the fixed ones.
+double module_uniform(uint64_t seed, size_t n) { return uniform(seed, Stream(kModuleOff + n)); }
 
 double symmetric(uint64_t seed, Stream s, double half_width) { return half_width * (2 * uniform(seed, s) - 1); }
 double between(uint64_t seed, Stream s, const std::array<double, 2>& r) {
@@ -44,6 +47,21 @@ std::string text(double x) {
   return buf;
 }
 
+/// {"posture": 0.5, ...}: module names with the probability, in [0, 1], that a rollout runs without it.
+void modules_off_from_json(const nlohmann::json& j, const std::string& field,
+                           std::vector<std::pair<std::string, double>>& out,
+                           std::vector<RandomisationProblem>& problems) {
+  if (!j.is_object()) {
+    problems.emplace_back(field, "expected an object of module names and probabilities, e.g. {\"posture\": 0.5}");
+    return;
+  }
+  for (const auto& [name, p] : j.items()) {
+    const double x = p.is_number() ? p.get<double>() : NAN;
+    if (!(x >= 0 && x <= 1)) problems.emplace_back(field + "." + name, "expected a probability in [0, 1]");
+    else out.emplace_back(name, x);
+  }
+}
+
 }  // namespace
 
 bool RolloutRandomisation::any() const { return !(*this == RolloutRandomisation{}); }
@@ -51,7 +69,7 @@ bool RolloutRandomisation::any() const { return !(*this == RolloutRandomisation{
 bool RolloutRandomisation::operator==(const RolloutRandomisation& o) const {
   return start_xy_m == o.start_xy_m && start_yaw_deg == o.start_yaw_deg && friction_scale == o.friction_scale &&
          mass_scale == o.mass_scale && com_offset_m == o.com_offset_m && servo_gain_scale == o.servo_gain_scale &&
-         servo_latency_steps == o.servo_latency_steps;
+         servo_latency_steps == o.servo_latency_steps && modules_off == o.modules_off;
 }
 
 RolloutVariation draw_variation(const RolloutRandomisation& b, uint64_t seed) {
@@ -67,6 +85,8 @@ RolloutVariation draw_variation(const RolloutRandomisation& b, uint64_t seed) {
   v.robot.servo_gain_scale = between(seed, kGain, b.servo_gain_scale);
   const int lo = b.servo_latency_steps[0], span = b.servo_latency_steps[1] - lo + 1;
   v.robot.servo_latency_steps = lo + std::min(span - 1, int(uniform(seed, kLatency) * span));
+  for (size_t n = 0; n < b.modules_off.size(); ++n)
+    if (module_uniform(seed, n) < b.modules_off[n].second) v.modules_off.push_back(b.modules_off[n].first);
   return v;
 }
 
@@ -118,9 +138,11 @@ RolloutRandomisation randomisation_from_json(const nlohmann::json& j, const std:
       if (!(lo >= 0 && lo <= hi && hi <= kLimits.latency))
         bad(key, "expected [lo, hi], integers with 0 <= lo <= hi <= " + std::to_string(kLimits.latency));
       else r.servo_latency_steps = {int(lo), int(hi)};
+    } else if (key == "modules_off") {
+      modules_off_from_json(value, field + "." + key, r.modules_off, problems);
     } else {
       bad(key, "unknown key (known: start_xy_m, start_yaw_deg, friction_scale, mass_scale, com_offset_m, "
-               "servo_gain_scale, servo_latency_steps)");
+               "servo_gain_scale, servo_latency_steps, modules_off)");
     }
   }
   return r;
@@ -136,6 +158,7 @@ nlohmann::json to_json(const RolloutRandomisation& r) {
   if (r.com_offset_m != none.com_offset_m) j["com_offset_m"] = r.com_offset_m;
   if (r.servo_gain_scale != none.servo_gain_scale) j["servo_gain_scale"] = r.servo_gain_scale;
   if (r.servo_latency_steps != none.servo_latency_steps) j["servo_latency_steps"] = r.servo_latency_steps;
+  for (const auto& [name, p] : r.modules_off) j["modules_off"][name] = p;
   return j;
 }
 

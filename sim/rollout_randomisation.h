@@ -26,6 +26,9 @@ struct RolloutRandomisation {
   double com_offset_m = 0;     // the body's centre of mass moved within [-v, v] on each axis
   std::array<double, 2> servo_gain_scale{1, 1};  // every servo's kp and kd times [lo, hi]
   std::array<int, 2> servo_latency_steps{0, 0};  // targets reach the servos [lo, hi] control periods late
+  // Each named module is disabled for the whole rollout with its probability, so that a module
+  // learned beside it also works without it (a sensor fault, or a course that switches it off).
+  std::vector<std::pair<std::string, double>> modules_off;
 
   /// True when some rollout would differ from an unrandomised one.
   bool any() const;
@@ -45,6 +48,7 @@ struct RolloutVariation {
   double start_dx = 0, start_dy = 0, start_dyaw_rad = 0;
   double friction_scale = 1;
   RobotVariation robot;
+  std::vector<std::string> modules_off;  // disabled from the start
 };
 
 /// The draw of the rollout with this seed: a pure function of (bounds, seed), the same on every
@@ -58,7 +62,8 @@ Scene varied_scene(const Scene& scene, const RolloutVariation& v);
 /// A bad field of a "randomise" object: its full name and what was expected.
 using RandomisationProblem = std::pair<std::string, std::string>;
 
-/// Reads a "randomise" object ({"start_xy_m": 0.05, "friction_scale": [0.8, 1.2], ...}); every
+/// Reads a "randomise" object ({"start_xy_m": 0.05, "friction_scale": [0.8, 1.2],
+/// "modules_off": {"posture": 0.5}, ...}); every
 /// bad field is added to `problems` named `field`.KEY with its stated bounds (unknown keys too).
 RolloutRandomisation randomisation_from_json(const nlohmann::json& j, const std::string& field,
                                              std::vector<RandomisationProblem>& problems);

@@ -40,8 +40,8 @@ void print_human(const std::string& scene, const ScoredRollout& r) {
               m.lateral_m, m.heading_change_deg, m.heading_error_deg);
   std::printf("height mean %.4f m (std %.4f), final %.4f, gained %.4f\n", m.height_mean_m, m.height_std_m,
               m.height_final_m, m.height_gained_m);
-  std::printf("tilt %.2f deg, roll %.2f deg, pitch %.2f deg (abs means); slip %.2f\n", m.tilt_abs_mean_deg,
-              m.roll_abs_mean_deg, m.pitch_abs_mean_deg, m.slip);
+  std::printf("tilt %.2f deg (max %.1f), roll %.2f deg, pitch %.2f deg (abs means); slip %.2f\n",
+              m.tilt_abs_mean_deg, m.tilt_max_deg, m.roll_abs_mean_deg, m.pitch_abs_mean_deg, m.slip);
   std::printf("box width max %.3f m, height max %.3f m; obstacle touch %.2f, optic hits %.2f\n", m.width_max_m,
               m.height_max_m, m.obstacle_touch, m.optic_hit_fraction);
   std::printf("final position %.3f %.3f %.3f; reached goal %s; fell %s\n", m.final_position[0], m.final_position[1],

@@ -1,5 +1,6 @@
 #include "server/execution/training_context.h"
 
+#include <algorithm>
 #include <exception>
 #include <optional>
 #include <stdexcept>
@@ -25,6 +26,20 @@ ControllerSpec controller_spec(const TrainingJob& job, const std::vector<double>
   return spec;
 }
 
+/// modules_off may only name the job's frozen modules: drawing the learned one off would score
+/// weights that did not run.
+void require_modules_off_exist(const TrainingJob& job) {
+  std::string names;
+  for (const WeightSet& m : job.modules) names += (names.empty() ? "" : ", ") + m.behaviour;
+  for (const auto& [name, p] : job.randomise.modules_off) {
+    const bool frozen = std::any_of(job.modules.begin(), job.modules.end(),
+                                    [&](const WeightSet& m) { return m.behaviour == name; });
+    if (!frozen)
+      throw std::invalid_argument("field 'randomise.modules_off." + name + "': the job has no module '" + name +
+                                  "' (its modules: " + (names.empty() ? "none" : names) + ")");
+  }
+}
+
 }  // namespace
 
 struct TrainingContext::World {
@@ -41,6 +56,7 @@ TrainingContext::TrainingContext(TrainingJob job, std::shared_ptr<const PluginRe
   world_ = std::move(w);
   // Every frozen module's params are checked here, so that no rollout fails on them.
   make_controller(controller_spec(job_, job_.initial.weights), *plugins_, world_->robot->layout);
+  require_modules_off_exist(job_);
 }
 
 TrainingContext::~TrainingContext() = default;

@@ -70,3 +70,10 @@ TEST_CASE("a training context randomises every rollout from its seed when the jo
   CHECK(to_json(a) != to_json(TrainingContext(plain, test::plugins()).run(tasks[0])));
   CHECK(to_json(a) != to_json(context.run(tasks[1])));
 }
+
+TEST_CASE("a training context refuses modules_off naming a module the job does not have", "[training_context]") {
+  TrainingJob job = short_base_job();
+  job.randomise.modules_off = {{"posture", 0.5}};
+  CHECK_THROWS_WITH(TrainingContext(job, test::plugins()),
+                    "field 'randomise.modules_off.posture': the job has no module 'posture' (its modules: none)");
+}

@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -149,4 +150,63 @@ TEST_CASE("slower servos change the walk: latency and gains reach the physics", 
   CHECK_FALSE(same(walk(late, 5), plain));
   CHECK_FALSE(same(walk(weak, 5), plain));
   CHECK_FALSE(same(walk(heavy, 5), plain));
+}
+
+namespace {
+
+const Behaviour kHigh = [] {
+  Behaviour b;
+  b.name = "high";
+  b.kind = "advanced";
+  b.filter = FilterSource::Activation;
+  return b;
+}();
+
+RolloutMetrics walk_with_high(const RolloutRandomisation& r, const std::vector<ModuleEvent>& events) {
+  Controller c(read_weight_set(locomod_home() + "/weights/morf/base.json"), test::morf().layout);
+  c.add_module("high", &kHigh, test::flat_set(test::morf(), "high", 0.1));
+  RolloutOptions o;
+  o.seconds = 2.5;
+  o.seed = 5;
+  o.randomise = r;
+  o.events = events;
+  return run_rollout(robot_model("morf"), test::flat_scene(), c, o).metrics;
+}
+
+}  // namespace
+
+TEST_CASE("modules_off runs each named module's rollouts without it, with its probability", "[randomisation]") {
+  RolloutRandomisation r = all_of_it();
+  r.modules_off = {{"high", 0.5}, {"low", 1.0}, {"wall", 0.0}};
+  int high_off = 0;
+  for (uint64_t seed = 0; seed < 400; ++seed) {
+    const RolloutVariation v = draw_variation(r, seed);
+    const bool high = std::count(v.modules_off.begin(), v.modules_off.end(), "high") > 0;
+    high_off += high;
+    CHECK(v.modules_off.size() == 1u + high);
+    CHECK(v.modules_off.back() == "low");
+    // Modules draw from streams of their own: the robot's and world's draws stay as they were.
+    CHECK(v.start_dx == draw_variation(all_of_it(), seed).start_dx);
+  }
+  CHECK(high_off > 160);
+  CHECK(high_off < 240);
+
+  std::vector<RandomisationProblem> p;
+  CHECK(randomisation_from_json(to_json(r), "randomise", p) == r);
+  CHECK(p.empty());
+  p = problems_of({{"modules_off", {{"posture", 1.5}}}});
+  REQUIRE(p.size() == 1);
+  CHECK(p[0] == RandomisationProblem{"randomise.modules_off.posture", "expected a probability in [0, 1]"});
+  CHECK(problems_of({{"modules_off", {"posture"}}}).size() == 1);
+}
+
+TEST_CASE("a module drawn off runs as if disabled at the start; probability 0 leaves the rollout as it was",
+          "[randomisation]") {
+  RolloutRandomisation off, kept;
+  off.modules_off = {{"high", 1.0}};
+  kept.modules_off = {{"high", 0.0}};
+  const RolloutMetrics disabled = walk_with_high({}, {{0.0, ModuleEvent::Action::Disable, "high"}});
+  CHECK(same(walk_with_high(off, {}), disabled));
+  CHECK(same(walk_with_high(kept, {}), walk_with_high({}, {})));
+  CHECK_FALSE(same(disabled, walk_with_high({}, {})));
 }
