@@ -9,11 +9,17 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/discrete_multibody_world.h"
+
 namespace locomod::sim {
 namespace {
 
 // urdfdom's default in pybullet; Bullet's own 0.04 m would round a 1 cm tibia away.
 constexpr double kMargin = 0.001;
+// Bullet preallocates 4096 contact manifolds and 4096 collision algorithms per world (some MB
+// written at every construction, 1 % of a 6 s rollout); a robot on a scene needs a few dozen,
+// and beyond the pool Bullet allocates from the heap, so only addresses change, never results.
+constexpr int kCollisionPool = 256;
 
 btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
 btQuaternion bt(const Eigen::Quaterniond& q) { return btQuaternion(q.x(), q.y(), q.z(), q.w()); }
@@ -76,12 +82,14 @@ World::World(const RobotModel& robot, const Scene& scene, const Eigen::Vector3d&
       dt_(1.0 / robot.config.physics.rate_hz),
       substeps_(static_cast<int>(std::lround(robot.config.physics.rate_hz / robot.config.physics.controller_rate_hz))) {
   const PhysicsConfig& p = robot.config.physics;
-  config_ = std::make_unique<btDefaultCollisionConfiguration>();
+  btDefaultCollisionConstructionInfo pools;
+  pools.m_defaultMaxPersistentManifoldPoolSize = kCollisionPool;
+  pools.m_defaultMaxCollisionAlgorithmPoolSize = kCollisionPool;
+  config_ = std::make_unique<btDefaultCollisionConfiguration>(pools);
   dispatcher_ = std::make_unique<btCollisionDispatcher>(config_.get());
   broadphase_ = std::make_unique<btDbvtBroadphase>();
   solver_ = std::make_unique<btMultiBodyConstraintSolver>();
-  world_ =
-      std::make_unique<btMultiBodyDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(), config_.get());
+  world_ = std::make_unique<DiscreteMultiBodyWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(), config_.get());
   world_->setGravity(btVector3(0, 0, -9.81));
   btContactSolverInfo& info = world_->getSolverInfo();
   info.m_numIterations = p.solver_iterations;

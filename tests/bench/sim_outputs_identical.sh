@@ -48,7 +48,8 @@ run_all() {  # binary, output folder
     i=$((i + 1))
   done
   for job in obstacle quad-base; do
-    "$bin" train "$tmp/$job.json" --out "$out/train-$job" --workers 2 --quiet > /dev/null
+    "$bin" train "$tmp/$job.json" --out "$out/train-$job" --workers 2 --quiet > "$tmp/train.log" 2>&1 ||
+      { cat "$tmp/train.log"; exit 1; }
   done
 }
 
