@@ -21,13 +21,13 @@ run: build
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
-# Benchmarks (not tests): simulation speed on 1 and 2 threads, one full base learning run, and
+# Benchmarks (not tests): simulation speed on 1 and 2 threads and against the commit before the speed work, one full base learning run, and
 # the job server's per-iteration overhead and worker scaling (Redis part with LOCOMOD_TEST_REDIS_URL),
 # /health's latency while 1,800 clients wait, the largest plans, campaigns and robot files refused,
 # and the deployment through ROS
 # (hardware in the loop against in-process, and the runtime's timing at 60 Hz).
 bench: build
-	cmake --build $(BUILD) --target bench_sim bench_training bench_server_run bench_http_run bench_refusals_run \
+	cmake --build $(BUILD) --target bench_sim bench_sim_speed bench_training bench_server_run bench_http_run bench_refusals_run \
 	  bench_robot_file_run bench_campaign bench_hil bench_deploy_timing bench_python_threads
 
 # The Debian package (docs/install.md): $(BUILD)/locomod_<version>_<arch>.deb.

@@ -7,6 +7,15 @@ add_custom_target(bench_sim
   USES_TERMINAL
   COMMENT "MORF walking on flat ground: simulated seconds per wall second, 1 and 2 threads")
 
+# The simulator's speed against a revision before a change that must not alter results: outputs
+# checked byte for byte, then both timed alternately (docs/simulation.md, "Speed").
+# `cmake --build <build> --target bench_sim_speed` compares with db3a65d, the commit before the speed work.
+add_custom_target(bench_sim_speed
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_sim_speed.sh db3a65d $<TARGET_FILE:locomod>
+  DEPENDS locomod locomod_plugins
+  USES_TERMINAL
+  COMMENT "Simulator speed before and after, outputs identical: physics steps per CPU second, training CPU time")
+
 # Job server: per-iteration overhead (local pool, Redis) and worker scaling (docs/server.md).
 # `cmake --build <build> --target bench_server_run`; the Redis part needs LOCOMOD_TEST_REDIS_URL.
 add_executable(bench_server bench_server.cpp)

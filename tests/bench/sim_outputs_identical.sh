@@ -2,13 +2,16 @@
 # Checks that two locomod binaries simulate bit for bit alike: `rollout --json` and `--record` of
 # morf, quad and hexa on flat ground, obstacle, pipe, wall and the advanced course, and the
 # weight files and log of short training jobs (one with randomisation), compared byte by byte.
-# Each binary reads robots, scenes and weights from its own build's LOCOMOD_HOME, so give it two
-# builds of trees with the same data. Used by bench_sim_speed.sh before it times anything.
+# Both binaries read robots, scenes and weights from this tree (LOCOMOD_HOME), so only their code
+# differs. Used by bench_sim_speed.sh before it times anything.
 #
 #   tests/bench/sim_outputs_identical.sh BEFORE AFTER      (exit 1 and the differing files if not)
 set -euo pipefail
-before=$1
-after=$2
+before=$(realpath "$1")
+after=$(realpath "$2")
+home=$(cd "$(dirname "$0")/../.." && pwd)
+export LOCOMOD_HOME=${LOCOMOD_HOME:-$home}
+cd "$LOCOMOD_HOME"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
