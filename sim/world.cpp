@@ -112,6 +112,8 @@ void World::build_robot(const Eigen::Vector3d& com_offset, double body_mass_scal
   com_.clear();
   for (const UrdfLink& l : links) com_.push_back(l.com);
   com_[0].pretranslate(com_offset);
+  com_inverse_.clear();
+  for (const Eigen::Isometry3d& c : com_) com_inverse_.push_back(c.inverse());
 
   const int n = static_cast<int>(links.size()) - 1;
   const double armature = robot_.config.servo.armature;
@@ -196,7 +198,7 @@ void World::step() {
 }
 
 Eigen::Isometry3d World::link_pose(int link) const {
-  return eigen(colliders_[link]->getWorldTransform()) * com_[link].inverse();
+  return eigen(colliders_[link]->getWorldTransform()) * com_inverse_[link];
 }
 
 Eigen::Vector3d World::body_velocity() const {
@@ -204,7 +206,7 @@ Eigen::Vector3d World::body_velocity() const {
   const btVector3 w = body_->getBaseOmega();
   const btTransform com = body_->getBaseWorldTransform();
   // The link origin is offset from the centre of mass: v_origin = v_com + w x r.
-  const btVector3 r = com.getBasis() * bt(Eigen::Vector3d(com_[0].inverse().translation()));
+  const btVector3 r = com.getBasis() * bt(Eigen::Vector3d(com_inverse_[0].translation()));
   const btVector3 out = v + w.cross(r);
   return {out.x(), out.y(), out.z()};
 }

@@ -83,6 +83,7 @@ class World {
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders_;  // index = URDF link
   std::vector<Eigen::Isometry3d> com_;  // URDF link frame -> centre-of-mass frame, per link
+  std::vector<Eigen::Isometry3d> com_inverse_;  // the same inverted, for the queries of every step
   bool held_ = false;
   Eigen::Isometry3d hold_pose_ = Eigen::Isometry3d::Identity();
 };
