@@ -16,9 +16,10 @@ namespace {
 
 // urdfdom's default in pybullet; Bullet's own 0.04 m would round a 1 cm tibia away.
 constexpr double kMargin = 0.001;
-// Bullet preallocates 4096 contact manifolds and 4096 collision algorithms per world (some MB
-// written at every construction, 1 % of a 6 s rollout); a robot on a scene needs a few dozen,
-// and beyond the pool Bullet allocates from the heap, so only addresses change, never results.
+// Bullet preallocates 4096 contact manifolds and 4096 collision algorithms per world: some MB
+// written at every construction, whose page faults and evicted caches cost 5 % of a 6 s
+// rollout's CPU time. A robot on a scene needs a few dozen, and beyond the pool Bullet allocates
+// from the heap, so only addresses change, never results.
 constexpr int kCollisionPool = 256;
 
 btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
