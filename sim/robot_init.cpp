@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "core/controller.h"
+#include "sim/robot_init_clamps.h"
 #include "sim/robot_model.h"
 #include "sim/stance.h"
 #include "sim/urdf_model.h"
@@ -455,8 +456,6 @@ RobotDraft draft_robot(const std::string& urdf_path, const std::string& out_path
   f["gait"] = {{"name", gait}, {"phases", phases}};
   f["stance_weights"] = dr.stance;
   f["legs"] = legs_json(dr, urdf);
-  d.notes.push_back("clamps: the URDF's joint limits (continuous joints +-180 deg)");
-  d.confirm.push_back("clamp_deg: the real servos' limits, which are often narrower than the URDF's");
   f["servo"] = dr.servo(stance);
   f["sensors"] = sensors_json(urdf, rest, d);
   const PhysicsConfig p;
@@ -476,9 +475,20 @@ RobotDraft init_robot(const std::string& urdf_path, const std::string& out_path)
     if (!out) throw std::runtime_error(out_path + ": cannot write");
   };
   save();
+  const RobotModel m = load_robot_model(out_path);
+  // The clamps by the kinematic rule, inside the URDF's limits, rounded inward to 0.1 deg.
+  const KinematicClamps clamps = kinematic_clamps(m);
+  const size_t groups = m.config.joint_groups.size();
+  for (int j = 0; j < m.joint_count(); ++j) {
+    const double lo = std::ceil(clamps.clamp[j][0] / kDeg * 10 - 1e-6) / 10, hi = std::floor(clamps.clamp[j][1] / kDeg * 10 + 1e-6) / 10;
+    d.file["legs"][j / groups]["joints"][j % groups]["clamp_deg"] = {rounded(lo, 1), rounded(hi, 1)};
+  }
+  d.notes.push_back("clamps: the range around the stance in which the body stays clear of the ground and the feet do not "
+                    "fold in under the legs, inside the URDF's limits:");
+  for (const std::string& n : clamps.notes) d.notes.push_back("  " + n);
+  d.confirm.push_back("clamp_deg: the real servos' limits, which may be narrower still");
   // The optic ray meets the ground a quarter of a leg ahead of the front feet (or of the head, if
   // that is farther) with the body at the walking height.
-  const RobotModel m = load_robot_model(out_path);
   double front = m.head_x;
   for (const Eigen::Vector3d& foot : m.stance.feet) front = std::max(front, foot.x());
   const Eigen::Vector3d mount = link_poses(m.urdf, std::vector<double>(m.urdf.links.size(), 0.0))[m.optic_link] *

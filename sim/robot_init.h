@@ -21,8 +21,9 @@ struct RobotDraft {
 /// that file's folder). Throws std::runtime_error naming the URDF when it has no legs to find.
 RobotDraft draft_robot(const std::string& urdf_path, const std::string& out_path);
 
-/// Drafts, saves the file as `out_path` and measures it once loaded (the optic ray is aimed at
-/// the ground ahead of the front feet at the walking height, which needs the stance).
+/// Drafts, saves the file as `out_path` and measures it once loaded: the clamps narrowed from the
+/// URDF's limits by kinematic_clamps() and the optic ray aimed at the ground ahead of the front
+/// feet at the walking height both need the stance.
 RobotDraft init_robot(const std::string& urdf_path, const std::string& out_path);
 
 }  // namespace locomod::sim
