@@ -1,8 +1,10 @@
 #include "sim/robot_init_clamps.h"
 
+#include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <iomanip>
 #include <limits>
+#include <sstream>
 
 #include "core/controller.h"
 #include "sim/robot_mapping_check.h"
@@ -15,11 +17,14 @@ constexpr double kDeg = M_PI / 180;
 constexpr double kStep = 0.5 * kDeg;  // the sweep's resolution
 constexpr int kMaxSteps = 360;        // at most 180 deg from the stance
 
-std::string fmt(const char* f, double a = 0, double b = 0, double c = 0) {
-  char text[200];
-  std::snprintf(text, sizeof text, f, a, b, c);
-  return text;
+// `v` with `decimals` places, as the notes write numbers.
+std::string fixed(double v, int decimals = 1) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(decimals) << v;
+  return out.str();
 }
+
+const std::string kLeast = "the body within " + fixed(kMinBellyClearanceOfLeg, 2) + " leg of the ground";
 
 struct Sweeper {
   explicit Sweeper(const RobotModel& robot)
@@ -82,7 +87,7 @@ struct Sweeper {
       const double next = s + d * k * kStep;
       if (!group_within_limits(g, next)) return why = "the URDF's limit", c;
       const double hn = clearance_with_group(g, next);
-      if (hn < least) return why = "the body within " + fmt("%.2f", kMinBellyClearanceOfLeg) + " leg of the ground", c;
+      if (hn < least) return why = kLeast, c;
       if (k == 1) rising = hn > h;
       if (rising && hn < h) return why = "the body at its highest", c;
       c = next, h = hn;
@@ -140,14 +145,13 @@ KinematicClamps kinematic_clamps(const RobotModel& robot) {
       if (stance_clearance < least) {
         for (int leg = 0; leg < robot.leg_count(); ++leg)
           out.clamp[leg * groups + g] = robot.urdf.links[robot.joint_link[leg * groups + g]].limit;
-        out.notes.push_back(name + ": the URDF's limits (the stance's body is already within " +
-                            fmt("%.2f", kMinBellyClearanceOfLeg) + " leg of the ground)");
+        out.notes.push_back(name + ": the URDF's limits (in the stance, " + kLeast + " already)");
         continue;
       }
       std::string why_lo, why_hi;
       const double lo = sw.tilt_end(g, s, -1, least, why_lo), hi = sw.tilt_end(g, s, +1, least, why_hi);
       for (int leg = 0; leg < robot.leg_count(); ++leg) set(leg, lo, hi);
-      out.notes.push_back(name + fmt(": controller %.1f to %.1f deg about the stance's %.1f", lo / kDeg, hi / kDeg, s / kDeg) +
+      out.notes.push_back(name + ": controller " + fixed(lo / kDeg) + " to " + fixed(hi / kDeg) + " deg about the stance's " + fixed(s / kDeg) +
                           " on every leg (down to " + why_lo + ", up to " + why_hi + ")");
       continue;
     }
@@ -166,7 +170,7 @@ KinematicClamps kinematic_clamps(const RobotModel& robot) {
       std::string why_lo, why_hi;
       const double lo = sw.yaw_end(leg, g, s, -1, ahead, behind, why_lo), hi = sw.yaw_end(leg, g, s, +1, ahead, behind, why_hi);
       set(leg, lo, hi);
-      line += fmt(" [%.1f, %.1f]", lo / kDeg, hi / kDeg);
+      line += " [" + fixed(lo / kDeg) + ", " + fixed(hi / kDeg) + "]";
     }
     out.notes.push_back(line + " deg (a lone leg on its side: as far as its foot goes fore and aft)");
   }
