@@ -155,7 +155,7 @@ KinematicClamps kinematic_clamps(const RobotModel& robot) {
                           " on every leg (down to " + why_lo + ", up to " + why_hi + ")");
       continue;
     }
-    std::string line = name + ": each foot at most half-way fore and aft to the next foot on its side, controller";
+    std::string line = name + ": each foot at most half-way fore and aft to the next foot on its side, controller angles";
     for (int leg = 0; leg < robot.leg_count(); ++leg) {
       const double x0 = robot.stance.feet[leg].x(), inf = std::numeric_limits<double>::infinity();
       double ahead = inf, behind = inf;
@@ -170,9 +170,10 @@ KinematicClamps kinematic_clamps(const RobotModel& robot) {
       std::string why_lo, why_hi;
       const double lo = sw.yaw_end(leg, g, s, -1, ahead, behind, why_lo), hi = sw.yaw_end(leg, g, s, +1, ahead, behind, why_hi);
       set(leg, lo, hi);
-      line += " [" + fixed(lo / kDeg) + ", " + fixed(hi / kDeg) + "]";
+      line += (leg ? "; " : " ") + robot.config.legs[leg].name + " " + fixed(lo / kDeg) + " to " + fixed(hi / kDeg) +
+              " deg (" + why_lo + " / " + why_hi + ")";
     }
-    out.notes.push_back(line + " deg (a lone leg on its side: as far as its foot goes fore and aft)");
+    out.notes.push_back(line);
   }
   return out;
 }
