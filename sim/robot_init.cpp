@@ -54,6 +54,14 @@ double rounded(double v, int decimals) {
   return r == 0 ? 0.0 : r;  // no "-0"
 }
 
+// A clamp (rad) as the file's [lo, hi] deg, rounded inward to 0.1 deg so that it stays inside the
+// range it was drawn from; an unbounded end (a continuous joint) is +-180 deg.
+nlohmann::ordered_json clamp_deg(const std::array<double, 2>& c) {
+  const double lo = std::isfinite(c[0]) ? std::ceil(c[0] / kDeg * 10 - 1e-6) / 10 : -180.0;
+  const double hi = std::isfinite(c[1]) ? std::floor(c[1] / kDeg * 10 + 1e-6) / 10 : 180.0;
+  return {rounded(lo, 1), rounded(hi, 1)};
+}
+
 // The angle about unit axis `a` that turns `v` closest to the direction `d`.
 double angle_towards(const Eigen::Vector3d& a, const Eigen::Vector3d& v, const Eigen::Vector3d& d) {
   const Eigen::Vector3d perp = v - v.dot(a) * a;
@@ -379,11 +387,8 @@ nlohmann::ordered_json legs_json(const Drafter& dr, const UrdfModel& urdf) {
     nlohmann::ordered_json joints = nlohmann::ordered_json::array();
     for (size_t g = 0; g < l.chain.size(); ++g) {
       const UrdfLink& link = urdf.links[l.chain[g]];
-      // Rounded inward to 0.1 deg, so that the clamp stays inside the limits.
-      const double lo = std::isfinite(link.limit[0]) ? std::ceil(link.limit[0] / kDeg * 10 - 1e-6) / 10 : -180.0;
-      const double hi = std::isfinite(link.limit[1]) ? std::floor(link.limit[1] / kDeg * 10 + 1e-6) / 10 : 180.0;
       joints.push_back({{"urdf", link.joint}, {"sign", static_cast<int>(l.sign[g])}, {"zero_deg", rounded(l.zero[g] / kDeg, 1)},
-                        {"clamp_deg", {lo, hi}}});
+                        {"clamp_deg", clamp_deg(link.limit)}});
     }
     nlohmann::ordered_json foot = {{"link", urdf.links[l.foot].name}};
     const std::string& shape = urdf.links[l.foot].shapes[l.tip].name;
@@ -476,13 +481,11 @@ RobotDraft init_robot(const std::string& urdf_path, const std::string& out_path)
   };
   save();
   const RobotModel m = load_robot_model(out_path);
-  // The clamps by the kinematic rule, inside the URDF's limits, rounded inward to 0.1 deg.
+  // The draft's clamps are the URDF's limits; the kinematic rule narrows them around the stance.
   const KinematicClamps clamps = kinematic_clamps(m);
   const size_t groups = m.config.joint_groups.size();
-  for (int j = 0; j < m.joint_count(); ++j) {
-    const double lo = std::ceil(clamps.clamp[j][0] / kDeg * 10 - 1e-6) / 10, hi = std::floor(clamps.clamp[j][1] / kDeg * 10 + 1e-6) / 10;
-    d.file["legs"][j / groups]["joints"][j % groups]["clamp_deg"] = {rounded(lo, 1), rounded(hi, 1)};
-  }
+  for (int j = 0; j < m.joint_count(); ++j)
+    d.file["legs"][j / groups]["joints"][j % groups]["clamp_deg"] = clamp_deg(clamps.clamp[j]);
   d.notes.push_back("clamps: the range around the stance in which the body stays clear of the ground and the feet do not "
                     "fold in under the legs, inside the URDF's limits:");
   for (const std::string& n : clamps.notes) d.notes.push_back("  " + n);
