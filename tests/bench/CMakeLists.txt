@@ -9,9 +9,9 @@ add_custom_target(bench_sim
 
 # The simulator's speed against a revision before a change that must not alter results: outputs
 # checked byte for byte, then both timed alternately (docs/simulation.md, "Speed").
-# `cmake --build <build> --target bench_sim_speed` compares with db3a65d, the commit before the speed work.
+# `cmake --build <build> --target bench_sim_speed` compares with b34ab3e, the last commit without the speed work (db3a65d plus the tilt_max_deg metric, which adds a key to every rollout --json).
 add_custom_target(bench_sim_speed
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_sim_speed.sh db3a65d $<TARGET_FILE:locomod>
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_sim_speed.sh b34ab3e $<TARGET_FILE:locomod>
   DEPENDS locomod locomod_plugins
   USES_TERMINAL
   COMMENT "Simulator speed before and after, outputs identical: physics steps per CPU second, training CPU time")

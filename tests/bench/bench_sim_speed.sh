@@ -11,10 +11,10 @@
 # build-rev-REV/ beside this tree). Both read robots, scenes and weights from this tree.
 #
 #   tests/bench/bench_sim_speed.sh [BEFORE] [AFTER] [ROUNDS] [--campaign]
-#       (defaults: db3a65d, the last commit before the speed work; build/locomod; 5)
+#       (defaults: b34ab3e, the last commit without the speed work (db3a65d + tilt_max_deg); build/locomod; 5)
 set -euo pipefail
 home=$(cd "$(dirname "$0")/../.." && pwd)
-before=${1:-db3a65d}
+before=${1:-b34ab3e}
 after=${2:-$home/build/locomod}
 rounds=${3:-5}
 campaign=${4:-}
