@@ -78,7 +78,8 @@ std::string without_folder(std::string message, const std::string& folder) {
 
 std::string resolve_data_file(const std::string& name_or_path, const std::string& folder) {
   std::error_code ec;  // a name the file system refuses (too long, say) is simply not there
-  if (fs::exists(name_or_path, ec) || name_or_path.find('/') != std::string::npos) return name_or_path;
+  // A folder of that name (a scene called "base" beside a folder base/) is not the file meant.
+  if (fs::is_regular_file(name_or_path, ec) || name_or_path.find('/') != std::string::npos) return name_or_path;
   fs::path name = fs::path(folder) / name_or_path;
   if (name.extension() != ".json") name += ".json";
   const std::string found = find_in_folders(name.string(), data_search_path());

@@ -74,6 +74,21 @@ TEST_CASE("a user's data folder comes before the shipped one for bare names") {
   fs::remove_all(root);
 }
 
+TEST_CASE("a folder in the working directory named like a scene does not hide the scene") {
+  namespace fs = std::filesystem;
+  const fs::path root = fs::temp_directory_path() / ("locomod_test_shadow_" + std::to_string(::getpid()));
+  fs::create_directories(root / "base");
+  const fs::path before = fs::current_path();
+  fs::current_path(root);
+  setenv("LOCOMOD_HOME", "/shipped", 1);
+  CHECK(resolve_data_file("base", "environments") == "/shipped/environments/base.json");
+  std::ofstream("obstacle") << "{}";  // a file of that name is the user's file, as before
+  CHECK(resolve_data_file("obstacle", "environments") == "obstacle");
+  unsetenv("LOCOMOD_HOME");
+  fs::current_path(before);
+  fs::remove_all(root);
+}
+
 TEST_CASE("run from a build tree, locomod uses the source tree and the build's plugins") {
   CHECK(install_prefix().empty());
   CHECK(plugin_home() == LOCOMOD_BUILD_PLUGIN_DIR);
