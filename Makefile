@@ -27,7 +27,7 @@ test: build
 # and the deployment through ROS
 # (hardware in the loop against in-process, and the runtime's timing at 60 Hz).
 bench: build
-	cmake --build $(BUILD) --target bench_sim bench_training bench_server_run bench_http_run bench_refusals_run \
+	cmake --build $(BUILD) --target bench_sim bench_training bench_server_run bench_http_run bench_job_queries_run bench_refusals_run \
 	  bench_robot_file_run bench_campaign bench_hil bench_deploy_timing bench_python_threads
 
 # The Debian package (docs/install.md): $(BUILD)/locomod_<version>_<arch>.deb.

@@ -8,7 +8,7 @@ namespace locomod::http {
 void add_campaign_routes(httplib::Server& s, CampaignService& campaigns) {
   add_submit_route(s, "/campaigns", "campaign", [&campaigns](const nlohmann::json& body) { return campaigns.submit(body); });
   add_work_routes(s, "/campaigns", IdKind::campaign,
-                  {[&campaigns] { return campaigns.list(); },
+                  {campaign_list_schema(), [&campaigns](const ListQuery& q) { return campaigns.list(q); },
                    [&campaigns](const std::string& id) { return campaigns.status(id); },
                    [&campaigns](const std::string& id) { return campaigns.cancel(id); },
                    [&campaigns](const std::string& id) { return campaigns.remove(id); }});

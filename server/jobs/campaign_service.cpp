@@ -157,7 +157,8 @@ CampaignService::StepView CampaignService::job_step(const StoredCampaign& stored
   if (const auto summary = jobs_.get(jid)) return {to_string(summary->status), summary->error, jid, {}};
   if (!ready) return {};
   try {
-    jobs_.submit(resolve_step(s, [&](const std::string& x) { return output(stored.id, c, x); }), jid);
+    jobs_.submit(resolve_step(s, [&](const std::string& x) { return output(stored.id, c, x); }), jid,
+                 {stored.id, s.id});
     return {"queued", "", jid, {}};
   } catch (const JobError& e) {
     std::string error;
@@ -183,13 +184,16 @@ std::optional<nlohmann::json> CampaignService::status(const std::string& id) {
   return advance(*stored, false);
 }
 
-nlohmann::json CampaignService::list() {
-  nlohmann::json out = nlohmann::json::array();
+nlohmann::json CampaignService::list() { return list(ListQuery{}).rows; }
+
+ListPage<nlohmann::json> CampaignService::list(const ListQuery& q) {
+  const ListPage<StoredCampaign> page = store_.query(q);
+  ListPage<nlohmann::json> out{{}, page.total};
   std::lock_guard<std::mutex> lock(mutex_);
-  for (const StoredCampaign& stored : store_.list()) {
+  for (const StoredCampaign& stored : page.rows) {
     nlohmann::json s = advance(stored, false);
     s.erase("steps");
-    out.push_back(std::move(s));
+    out.rows.push_back(std::move(s));
   }
   return out;
 }

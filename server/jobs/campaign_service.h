@@ -41,6 +41,8 @@ class CampaignService {
   std::optional<nlohmann::json> status(const std::string& id);
   /// A line per campaign: id, name, state, steps done and in all, times.
   nlohmann::json list();
+  /// The lines of the page of campaigns `q` asks for (campaign_list_schema).
+  ListPage<nlohmann::json> list(const ListQuery& q);
   /// Cancels the campaign's queued and running jobs; false when there is no such campaign.
   bool cancel(const std::string& id);
   /// Cancels, then deletes the campaign with its jobs; false when there is none.

@@ -29,6 +29,14 @@ CampaignStore::CampaignStore(const std::string& path)
   open_tables(db_, kSchema, false);
 }
 
+const ListSchema& campaign_list_schema() {
+  static const ListSchema schema{{{"state", {"state = ?", {"running", "done", "failed", "cancelled"}}}},
+                                 {{"name", "name"}, {"id", "id"}, {"state", "state"}, {"created", "created"},
+                                  {"updated", "updated"}},
+                                 {"name", "id"}};
+  return schema;
+}
+
 void CampaignStore::create(const std::string& id, const std::string& name, const nlohmann::json& file) {
   std::lock_guard<std::mutex> lock(mutex_);
   const double now = unix_now();

@@ -35,4 +35,7 @@ class CampaignStore : public StoreTable<StoredCampaign> {
   void set_state(const std::string& id, const std::string& state, const std::string& error = "");
 };
 
+/// What GET /campaigns filters (state), sorts and searches (name, id) by.
+const ListSchema& campaign_list_schema();
+
 }  // namespace locomod

@@ -86,7 +86,7 @@ void add_eval_reports(httplib::Server& s, EvalService& evals) {
 
 void add_eval_routes(httplib::Server& s, EvalService& evals) {
   add_eval_submissions(s, evals);
-  add_work_routes(s, "/evals", IdKind::eval, summaries_of(evals));
+  add_work_routes(s, "/evals", IdKind::eval, summaries_of(evals, eval_list_schema()));
   add_eval_reports(s, evals);
 }
 

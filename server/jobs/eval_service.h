@@ -70,6 +70,8 @@ class EvalService {
   /// What a plan may cost here: the campaign service checks its evaluation steps against these.
   const EvalLimits& limits() const { return options_.limits; }
   std::vector<EvalSummary> list() { return store_.list(); }
+  /// The page of evaluations `q` asks for (eval_list_schema).
+  ListPage<EvalSummary> list(const ListQuery& q) { return store_.query(q); }
   std::optional<EvalSummary> get(const std::string& id) { return store_.get(id); }
   /// A file of a finished evaluation's report: report.html, report.json, report.csv or one of
   /// the recordings its report.json lists; nothing for any other name.

@@ -61,6 +61,15 @@ EvalStore::EvalStore(const std::string& path, bool durable)
   open_tables(db_, kSchema, durable);
 }
 
+const ListSchema& eval_list_schema() {
+  static const ListSchema schema{
+      {{"state", {"status = ?", {"queued", "running", "done", "failed", "cancelled"}}}},
+      {{"name", "name"}, {"id", "id"}, {"state", "status"}, {"done", "done"}, {"total", "total"},
+       {"created", "created"}, {"updated", "updated"}},
+      {"name", "id"}};
+  return schema;
+}
+
 void EvalStore::create(const std::string& id, const std::string& name, const StoredEval& eval, int total) {
   std::lock_guard<std::mutex> lock(mutex_);
   const double now = unix_now();

@@ -54,4 +54,7 @@ class EvalStore : public StoreTable<EvalSummary> {
   void commit_rollouts(const std::string& id, const std::vector<RolloutOutcome>& outcomes);
 };
 
+/// What GET /evals filters (state), sorts and searches (name, id) by.
+const ListSchema& eval_list_schema();
+
 }  // namespace locomod

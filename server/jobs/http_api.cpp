@@ -40,9 +40,11 @@ httplib::Server::HandlerResponse screen(const httplib::Request& req, httplib::Re
     res.set_header("WWW-Authenticate", "Bearer");
     return refuse(res, 401, "missing or wrong bearer token");
   }
-  // httplib reads the body of a PUT, PATCH or PRI whole before it looks for a route, and none
-  // has one: refuse them before their body is read.
-  if (req.method != "GET" && req.method != "HEAD" && req.method != "POST" && req.method != "DELETE") {
+  // httplib reads the body of a PUT, PATCH or PRI whole before it looks for a route, and only
+  // PATCH /jobs/{id} has one (which reads its body itself): refuse the rest before their body is read.
+  const bool patch_job = req.method == "PATCH" && req.path.rfind("/jobs/", 0) == 0 &&
+                         req.path.find('/', 6) == std::string::npos && req.path.size() > 6;
+  if (req.method != "GET" && req.method != "HEAD" && req.method != "POST" && req.method != "DELETE" && !patch_job) {
     res.set_header("Allow", "GET, HEAD, POST, DELETE");
     return refuse(res, 405, "method not allowed");
   }

@@ -4,6 +4,7 @@
 #include "core/plugin_json.h"
 #include "server/jobs/http_routes.h"
 #include "server/jobs/http_support.h"
+#include "server/jobs/storage_full.h"
 #include "server/jobs/work_routes.h"
 
 namespace locomod {
@@ -27,7 +28,11 @@ nlohmann::json to_json(const JobSummary& j) {
           {"seconds_per_iteration", j.seconds_per_iteration},
           {"time_left_s", time_left},
           {"created", j.created},
-          {"updated", j.updated}};
+          {"updated", j.updated},
+          {"notes", j.notes},
+          {"tags", j.tags},
+          {"campaign", j.campaign},
+          {"step", j.step}};
 }
 
 namespace http {
@@ -78,14 +83,64 @@ void add_job_weights(httplib::Server& s, JobService& jobs) {
   });
 }
 
+/// The user's notes and tags of a job, as PATCH /jobs/{id} takes them.
+constexpr size_t kMaxNotes = 10000, kMaxTags = 32, kMaxTag = 64;
+
+/// Every problem of a PATCH body, each naming its field; empty when it can be stored.
+std::vector<std::string> note_problems(const nlohmann::json& body) {
+  std::vector<std::string> out;
+  if (!body.is_object()) return {"the body is not a JSON object"};
+  for (const auto& [key, value] : body.items())
+    if (key != "notes" && key != "tags") out.push_back("field '" + key + "': unknown (known: notes, tags)");
+  if (body.contains("notes") && (!body["notes"].is_string() || body["notes"].get<std::string>().size() > kMaxNotes))
+    out.push_back("field 'notes': a string of at most " + std::to_string(kMaxNotes) + " bytes");
+  if (body.contains("tags")) {
+    const nlohmann::json& tags = body["tags"];
+    if (!tags.is_array() || tags.size() > kMaxTags) out.push_back("field 'tags': a list of at most " +
+                                                                  std::to_string(kMaxTags) + " tags");
+    else
+      for (size_t i = 0; i < tags.size(); ++i)
+        if (!tags[i].is_string() || tags[i].get<std::string>().empty() || tags[i].get<std::string>().size() > kMaxTag ||
+            tags[i].get<std::string>().find(',') != std::string::npos)
+          out.push_back("field 'tags[" + std::to_string(i) + "]': a tag is 1 to " + std::to_string(kMaxTag) +
+                        " bytes without a comma");
+  }
+  return out;
+}
+
+/// PATCH /jobs/{id} {"notes"?, "tags"?}: the user's notes on the job; answers its summary.
+void add_job_notes(httplib::Server& s, JobService& jobs) {
+  s.Patch("/jobs/([^/]+)", [&jobs](const httplib::Request& req, httplib::Response& res,
+                                   const httplib::ContentReader& read) {
+    const std::optional<nlohmann::json> body = read_json_body(req, read, res);
+    if (!body) return;
+    const auto id = path_id(req, res, IdKind::job);
+    if (!id) return;
+    if (const auto problems = note_problems(*body); !problems.empty())
+      return reply(res, 400, {{"error", "invalid notes"}, {"problems", problems}});
+    JobNotes change;
+    if (body->contains("notes")) change.notes = (*body)["notes"].get<std::string>();
+    if (body->contains("tags")) change.tags = (*body)["tags"].get<std::vector<std::string>>();
+    try {
+      if (!jobs.annotate(*id, change)) return no_such(res, IdKind::job, *id);
+    } catch (const StorageFull&) {
+      return error(res, 507, kStorageFullAnswer);
+    }
+    const auto job = jobs.get(*id);
+    if (!job) return no_such(res, IdKind::job, *id);
+    reply(res, 200, to_json(*job));
+  });
+}
+
 }  // namespace
 
 void add_job_routes(httplib::Server& s, JobService& jobs) {
   add_server_routes(s, jobs);
   add_submit_route(s, "/jobs", "job", [&jobs](const nlohmann::json& body) { return jobs.submit(body); });
-  add_work_routes(s, "/jobs", IdKind::job, summaries_of(jobs));
+  add_work_routes(s, "/jobs", IdKind::job, summaries_of(jobs, job_list_schema()));
   add_job_details(s, jobs);
   add_job_weights(s, jobs);
+  add_job_notes(s, jobs);
 }
 
 }  // namespace http

@@ -104,7 +104,7 @@ std::string without_server_folders(const std::string& message, const std::string
   return without_folder(without_folder(message, data_dir), locomod_home());  // the data folder may lie in the tree
 }
 
-std::string JobService::submit(const nlohmann::json& job_file, const std::string& given_id) {
+std::string JobService::submit(const nlohmann::json& job_file, const std::string& given_id, const JobOrigin& from) {
   if (!given_id.empty() && !is_id(IdKind::job, given_id)) throw std::invalid_argument("not a job id: " + given_id);
   if (!given_id.empty() && store_.get(given_id)) return given_id;
   const std::string origin = "submitted job";
@@ -118,7 +118,7 @@ std::string JobService::submit(const nlohmann::json& job_file, const std::string
     throw JobError(origin, {e.what()});
   }
   const std::string id = given_id.empty() ? new_id(IdKind::job) : given_id;
-  store_.create(id, job, job_file);
+  store_.create(id, job, job_file, from);
   announce(id);
   pool_.queue(kJobWork, id);
   return id;
@@ -133,10 +133,18 @@ std::optional<nlohmann::json> JobService::definition(const std::string& id) {
   }
 }
 
-std::vector<JobSummary> JobService::list() {
-  std::vector<JobSummary> out = store_.list();
-  for (JobSummary& j : out) j = shown(std::move(j));
+std::vector<JobSummary> JobService::list() { return list(ListQuery{}).rows; }
+
+ListPage<JobSummary> JobService::list(const ListQuery& q) {
+  ListPage<JobSummary> out = store_.query(q);
+  for (JobSummary& j : out.rows) j = shown(std::move(j));
   return out;
+}
+
+bool JobService::annotate(const std::string& id, const JobNotes& change) {
+  if (!store_.annotate(id, change)) return false;
+  announce(id);
+  return true;
 }
 
 std::optional<JobSummary> JobService::get(const std::string& id) {

@@ -57,8 +57,14 @@ class JobService {
   /// id. Throws JobError listing every bad field; nothing is stored then. A caller that gives
   /// the `id` (a job id, is_id) may submit again: a job that exists under it is kept as it is.
   /// StorageFull when the database has no room for it.
-  std::string submit(const nlohmann::json& job_file, const std::string& id = "");
+  /// `origin`: the campaign step that submits it, shown with the job.
+  std::string submit(const nlohmann::json& job_file, const std::string& id = "", const JobOrigin& origin = {});
   std::vector<JobSummary> list();
+  /// The page of jobs `q` asks for (job_list_schema).
+  ListPage<JobSummary> list(const ListQuery& q);
+  /// Changes the job's notes and tags (JobStore::annotate) and tells events_.changed; false when
+  /// there is no such job.
+  bool annotate(const std::string& id, const JobNotes& change);
   std::optional<JobSummary> get(const std::string& id);
   nlohmann::json curve(const std::string& id) { return store_.curve(id); }
   /// The stored job: {"job": the resolved job, "submitted": the job file}, if there is one.

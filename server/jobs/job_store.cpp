@@ -1,5 +1,6 @@
 #include "server/jobs/job_store.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
@@ -34,7 +35,7 @@ void check_own_database(SqliteDb& db, bool existed) {
     mark = id.integer(0);
     SqliteStatement others(db,
                            "SELECT group_concat(name, ', ') FROM sqlite_master WHERE type = 'table' AND name NOT IN "
-                           "('jobs', 'iterations', 'rollouts', 'evals', 'eval_rollouts', 'campaigns')");
+                           "('jobs', 'iterations', 'rollouts', 'job_tags', 'evals', 'eval_rollouts', 'campaigns')");
     others.step();
     if (id.integer(0) != kApplicationId && (id.integer(0) != 0 || !others.is_null(0)))
       throw std::runtime_error(db.path() + ": another program's database (application_id " +
@@ -62,7 +63,10 @@ CREATE TABLE IF NOT EXISTS jobs (
   best_max_reward REAL,
   state TEXT,
   created REAL NOT NULL,
-  updated REAL NOT NULL);
+  updated REAL NOT NULL,
+  notes TEXT NOT NULL DEFAULT '',
+  campaign TEXT NOT NULL DEFAULT '',
+  step TEXT NOT NULL DEFAULT '');
 -- Reward columns may hold NULL: SQLite stores a NaN reward that way.
 CREATE TABLE IF NOT EXISTS iterations (
   job TEXT NOT NULL REFERENCES jobs(id) ON DELETE CASCADE,
@@ -85,7 +89,39 @@ CREATE TABLE IF NOT EXISTS rollouts (
   failure TEXT NOT NULL,
   PRIMARY KEY (job, iteration, k),
   FOREIGN KEY (job, iteration) REFERENCES iterations(job, iteration) ON DELETE CASCADE);
+CREATE TABLE IF NOT EXISTS job_tags (
+  job TEXT NOT NULL REFERENCES jobs(id) ON DELETE CASCADE,
+  tag TEXT NOT NULL,
+  PRIMARY KEY (job, tag));
 )";
+
+/// The columns a database made before notes, tags and campaigns lacks, added as it opens.
+const char* const kLaterColumns[][2] = {{"notes", "TEXT NOT NULL DEFAULT ''"},
+                                       {"campaign", "TEXT NOT NULL DEFAULT ''"},
+                                       {"step", "TEXT NOT NULL DEFAULT ''"}};
+
+/// What GET /jobs filters and sorts by, so that a page of 10,000 jobs is read, not scanned.
+const char* const kIndexes = R"(
+CREATE INDEX IF NOT EXISTS jobs_seq ON jobs(seq);
+CREATE INDEX IF NOT EXISTS jobs_status ON jobs(status, created, seq);
+CREATE INDEX IF NOT EXISTS jobs_behaviour ON jobs(behaviour, seq);
+CREATE INDEX IF NOT EXISTS jobs_robot ON jobs(json_extract(job, '$.robot'), seq);
+CREATE INDEX IF NOT EXISTS jobs_campaign ON jobs(campaign, seq);
+CREATE INDEX IF NOT EXISTS jobs_created_seq ON jobs(created, seq);
+CREATE INDEX IF NOT EXISTS jobs_updated ON jobs(updated, seq);
+-- What q= reads, so that a search scans this index, not the rows with their learner states.
+CREATE INDEX IF NOT EXISTS jobs_text ON jobs(name, id, behaviour, notes, campaign, step, seq);
+CREATE INDEX IF NOT EXISTS job_tags_tag ON job_tags(tag, job);
+)";
+
+void add_later_columns(SqliteDb& db) {
+  std::vector<std::string> have;
+  SqliteStatement info(db, "PRAGMA table_info(jobs)");
+  while (info.step()) have.push_back(info.text(1));
+  for (const auto& [name, type] : kLaterColumns)
+    if (std::find(have.begin(), have.end(), name) == have.end())
+      db.exec(std::string("ALTER TABLE jobs ADD COLUMN ") + name + " " + type);
+}
 
 const char* const kSummaryColumns =
     "id, name, behaviour, status, error, iteration, iterations, sigma, mean_reward, best_mean_reward, "
@@ -93,7 +129,8 @@ const char* const kSummaryColumns =
     "(SELECT avg(seconds) FROM (SELECT seconds FROM iterations i WHERE i.job = jobs.id "
     "ORDER BY iteration DESC LIMIT 5)), "
     // The robot lives only in the resolved job: a column of its own would need a migration.
-    "coalesce(json_extract(job, '$.robot'), '')";
+    "coalesce(json_extract(job, '$.robot'), ''), notes, campaign, step, "
+    "(SELECT json_group_array(tag) FROM (SELECT tag FROM job_tags t WHERE t.job = jobs.id ORDER BY tag))";
 
 JobSummary summary_from(const SqliteStatement& s) {
   JobSummary j;
@@ -112,6 +149,10 @@ JobSummary summary_from(const SqliteStatement& s) {
   j.updated = s.real(12);
   j.seconds_per_iteration = s.real_or_null(13).value_or(0);
   j.robot = s.text(14);
+  j.notes = s.text(15);
+  j.campaign = s.text(16);
+  j.step = s.text(17);
+  j.tags = nlohmann::json::parse(s.text(18)).get<std::vector<std::string>>();
   return j;
 }
 
@@ -144,17 +185,62 @@ JobStore::JobStore(const std::string& path, bool durable)
     : StoreTable(not_empty(path), "jobs", kSummaryColumns, summary_from, "'queued', 'running'") {
   check_own_database(db_, existed());
   open_tables(db_, kSchema, durable);
+  add_later_columns(db_);
+  db_.exec(kIndexes);
 }
 
-void JobStore::create(const std::string& id, const TrainingJob& job, const nlohmann::json& submitted) {
+const ListSchema& job_list_schema() {
+  static const ListSchema schema{
+      {{"state", {"status = ?", {"queued", "running", "done", "failed", "cancelled"}}},
+       {"behaviour", {"behaviour = ?", {}}},
+       {"robot", {"json_extract(job, '$.robot') = ?", {}}},
+       {"tag", {"id IN (SELECT job FROM job_tags WHERE tag = ?)", {}}},
+       {"campaign", {"campaign = ?", {}}}},
+      {{"name", "name"}, {"id", "id"}, {"state", "status"}, {"behaviour", "behaviour"},
+       {"robot", "json_extract(job, '$.robot')"}, {"iteration", "iteration"}, {"iterations", "iterations"},
+       {"mean_reward", "mean_reward"}, {"best_mean_reward", "best_mean_reward"},
+       {"best_max_reward", "best_max_reward"}, {"created", "created"}, {"updated", "updated"},
+       {"campaign", "campaign"}},
+      {"name", "id", "behaviour", "notes", "campaign", "step"}};
+  return schema;
+}
+
+void JobStore::create(const std::string& id, const TrainingJob& job, const nlohmann::json& submitted,
+                      const JobOrigin& origin) {
   std::lock_guard<std::mutex> lock(mutex_);
   const double now = unix_now();
   SqliteStatement s(db_,
                     "INSERT INTO jobs (id, seq, name, behaviour, status, submitted, job, iterations, sigma, created, "
-                    "updated) VALUES (?, (SELECT coalesce(max(seq), 0) + 1 FROM jobs), ?, ?, 'queued', ?, ?, ?, ?, ?, ?)");
+                    "updated, campaign, step) VALUES (?, (SELECT coalesce(max(seq), 0) + 1 FROM jobs), ?, ?, 'queued', "
+                    "?, ?, ?, ?, ?, ?, ?, ?)");
   s.bind(1, id).bind(2, job.name).bind(3, job.behaviour).bind(4, submitted.dump()).bind(5, to_json(job).dump());
   s.bind(6, int64_t(job.iterations)).bind(7, job.noise).bind(8, now).bind(9, now);
+  s.bind(10, origin.campaign).bind(11, origin.step);
   s.run();
+}
+
+bool JobStore::annotate(const std::string& id, const JobNotes& change) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  SqliteTransaction tx(db_);
+  SqliteStatement job(db_, "UPDATE jobs SET notes = coalesce(?, notes), updated = ? WHERE id = ?");
+  if (change.notes) job.bind(1, *change.notes);
+  else job.bind_null(1);
+  job.bind(2, unix_now()).bind(3, id);
+  job.run();
+  if (db_.changes() != 1) return false;
+  if (change.tags) {
+    SqliteStatement clear(db_, "DELETE FROM job_tags WHERE job = ?");
+    clear.bind(1, id);
+    clear.run();
+    SqliteStatement add(db_, "INSERT OR IGNORE INTO job_tags (job, tag) VALUES (?, ?)");
+    for (const std::string& tag : *change.tags) {
+      add.bind(1, id).bind(2, tag);
+      add.run();
+      add.reset();
+    }
+  }
+  tx.commit();
+  return true;
 }
 
 StoredJob JobStore::load(const std::string& id) {

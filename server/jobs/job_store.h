@@ -11,6 +11,7 @@
 
 #include "server/execution/iteration_record.h"
 #include "server/execution/training_job.h"
+#include "server/jobs/list_query.h"
 #include "server/jobs/sqlite_db.h"
 #include "server/jobs/store_table.h"
 
@@ -36,6 +37,20 @@ struct JobSummary {
   std::optional<double> mean_reward, best_mean_reward, best_max_reward;
   double seconds_per_iteration = 0;  // recent average, 0 before the first
   double created = 0, updated = 0;   // Unix seconds
+  std::string notes;                 // the user's, free text
+  std::vector<std::string> tags;     // the user's, sorted
+  std::string campaign, step;        // the campaign and step that made the job, if one did
+};
+
+/// A change of the user's notes on a job: what is given replaces what was.
+struct JobNotes {
+  std::optional<std::string> notes;
+  std::optional<std::vector<std::string>> tags;
+};
+
+/// Where a job came from, when a campaign submitted it.
+struct JobOrigin {
+  std::string campaign, step;
 };
 
 /// What a job needs to (re)start: its resolved job and the state after its last iteration; and
@@ -58,7 +73,8 @@ class JobStore : public StoreTable<JobSummary> {
   /// Caps the database at about `bytes` (0: no cap); writes beyond throw StorageFull, as on a full disk.
   void limit_size(int64_t bytes);
 
-  void create(const std::string& id, const TrainingJob& job, const nlohmann::json& submitted);
+  void create(const std::string& id, const TrainingJob& job, const nlohmann::json& submitted,
+              const JobOrigin& origin = {});
   StoredJob load(const std::string& id);
   void set_status(const std::string& id, JobStatus status, const std::string& error = "");
 
@@ -66,10 +82,16 @@ class JobStore : public StoreTable<JobSummary> {
   /// the job's new state. Throws if the job is gone or the iteration was committed before.
   void commit_iteration(const RunProgress& run, const IterationRecord& record, double seconds);
 
+  /// Replaces the job's notes and/or tags in one transaction; false when there is no such job.
+  bool annotate(const std::string& id, const JobNotes& change);
+
   /// The learning curve: one object per committed iteration from `first_iteration` on, in order.
   nlohmann::json curve(const std::string& id, int first_iteration = 0);
   /// The rollouts of one iteration (reward, terms, failure), in rollout order.
   nlohmann::json rollouts(const std::string& id, int iteration);
 };
+
+/// What GET /jobs filters (state, behaviour, robot, tag, campaign), sorts and searches by.
+const ListSchema& job_list_schema();
 
 }  // namespace locomod

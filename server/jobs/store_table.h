@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "server/jobs/list_query.h"
 #include "server/jobs/sqlite_db.h"
 
 namespace locomod {
@@ -47,11 +48,25 @@ class StoreTable {
   }
 
   /// Every row, oldest first.
-  std::vector<Row> list() {
+  std::vector<Row> list() { return query(ListQuery{}).rows; }
+
+  /// The rows `q` asks for (parse_list_query against this table's schema), with their count.
+  ListPage<Row> query(const ListQuery& q) {
     std::lock_guard<std::mutex> lock(mutex_);
-    SqliteStatement s(db_, "SELECT " + columns_ + " FROM " + table_ + " ORDER BY seq");
-    std::vector<Row> out;
-    while (s.step()) out.push_back(read_(s));
+    ListPage<Row> out;
+    SqliteStatement count(db_, "SELECT count(*) FROM " + table_ + " WHERE " + q.where);
+    for (size_t i = 0; i < q.values.size(); ++i) count.bind(int(i + 1), q.values[i]);
+    count.step();
+    out.total = count.integer(0);
+    // The page's rows found first, by what the indexes hold, and only they read whole: a sort
+    // over every matching row would read each row's large columns (a job's learner state).
+    SqliteStatement s(db_, "SELECT " + columns_ + " FROM " + table_ + " WHERE rowid IN (SELECT rowid FROM " + table_ +
+                               " WHERE " + q.where + " ORDER BY " + q.order_by + " LIMIT ? OFFSET ?) ORDER BY " +
+                               q.order_by);
+    int i = 0;
+    for (; i < int(q.values.size()); ++i) s.bind(i + 1, q.values[i]);
+    s.bind(i + 1, q.limit).bind(i + 2, q.offset);
+    while (s.step()) out.rows.push_back(read_(s));
     return out;
   }
 

@@ -9,8 +9,15 @@ namespace locomod::http {
 namespace {
 
 void add_reads(httplib::Server& s, const std::string& base, IdKind kind, const WorkService& service) {
-  s.Get(base, [service, key = base.substr(1)](const httplib::Request&, httplib::Response& res) {
-    reply(res, 200, {{key, service.list()}});
+  s.Get(base, [service, key = base.substr(1)](const httplib::Request& req, httplib::Response& res) {
+    ListQuery query;
+    try {
+      query = parse_list_query(req.params, service.schema);
+    } catch (const BadListParameter& e) {
+      return error(res, 400, e.what());
+    }
+    const ListPage<nlohmann::json> page = service.list(query);
+    reply(res, 200, {{key, page.rows}, {"total", page.total}});
   });
   s.Get(base + "/([^/]+)", [service, kind](const httplib::Request& req, httplib::Response& res) {
     const auto id = path_id(req, res, kind);

@@ -81,3 +81,11 @@ if(TARGET locomod_python)
             ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_python_threads.py 8
     WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} DEPENDS locomod_python USES_TERMINAL)
 endif()
+
+# GET /jobs over 10,000 stored jobs: one page of 50 per kind of filter, against 50 ms
+# (docs/server.md, "Queries"). `cmake --build <build> --target bench_job_queries_run`.
+add_executable(bench_job_queries bench_job_queries.cpp)
+target_link_libraries(bench_job_queries PRIVATE locomod_server spdlog::spdlog PkgConfig::HTTPLIB)
+target_compile_definitions(bench_job_queries PRIVATE LOCOMOD_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}")
+add_dependencies(bench_job_queries locomod_plugins)
+add_custom_target(bench_job_queries_run COMMAND $<TARGET_FILE:bench_job_queries> DEPENDS bench_job_queries USES_TERMINAL)

@@ -70,6 +70,10 @@ TEST_CASE("campaign service: steps become jobs once their inputs are done, with 
   CHECK(status["steps_done"] == 4);
   for (const auto& s : status["steps"]) CHECK(s["state"] == "done");
   CHECK(jobs.list().size() == 3);  // the damped gait is computed, not trained
+  for (const JobSummary& j : jobs.list()) {  // each job names the campaign and step that made it
+    CHECK(j.campaign == id);
+    CHECK(j.id == step_job_id(id, j.step));
+  }
 
   // The wall job is the one its inputs' files make: trained here with the same outcomes, it
   // ends with the same weights.

@@ -210,3 +210,67 @@ TEST_CASE("job store: past its size cap a commit is StorageFull and changes noth
   store.commit_iteration(run_progress(run), r, 1.0);
   CHECK(store.get("0123456789abcdef")->iteration == 1);
 }
+
+TEST_CASE("job store: a query filters by state, behaviour, robot, tag and campaign, sorts and pages with the total",
+          "[job_store]") {
+  test::TempDir dir("store");
+  JobStore store(dir.path() + "/locomod.db");
+  for (int i = 0; i < 6; ++i)
+    store.create("j" + std::to_string(i), tiny_job(), {}, i < 2 ? JobOrigin{"campaign-1", "step" + std::to_string(i)} : JobOrigin{});
+  store.set_status("j1", JobStatus::done);
+  store.set_status("j4", JobStatus::done);
+  REQUIRE(store.annotate("j4", {std::string("a long run"), std::vector<std::string>{"sweep", "best"}}));
+  REQUIRE(store.annotate("j5", {std::nullopt, std::vector<std::string>{"sweep"}}));
+  const auto ids = [&](std::multimap<std::string, std::string> params) {
+    std::vector<std::string> out;
+    for (const JobSummary& j : store.query(parse_list_query(params, job_list_schema())).rows) out.push_back(j.id);
+    return out;
+  };
+  using V = std::vector<std::string>;
+  CHECK(ids({{"state", "done"}}) == V{"j1", "j4"});
+  CHECK(ids({{"tag", "sweep"}}) == V{"j4", "j5"});
+  CHECK(ids({{"tag", "best"}, {"state", "done"}}) == V{"j4"});
+  CHECK(ids({{"campaign", "campaign-1"}}) == V{"j0", "j1"});
+  CHECK(ids({{"behaviour", "base"}, {"robot", tiny_job().robot}}).size() == 6);
+  CHECK(ids({{"robot", "quad"}}).empty());
+  CHECK(ids({{"q", "LONG"}}) == V{"j4"});
+  CHECK(ids({{"q", "step1"}}) == V{"j1"});
+  CHECK(ids({{"sort", "-id"}, {"limit", "2"}}) == V{"j5", "j4"});
+  const auto page = store.query(parse_list_query({{"state", "queued"}, {"limit", "1"}, {"offset", "1"}}, job_list_schema()));
+  CHECK(page.total == 4);
+  REQUIRE(page.rows.size() == 1);
+  CHECK(page.rows[0].id == "j2");
+  const auto j4 = store.get("j4");
+  CHECK(j4->notes == "a long run");
+  CHECK(j4->tags == V{"best", "sweep"});
+  CHECK(store.get("j1")->campaign == "campaign-1");
+  CHECK(store.get("j1")->step == "step1");
+  // Tags replaced, notes kept; no such job: false and nothing made.
+  REQUIRE(store.annotate("j4", {std::nullopt, V{}}));
+  CHECK(store.get("j4")->tags.empty());
+  CHECK(store.get("j4")->notes == "a long run");
+  CHECK_FALSE(store.annotate("nope", {std::string("x"), V{"t"}}));
+  store.remove("j5");
+  CHECK(ids({{"tag", "sweep"}}).empty());
+}
+
+TEST_CASE("job store: a database from before notes, tags and campaigns gets their columns and keeps its jobs",
+          "[job_store]") {
+  test::TempDir dir("store");
+  const std::string path = dir.path() + "/locomod.db";
+  {
+    JobStore store(path);
+    store.create("0123456789abcdef", tiny_job(), nlohmann::json::object());
+  }
+  {
+    SqliteDb db(path);
+    db.exec("DROP TABLE job_tags; DROP INDEX jobs_campaign; DROP INDEX jobs_text; ALTER TABLE jobs DROP COLUMN notes; "
+            "ALTER TABLE jobs DROP COLUMN campaign; ALTER TABLE jobs DROP COLUMN step");
+  }
+  JobStore store(path);
+  REQUIRE(store.annotate("0123456789abcdef", {std::string("kept"), std::vector<std::string>{"old"}}));
+  const auto j = store.get("0123456789abcdef");
+  CHECK(j->notes == "kept");
+  CHECK(j->tags == std::vector<std::string>{"old"});
+  CHECK(j->campaign.empty());
+}

@@ -16,6 +16,7 @@ namespace {
 struct Fixture {
   std::map<std::string, std::string> states = {{"job-0123456789abcdef", "running"}};
   std::string refuse;  // what the next submission throws: "", "job" (JobError) or "full"
+  ListQuery asked;     // what the last GET /things asked for
   httplib::Server server;
   int port = 0;
   std::thread thread;
@@ -28,9 +29,12 @@ struct Fixture {
       return "job-00000000000000aa";
     });
     http::add_work_routes(server, "/things", IdKind::job,
-                          {[this] {
-                             nlohmann::json out = nlohmann::json::array();
-                             for (const auto& [id, state] : states) out.push_back(id);
+                          {ListSchema{{{"state", {"state = ?", {"running", "cancelled"}}}}, {{"id", "id"}}, {"id"}},
+                           [this](const ListQuery& q) {
+                             asked = q;
+                             ListPage<nlohmann::json> out;
+                             for (const auto& [id, state] : states) out.rows.push_back(id);
+                             out.total = int64_t(states.size()) + 10;
                              return out;
                            },
                            [this](const std::string& id) -> std::optional<nlohmann::json> {
@@ -85,4 +89,22 @@ TEST_CASE("work routes: a submission is 201 with its id, 400 with the problems, 
   CHECK(refused["problems"] == nlohmann::json{"field 'x': bad"});
   f.refuse = "full";
   f.answer(c.Post("/things", "{}", "application/json"), 507);
+}
+
+TEST_CASE("work routes: the list answers its page and total, a bad query parameter is a 400 naming it",
+          "[work_routes]") {
+  Fixture f;
+  httplib::Client c("127.0.0.1", f.port);
+  const nlohmann::json page = f.answer(c.Get("/things?state=running&sort=-id&limit=5&offset=2"), 200);
+  CHECK(page["things"] == nlohmann::json{"job-0123456789abcdef"});
+  CHECK(page["total"] == 11);
+  CHECK(f.asked.values == std::vector<std::string>{"running"});
+  CHECK(f.asked.order_by == "id DESC, seq DESC");
+  CHECK(f.asked.limit == 5);
+  CHECK(f.asked.offset == 2);
+  CHECK(f.answer(c.Get("/things?limit=many"), 400)["error"] ==
+        "parameter 'limit': a whole number from 1 to 1000, not 'many'");
+  CHECK(f.answer(c.Get("/things?state=lost"), 400)["error"] ==
+        "parameter 'state': unknown value 'lost' (known: running, cancelled)");
+  CHECK(f.answer(c.Get("/things?robot=morf"), 400)["error"].get<std::string>().find("unknown parameter 'robot'") == 0);
 }
