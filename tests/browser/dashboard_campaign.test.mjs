@@ -1,7 +1,7 @@
 // The dashboard's campaign graph with a real campaign: `locomod serve` runs a campaign of two
 // short jobs, the second starting from the first one's weights, and the page must draw both
-// steps and follow their states to done without a reload. Skipped on a server without
-// campaigns (POST /campaigns answering 404).
+// steps and follow their states to done without a reload, and mark the two jobs in the job list
+// as the campaign's. Skipped on a server without campaigns (POST /campaigns answering 404).
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -57,6 +57,13 @@ try {
     await page.waitForFunction(() => document.querySelector('#campaign-graph h3').textContent === 'dashboard chain — done',
                                null, { timeout: 10000 });
     check(true, 'the campaign is shown done');
+    await page.waitForFunction(() => document.querySelectorAll('#jobs .campaign-step').length === 2, null, { timeout: 10000 });
+    const steps = await page.$$eval('#jobs .campaign-step', (s) => s.map((x) => x.textContent).sort());
+    check(JSON.stringify(steps) === JSON.stringify(['step first of dashboard chain', 'step second of dashboard chain']),
+          `the job list marks each job with its campaign step (${steps.join(', ')})`);
+    await page.selectOption('#filter-campaign', body.id);
+    await page.waitForFunction(() => document.getElementById('jobs-count').textContent === '1–2 of 2');
+    check(true, 'the campaign filter lists the campaign\'s jobs');
     check(await page.evaluate(() => window.notReloaded === true), 'all without a reload');
     check(errors.length === 0, `no script errors${errors.length ? ': ' + errors.join('; ') : ''}`);
   });

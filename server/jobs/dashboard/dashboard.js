@@ -1,14 +1,19 @@
-// The dashboard of `locomod serve`: jobs, their live learning curves (pushed through GET /events),
-// comparisons, definitions, weights, submission with the server's field-by-field problems,
-// plugins, workers, and the campaigns and evaluations where the server has them. The parts it
-// uses (requests with the token, plots, the campaign graph) are the dashboard_*.js before it.
+// The dashboard of `locomod serve`: a page of jobs the server filters, sorts and pages, their live
+// learning curves (pushed through GET /events), comparisons, definitions, weights, notes and
+// tags, submission with the server's field-by-field problems, plugins, workers, and the
+// campaigns and evaluations where the server has them; what it shows is in the address (the
+// view). The parts it uses (requests with the token, the view, the list's query, plots, curves,
+// the campaign graph) are the dashboard_*.js before it.
 (function () {
   'use strict';
   const LD = window.LocomodDashboard;
   const { $, el, fmt, duration, localTime, table, stateCell, finalStates, api, json, AuthError } = LD;
 
   const state = {
-    jobs: new Map(),      // id -> summary (GET /jobs/{id})
+    view: LD.readView(),  // what the address says is shown (dashboard_view.js)
+    page: [],             // ids of the job list's page, in the server's order
+    total: 0,             // jobs matching the list's filters, on every page
+    jobs: new Map(),      // id -> summary (GET /jobs/{id}): the page's, the selected and compared jobs
     curves: new Map(),    // id -> Map iteration -> point, for jobs whose curve was loaded
     selected: null,       // job id shown in the job section
     compared: new Set(),  // job ids overlaid in the compare plot
@@ -18,6 +23,19 @@
     evals: null,          // Map id -> eval, null without the route
     workers: null,
   };
+  state.selected = state.view.job || null;
+  state.compared = new Set(state.view.cmp);
+  state.campaign = state.view.campaign || null;
+
+  /// The address follows what is shown.
+  function saveView() {
+    const v = state.view;
+    v.job = state.selected || '';
+    v.cmp = Array.from(state.compared);
+    v.campaign = state.campaign || '';
+    if ($('compare-metric').options.length) v.metric = $('compare-metric').value === 'mean' ? '' : $('compare-metric').value;
+    LD.writeView(v);
+  }
 
   function fail(what, e) {
     if (e instanceof AuthError) return;
@@ -32,6 +50,7 @@
     if (renderTimer) return;
     renderTimer = setTimeout(() => {
       renderTimer = null;
+      saveView();
       renderJobs();
       renderJob();
       renderCompare();
@@ -52,11 +71,28 @@
     jobRows.set(id, r);
     return r;
   }
+  /// The name cell: the name, the campaign step that made the job, its tags.
+  function nameCell(j) {
+    const parts = [j.name];
+    if (j.campaign) {
+      const c = state.campaignList.find((x) => x.id === j.campaign);
+      parts.push(el('span', { class: 'campaign-step', title: 'campaign ' + j.campaign,
+        text: 'step ' + j.step + ' of ' + (c ? c.name : j.campaign) }));
+    }
+    (j.tags || []).forEach((t) => parts.push(el('span', { class: 'tag', text: t })));
+    return parts.length === 1 ? j.name : el('span', {}, parts);
+  }
   function renderJobs() {
     const body = $('jobs').tBodies[0];
-    const jobs = Array.from(state.jobs.values());
+    const jobs = state.page.map((id) => state.jobs.get(id)).filter(Boolean);
+    const filtered = ['q', 'state', 'behaviour', 'robot', 'tag', 'of'].some((k) => state.view[k]);
     $('no-jobs').hidden = jobs.length > 0;
-    Array.from(jobRows.keys()).filter((id) => !state.jobs.has(id)).forEach((id) => { jobRows.get(id).row.remove(); jobRows.delete(id); });
+    $('no-jobs').textContent = filtered ? 'No job matches these filters.' : 'No jobs yet: submit one below.';
+    LD.showPager(state.view, jobs.length, state.total);
+    LD.showSort($('jobs'), state.view.sort);
+    LD.showFilters(state.view);
+    const onPage = new Set(state.page);
+    Array.from(jobRows.keys()).filter((id) => !onPage.has(id)).forEach((id) => { jobRows.get(id).row.remove(); jobRows.delete(id); });
     jobs.forEach((j, i) => {
       const r = jobRow(j.id);
       r.row.dataset.state = j.state;
@@ -64,7 +100,7 @@
       r.box.checked = state.compared.has(j.id);
       const share = j.iterations ? j.iteration / j.iterations : 0;
       const contents = [
-        [j.name + (j.step ? ' (step ' + j.step + ')' : ''), 'text'],
+        [nameCell(j), 'text'],
         [j.id, 'text muted'],
         [stateCell(j.state), 'text job-state'],
         [j.behaviour, 'text'],
@@ -121,11 +157,13 @@
       box.replaceChildren(el('div', { class: 'plot', 'data-plot': 'reward-plot' }),
         el('div', { class: 'plot', 'data-plot': 'terms-plot' }));
     }
+    const w = state.view.smooth;
     plot('reward-plot', 'reward per iteration (over its rollouts)', 'reward', ['mean', 'max', 'min'], xs,
-      ['mean', 'max', 'min'].map((k) => points.map((p) => p[k])));
+      ['mean', 'max', 'min'].map((k) => LD.smooth(points.map((p) => p[k]), w)));
     const terms = termNames(points);
     plot('terms-plot', 'reward terms (mean over the rollouts)', 'term', terms, xs,
-      terms.map((t) => points.map((p) => (p.terms && p.terms[t] ? p.terms[t].mean : null))));
+      terms.map((t) => LD.smooth(points.map((p) => (p.terms && p.terms[t] ? p.terms[t].mean : null)), w)));
+    $('tags-shown').textContent = (j.tags || []).join(', ');
     $('curve-count').textContent = '(' + points.length + ' iterations so far)';
     const last = points.slice(-10).reverse();
     table($('curve-table'), ['iteration', 'mean', 'max', 'min', 'sigma', 'failures', 's'].concat(terms),
@@ -144,14 +182,15 @@
     if (Array.from(select.options).map((o) => o.value).join() !== options.join()) {
       const was = select.value;
       select.replaceChildren(...options.map((o) => el('option', { value: o, text: o })));
-      if (options.includes(was)) select.value = was;
+      const wanted = was || state.view.metric;
+      if (options.includes(wanted)) select.value = wanted;
     }
     const metric = select.value || 'mean';
     const value = (p) => (metric.startsWith('term ') ? (p.terms && p.terms[metric.slice(5)] ? p.terms[metric.slice(5)].mean : null) : p[metric]);
     const xs = Array.from(new Set(ids.flatMap((id) => curvePoints(id).map((p) => p.iteration)))).sort((a, b) => a - b);
     const ys = ids.map((id) => {
       const byIteration = new Map(curvePoints(id).map((p) => [p.iteration, value(p)]));
-      return xs.map((x) => (byIteration.has(x) ? byIteration.get(x) : null));
+      return LD.smooth(xs.map((x) => (byIteration.has(x) ? byIteration.get(x) : null)), state.view.smooth);
     });
     const labels = ids.map((id) => state.jobs.get(id).name + ' ' + id.slice(0, 6));
     plot('compare-plot', metric + ' per iteration', metric, labels, xs, ys);
@@ -169,6 +208,8 @@
   function renderCampaigns() {
     if (!state.campaigns) return;
     $('campaigns-section').hidden = false;
+    $('filter-campaign').hidden = state.campaignList.length === 0 && !state.view.of;
+    LD.setOptions('filter-campaign', state.campaignList.map((c) => ({ value: c.id, text: c.name + ' (' + c.id.slice(-6) + ')' })));
     table($('campaigns'), ['campaign', 'id', 'state', 'steps done', 'updated'], state.campaignList.map((c) =>
       [el('a', { href: '#', text: c.name, onclick: (e) => { e.preventDefault(); showCampaign(c.id); } }), c.id, stateCell(c.state),
         c.steps_done + '/' + c.steps_total, localTime(c.updated)]));
@@ -223,7 +264,14 @@
 
   async function select(id) {
     state.selected = id;
+    if (!state.jobs.has(id)) {
+      // A job off the list's page (a link, a campaign step): fetched alone.
+      const r = await json('/jobs/' + id).catch((e) => { fail('job ' + id, e); return null; });
+      if (!r || !r.ok) { if (state.selected === id) state.selected = null; render(); return; }
+      state.jobs.set(id, r.body);
+    }
     $('job-message').textContent = '';
+    showNotes(state.jobs.get(id));
     $('resolved-job').textContent = $('submitted-job').textContent = '…';
     render();
     try {
@@ -239,7 +287,10 @@
   async function toggleCompare(id, on) {
     if (on) {
       state.compared.add(id);
-      try { await loadCurve(id); } catch (e) { fail('curve of ' + id, e); }
+      try {
+        if (!state.jobs.has(id)) await refreshJob(id);
+        await loadCurve(id);
+      } catch (e) { fail('curve of ' + id, e); }
     } else state.compared.delete(id);
     render();
   }
@@ -299,6 +350,41 @@
     } catch (e) { fail('evaluate', e); }
   });
 
+  // ---- The list's filters, sort and pages; the curves' smoothing and CSV; notes and tags ----
+
+  const relist = () => { render(); loadList().catch((e) => fail('job list', e)); };
+  LD.filterControls(() => state.view, relist);
+  LD.sortableHeaders($('jobs'), () => state.view, (sort) => { state.view.sort = sort; state.view.page = 1; relist(); });
+  $('page-prev').addEventListener('click', () => { state.view.page = Math.max(1, state.view.page - 1); relist(); });
+  $('page-next').addEventListener('click', () => { state.view.page += 1; relist(); });
+  $('smoothing').value = String(state.view.smooth);
+  if (!$('smoothing').value) $('smoothing').value = '0';
+  $('smoothing').addEventListener('change', () => { state.view.smooth = Number($('smoothing').value); render(); });
+
+  $('export-csv').addEventListener('click', () => {
+    const id = state.selected, j = state.jobs.get(id);
+    if (!j) return;
+    const url = URL.createObjectURL(new Blob([LD.curveCsv(curvePoints(id))], { type: 'text/csv' }));
+    saveUrl(url, (j.name || 'job') + '-' + id + '-curve.csv');
+    setTimeout(() => URL.revokeObjectURL(url), 60000);
+  });
+
+  function showNotes(j) {
+    $('job-notes').value = j ? j.notes || '' : '';
+    $('job-tags').value = j ? (j.tags || []).join(', ') : '';
+    $('notes-message').textContent = '';
+  }
+  $('save-notes').addEventListener('click', async () => {
+    const id = state.selected;
+    const tags = $('job-tags').value.split(',').map((t) => t.trim()).filter(Boolean);
+    $('notes-message').textContent = 'saving…';
+    try {
+      const r = await json('/jobs/' + id, { method: 'PATCH', body: JSON.stringify({ notes: $('job-notes').value, tags: tags }) });
+      $('notes-message').textContent = r.ok ? 'saved' : r.body.error + (r.body.problems ? ': ' + r.body.problems.join('; ') : '');
+      if (r.ok) { state.jobs.set(id, r.body); upsertJob(r.body); }
+    } catch (e) { fail('notes', e); }
+  });
+
   LD.submitForm(async (id) => {
     await refreshJob(id);
     select(id);
@@ -309,6 +395,7 @@
   async function loadPlugins() {
     const r = await json('/plugins');
     if (!r.ok) return;
+    LD.setOptions('filter-behaviour', r.body.plugins.map((p) => ({ value: p.name, text: p.name })));
     table($('plugins'), ['behaviour', 'kind', 'rollout s', 'reward terms', 'parameters', 'description'],
       r.body.plugins.map((p) => [p.name, p.kind, fmt(p.rollout_seconds, 3), p.reward.map((t) => t.term).join(', ') || '–',
         p.params.length, el('span', { class: 'muted', text: p.description })]));
@@ -333,11 +420,18 @@
 
   // ---- State from snapshots and events ----
 
+  /// A job's new summary (from an event or an answer). A job new to the page, or one whose change
+  /// may move it in or out of a filtered list, has the list asked for again (soon, once for many).
   function upsertJob(j) {
     const had = state.jobs.get(j.id);
     if (had && had.updated > j.updated) return;  // an event newer than this snapshot came first
-    state.jobs.set(j.id, j);
-    if (!state.selected) select(j.id);  // the first job to appear is shown without a click
+    const onPage = state.page.includes(j.id);
+    const filtered = ['q', 'state', 'behaviour', 'robot', 'tag', 'of'].some((k) => state.view[k]);
+    if (onPage || j.id === state.selected || state.compared.has(j.id)) state.jobs.set(j.id, j);
+    const before = seenStates.get(j.id);
+    seenStates.set(j.id, j.state);
+    // Iterations of a job on another page change nothing here; a new job or a new state may.
+    if (before === undefined ? !onPage : filtered && before !== j.state) listSoon();
     render();
   }
   function removeJob(id) {
@@ -345,11 +439,60 @@
     state.curves.delete(id);
     state.compared.delete(id);
     if (state.selected === id) state.selected = null;
+    if (state.page.includes(id)) listSoon();
     render();
   }
+
+  const seenStates = new Map();  // id -> the last state seen of every job the page heard of
+
+  /// The list's page again, within a second, however many jobs changed meanwhile.
+  let listTimer = null;
+  function listSoon() {
+    if (listTimer) return;
+    listTimer = setTimeout(() => { listTimer = null; loadList().catch((e) => fail('job list', e)); }, 1000);
+  }
+
+  /// GET /jobs for the view's filters, sort and page; with nothing selected, its first job is.
+  async function loadList() {
+    const r = await json('/jobs?' + LD.listQuery(state.view));
+    if (!r.ok) { fail('job list', new Error(r.body.error)); return; }
+    // Past the last page (jobs deleted meanwhile, or an old link): the last page there is.
+    if (!r.body.jobs.length && r.body.total && state.view.page > 1) {
+      state.view.page = Math.ceil(r.body.total / LD.pageSize);
+      return loadList();
+    }
+    state.page = r.body.jobs.map((j) => j.id);
+    state.total = r.body.total;
+    const keep = new Set(state.page.concat(Array.from(state.compared), state.selected ? [state.selected] : []));
+    Array.from(state.jobs.keys()).filter((id) => !keep.has(id)).forEach((id) => { state.jobs.delete(id); state.curves.delete(id); });
+    r.body.jobs.forEach((j) => {
+      seenStates.set(j.id, j.state);
+      const had = state.jobs.get(j.id);
+      if (!had || had.updated <= j.updated) state.jobs.set(j.id, j);
+    });
+    if (!state.selected && state.page.length) await select(state.page[0]);
+    render();
+  }
+
+  /// Shows what the address says (a link opened, or its hash changed by hand).
+  async function applyView() {
+    state.view = LD.readView();
+    state.selected = state.view.job || null;
+    state.compared = new Set(state.view.cmp);
+    state.campaign = state.view.campaign || state.campaign;
+    $('smoothing').value = String(state.view.smooth);
+    if (!$('smoothing').value) $('smoothing').value = '0';
+    await Promise.all(Array.from(state.compared).filter((id) => !state.jobs.has(id)).map((id) => refreshJob(id).catch(() => null)));
+    await Promise.all(Array.from(state.compared).map((id) => loadCurve(id).catch(() => null)));
+    await loadList();
+    if (state.selected) await select(state.selected);
+    if (state.campaign && state.campaigns) await showCampaign(state.campaign);
+  }
+  // The page writes the address with replaceState, which fires no hashchange: this is a person's edit.
+  window.addEventListener('hashchange', () => { applyView().catch((e) => fail('view', e)); });
   async function refreshJob(id) {
     const r = await json('/jobs/' + id);
-    if (r.ok) upsertJob(r.body);
+    if (r.ok) { state.jobs.set(id, r.body); upsertJob(r.body); }
   }
 
   async function loadOptional(path, key, list) {
@@ -360,21 +503,22 @@
     if (key === 'campaigns') state.campaignList = r.body.campaigns;
   }
 
+  /// Everything again (at the start, and after the event stream was lost): the list's page, the
+  /// selected and compared jobs with their curves, the campaigns and evaluations.
   async function loadSnapshot() {
-    const r = await json('/jobs');
-    const seen = new Set(r.body.jobs.map((j) => j.id));
-    Array.from(state.jobs.keys()).filter((id) => !seen.has(id)).forEach(removeJob);
-    // Nothing shown yet: the newest job, curve and definition, once the list is in.
-    const pick = !state.selected && r.body.jobs.length ? r.body.jobs[r.body.jobs.length - 1].id : null;
-    if (pick) state.selected = pick;
-    r.body.jobs.forEach(upsertJob);
-    const curves = new Set(state.compared);
-    if (state.selected && !pick) curves.add(state.selected);
-    await Promise.all(Array.from(curves).map(loadCurve));
     await Promise.all([loadOptional('/campaigns', 'campaigns', 'campaigns'), loadOptional('/evals', 'evals', 'evals')]);
+    const wanted = Array.from(state.compared).concat(state.selected ? [state.selected] : []);
+    await Promise.all(wanted.map(async (id) => {
+      const r = await json('/jobs/' + id);
+      if (r.ok) state.jobs.set(id, r.body);
+      else if (r.status === 404) removeJob(id);
+    }));
+    await Promise.all(Array.from(state.compared).map(loadCurve));
+    const selected = state.selected;
+    await loadList();
+    if (selected && selected === state.selected) await select(selected);
     if (state.campaigns && !state.campaign && state.campaignList.length) state.campaign = state.campaignList[state.campaignList.length - 1].id;
     if (state.campaign && state.campaigns) await showCampaign(state.campaign);
-    if (pick) await select(pick);
     render();
   }
 

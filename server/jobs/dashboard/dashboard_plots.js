@@ -5,10 +5,12 @@
   const LD = window.LocomodDashboard;
   LD.havePlots = typeof uPlot !== 'undefined';
   const colours = ['#1f77b4', '#d62728', '#2ca02c', '#ff7f0e', '#9467bd', '#8c564b', '#e377c2', '#17becf'];
-  const plots = new WeakMap();  // box -> { u: uPlot, key: title and series names }
+  const plots = new WeakMap();
+  const iterationSteps = [1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000, 20000, 50000];  // box -> { u: uPlot, key: title and series names }
 
   /// Plots the series `ys` (one per name, null for a gap) over the iterations `xs` in `box`, and
-  /// records the number of points in box.dataset.points (also without uPlot).
+  /// records the number of points in box.dataset.points (also without uPlot) and the iteration
+  /// ticks drawn in box.dataset.ticks.
   LD.linePlot = function (box, title, yLabel, names, xs, ys) {
     box.dataset.points = String(xs.length);
     if (!LD.havePlots) return;
@@ -18,9 +20,16 @@
     if (p && p.key === key) { p.u.setData(data); return; }
     if (p) p.u.destroy();
     box.replaceChildren();
-    const width = Math.max(400, Math.min(1060, box.clientWidth || 900));
+    // As wide as its box, down to a phone's width: a fixed 400 px would overflow one.
+    const width = Math.max(280, Math.min(1060, box.clientWidth || 900));
     const u = new uPlot({ title: title, width: width, height: 280, scales: { x: { time: false } },
-      axes: [{ label: 'iteration' }, { label: yLabel }],
+      // Iterations are whole: ticks only at whole steps, printed without decimals.
+      // box.dataset.ticks: the ticks as uPlot placed them, before printing.
+      axes: [{ label: 'iteration', incrs: iterationSteps, values: (self, ticks) => {
+        box.dataset.ticks = ticks.join(' ');
+        return ticks.map((t) => String(Math.round(t)));
+      } },
+        { label: yLabel }],
       series: [{ label: 'iteration' }].concat(names.map((n, i) => ({ label: n, stroke: colours[i % colours.length], spanGaps: true }))) },
     data, box);
     plots.set(box, { u: u, key: key });

@@ -1,0 +1,39 @@
+// The view in the page's address: the selected job, the compared jobs, the job list's filters,
+// sort and page, the campaign drawn, the compare quantity and the smoothing, kept in
+// location.hash so that a copied link opens the same view. The hash, not the query: it never
+// reaches the server, and no URL ever carries the token.
+(function () {
+  'use strict';
+  const LD = window.LocomodDashboard;
+
+  /// What a view holds when the address says nothing: the newest jobs first, page 1.
+  LD.defaultView = () => ({ job: '', cmp: [], q: '', state: '', behaviour: '', robot: '', tag: '', of: '',
+    sort: '-created', page: 1, campaign: '', metric: '', smooth: 0 });
+
+  /// The view the address holds (unknown keys are ignored, bad numbers read as their default).
+  LD.readView = function () {
+    const p = new URLSearchParams(location.hash.slice(1));
+    const v = LD.defaultView();
+    Object.keys(v).forEach((k) => {
+      if (!p.has(k)) return;
+      const text = p.get(k);
+      if (k === 'cmp') v.cmp = text.split(',').filter(Boolean);
+      else if (k === 'page') v.page = Math.max(1, parseInt(text, 10) || 1);
+      else if (k === 'smooth') v.smooth = Math.min(0.99, Math.max(0, Number(text) || 0));
+      else v[k] = text;
+    });
+    return v;
+  };
+
+  /// Writes `view` into the address, leaving out what is the default; replaces the history entry
+  /// (a click in the list is not a page to go back to).
+  LD.writeView = function (view) {
+    const d = LD.defaultView(), p = new URLSearchParams();
+    Object.keys(d).forEach((k) => {
+      const value = k === 'cmp' ? view.cmp.join(',') : String(view[k]);
+      if (value !== (k === 'cmp' ? '' : String(d[k]))) p.set(k, value);
+    });
+    const hash = p.toString();
+    if (hash !== location.hash.slice(1)) history.replaceState(null, '', hash ? '#' + hash : location.pathname);
+  };
+})();
