@@ -4,8 +4,9 @@
 // the pager moves through it, that the selected job's curves are near the top, that a link
 // copied from the address opens the same view (job, comparison, filters, sort, smoothing) in
 // a new browser, that the curve's CSV equals GET /jobs/{id}/curve, that the iteration axis has
-// whole ticks, that notes and tags are saved and filter the list, that no request 404s (the
-// favicon), and that at a phone's width (390 px) nothing is wider than the screen.
+// whole ticks and the reward axis no two labels alike, that notes and tags are saved and
+// filter the list, that no request 404s (the favicon), and that at a phone's width (390 px)
+// nothing is wider than the screen.
 // LOCOMOD_WORKBENCH_SCREENSHOTS=<folder> also saves workbench.png and workbench-phone.png there.
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -124,6 +125,8 @@ try {
     check(same && head.length > 7, `the curve's CSV equals GET /jobs/{id}/curve (${curve.length} rows, ${head.length} columns)`);
     const ticks = (await page.$eval('[data-plot="reward-plot"]', (e) => e.dataset.ticks || '')).split(' ').filter(Boolean);
     check(ticks.length > 0 && ticks.every((t) => /^\d+$/.test(t)), `the iteration axis has whole ticks only (${ticks.join(' ')})`);
+    const labels = (await page.$eval('[data-plot="reward-plot"]', (e) => e.dataset.valueLabels || '')).split(' ').filter(Boolean);
+    check(labels.length > 1 && new Set(labels).size === labels.length, `no two reward labels read the same (${labels.join(' ')})`);
     if (shots) await page.screenshot({ path: join(shots, 'workbench.png'), clip: { x: 0, y: 0, width: 1200, height: 1300 }, fullPage: true });
 
     // The copied link in a new browser (its own storage): the same view.
