@@ -49,7 +49,11 @@ TEST_CASE("dashboard routes: the page carries its script and the plotting librar
   CHECK(page.find("getReader()") != std::string::npos);  // the event stream read by fetch
   // No file or script from anywhere: nothing names a source to load.
   CHECK(page.find("<script src") == std::string::npos);
-  CHECK(page.find("<link") == std::string::npos);
+  // The one <link> is the icon, inline (data:), so that the browser asks for no /favicon.ico.
+  const size_t link = page.find("<link");
+  REQUIRE(link != std::string::npos);
+  CHECK(page.compare(link, 33, R"(<link rel="icon" href="data:image)") == 0);
+  CHECK(page.find("<link", link + 1) == std::string::npos);
   CHECK(page.find("@import") == std::string::npos);
   // The library, inlined when it was installed at build time, or the note that says it was not.
   CHECK((page.find("uPlot") != std::string::npos || page.find("No plots:") != std::string::npos));
