@@ -1,7 +1,7 @@
 // The dashboard's campaign graph with a real campaign: `locomod serve` runs a campaign of two
 // short jobs, the second starting from the first one's weights, and the page must draw both
 // steps and follow their states to done without a reload, and mark the two jobs in the job list
-// as the campaign's. Skipped on a server without campaigns (POST /campaigns answering 404).
+// as the campaign's; then deletes it from the page. Skipped on a server without campaigns (POST /campaigns answering 404).
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -64,6 +64,10 @@ try {
     await page.selectOption('#filter-campaign', body.id);
     await page.waitForFunction(() => document.getElementById('jobs-count').textContent === '1–2 of 2');
     check(true, 'the campaign filter lists the campaign\'s jobs');
+    page.once('dialog', (d) => d.accept());
+    await page.click(`#campaigns button[data-delete="${body.id}"]`);
+    await page.waitForFunction((id) => !document.querySelector(`#campaigns button[data-delete="${id}"]`), body.id, { timeout: 10000 });
+    check((await fetch(`${base}/campaigns/${body.id}`)).status === 404, 'Delete removes the campaign, from the page and the server');
     check(await page.evaluate(() => window.notReloaded === true), 'all without a reload');
     check(errors.length === 0, `no script errors${errors.length ? ': ' + errors.join('; ') : ''}`);
   });

@@ -5,7 +5,8 @@
 // copied from the address opens the same view (job, comparison, filters, sort, smoothing) in
 // a new browser, that the curve's CSV equals GET /jobs/{id}/curve, that the iteration axis has
 // whole ticks and the reward axis no two labels alike, that notes and tags are saved and
-// filter the list, that no request 404s (the favicon), and that at a phone's width (390 px)
+// filter the list, that the parameters table marks the fields two jobs differ in, that Clone
+// and Retry reuse a job's file, that no request 404s (the favicon), and that at a phone's width (390 px)
 // nothing is wider than the screen.
 // LOCOMOD_WORKBENCH_SCREENSHOTS=<folder> also saves workbench.png and workbench-phone.png there.
 import { mkdtempSync, rmSync } from 'node:fs';
@@ -111,6 +112,14 @@ try {
     await page.selectOption('#smoothing', '0.9');
     await page.waitForFunction(([a, b]) => location.hash.includes('job=' + a) && location.hash.includes(b) && location.hash.includes('smooth=0.9'),
                                [pick, other]);
+    await page.waitForSelector('#params-table tr.differs[data-field="seed"]');
+    const differing = await page.$$eval('#params-table tr[data-field]', (trs) => trs.map((t) => t.dataset.field));
+    check(differing.includes('seed') && differing.includes('name') && !differing.includes('rollouts'),
+          `the parameters table shows the fields the two jobs differ in (${differing.join(', ')})`);
+    await page.uncheck('#params-differ');
+    await page.waitForSelector('#params-table tr[data-field="rollouts"]:not(.differs)');
+    check(true, 'all fields on request, the same ones unmarked');
+    await page.check('#params-differ');
     const link = page.url();
     check(!link.includes('?') && !link.includes(token), `the view is in the address, without the token (${link.slice(base.length)})`);
 
@@ -157,6 +166,16 @@ try {
     await page.fill('#filter-tag', 'keep');
     await settled(page, 1);
     check(JSON.stringify(await rowIds(page)) === JSON.stringify([pick]), 'the tag filter finds the tagged job');
+    // Clone puts its file in the form; Retry submits it again as a new job.
+    await page.click('#clone-job');
+    const cloned = JSON.parse(await page.inputValue('#job-text'));
+    check(JSON.stringify(cloned) === JSON.stringify((await api(`/jobs/${pick}/job`)).body.submitted), 'Clone puts the job file, as submitted, in the form');
+    await page.click('#retry-job');
+    const again = await until('the retried job', async () => {
+      const m = /submitted again as (job-[0-9a-f]{16})/.exec(await page.textContent('#job-message'));
+      return m && m[1];
+    }, 10);
+    check(JSON.stringify((await api(`/jobs/${again}/job`)).body.submitted) === JSON.stringify(cloned), `Retry submits the same file as a new job (${again})`);
     check(page.errors.length === 0 && view.errors.length === 0, `no script errors${page.errors.concat(view.errors).map((e) => ": " + e).join(";")}`);
     await context.close();
 

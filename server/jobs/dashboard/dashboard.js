@@ -15,6 +15,8 @@
     total: 0,             // jobs matching the list's filters, on every page
     jobs: new Map(),      // id -> summary (GET /jobs/{id}): the page's, the selected and compared jobs
     curves: new Map(),    // id -> Map iteration -> point, for jobs whose curve was loaded
+    definitions: new Map(),  // id -> the resolved job (GET /jobs/{id}/job), once fetched
+    submitted: new Map(),    // id -> the job file as submitted
     selected: null,       // job id shown in the job section
     compared: new Set(),  // job ids overlaid in the compare plot
     campaigns: null,      // Map id -> campaign (GET /campaigns/{id}), null without the route
@@ -194,6 +196,7 @@
     });
     const labels = ids.map((id) => state.jobs.get(id).name + ' ' + id.slice(0, 6));
     plot('compare-plot', metric + ' per iteration', metric, labels, xs, ys);
+    LD.parameterTable($('params-table'), labels, ids.map((id) => state.definitions.get(id) || null), $('params-differ').checked);
     table($('compare-table'), ['job', 'state', 'iterations', 'best mean', 'last ' + metric],
       ids.map((id) => {
         const j = state.jobs.get(id), pts = curvePoints(id);
@@ -202,6 +205,17 @@
       }));
   }
   $('compare-metric').addEventListener('change', render);
+  $('params-differ').addEventListener('change', render);
+
+  /// The job's stored definition ({job, submitted}), fetched once: it does not change.
+  async function loadDefinition(id) {
+    if (state.definitions.has(id)) return state.definitions.get(id);
+    const d = await json('/jobs/' + id + '/job');
+    if (!d.ok) return null;
+    state.definitions.set(id, d.body.job);
+    state.submitted.set(id, d.body.submitted);
+    return d.body.job;
+  }
 
   // ---- Campaigns: the list, and the graph of the one picked (dashboard_graph.js) ----
 
@@ -210,9 +224,9 @@
     $('campaigns-section').hidden = false;
     $('filter-campaign').hidden = state.campaignList.length === 0 && !state.view.of;
     LD.setOptions('filter-campaign', state.campaignList.map((c) => ({ value: c.id, text: c.name + ' (' + c.id.slice(-6) + ')' })));
-    table($('campaigns'), ['campaign', 'id', 'state', 'steps done', 'updated'], state.campaignList.map((c) =>
+    table($('campaigns'), ['campaign', 'id', 'state', 'steps done', 'updated', ''], state.campaignList.map((c) =>
       [el('a', { href: '#', text: c.name, onclick: (e) => { e.preventDefault(); showCampaign(c.id); } }), c.id, stateCell(c.state),
-        c.steps_done + '/' + c.steps_total, localTime(c.updated)]));
+        c.steps_done + '/' + c.steps_total, localTime(c.updated), workButtons('/campaigns', 'campaign', c)]));
     const c = state.campaigns.get(state.campaign);
     const box = $('campaign-graph');
     if (!c || !c.steps) { box.replaceChildren(); return; }
@@ -237,7 +251,26 @@
     table($('evals'), ['evaluation', 'id', 'state', 'done', 'error', 'report'], Array.from(state.evals.values()).map((v) =>
       [v.name, v.id, stateCell(v.state), v.done + '/' + v.total, v.error || '',
         v.state === 'done' ? el('span', {}, ['html', 'json', 'csv'].map((k) => el('button', { text: k, 'data-report': k,
-          onclick: () => openReport(v.id, k) }))) : '–']));
+          onclick: () => openReport(v.id, k) }))) : '–', workButtons('/evals', 'evaluation', v)]));
+  }
+
+  /// Cancel (while it runs) and Delete for a campaign or an evaluation; the server's events, or
+  /// the list read again, show the outcome.
+  function workButtons(base, what, w) {
+    const act = async (method, path) => {
+      try {
+        const r = await json(base + '/' + w.id + path, { method: method });
+        if (!r.ok) throw new Error(r.body.error);
+        await loadOptional(base, base === '/evals' ? 'evals' : 'campaigns', base.slice(1));
+        render();
+      } catch (e) { fail(what + ' ' + w.id, e); }
+    };
+    const running = !finalStates.includes(w.state);
+    return el('span', {}, [
+      el('button', { text: 'cancel', 'data-cancel': w.id, disabled: !running, onclick: () => act('POST', '/cancel') }),
+      el('button', { text: 'delete', 'data-delete': w.id, onclick: () => {
+        if (confirm('Delete ' + what + ' ' + w.id + (base === '/campaigns' ? ' with its jobs?' : '?'))) act('DELETE', '');
+      } })]);
   }
 
   async function openReport(id, kind) {
@@ -276,10 +309,10 @@
     render();
     try {
       await loadCurve(id);
-      const d = await json('/jobs/' + id + '/job');
+      const job = await loadDefinition(id);
       if (state.selected !== id) return;
-      $('resolved-job').textContent = d.ok ? JSON.stringify(d.body.job, null, 2) : d.body.error;
-      $('submitted-job').textContent = d.ok ? JSON.stringify(d.body.submitted, null, 2) : '';
+      $('resolved-job').textContent = job ? JSON.stringify(job, null, 2) : 'no definition';
+      $('submitted-job').textContent = job ? JSON.stringify(state.submitted.get(id), null, 2) : '';
     } catch (e) { fail('job ' + id, e); }
     render();
   }
@@ -289,7 +322,7 @@
       state.compared.add(id);
       try {
         if (!state.jobs.has(id)) await refreshJob(id);
-        await loadCurve(id);
+        await Promise.all([loadCurve(id), loadDefinition(id)]);
       } catch (e) { fail('curve of ' + id, e); }
     } else state.compared.delete(id);
     render();
@@ -321,6 +354,29 @@
       $('job-message').textContent = r.ok ? 'cancelled' : r.body.error;
       if (r.ok) upsertJob(r.body);
     } catch (e) { fail('cancel', e); }
+  });
+
+  // Retry: the same job file again, as a new job. Clone: that file in the form, to change first.
+  $('retry-job').addEventListener('click', async () => {
+    const id = state.selected;
+    $('job-message').textContent = 'submitting…';
+    try {
+      if (!state.submitted.has(id)) await loadDefinition(id);
+      const r = await json('/jobs', { method: 'POST', body: JSON.stringify(state.submitted.get(id)) });
+      if (!r.ok) { $('job-message').textContent = r.body.error; return; }
+      await refreshJob(r.body.id);
+      await select(r.body.id);
+      $('job-message').textContent = 'submitted again as ' + r.body.id + ' (from ' + id + ')';
+    } catch (e) { fail('retry', e); }
+  });
+  $('clone-job').addEventListener('click', async () => {
+    const id = state.selected;
+    try {
+      if (!state.submitted.has(id)) await loadDefinition(id);
+      $('job-text').value = JSON.stringify(state.submitted.get(id), null, 2);
+      $('submit-section').scrollIntoView();
+      $('job-text').focus();
+    } catch (e) { fail('clone', e); }
   });
 
   $('delete-job').addEventListener('click', async () => {
@@ -483,7 +539,7 @@
     $('smoothing').value = String(state.view.smooth);
     if (!$('smoothing').value) $('smoothing').value = '0';
     await Promise.all(Array.from(state.compared).filter((id) => !state.jobs.has(id)).map((id) => refreshJob(id).catch(() => null)));
-    await Promise.all(Array.from(state.compared).map((id) => loadCurve(id).catch(() => null)));
+    await Promise.all(Array.from(state.compared).map((id) => Promise.all([loadCurve(id), loadDefinition(id)]).catch(() => null)));
     await loadList();
     if (state.selected) await select(state.selected);
     if (state.campaign && state.campaigns) await showCampaign(state.campaign);
@@ -513,7 +569,7 @@
       if (r.ok) state.jobs.set(id, r.body);
       else if (r.status === 404) removeJob(id);
     }));
-    await Promise.all(Array.from(state.compared).map(loadCurve));
+    await Promise.all(Array.from(state.compared).map((id) => Promise.all([loadCurve(id), loadDefinition(id)])));
     const selected = state.selected;
     await loadList();
     if (selected && selected === state.selected) await select(selected);
