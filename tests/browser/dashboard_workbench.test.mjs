@@ -1,13 +1,14 @@
 // The dashboard with many jobs, used as a researcher would: a real `locomod serve` with a token
-// and 45 tiny real jobs. Checks that the list is one page (15) of the newest jobs with their count,
-// that a click on a header sorts it (on the server), that the search and filters narrow it and
-// the pager moves through it, that the selected job's curves are near the top, that a link
-// copied from the address opens the same view (job, comparison, filters, sort, smoothing) in
-// a new browser, that the curve's CSV equals GET /jobs/{id}/curve, that the iteration axis has
-// whole ticks and the reward axis no two labels alike, that notes and tags are saved and
-// filter the list, that the parameters table marks the fields two jobs differ in, that Clone
-// and Retry reuse a job's file, that no request 404s (the favicon), and that at a phone's width (390 px)
-// nothing is wider than the screen.
+// and 45 tiny real jobs. Checks that the list is one page (15) of the newest jobs with their
+// count, that a click on a header sorts it (on the server), that the search and filters narrow
+// it and the pager moves through it, that the selected job's curves are near the top, that a
+// link copied from the address opens the same view (job, comparison, filters, sort, smoothing)
+// in a new browser, that the curve's CSV equals GET /jobs/{id}/curve, that the iteration axis
+// has whole ticks and the reward axis no two labels alike, that a drag zooms every plot alike
+// until Reset and a plot saves as a PNG, that the parameters table marks the fields two jobs
+// differ in, that notes and tags are saved and filter the list, that Clone and Retry reuse a
+// job's file, that no request 404s (the favicon), and that at a phone's width (390 px) nothing
+// is wider than the screen.
 // LOCOMOD_WORKBENCH_SCREENSHOTS=<folder> also saves workbench.png and workbench-phone.png there.
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -136,6 +137,22 @@ try {
     check(ticks.length > 0 && ticks.every((t) => /^\d+$/.test(t)), `the iteration axis has whole ticks only (${ticks.join(' ')})`);
     const labels = (await page.$eval('[data-plot="reward-plot"]', (e) => e.dataset.valueLabels || '')).split(' ').filter(Boolean);
     check(labels.length > 1 && new Set(labels).size === labels.length, `no two reward labels read the same (${labels.join(' ')})`);
+    // A drag across one plot zooms both of the job's plots to those iterations; Reset shows all.
+    const over = await page.$('[data-plot="reward-plot"] .u-over');
+    const area = await over.boundingBox();
+    await page.mouse.move(area.x + area.width * 0.1, area.y + area.height / 2);
+    await page.mouse.down();
+    await page.mouse.move(area.x + area.width * 0.6, area.y + area.height / 2, { steps: 5 });
+    await page.mouse.up();
+    const zoom = (plot) => page.$eval(`[data-plot="${plot}"]`, (e) => e.dataset.zoom || '');
+    await page.waitForFunction(() => document.querySelector('[data-plot="terms-plot"]').dataset.zoom);
+    const [rz, tz] = [await zoom('reward-plot'), await zoom('terms-plot')];
+    check(rz && rz === tz && Number(rz.split(' ')[1]) < 2, `a drag on the reward plot zooms the terms plot the same (${rz})`);
+    await page.click('#reset-zoom');
+    check(!(await zoom('reward-plot')) && !(await zoom('terms-plot')), 'Reset zoom shows every iteration again');
+    const [png] = await Promise.all([page.waitForEvent('download'), page.click('[data-plot="reward-plot"] button.png')]);
+    const bytes = Buffer.concat(await (await png.createReadStream()).toArray());
+    check(bytes.subarray(1, 4).toString() === 'PNG' && bytes.length > 1000, `a plot saves itself as a PNG (${png.suggestedFilename()}, ${bytes.length} bytes)`);
     if (shots) await page.screenshot({ path: join(shots, 'workbench.png'), clip: { x: 0, y: 0, width: 1200, height: 1300 }, fullPage: true });
 
     // The copied link in a new browser (its own storage): the same view.

@@ -280,7 +280,7 @@
       const type = { html: 'text/html', json: 'application/json', csv: 'text/csv' }[kind];
       const url = URL.createObjectURL(new Blob([await res.arrayBuffer()], { type: type }));
       if (kind === 'html') window.open(url, '_blank');
-      else saveUrl(url, 'eval-' + id + '.' + kind);
+      else LD.saveUrl(url, 'eval-' + id + '.' + kind);
       setTimeout(() => URL.revokeObjectURL(url), 60000);
     } catch (e) { fail('report of evaluation ' + id, e); }
   }
@@ -328,12 +328,6 @@
     render();
   }
 
-  function saveUrl(url, name) {
-    const a = el('a', { href: url, download: name });
-    document.body.appendChild(a);
-    a.click();
-    a.remove();
-  }
 
   document.querySelectorAll('[data-weights]').forEach((b) => b.addEventListener('click', async () => {
     const id = state.selected, kind = b.dataset.weights;
@@ -341,7 +335,7 @@
       const res = await api('/jobs/' + id + '/weights/' + kind);
       if (!res.ok) { $('job-message').textContent = (await res.json()).error; return; }
       const url = URL.createObjectURL(await res.blob());
-      saveUrl(url, (state.jobs.get(id).name || 'job') + '-' + id + '-' + kind + '.json');
+      LD.saveUrl(url, (state.jobs.get(id).name || 'job') + '-' + id + '-' + kind + '.json');
       setTimeout(() => URL.revokeObjectURL(url), 60000);
     } catch (e) { fail('weights', e); }
   }));
@@ -417,11 +411,12 @@
   if (!$('smoothing').value) $('smoothing').value = '0';
   $('smoothing').addEventListener('change', () => { state.view.smooth = Number($('smoothing').value); render(); });
 
+  $('reset-zoom').addEventListener('click', LD.resetZoom);
   $('export-csv').addEventListener('click', () => {
     const id = state.selected, j = state.jobs.get(id);
     if (!j) return;
     const url = URL.createObjectURL(new Blob([LD.curveCsv(curvePoints(id))], { type: 'text/csv' }));
-    saveUrl(url, (j.name || 'job') + '-' + id + '-curve.csv');
+    LD.saveUrl(url, (j.name || 'job') + '-' + id + '-curve.csv');
     setTimeout(() => URL.revokeObjectURL(url), 60000);
   });
 

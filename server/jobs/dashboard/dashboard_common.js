@@ -1,6 +1,6 @@
 // What every part of the dashboard's script shares: its namespace (window.LocomodDashboard, one
 // object the parts fill in, in the order cmake/embed_dashboard.cmake inlines them), element
-// building and number, time and duration formats.
+// building, number, time and duration formats, and saving a file.
 (function () {
   'use strict';
   const LD = (window.LocomodDashboard = {});
@@ -36,4 +36,11 @@
       ...rows.map((r) => el('tr', {}, r.map((c) => (c instanceof Node ? el('td', { class: 'text' }, [c]) : el('td', { text: String(c) }))))));
   };
   LD.stateCell = (s) => LD.el('span', { class: 'state-' + s, text: s });
+  /// Saves what `url` holds (a blob: URL) as the file `name`.
+  LD.saveUrl = function (url, name) {
+    const a = LD.el('a', { href: url, download: name });
+    document.body.appendChild(a);
+    a.click();
+    a.remove();
+  };
 })();
