@@ -1,13 +1,16 @@
 // Benchmark of GET /jobs over a large store (not a test: its numbers depend on the machine and
 // its load; docs/server.md, "Queries"). Fills locomod.db with N finished jobs (three states, four
-// behaviours, two robots, every tenth tagged "sweep", one in fifty with notes), starts the
+// behaviours, two robots, every tenth tagged "sweep", one in fifty with notes, the newest with
+// a curve of 100 iterations), starts the
 // API on it and times one page of 50 for each kind of query from a fresh client, against
-// the target of 50 ms; and the whole list for comparison.
-//   bench_job_queries [--jobs 10000] [--repeats 20]
+// the target of 50 ms; and the whole list for comparison. --data DIR stores the jobs there and
+// keeps them (for bench_dashboard.mjs, which times the page on them).
+//   bench_job_queries [--jobs 10000] [--repeats 20] [--data DIR]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -47,6 +50,11 @@ void fill(const std::string& dir, int jobs) {
           "FROM n, jobs WHERE jobs.id = 'job-0000000000000000'");
   db.exec("UPDATE jobs SET status = 'done' WHERE id = 'job-0000000000000000'");
   db.exec("INSERT INTO job_tags (job, tag) SELECT id, 'sweep' FROM jobs WHERE seq % 10 = 0");
+  // The newest job's 100 iterations: the curve the page plots first.
+  db.exec("WITH RECURSIVE n(i) AS (SELECT 0 UNION ALL SELECT i + 1 FROM n WHERE i < 99) "
+          "INSERT INTO iterations (job, iteration, sigma, mean, max, min, failures, terms, theta, seconds) "
+          "SELECT (SELECT id FROM jobs ORDER BY created DESC LIMIT 1), i, 0.01, i * 0.01, i * 0.02, 0, 0, "
+          "'{\"distance\": {\"mean\": 1, \"max\": 2, \"min\": 0}}', '[]', 0.5 FROM n");
   db.exec("COMMIT");
 }
 
@@ -77,16 +85,20 @@ Timing time_get(int port, const std::string& path, int repeats) {
 
 int main(int argc, char** argv) {
   int jobs = 10000, repeats = 20;
+  std::string kept;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--jobs")) jobs = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--repeats")) repeats = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--data")) kept = argv[i + 1];
   }
   spdlog::set_level(spdlog::level::warn);
   test::TempDir dir("bench-job-queries");
+  const std::string data = kept.empty() ? dir.path() : kept;
+  std::filesystem::create_directories(data);
   const Clock::time_point filling = Clock::now();
-  fill(dir.path(), jobs);
+  fill(data, jobs);
   std::printf("%d jobs stored in %.1f s\n", jobs, std::chrono::duration<double>(Clock::now() - filling).count());
-  JobService service(test::job_options(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>());
+  JobService service(test::job_options(data), test::plugins(), std::make_shared<test::FakeExecutor>());
   HttpApi api(service, "");
   test::Serving serving(api);
   const std::vector<std::string> queries = {

@@ -557,16 +557,17 @@
   /// Everything again (at the start, and after the event stream was lost): the list's page, the
   /// selected and compared jobs with their curves, the campaigns and evaluations.
   async function loadSnapshot() {
-    await Promise.all([loadOptional('/campaigns', 'campaigns', 'campaigns'), loadOptional('/evals', 'evals', 'evals')]);
+    const others = Promise.all([loadOptional('/campaigns', 'campaigns', 'campaigns'), loadOptional('/evals', 'evals', 'evals')]);
     const wanted = Array.from(state.compared).concat(state.selected ? [state.selected] : []);
     await Promise.all(wanted.map(async (id) => {
       const r = await json('/jobs/' + id);
       if (r.ok) state.jobs.set(id, r.body);
       else if (r.status === 404) removeJob(id);
     }));
-    await Promise.all(Array.from(state.compared).map((id) => Promise.all([loadCurve(id), loadDefinition(id)])));
+    const curves = Promise.all(Array.from(state.compared).map((id) => Promise.all([loadCurve(id), loadDefinition(id)])));
     const selected = state.selected;
     await loadList();
+    await Promise.all([others, curves]);
     if (selected && selected === state.selected) await select(selected);
     if (state.campaigns && !state.campaign && state.campaignList.length) state.campaign = state.campaignList[state.campaignList.length - 1].id;
     if (state.campaign && state.campaigns) await showCampaign(state.campaign);
@@ -644,11 +645,12 @@
       $('main').hidden = false;
       $('failure').hidden = true;
       $('server').textContent = 'locomod ' + health.body.version + ' · ' + health.body.workers + ' workers';
+      // The jobs first: plugins and workers load beside them, not before.
+      listen();
       await Promise.all([loadPlugins(), loadWorkers()]);
       // Workers send heartbeats to Redis, not to this page: their list is read again every few seconds.
       if (!workerTimer && state.workers && state.workers.executor === 'redis')
         workerTimer = setInterval(() => loadWorkers().catch((e) => fail('workers', e)), 5000);
-      listen();
     } catch (e) {
       fail('cannot reach the server', e);
     }
