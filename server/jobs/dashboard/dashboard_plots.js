@@ -72,7 +72,9 @@
         box.dataset.ticks = ticks.join(' ');
         return ticks.map((t) => String(Math.round(t)));
       } },
-        { label: yLabel, values: (self, ticks) => {
+        // As wide as its longest label needs (uPlot's default fits about six characters).
+        { label: yLabel, size: (self, values) => Math.max(50, 24 + 7 * Math.max(0, ...(values || []).map((v) => String(v).length))),
+          values: (self, ticks) => {
           const labels = distinctLabels(ticks);
           box.dataset.valueLabels = labels.join(' ');
           return labels;
