@@ -72,3 +72,15 @@ export function startServer(args, extraEnv = {}) {
   });
   return { child, url, log: () => log };
 }
+
+/** Polls `test` every 200 ms until it returns something truthy, or fails naming `what` after `seconds`. */
+export async function until(what, test, seconds) {
+  const end = Date.now() + seconds * 1000;
+  for (;;) {
+    const value = await test();
+    if (value) return value;
+    if (Date.now() > end) throw new Error(`timed out after ${seconds} s waiting for ${what}`);
+    await new Promise((r) => setTimeout(r, 200));
+  }
+}
+

@@ -9,7 +9,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { randomBytes } from 'node:crypto';
 
-import { check, env, skip, startServer, withBrowser } from './browser.mjs';
+import { check, env, skip, startServer, withBrowser, until } from './browser.mjs';
 
 if (!env.locomod) skip('LOCOMOD_BIN is not set (run through ctest)');
 
@@ -22,16 +22,6 @@ const short = { behaviour: 'base', iterations: 30, rollouts: 4, rollout_seconds:
 const started = Date.now();
 
 const serverArgs = () => ['--data', data, '--token', token, '--workers', '2'];
-
-async function until(what, test, seconds) {
-  const end = Date.now() + seconds * 1000;
-  for (;;) {
-    const value = await test();
-    if (value) return value;
-    if (Date.now() > end) throw new Error(`timed out after ${seconds} s waiting for ${what}`);
-    await new Promise((r) => setTimeout(r, 200));
-  }
-}
 
 const server = startServer(serverArgs());
 try {

@@ -15,7 +15,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { randomBytes } from 'node:crypto';
 
-import { check, env, skip, startServer, withBrowser } from './browser.mjs';
+import { check, env, skip, startServer, withBrowser, until } from './browser.mjs';
 
 if (!env.locomod) skip('LOCOMOD_BIN is not set (run through ctest)');
 
@@ -25,16 +25,6 @@ const jobCount = 45;
 const tiny = (i) => ({ behaviour: 'base', iterations: 3, rollouts: 2, rollout_seconds: 0.5, seed: i,
                        name: (i % 3 === 0 ? 'other-' : 'sweep-') + String(i).padStart(2, '0') });
 const shots = process.env.LOCOMOD_WORKBENCH_SCREENSHOTS;
-
-async function until(what, test, seconds) {
-  const end = Date.now() + seconds * 1000;
-  for (;;) {
-    const value = await test();
-    if (value) return value;
-    if (Date.now() > end) throw new Error(`timed out after ${seconds} s waiting for ${what}`);
-    await new Promise((r) => setTimeout(r, 200));
-  }
-}
 
 const server = startServer(['--data', data, '--token', token, '--workers', '2']);
 try {
