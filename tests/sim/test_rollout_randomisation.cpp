@@ -200,7 +200,7 @@ TEST_CASE("modules_off runs each named module's rollouts without it, with its pr
   CHECK(problems_of({{"modules_off", {"posture"}}}).size() == 1);
 }
 
-TEST_CASE("a module drawn off runs as if disabled at the start; probability 0 leaves the rollout as it was",
+TEST_CASE("a module drawn off runs as if disabled at the start, and probability 0 leaves the rollout as it was",
           "[randomisation]") {
   RolloutRandomisation off, kept;
   off.modules_off = {{"high", 1.0}};
