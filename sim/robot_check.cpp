@@ -5,17 +5,10 @@
 
 #include "core/controller.h"
 #include "core/weight_set_io.h"
+#include "core/printf_text.h"
 
 namespace locomod::sim {
 namespace {
-
-constexpr const char* kPositions[] = {"front", "middle", "hind"};
-
-std::string format(const char* fmt, double a = 0, double b = 0, double c = 0, double d = 0) {
-  char line[256];
-  std::snprintf(line, sizeof line, fmt, a, b, c, d);
-  return line;
-}
 
 std::string shape_label(const RobotModel& r, int leg) {
   const UrdfLink& link = r.urdf.links[r.foot_link[leg]];
@@ -44,37 +37,37 @@ std::string describe_robot(const RobotModel& r, const StandTest& stand) {
   const RobotLayout& l = r.layout;
   std::string out = "robot " + r.config.name + " (" + r.config.path + ", URDF " + r.urdf.path + ")\n";
   if (!r.config.description.empty()) out += "  " + r.config.description + "\n";
-  out += format("  %.0f legs of %.0f joints, %.0f weights per set, gait ", l.leg_count(), l.joints_per_leg(),
-                l.weights_per_set()) + r.config.gait + format(", mass %.2f kg\n", r.total_mass);
+  out += printf_text("  %d legs of %d joints, %d weights per set, gait ", l.leg_count(), l.joints_per_leg(),
+                l.weights_per_set()) + r.config.gait + printf_text(", mass %.2f kg\n", r.total_mass);
   for (int leg = 0; leg < l.leg_count(); ++leg) {
     const LocomodLeg& t = l.legs[leg].tags;
     out += "  leg " + std::to_string(leg) + " " + l.legs[leg].name + ": " + (t.side > 0 ? "left" : "right") + ", " +
-           kPositions[t.position] + format(", hip x %+.3f m, phase %.3f\n", t.hip_x_m, t.phase);
+           position_name(t.position) + printf_text(", hip x %+.3f m, phase %.3f\n", t.hip_x_m, t.phase);
     std::string joints;
     for (int g = 0; g < l.joints_per_leg(); ++g) {
       const int j = leg * l.joints_per_leg() + g;
       const JointConfig& jc = r.config.legs[leg].joints[g];
       const double q = r.stance.joints[j];
       joints += "    " + l.joint_groups[g] + " = " + jc.urdf +
-                format(": sign %+.0f, zero %.1f deg, clamp [%.1f, %.1f] deg", jc.sign, jc.zero * 180 / M_PI,
+                printf_text(": sign %+.0f, zero %.1f deg, clamp [%.1f, %.1f] deg", jc.sign, jc.zero * 180 / M_PI,
                        jc.clamp[0] * 180 / M_PI, jc.clamp[1] * 180 / M_PI) +
-                format(", stance %.1f deg\n", q * 180 / M_PI);
+                printf_text(", stance %.1f deg\n", q * 180 / M_PI);
     }
     const Eigen::Vector3d& at = r.stance.feet[leg];
-    out += joints + "    foot: " + shape_label(r, leg) + format(", in the stance at x %+.3f, y %+.3f m\n", at.x(), at.y());
+    out += joints + "    foot: " + shape_label(r, leg) + printf_text(", in the stance at x %+.3f, y %+.3f m\n", at.x(), at.y());
   }
   const StanceMeasure& s = r.stance;
-  out += format("  stance (measured): standing height %.3f m, width %.3f m, height %.3f m, head x %.3f m\n",
+  out += printf_text("  stance (measured): standing height %.3f m, width %.3f m, height %.3f m, head x %.3f m\n",
                 s.standing_height, s.width, s.height, s.head_x) +
-         format("  body length %.3f m\n", s.body_length);
-  out += format("  sizes used: walk height %.3f m, width %.3f m, height %.3f m, leg length %.3f m\n", l.walk_height_m,
+         printf_text("  body length %.3f m\n", s.body_length);
+  out += printf_text("  sizes used: walk height %.3f m, width %.3f m, height %.3f m, leg length %.3f m\n", l.walk_height_m,
                 l.width_m, l.height_m, l.leg_length_m);
-  out += format("  head x %.3f m, optic cut-off %.3f m (range to the ground at the walk height %.3f m)\n", r.head_x,
+  out += printf_text("  head x %.3f m, optic cut-off %.3f m (range to the ground at the walk height %.3f m)\n", r.head_x,
                 r.optic_cutoff, s.optic_range);
   const RolloutMetrics& m = stand.result.metrics;
-  out += format("  stand test, %.1f s in the stance: ", stand.seconds) +
+  out += printf_text("  stand test, %.1f s in the stance: ", stand.seconds) +
          (stand.result.failure.empty() ? "" : "failed: " + stand.result.failure + "; ") +
-         format("body height %.3f m at the end, tilt %.1f deg, drift %.3f m: ", m.height_final_m, m.tilt_abs_mean_deg,
+         printf_text("body height %.3f m at the end, tilt %.1f deg, drift %.3f m: ", m.height_final_m, m.tilt_abs_mean_deg,
                 std::hypot(m.distance_m, m.lateral_m)) +
          (stand.stands ? "it stands\n" : "it does NOT stand\n");
   return out;

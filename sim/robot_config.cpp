@@ -83,9 +83,8 @@ JointConfig joint(const JsonFields& f) {
 
 LocomodLegPosition position_tag(const JsonFields& f) {
   const std::string p = f.string("position");
-  if (p == "front") return LOCOMOD_LEG_FRONT;
-  if (p == "middle") return LOCOMOD_LEG_MIDDLE;
-  if (p == "hind") return LOCOMOD_LEG_HIND;
+  for (LocomodLegPosition q : {LOCOMOD_LEG_FRONT, LOCOMOD_LEG_MIDDLE, LOCOMOD_LEG_HIND})
+    if (p == position_name(q)) return q;
   f.fail("position", "expected \"front\", \"middle\" or \"hind\", got \"" + printable(p, 40) + "\"");
 }
 
@@ -244,6 +243,11 @@ PhysicsConfig physics_config(const JsonFields& physics) {
 }
 
 }  // namespace
+
+const char* position_name(int position) {
+  static const char* const kNames[] = {"front", "middle", "hind"};
+  return position >= LOCOMOD_LEG_FRONT && position <= LOCOMOD_LEG_HIND ? kNames[position] : "unknown";
+}
 
 RobotConfig read_robot_config(const std::string& path) {
   const nlohmann::json j = read_json_file(path, {kMaxRobotFileBytes, 16});

@@ -124,4 +124,7 @@ class RobotFileError : public std::runtime_error {
 /// refused.
 RobotConfig read_robot_config(const std::string& path);
 
+/// The robot file's word for a leg position: "front", "middle" or "hind".
+const char* position_name(int position);
+
 }  // namespace locomod::sim

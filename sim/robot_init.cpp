@@ -14,6 +14,7 @@
 #include "sim/robot_model.h"
 #include "sim/stance.h"
 #include "sim/urdf_model.h"
+#include "core/printf_text.h"
 
 namespace locomod::sim {
 namespace {
@@ -40,12 +41,6 @@ constexpr double kTorquePerKgM = 4.0 / (4.2 * 0.198);
 // A mammal-style leg's stance: the foot under its first flexing joint at this fraction of the
 // flexing part's stretched length.
 constexpr double kStandOfLeg = 0.8;
-
-std::string fmt(const char* f, double a = 0, double b = 0, double c = 0, double d = 0) {
-  char text[200];
-  std::snprintf(text, sizeof text, f, a, b, c, d);
-  return text;
-}
 
 // `v` to `decimals` places, written as the shortest decimal ("5.1", not "5.1000000000000005").
 double rounded(double v, int decimals) {
@@ -172,12 +167,11 @@ struct Drafter {
     std::stable_sort(legs.begin(), legs.end(), [](const Leg& a, const Leg& b) {
       return a.side != b.side ? a.side > b.side : a.hip.x() > b.hip.x();
     });
-    static const char* const positions[] = {"front", "middle", "hind"};
     std::map<std::string, int> used;
     for (Leg& l : legs) {
-      const std::string base = std::string(positions[l.position]) + (l.side > 0 ? "_left" : "_right");
+      const std::string base = std::string(position_name(l.position)) + (l.side > 0 ? "_left" : "_right");
       l.name = base + (used[base]++ ? "_" + std::to_string(used[base]) : "");
-      note(l.name + ": hip joint '" + joint(l.chain.front()) + fmt("' at x %+.3f, y %+.3f m", l.hip.x(), l.hip.y()) +
+      note(l.name + ": hip joint '" + joint(l.chain.front()) + printf_text("' at x %+.3f, y %+.3f m", l.hip.x(), l.hip.y()) +
            " (left is +y, or the foot's y for a hip on the midline; front, middle, hind by thirds of the hips' x span), "
            "foot link '" + urdf.links[l.foot].name + "'");
     }
@@ -236,8 +230,8 @@ struct Drafter {
                                  "positive lowers the foot", "positive swings the foot backwards"};
     for (size_t g = 0; g < n; ++g) {
       std::string line = groups[g] + ": " + rules[int(legs[0].rule[g])] + "; signs";
-      for (const Leg& l : legs) line += fmt(" %+.0f", l.sign[g]);
-      line += insect ? fmt(", zeros %.1f deg (", legs[0].zero[g] / kDeg) : std::string(", zeros 0 (the URDF's rest pose");
+      for (const Leg& l : legs) line += printf_text(" %+.0f", l.sign[g]);
+      line += insect ? printf_text(", zeros %.1f deg (", legs[0].zero[g] / kDeg) : std::string(", zeros 0 (the URDF's rest pose");
       if (insect) line += g == 0 ? "the URDF's mounting angle" : g == 1 ? "femur hanging straight down" : "tibia square to the femur, pointing in";
       note(line + ")");
     }
@@ -315,8 +309,8 @@ struct Drafter {
     }
     for (size_t g = 0; g < n; ++g) stance[g] = rounded(best_c[g] / mean_kernel_sum(), 3);
     std::string angles;
-    for (size_t g : swing) angles += (angles.empty() ? "" : ", ") + groups[g] + fmt(" %.0f deg", best_c[g] / kDeg);
-    note("stance_weights: each foot under its hip at " + fmt("%.0f%%", 100 * kStandOfLeg) +
+    for (size_t g : swing) angles += (angles.empty() ? "" : ", ") + groups[g] + printf_text(" %.0f deg", best_c[g] / kDeg);
+    note("stance_weights: each foot under its hip at " + printf_text("%.0f%%", 100 * kStandOfLeg) +
          " of the leg's length (" + angles + ", by a grid search inside the URDF's limits); the others 0");
   }
 
@@ -363,11 +357,11 @@ struct Drafter {
     const double speed = velocity < 1e300 ? kSpeedOfVelocity * velocity : 1.8;
     const double kp = kKpPerTorque * torque;
     const double kd = kMorfKd * std::sqrt(kp / kMorfKp * inertia / kMorfLegInertia);
-    note(fmt("servo: %.2f N m (", torque) +
+    note(printf_text("servo: %.2f N m (", torque) +
          (rated ? std::string("the URDF's smallest joint effort") : std::string("scaled from MORF by mass x leg")) +
-         fmt("; %.2f kg, %.3f m hip to foot in the stance", mass, length) +
-         fmt("), %.2f rad/s (0.375 of the URDF's velocity, MORF's loaded ratio), kp %.1f = 15 x torque, ", speed, kp) +
-         fmt("kd %.3f for MORF's damping ratio with a leg inertia of %.2e kg m^2 about its hip", kd, inertia));
+         printf_text("; %.2f kg, %.3f m hip to foot in the stance", mass, length) +
+         printf_text("), %.2f rad/s (0.375 of the URDF's velocity, MORF's loaded ratio), kp %.1f = 15 x torque, ", speed, kp) +
+         printf_text("kd %.3f for MORF's damping ratio with a leg inertia of %.2e kg m^2 about its hip", kd, inertia));
     d.confirm.push_back("servo: the real servos' stall torque, loaded speed and gains (the URDF's limits are often placeholders)");
     return {{"max_torque_nm", rounded(torque, 2)},   {"max_speed_rad_s", rounded(speed, 2)},
             {"kp_nm_per_rad", rounded(kp, 1)},       {"kd_nm_s_per_rad", rounded(kd, 3)},
@@ -382,7 +376,6 @@ namespace {
 // Each leg's joints (sign, zero, clamp inside the URDF's limits), tags and foot.
 nlohmann::ordered_json legs_json(const Drafter& dr, const UrdfModel& urdf) {
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
-  static const char* const positions[] = {"front", "middle", "hind"};
   for (const Leg& l : dr.legs) {
     nlohmann::ordered_json joints = nlohmann::ordered_json::array();
     for (size_t g = 0; g < l.chain.size(); ++g) {
@@ -393,7 +386,7 @@ nlohmann::ordered_json legs_json(const Drafter& dr, const UrdfModel& urdf) {
     nlohmann::ordered_json foot = {{"link", urdf.links[l.foot].name}};
     const std::string& shape = urdf.links[l.foot].shapes[l.tip].name;
     if (!shape.empty()) foot["collision"] = shape;
-    out.push_back({{"name", l.name}, {"side", l.side > 0 ? "left" : "right"}, {"position", positions[l.position]},
+    out.push_back({{"name", l.name}, {"side", l.side > 0 ? "left" : "right"}, {"position", position_name(l.position)},
                    {"joints", joints}, {"foot", foot}});
   }
   return out;
@@ -420,7 +413,7 @@ nlohmann::ordered_json sensors_json(const UrdfModel& urdf, const std::vector<Eig
   const std::string& body_name = urdf.links[body].name;
   d.notes.push_back("sensors: the IMU at the origin of '" + body_name +
                     "' (the heaviest link of the body), the optic sensor at the front of the body's shapes " +
-                    fmt("(x %.3f m)", head));
+                    printf_text("(x %.3f m)", head));
   d.confirm.push_back("sensors: where the real IMU and distance sensor are mounted");
   return {{"imu", {{"link", body_name}, {"xyz", {0, 0, 0}}}},
           {"optic",
@@ -499,7 +492,7 @@ RobotDraft init_robot(const std::string& urdf_path, const std::string& out_path)
   const double ahead = front + 0.25 * m.layout.leg_length_m - mount.x();
   const double angle = std::clamp(std::atan2(ahead, m.layout.walk_height_m) / kDeg, 20.0, 70.0);
   d.file["sensors"]["optic"]["forward_of_down_deg"] = rounded(angle, 0);
-  d.notes.push_back(fmt("optic ray %.0f deg forward of down: it meets the ground %.3f m ahead of the front feet with "
+  d.notes.push_back(printf_text("optic ray %.0f deg forward of down: it meets the ground %.3f m ahead of the front feet with "
                         "the body at the walking height %.3f m",
                         rounded(angle, 0), 0.25 * m.layout.leg_length_m, m.layout.walk_height_m));
   save();

@@ -2,13 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iomanip>
 #include <limits>
-#include <sstream>
 
 #include "core/controller.h"
 #include "sim/robot_mapping_check.h"
 #include "sim/stance.h"
+#include "core/printf_text.h"
 
 namespace locomod::sim {
 namespace {
@@ -18,11 +17,7 @@ constexpr double kStep = 0.5 * kDeg;  // the sweep's resolution
 constexpr int kMaxSteps = 360;        // at most 180 deg from the stance
 
 // `v` with `decimals` places, as the notes write numbers.
-std::string fixed(double v, int decimals = 1) {
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(decimals) << v;
-  return out.str();
-}
+std::string fixed(double v, int decimals = 1) { return printf_text("%.*f", decimals, v); }
 
 const std::string kLeast = "the body within " + fixed(kMinBellyClearanceOfLeg, 2) + " leg of the ground";
 

@@ -6,17 +6,10 @@
 
 #include "core/controller.h"
 #include "sim/stance.h"
+#include "core/printf_text.h"
 
 namespace locomod::sim {
 namespace {
-
-constexpr const char* kPositions[] = {"front", "middle", "hind"};
-
-std::string format(const char* fmt, double a = 0, double b = 0, double c = 0) {
-  char text[160];
-  std::snprintf(text, sizeof text, fmt, a, b, c);
-  return text;
-}
 
 std::string leg_field(int leg) { return "legs[" + std::to_string(leg) + "]"; }
 std::string joint_field(int leg, int group) { return leg_field(leg) + ".joints[" + std::to_string(group) + "]"; }
@@ -102,8 +95,8 @@ struct Checker {
       // A hip on the midline: the side its foot stands on.
       const bool midline = std::abs(hips[leg].y()) < 1e-3;
       const double y = midline ? r.stance.feet[leg].y() : hips[leg].y();
-      const std::string at = format("its hip is at x %+.3f, y %+.3f m", hips[leg].x(), hips[leg].y()) +
-                             (midline ? format(" and its foot at y %+.3f m", y) : "");
+      const std::string at = printf_text("its hip is at x %+.3f, y %+.3f m", hips[leg].x(), hips[leg].y()) +
+                             (midline ? printf_text(" and its foot at y %+.3f m", y) : "");
       if (std::abs(y) < 1e-3)
         warning(leg_field(leg) + ".side", "tagged " + std::string(l.side > 0 ? "left" : "right") + " but " + at +
                                               ", on the midline");
@@ -117,8 +110,8 @@ struct Checker {
       const bool doubtful = (l.position == LOCOMOD_LEG_FRONT && t < 1.0 / 3) ||
                             (l.position == LOCOMOD_LEG_HIND && t > -1.0 / 3) ||
                             (l.position == LOCOMOD_LEG_MIDDLE && std::abs(t) > 1.0 / 3);
-      const std::string what = "tagged " + std::string(kPositions[l.position]) + " but " + at +
-                               format(", %.0f%% of the way from the hindmost hip to the foremost", 50 * (t + 1));
+      const std::string what = "tagged " + std::string(position_name(l.position)) + " but " + at +
+                               printf_text(", %.0f%% of the way from the hindmost hip to the foremost", 50 * (t + 1));
       if (wrong)
         error(leg_field(leg) + ".position", what);
       else if (doubtful)
@@ -165,15 +158,15 @@ struct Checker {
         const int j = leg * groups + g;
         const UrdfLink& link = r.urdf.links[r.joint_link[j]];
         const auto& c = r.joint_clamp[j];
-        const std::string deg = format("[%.1f, %.1f] deg", c[0] * 180 / M_PI, c[1] * 180 / M_PI);
+        const std::string deg = printf_text("[%.1f, %.1f] deg", c[0] * 180 / M_PI, c[1] * 180 / M_PI);
         if (c[0] < link.limit[0] - 1e-6 || c[1] > link.limit[1] + 1e-6)
           warning(joint_field(leg, g) + ".clamp_deg",
                   deg + " reaches beyond joint '" + link.joint + "''s URDF limits " +
-                      format("[%.1f, %.1f] deg", link.limit[0] * 180 / M_PI, link.limit[1] * 180 / M_PI));
+                      printf_text("[%.1f, %.1f] deg", link.limit[0] * 180 / M_PI, link.limit[1] * 180 / M_PI));
         const double q = r.joint_sign[j] * gain * r.config.stance[g] + r.joint_zero[j];
         if (q < c[0] - 1e-9 || q > c[1] + 1e-9)
           warning("stance_weights[" + std::to_string(g) + "]",
-                  "puts joint '" + link.joint + format("' at %.1f deg, beyond its clamp ", q * 180 / M_PI) + deg + " (" +
+                  "puts joint '" + link.joint + printf_text("' at %.1f deg, beyond its clamp ", q * 180 / M_PI) + deg + " (" +
                       joint_field(leg, g) + ".clamp_deg): it stands clamped");
       }
   }
@@ -186,7 +179,7 @@ struct Checker {
       const double above = r.stance.feet[leg].z() - ground;
       if (above > kFootOffGroundOfLeg * leg_length)
         warning(leg_field(leg) + ".foot",
-                format("the foot is %.3f m above the lowest foot in the stance (%.0f%% of the leg length): it does not "
+                printf_text("the foot is %.3f m above the lowest foot in the stance (%.0f%% of the leg length): it does not "
                        "reach the ground",
                        above, 100 * above / leg_length));
     }
@@ -206,11 +199,11 @@ struct Checker {
       }
     }
     if (lowest_other_z < ground - 1e-3)
-      warning("stance_weights", "link '" + lowest_other + format("' is %.3f m below the lowest foot in the stance: it "
+      warning("stance_weights", "link '" + lowest_other + printf_text("' is %.3f m below the lowest foot in the stance: it "
                                                                   "touches the ground, not the feet",
                                                                   ground - lowest_other_z));
     else if (belly < 1e299 && belly - ground < kMinBellyClearanceOfLeg * leg_length)
-      warning("stance_weights", format("the body is %.3f m above the ground in the stance, under %.2f of the leg length "
+      warning("stance_weights", printf_text("the body is %.3f m above the ground in the stance, under %.2f of the leg length "
                                        "(%.3f m): too low to step",
                                        belly - ground, kMinBellyClearanceOfLeg, leg_length));
   }

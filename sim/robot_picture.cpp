@@ -75,7 +75,6 @@ std::string body_svg(const RobotModel& r, const std::vector<Eigen::Isometry3d>& 
 std::string legs_svg(const RobotModel& r, const std::vector<Eigen::Isometry3d>& poses, const View& top,
                      const View& side) {
   std::string svg;
-  static const char* const positions[] = {"front", "middle", "hind"};
   for (int leg = 0; leg < r.leg_count(); ++leg) {
     const LocomodLeg& t = r.layout.legs[leg].tags;
     const std::string colour = t.side > 0 ? "#2660c0" : "#c03030";
@@ -94,7 +93,7 @@ std::string legs_svg(const RobotModel& r, const std::vector<Eigen::Isometry3d>& 
     char phase[32];
     std::snprintf(phase, sizeof phase, "%.3g", t.phase);
     const std::string label = std::to_string(leg) + " " + r.layout.legs[leg].name + " (" +
-                              (t.side > 0 ? "left" : "right") + " " + positions[t.position] + ", phase " + phase + ")";
+                              (t.side > 0 ? "left" : "right") + " " + position_name(t.position) + ", phase " + phase + ")";
     svg += "<text x=\"" + num(top.x(foot.x())) + "\" y=\"" + num(top.y(foot.y()) + (t.side > 0 ? -9 : 16)) +
            "\" text-anchor=\"middle\" fill=\"" + colour + "\">" + escaped(label) + "</text>\n";
   }

@@ -116,3 +116,10 @@ TEST_CASE("every problem of a robot file is listed, one line each", "[robot_conf
     CHECK(std::string(e.what()) == e.problems()[0] + "\n" + e.problems()[1]);
   }
 }
+
+TEST_CASE("a leg position's word reads back as that position", "[robot_config]") {
+  CHECK(std::string(position_name(LOCOMOD_LEG_FRONT)) == "front");
+  CHECK(std::string(position_name(LOCOMOD_LEG_MIDDLE)) == "middle");
+  CHECK(std::string(position_name(LOCOMOD_LEG_HIND)) == "hind");
+  CHECK(std::string(position_name(7)) == "unknown");
+}
