@@ -193,6 +193,12 @@ const CampaignStep* Campaign::find(const std::string& id) const {
   return nullptr;
 }
 
+std::string step_weights_kind(const CampaignStep& step) {
+  nlohmann::json job = step.definition;
+  if (job.is_object() && step.with.is_object()) job.update(step.with);
+  return kept_weight_set(job);
+}
+
 nlohmann::json resolve_step(const CampaignStep& step,
                             const std::function<nlohmann::json(const std::string&)>& output) {
   nlohmann::json d = step.definition;

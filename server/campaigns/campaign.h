@@ -33,6 +33,10 @@ struct CampaignStep {
   std::vector<std::string> after;  // every step this one needs: its "@" references and "after"
 };
 
+/// The weight set a job step passes on and a campaign keeps: kept_weight_set of its job with
+/// `with` applied.
+std::string step_weights_kind(const CampaignStep& step);
+
 /// A validated campaign, its steps in an order where each comes after the steps it needs.
 struct Campaign {
   std::string name;

@@ -206,7 +206,9 @@ const char* to_string(StepState s) {
 }
 
 std::string step_output_file(const std::string& out, const CampaignStep& step) {
-  const char* file = step.kind == StepKind::job ? "best_mean.json" : step.kind == StepKind::derive ? "weights.json" : "report.json";
+  const std::string file = step.kind == StepKind::job      ? step_weights_kind(step) + ".json"
+                           : step.kind == StepKind::derive ? "weights.json"
+                                                           : "report.json";
   return out + "/" + step.id + "/" + file;
 }
 

@@ -31,8 +31,9 @@ class CampaignProgress {
   virtual void iteration_done(const CampaignStep& step, const TrainingRun& run, const IterationRecord& record) = 0;
 };
 
-/// The file a step's output is in: out/<id>/best_mean.json for a job, out/<id>/weights.json for a
-/// derived set, out/<id>/report.json for an evaluation.
+/// The file a step's output is in: out/<id>/best_mean.json (or best_holdout.json,
+/// step_weights_kind) for a job, out/<id>/weights.json for a derived set, out/<id>/report.json for
+/// an evaluation.
 std::string step_output_file(const std::string& out, const CampaignStep& step);
 
 /// Runs every step once the steps it needs are done, the longest chains first; an evaluation

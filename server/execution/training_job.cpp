@@ -30,7 +30,7 @@ namespace {
 const std::set<std::string> kKeys = {"name",    "behaviour", "robot",      "base",   "modules",
                                      "initial", "scene",     "scene_params", "scene_ranges", "randomise", "params",
                                      "iterations", "rollouts", "noise", "decay", "rollout_seconds", "seed", "learn",
-                                     "holdout"};
+                                     "holdout", "shared_world"};
 
 constexpr size_t kMaxNameLength = 200;  // a label for logs and folders, not a document
 constexpr uint64_t kMaxHoldoutSeeds = 256;  // as many as an iteration's rollouts may be
@@ -46,6 +46,15 @@ class Checker {
   const std::vector<std::string>& problems() const { return problems_; }
 
   bool has(const std::string& f) const { return j_.contains(f); }
+
+  bool flag(const std::string& f, bool fallback) {
+    if (!has(f)) return fallback;
+    if (!j_[f].is_boolean()) {
+      problem(f, "expected true or false");
+      return fallback;
+    }
+    return j_[f].get<bool>();
+  }
 
   std::string string(const std::string& f, const std::string& fallback) {
     if (!has(f)) return fallback;
@@ -241,7 +250,7 @@ void check_unknown_keys(const nlohmann::json& j, Checker& c) {
     if (!kKeys.count(key))
       c.problem(key, "unknown key (known: behaviour, name, robot, base, modules, initial, scene, scene_params, "
                      "scene_ranges, randomise, params, iterations, rollouts, noise, decay, rollout_seconds, seed, "
-                     "learn, holdout)");
+                     "learn, holdout, shared_world)");
 }
 
 /// behaviour (the plugin that learns it, or nullptr) and name.
@@ -282,7 +291,7 @@ std::string misfit(const RobotLayout* layout, const WeightSet& w) {
   return "";
 }
 
-/// iterations, rollouts, seed, decay, noise, rollout_seconds, scene and holdout.
+/// iterations, rollouts, seed, decay, noise, rollout_seconds, scene, holdout and shared_world.
 void read_schedule(Checker& c, const Behaviour* plugin, TrainingJob& job) {
   job.iterations = c.integer<int>("iterations", 100, 1, 10000);
   job.rollouts = c.integer<int>("rollouts", 8, 2, 256);
@@ -291,6 +300,7 @@ void read_schedule(Checker& c, const Behaviour* plugin, TrainingJob& job) {
   job.noise = c.number("noise", plugin ? plugin->noise_sigma : 0.02, 0.0, 10.0, true);
   job.rollout_seconds = c.number("rollout_seconds", plugin ? plugin->rollout_seconds : 6.0, 0.0, 600.0, true);
   job.scene = c.string("scene", plugin ? plugin->scene : "");
+  job.shared_world = c.flag("shared_world", false);
   if (c.has("holdout")) {
     job.holdout = c.holdout(job.iterations);
     if (const std::string why = holdout_overlap(job); !why.empty()) c.problem("holdout.seeds", why);
@@ -469,12 +479,20 @@ bool TrainingJob::holdout_due(int iteration) const {
   return !holdout.seeds.empty() && ((iteration + 1) % holdout.every == 0 || iteration + 1 == iterations);
 }
 
+std::string kept_weight_set(const nlohmann::json& job) {
+  return job.is_object() && job.contains("holdout") && !job["holdout"].is_null() ? "best_holdout" : "best_mean";
+}
+
+uint64_t TrainingJob::training_seed(int iteration, int k) const {
+  return rollout_seed(seed, iteration, shared_world ? 0 : k);
+}
+
 std::string holdout_overlap(const TrainingJob& job) {
   if (job.holdout.seeds.empty()) return "";
   const std::set<uint64_t> held(job.holdout.seeds.begin(), job.holdout.seeds.end());
   for (int i = 0; i < job.iterations; ++i)
     for (int k = 0; k < job.rollouts; ++k)
-      if (const uint64_t s = rollout_seed(job.seed, i, k); held.count(s))
+      if (const uint64_t s = job.training_seed(i, k); held.count(s))
         return "seed " + std::to_string(s) + " is also the seed of training rollout " + std::to_string(k) +
                " of iteration " + std::to_string(i) + " (job seed " + std::to_string(job.seed) +
                "); held-out seeds must be disjoint from the training seeds";
@@ -515,6 +533,7 @@ nlohmann::json to_json(const TrainingJob& job) {
   // compares it to continue a step).
   if (job.randomise.any()) j["randomise"] = sim::to_json(job.randomise);
   if (!job.holdout.seeds.empty()) j["holdout"] = {{"seeds", job.holdout.seeds}, {"every", job.holdout.every}};
+  if (job.shared_world) j["shared_world"] = true;
   return j;
 }
 
@@ -559,6 +578,7 @@ TrainingJob training_job_from_json(const nlohmann::json& j, const PluginRegistry
     job.holdout.seeds = h.at("seeds").get<std::vector<uint64_t>>();
     job.holdout.every = int(h.integer("every"));
   }
+  job.shared_world = f.has("shared_world") && f.boolean("shared_world");
   return job;
 }
 

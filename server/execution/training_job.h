@@ -97,10 +97,17 @@ struct TrainingJob {
   /// default); the others keep their initial values.
   std::vector<std::string> learn;
   HoldoutSet holdout;
+  /// Every candidate of an iteration meets the same world (scene draw, randomisation, start
+  /// phase): common random numbers, so that PI^BB ranks the candidates by their weights rather
+  /// than by their draws; the worlds still differ from one iteration to the next.
+  bool shared_world = false;
 
   bool learns_base() const { return kind == "base"; }
   /// Whether iteration i's mean candidate is scored on the held-out seeds.
   bool holdout_due(int iteration) const;
+  /// The seed of rollout k of iteration i: rollout_seed(seed, i, k), or k = 0 for every
+  /// candidate with shared_world.
+  uint64_t training_seed(int iteration, int k) const;
   /// The learned set holding `weights`: the behaviour, robot and joints of the initial set, the
   /// job's params, and (for a module) the base it was learned on. No provenance.
   WeightSet learned_set(const std::vector<double>& weights) const;
@@ -110,6 +117,11 @@ struct TrainingJob {
 /// Throws JobError listing every bad field, each named.
 TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const PluginRegistry& plugins,
                       const JobPaths& paths);
+/// The weight set that stands for a job's result where another step or plan uses it
+/// (a campaign's "@step", a plan's "job:<id>"): "best_holdout" for a job (file or resolved JSON)
+/// with held-out seeds, chosen by how it does off its training rollouts, else "best_mean".
+std::string kept_weight_set(const nlohmann::json& job);
+
 /// Why the job's held-out seeds are not disjoint from its training seeds (rollout_seed(seed,
 /// i, k) of every iteration i and rollout k), or "" when they are.
 std::string holdout_overlap(const TrainingJob& job);

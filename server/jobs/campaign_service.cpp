@@ -92,7 +92,7 @@ nlohmann::json CampaignService::output(const std::string& campaign_id, const Cam
   const CampaignStep& step = *c.find(id);
   if (step.kind == StepKind::derive)
     return to_json(derive_weights(step, resolve_step(step, [&](const std::string& x) { return output(campaign_id, c, x); })));
-  const auto file = jobs_.weights_file(step_job_id(campaign_id, id), "best_mean");
+  const auto file = jobs_.weights_file(step_job_id(campaign_id, id), step_weights_kind(step));
   if (!file) throw std::runtime_error("step '" + id + "' has no weights");
   return read_json_file(*file);
 }

@@ -50,8 +50,11 @@ PlanNames server_names(JobService& jobs, const std::string& data_dir) {
   PlanNames names;
   names.file = [&jobs, paths, job](const std::string& p) {
     if (const auto id = job_named(p)) {
-      const auto file = jobs.weights_file(job(*id), "best_mean");
-      if (!file) throw std::runtime_error("job '" + *id + "' has no best_mean weights yet (no finished iteration)");
+      const auto definition = jobs.definition(job(*id));
+      const std::string kind = kept_weight_set(definition ? (*definition)["job"] : nlohmann::json());
+      const auto file = jobs.weights_file(*id, kind);
+      if (!file) throw std::runtime_error("job '" + *id + "' has no " + kind + " weights yet (no finished iteration" +
+                                          (kind == "best_holdout" ? " scored on its held-out seeds)" : ")"));
       return *file;
     }
     const std::string found = confined_path(p, paths);

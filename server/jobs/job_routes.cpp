@@ -5,6 +5,7 @@
 #include "server/jobs/http_routes.h"
 #include "server/jobs/http_support.h"
 #include "server/jobs/storage_full.h"
+#include "server/jobs/weight_files.h"
 #include "server/jobs/work_routes.h"
 
 namespace locomod {
@@ -73,10 +74,12 @@ void add_job_weights(httplib::Server& s, JobService& jobs) {
     const auto id = path_id(req, res, IdKind::job);
     if (!id) return;
     const std::string kind = req.matches[2];
-    if (kind != "latest" && kind != "best_mean" && kind != "best_max")
-      return error(res, 404, "no such weight set (known: latest, best_mean, best_max)");
+    if (!WeightFiles::is_kind(kind))
+      return error(res, 404, std::string("no such weight set (known: ") + WeightFiles::kinds() + ")");
     if (!jobs.get(*id)) return no_such(res, IdKind::job, *id);
     const auto file = jobs.weights_file(*id, kind);
+    if (!file && kind == "best_holdout")
+      return error(res, 404, "job '" + *id + "' has no best_holdout weights (it has no held-out seeds, or none was scored yet)");
     if (!file) return error(res, 404, "job '" + *id + "' has no finished iteration yet");
     std::ifstream in(*file, std::ios::binary);
     res.set_content(std::string(std::istreambuf_iterator<char>(in), {}), "application/json");

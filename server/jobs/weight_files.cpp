@@ -33,9 +33,18 @@ WeightFiles::~WeightFiles() {
   thread_.join();
 }
 
+const char* WeightFiles::kinds() { return "latest, best_mean, best_max, best_holdout"; }
+
+bool WeightFiles::is_kind(const std::string& kind) {
+  return kind == "latest" || kind == "best_mean" || kind == "best_max" || kind == "best_holdout";
+}
+
+WeightFiles::Sets WeightFiles::sets_of(const TrainingRun& run) {
+  return {run.latest(), run.best_mean(), run.best_max(), run.best_holdout()};
+}
+
 std::string WeightFiles::path(const std::string& job_id, const std::string& kind) const {
-  if (kind != "latest" && kind != "best_mean" && kind != "best_max")
-    throw std::invalid_argument("unknown weight set '" + kind + "' (known: latest, best_mean, best_max)");
+  if (!is_kind(kind)) throw std::invalid_argument("unknown weight set '" + kind + "' (known: " + kinds() + ")");
   return root_ + "/" + job_id + "/" + kind + ".json";
 }
 
@@ -45,6 +54,7 @@ void WeightFiles::write(const std::string& job_id, const Sets& s) const {
     write_weight_set(path(job_id, "latest"), s.latest);
     write_weight_set(path(job_id, "best_mean"), s.best_mean);
     write_weight_set(path(job_id, "best_max"), s.best_max);
+    if (s.best_holdout) write_weight_set(path(job_id, "best_holdout"), *s.best_holdout);
   } catch (const std::exception& e) {
     std::error_code ec;
     const fs::space_info room = fs::space(root_, ec);
@@ -56,7 +66,7 @@ void WeightFiles::write(const std::string& job_id, const Sets& s) const {
 void WeightFiles::write_later(const TrainingRun& run) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    pending_[run.id()] = {run.latest(), run.best_mean(), run.best_max()};
+    pending_[run.id()] = sets_of(run);
   }
   wake_.notify_one();
 }
@@ -69,7 +79,7 @@ void WeightFiles::write_now(const TrainingRun& run) {
   writing_.insert(run.id());
   lock.unlock();
   try {
-    write(run.id(), {run.latest(), run.best_mean(), run.best_max()});
+    write(run.id(), sets_of(run));
   } catch (...) {
     lock.lock();
     writing_.erase(run.id());

@@ -106,7 +106,7 @@ std::vector<RolloutTask> TrainingRun::tasks() {
   std::vector<RolloutTask> out(pending_.size());
   for (size_t k = 0; k < out.size(); ++k)
     out[k] = {id_, pibb_.iteration(), static_cast<int>(k), pending_[k],
-              rollout_seed(job_.seed, pibb_.iteration(), static_cast<int>(k))};
+              job_.training_seed(pibb_.iteration(), static_cast<int>(k))};
   // The held-out rollouts go with the iteration's own, so that they run in parallel and an
   // abandoned iteration drops both; they follow at k >= K.
   if (job_.holdout_due(pibb_.iteration()))

@@ -58,6 +58,17 @@ TEST_CASE("a resolved step has its with-fields and its references replaced by ou
   CHECK(job["behaviour"] == "obstacle");
 }
 
+TEST_CASE("a job step passes on best_holdout when its job, with its with-fields, has held-out seeds") {
+  nlohmann::json held = short_job("base");
+  held["holdout"] = {{"seeds", {9001}}};
+  const Campaign c = parse(campaign({{{"id", "plain"}, {"job", short_job("base")}},
+                                     {{"id", "held"}, {"job", held}},
+                                     {{"id", "added"}, {"job", short_job("base")}, {"with", {{"holdout", {{"seeds", {9001}}}}}}}}));
+  CHECK(step_weights_kind(*c.find("plain")) == "best_mean");
+  CHECK(step_weights_kind(*c.find("held")) == "best_holdout");
+  CHECK(step_weights_kind(*c.find("added")) == "best_holdout");
+}
+
 TEST_CASE("campaign problems are all reported, each naming its field") {
   const std::string p = problems_of({{"format", "locomod.campaign"}, {"version", 2}, {"colour", 1}, {"description", {}},
                                      {"steps", {{{"id", "a"}, {"job", short_job("base")}},

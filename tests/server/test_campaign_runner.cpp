@@ -62,6 +62,22 @@ TEST_CASE("a campaign passes each job's best weights on to the jobs that use the
   CHECK(read_text(out2 + "/module/best_mean.json") == read_text(out + "/module/best_mean.json"));
 }
 
+TEST_CASE("a job scored on held-out seeds passes on its best_holdout weights, not its best_mean") {
+  nlohmann::json base = short_job("base");
+  base["holdout"] = {{"seeds", {{"from", 9001}, {"count", 2}}}};
+  const Campaign c = parse({{{"id", "base"}, {"job", base}},
+                            {{"id", "module"}, {"job", short_job("obstacle")}, {"with", {{"base", "@base"}}}}});
+  LocalPool pool(plugins(), 2);
+  Recorder rec;
+  test::TempDir dir("campaign");
+  const std::string out = dir.path() + "/held";
+  run_campaign(c, pool, *plugins(), {out, 0}, rec);
+  CHECK(step_output_file(out, *c.find("base")) == out + "/base/best_holdout.json");
+  CHECK(step_output_file(out, *c.find("module")) == out + "/module/best_mean.json");
+  const nlohmann::json module_job = read_json_file(out + "/module/job.json");
+  CHECK(module_job["base"]["weights"] == read_json_file(out + "/base/best_holdout.json")["weights"]);
+}
+
 TEST_CASE("a stopped campaign continues where it stopped, bit for bit, and skips what is done") {
   const Campaign c = parse(kChain);
   LocalPool pool(plugins(), 2);

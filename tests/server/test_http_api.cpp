@@ -105,6 +105,9 @@ TEST_CASE("http api: submit, follow, fetch weights, cancel and delete a job", "[
     CHECK(f.body(w)["weights"].size() == 60);
   }
   CHECK(f.client->Get(("/jobs/" + id + "/weights/other").c_str())->status == 404);
+  const httplib::Result held = f.client->Get(("/jobs/" + id + "/weights/best_holdout").c_str());
+  CHECK(held->status == 404);  // the job has no held-out seeds
+  CHECK_THAT(held->body, Catch::Contains("no best_holdout weights"));
   CHECK(f.client->Get("/jobs/0000000000000000")->status == 404);
   CHECK(f.client->Post(("/jobs/" + id + "/cancel").c_str(), "", "application/json")->status == 200);
   CHECK(f.body(f.client->Get(("/jobs/" + id).c_str()))["state"] == "done");  // too late to cancel

@@ -145,6 +145,18 @@ TEST_CASE("a job's randomisation is read with its bounds, each bad field named w
   CHECK(mentions(problems_of({{"behaviour", "pipe"}, {"randomise", {0.1}}}), "randomise"));
 }
 
+TEST_CASE("shared_world is read as a flag, kept through job.json, and named when it is not one") {
+  const TrainingJob job = parse_job({{"behaviour", "pipe"}, {"shared_world", true}}, "job.json", plugins(), home_paths());
+  CHECK(job.shared_world);
+  CHECK(training_job_from_json(nlohmann::json::parse(to_json(job).dump()), plugins()).shared_world);
+  const TrainingJob plain = parse_job({{"behaviour", "pipe"}}, "job.json", plugins(), home_paths());
+  CHECK_FALSE(plain.shared_world);
+  CHECK_FALSE(to_json(plain).contains("shared_world"));  // job.json of every other job as before
+  const std::vector<std::string> p = problems_of({{"behaviour", "pipe"}, {"shared_world", 1}});
+  REQUIRE(p.size() == 1);
+  CHECK(p[0] == "field 'shared_world': expected true or false");
+}
+
 TEST_CASE("held-out seeds are a list or a range, each at most once, never a training seed") {
   const TrainingJob list = parse_job({{"behaviour", "base"}, {"iterations", 10}, {"holdout", {{"seeds", {5, 9}}}}},
                                      "job.json", plugins(), home_paths());

@@ -79,6 +79,18 @@ TEST_CASE("tasks carry seeds that depend only on job seed, iteration and rollout
   CHECK(a.tasks()[2].weights == ta[2].weights);  // asking again gives the same candidates
 }
 
+TEST_CASE("with shared_world every candidate of an iteration gets the same world, a new one each iteration") {
+  TrainingJob job = small_job();
+  job.shared_world = true;
+  TrainingRun run("shared", job);
+  const auto first = run.tasks();
+  for (const RolloutTask& t : first) CHECK(t.seed == rollout_seed(3, 0, 0));
+  CHECK(first[1].weights != first[2].weights);  // the candidates still differ
+  run.complete(evaluate(first));
+  const auto second = run.tasks();
+  for (const RolloutTask& t : second) CHECK(t.seed == rollout_seed(3, 1, 0));
+}
+
 TEST_CASE("a run resumed from its state ends bit-identical to an uninterrupted one") {
   TrainingRun straight("j", small_job());
   while (!straight.finished()) straight.complete(evaluate(straight.tasks()));

@@ -50,3 +50,22 @@ TEST_CASE("weight files: write_now is on disk on return - remove deletes the fol
   CHECK_FALSE(std::filesystem::exists(dir.path() + "/j2"));
   CHECK_THROWS_WITH(files.path("j2", "../../etc/passwd"), Catch::Contains("unknown weight set"));
 }
+
+TEST_CASE("weight files: best_holdout only for a job scored on held-out seeds", "[weight_files]") {
+  test::TempDir dir("weights");
+  WeightFiles files(dir.path());
+  files.write_now(run_with_iterations("plain", 1));
+  CHECK_FALSE(std::filesystem::exists(files.path("plain", "best_holdout")));
+  const TrainingJob job = parse_job(
+      nlohmann::json::parse(R"({"behaviour": "base", "iterations": 2, "rollouts": 3, "holdout": {"seeds": [9001]}})"),
+      "test", *test::plugins(), {});
+  TrainingRun run("held", job);
+  while (!run.finished()) {
+    std::vector<RolloutOutcome> out;
+    for (const RolloutTask& t : run.tasks()) out.push_back(test::fake_outcome(t));
+    run.complete(out);
+  }
+  files.write_now(run);
+  REQUIRE(run.best_holdout());
+  CHECK(read_weight_set(files.path("held", "best_holdout")).weights == run.best_holdout()->weights);
+}

@@ -190,9 +190,10 @@ TEST_CASE("the courses have waypoints, a fallback path and module switches") {
     activated.insert(waypoint.activate.begin(), waypoint.activate.end());
     deactivated.insert(waypoint.deactivate.begin(), waypoint.deactivate.end());
   }
-  const std::set<std::string> advanced_modules{"high", "low", "narrow", "pipe", "wall"};
-  CHECK(activated == advanced_modules);
-  CHECK(deactivated == advanced_modules);
+  // pipe_balance, the primitive module learned on the pipe, switches with the pipe module.
+  const std::set<std::string> switched{"high", "low", "narrow", "pipe", "pipe_balance", "wall"};
+  CHECK(activated == switched);
+  CHECK(deactivated == switched);
 }
 
 TEST_CASE("overrides (--set) change the geometry") {
