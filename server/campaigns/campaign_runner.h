@@ -31,7 +31,7 @@ class CampaignProgress {
   virtual void iteration_done(const CampaignStep& step, const TrainingRun& run, const IterationRecord& record) = 0;
 };
 
-/// The file a step's output is in: out/<id>/best_mean.json (or best_holdout.json,
+/// The file a step's output is in: out/<id>/best_mean.json (or best_holdout.json or latest.json,
 /// step_weights_kind) for a job, out/<id>/weights.json for a derived set, out/<id>/report.json for
 /// an evaluation.
 std::string step_output_file(const std::string& out, const CampaignStep& step);

@@ -480,7 +480,10 @@ bool TrainingJob::holdout_due(int iteration) const {
 }
 
 std::string kept_weight_set(const nlohmann::json& job) {
-  return job.is_object() && job.contains("holdout") && !job["holdout"].is_null() ? "best_holdout" : "best_mean";
+  const auto set = [&job](const char* key) { return job.is_object() && job.contains(key) && !job[key].is_null(); };
+  if (set("holdout")) return "best_holdout";
+  if (set("shared_world") && job["shared_world"] == true) return "latest";
+  return "best_mean";
 }
 
 uint64_t TrainingJob::training_seed(int iteration, int k) const {

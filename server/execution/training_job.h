@@ -118,8 +118,10 @@ struct TrainingJob {
 TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const PluginRegistry& plugins,
                       const JobPaths& paths);
 /// The weight set that stands for a job's result where another step or plan uses it
-/// (a campaign's "@step", a plan's "job:<id>"): "best_holdout" for a job (file or resolved JSON)
-/// with held-out seeds, chosen by how it does off its training rollouts, else "best_mean".
+/// (a campaign's "@step", a plan's "job:<id>"), of a job file or resolved JSON: "best_holdout"
+/// for a job with held-out seeds (chosen by how it does off its training rollouts); else
+/// "latest" for a shared_world job (its iterations' means compare their worlds, not their
+/// weights, so the best of them is the luckiest world); else "best_mean".
 std::string kept_weight_set(const nlohmann::json& job);
 
 /// Why the job's held-out seeds are not disjoint from its training seeds (rollout_seed(seed,

@@ -69,6 +69,16 @@ TEST_CASE("a job step passes on best_holdout when its job, with its with-fields,
   CHECK(step_weights_kind(*c.find("added")) == "best_holdout");
 }
 
+TEST_CASE("a shared_world job passes on its latest weights, unless it has held-out seeds") {
+  nlohmann::json shared = short_job("base"), both = short_job("base");
+  shared["shared_world"] = true;
+  both["shared_world"] = true;
+  both["holdout"] = {{"seeds", {9001}}};
+  const Campaign c = parse(campaign({{{"id", "shared"}, {"job", shared}}, {{"id", "both"}, {"job", both}}}));
+  CHECK(step_weights_kind(*c.find("shared")) == "latest");
+  CHECK(step_weights_kind(*c.find("both")) == "best_holdout");
+}
+
 TEST_CASE("campaign problems are all reported, each naming its field") {
   const std::string p = problems_of({{"format", "locomod.campaign"}, {"version", 2}, {"colour", 1}, {"description", {}},
                                      {"steps", {{{"id", "a"}, {"job", short_job("base")}},
