@@ -70,10 +70,10 @@ nlohmann::json write_recordings(const std::string& out, const nlohmann::json& li
 
 EvalReport write_evaluation_report(const std::string& out, const EvalPlan& plan, const std::vector<EvalRollout>& rollouts,
                                    const std::vector<LearningCurves>& learning, const Warn& warn,
-                                   double recording_quota) {
+                                   double recording_quota, const WeightJobs& jobs) {
   EvalReport report;
   report.groups = summarise(rollouts);
-  report.json = report_json(plan, rollouts, report.groups, learning);
+  report.json = report_json(plan, rollouts, report.groups, learning, jobs);
   std::filesystem::create_directories(out);
   write_file_atomically(out + "/report.json", report.json.dump(2) + "\n");
   write_file_atomically(out + "/report.csv", report_csv(plan, rollouts));

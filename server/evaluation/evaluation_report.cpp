@@ -31,7 +31,8 @@ nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : 
 }  // namespace
 
 nlohmann::json report_json(const EvalPlan& plan, const std::vector<EvalRollout>& rollouts,
-                           const std::vector<EvalGroup>& groups, const std::vector<LearningCurves>& learning) {
+                           const std::vector<EvalGroup>& groups, const std::vector<LearningCurves>& learning,
+                           const WeightJobs& jobs) {
   const std::vector<EvalController> controllers = plan.controllers();
   std::vector<std::vector<SweepPoint>> points;
   nlohmann::json j = {{"format", "locomod.eval-report"},
@@ -45,7 +46,17 @@ nlohmann::json report_json(const EvalPlan& plan, const std::vector<EvalRollout>&
                       {"recordings", nlohmann::json::array()}};
   for (const EvalController& c : controllers) {
     j["controllers"].push_back({{"label", c.label}, {"path", c.path}, {"modules", c.modules}});
-    if (!c.replace.empty()) j["controllers"].back()["replace"] = c.replace;  // reports of plans without stay as they were
+    nlohmann::json& entry = j["controllers"].back();
+    if (!c.replace.empty()) entry["replace"] = c.replace;  // reports of plans without stay as they were
+    const auto name_job = [&](const std::string& name, const char* as) {
+      const auto job = jobs.find(name);
+      if (job == jobs.end()) return;
+      nlohmann::json named = job->second;
+      named["as"] = as;
+      entry["jobs"].push_back(named);
+    };
+    name_job(c.path, "controller");
+    for (const std::string& r : c.replace) name_job(r, "replace");
   }
   for (const EvalCase& c : plan.cases) {
     j["cases"].push_back(case_json(c));

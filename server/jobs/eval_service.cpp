@@ -10,6 +10,7 @@
 #include "server/evaluation/evaluation_learning.h"
 #include "server/evaluation/evaluation_output.h"
 #include "server/evaluation/evaluation_plan.h"
+#include "server/evaluation/evaluation_report.h"
 #include "server/execution/evaluation_work.h"
 #include "server/execution/training_job.h"
 #include "server/jobs/storage_full.h"
@@ -30,6 +31,22 @@ const std::vector<std::string> kReportFiles = {"report.html", "report.json", "re
 std::optional<std::string> job_named(const std::string& name) {
   if (name.rfind(kJobPrefix, 0) != 0) return std::nullopt;
   return name.substr(std::string(kJobPrefix).size());
+}
+
+/// The jobs of this server whose weights the plan's controllers run, as its report names them: a
+/// job deleted meanwhile by its id alone.
+WeightJobs weight_jobs(const EvalPlan& plan, JobService& jobs) {
+  WeightJobs out;
+  for (const EvalController& c : plan.controllers()) {
+    std::vector<std::string> names = c.replace;
+    names.push_back(c.path);
+    for (const std::string& name : names)
+      if (const auto id = job_named(name)) {
+        const auto job = jobs.get(*id);
+        out[name] = {{"id", *id}, {"name", job ? job->name : ""}};
+      }
+  }
+  return out;
 }
 
 /// A job's mean reward per committed iteration.
@@ -276,7 +293,7 @@ void EvalService::finish(const std::string& id, const EvalPlan& plan, const Eval
                          const nlohmann::json& learning, const std::map<int, RolloutOutcome>& done) {
   write_evaluation_report(report_dir(id), plan, eval_rollouts(plan, work, done), learning_from_json(learning),
                           [&](const std::string& w) { spdlog::warn("evaluation {}: {}", id, w); },
-                          options_.limits.recording_bytes);
+                          options_.limits.recording_bytes, weight_jobs(plan, jobs_));
   store_.set_status(id, JobStatus::done);
   spdlog::info("evaluation {}: done, {} rollouts", id, done.size());
 }

@@ -39,6 +39,9 @@ JobEvents job_events_for(EventHub& hub) {
     hub.publish("iteration", {{"job", id}, {"point", point}});
   };
   events.removed = [&hub](const std::string& id) { hub.publish("job", {{"id", id}, {"deleted", true}}); };
+  events.logged = [&hub](const std::string& id, const JobLogLine& line) {
+    hub.publish("log", {{"job", id}, {"line", to_json(line)}});
+  };
   return events;
 }
 

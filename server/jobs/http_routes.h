@@ -18,17 +18,20 @@ class EvalService;
 
 /// What GET /jobs/{id} answers: state, iteration, rewards, sigma and an estimate of time left.
 nlohmann::json to_json(const JobSummary& job);
+/// A line of GET /jobs/{id}/log: {"time", "level", "text"}.
+nlohmann::json to_json(const JobLogLine& line);
 
 /// One event as the GET /events stream carries it: "id:", "event:" and one "data:" line.
 std::string sse_message(const ServerEvent& e);
 /// JobService callbacks that publish to `hub`: "job" with the job's summary (or {"id",
-/// "deleted": true}) and "iteration" with {"job": id, "point": one element of its curve}.
+/// "deleted": true}), "iteration" with {"job": id, "point": one element of its curve} and "log"
+/// with {"job": id, "line": one line of its log}.
 JobEvents job_events_for(EventHub& hub);
 
 namespace http {
 
-/// POST /jobs, GET /jobs, GET /jobs/{id}, its /curve, /job and /weights/{kind}, POST /jobs/{id}/cancel,
-/// DELETE /jobs/{id}, GET /plugins, GET /health.
+/// POST /jobs, POST /jobs/check, GET /jobs, GET /jobs/{id}, its /curve, /log, /job and
+/// /weights/{kind}, POST /jobs/{id}/cancel, DELETE /jobs/{id}, GET /plugins, GET /health.
 void add_job_routes(httplib::Server& s, JobService& jobs);
 /// POST /campaigns, GET /campaigns, GET /campaigns/{id}, POST /campaigns/{id}/cancel,
 /// DELETE /campaigns/{id}.

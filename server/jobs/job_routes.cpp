@@ -35,6 +35,10 @@ nlohmann::json to_json(const JobSummary& j) {
           {"step", j.step}};
 }
 
+nlohmann::json to_json(const JobLogLine& line) {
+  return {{"time", line.time}, {"level", line.level}, {"text", line.text}};
+}
+
 namespace http {
 
 namespace {
@@ -49,13 +53,21 @@ void add_server_routes(httplib::Server& s, JobService& jobs) {
   });
 }
 
-/// A job's curve and definition.
+/// A job's curve, log and definition.
 void add_job_details(httplib::Server& s, JobService& jobs) {
   s.Get("/jobs/([^/]+)/curve", [&jobs](const httplib::Request& req, httplib::Response& res) {
     const auto id = path_id(req, res, IdKind::job);
     if (!id) return;
     if (!jobs.get(*id)) return no_such(res, IdKind::job, *id);
     reply(res, 200, {{"id", *id}, {"curve", jobs.curve(*id)}});
+  });
+  s.Get("/jobs/([^/]+)/log", [&jobs](const httplib::Request& req, httplib::Response& res) {
+    const auto id = path_id(req, res, IdKind::job);
+    if (!id) return;
+    if (!jobs.get(*id)) return no_such(res, IdKind::job, *id);
+    nlohmann::json lines = nlohmann::json::array();
+    for (const JobLogLine& line : jobs.log(*id)) lines.push_back(to_json(line));
+    reply(res, 200, {{"id", *id}, {"lines", lines}});
   });
   s.Get("/jobs/([^/]+)/job", [&jobs](const httplib::Request& req, httplib::Response& res) {
     const auto id = path_id(req, res, IdKind::job);
@@ -80,6 +92,17 @@ void add_job_weights(httplib::Server& s, JobService& jobs) {
     if (!file) return error(res, 404, "job '" + *id + "' has no finished iteration yet");
     std::ifstream in(*file, std::ios::binary);
     res.set_content(std::string(std::istreambuf_iterator<char>(in), {}), "application/json");
+  });
+}
+
+/// POST /jobs/check: what POST /jobs would say of the file, every field in one pass, storing
+/// nothing: {"ok", "problems", "unchecked" (fields that wait for the others to be right)}.
+void add_job_check(httplib::Server& s, JobService& jobs) {
+  s.Post("/jobs/check", [&jobs](const httplib::Request& req, httplib::Response& res, const httplib::ContentReader& read) {
+    const std::optional<nlohmann::json> body = read_json_body(req, read, res);
+    if (!body) return;
+    const JobCheck checked = jobs.check(*body);
+    reply(res, 200, {{"ok", checked.problems.empty()}, {"problems", checked.problems}, {"unchecked", checked.unchecked}});
   });
 }
 
@@ -137,6 +160,7 @@ void add_job_notes(httplib::Server& s, JobService& jobs) {
 void add_job_routes(httplib::Server& s, JobService& jobs) {
   add_server_routes(s, jobs);
   add_submit_route(s, "/jobs", "job", [&jobs](const nlohmann::json& body) { return jobs.submit(body); });
+  add_job_check(s, jobs);
   add_work_routes(s, "/jobs", IdKind::job, summaries_of(jobs, job_list_schema()));
   add_job_details(s, jobs);
   add_job_weights(s, jobs);

@@ -7,14 +7,10 @@
 
 #include <spdlog/spdlog.h>
 
-#include "core/json_intake.h"
-
 #include "core/home.h"
-#include "server/execution/rollout_task.h"
+#include "core/printf_text.h"
 #include "server/jobs/storage_full.h"
 #include "server/training/training_loop.h"
-#include "sim/robot_model.h"
-#include "sim/scene_loader.h"
 
 namespace locomod {
 
@@ -24,41 +20,30 @@ namespace {
 /// iteration's number.
 class StoreObserver : public TrainingObserver {
  public:
-  StoreObserver(JobStore& store, WeightFiles& weights, std::function<void(int)> committed)
+  StoreObserver(JobStore& store, WeightFiles& weights,
+                std::function<void(const IterationRecord&, double seconds)> committed)
       : store_(store), weights_(weights), committed_(std::move(committed)), last_(Clock::now()) {}
 
   void iteration_done(const TrainingRun& run, const IterationRecord& record) override {
     const Clock::time_point now = Clock::now();
-    store_.commit_iteration(run_progress(run), record, std::chrono::duration<double>(now - last_).count());
+    const double seconds = std::chrono::duration<double>(now - last_).count();
+    store_.commit_iteration(run_progress(run), record, seconds);
     weights_.write_later(run);
     last_ = now;
-    committed_(record.iteration);
+    committed_(record, seconds);
   }
 
  private:
   using Clock = std::chrono::steady_clock;
   JobStore& store_;
   WeightFiles& weights_;
-  std::function<void(int)> committed_;
+  std::function<void(const IterationRecord&, double)> committed_;
   Clock::time_point last_;
 };
 
 std::string database_in(const std::string& data_dir) {
   std::filesystem::create_directories(data_dir);
   return data_dir + "/locomod.db";
-}
-
-/// A submitted job names its scene, never a path: workers on other hosts resolve the name in
-/// their own LOCOMOD_HOME, and a request must not make the server read files outside it.
-void check_scene(const TrainingJob& job, const std::string& origin) {
-  if (!is_scene_name(job.scene))
-    throw JobError(origin, {"field 'scene': expected a scene name from environments/ (no paths here), got '" +
-                                printable(job.scene) + "'"});
-  try {
-    sim::load_scene(job.scene, rollout_scene_params(job, 0), sim::robot_model(job.robot).scene_variables());
-  } catch (const std::exception& e) {
-    throw JobError(origin, {"field 'scene': " + without_folder(e.what(), locomod_home())});
-  }
 }
 
 TrainingRun restore(const std::string& id, const StoredJob& stored, const PluginRegistry& plugins) {
@@ -68,6 +53,20 @@ TrainingRun restore(const std::string& id, const StoredJob& stored, const Plugin
 }
 
 constexpr const char* kJobWork = "job";
+
+/// "iteration 3/100: reward mean 1.2 max 2.5 min 0.1, sigma 0.05, 2 of 8 rollouts failed (first:
+/// ...), 1.3 s": an iteration as the job's log keeps it.
+std::string iteration_line(const IterationRecord& r, int iterations, double seconds) {
+  std::string line = printf_text("iteration %d/%d: reward mean %.4g max %.4g min %.4g, sigma %.4g", r.iteration + 1,
+                                 iterations, r.mean, r.max, r.min, r.sigma);
+  if (r.failures) {
+    const auto failed = std::find_if(r.outcomes.begin(), r.outcomes.end(),
+                                     [](const RolloutOutcome& o) { return !o.failure.empty(); });
+    line += printf_text(", %d of %zu rollouts failed", r.failures, r.outcomes.size());
+    if (failed != r.outcomes.end()) line += " (first: " + failed->failure + ")";
+  }
+  return line + printf_text(", %.3g s", seconds);
+}
 
 }  // namespace
 
@@ -88,10 +87,10 @@ JobService::JobService(JobServiceOptions options, std::shared_ptr<const PluginRe
       const StoredJob stored = store_.load(id);
       if (!stored.state.is_null()) weights_.write_now(restore(id, stored, *plugins_));
       pool_.queue(kJobWork, id);
-      spdlog::info("job {}: resuming", id);
+      note(id, "info", "resuming after a restart of the server");
     } catch (const StorageFull& e) {
       pool_.queue(kJobWork, id);  // the files follow once there is room: the job pauses until then
-      spdlog::warn("job {}: resuming without its weight files: {}", id, e.what());
+      note(id, "warn", std::string("resuming without its weight files: ") + e.what());
     } catch (const std::exception& e) {
       set_status(id, JobStatus::failed, "cannot resume: " + without_server_folders(e.what(), options_.data_dir));
     }
@@ -107,21 +106,21 @@ std::string without_server_folders(const std::string& message, const std::string
 std::string JobService::submit(const nlohmann::json& job_file, const std::string& given_id, const JobOrigin& from) {
   if (!given_id.empty() && !is_id(IdKind::job, given_id)) throw std::invalid_argument("not a job id: " + given_id);
   if (!given_id.empty() && store_.get(given_id)) return given_id;
-  const std::string origin = "submitted job";
-  TrainingJob job;
-  try {
-    job = parse_job(job_file, origin, *plugins_, JobPaths{{locomod_home()}, true, options_.data_dir});
-    check_scene(job, origin);
-  } catch (const JobError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw JobError(origin, {e.what()});
-  }
+  JobCheck checked = check(job_file);
+  if (!checked.job) throw JobError("submitted job", checked.problems);
+  const TrainingJob& job = *checked.job;
   const std::string id = given_id.empty() ? new_id(IdKind::job) : given_id;
   store_.create(id, job, job_file, from);
+  note(id, "info", printf_text("submitted: %s on %s, %d iterations of %d rollouts of %g s", job.behaviour.c_str(),
+                               job.robot.c_str(), job.iterations, job.rollouts, job.rollout_seconds) +
+                       (from.campaign.empty() ? "" : " (step " + from.step + " of campaign " + from.campaign + ")"));
   announce(id);
   pool_.queue(kJobWork, id);
   return id;
+}
+
+JobCheck JobService::check(const nlohmann::json& job_file) const {
+  return check_job_file(job_file, *plugins_, JobPaths{{locomod_home()}, true, options_.data_dir});
 }
 
 std::optional<nlohmann::json> JobService::definition(const std::string& id) {
@@ -168,6 +167,18 @@ std::string JobService::pause_reason(const std::string& why) const {
          "); tries again every " + every + " s";
 }
 
+void JobService::note(const std::string& id, const std::string& level, const std::string& text, bool routine) {
+  spdlog::log(routine ? spdlog::level::debug : spdlog::level::from_str(level), "job {}: {}", id, text);
+  const JobLogLine line{unix_now(), level, without_server_folders(text, options_.data_dir)};
+  try {
+    store_.log(id, line);
+  } catch (const std::exception& e) {
+    spdlog::warn("job {}: the line above is not in its log: {}", id, e.what());
+    return;
+  }
+  if (events_.logged) events_.logged(id, line);
+}
+
 void JobService::announce(const std::string& id) {
   if (!events_.changed) return;
   if (const auto job = get(id)) events_.changed(*job);
@@ -188,6 +199,7 @@ bool JobService::cancel(const std::string& id) {
   switch (pool_.cancel(kJobWork, id)) {
     case Cancelled::waiting:
       set_status(id, JobStatus::cancelled);
+      note(id, "info", "cancelled before it started");
       pool_.left(kJobWork, id);
       return true;
     case Cancelled::stopped:
@@ -210,9 +222,11 @@ std::optional<std::string> JobService::train(const std::string& id, const RunCon
   try {
     TrainingRun run = restore(id, store_.load(id), *plugins_);
     set_status(id, JobStatus::running);
-    StoreObserver observer(store_, weights_, [&](int iteration) {
+    note(id, "info", run.iteration() ? printf_text("training from iteration %d", run.iteration() + 1) : "training");
+    StoreObserver observer(store_, weights_, [&](const IterationRecord& record, double seconds) {
       if (events_.iteration)
-        for (const nlohmann::json& point : store_.curve(id, iteration)) events_.iteration(id, point);
+        for (const nlohmann::json& point : store_.curve(id, record.iteration)) events_.iteration(id, point);
+      note(id, record.failures ? "warn" : "info", iteration_line(record, run.job().iterations, seconds), !record.failures);
       announce(id);
     });
     const bool finished = run_training(run, *executor_, observer, &control.stop);
@@ -221,14 +235,14 @@ std::optional<std::string> JobService::train(const std::string& id, const RunCon
     // Final files first, so that a job marked done or cancelled always has them complete.
     if (run.iteration() > 0) weights_.write_now(run);
     set_status(id, finished ? JobStatus::done : JobStatus::cancelled);
-    spdlog::info("job {}: {} after {} iterations", id, finished ? "done" : "cancelled", run.iteration());
+    note(id, "info", printf_text("%s after %d iterations", finished ? "done" : "cancelled", run.iteration()));
   } catch (const StorageFull& e) {
     executor_->forget(id);
-    spdlog::warn("job {}: paused, no room to store: {}", id, e.what());
+    note(id, "warn", std::string("paused, no room to store: ") + e.what());
     return pause_reason(e.what());  // stays unfinished in the database: a retry or a restart resumes it
   } catch (const std::exception& e) {
     executor_->forget(id);
-    spdlog::error("job {}: failed: {}", id, e.what());
+    note(id, "error", std::string("failed: ") + e.what());
     try {
       set_status(id, JobStatus::failed, without_server_folders(e.what(), options_.data_dir));
     } catch (const StorageFull& full) {

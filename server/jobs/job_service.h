@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "server/execution/executor.h"
+#include "server/jobs/job_check.h"
 #include "server/jobs/job_store.h"
 #include "server/jobs/runner_pool.h"
 #include "server/jobs/weight_files.h"
@@ -31,6 +32,8 @@ struct JobEvents {
   /// A committed iteration: one element of JobService::curve().
   std::function<void(const std::string& id, const nlohmann::json& point)> iteration;
   std::function<void(const std::string& id)> removed;
+  /// A line added to the job's log (JobService::log).
+  std::function<void(const std::string& id, const JobLogLine& line)> logged;
 };
 
 /// `message` without the data folder's path or LOCOMOD_HOME's (given or canonical): what the
@@ -59,6 +62,8 @@ class JobService {
   /// StorageFull when the database has no room for it.
   /// `origin`: the campaign step that submits it, shown with the job.
   std::string submit(const nlohmann::json& job_file, const std::string& id = "", const JobOrigin& origin = {});
+  /// What submit() would find wrong with the file, every field in one pass, without storing it.
+  JobCheck check(const nlohmann::json& job_file) const;
   std::vector<JobSummary> list();
   /// The page of jobs `q` asks for (job_list_schema).
   ListPage<JobSummary> list(const ListQuery& q);
@@ -67,6 +72,9 @@ class JobService {
   bool annotate(const std::string& id, const JobNotes& change);
   std::optional<JobSummary> get(const std::string& id);
   nlohmann::json curve(const std::string& id) { return store_.curve(id); }
+  /// What the server said about the job (submitted, started, each iteration, why it ended),
+  /// its last kJobLogLines lines, oldest first.
+  std::vector<JobLogLine> log(const std::string& id) { return store_.log_lines(id); }
   /// The stored job: {"job": the resolved job, "submitted": the job file}, if there is one.
   std::optional<nlohmann::json> definition(const std::string& id);
   /// The file of a weight set (latest, best_mean, best_max) once the job has one; throws
@@ -92,6 +100,10 @@ class JobService {
   std::optional<std::string> train(const std::string& id, const RunControl& control);
   /// The reason shown while the job waits for room to store its progress.
   std::string pause_reason(const std::string& why) const;
+  /// Says `text` about the job in the server's log (spdlog, at `level`: info, warn or error; at
+  /// debug when `routine`, as each iteration is) and in the job's own, and tells events_.logged.
+  /// Never throws: a line that finds no room to be stored is only in the server's log.
+  void note(const std::string& id, const std::string& level, const std::string& text, bool routine = false);
   /// Tells events_.changed the job's summary, if it still exists.
   void announce(const std::string& id);
   void set_status(const std::string& id, JobStatus status, const std::string& error = "");

@@ -35,7 +35,7 @@ void check_own_database(SqliteDb& db, bool existed) {
     mark = id.integer(0);
     SqliteStatement others(db,
                            "SELECT group_concat(name, ', ') FROM sqlite_master WHERE type = 'table' AND name NOT IN "
-                           "('jobs', 'iterations', 'rollouts', 'job_tags', 'evals', 'eval_rollouts', 'campaigns')");
+                           "('jobs', 'iterations', 'rollouts', 'job_tags', 'job_log', 'evals', 'eval_rollouts', 'campaigns')");
     others.step();
     if (id.integer(0) != kApplicationId && (id.integer(0) != 0 || !others.is_null(0)))
       throw std::runtime_error(db.path() + ": another program's database (application_id " +
@@ -93,6 +93,14 @@ CREATE TABLE IF NOT EXISTS job_tags (
   job TEXT NOT NULL REFERENCES jobs(id) ON DELETE CASCADE,
   tag TEXT NOT NULL,
   PRIMARY KEY (job, tag));
+-- What the server said about a job, its last kJobLogLines lines (n counts from 1).
+CREATE TABLE IF NOT EXISTS job_log (
+  job TEXT NOT NULL REFERENCES jobs(id) ON DELETE CASCADE,
+  n INTEGER NOT NULL,
+  time REAL NOT NULL,
+  level TEXT NOT NULL,
+  text TEXT NOT NULL,
+  PRIMARY KEY (job, n));
 )";
 
 /// The columns a database made before notes, tags and campaigns lacks, added as it opens.
@@ -288,6 +296,29 @@ void JobStore::commit_iteration(const RunProgress& run, const IterationRecord& r
     ro.reset();
   }
   tx.commit();
+}
+
+void JobStore::log(const std::string& id, const JobLogLine& line) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  SqliteTransaction tx(db_);
+  SqliteStatement add(db_,
+                      "INSERT INTO job_log (job, n, time, level, text) SELECT id, (SELECT coalesce(max(n), 0) + 1 FROM "
+                      "job_log WHERE job = ?1), ?2, ?3, ?4 FROM jobs WHERE id = ?1");
+  add.bind(1, id).bind(2, line.time).bind(3, line.level).bind(4, line.text);
+  add.run();
+  SqliteStatement old(db_, "DELETE FROM job_log WHERE job = ?1 AND n <= (SELECT max(n) FROM job_log WHERE job = ?1) - ?2");
+  old.bind(1, id).bind(2, int64_t(kJobLogLines));
+  old.run();
+  tx.commit();
+}
+
+std::vector<JobLogLine> JobStore::log_lines(const std::string& id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  SqliteStatement s(db_, "SELECT time, level, text FROM job_log WHERE job = ? ORDER BY n");
+  s.bind(1, id);
+  std::vector<JobLogLine> out;
+  while (s.step()) out.push_back({s.real(0), s.text(1), s.text(2)});
+  return out;
 }
 
 nlohmann::json JobStore::curve(const std::string& id, int first_iteration) {

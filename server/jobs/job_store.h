@@ -48,6 +48,12 @@ struct JobNotes {
   std::optional<std::vector<std::string>> tags;
 };
 
+/// One line of a job's log: when (Unix seconds), how grave ("info", "warn" or "error"), what.
+struct JobLogLine {
+  double time = 0;
+  std::string level, text;
+};
+
 /// Where a job came from, when a campaign submitted it.
 struct JobOrigin {
   std::string campaign, step;
@@ -85,11 +91,20 @@ class JobStore : public StoreTable<JobSummary> {
   /// Replaces the job's notes and/or tags in one transaction; false when there is no such job.
   bool annotate(const std::string& id, const JobNotes& change);
 
+  /// Appends a line to the job's log and drops what is older than its last kJobLogLines; a job
+  /// that is gone gets none.
+  void log(const std::string& id, const JobLogLine& line);
+  /// The job's log, oldest first (empty for no such job).
+  std::vector<JobLogLine> log_lines(const std::string& id);
+
   /// The learning curve: one object per committed iteration from `first_iteration` on, in order.
   nlohmann::json curve(const std::string& id, int first_iteration = 0);
   /// The rollouts of one iteration (reward, terms, failure), in rollout order.
   nlohmann::json rollouts(const std::string& id, int iteration);
 };
+
+/// How many lines of its log a job keeps: a line per iteration, the last ones matter.
+constexpr int kJobLogLines = 500;
 
 /// What GET /jobs filters (state, behaviour, robot, tag, campaign), sorts and searches by.
 const ListSchema& job_list_schema();

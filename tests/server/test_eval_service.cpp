@@ -239,6 +239,12 @@ TEST_CASE("a plan names server jobs: job:<id> weights and curves, and evaluate t
   const nlohmann::json b = nlohmann::json::parse(report_of(data, *evaluated));
   CHECK(a["controllers"][0]["path"] == "job:" + job);
   CHECK(b["controllers"][0]["replace"] == nlohmann::json::array({"job:" + job}));
+  // Whose weights ran, by the job's id and name, for the report's controller table.
+  const std::string name = jobs.get(job)->name;
+  CHECK(a["controllers"][0]["jobs"] == nlohmann::json::parse(R"([{"id": ")" + job + R"(", "name": ")" + name +
+                                                             R"(", "as": "controller"}])"));
+  CHECK(b["controllers"][0]["jobs"] == nlohmann::json::parse(R"([{"id": ")" + job + R"(", "name": ")" + name +
+                                                             R"(", "as": "replace"}])"));
   CHECK(a["rollouts"][0]["metrics"] == b["rollouts"][0]["metrics"]);  // the same weights ran
   REQUIRE(a["learning"].size() == 1);
   CHECK(a["learning"][0]["runs"][0]["folder"] == "job:" + job);

@@ -71,3 +71,16 @@ TEST_CASE("report.json lists the recorded rollouts and their files") {
   CHECK(j["recordings"][0]["file"] == "recordings/a-plate_height_0.05-with-2.json");
   CHECK(j["recordings"][1]["replay"] == "recordings/a-plate_height_0.05-without-2.html");
 }
+
+TEST_CASE("report.json names the jobs whose weights a controller ran, as file or replacement, and no others") {
+  EvalPlan plan = two_case_plan();
+  plan.controller = {"with", "job:job-00000000000000a1", {}, {"weights/morf/obstacle.json", "job:job-00000000000000b2"}};
+  const WeightJobs jobs = {{"job:job-00000000000000a1", {{"id", "job-00000000000000a1"}, {"name", "base run"}}},
+                           {"job:job-00000000000000b2", {{"id", "job-00000000000000b2"}, {"name", ""}}}};
+  const nlohmann::json j = report_json(plan, {}, {}, {}, jobs);
+  CHECK(j["controllers"][0]["jobs"] == nlohmann::json::parse(R"([
+    {"id": "job-00000000000000a1", "name": "base run", "as": "controller"},
+    {"id": "job-00000000000000b2", "name": "", "as": "replace"}])"));
+  CHECK_FALSE(j["controllers"][1].contains("jobs"));  // the baseline's file is no job
+  CHECK_FALSE(report_json(plan, {}, {}, {})["controllers"][0].contains("jobs"));  // `locomod eval` knows no jobs
+}

@@ -91,3 +91,34 @@ TEST_CASE("job routes: PATCH /jobs/{id} sets notes and tags, GET /jobs?tag= find
         "no job 'job-ffffffffffffffff'");
   CHECK(f.answer(f.client.Patch("/jobs", R"({"notes": "x"})", "application/json"), 405)["error"] == "method not allowed");
 }
+
+TEST_CASE("job routes: GET /jobs/{id}/log answers the job's log lines, a 404 for no such job", "[job_routes]") {
+  Fixture f;
+  const std::string id = f.submit("logged", 1);
+  REQUIRE(test::eventually([&] { return f.answer(f.client.Get("/jobs/" + id), 200)["state"] == "done"; }));
+  const nlohmann::json log = f.answer(f.client.Get("/jobs/" + id + "/log"), 200);
+  CHECK(log["id"] == id);
+  REQUIRE(log["lines"].size() == 5);  // submitted, training, 2 iterations, done
+  CHECK(log["lines"][0]["text"].get<std::string>().rfind("submitted: base on ", 0) == 0);
+  CHECK(log["lines"][4]["text"] == "done after 2 iterations");
+  CHECK(log["lines"][4]["level"] == "info");
+  CHECK(log["lines"][4]["time"].get<double>() >= log["lines"][0]["time"].get<double>());
+  CHECK(f.answer(f.client.Get("/jobs/job-0123456789abcdef/log"), 404)["error"].get<std::string>().find("job-0123456789abcdef") !=
+        std::string::npos);
+}
+
+TEST_CASE("job routes: POST /jobs/check answers every problem of a file and stores nothing", "[job_routes]") {
+  Fixture f;
+  const nlohmann::json bad = f.answer(f.client.Post("/jobs/check", R"({"behaviour": "base", "rollouts": 0, "scene": "nowhere"})",
+                                                    "application/json"), 200);
+  CHECK(bad["ok"] == false);
+  REQUIRE(bad["problems"].size() == 2);
+  CHECK(bad["problems"][0].get<std::string>().rfind("field 'rollouts'", 0) == 0);
+  CHECK(bad["problems"][1].get<std::string>().rfind("field 'scene'", 0) == 0);
+  CHECK(bad["unchecked"].empty());
+  const nlohmann::json good = f.answer(f.client.Post("/jobs/check", R"({"behaviour": "base", "iterations": 2})",
+                                                     "application/json"), 200);
+  CHECK(good == nlohmann::json::parse(R"({"ok": true, "problems": [], "unchecked": []})"));
+  CHECK(f.answer(f.client.Post("/jobs/check", "[1,", "application/json"), 400).contains("error"));
+  CHECK(f.answer(f.client.Get("/jobs"), 200)["total"] == 0);
+}

@@ -68,6 +68,38 @@ TEST_CASE("job service: an invalid job is refused with every problem and stores 
   CHECK(service.list().empty());
 }
 
+TEST_CASE("job service: a job file is checked in one pass - an unknown scene is named beside the other problems",
+          "[job_service]") {
+  test::TempDir dir("service");
+  JobService service(options(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>());
+  const nlohmann::json bad = nlohmann::json::parse(
+      R"({"behaviour": "base", "iterations": -1, "scene": "no_such_scene", "scene_params": {"x": 1}})");
+  const JobCheck checked = service.check(bad);
+  CHECK_FALSE(checked.job);
+  REQUIRE(checked.problems.size() == 2);
+  CHECK_THAT(checked.problems[0], Catch::StartsWith("field 'iterations'"));
+  CHECK_THAT(checked.problems[1], Catch::StartsWith("field 'scene'") && Catch::Contains("no_such_scene"));
+  CHECK(checked.unchecked == std::vector<std::string>{"scene_params"});  // checked against the scene once the rest is right
+  try {
+    service.submit(bad);
+    FAIL("accepted an invalid job");
+  } catch (const JobError& e) {
+    CHECK(e.problems() == checked.problems);  // submit says the same
+  }
+  // A known scene with the other fields wrong is no problem; the right file has none at all.
+  nlohmann::json known = bad;
+  known["scene"] = "obstacle";
+  known.erase("scene_params");
+  CHECK(service.check(known).problems.size() == 1);
+  CHECK(service.check(known).unchecked.empty());
+  known["iterations"] = 2;
+  const JobCheck good = service.check(known);
+  CHECK(good.problems.empty());
+  REQUIRE(good.job);
+  CHECK(good.job->scene == "obstacle");
+  CHECK(service.list().empty());  // checking stores nothing
+}
+
 TEST_CASE("job service: a job that cannot run is refused at submission, and answers show no server paths", "[job_service]") {
   namespace fs = std::filesystem;
   test::TempDir dir("service");
@@ -213,6 +245,36 @@ TEST_CASE("job service: its events tell every change - submitted, running, each 
   CHECK(nlohmann::json(points) == curve);
   REQUIRE(points.size() == 8);
   CHECK(removed == std::vector<std::string>{id});
+}
+
+TEST_CASE("job service: a job's log says it was submitted, started, each iteration and how it ended, as events too",
+          "[job_service]") {
+  test::TempDir dir("service");
+  std::mutex mutex;
+  std::vector<std::string> told;
+  JobEvents events;
+  events.logged = [&](const std::string& id, const JobLogLine& line) {
+    std::lock_guard<std::mutex> lock(mutex);
+    told.push_back(id + " " + line.text);
+  };
+  JobService service(options(dir.path()), test::plugins(), std::make_shared<test::FakeExecutor>(), events);
+  const std::string id = service.submit(kJob);
+  REQUIRE(reaches(service, id, JobStatus::done));
+  REQUIRE(test::eventually([&] { return service.log(id).size() == 11; }));  // submitted, training, 8 iterations, done
+  const std::vector<JobLogLine> log = service.log(id);
+  CHECK(log[0].text.rfind("submitted: base on morf, 8 iterations of ", 0) == 0);
+  CHECK(log[1].text == "training");
+  CHECK(log[2].text.rfind("iteration 1/8: reward mean ", 0) == 0);
+  CHECK(log[9].text.rfind("iteration 8/8: ", 0) == 0);
+  CHECK(log[10].text == "done after 8 iterations");
+  for (const JobLogLine& line : log) {
+    CHECK(line.level == "info");
+    CHECK(line.time > 0);
+  }
+  std::lock_guard<std::mutex> lock(mutex);
+  REQUIRE(told.size() == log.size());
+  CHECK(told.back() == id + " done after 8 iterations");
+  CHECK(service.log("job-0123456789abcdef").empty());
 }
 
 TEST_CASE("job service: a job's definition is its resolved job and the file as submitted", "[job_service]") {

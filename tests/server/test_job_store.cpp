@@ -274,3 +274,30 @@ TEST_CASE("job store: a database from before notes, tags and campaigns gets thei
   CHECK(j->tags == std::vector<std::string>{"old"});
   CHECK(j->campaign.empty());
 }
+
+TEST_CASE("job store: a job's log keeps its last lines in order, none for a job that is gone, and goes with the job",
+          "[job_store]") {
+  test::TempDir dir("store");
+  const std::string path = dir.path() + "/locomod.db";
+  {
+    JobStore store(path);
+    store.create("a", tiny_job(), {});
+    store.create("b", tiny_job(), {});
+    for (int i = 0; i < kJobLogLines + 3; ++i) store.log("a", {double(i), "info", "line " + std::to_string(i)});
+    store.log("b", {1.5, "error", "failed: it broke"});
+    store.log("gone", {2, "info", "no job"});
+  }
+  JobStore store(path);  // reopened: the lines were on disk
+  const std::vector<JobLogLine> a = store.log_lines("a");
+  REQUIRE(a.size() == size_t(kJobLogLines));
+  CHECK(a.front().text == "line 3");
+  CHECK(a.back().text == "line " + std::to_string(kJobLogLines + 2));
+  CHECK(a.back().time == double(kJobLogLines + 2));
+  REQUIRE(store.log_lines("b").size() == 1);
+  CHECK(store.log_lines("b")[0].level == "error");
+  CHECK(store.log_lines("gone").empty());
+  REQUIRE(store.remove("a"));
+  CHECK(store.log_lines("a").empty());
+  store.create("a", tiny_job(), {});  // the same id again starts a log of its own
+  CHECK(store.log_lines("a").empty());
+}
