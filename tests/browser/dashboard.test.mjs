@@ -1,7 +1,8 @@
 // The dashboard of `locomod serve`, used as a person would: a real server with a token and a
 // real (small) training job, the page in headless chromium. Checks that the page asks for the
 // token, lists the running job, its curve gains points without a reload, two jobs overlay in
-// one plot, a bad job file shows each problem beside its field, cancel works, and that nothing
+// one plot, a bad job file shows each problem beside its field (checked by the server as it is
+// edited: an unknown scene is never "ok"), cancel works, and that nothing
 // is fetched from anywhere but the server. LOCOMOD_DASHBOARD_SCREENSHOT=<file.png> also saves
 // the picture used in docs/server.md.
 import { mkdtempSync, rmSync } from 'node:fs';
@@ -135,6 +136,36 @@ try {
     }
     check(await page.textContent('#submit-fields tr[data-field="behaviour"]:not(.bad) td:last-child') === 'ok',
           'a good field is not marked');
+
+    // The form is checked by the server as it is edited (POST /jobs/check): a field reads "ok"
+    // only once the server has checked that text, and an unknown scene is named beside the other
+    // problems, never "ok", not even after they are fixed.
+    await page.evaluate(() => {
+      window.sceneVerdicts = [];
+      new MutationObserver(() => {
+        const cell = document.querySelector('#submit-fields tr[data-field="scene"] td:last-child');
+        const v = cell && cell.textContent;
+        if (v && window.sceneVerdicts[window.sceneVerdicts.length - 1] !== v) window.sceneVerdicts.push(v);
+      }).observe(document.getElementById('submit-fields'), { childList: true, subtree: true, characterData: true });
+    });
+    const verdict = (field) => page.getAttribute(`#submit-fields tr[data-field="${field}"]`, 'data-verdict').catch(() => null);
+    await page.fill('#job-text', JSON.stringify({ behaviour: 'base', iterations: -3, scene: 'no_such_scene' }));
+    await until('both problems shown', async () => (await verdict('scene')) === 'bad' && (await verdict('iterations')) === 'bad', 10);
+    check((await page.textContent('#submit-fields tr[data-field="scene"] td.problem')).includes('no_such_scene'),
+          'an unknown scene is named beside the other field\'s problem, before any submit');
+    await page.fill('#job-text', JSON.stringify({ behaviour: 'base', iterations: 3, scene: 'no_such_scene' }));
+    await until('the fixed field ok', async () => (await verdict('iterations')) === 'ok', 10);
+    check(await verdict('scene') === 'bad', 'with the other field fixed the scene is still the problem');
+    await page.click('#submit-job');
+    await page.waitForFunction(() => document.getElementById('submit-message').textContent.includes('invalid job'));
+    await until('the refused file checked', async () => (await verdict('scene')) === 'bad', 10);
+    const seen = await page.evaluate(() => window.sceneVerdicts);
+    check(seen.length > 0 && !seen.includes('ok'), `the unknown scene was never shown "ok" (${seen.join(' → ')})`);
+    await page.fill('#job-text', JSON.stringify({ behaviour: 'base', iterations: 3, scene: 'obstacle' }));
+    await until('a known scene checked', async () => (await verdict('scene')) === 'ok', 10);
+    const known = await page.evaluate(() => window.sceneVerdicts);
+    check(known[known.length - 2] === 'checking…', `a known scene reads "ok" once the server checked it (${known.slice(-2).join(' → ')})`);
+    await page.fill('#job-text', '');
 
     // Cancel from the job's panel.
     await page.click(`${row} td:nth-child(2)`);

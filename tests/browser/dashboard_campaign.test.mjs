@@ -1,6 +1,6 @@
 // The dashboard's campaign graph with a real campaign: `locomod serve` runs a campaign of two
 // short jobs, the second starting from the first one's weights, and the page must draw both
-// steps and follow their states to done without a reload, and mark the two jobs in the job list
+// steps and follow their states (and a job step's iterations) to done without a reload, and mark the two jobs in the job list
 // as the campaign's; then deletes it from the page. Skipped on a server without campaigns (POST /campaigns answering 404).
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -40,13 +40,15 @@ try {
     check(await page.$$eval('#campaign-graph .node', (n) => n.length) === 2 &&
           await page.$$eval('#campaign-graph .edge', (e) => e.length) === 1, 'the graph has both steps and the arrow between them');
     // States seen on the graph over time, per step, in order.
-    const seen = { first: [], second: [] };
+    const seen = { first: [], second: [] }, progress = [];
     const end = Date.now() + 45000;
     while (Date.now() < end) {
       for (const id of ['first', 'second']) {
         const s = await page.$eval(node(id), (g) => g.dataset.state).catch(() => null);
         if (s && seen[id][seen[id].length - 1] !== s) seen[id].push(s);
       }
+      const p = await page.$eval(node('first'), (g) => g.dataset.progress || '').catch(() => '');
+      if (p && progress[progress.length - 1] !== p) progress.push(p);
       if (seen.second[seen.second.length - 1] === 'done') break;
       await page.waitForTimeout(100);
     }
@@ -54,6 +56,9 @@ try {
           `the first step is shown running, then done (${seen.first.join(' → ')})`);
     check(['waiting', 'queued'].includes(seen.second[0]) && seen.second[seen.second.length - 1] === 'done',
           `the second step waits for the first, then is done (${seen.second.join(' → ')})`);
+    const between = progress.filter((p) => /^\d+\/40$/.test(p) && Number(p.split('/')[0]) > 0 && Number(p.split('/')[0]) < 40);
+    check(between.length > 0 && progress[progress.length - 1] === '40/40',
+          `the first step's node shows its progress as it trains (${progress.slice(0, 3).join(', ')} … ${progress[progress.length - 1]})`);
     await page.waitForFunction(() => document.querySelector('#campaign-graph h3').textContent === 'dashboard chain — done',
                                null, { timeout: 10000 });
     check(true, 'the campaign is shown done');

@@ -61,6 +61,8 @@ try {
     moved.steps[3].state = 'running';
     let streams = 0, thirdStream = null;
     await context.route(`${base}/events`, (route) => {
+      // As the server does: no stream without the token.
+      if (route.request().headers().authorization !== `Bearer ${token}`) return route.fulfill({ status: 401, body: '{"error": "token"}' });
       ++streams;
       if (streams === 1) return answer(route, ': test\n\n', 'text/event-stream');
       if (streams === 2) return answer(route, `: test\n\nevent: campaign\ndata: ${JSON.stringify(moved)}\n\n`, 'text/event-stream');

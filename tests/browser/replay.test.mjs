@@ -124,6 +124,13 @@ await withBrowser(async (browser) => {
     await page.mouse.up();
     check(Math.abs((await shownTime(page)) - 0.9 * maxT) < 0.05, `a drag seeks to where it ends (${await shownTime(page)} s)`);
     check(Math.abs(cursorAt(await pixels(page, plotArea)) - 0.9) < 0.01, 'and the cursor line went with it');
+    // The time is in the address: the same link opened anew shows the same moment.
+    await page.waitForFunction((t) => location.hash === '#t=' + t, (await shownTime(page)).toFixed(2));
+    const linked = await browser.newPage({ viewport: { width: 1100, height: 900 } });
+    await linked.goto(page.url());
+    check(Math.abs((await shownTime(linked)) - (await shownTime(page))) < 0.02,
+          `the replay's time is in its URL (${page.url().split('#')[1]}) and a link opens there`);
+    await linked.close();
     await page.selectOption('#plots select', '2');
     check(Math.abs(cursorAt(await pixels(page, plotArea)) - 0.9) < 0.01, "another leg's plots show the cursor where it was");
 

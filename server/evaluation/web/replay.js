@@ -27,6 +27,17 @@
     clock.textContent = f.t.toFixed(2) + ' s / ' + frames[last].t.toFixed(2) + ' s';
     cursor.show(f.t);
     if (view) view.pose(f);
+    writeTime();
+  }
+  // The time shown is in the address ("#t=12.50", read as the page opens), so that a copied link
+  // opens at that moment; written at most every 0.25 s while it plays, and where it stops.
+  let timeTimer = null;
+  function writeTime() {
+    if (timeTimer) return;
+    timeTimer = setTimeout(() => {
+      timeTimer = null;
+      history.replaceState(null, '', '#t=' + frames[Math.floor(at)].t.toFixed(2));
+    }, 250);
   }
   function tick(wall) {
     if (!playing) return;

@@ -48,8 +48,15 @@
   // Header: what ran.
   root.appendChild(el('p', { class: 'muted', text:
     'plan ' + report.plan.path + ', robot ' + report.plan.robot + ', ' + report.rollouts.length + ' rollouts' }));
-  root.appendChild(table(['controller', 'file', 'extra modules'], report.controllers.map(
-    (c) => [c.label, c.path, c.modules.length ? c.modules.join(', ') : '–'])));
+  // Whose weights ran: a job of the server that ran the evaluation, by name, id and a link to it
+  // in the dashboard (this page may be a blob: of that server's, whose origin the link needs).
+  const server = location.protocol === 'blob:' ? new URL(location.href.slice(5)).origin : '';
+  const weightsOf = (c) => (c.jobs || []).length ? el('span', {}, c.jobs.flatMap((j, i) => (i ? [', '] : []).concat([
+    (j.as === 'replace' ? 'replaced by ' : '') + 'job ' + (j.name ? j.name + ' ' : ''),
+    el('a', { href: server + '/#job=' + j.id, target: '_blank', 'data-job': j.id, text: j.id })]))) : '–';
+  const fromJobs = report.controllers.some((c) => (c.jobs || []).length);
+  root.appendChild(table(['controller', 'file', 'extra modules'].concat(fromJobs ? ['weights of'] : []), report.controllers.map(
+    (c) => [c.label, c.path, c.modules.length ? c.modules.join(', ') : '–'].concat(fromJobs ? [weightsOf(c)] : []))));
 
   // Per case: summary table with success bars.
   root.appendChild(el('h2', { text: 'Cases' }));

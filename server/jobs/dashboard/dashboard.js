@@ -17,11 +17,13 @@
     curves: new Map(),    // id -> Map iteration -> point, for jobs whose curve was loaded
     definitions: new Map(),  // id -> the resolved job (GET /jobs/{id}/job), once fetched
     submitted: new Map(),    // id -> the job file as submitted
+    log: null,            // the selected job's log: { id, lines, seen: Set of time|text }
     selected: null,       // job id shown in the job section
     compared: new Set(),  // job ids overlaid in the compare plot
     campaigns: null,      // Map id -> campaign (GET /campaigns/{id}), null without the route
     campaignList: [],
     campaign: null,       // id of the campaign drawn
+    stepJobs: new Map(),  // id -> { iteration, iterations } of the drawn campaign's jobs
     evals: null,          // Map id -> eval, null without the route
     workers: null,
   };
@@ -45,20 +47,43 @@
     $('failure').textContent = what + ': ' + (e && e.message ? e.message : e);
   }
 
-  // ---- Rendering, at most a few times a second however fast events come ----
+  // ---- Rendering: only the parts that changed (render('job') after the selected job's curve
+  // came), the list in a task of its own before the plots, so that its rows show while the
+  // curves are drawn; what events change at most every 100 ms however fast they come ----
 
-  let renderTimer = null;
-  function render() {
-    if (renderTimer) return;
+  const parts = { jobs: () => renderJobs(), campaigns: () => renderCampaigns(), evals: () => renderEvals(),
+    job: () => renderJob(), compare: () => renderCompare() };
+  const plotted = ['job', 'compare'];
+  const dirty = new Set();
+  let renderTimer = null, renderAt = Infinity, lastRender = -Infinity;
+  /// Renders `what` (every part without) in the next task.
+  function render(...what) { schedule(what, 0); }
+  /// Renders what an event changed: not sooner than 100 ms after the last render.
+  function renderLive(...what) { schedule(what, Math.max(0, lastRender + 100 - performance.now())); }
+  function schedule(what, delay) {
+    (what.length ? what : Object.keys(parts)).forEach((p) => dirty.add(p));
+    const at = performance.now() + delay;
+    if (renderTimer !== null && renderAt <= at) return;
+    clearTimeout(renderTimer);
+    renderAt = at;
     renderTimer = setTimeout(() => {
       renderTimer = null;
+      renderAt = Infinity;
+      lastRender = performance.now();
+      const now = Object.keys(parts).filter((p) => dirty.has(p));
+      dirty.clear();
       saveView();
-      renderJobs();
-      renderJob();
-      renderCompare();
-      renderCampaigns();
-      renderEvals();
-    }, 100);
+      drawParts(now.filter((p) => !plotted.includes(p)));
+      const plots = now.filter((p) => plotted.includes(p));
+      if (plots.length) setTimeout(() => drawParts(plots), 0);
+    }, delay);
+  }
+  /// A part that throws does not keep the others from being drawn; its error is still thrown
+  /// (the page's error, for its tests), after them.
+  function drawParts(names) {
+    names.forEach((p) => {
+      try { parts[p](); } catch (e) { setTimeout(() => { throw e; }, 0); }
+    });
   }
 
   // Rows stay in place and only their cells change, so that a click or a tick in progress is
@@ -73,16 +98,20 @@
     jobRows.set(id, r);
     return r;
   }
+  /// The campaign's name once the campaigns are loaded, its id until then ('' for none).
+  function campaignName(id) {
+    const c = id && state.campaignList.find((x) => x.id === id);
+    return c ? c.name : id;
+  }
   /// The name cell: the name, the campaign step that made the job, its tags.
   function nameCell(j) {
-    const parts = [j.name];
+    const shown = [j.name];
     if (j.campaign) {
-      const c = state.campaignList.find((x) => x.id === j.campaign);
-      parts.push(el('span', { class: 'campaign-step', title: 'campaign ' + j.campaign,
-        text: 'step ' + j.step + ' of ' + (c ? c.name : j.campaign) }));
+      shown.push(el('span', { class: 'campaign-step', title: 'campaign ' + j.campaign,
+        text: 'step ' + j.step + ' of ' + campaignName(j.campaign) }));
     }
-    (j.tags || []).forEach((t) => parts.push(el('span', { class: 'tag', text: t })));
-    return parts.length === 1 ? j.name : el('span', {}, parts);
+    (j.tags || []).forEach((t) => shown.push(el('span', { class: 'tag', text: t })));
+    return el('span', {}, shown);
   }
   function renderJobs() {
     const body = $('jobs').tBodies[0];
@@ -101,24 +130,26 @@
       r.row.classList.toggle('selected', j.id === state.selected);
       r.box.checked = state.compared.has(j.id);
       const share = j.iterations ? j.iteration / j.iterations : 0;
+      const progress = j.iteration + '/' + j.iterations;
+      // Cells of elements are made again only when what they show changed (keyed by it).
       const contents = [
-        [nameCell(j), 'text'],
+        [() => nameCell(j), 'text', JSON.stringify([j.name, campaignName(j.campaign), j.step, j.tags])],
         [j.id, 'text muted'],
-        [stateCell(j.state), 'text job-state'],
+        [() => stateCell(j.state), 'text job-state', j.state],
         [j.behaviour, 'text'],
         [j.robot || '–', 'text'],
-        [el('span', {}, [el('span', { class: 'bar-box' }, [el('span', { class: 'bar', style: 'width:' + Math.round(80 * share) + 'px' })]),
-          j.iteration + '/' + j.iterations]), ''],
+        [() => el('span', {}, [el('span', { class: 'bar-box' }, [el('span', { class: 'bar', style: 'width:' + Math.round(80 * share) + 'px' })]),
+          progress]), '', progress],
         [j.state === 'queued' ? 'queued' : duration(j.time_left_s), ''],
         [fmt(j.best_mean_reward), ''],
         [fmt(j.mean_reward), ''],
         [localTime(j.updated), 'text muted'],
       ];
-      contents.forEach(([c, cls], k) => {
+      contents.forEach(([c, cls, key], k) => {
         const td = r.cells[k];
-        td.className = cls;
+        if (td.className !== cls) td.className = cls;
         if (typeof c === 'string') { if (td.textContent !== c || td.children.length) td.textContent = c; }
-        else td.replaceChildren(c);
+        else if (td.dataset.key !== key) { td.replaceChildren(c()); td.dataset.key = key; }
       });
       if (body.children[i] !== r.row) body.insertBefore(r.row, body.children[i] || null);
     });
@@ -165,12 +196,48 @@
     const terms = termNames(points);
     plot('terms-plot', 'reward terms (mean over the rollouts)', 'term', terms, xs,
       terms.map((t) => LD.smooth(points.map((p) => (p.terms && p.terms[t] ? p.terms[t].mean : null)), w)));
+    renderLog();
     $('tags-shown').textContent = (j.tags || []).join(', ');
     $('curve-count').textContent = '(' + points.length + ' iterations so far)';
     const last = points.slice(-10).reverse();
     table($('curve-table'), ['iteration', 'mean', 'max', 'min', 'sigma', 'failures', 's'].concat(terms),
       last.map((p) => [p.iteration, fmt(p.mean), fmt(p.max), fmt(p.min), fmt(p.sigma, 3), p.failures, fmt(p.seconds, 3)]
         .concat(terms.map((t) => (p.terms && p.terms[t] ? fmt(p.terms[t].mean) : '–')))));
+  }
+
+  /// The selected job's log, its new lines appended (a line per iteration: not all drawn again).
+  function renderLog() {
+    const box = $('job-log'), log = state.log;
+    if (!log || log.id !== state.selected) { box.replaceChildren(); delete box.dataset.job; return; }
+    if (box.dataset.job !== log.id || log.redraw) { box.replaceChildren(); box.dataset.job = log.id; log.redraw = false; }
+    const atEnd = box.scrollTop + box.clientHeight >= box.scrollHeight - 4;
+    for (let i = box.childElementCount; i < log.lines.length; ++i) {
+      const l = log.lines[i];
+      box.appendChild(el('span', { class: 'log-' + l.level, text: new Date(l.time * 1000).toLocaleTimeString() + ' ' +
+        (l.level === 'info' ? '' : l.level + ': ') + l.text + '\n' }));
+    }
+    if (atEnd) box.scrollTop = box.scrollHeight;
+    $('log-count').textContent = '(' + log.lines.length + ' lines' + (log.lines.length >= 500 ? ', the last ones' : '') + ')';
+  }
+  function addLogLines(id, lines) {
+    if (!state.log || state.log.id !== id) return;
+    const log = state.log, last = log.lines.length ? log.lines[log.lines.length - 1].time : -Infinity;
+    lines.forEach((l) => {
+      const key = l.time + '|' + l.text;  // the same line from the snapshot and an event is one
+      if (log.seen.has(key)) return;
+      log.seen.add(key);
+      log.lines.push(l);
+      // A line older than the last drawn (a snapshot after events) puts every line in its place again.
+      if (l.time < last) log.redraw = true;
+    });
+    if (log.redraw) log.lines.sort((a, b) => a.time - b.time);
+    if (log.lines.length > 500) { log.lines.splice(0, log.lines.length - 500); log.redraw = true; }
+  }
+  /// GET /jobs/{id}/log, merged with the lines events brought meanwhile.
+  async function loadLog(id) {
+    if (!state.log || state.log.id !== id) state.log = { id: id, lines: [], seen: new Set() };
+    const r = await json('/jobs/' + id + '/log');
+    if (r.ok) addLogLines(id, r.body.lines);
   }
 
   function renderCompare() {
@@ -196,6 +263,7 @@
     });
     const labels = ids.map((id) => state.jobs.get(id).name + ' ' + id.slice(0, 6));
     plot('compare-plot', metric + ' per iteration', metric, labels, xs, ys);
+    renderGroups(ids, metric, value, xs);
     LD.parameterTable($('params-table'), labels, ids.map((id) => state.definitions.get(id) || null), $('params-differ').checked);
     table($('compare-table'), ['job', 'state', 'iterations', 'best mean', 'last ' + metric],
       ids.map((id) => {
@@ -204,8 +272,38 @@
           pts.length ? fmt(value(pts[pts.length - 1])) : '–'];
       }));
   }
-  $('compare-metric').addEventListener('change', render);
-  $('params-differ').addEventListener('change', render);
+  $('compare-metric').addEventListener('change', () => render('compare'));
+  $('scatter-field').addEventListener('change', () => { state.view.scatter = $('scatter-field').value; render('compare'); });
+  $('params-differ').addEventListener('change', () => render('compare'));
+
+  /// The compared jobs grouped by the ticked fields of their definitions (those that differ,
+  /// short ones), each group's mean +- SD of `metric`; and the scatter of the field picked
+  /// against their best mean rewards.
+  function renderGroups(ids, metric, value, xs) {
+    const defs = ids.map((id) => state.definitions.get(id) || null);
+    const differing = LD.parameterRows(defs).filter((r) => r.differ && r.values.every((v) => v.length <= 60)).map((r) => r.field);
+    LD.groupFields($('group-fields'), differing, state.view.group, (fields) => { state.view.group = fields; render('compare'); });
+    const fields = state.view.group.filter((f) => differing.includes(f));
+    $('group-plot').hidden = !fields.length;
+    if (fields.length) {
+      const groups = LD.groupJobs(ids, defs, fields).map((g) => {
+        const rows = g.ids.map((id) => {
+          const byIteration = new Map(curvePoints(id).map((p) => [p.iteration, value(p)]));
+          return xs.map((x) => (byIteration.has(x) ? byIteration.get(x) : null));
+        });
+        return Object.assign(g, LD.meanSd(rows, xs.length));
+      });
+      LD.bandPlot($('group-plot'), metric + ' per iteration, mean ± SD by ' + fields.join(', '), metric, groups, xs);
+    }
+    const flat = defs.map((d) => (d ? LD.flatDefinition(d) : {}));
+    const numeric = differing.filter((f) => flat.every((d) => f in d && isFinite(Number(d[f]))));
+    LD.setOptions('scatter-field', numeric.map((f) => ({ value: f, text: f })));
+    $('scatter-field').value = numeric.includes(state.view.scatter) ? state.view.scatter : '';
+    const field = $('scatter-field').value;
+    $('scatter-plot').hidden = !field;
+    if (field) LD.scatterPlot($('scatter-plot'), field, ids.map((id, i) => ({ x: Number(flat[i][field]), y: state.jobs.get(id).best_mean_reward }))
+      .filter((p) => p.y !== null && p.y !== undefined));
+  }
 
   /// The job's stored definition ({job, submitted}), fetched once: it does not change.
   async function loadDefinition(id) {
@@ -231,16 +329,26 @@
     const box = $('campaign-graph');
     if (!c || !c.steps) { box.replaceChildren(); return; }
     box.replaceChildren(el('h3', { text: c.name + ' — ' + c.state }),
-      LD.campaignGraph(c, (step) => (step.job ? select(step.job) : openReport(step.eval, 'html'))));
+      LD.campaignGraph(c, (step) => (step.job ? select(step.job) : openReport(step.eval, 'html')), (id) => state.stepJobs.get(id)));
   }
 
+  /// Draws the campaign, its job steps with their progress (its jobs by the list's campaign
+  /// filter; their events keep it up to date).
   async function showCampaign(id) {
+    if (state.campaign !== id) state.stepJobs = new Map();
     state.campaign = id;
     try {
-      const r = await json('/campaigns/' + id);
+      const [r, jobs] = await Promise.all([json('/campaigns/' + id), json('/jobs?campaign=' + encodeURIComponent(id) + '&limit=1000')]);
       if (r.ok) state.campaigns.set(id, r.body);
+      if (jobs.ok && state.campaign === id) jobs.body.jobs.forEach(stepProgress);
     } catch (e) { fail('campaign ' + id, e); }
     render();
+  }
+  /// A job of the drawn campaign: its progress for the graph.
+  function stepProgress(j) {
+    if (j.campaign !== state.campaign) return false;
+    state.stepJobs.set(j.id, { iteration: j.iteration, iterations: j.iterations });
+    return true;
   }
 
   // ---- Evaluations and their reports (fetched with the token, opened from memory) ----
@@ -308,13 +416,15 @@
     $('resolved-job').textContent = $('submitted-job').textContent = '…';
     render();
     try {
+      // The curve first, alone: what is in view. The definition and the log are in closed boxes.
       await loadCurve(id);
-      const job = await loadDefinition(id);
+      if (state.selected === id) render('job');
+      const [job] = await Promise.all([loadDefinition(id), loadLog(id)]);
       if (state.selected !== id) return;
       $('resolved-job').textContent = job ? JSON.stringify(job, null, 2) : 'no definition';
       $('submitted-job').textContent = job ? JSON.stringify(state.submitted.get(id), null, 2) : '';
     } catch (e) { fail('job ' + id, e); }
-    render();
+    render('job');
   }
 
   async function toggleCompare(id, on) {
@@ -483,7 +593,10 @@
     seenStates.set(j.id, j.state);
     // Iterations of a job on another page change nothing here; a new job or a new state may.
     if (before === undefined ? !onPage : filtered && before !== j.state) listSoon();
-    render();
+    // Only what shows the job: 200 jobs training elsewhere cost the page no drawing.
+    const shownIn = [onPage && 'jobs', j.id === state.selected && 'job', state.compared.has(j.id) && 'compare',
+      stepProgress(j) && 'campaigns'].filter(Boolean);
+    if (shownIn.length) renderLive(...shownIn);
   }
   function removeJob(id) {
     state.jobs.delete(id);
@@ -521,8 +634,8 @@
       const had = state.jobs.get(j.id);
       if (!had || had.updated <= j.updated) state.jobs.set(j.id, j);
     });
-    if (!state.selected && state.page.length) await select(state.page[0]);
     render();
+    if (!state.selected && state.page.length) await select(state.page[0]);
   }
 
   /// Shows what the address says (a link opened, or its hash changed by hand).
@@ -556,6 +669,9 @@
 
   /// Everything again (at the start, and after the event stream was lost): the list's page, the
   /// selected and compared jobs with their curves, the campaigns and evaluations.
+  /// The first screen's (the list's page, the selected job and its curve) before the compared
+  /// jobs' curves, which would only slow them down on a busy machine. The campaigns and
+  /// evaluations are asked for at once: their events are taken only once they are loaded.
   async function loadSnapshot() {
     const others = Promise.all([loadOptional('/campaigns', 'campaigns', 'campaigns'), loadOptional('/evals', 'evals', 'evals')]);
     const wanted = Array.from(state.compared).concat(state.selected ? [state.selected] : []);
@@ -564,11 +680,11 @@
       if (r.ok) state.jobs.set(id, r.body);
       else if (r.status === 404) removeJob(id);
     }));
-    const curves = Promise.all(Array.from(state.compared).map((id) => Promise.all([loadCurve(id), loadDefinition(id)])));
     const selected = state.selected;
     await loadList();
-    await Promise.all([others, curves]);
     if (selected && selected === state.selected) await select(selected);
+    await Promise.all([others].concat(Array.from(state.compared).map((id) => Promise.all([loadCurve(id), loadDefinition(id)]))));
+    snapshotLoaded();
     if (state.campaigns && !state.campaign && state.campaignList.length) state.campaign = state.campaignList[state.campaignList.length - 1].id;
     if (state.campaign && state.campaigns) await showCampaign(state.campaign);
     render();
@@ -580,7 +696,13 @@
       else upsertJob(data);
     } else if (type === 'iteration') {
       const c = state.curves.get(data.job);
-      if (c) { c.set(data.point.iteration, data.point); render(); }
+      if (c) {
+        c.set(data.point.iteration, data.point);
+        const shownIn = [data.job === state.selected && 'job', state.compared.has(data.job) && 'compare'].filter(Boolean);
+        if (shownIn.length) renderLive(...shownIn);
+      }
+    } else if (type === 'log') {
+      if (state.log && state.log.id === data.job) { addLogLines(data.job, [data.line]); renderLive('job'); }
     } else if (type === 'campaign' && state.campaigns) {
       if (data.deleted) {
         state.campaigns.delete(data.id);
@@ -596,10 +718,10 @@
       const row = state.campaignList.find((c) => c.id === data.id);
       if (row) Object.assign(row, summary); else state.campaignList.push(summary);
       if (!state.campaign) state.campaign = data.id;
-      render();
+      renderLive('campaigns', 'jobs');
     } else if (type === 'eval' && state.evals) {
       state.evals.set(data.id, data);
-      render();
+      renderLive('evals');
     } else if (type === 'worker') {
       loadWorkers().catch((e) => fail('workers', e));
     }
@@ -608,6 +730,13 @@
   function setConnection(cls, text) {
     $('connection').className = 'status ' + cls;
     $('connection').textContent = text;
+  }
+
+  /// The page once the server answers (with the token, if it wants one).
+  function showMain() {
+    $('token-form').hidden = true;
+    $('main').hidden = false;
+    $('failure').hidden = true;
   }
 
   let listening = false;
@@ -620,6 +749,7 @@
         if (res.status === 404) { setConnection('down', 'no live events on this server'); await loadSnapshot(); break; }
         if (!res.ok || !res.body) throw new Error('GET /events answered ' + res.status);
         setConnection('live', 'live');
+        showMain();
         // Subscribed first, then the snapshot: an event that lands in between is applied twice,
         // which changes nothing (points are keyed by iteration, jobs by their update time).
         await loadSnapshot();
@@ -636,17 +766,21 @@
     listening = false;
   }
 
+  let snapshotLoaded;
+  const firstSnapshot = new Promise((resolve) => { snapshotLoaded = resolve; });
+
   let workerTimer = null;
   async function start() {
+    // The event stream, and once it is open the jobs, asked for at once, beside /health: the
+    // jobs are what the page shows first.
+    listen();
     try {
       const health = await json('/health');
       if (!health.ok) throw new Error('GET /health answered ' + health.status);
-      $('token-form').hidden = true;
-      $('main').hidden = false;
-      $('failure').hidden = true;
+      showMain();
       $('server').textContent = 'locomod ' + health.body.version + ' · ' + health.body.workers + ' workers';
-      // The jobs first: plugins and workers load beside them, not before.
-      listen();
+      // Plugins and workers are at the page's end: after what the first screen shows.
+      await firstSnapshot;
       await Promise.all([loadPlugins(), loadWorkers()]);
       // Workers send heartbeats to Redis, not to this page: their list is read again every few seconds.
       if (!workerTimer && state.workers && state.workers.executor === 'redis')

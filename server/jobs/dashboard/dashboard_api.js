@@ -30,9 +30,11 @@
     // POST from another site is refused), with a body or without.
     if (o.method && o.method !== 'GET' && o.method !== 'HEAD' && !o.headers['Content-Type'])
       o.headers['Content-Type'] = 'application/json';
+    const sent = token;
     const res = await fetch(path, o);
     if (res.status === 401) {
-      askForToken(token ? 'The server refused this token.' : '');
+      // Requests in flight with the same token all come back 401: the first asks for another.
+      if (token === sent) askForToken(sent ? 'The server refused this token.' : '');
       throw new AuthError('token needed');
     }
     return res;
@@ -78,10 +80,10 @@
       const { value, done } = await reader.read();
       if (done) return;
       buffer += decoder.decode(value, { stream: true }).replace(/\r\n?/g, '\n');
-      for (let at; (at = buffer.indexOf('\n\n')) >= 0;) {
-        dispatch(buffer.slice(0, at), onEvent);
-        buffer = buffer.slice(at + 2);
-      }
+      // Split once: a chunk of a thousand events is not copied a thousand times.
+      const blocks = buffer.split('\n\n');
+      buffer = blocks.pop();
+      blocks.forEach((b) => dispatch(b, onEvent));
     }
   };
 })();

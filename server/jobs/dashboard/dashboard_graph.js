@@ -1,5 +1,6 @@
 // A campaign as a graph (SVG): each step a box in the column of its dependency depth (right of
-// every step it waits for), coloured and labelled by its state, an arrow per dependency.
+// every step it waits for), coloured and labelled by its state, a job step with its progress
+// (iterations done of all, and a bar), an arrow per dependency.
 (function () {
   'use strict';
   const LD = window.LocomodDashboard;
@@ -33,8 +34,9 @@
     return depth;
   }
 
-  /// The graph of `campaign` (GET /campaigns/{id}); onStep(step) runs when a step is clicked.
-  LD.campaignGraph = function (campaign, onStep) {
+  /// The graph of `campaign` (GET /campaigns/{id}); onStep(step) runs when a step is clicked;
+  /// progress(jobId) gives a job step's { iteration, iterations } when known.
+  LD.campaignGraph = function (campaign, onStep, progress) {
     const steps = campaign.steps;
     const depth = depths(steps);
     const columns = [];
@@ -55,6 +57,12 @@
         text(8, 18, s.id, { 'font-weight': 'bold' }),
         text(8, 36, s.kind + ' · ' + s.state, { class: 'state-' + s.state }),
       ]);
+      const p = s.job && progress ? progress(s.job) : null;
+      if (p && p.iterations) {
+        g.dataset.progress = p.iteration + '/' + p.iterations;
+        g.appendChild(text(w - 8, 36, p.iteration + '/' + p.iterations, { 'text-anchor': 'end', class: 'progress' }));
+        g.appendChild(svg('rect', { class: 'progress-bar', x: 0, y: h - 4, height: 4, width: Math.round(w * Math.min(1, p.iteration / p.iterations)) }));
+      }
       const title = svg('title', {});
       title.textContent = s.id + ': ' + s.state + (s.job ? ', job ' + s.job : '') + (s.eval ? ', eval ' + s.eval : '') +
         (s.error ? ' — ' + s.error : '');

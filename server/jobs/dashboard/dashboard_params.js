@@ -16,6 +16,9 @@
     return out;
   }
 
+  /// A definition as { "a.b": leaf as JSON }.
+  LD.flatDefinition = (definition) => flatten(definition, '', {});
+
   /// Rows of [field, value per job], and whether the values differ, for definitions in order
   /// (null: not loaded yet). A field a job lacks reads "–".
   LD.parameterRows = function (definitions) {

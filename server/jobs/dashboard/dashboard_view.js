@@ -1,5 +1,6 @@
 // The view in the page's address: the selected job, the compared jobs, the job list's filters,
-// sort and page, the campaign drawn, the compare quantity and the smoothing, kept in
+// sort and page, the campaign drawn, the compare quantity, its grouping and scatter, and the
+// smoothing, kept in
 // location.hash so that a copied link opens the same view. The hash, not the query: it never
 // reaches the server, and no URL ever carries the token.
 (function () {
@@ -8,7 +9,7 @@
 
   /// What a view holds when the address says nothing: the newest jobs first, page 1.
   LD.defaultView = () => ({ job: '', cmp: [], q: '', state: '', behaviour: '', robot: '', tag: '', of: '',
-    sort: '-created', page: 1, campaign: '', metric: '', smooth: 0 });
+    sort: '-created', page: 1, campaign: '', metric: '', smooth: 0, group: [], scatter: '' });
 
   /// The view the address holds (unknown keys are ignored, bad numbers read as their default).
   LD.readView = function () {
@@ -17,7 +18,7 @@
     Object.keys(v).forEach((k) => {
       if (!p.has(k)) return;
       const text = p.get(k);
-      if (k === 'cmp') v.cmp = text.split(',').filter(Boolean);
+      if (Array.isArray(v[k])) v[k] = text.split(',').filter(Boolean);
       else if (k === 'page') v.page = Math.max(1, parseInt(text, 10) || 1);
       else if (k === 'smooth') v.smooth = Math.min(0.99, Math.max(0, Number(text) || 0));
       else v[k] = text;
@@ -30,8 +31,8 @@
   LD.writeView = function (view) {
     const d = LD.defaultView(), p = new URLSearchParams();
     Object.keys(d).forEach((k) => {
-      const value = k === 'cmp' ? view.cmp.join(',') : String(view[k]);
-      if (value !== (k === 'cmp' ? '' : String(d[k]))) p.set(k, value);
+      const value = Array.isArray(d[k]) ? view[k].join(',') : String(view[k]);
+      if (value !== (Array.isArray(d[k]) ? '' : String(d[k]))) p.set(k, value);
     });
     const hash = p.toString();
     if (hash !== location.hash.slice(1)) history.replaceState(null, '', hash ? '#' + hash : location.pathname);
