@@ -45,10 +45,11 @@
   }
 
   /// Each group's mean over the iterations `xs`, in a band of +- one SD. box.dataset.groups: how
-  /// many; box.dataset.means: each group's mean at the first iteration.
+  /// many; box.dataset.means and .sds: each group's mean and SD at the first iteration.
   LD.bandPlot = function (box, title, yLabel, groups, xs) {
     box.dataset.groups = String(groups.length);
     box.dataset.means = groups.map((g) => (g.mean[0] === null ? '' : g.mean[0])).join(' ');
+    box.dataset.sds = groups.map((g) => (g.sd[0] === null ? '' : g.sd[0])).join(' ');
     if (!LD.havePlots) return;
     const series = [{ label: 'iteration' }], bands = [], data = [xs];
     groups.forEach((g, i) => {
@@ -60,7 +61,7 @@
     });
     keep(box, title + '|' + series.map((s) => s.label).join('|'), data, (width) => {
       const u = new uPlot({ title: title, width: width, height: 280, series: series, bands: bands,
-        scales: { x: { time: false } }, axes: [{ label: 'iteration' }, { label: yLabel }] }, data, box);
+        scales: { x: { time: false } }, axes: [LD.iterationAxis(), { label: yLabel }] }, data, box);
       // The band edges are series only to carry the band: not in the legend.
       u.root.querySelectorAll('.u-legend .u-series').forEach((row, i) => { if (series[i].stroke === 'transparent') row.style.display = 'none'; });
       return u;

@@ -9,6 +9,8 @@
   const plots = new Map();  // box -> { u: uPlot, key: title and series names }
   const iterationSteps = [1, 2, 5, 10, 20, 50, 100, 200, 500, 1000, 2000, 5000, 10000, 20000, 50000];
   let zoom = null;  // { min, max } iterations every plot shows, null: all of each
+  /// The axis of whole iterations: ticks only at whole steps, printed without decimals.
+  LD.iterationAxis = () => ({ label: 'iteration', incrs: iterationSteps, values: (self, ticks) => ticks.map((t) => String(Math.round(t))) });
 
   /// The iterations a drag selected on one plot, shown by all of them (box.dataset.zoom says
   /// which). A selection of width 0 is uPlot clearing it after the zoom.
