@@ -25,6 +25,23 @@ nlohmann::json case_json(const EvalCase& c) {
   return j;
 }
 
+/// A controller as report.json lists it: label, path, modules, replace (if any) and the jobs of
+/// `jobs` its path or replace entries name.
+nlohmann::json controller_json(const EvalController& c, const WeightJobs& jobs) {
+  nlohmann::json entry = {{"label", c.label}, {"path", c.path}, {"modules", c.modules}};
+  if (!c.replace.empty()) entry["replace"] = c.replace;  // reports of plans without stay as they were
+  const auto name_job = [&](const std::string& name, const char* as) {
+    const auto job = jobs.find(name);
+    if (job == jobs.end()) return;
+    nlohmann::json named = job->second;
+    named["as"] = as;
+    entry["jobs"].push_back(named);
+  };
+  name_job(c.path, "controller");
+  for (const std::string& r : c.replace) name_job(r, "replace");
+  return entry;
+}
+
 /// NaN (no valid rollout) as null, as the file will hold it, so that reports compare equal.
 nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
 
@@ -44,20 +61,7 @@ nlohmann::json report_json(const EvalPlan& plan, const std::vector<EvalRollout>&
                       {"rollouts", nlohmann::json::array()},
                       {"learning", nlohmann::json::array()},
                       {"recordings", nlohmann::json::array()}};
-  for (const EvalController& c : controllers) {
-    j["controllers"].push_back({{"label", c.label}, {"path", c.path}, {"modules", c.modules}});
-    nlohmann::json& entry = j["controllers"].back();
-    if (!c.replace.empty()) entry["replace"] = c.replace;  // reports of plans without stay as they were
-    const auto name_job = [&](const std::string& name, const char* as) {
-      const auto job = jobs.find(name);
-      if (job == jobs.end()) return;
-      nlohmann::json named = job->second;
-      named["as"] = as;
-      entry["jobs"].push_back(named);
-    };
-    name_job(c.path, "controller");
-    for (const std::string& r : c.replace) name_job(r, "replace");
-  }
+  for (const EvalController& c : controllers) j["controllers"].push_back(controller_json(c, jobs));
   for (const EvalCase& c : plan.cases) {
     j["cases"].push_back(case_json(c));
     points.push_back(c.points());

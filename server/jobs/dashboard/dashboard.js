@@ -205,6 +205,7 @@
         .concat(terms.map((t) => (p.terms && p.terms[t] ? fmt(p.terms[t].mean) : '–')))));
   }
 
+  const logLines = 500;  // what the server keeps of a job's log (kJobLogLines, server/jobs/job_store.h)
   /// The selected job's log, its new lines appended (a line per iteration: not all drawn again).
   function renderLog() {
     const box = $('job-log'), log = state.log;
@@ -217,7 +218,7 @@
         (l.level === 'info' ? '' : l.level + ': ') + l.text + '\n' }));
     }
     if (atEnd) box.scrollTop = box.scrollHeight;
-    $('log-count').textContent = '(' + log.lines.length + ' lines' + (log.lines.length >= 500 ? ', the last ones' : '') + ')';
+    $('log-count').textContent = '(' + log.lines.length + ' lines' + (log.lines.length >= logLines ? ', the last ones' : '') + ')';
   }
   function addLogLines(id, lines) {
     if (!state.log || state.log.id !== id) return;
@@ -231,7 +232,7 @@
       if (l.time < last) log.redraw = true;
     });
     if (log.redraw) log.lines.sort((a, b) => a.time - b.time);
-    if (log.lines.length > 500) { log.lines.splice(0, log.lines.length - 500); log.redraw = true; }
+    if (log.lines.length > logLines) { log.lines.splice(0, log.lines.length - logLines); log.redraw = true; }
   }
   /// GET /jobs/{id}/log, merged with the lines events brought meanwhile.
   async function loadLog(id) {
