@@ -20,11 +20,11 @@
     log: null,            // the selected job's log: { id, lines, seen: Set of time|text }
     selected: null,       // job id shown in the job section
     compared: new Set(),  // job ids overlaid in the compare plot
-    campaigns: null,      // Map id -> campaign (GET /campaigns/{id}), null without the route
+    campaigns: undefined, // Map id -> campaign (GET /campaigns/{id}), null without the route, undefined before it answered
     campaignList: [],
     campaign: null,       // id of the campaign drawn
     stepJobs: new Map(),  // id -> { iteration, iterations } of the drawn campaign's jobs
-    evals: null,          // Map id -> eval, null without the route
+    evals: undefined,     // Map id -> eval, null without the route, undefined before it answered
     workers: null,
   };
   state.selected = state.view.job || null;
@@ -211,7 +211,10 @@
     const box = $('job-log'), log = state.log;
     if (!log || log.id !== state.selected) { box.replaceChildren(); delete box.dataset.job; return; }
     if (box.dataset.job !== log.id || log.redraw) { box.replaceChildren(); box.dataset.job = log.id; log.redraw = false; }
-    const atEnd = box.scrollTop + box.clientHeight >= box.scrollHeight - 4;
+    const added = log.lines.length - box.childElementCount;
+    // Read the box's layout only when lines come into an open log: a read after the page's
+    // other changes makes the browser lay out the whole page there and then, at every render.
+    const atEnd = added > 0 && $('log').open && box.scrollTop + box.clientHeight >= box.scrollHeight - 4;
     for (let i = box.childElementCount; i < log.lines.length; ++i) {
       const l = log.lines[i];
       box.appendChild(el('span', { class: 'log-' + l.level, text: new Date(l.time * 1000).toLocaleTimeString() + ' ' +
@@ -664,8 +667,18 @@
     const r = await json(path);
     if (r.status === 404) { state[key] = null; return; }  // this server has no such service
     if (!r.ok) return;
-    state[key] = new Map((r.body[list] || []).map((x) => [x.id, Object.assign({}, (state[key] && state[key].get(x.id)) || {}, x)]));
-    if (key === 'campaigns') state.campaignList = r.body.campaigns;
+    // Events that came before the answer are kept where they are newer than it; at the first
+    // load (nothing known before it, so nothing stale) also those the answer did not have yet.
+    const first = state[key] === undefined, had = state[key] || new Map();
+    state[key] = new Map((r.body[list] || []).map((x) => {
+      const old = had.get(x.id);
+      return [x.id, old && old.updated > x.updated ? old : Object.assign({}, old || {}, x)];
+    }));
+    if (first) had.forEach((v, id) => { if (!state[key].has(id)) state[key].set(id, v); });
+    if (key === 'campaigns') {
+      const listed = new Set(r.body.campaigns.map((c) => c.id));
+      state.campaignList = r.body.campaigns.concat(first ? state.campaignList.filter((c) => !listed.has(c.id)) : []);
+    }
   }
 
   /// Everything again (at the start, and after the event stream was lost): the list's page, the
@@ -704,7 +717,9 @@
       }
     } else if (type === 'log') {
       if (state.log && state.log.id === data.job) { addLogLines(data.job, [data.line]); renderLive('job'); }
-    } else if (type === 'campaign' && state.campaigns) {
+    } else if (type === 'campaign' && state.campaigns !== null) {
+      // An event before GET /campaigns answered is kept: the campaign's first steps are in it.
+      if (state.campaigns === undefined) state.campaigns = new Map();
       if (data.deleted) {
         state.campaigns.delete(data.id);
         state.campaignList = state.campaignList.filter((c) => c.id !== data.id);
@@ -720,7 +735,8 @@
       if (row) Object.assign(row, summary); else state.campaignList.push(summary);
       if (!state.campaign) state.campaign = data.id;
       renderLive('campaigns', 'jobs');
-    } else if (type === 'eval' && state.evals) {
+    } else if (type === 'eval' && state.evals !== null) {
+      if (state.evals === undefined) state.evals = new Map();
       state.evals.set(data.id, data);
       renderLive('evals');
     } else if (type === 'worker') {
