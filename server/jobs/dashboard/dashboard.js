@@ -191,11 +191,15 @@
         el('div', { class: 'plot', 'data-plot': 'terms-plot' }));
     }
     const w = state.view.smooth;
-    plot('reward-plot', 'reward per iteration (over its rollouts)', 'reward', ['mean', 'max', 'min'], xs,
-      ['mean', 'max', 'min'].map((k) => LD.smooth(points.map((p) => p[k]), w)));
     const terms = termNames(points);
-    plot('terms-plot', 'reward terms (mean over the rollouts)', 'term', terms, xs,
-      terms.map((t) => LD.smooth(points.map((p) => (p.terms && p.terms[t] ? p.terms[t].mean : null)), w)));
+    // The plots are made once the job's curve is here: made before it, they would take the main
+    // thread while the curve comes, and the curve would wait for them.
+    if (state.curves.has(j.id)) {
+      plot('reward-plot', 'reward per iteration (over its rollouts)', 'reward', ['mean', 'max', 'min'], xs,
+        ['mean', 'max', 'min'].map((k) => LD.smooth(points.map((p) => p[k]), w)));
+      plot('terms-plot', 'reward terms (mean over the rollouts)', 'term', terms, xs,
+        terms.map((t) => LD.smooth(points.map((p) => (p.terms && p.terms[t] ? p.terms[t].mean : null)), w)));
+    }
     renderLog();
     $('tags-shown').textContent = (j.tags || []).join(', ');
     $('curve-count').textContent = '(' + points.length + ' iterations so far)';
