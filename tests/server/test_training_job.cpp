@@ -377,7 +377,7 @@ TEST_CASE("every committed job file parses, and its weights are committed under 
     INFO(entry.path());
     const TrainingJob job = read_job_file(entry.path().string(), plugins());
     CHECK(job.name == entry.path().stem().string());
-    // jobs/morf/campaign.json's step `name` makes weights/morf/<name>.json (its best_mean.json).
+    // jobs/morf/campaign.json's step `name` makes weights/morf/<name>.json (the set kept_weight_set names).
     const fs::path weights = home / "weights" / "morf" / (job.name + ".json");
     REQUIRE(fs::exists(weights));
     const nlohmann::json w = nlohmann::json::parse(std::ifstream(weights));
