@@ -3,7 +3,8 @@
 // token, lists the running job, its curve gains points without a reload, two jobs overlay in
 // one plot, a bad job file shows each problem beside its field (checked by the server as it is
 // edited: an unknown scene is never "ok"), cancel works, and that nothing
-// is fetched from anywhere but the server. LOCOMOD_DASHBOARD_SCREENSHOT=<file.png> also saves
+// is fetched from anywhere but the server. LOCOMOD_FORM_SCREENSHOT=<file.png> saves the submit form
+// with one field checked ok and the unknown scene named. LOCOMOD_DASHBOARD_SCREENSHOT=<file.png> also saves
 // the picture used in docs/server.md.
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -156,6 +157,10 @@ try {
     await page.fill('#job-text', JSON.stringify({ behaviour: 'base', iterations: 3, scene: 'no_such_scene' }));
     await until('the fixed field ok', async () => (await verdict('iterations')) === 'ok', 10);
     check(await verdict('scene') === 'bad', 'with the other field fixed the scene is still the problem');
+    if (process.env.LOCOMOD_FORM_SCREENSHOT) {
+      await (await page.$('#submit-section')).screenshot({ path: process.env.LOCOMOD_FORM_SCREENSHOT });
+      console.log(`saved ${process.env.LOCOMOD_FORM_SCREENSHOT}`);
+    }
     await page.click('#submit-job');
     await page.waitForFunction(() => document.getElementById('submit-message').textContent.includes('invalid job'));
     await until('the refused file checked', async () => (await verdict('scene')) === 'bad', 10);

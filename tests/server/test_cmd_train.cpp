@@ -48,6 +48,17 @@ TEST_CASE("locomod train gives the same weights on one worker and on two", "[cmd
   CHECK(test::read_text(dir.path() + "/one/log.csv") == test::read_text(dir.path() + "/two/log.csv"));
 }
 
+TEST_CASE("locomod train names the set that stands for a shared_world job: its latest", "[cmd_train]") {
+  test::TempDir dir("cmd-train");
+  nlohmann::json shared = nlohmann::json::parse(kTinyJob);
+  shared["shared_world"] = true;
+  const std::string job = test::write_json(dir.path() + "/job.json", shared);
+  REQUIRE(test::run_locomod({"train", job, "--out", dir.path() + "/out", "--quiet"}, dir.path() + "/train.log") == 0);
+  CHECK_THAT(test::read_text(dir.path() + "/train.log"),
+             Catch::Contains("the set that stands for this job (a campaign's @step, job:<id>): " + dir.path() +
+                             "/out/latest.json"));
+}
+
 TEST_CASE("locomod train refuses a bad job file, naming the file and every bad field", "[cmd_train]") {
   test::TempDir dir("cmd-train");
   const std::string job = test::write_json(dir.path() + "/job.json",
