@@ -6,10 +6,11 @@ namespace locomod::http {
 void add_dashboard_routes(httplib::Server& s) {
   s.Get("/", [](const httplib::Request&, httplib::Response& res) {
     // Everything the page runs is inline, and it talks to this server only: say so to the
-    // browser, which then refuses any other origin even if a page bug asked for one.
+    // browser, which then refuses any other origin even if a page bug asked for one. A report is
+    // shown in a frame of a blob: the page made from this server's answer.
     res.set_header("Content-Security-Policy",
                    "default-src 'none'; script-src 'unsafe-inline'; style-src 'unsafe-inline'; "
-                   "img-src 'self' data: blob:; connect-src 'self'; base-uri 'none'; form-action 'none'");
+                   "img-src 'self' data: blob:; frame-src blob:; connect-src 'self'; base-uri 'none'; form-action 'none'");
     res.set_header("X-Content-Type-Options", "nosniff");
     res.set_content(dashboard_page(), "text/html; charset=utf-8");
   });

@@ -4,6 +4,7 @@
 // (submitted, training, each iteration, done) as GET /jobs/{id}/log has it, that a line the
 // server adds while the log is shown appears without a reload, and that the report opened from
 // the Evaluations panel names the job whose weights it evaluated, with a link to it.
+// A report also has a stable address, #report=ID, that opens it in the page of any browser with the token.
 // LOCOMOD_LOG_REPORT_SCREENSHOTS=<folder> also saves job-log.png and report-weights.png there.
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -78,6 +79,21 @@ try {
     check(href === base + '/#job=' + id, `and links to it in the dashboard (${href})`);
     if (shots) await (await link.evaluateHandle((a) => a.closest('table'))).screenshot({ path: join(shots, 'report-weights.png') });
     await report.close();
+
+    // The report at a stable address: the panel's link is the page's own (#report=ID), and
+    // opened in a new browser (a new context: no token yet) it asks for the token and shows it.
+    const reportHref = await page.getAttribute(`#evals a[data-report-link="${evaluation.body.id}"]`, 'href');
+    check(reportHref === "#report=" + evaluation.body.id, `the panel links the report at a stable address (${reportHref})`);
+    const other = await (await browser.newContext({ viewport: { width: 1200, height: 900 } })).newPage();
+    await other.goto(base + "/" + reportHref);
+    await other.fill('#token', token);
+    await other.click('#token-form button');
+    const frame = await (await other.waitForSelector('#report-frame[src^="blob:"]')).contentFrame();
+    await frame.waitForSelector(`#report table a[data-job="${id}"]`);
+    check(await other.isVisible('#report-section'), 'a copied report link opened in a new browser shows the report');
+    await other.click('#report-close');
+    check(await other.isHidden('#report-section') && !(await other.evaluate(() => location.hash.includes('report='))),
+          'closing it takes it out of the address');
     check(errors.length === 0, `no script errors${errors.length ? ': ' + errors.join('; ') : ''}`);
   });
 } finally {

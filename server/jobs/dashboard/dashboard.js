@@ -367,8 +367,30 @@
     table($('evals'), ['evaluation', 'id', 'state', 'done', 'error', 'report'], Array.from(state.evals.values()).map((v) =>
       [v.name, v.id, stateCell(v.state), v.done + '/' + v.total, v.error || '',
         v.state === 'done' ? el('span', {}, ['html', 'json', 'csv'].map((k) => el('button', { text: k, 'data-report': k,
-          onclick: () => openReport(v.id, k) }))) : '–', workButtons('/evals', 'evaluation', v)]));
+          onclick: () => openReport(v.id, k) })).concat([el('a', { href: '#report=' + v.id, text: 'link', 'data-report-link': v.id })]))
+          : '–', workButtons('/evals', 'evaluation', v)]));
   }
+
+  /// The report the address names (#report=ID), shown in the page: a link to it works in any
+  /// browser that has the token, which a report's own URL cannot carry.
+  async function showReport(id) {
+    if (!id) { $('report-section').hidden = true; $('report-frame').removeAttribute('src'); return; }
+    try {
+      const res = await api('/evals/' + id + '/report.html');
+      if (!res.ok) throw new Error('report.html answered ' + res.status);
+      const url = URL.createObjectURL(new Blob([await res.arrayBuffer()], { type: 'text/html' }));
+      const old = $('report-frame').src;
+      $('report-frame').src = url;
+      if (old.startsWith('blob:')) URL.revokeObjectURL(old);
+      $('report-title').textContent = id;
+      $('report-section').hidden = false;
+    } catch (e) { fail('report of evaluation ' + id, e); }
+  }
+  $('report-close').addEventListener('click', () => {
+    state.view.report = '';
+    saveView();
+    showReport('');
+  });
 
   /// Cancel (while it runs) and Delete for a campaign or an evaluation; the server's events, or
   /// the list read again, show the outcome.
@@ -659,6 +681,7 @@
     await loadList();
     if (state.selected) await select(state.selected);
     if (state.campaign && state.campaigns) await showCampaign(state.campaign);
+    await showReport(state.view.report);
   }
   // The page writes the address with replaceState, which fires no hashchange: this is a person's edit.
   window.addEventListener('hashchange', () => { applyView().catch((e) => fail('view', e)); });
@@ -706,6 +729,7 @@
     if (state.campaigns && !state.campaign && state.campaignList.length) state.campaign = state.campaignList[state.campaignList.length - 1].id;
     if (state.campaign && state.campaigns) await showCampaign(state.campaign);
     render();
+    if (state.view.report && !$('report-frame').src) await showReport(state.view.report);
   }
 
   function onEvent(type, data) {

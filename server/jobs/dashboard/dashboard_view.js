@@ -1,6 +1,6 @@
 // The view in the page's address: the selected job, the compared jobs, the job list's filters,
-// sort and page, the campaign drawn, the compare quantity, its grouping and scatter, and the
-// smoothing, kept in
+// sort and page, the campaign drawn, the compare quantity, its grouping and scatter, the
+// smoothing and the evaluation report shown, kept in
 // location.hash so that a copied link opens the same view. The hash, not the query: it never
 // reaches the server, and no URL ever carries the token.
 (function () {
@@ -9,7 +9,7 @@
 
   /// What a view holds when the address says nothing: the newest jobs first, page 1.
   LD.defaultView = () => ({ job: '', cmp: [], q: '', state: '', behaviour: '', robot: '', tag: '', of: '',
-    sort: '-created', page: 1, campaign: '', metric: '', smooth: 0, group: [], scatter: '' });
+    sort: '-created', page: 1, campaign: '', metric: '', smooth: 0, group: [], scatter: '', report: '' });
 
   /// The view the address holds (unknown keys are ignored, bad numbers read as their default).
   LD.readView = function () {
