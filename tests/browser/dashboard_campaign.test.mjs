@@ -50,7 +50,8 @@ try {
       // The first step's state and progress read together: what its node showed at that moment.
       const p = await page.$eval(node('first'), (g) => g.dataset.state + ' ' + (g.dataset.progress || '')).catch(() => '');
       if (p && progress[progress.length - 1] !== p) progress.push(p);
-      if (seen.second[seen.second.length - 1] === 'done') break;
+      // Both done, not only the second: the two nodes' events may reach the page in either order.
+      if (seen.first[seen.first.length - 1] === 'done' && seen.second[seen.second.length - 1] === 'done') break;
       await page.waitForTimeout(100);
     }
     check(seen.first.includes('running') && seen.first[seen.first.length - 1] === 'done',
