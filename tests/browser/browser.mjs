@@ -73,6 +73,14 @@ export function startServer(args, extraEnv = {}) {
   return { child, url, log: () => log };
 }
 
+/** A JSON client of the server at `base` that sends `token`: api(path, options) gives { status, body }. */
+export function apiClient(base, token) {
+  return async (path, options) => {
+    const res = await fetch(base + path, Object.assign({}, options, { headers: { Authorization: `Bearer ${token}`, 'Content-Type': 'application/json' } }));
+    return { status: res.status, body: await res.json() };
+  };
+}
+
 /** Polls `test` every 200 ms until it returns something truthy, or fails naming `what` after `seconds`. */
 export async function until(what, test, seconds) {
   const end = Date.now() + seconds * 1000;

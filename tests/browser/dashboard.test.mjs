@@ -11,7 +11,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { randomBytes } from 'node:crypto';
 
-import { check, env, skip, startServer, withBrowser, until } from './browser.mjs';
+import { check, env, skip, startServer, withBrowser, until, apiClient } from './browser.mjs';
 
 if (!env.locomod) skip('LOCOMOD_BIN is not set (run through ctest)');
 
@@ -29,10 +29,7 @@ const server = startServer(serverArgs());
 try {
   const base = await server.url;
   const host = new URL(base).host;
-  const apiCall = async (path, options) => {
-    const res = await fetch(base + path, Object.assign({}, options, { headers: { Authorization: `Bearer ${token}`, 'Content-Type': 'application/json' } }));
-    return { status: res.status, body: await res.json() };
-  };
+  const apiCall = apiClient(base, token);
 
   await withBrowser(async (browser) => {
     const context = await browser.newContext({ viewport: { width: 1200, height: 900 }, acceptDownloads: true });

@@ -11,7 +11,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { randomBytes } from 'node:crypto';
 
-import { check, env, skip, startServer, withBrowser, until } from './browser.mjs';
+import { check, env, skip, startServer, withBrowser, until, apiClient } from './browser.mjs';
 
 if (!env.locomod) skip('LOCOMOD_BIN is not set (run through ctest)');
 
@@ -25,10 +25,7 @@ const plan = { format: 'locomod.eval', version: 1, name: 'tiny check', controlle
 const server = startServer(['--data', data, '--token', token, '--workers', '2']);
 try {
   const base = await server.url;
-  const api = async (path, options) => {
-    const res = await fetch(base + path, Object.assign({}, options, { headers: { Authorization: `Bearer ${token}`, 'Content-Type': 'application/json' } }));
-    return { status: res.status, body: await res.json() };
-  };
+  const api = apiClient(base, token);
   if ((await api('/evals')).status === 404) skip('this server has no evaluations (GET /evals answers 404)');
   const id = (await api('/jobs', { method: 'POST', body: JSON.stringify(job) })).body.id;
   await until('the job done', async () => (await api('/jobs/' + id)).body.state === 'done', 60);

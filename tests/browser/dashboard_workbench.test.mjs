@@ -15,7 +15,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { randomBytes } from 'node:crypto';
 
-import { check, env, skip, startServer, withBrowser, until } from './browser.mjs';
+import { check, env, skip, startServer, withBrowser, until, apiClient } from './browser.mjs';
 
 if (!env.locomod) skip('LOCOMOD_BIN is not set (run through ctest)');
 
@@ -29,10 +29,7 @@ const shots = process.env.LOCOMOD_WORKBENCH_SCREENSHOTS;
 const server = startServer(['--data', data, '--token', token, '--workers', '2']);
 try {
   const base = await server.url;
-  const api = async (path, options) => {
-    const res = await fetch(base + path, Object.assign({}, options, { headers: { Authorization: `Bearer ${token}`, 'Content-Type': 'application/json' } }));
-    return { status: res.status, body: await res.json() };
-  };
+  const api = apiClient(base, token);
   const ids = [];
   for (let i = 0; i < jobCount; ++i) ids.push((await api('/jobs', { method: 'POST', body: JSON.stringify(tiny(i)) })).body.id);
   await until('every job done', async () => (await api('/jobs?state=done&limit=1')).body.total === jobCount, 120);
