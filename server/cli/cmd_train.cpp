@@ -109,7 +109,7 @@ void train(const TrainOptions& o) {
     if (const std::optional<WeightSet> held = run.best_holdout())
       std::fprintf(stderr, "      %s/best_holdout.json (held-out mean reward %.4f at iteration %d)\n", folder.c_str(),
                    held->provenance.reward, held->provenance.iteration);
-    if (const std::string kept = kept_weight_set(to_json(run_job)); kept != "best_mean")
+    if (const std::string kept = kept_weight_set(run_job); kept != "best_mean")
       std::fprintf(stderr, "      the set that stands for this job (a campaign's @step, job:<id>): %s/%s.json\n",
                    folder.c_str(), kept.c_str());
   }

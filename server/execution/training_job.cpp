@@ -479,11 +479,21 @@ bool TrainingJob::holdout_due(int iteration) const {
   return !holdout.seeds.empty() && ((iteration + 1) % holdout.every == 0 || iteration + 1 == iterations);
 }
 
+namespace {
+
+std::string kept_weight_set(bool held_out, bool shared_world) {
+  return held_out ? "best_holdout" : shared_world ? "latest" : "best_mean";
+}
+
+}  // namespace
+
 std::string kept_weight_set(const nlohmann::json& job) {
   const auto set = [&job](const char* key) { return job.is_object() && job.contains(key) && !job[key].is_null(); };
-  if (set("holdout")) return "best_holdout";
-  if (set("shared_world") && job["shared_world"] == true) return "latest";
-  return "best_mean";
+  return kept_weight_set(set("holdout"), set("shared_world") && job["shared_world"] == true);
+}
+
+std::string kept_weight_set(const TrainingJob& job) {
+  return kept_weight_set(!job.holdout.seeds.empty(), job.shared_world);
 }
 
 uint64_t TrainingJob::training_seed(int iteration, int k) const {

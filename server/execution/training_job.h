@@ -123,6 +123,8 @@ TrainingJob parse_job(const nlohmann::json& j, const std::string& origin, const 
 /// "latest" for a shared_world job (its iterations' means compare their worlds, not their
 /// weights, so the best of them is the luckiest world); else "best_mean".
 std::string kept_weight_set(const nlohmann::json& job);
+/// The same for a parsed job.
+std::string kept_weight_set(const TrainingJob& job);
 
 /// Why the job's held-out seeds are not disjoint from its training seeds (rollout_seed(seed,
 /// i, k) of every iteration i and rollout k), or "" when they are.

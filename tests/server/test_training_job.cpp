@@ -152,6 +152,9 @@ TEST_CASE("shared_world is read as a flag, kept through job.json, and named when
   const TrainingJob plain = parse_job({{"behaviour", "pipe"}}, "job.json", plugins(), home_paths());
   CHECK_FALSE(plain.shared_world);
   CHECK_FALSE(to_json(plain).contains("shared_world"));  // job.json of every other job as before
+  CHECK(kept_weight_set(job) == "latest");
+  CHECK(kept_weight_set(to_json(job)) == "latest");
+  CHECK(kept_weight_set(plain) == "best_mean");
   const std::vector<std::string> p = problems_of({{"behaviour", "pipe"}, {"shared_world", 1}});
   REQUIRE(p.size() == 1);
   CHECK(p[0] == "field 'shared_world': expected true or false");
