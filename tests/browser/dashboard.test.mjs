@@ -17,9 +17,9 @@ if (!env.locomod) skip('LOCOMOD_BIN is not set (run through ctest)');
 
 const token = randomBytes(12).toString('hex');
 const data = mkdtempSync(join(tmpdir(), 'locomod-dashboard-'));
-// Small real jobs: the first long enough (~0.1-0.3 s an iteration here) to watch and cancel, the
-// second short enough to finish while the test runs.
-const job = { behaviour: 'base', iterations: 400, rollouts: 4, rollout_seconds: 2, seed: 1 };
+// Small real jobs: the first as long as a job may be, so that it is still running when the test
+// cancels it on any machine, the second short enough to finish while the test runs.
+const job = { behaviour: 'base', iterations: 10000, rollouts: 4, rollout_seconds: 2, seed: 1 };
 const short = { behaviour: 'base', iterations: 30, rollouts: 4, rollout_seconds: 2, seed: 2 };
 const started = Date.now();
 
@@ -87,7 +87,7 @@ try {
     check(later > first && await page.evaluate(() => window.notReloaded === true),
           `the curve grew from ${first} to ${later} points without a reload`);
     const progress = await page.textContent(`${row} td:nth-child(7)`);
-    check(/\b([1-9]\d*)\/400\b/.test(progress), `the job's progress shows in the list (${progress.trim()})`);
+    check(/\b([1-9]\d*)\/10000\b/.test(progress), `the job's progress shows in the list (${progress.trim()})`);
     const curve = (await apiCall(`/jobs/${id}/curve`)).body.curve;
     const terms = Object.keys(curve[0].terms).sort();
     const legend = await page.$$eval('[data-plot="terms-plot"] .u-legend .u-series th', (ths) => ths.map((t) => t.textContent.trim()));
@@ -97,7 +97,7 @@ try {
       const text = await page.textContent('#resolved-job');
       return text.startsWith('{') && JSON.parse(text);
     }, 10);
-    check(resolved.iterations === 400 && resolved.robot === 'morf', 'the job\'s resolved definition is shown');
+    check(resolved.iterations === 10000 && resolved.robot === 'morf', 'the job\'s resolved definition is shown');
 
     // A second job overlaid on the first in one plot.
     const second = (await apiCall('/jobs', { method: 'POST', body: JSON.stringify(short) })).body.id;

@@ -39,27 +39,32 @@ try {
     await page.waitForSelector(node('first'), { timeout: 10000 });
     check(await page.$$eval('#campaign-graph .node', (n) => n.length) === 2 &&
           await page.$$eval('#campaign-graph .edge', (e) => e.length) === 1, 'the graph has both steps and the arrow between them');
-    // States seen on the graph over time, per step, in order.
-    const seen = { first: [], second: [] }, progress = [];
-    const end = Date.now() + 45000;
-    while (Date.now() < end) {
-      for (const id of ['first', 'second']) {
-        const s = await page.$eval(node(id), (g) => g.dataset.state).catch(() => null);
-        if (s && seen[id][seen[id].length - 1] !== s) seen[id].push(s);
-      }
-      // The first step's state and progress read together: what its node showed at that moment.
-      const p = await page.$eval(node('first'), (g) => g.dataset.state + ' ' + (g.dataset.progress || '')).catch(() => '');
-      if (p && progress[progress.length - 1] !== p) progress.push(p);
-      // Both done, not only the second: the two nodes' events may reach the page in either order.
-      if (seen.first[seen.first.length - 1] === 'done' && seen.second[seen.second.length - 1] === 'done') break;
-      await page.waitForTimeout(100);
-    }
+    // Every state and progress the two nodes showed, in order, recorded by the page as it draws
+    // them: a loaded machine may let the test read the page only a few times while the steps run.
+    await page.evaluate(() => {
+      window.seen = { first: [], second: [] };
+      const record = () => {
+        for (const id of ['first', 'second']) {
+          const g = document.querySelector(`#campaign-graph .node[data-step="${id}"]`);
+          const s = g && g.dataset.state + ' ' + (g.dataset.progress || '');
+          const list = window.seen[id];
+          if (s && list[list.length - 1] !== s) list.push(s);
+        }
+      };
+      record();
+      new MutationObserver(record).observe(document.getElementById('campaign-graph'), { childList: true, subtree: true, attributes: true });
+    });
+    // Both done, not only the second: the two nodes' events may reach the page in either order.
+    await page.waitForFunction(() => ['first', 'second'].every((id) => (window.seen[id].slice(-1)[0] || '').startsWith('done')),
+                               null, { timeout: 45000 });
+    const shown = await page.evaluate(() => window.seen);
+    const states = (id) => shown[id].map((s) => s.split(' ')[0]).filter((s, i, a) => a[i - 1] !== s);
+    const seen = { first: states('first'), second: states('second') }, progress = shown.first;
     check(seen.first.includes('running') && seen.first[seen.first.length - 1] === 'done',
           `the first step is shown running, then done (${seen.first.join(' → ')})`);
     check(['waiting', 'queued'].includes(seen.second[0]) && seen.second[seen.second.length - 1] === 'done',
           `the second step waits for the first, then is done (${seen.second.join(' → ')})`);
-    // A loaded machine may read the node only a few times while the 80 iterations run: what is
-    // checked is that every reading while it ran showed a progress, and the last all 80.
+    // Every drawing while it ran showed a progress, and the last all 80.
     const running = progress.filter((p) => p.startsWith('running '));
     check(running.length > 0 && running.every((p) => /^running \d+\/80$/.test(p)) && progress[progress.length - 1] === 'done 80/80',
           `the first step's node shows its progress while it trains, then 80/80 (${progress.join(', ')})`);
