@@ -16,8 +16,11 @@ namespace {
 const char* kWhat = "the load check (filter_reset and reward_term on a 4-leg probe robot)";
 
 // The child's whole life: run the probe, write one problem a line, leave without running the
-// parent's exit handlers or flushing its buffers twice.
+// parent's exit handlers or flushing its buffers twice. A crash must end the child with its
+// signal, which the parent reports: handlers inherited from the parent (a test framework's, a
+// crash reporter's) would report it as the parent's own failure and exit otherwise.
 [[noreturn]] void child(int out, const PluginChecks::Probe& probe) {
+  for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGTRAP}) signal(sig, SIG_DFL);
   std::string text;
   int status = 0;
   try {

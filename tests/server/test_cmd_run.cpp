@@ -211,7 +211,9 @@ TEST_CASE("hardware in the loop: a restarted rosmaster is noticed and the topics
   test::TempDir dir("cmd-run-master");
   test::RosMaster master(dir.path() + "/master.log");
   const std::string log = dir.path() + "/hil.log";
-  test::Child sim_robot({"sim-robot", "--scene", "base", "--seconds", "8", "--run-on", "--stop-runtime",
+  // Stopped by the test once the command arrived: a master restart and a rostopic start-up take
+  // however long a loaded machine makes them, so no simulated time is long enough for sure.
+  test::Child sim_robot({"sim-robot", "--scene", "base", "--seconds", "600", "--run-on", "--stop-runtime",
                          "--ros-master", master.uri()},
                         log);
   test::Child run({"run", source_file("weights/morf/primitive.json"), "--ros-master", master.uri(), "--no-keys",
@@ -225,8 +227,8 @@ TEST_CASE("hardware in the loop: a restarted rosmaster is noticed and the topics
   setenv("ROS_MASTER_URI", master.uri().c_str(), 1);
   test::Child pub("rostopic", {"pub", "-1", "/locomod/command", "std_msgs/String", "data: 'disable obstacle'"},
                   dir.path() + "/pub.log");
-  CHECK(logged_within(log, "module obstacle disabled", 15));
-  CHECK(sim_robot.wait_exit(std::chrono::milliseconds(30000)) == 0);
+  CHECK(logged_within(log, "module obstacle disabled", 60));
+  CHECK(sim_robot.stop(SIGINT) == 0);
   CHECK(run.wait_exit(std::chrono::milliseconds(10000)) == 0);
   const nlohmann::json summary = json_file(dir.path() + "/run.json");
   CHECK(summary["state"] == "stopped");

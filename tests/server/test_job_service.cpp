@@ -129,7 +129,14 @@ TEST_CASE("job service: a job that cannot run is refused at submission, and answ
     const std::string name = fs::path(file).filename().string();
     const std::string twin = (fs::path(file).parent_path() / (std::string(name.size() - 5, 'x') + ".json")).string();
     std::string p = problems({{"behaviour", "base"}, {"initial", file}});
-    CHECK(p.replace(p.find(file), file.size(), twin) == problems({{"behaviour", "base"}, {"initial", twin}}));
+    INFO("problems: " << p);
+    // The message shows as much of the path as fits (the test folder's name grows with the
+    // number of folders this process made before): swap what is shown of it for the twin's.
+    size_t shown = file.size();
+    while (shown > 0 && p.find(file.substr(0, shown)) == std::string::npos) --shown;
+    REQUIRE(shown > 0);
+    CHECK(p.replace(p.find(file.substr(0, shown)), shown, twin.substr(0, shown)) ==
+          problems({{"behaviour", "base"}, {"initial", twin}}));
   }
   const std::string posture = "weights/morf/posture.json";
   CHECK_THAT(problems({{"behaviour", "obstacle"}, {"modules", {posture, posture}}}), Catch::Contains("a second 'posture'"));
