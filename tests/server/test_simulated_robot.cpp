@@ -82,12 +82,13 @@ TEST_CASE("the operator says a module switch again while the runtime's status di
   link.stance = robot.stance.joints;
   // The path starts with "high" off; this runtime never heard it (the command went before it listened).
   link.status = R"({"state": "running", "modules": [{"name": "high", "present": true, "enabled": true, "activation": 1}]})";
-  SimulatedRobot session(robot, scene, link, fast(1.0), [](const std::string&) {});
+  SimulatedRobot session(robot, scene, link, fast(3.0), [](const std::string&) {});
   session.run([] { return true; });
   // Primed, then said again every 0.25 s while the status says 1: before the robot is put down
-  // (5 s of trying, then it starts anyway) and while it walks.
+  // (5 s of trying, then it starts anyway) and while it walks. The wait runs on wall time, so a
+  // loaded machine says it fewer times there; the 3 s walk, on simulated time, says it 11 times.
   const auto said = std::count(link.commands.begin(), link.commands.end(), std::string("deactivate high"));
-  CHECK(said >= 10);
+  CHECK(said >= 12);
   CHECK(std::count(link.commands.begin(), link.commands.end(), std::string("deactivate low")) == 1);  // not listed
 }
 
