@@ -13,7 +13,8 @@ endfunction()
 
 # The parts of the page's script, each filling in window.LocomodDashboard for those after it.
 set(scripts dashboard_common.js dashboard_api.js dashboard_view.js dashboard_list.js dashboard_plots.js dashboard_graph.js
-            dashboard_curves.js dashboard_params.js dashboard_groups.js dashboard_submit.js dashboard.js)
+            dashboard_curves.js dashboard_params.js dashboard_groups.js dashboard_submit.js dashboard_frames.js
+            dashboard.js)
 
 file(READ ${PAGE}/dashboard.html page)
 set(script "")

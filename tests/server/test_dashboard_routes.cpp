@@ -34,7 +34,10 @@ TEST_CASE("dashboard routes: GET / answers the page without the token, and only 
   REQUIRE(page->status == 200);
   CHECK(page->get_header_value("Content-Type") == "text/html; charset=utf-8");
   CHECK(page->body == dashboard_page());
-  CHECK(page->get_header_value("Content-Security-Policy").find("connect-src 'self'") != std::string::npos);
+  const std::string policy = page->get_header_value("Content-Security-Policy");
+  CHECK(policy.find("connect-src 'self'") != std::string::npos);
+  // Scripts of the page itself only: inline, or data: (a replay's modules), never a URL.
+  CHECK(policy.find("script-src 'unsafe-inline' data:;") != std::string::npos);
   CHECK(c.Head("/")->status == 200);
   // Everything else, data or not, stays behind the token.
   for (const char* path : {"/jobs", "/health", "/plugins", "/workers", "/index.html", "//"})

@@ -29,16 +29,22 @@
     if (view) view.pose(f);
     writeTime();
   }
-  // The time shown is in the address ("#t=12.50", read as the page opens), so that a copied link
-  // opens at that moment; written at most every 0.25 s while it plays, and where it stops.
+  // The time shown is in the address ("#t=12.50", read as the page opens and when it changes), so
+  // that a copied link opens at that moment; written at most every 0.25 s while it plays, and
+  // where it stops. In a frame of a page of its own origin (the dashboard's blob: of it) it is
+  // said to that page too, which keeps it in its own address: a blob:'s is no link to copy.
   let timeTimer = null;
   function writeTime() {
     if (timeTimer) return;
     timeTimer = setTimeout(() => {
       timeTimer = null;
-      history.replaceState(null, '', '#t=' + frames[Math.floor(at)].t.toFixed(2));
+      const t = frames[Math.floor(at)].t.toFixed(2);
+      history.replaceState(null, '', '#t=' + t);
+      if (window.parent !== window)
+        window.parent.postMessage({ type: 'locomod-replay-time', t: t, page: location.href.split('#')[0] }, '/');
     }, 250);
   }
+  const hashTime = () => /t=([0-9.]+)/.exec(location.hash);
   function tick(wall) {
     if (!playing) return;
     if (wallBefore !== null) at += ((wall - wallBefore) / 1000) * Number(speed.value) / dt;
@@ -127,6 +133,10 @@
   if (typeof uPlot !== 'undefined') locomodTracePlots(document.getElementById('plots'), [data.trace], [cursor.plugin]);
   else document.getElementById('library-note').hidden = false;
   // "replay.html#t=12.5" opens at 12.5 s, so that a moment can be linked.
-  const start = /t=([0-9.]+)/.exec(location.hash);
+  const start = hashTime();
   show(start ? indexAt(Number(start[1])) : 0);
+  window.addEventListener('hashchange', () => {
+    const t = hashTime();
+    if (t) { setPlaying(false); show(indexAt(Number(t[1]))); }
+  });
 })();

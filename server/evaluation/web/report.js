@@ -159,7 +159,12 @@
   }
 
   // Recorded rollouts: controller and baseline of one case, point and seed share the plots
-  // ("with and without a module").
+  // ("with and without a module"). A replay is beside this page (on disk, or at the server's
+  // /evals/ID/), where a relative link finds it; but from a blob: of the dashboard's (its
+  // fragment names the evaluation: "#eval=ID") a relative link leads nowhere, so there the link
+  // is the replay's address in the dashboard, opened in its place (the frame's top).
+  const shownFor = server && /^#eval=([A-Za-z0-9_-]+)$/.exec(location.hash);
+  const replayLink = (r) => (shownFor ? { href: server + '/#replay=' + shownFor[1] + '/' + r.replay, target: '_top' } : { href: r.replay });
   const recordings = report.recordings || [];
   if (recordings.length) {
     root.appendChild(el('h2', { text: 'Recorded rollouts' }));
@@ -171,7 +176,7 @@
     Object.entries(pairs).forEach(([key, recs]) => {
       root.appendChild(el('h3', { text: key }));
       root.appendChild(el('p', {}, ['3-D replay: '].concat(recs.flatMap((r, i) =>
-        (i ? [', '] : []).concat([el('a', { href: r.replay, text: r.controller })])))));
+        (i ? [', '] : []).concat([el('a', Object.assign({ 'data-replay': r.replay, text: r.controller }, replayLink(r)))])))));
       const box = el('div');
       root.appendChild(box);
       if (havePlots) locomodTracePlots(box, recs.map((r) => r.trace));

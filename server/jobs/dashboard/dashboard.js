@@ -372,16 +372,12 @@
   }
 
   /// The report the address names (#report=ID), shown in the page: a link to it works in any
-  /// browser that has the token, which a report's own URL cannot carry.
+  /// browser that has the token, which a report's own URL cannot carry. Its fragment names the
+  /// evaluation, for the report's links to its replays (report.js).
   async function showReport(id) {
-    if (!id) { $('report-section').hidden = true; $('report-frame').removeAttribute('src'); return; }
+    if (!id) { $('report-section').hidden = true; LD.clearFrame($('report-frame')); return; }
     try {
-      const res = await api('/evals/' + id + '/report.html');
-      if (!res.ok) throw new Error('report.html answered ' + res.status);
-      const url = URL.createObjectURL(new Blob([await res.arrayBuffer()], { type: 'text/html' }));
-      const old = $('report-frame').src;
-      $('report-frame').src = url;
-      if (old.startsWith('blob:')) URL.revokeObjectURL(old);
+      await LD.showInFrame($('report-frame'), '/evals/' + LD.reportId(id) + '/report.html', '#eval=' + id);
       $('report-title').textContent = id;
       $('report-section').hidden = false;
     } catch (e) { fail('report of evaluation ' + id, e); }
@@ -390,6 +386,39 @@
     state.view.report = '';
     saveView();
     showReport('');
+  });
+
+  /// The replay the address names (#replay=EVALID/recordings/NAME.html), opened at its time
+  /// (&t=, seconds), shown in the page: the report's links lead here.
+  const replay = { path: '', t: '' };  // what the frame shows: the replay, and its time as last said
+  async function showReplay(path, t) {
+    const frame = $('replay-frame');
+    if (!path) { $('replay-section').hidden = true; LD.clearFrame(frame); replay.path = replay.t = ''; return; }
+    try {
+      const r = LD.replayOf(path);
+      // The same replay at another time (the address edited): it seeks when its fragment changes.
+      if (path === replay.path) { if (t !== replay.t) frame.src = frame.dataset.blob + '#t=' + (t || '0'); }
+      else await LD.showInFrame(frame, '/evals/' + r.eval + '/' + r.file, t ? '#t=' + t : '');
+      Object.assign(replay, { path: path, t: t });
+      $('replay-title').textContent = r.file.slice('recordings/'.length) + ' of ' + r.eval;
+      $('replay-report').href = '#report=' + r.eval;
+      $('replay-section').hidden = false;
+    } catch (e) { fail('replay', e); }
+  }
+  $('replay-close').addEventListener('click', () => {
+    state.view.replay = state.view.t = '';
+    saveView();
+    showReplay('');
+  });
+  // The replay says its time as its cursor moves (replay.js, to its parent of the same origin):
+  // the address keeps it, so that a copied link opens the replay at that moment.
+  window.addEventListener('message', (e) => {
+    const frame = $('replay-frame'), m = e.data;
+    if (e.source !== frame.contentWindow || e.origin !== location.origin || !m || m.type !== 'locomod-replay-time') return;
+    // A message of the page the frame showed before this one is not this replay's time.
+    if (m.page !== frame.dataset.blob || !/^[0-9]+(\.[0-9]+)?$/.test(m.t)) return;
+    replay.t = state.view.t = Number(m.t) ? m.t : '';
+    saveView();
   });
 
   /// Cancel (while it runs) and Delete for a campaign or an evaluation; the server's events, or
@@ -417,7 +446,7 @@
       if (!res.ok) throw new Error('report.' + kind + ' answered ' + res.status);
       const type = { html: 'text/html', json: 'application/json', csv: 'text/csv' }[kind];
       const url = URL.createObjectURL(new Blob([await res.arrayBuffer()], { type: type }));
-      if (kind === 'html') window.open(url, '_blank');
+      if (kind === 'html') window.open(url + '#eval=' + id, '_blank');
       else LD.saveUrl(url, 'eval-' + id + '.' + kind);
       setTimeout(() => URL.revokeObjectURL(url), 60000);
     } catch (e) { fail('report of evaluation ' + id, e); }
@@ -671,6 +700,8 @@
   /// Shows what the address says (a link opened, or its hash changed by hand).
   async function applyView() {
     state.view = LD.readView();
+    // The replay's time as the address said it: the replay may say another before it is asked to seek.
+    const wanted = { replay: state.view.replay, t: state.view.t };
     state.selected = state.view.job || null;
     state.compared = new Set(state.view.cmp);
     state.campaign = state.view.campaign || state.campaign;
@@ -682,6 +713,7 @@
     if (state.selected) await select(state.selected);
     if (state.campaign && state.campaigns) await showCampaign(state.campaign);
     await showReport(state.view.report);
+    await showReplay(wanted.replay, wanted.t);
   }
   // The page writes the address with replaceState, which fires no hashchange: this is a person's edit.
   window.addEventListener('hashchange', () => { applyView().catch((e) => fail('view', e)); });
@@ -729,7 +761,8 @@
     if (state.campaigns && !state.campaign && state.campaignList.length) state.campaign = state.campaignList[state.campaignList.length - 1].id;
     if (state.campaign && state.campaigns) await showCampaign(state.campaign);
     render();
-    if (state.view.report && !$('report-frame').src) await showReport(state.view.report);
+    if (state.view.report && !$('report-frame').dataset.blob) await showReport(state.view.report);
+    if (state.view.replay && !replay.path) await showReplay(state.view.replay, state.view.t);
   }
 
   function onEvent(type, data) {

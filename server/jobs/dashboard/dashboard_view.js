@@ -1,6 +1,6 @@
 // The view in the page's address: the selected job, the compared jobs, the job list's filters,
 // sort and page, the campaign drawn, the compare quantity, its grouping and scatter, the
-// smoothing and the evaluation report shown, kept in
+// smoothing, the evaluation report and the replay shown (with its time), kept in
 // location.hash so that a copied link opens the same view. The hash, not the query: it never
 // reaches the server, and no URL ever carries the token.
 (function () {
@@ -9,7 +9,7 @@
 
   /// What a view holds when the address says nothing: the newest jobs first, page 1.
   LD.defaultView = () => ({ job: '', cmp: [], q: '', state: '', behaviour: '', robot: '', tag: '', of: '',
-    sort: '-created', page: 1, campaign: '', metric: '', smooth: 0, group: [], scatter: '', report: '' });
+    sort: '-created', page: 1, campaign: '', metric: '', smooth: 0, group: [], scatter: '', report: '', replay: '', t: '' });
 
   /// The view the address holds (unknown keys are ignored, bad numbers read as their default).
   LD.readView = function () {
@@ -34,7 +34,8 @@
       const value = Array.isArray(d[k]) ? view[k].join(',') : String(view[k]);
       if (value !== (Array.isArray(d[k]) ? '' : String(d[k]))) p.set(k, value);
     });
-    const hash = p.toString();
+    // A slash needs no escape in a hash: "replay=eval-…/recordings/x.html" reads as the file it is.
+    const hash = p.toString().replace(/%2F/g, '/');
     if (hash !== location.hash.slice(1)) history.replaceState(null, '', hash ? '#' + hash : location.pathname);
   };
 })();
