@@ -92,7 +92,10 @@ try {
     const copied = page.url();
     check(copied === address + '&t=' + t.toFixed(2), `the replay's time is in the page's address (${copied.split('#')[1]})`);
     const shots = process.env.LOCOMOD_REPLAY_SCREENSHOT;
-    if (shots) await page.locator('#replay-section').screenshot({ path: shots });
+    if (shots) {
+      await frame.evaluate(() => window.scrollTo(0, 0));  // the click scrolled the plot into view
+      await page.locator('#replay-section').screenshot({ path: shots });
+    }
 
     // The copied address in a new browser: the same replay at the same time.
     const other = await (await browser.newContext({ viewport: { width: 1200, height: 1000 } })).newPage();
@@ -115,6 +118,13 @@ try {
     await other.click('#replay-close');
     await other.waitForFunction(() => !location.hash.includes('replay=') && !location.hash.includes('t='));
     check(await other.isHidden('#replay-section'), 'closing the replay takes it and its time out of the address');
+
+    // An address naming something else of the server is refused, naming the field, and not fetched.
+    const asked = otherSeen.requests.length;
+    await other.evaluate(() => { location.hash = '#replay=x/../../jobs'; });
+    await other.waitForFunction(() => document.getElementById('failure').textContent.includes('#replay=x/../../jobs: not EVALID/recordings/NAME.html'));
+    check(!otherSeen.requests.slice(asked).some((u) => u.endsWith('/jobs') || u.includes('recordings')) && await other.isHidden('#replay-section'),
+          `a #replay= that is no recording is refused (${await other.textContent('#failure')})`);
 
     // The same report on its own (as `locomod eval` writes it, no server): its link is beside it.
     const alone = join(data, 'report.html');
