@@ -97,6 +97,8 @@ try {
       await page.locator('#replay-section').screenshot({ path: shots });
     }
 
+    check((await page.getAttribute('#replay-report', 'href')) === '#report=' + id, 'the replay links its report in the page');
+
     // The copied address in a new browser: the same replay at the same time.
     const other = await (await browser.newContext({ viewport: { width: 1200, height: 1000 } })).newPage();
     const otherSeen = watched(other);
@@ -134,6 +136,11 @@ try {
     const relative = await onDisk.waitForSelector(`a[data-replay="${recording.replay}"]`);
     check((await relative.getAttribute('href')) === recording.replay && (await relative.getAttribute('target')) === null,
           `the report opened on its own links its replay beside it (${await relative.getAttribute('href')})`);
+
+    // Back to the report from the replay: the report in place of the replay.
+    await page.click('#replay-report');
+    await (await page.waitForSelector('#report-frame[src^="blob:"]')).contentFrame().then((f) => f.waitForSelector('a[data-replay]'));
+    check(await page.isHidden('#replay-section') && page.url() === base + '/#report=' + id, '"its report" shows the report in place of the replay');
 
     const errors = seen.errors.concat(otherSeen.errors);
     check(errors.length === 0, `no script errors or CSP refusals${errors.length ? ': ' + errors.join('; ') : ''}`);

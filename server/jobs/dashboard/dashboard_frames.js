@@ -24,22 +24,16 @@
     return { eval: m[1], file: m[2] };
   };
 
-  /// The server's page at `path` in a blob: of this page's (the caller frees it with URL.revokeObjectURL).
-  LD.pageBlob = async function (path) {
+  /// Shows the server's page at `path` in `frame`, opened at `hash` (its blob's URL in
+  /// data-blob); the frame's blob before it is freed.
+  LD.showInFrame = async function (frame, path, hash) {
     const res = await LD.api(path);
     if (!res.ok) throw new Error(path + ' answered ' + res.status);
-    return URL.createObjectURL(new Blob([await res.arrayBuffer()], { type: 'text/html' }));
-  };
-
-  /// Shows the server's page at `path` in `frame`, opened at `hash`; the frame's blob before it
-  /// is freed. Gives the new blob's URL.
-  LD.showInFrame = async function (frame, path, hash) {
-    const url = await LD.pageBlob(path);
+    const url = URL.createObjectURL(new Blob([await res.arrayBuffer()], { type: 'text/html' }));
     const old = frame.dataset.blob;
     frame.dataset.blob = url;
     frame.src = url + hash;
     if (old) URL.revokeObjectURL(old);
-    return url;
   };
 
   /// Empties `frame` and frees its blob. Its page is unloaded, not only hidden: a replay left
