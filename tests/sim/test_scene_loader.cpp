@@ -114,8 +114,10 @@ TEST_CASE("scenes measure from the robot they are loaded for") {
 }
 
 TEST_CASE("a bare scene name loads from LOCOMOD_HOME/environments") {
-  CHECK(load_scene("obstacle", {}, test::morf_vars()).path == kEnvironments + "/obstacle.json");
-  CHECK(load_scene("obstacle.json", {}, test::morf_vars()).path == kEnvironments + "/obstacle.json");
+  // The same file, however it is reached: run from the source tree, the folder the test is run
+  // in may be where it is found first.
+  CHECK(fs::equivalent(load_scene("obstacle", {}, test::morf_vars()).path, kEnvironments + "/obstacle.json"));
+  CHECK(fs::equivalent(load_scene("obstacle.json", {}, test::morf_vars()).path, kEnvironments + "/obstacle.json"));
 
   const fs::path home = scratch_dir() / "home";
   fs::create_directories(home / "environments");
