@@ -5,6 +5,7 @@
 #include <mutex>
 
 #include "core/home.h"
+#include "core/json_intake.h"
 #include "core/weight_set_io.h"
 #include "server/jobs/job_service.h"
 #include "server/jobs/storage_full.h"
@@ -130,13 +131,11 @@ TEST_CASE("job service: a job that cannot run is refused at submission, and answ
     const std::string twin = (fs::path(file).parent_path() / (std::string(name.size() - 5, 'x') + ".json")).string();
     std::string p = problems({{"behaviour", "base"}, {"initial", file}});
     INFO("problems: " << p);
-    // The message shows as much of the path as fits (the test folder's name grows with the
-    // number of folders this process made before): swap what is shown of it for the twin's.
-    size_t shown = file.size();
-    while (shown > 0 && p.find(file.substr(0, shown)) == std::string::npos) --shown;
-    REQUIRE(shown > 0);
-    CHECK(p.replace(p.find(file.substr(0, shown)), shown, twin.substr(0, shown)) ==
-          problems({{"behaviour", "base"}, {"initial", twin}}));
+    // The message shows the path as printable() does, cut where it is long (the test folder's
+    // name grows with the number of folders this process made before).
+    const std::string shown = printable(file);
+    REQUIRE(p.find(shown) != std::string::npos);
+    CHECK(p.replace(p.find(shown), shown.size(), printable(twin)) == problems({{"behaviour", "base"}, {"initial", twin}}));
   }
   const std::string posture = "weights/morf/posture.json";
   CHECK_THAT(problems({{"behaviour", "obstacle"}, {"modules", {posture, posture}}}), Catch::Contains("a second 'posture'"));
