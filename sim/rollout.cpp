@@ -9,6 +9,7 @@
 #include "sim/metrics.h"
 #include "sim/recorder.h"
 #include "sim/robot_in_scene.h"
+#include "sim/start_phases.h"
 
 namespace locomod::sim {
 namespace {
@@ -27,7 +28,7 @@ void require_fit(const Controller& controller, const RobotModel& robot) {
 StartDraws start_draws(uint64_t seed, double com_noise_std) {
   std::mt19937_64 rng(seed);
   StartDraws d;
-  d.warmup_steps = 300 + std::uniform_int_distribution<int>(1, 300)(rng);
+  d.warmup_steps = 300 + draw_start_phase(rng);
   if (com_noise_std > 0) {
     std::normal_distribution<double> noise(0.0, com_noise_std);
     for (int i = 0; i < 3; ++i) d.com_offset[i] = noise(rng);

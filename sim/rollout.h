@@ -47,7 +47,7 @@ struct RolloutResult {
 };
 
 /// What a rollout draws from its seed first, in this order: the CPG's warm-up steps (the
-/// original drew 300 + U{1..300}: a random start phase), then the body's centre-of-mass offset
+/// original drew 300 + U{1..300}: a random start phase, sim/start_phases.h), then the body's centre-of-mass offset
 /// (zero without noise). `locomod run` and `sim-robot` draw the same, so that a session of a seed
 /// starts as the rollout of that seed.
 struct StartDraws {

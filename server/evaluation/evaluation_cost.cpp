@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "sim/start_phases.h"
+
 namespace locomod {
 
 namespace {
@@ -23,6 +25,7 @@ double seed_count(const nlohmann::json& c) {
   const nlohmann::json* seeds = c.contains("seeds") ? &c["seeds"] : nullptr;
   if (!seeds) return 1;
   if (seeds->is_array()) return double(seeds->size());
+  if (seeds->is_object() && seeds->contains("every_start_phase")) return sim::kStartPhases;
   if (seeds->is_object() && seeds->contains("count") && (*seeds)["count"].is_number()) {
     const double n = (*seeds)["count"].get<double>();
     return std::isfinite(n) && n >= 1 ? n : 1;

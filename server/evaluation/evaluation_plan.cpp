@@ -13,6 +13,7 @@
 #include "server/evaluation/evaluation_recordings.h"
 #include "sim/robot_model.h"
 #include "sim/scene_loader.h"
+#include "sim/start_phases.h"
 
 namespace locomod {
 
@@ -90,6 +91,16 @@ std::vector<uint64_t> seeds(const JsonFields& f) {
     for (size_t i = 0; i < v.size(); ++i) {
       out.push_back(seed(f, "seeds[" + std::to_string(i) + "]", v[i]));
     }
+  } else if (v.is_object() && v.contains("every_start_phase")) {
+    const JsonFields r = f.object("seeds");
+    check_keys(v, r, {"every_start_phase", "from"});
+    if (r.at("every_start_phase") != true) r.fail("every_start_phase", "expected true (a seed for each CPG start phase)");
+    const uint64_t from = r.has("from") ? seed(r, "from", r.at("from")) : 0;
+    try {
+      out = sim::every_start_phase_seeds(from);
+    } catch (const std::overflow_error& e) {
+      r.fail("from", e.what());
+    }
   } else if (v.is_object()) {
     const JsonFields r = f.object("seeds");
     check_keys(v, r, {"from", "count"});
@@ -99,7 +110,7 @@ std::vector<uint64_t> seeds(const JsonFields& f) {
       r.fail("from", "the last seed would be beyond 2^64 - 1 (the range would wrap to 0)");
     for (uint64_t s = 0; s < count; ++s) out.push_back(from + s);
   } else {
-    f.fail("seeds", "expected an array of seeds or {\"from\": N, \"count\": K}");
+    f.fail("seeds", "expected an array of seeds, {\"from\": N, \"count\": K} or {\"every_start_phase\": true}");
   }
   if (out.empty()) f.fail("seeds", "needs at least one seed");
   if (std::set<uint64_t>(out.begin(), out.end()).size() != out.size()) f.fail("seeds", "a seed is listed twice");
@@ -192,13 +203,15 @@ EvalCase eval_case(const nlohmann::json& j, const std::string& origin, size_t in
   } catch (const std::exception& e) {
     f.fail("scene", e.what());
   }
+  bool drawn_beyond_phase = c.randomise.any();
   for (const SweepPoint& p : c.points()) {
     try {
-      sim::load_scene(c.scene, sim::SceneOverrides(p.begin(), p.end()), robot);
+      drawn_beyond_phase |= sim::load_scene(c.scene, sim::SceneOverrides(p.begin(), p.end()), robot).com_noise_std > 0;
     } catch (const std::exception& e) {
       f.fail("set", e.what());
     }
   }
+  c.exact = !drawn_beyond_phase && sim::covers_every_start_phase(c.seeds);
   return c;
 }
 

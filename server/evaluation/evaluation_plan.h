@@ -44,6 +44,7 @@ struct EvalCase {
   std::vector<std::string> plot;            // metrics the report plots first
   std::vector<uint64_t> record;             // seeds whose rollouts are recorded (a subset of seeds)
   sim::RolloutRandomisation randomise;      // what each rollout draws from its seed, as in a job
+  bool exact = false;  // nothing drawn but the start phase, and every phase run: rates are the scene's, not a sample's
 
   /// The grid of the sweep (one empty point when nothing is swept), last parameter fastest.
   std::vector<SweepPoint> points() const;

@@ -22,6 +22,7 @@ nlohmann::json case_json(const EvalCase& c) {
                       {"plot", c.plot},
                       {"record", c.record}};
   if (c.randomise.any()) j["randomise"] = sim::to_json(c.randomise);  // reports of other plans stay as they were
+  if (c.exact) j["exact"] = true;
   return j;
 }
 

@@ -35,16 +35,18 @@ std::string report_table(const EvalPlan& plan, const std::vector<EvalGroup>& gro
     const std::vector<std::string> metrics = columns(c);
     size_t point_width = 8;
     for (const SweepPoint& p : points) point_width = std::max(point_width, point_label(p).size() + 2);
-    out += "case " + c.name + " (" + c.scene + ", " + std::to_string(c.seeds.size()) + " seeds)\n  ";
+    out += "case " + c.name + " (" + c.scene + ", " + std::to_string(c.seeds.size()) +
+           (c.exact ? " seeds: every start phase, rates exact" : " seeds") + ")\n  ";
     out += pad("point", point_width) + pad("controller", label_width) + pad("success [95% CI]", 30);
     for (const std::string& m : metrics) out += pad(m, 22);
     out += "\n";
     for (const EvalGroup& g : groups) {
       if (g.case_index != ci) continue;
-      // The rate with its 95 % Wilson interval; failed rollouts are left out of the metric
-      // means, so say how many there were.
-      int n = std::snprintf(buf, sizeof buf, "%d/%d [%.0f-%.0f%%]", g.successes, g.rollouts, 100 * g.success_ci95.lo,
-                            100 * g.success_ci95.hi);
+      // The rate with its 95 % Wilson interval (none for an exact rate); failed rollouts are left
+      // out of the metric means, so say how many there were.
+      int n = c.exact ? std::snprintf(buf, sizeof buf, "%d/%d exact", g.successes, g.rollouts)
+                      : std::snprintf(buf, sizeof buf, "%d/%d [%.0f-%.0f%%]", g.successes, g.rollouts,
+                                      100 * g.success_ci95.lo, 100 * g.success_ci95.hi);
       if (g.failed > 0) std::snprintf(buf + n, sizeof buf - n, " (%d failed)", g.failed);
       out += "  " + pad(point_label(points[g.point]), point_width) + pad(controllers[g.controller].label, label_width) +
              pad(buf, 30);

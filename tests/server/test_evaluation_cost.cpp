@@ -47,6 +47,12 @@ TEST_CASE("eval cost: the arithmetic counts what the parsed plan runs", "[evalua
   CHECK(cost.sim_seconds == 12);  // 1 s each
   CHECK(cost.recording_bytes == 2 * recording_bytes(1));  // seed 101 at both plate heights
 
+  nlohmann::json phases = j;
+  phases["cases"][1]["seeds"] = {{"every_start_phase", true}};  // 300 seeds x 2 points
+  phases["cases"][1].erase("record");
+  CHECK(eval_plan_cost(phases).rollouts == 6 + 600);
+  CHECK(parse_eval_plan(phases, "plan.json", dir.path()).cases[1].seeds.size() == 300);
+
   j["baseline"] = "base.json";
   CHECK(eval_plan_cost(j).rollouts == 24);
   j["cases"][0]["seconds"] = 3;

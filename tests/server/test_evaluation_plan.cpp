@@ -4,6 +4,7 @@
 
 #include "evaluation_test_support.h"
 #include "server/evaluation/evaluation_plan.h"
+#include "sim/start_phases.h"
 
 using namespace locomod;
 
@@ -211,4 +212,33 @@ TEST_CASE("a case may randomise its rollouts as a training job does, bad bounds 
   CHECK(plan.cases[1].randomise.friction_scale == std::array<double, 2>{0.8, 1.2});
   check_error(f, [](nlohmann::json& p) { p["cases"][0]["randomise"] = {{"friction_scale", {0.8, 9}}}; },
               {"cases[0].randomise.friction_scale", "0.1 <= lo <= hi <= 3"});
+}
+
+TEST_CASE("seeds may be one per start phase; a case then has exact rates unless it draws anything else") {
+  PlanFixture f;
+  nlohmann::json j = test::twelve_rollout_plan();
+  j["cases"][0]["seeds"] = {{"every_start_phase", true}};
+  j["cases"][1]["seeds"] = {{"every_start_phase", true}, {"from", 5000}};
+  EvalPlan plan = f.parse(j);
+  CHECK(plan.cases[0].seeds == sim::every_start_phase_seeds(0));
+  CHECK(plan.cases[1].seeds == sim::every_start_phase_seeds(5000));
+  CHECK(plan.cases[0].exact);  // a sweep of two plate heights: each point runs every phase
+  CHECK(plan.cases[1].exact);
+
+  j["cases"][1]["randomise"] = {{"start_yaw_deg", 5}};
+  CHECK_FALSE(f.parse(j).cases[1].exact);  // 300 samples of a randomised case: an interval again
+  j["cases"][1]["seeds"] = {{"from", 83001}, {"count", 40}};
+  j["cases"][1].erase("randomise");
+  CHECK_FALSE(f.parse(j).cases[1].exact);  // 40 seeds draw fewer than 40 of the 300 phases
+  CHECK(f.parse(j).cases[0].exact);
+
+  using J = nlohmann::json;
+  check_error(f, [](J& p) { p["cases"][0]["seeds"] = {{"every_start_phase", false}}; },
+              {"'cases[0].seeds.every_start_phase'", "expected true"});
+  check_error(f, [](J& p) { p["cases"][0]["seeds"] = {{"every_start_phase", true}, {"count", 40}}; },
+              {"'cases[0].seeds.count'"});
+  check_error(f, [](J& p) { p["cases"][0]["seeds"] = {{"every_start_phase", true}, {"from", -1}}; },
+              {"'cases[0].seeds.from'"});
+  check_error(f, [](J& p) { p["cases"][0]["seeds"] = {{"every_start_phase", true}, {"from", 18446744073709551615ULL}}; },
+              {"'cases[0].seeds.from'", "2^64 - 1"});
 }

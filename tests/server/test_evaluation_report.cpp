@@ -52,6 +52,15 @@ TEST_CASE("report.json carries every rollout and the summary, labelled") {
   CHECK(j["summary"][1]["success_ci95"][0] == 0.0);
   CHECK(j["summary"][1]["failed"] == 1);
   CHECK(j["summary"][1]["metrics"]["distance_m"]["mean"].is_null());  // NaN: no valid rollout
+  CHECK_FALSE(j["cases"][0].contains("exact"));  // reports of sampled cases stay as they were
+}
+
+TEST_CASE("report.json marks a case whose rates are exact") {
+  EvalPlan plan = two_case_plan();
+  plan.cases[1].exact = true;
+  const nlohmann::json j = report_json(plan, {}, {}, {});
+  CHECK_FALSE(j["cases"][0].contains("exact"));
+  CHECK(j["cases"][1]["exact"] == true);
 }
 
 TEST_CASE("report.json lists the recorded rollouts and their files") {

@@ -52,3 +52,17 @@ TEST_CASE("the table counts failed rollouts and shows no metric where every roll
   CHECK_THAT(t, Catch::Contains("2 +- "));  // the one sane rollout of gap 0.3
   CHECK_THAT(t, !Catch::Contains("nan"));
 }
+
+TEST_CASE("an exact case says so and gives its counts without an interval") {
+  EvalPlan plan = two_point_plan("course", "advanced_course", "gap_length", {0.3, 0.8});
+  plan.cases[0].exact = true;
+  std::vector<EvalRollout> r(4);
+  for (size_t i = 0; i < 4; ++i) {
+    r[i].point = i / 2;
+    r[i].metrics.reached_goal = i != 1;
+  }
+  const std::string t = report_table(plan, summarise(r));
+  CHECK_THAT(t, Catch::Contains("case course (advanced_course, 2 seeds: every start phase, rates exact)"));
+  CHECK_THAT(t, Catch::Contains("1/2 exact") && Catch::Contains("2/2 exact"));
+  CHECK_THAT(t, !Catch::Contains("%]"));
+}

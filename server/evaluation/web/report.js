@@ -22,8 +22,10 @@
     const parts = Object.keys(p).filter((k) => k !== skip).map((k) => k + '=' + p[k]);
     return parts.length ? parts.join(', ') : '';
   }
-  // " [77–96%]": the 95 % Wilson interval of the success rate (reports made before it have none).
-  function ciLabel(group) {
+  // " [77–96%]": the 95 % Wilson interval of the success rate (reports made before it have none);
+  // " exact" for a case that ran every start phase with nothing else drawn: no sample, no interval.
+  function ciLabel(group, exact) {
+    if (exact) return ' exact';
     const ci = group.success_ci95;
     return ci ? ' [' + Math.round(100 * ci[0]) + '–' + Math.round(100 * ci[1]) + '%]' : '';
   }
@@ -67,11 +69,11 @@
     const extra = [];
     if (c.without.length) extra.push('without ' + c.without.join(', '));
     Object.entries(c.remove_at).forEach(([m, t]) => extra.push(m + ' removed at ' + t + ' s'));
-    root.appendChild(el('h3', { text: c.name + ' (' + c.scene + ', ' + c.seconds + ' s, ' + c.seeds.length + ' seeds' +
+    root.appendChild(el('h3', { text: c.name + ' (' + c.scene + ', ' + c.seconds + ' s, ' + c.seeds.length + (c.exact ? ' seeds: every start phase' : ' seeds') +
       (extra.length ? '; ' + extra.join('; ') : '') + ')' }));
     root.appendChild(table(['point', 'controller', 'success [95% CI]', ''].concat(
       metrics.map((m) => m + ' (mean ± SD)')),
-      groups.map((g) => [pointLabel(g.point) || '–', g.controller, g.successes + '/' + g.rollouts + ciLabel(g),
+      groups.map((g) => [pointLabel(g.point) || '–', g.controller, g.successes + '/' + g.rollouts + ciLabel(g, c.exact),
         el('span', { class: 'bar', style: 'width:' + Math.round(80 * g.success_rate) + 'px' })].concat(
         metrics.map((m) => fmt(stat(g, m).mean) + ' ± ' + fmt(stat(g, m).sd, 2))))));
   });
