@@ -214,7 +214,7 @@ TEST_CASE("a case may randomise its rollouts as a training job does, bad bounds 
               {"cases[0].randomise.friction_scale", "0.1 <= lo <= hi <= 3"});
 }
 
-TEST_CASE("seeds may be one per start phase; a case then has exact rates unless it draws anything else") {
+TEST_CASE("seeds may be one per start phase, and a case then has exact rates unless it draws anything else") {
   PlanFixture f;
   nlohmann::json j = test::twelve_rollout_plan();
   j["cases"][0]["seeds"] = {{"every_start_phase", true}};
