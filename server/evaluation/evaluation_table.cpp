@@ -37,7 +37,8 @@ std::string report_table(const EvalPlan& plan, const std::vector<EvalGroup>& gro
     for (const SweepPoint& p : points) point_width = std::max(point_width, point_label(p).size() + 2);
     out += "case " + c.name + " (" + c.scene + ", " + std::to_string(c.seeds.size()) +
            (c.exact ? " seeds: every start phase, rates exact" : " seeds") + ")\n  ";
-    out += pad("point", point_width) + pad("controller", label_width) + pad("success [95% CI]", 30);
+    out += pad("point", point_width) + pad("controller", label_width) +
+           pad(c.exact ? "success (exact)" : "success [95% CI]", 30);
     for (const std::string& m : metrics) out += pad(m, 22);
     out += "\n";
     for (const EvalGroup& g : groups) {

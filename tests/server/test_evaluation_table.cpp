@@ -64,5 +64,6 @@ TEST_CASE("an exact case says so and gives its counts without an interval") {
   const std::string t = report_table(plan, summarise(r));
   CHECK_THAT(t, Catch::Contains("case course (advanced_course, 2 seeds: every start phase, rates exact)"));
   CHECK_THAT(t, Catch::Contains("1/2 exact") && Catch::Contains("2/2 exact"));
+  CHECK_THAT(t, Catch::Contains("success (exact)") && !Catch::Contains("95% CI"));
   CHECK_THAT(t, !Catch::Contains("%]"));
 }

@@ -71,7 +71,7 @@
     Object.entries(c.remove_at).forEach(([m, t]) => extra.push(m + ' removed at ' + t + ' s'));
     root.appendChild(el('h3', { text: c.name + ' (' + c.scene + ', ' + c.seconds + ' s, ' + c.seeds.length + (c.exact ? ' seeds: every start phase' : ' seeds') +
       (extra.length ? '; ' + extra.join('; ') : '') + ')' }));
-    root.appendChild(table(['point', 'controller', 'success [95% CI]', ''].concat(
+    root.appendChild(table(['point', 'controller', c.exact ? 'success (exact)' : 'success [95% CI]', ''].concat(
       metrics.map((m) => m + ' (mean ± SD)')),
       groups.map((g) => [pointLabel(g.point) || '–', g.controller, g.successes + '/' + g.rollouts + ciLabel(g, c.exact),
         el('span', { class: 'bar', style: 'width:' + Math.round(80 * g.success_rate) + 'px' })].concat(
