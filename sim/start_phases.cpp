@@ -31,6 +31,7 @@ std::vector<uint64_t> every_start_phase_seeds(uint64_t from) {
 }
 
 bool covers_every_start_phase(const std::vector<uint64_t>& seeds) {
+  if (seeds.size() < size_t(kStartPhases)) return false;  // no phase needs drawing to know
   std::vector<bool> seen(kStartPhases + 1, false);
   int count = 0;
   for (uint64_t s : seeds) {

@@ -69,7 +69,8 @@
     const extra = [];
     if (c.without.length) extra.push('without ' + c.without.join(', '));
     Object.entries(c.remove_at).forEach(([m, t]) => extra.push(m + ' removed at ' + t + ' s'));
-    root.appendChild(el('h3', { text: c.name + ' (' + c.scene + ', ' + c.seconds + ' s, ' + c.seeds.length + (c.exact ? ' seeds: every start phase' : ' seeds') +
+    const seeds = c.seeds.length + (c.exact ? ' seeds: every start phase' : ' seeds');
+    root.appendChild(el('h3', { text: c.name + ' (' + c.scene + ', ' + c.seconds + ' s, ' + seeds +
       (extra.length ? '; ' + extra.join('; ') : '') + ')' }));
     root.appendChild(table(['point', 'controller', c.exact ? 'success (exact)' : 'success [95% CI]', ''].concat(
       metrics.map((m) => m + ' (mean ± SD)')),
