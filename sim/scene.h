@@ -41,8 +41,15 @@ struct SceneWaypoint {
   double spawn_time_s = 0.0;
   double reach_radius_m = 0.2;
   bool gate = false;
+  /// More than 0: steer along the way to this waypoint rather than at it, at the point this far
+  /// ahead of the body's foot on that line (never past the waypoint), so that a robot pushed
+  /// off the line is led back onto it.
+  double lookahead_m = 0.0;
   std::vector<std::string> activate;    // advanced modules switched on when reached
   std::vector<std::string> deactivate;  // ... and off
+  /// Where the way to it starts: the path's previous waypoint, or the start for its first.
+  /// Set by the WaypointTracker that follows the path (the start may be randomised).
+  std::array<double, 2> from{};
 };
 
 /// An axis-aligned region; the rollout succeeded when the body centre enters it.

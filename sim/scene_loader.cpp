@@ -1,10 +1,13 @@
 #include "sim/scene_loader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <initializer_list>
 #include <regex>
 #include <stdexcept>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -17,6 +20,7 @@ namespace locomod::sim {
 namespace {
 
 using nlohmann::json;
+namespace fs = std::filesystem;
 
 constexpr const char* kFormat = "locomod.scene";
 constexpr int kVersion = 1;
@@ -263,7 +267,8 @@ class SceneReader {
       const std::string item_field = indexed(field, i);
       const json& item = object(list[i], item_field);
       check_keys(item, item_field,
-                 {"position", "spawn_time_s", "reach_radius_m", "gate", "activate", "deactivate"});
+                 {"position", "spawn_time_s", "reach_radius_m", "gate", "lookahead_m", "activate",
+                  "deactivate"});
       SceneWaypoint waypoint;
       waypoint.position = numbers<2>(member(item, "position", item_field), item_field + ".position");
       waypoint.spawn_time_s = number_or(item, "spawn_time_s", item_field, 0.0);
@@ -273,6 +278,8 @@ class SceneReader {
                                     ? positive(item, "reach_radius_m", item_field)
                                     : waypoint.reach_radius_m;
       waypoint.gate = flag(item, "gate", item_field, false);
+      waypoint.lookahead_m =
+          item.contains("lookahead_m") ? positive(item, "lookahead_m", item_field) : 0.0;
       waypoint.activate = names(item, "activate", item_field);
       waypoint.deactivate = names(item, "deactivate", item_field);
       out.push_back(waypoint);
@@ -317,11 +324,34 @@ class SceneReader {
   std::map<std::string, double> variables_;  // parameters_ and robot_, what expressions see
 };
 
+// The file's document over the scene it extends (a file named relative to it): each of its
+// top-level keys replaces the base's. `chain` holds the files that extend this one.
+json scene_document(const std::string& file, std::vector<std::string>& chain) {
+  json doc = read_json_file(file);
+  if (!doc.is_object() || !doc.contains("extends")) return doc;
+  if (!doc["extends"].is_string()) throw std::runtime_error(file + ": extends: expected a scene file name");
+  const std::string base = (fs::path(file).parent_path() / doc["extends"].get<std::string>()).lexically_normal().string();
+  chain.push_back(fs::path(file).lexically_normal().string());
+  if (std::find(chain.begin(), chain.end(), base) != chain.end())
+    throw std::runtime_error(file + ": extends: " + base + " leads back to this scene");
+  json merged;
+  try {
+    merged = scene_document(base, chain);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(file + ": extends: " + e.what());
+  }
+  if (!merged.is_object()) throw std::runtime_error(file + ": extends: " + base + ": expected a JSON object");
+  for (const auto& [key, value] : doc.items())
+    if (key != "extends") merged[key] = value;
+  return merged;
+}
+
 }  // namespace
 
 Scene load_scene(const std::string& name_or_path, const SceneOverrides& overrides, const SceneRobot& robot) {
   const std::string file = resolve_data_file(name_or_path, "environments");
-  return SceneReader(file, overrides, robot).read(read_json_file(file));
+  std::vector<std::string> chain;
+  return SceneReader(file, overrides, robot).read(scene_document(file, chain));
 }
 
 std::pair<std::string, double> parse_scene_override(const std::string& assignment) {

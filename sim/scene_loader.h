@@ -18,7 +18,9 @@ using SceneOverrides = std::map<std::string, double>;
 using SceneRobot = std::map<std::string, double>;
 
 /// Loads and validates a scene; a bare name ("obstacle") means
-/// <LOCOMOD_HOME>/environments/obstacle.json (core/home.h). Throws std::runtime_error naming
+/// <LOCOMOD_HOME>/environments/obstacle.json (core/home.h). A scene with `"extends": "other.json"`
+/// is that file (named relative to it) with each of its own top-level keys put in place of the
+/// other's. Throws std::runtime_error naming
 /// the file and the field ("environments/obstacle.json: bodies[2].size: expected 3 numbers")
 /// for bad JSON, a wrong format or version, an unknown key, body type or parameter, or a bad
 /// number (also an expression using a robot quantity when no robot is given).

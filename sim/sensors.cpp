@@ -21,7 +21,16 @@ btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); 
 }  // namespace
 
 double heading_to(const SceneWaypoint& target, double x, double y) {
-  return std::atan2(target.position[1] - y, target.position[0] - x);
+  const Eigen::Vector2d to(target.position[0], target.position[1]);
+  const Eigen::Vector2d from(target.from[0], target.from[1]), at(x, y);
+  const Eigen::Vector2d way = to - from;
+  Eigen::Vector2d aim = to;
+  if (target.lookahead_m > 0 && way.norm() > 0) {
+    const Eigen::Vector2d along = way.normalized();
+    const double s = std::clamp((at - from).dot(along) + target.lookahead_m, 0.0, way.norm());
+    aim = from + s * along;
+  }
+  return std::atan2(aim.y() - y, aim.x() - x);
 }
 
 Sensors::Sensors(World& world) : world_(world) {}

@@ -48,7 +48,7 @@ class Sensors {
 };
 
 /// The world-frame heading from (x, y) to a waypoint, rad: what an operator steering the robot
-/// to it asks for.
+/// to it asks for (along the way to it when the waypoint has a lookahead).
 double heading_to(const SceneWaypoint& target, double x, double y);
 
 }  // namespace locomod::sim

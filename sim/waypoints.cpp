@@ -12,7 +12,15 @@ void switch_modules(const SceneWaypoint& w, const ModuleSwitch& set) {
 
 }  // namespace
 
-WaypointTracker::WaypointTracker(const Scene& scene) : scene_(scene), path_(scene.waypoints) {}
+WaypointTracker::WaypointTracker(const Scene& scene) : scene_(scene) { follow(scene.waypoints); }
+
+void WaypointTracker::follow(const std::vector<SceneWaypoint>& path) {
+  path_ = path;
+  next_ = 0;
+  for (size_t i = 0; i < path_.size(); ++i)
+    path_[i].from = i ? path_[i - 1].position
+                      : std::array<double, 2>{scene_.start_position[0], scene_.start_position[1]};
+}
 
 void WaypointTracker::prime(const ModuleSwitch& set) const {
   auto prime_path = [&](const std::vector<SceneWaypoint>& path) {
@@ -28,9 +36,7 @@ bool WaypointTracker::reached(size_t i, double x, double y) const {
   const double dx = x - w.position[0], dy = y - w.position[1];
   if (std::hypot(dx, dy) <= w.reach_radius_m) return true;
   if (!w.gate) return false;
-  const double from_x = i ? path_[i - 1].position[0] : scene_.start_position[0];
-  const double from_y = i ? path_[i - 1].position[1] : scene_.start_position[1];
-  const double way_x = w.position[0] - from_x, way_y = w.position[1] - from_y;
+  const double way_x = w.position[0] - w.from[0], way_y = w.position[1] - w.from[1];
   return (way_x != 0 || way_y != 0) && dx * way_x + dy * way_y >= 0;
 }
 
@@ -48,8 +54,7 @@ const SceneWaypoint* WaypointTracker::update(double time_s, double x, double y, 
 bool WaypointTracker::on_module_removed(const std::string& module) {
   const auto it = scene_.fallback_waypoints.find(module);
   if (it == scene_.fallback_waypoints.end()) return false;
-  path_ = it->second;
-  next_ = 0;
+  follow(it->second);
   return true;
 }
 

@@ -29,6 +29,7 @@ class WaypointTracker {
   bool finished() const { return next_ >= path_.size(); }
 
  private:
+  void follow(const std::vector<SceneWaypoint>& path);
   bool reached(size_t i, double x, double y) const;
   const Scene& scene_;
   std::vector<SceneWaypoint> path_;

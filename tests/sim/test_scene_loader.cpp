@@ -276,6 +276,10 @@ TEST_CASE("bad scene files fail naming the file and the field") {
                s["waypoints"] = json::parse(R"([{"position": [1, 2], "gate": 1}])");
              })),
              Catch::Contains(dir + "gate.json: waypoints[0].gate: expected true or false"));
+  CHECK_THAT(load_error("look.json", broken([](json& s) {
+               s["waypoints"] = json::parse(R"([{"position": [1, 2], "lookahead_m": -0.5}])");
+             })),
+             Catch::Contains(dir + "look.json: waypoints[0].lookahead_m: must be positive"));
   CHECK_THAT(load_error("pdef.json", broken([](json& s) { s["parameters"]["h"]["default"] = "1"; })),
              Catch::Contains(dir + "pdef.json: parameters.h.default: expected a number"));
   CHECK_THAT(load_error("root.json", "[1, 2]"),
@@ -287,6 +291,31 @@ TEST_CASE("bad scene files fail naming the file and the field") {
   } catch (const std::runtime_error& e) {
     CHECK_THAT(e.what(), Catch::StartsWith(dir + "does_not_exist.json: cannot open"));
   }
+}
+
+TEST_CASE("a scene that extends another replaces its top-level keys") {
+  write_file("base_scene.json", minimal_scene().dump());
+  const Scene derived = load_scene(write_file("derived_scene.json", R"({
+    "extends": "base_scene.json", "name": "derived",
+    "waypoints": [{"position": [1, "h"], "deactivate": ["direction"]}]})"), {{"h", 0.5}});
+  CHECK(derived.name == "derived");
+  CHECK(box_named(derived, "plate").size[2] == Approx(0.5));  // the base's bodies and parameters
+  REQUIRE(derived.waypoints.size() == 1);
+  CHECK(derived.waypoints[0].position[1] == Approx(0.5));
+  CHECK(derived.waypoints[0].deactivate == std::vector<std::string>{"direction"});
+  CHECK(derived.path == (scratch_dir() / "derived_scene.json").string());
+
+  const std::string dir = scratch_dir().string() + "/";
+  write_file("loop_b.json", R"({"extends": "loop_a.json"})");
+  CHECK_THAT(load_error("loop_a.json", R"({"extends": "loop_b.json"})"),
+             Catch::StartsWith(dir + "loop_a.json: extends: ") &&
+                 Catch::Contains(dir + "loop_b.json: extends: " + dir + "loop_a.json leads back to this scene"));
+  CHECK_THAT(load_error("orphan.json", R"({"extends": "missing_base.json"})"),
+             Catch::StartsWith(dir + "orphan.json: extends: ") && Catch::Contains("missing_base.json"));
+  CHECK_THAT(load_error("extends_number.json", R"({"extends": 3})"),
+             Catch::Contains(dir + "extends_number.json: extends: expected a scene file name"));
+  CHECK_THAT(load_error("derived_bad.json", R"({"extends": "base_scene.json", "grund": 1})"),
+             Catch::Contains(dir + "derived_bad.json: grund: unknown key"));
 }
 
 TEST_CASE("override arguments parse as name=number") {

@@ -1,9 +1,12 @@
 #include <catch2/catch.hpp>
 
+#include <array>
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "sim/sensors.h"
 #include "sim/waypoints.h"
 
 using namespace locomod::sim;
@@ -88,4 +91,40 @@ TEST_CASE("removing a module with a fallback path switches to that path", "[wayp
   CHECK(t.update(0, 0, 0, c)->position[1] == 0);
   CHECK(t.on_module_removed("obstacle"));
   CHECK(t.update(0, 0, 0, c)->position[1] == 1);
+}
+
+TEST_CASE("a waypoint with a lookahead steers back onto the way to it", "[waypoints]") {
+  Scene s;
+  s.start_position = {0, 0, 0};
+  SceneWaypoint gate = at(1, 0);
+  gate.gate = true;
+  SceneWaypoint far = at(11, 0);
+  s.waypoints = {gate, far};
+  WaypointTracker plain(s);
+  s.waypoints[1].lookahead_m = 0.5;
+  WaypointTracker line(s);
+  const ModuleSwitch c = [](const std::string&, double) {};
+  // 0.1 m left of the way from the gate, 2 m along it.
+  const SceneWaypoint* at_far = plain.update(0, 2.0, 0.0, c);
+  REQUIRE(at_far);
+  CHECK(at_far->from == std::array<double, 2>{1, 0});  // the way starts at the gate
+  CHECK(heading_to(*at_far, 3.0, 0.1) == Approx(std::atan2(-0.1, 8.0)));
+  const SceneWaypoint* along = line.update(0, 2.0, 0.0, c);
+  REQUIRE(along);
+  CHECK(heading_to(*along, 3.0, 0.1) == Approx(std::atan2(-0.1, 0.5)));
+  // Near the end the target stops at the waypoint itself.
+  CHECK(heading_to(*along, 10.8, 0.1) == Approx(std::atan2(-0.1, 0.2)));
+}
+
+TEST_CASE("the way to a path's first waypoint starts at the start, a fallback path's too", "[waypoints]") {
+  Scene s;
+  s.start_position = {0.2, -0.3, 0};  // as a randomised start moves it
+  s.waypoints = {at(2, 0)};
+  s.fallback_waypoints["obstacle"] = {at(1, 1), at(1, 2)};
+  WaypointTracker t(s);
+  const ModuleSwitch c = [](const std::string&, double) {};
+  CHECK(t.update(0, 0.2, -0.3, c)->from == std::array<double, 2>{0.2, -0.3});
+  REQUIRE(t.on_module_removed("obstacle"));
+  CHECK(t.update(0, 0.2, -0.3, c)->from == std::array<double, 2>{0.2, -0.3});
+  CHECK(t.update(0, 1.0, 1.0, c)->from == std::array<double, 2>{1, 1});
 }
