@@ -6,7 +6,7 @@ using namespace locomod;
 using namespace locomod::test;
 
 TEST_CASE("pipe: defaults and activation signal", "[pipe]") {
-  check_advanced_module("pipe", 14.0, "direction,obstacle,posture");
+  check_advanced_module("pipe", 14.0, "obstacle,posture");
 }
 
 TEST_CASE("pipe reward matches a hand computation: roll weighs most", "[pipe]") {

@@ -24,9 +24,9 @@ TEST_CASE("locomod plugins --json lists the shipped behaviours (the paper's nine
   }
   CHECK(names == std::set<std::string>{"base", "obstacle", "posture", "direction", "high", "low", "narrow",
                                        "pipe", "wall", "pipe_balance"});
-  // Posture runs with wall (the paper's S2) but not with pipe, low or narrow.
+  // Posture runs with wall (the paper's S2) but not with pipe, low or narrow; direction with pipe.
   CHECK(inhibits["wall"] == nlohmann::json({"direction", "obstacle"}));
-  CHECK(inhibits["pipe"] == nlohmann::json({"direction", "obstacle", "posture"}));
+  CHECK(inhibits["pipe"] == nlohmann::json({"obstacle", "posture"}));  // direction steers it along the pipe
   CHECK(inhibits["pipe_balance"].empty());  // it runs beside pipe, which silences posture
 }
 

@@ -28,6 +28,12 @@ SceneWaypoint at(double x, double y, double spawn = 0) {
   return w;
 }
 
+SceneWaypoint gate_at(double x, double y) {
+  SceneWaypoint w = at(x, y);
+  w.gate = true;
+  return w;
+}
+
 }  // namespace
 
 TEST_CASE("waypoints become active at their spawn time and advance when reached", "[waypoints]") {
@@ -48,11 +54,7 @@ TEST_CASE("waypoints become active at their spawn time and advance when reached"
 
 TEST_CASE("a gate is reached once passed, however far beside it", "[waypoints]") {
   Scene s;
-  s.start_position = {0, 0, 0};
-  SceneWaypoint gate = at(1, 0);
-  gate.gate = true;
-  SceneWaypoint plain = at(2, 1);
-  s.waypoints = {gate, plain, at(3, 1)};
+  s.waypoints = {gate_at(1, 0), at(2, 1), at(3, 1)};
   WaypointTracker t(s);
   const ModuleSwitch c = [](const std::string&, double) {};
   CHECK(t.update(0, 0.9, 0.5, c)->position[0] == 1);  // 0.5 m beside it, not yet across
@@ -95,11 +97,7 @@ TEST_CASE("removing a module with a fallback path switches to that path", "[wayp
 
 TEST_CASE("a waypoint with a lookahead steers back onto the way to it", "[waypoints]") {
   Scene s;
-  s.start_position = {0, 0, 0};
-  SceneWaypoint gate = at(1, 0);
-  gate.gate = true;
-  SceneWaypoint far = at(11, 0);
-  s.waypoints = {gate, far};
+  s.waypoints = {gate_at(1, 0), at(11, 0)};
   WaypointTracker plain(s);
   s.waypoints[1].lookahead_m = 0.5;
   WaypointTracker line(s);
