@@ -18,7 +18,7 @@ namespace {
 
 const std::set<std::string> kCampaignKeys = {"format", "version", "name", "description", "steps"};
 const std::set<std::string> kStepKeys = {"id", "job", "damped_gait", "eval", "with", "after"};
-const std::set<std::string> kDampedGaitKeys = {"base", "damping", "behaviour"};
+const std::set<std::string> kDampedGaitKeys = {"base", "damping", "behaviour", "offset"};
 constexpr size_t kMaxSteps = 256;
 
 bool is_reference(const nlohmann::json& v) {
@@ -137,6 +137,9 @@ CampaignStep read_step(const nlohmann::json& s, size_t index, const JobPaths& in
     const nlohmann::json& b = step.definition.value("behaviour", nlohmann::json());
     if (!b.is_string() || !valid_behaviour_name(b.get<std::string>()))
       p.add(f + "damped_gait.behaviour", "expected the behaviour the module is for");
+    const nlohmann::json& o = step.definition.value("offset", nlohmann::json::object());
+    if (!o.is_object() || !std::all_of(o.begin(), o.end(), [](const nlohmann::json& x) { return x.is_number(); }))
+      p.add(f + "damped_gait.offset", "expected an object of numbers by joint group, e.g. {\"CF\": 0.02}");
   }
   if (s.contains("with")) {
     if (step.kind == StepKind::derive) p.add(f + "with", "a damped_gait step names its inputs itself");
@@ -210,7 +213,8 @@ WeightSet derive_weights(const CampaignStep& step, const nlohmann::json& resolve
   const WeightSet base = read_weights_field(resolved.at("base"), step.field + ".damped_gait.base",
                                             "step '" + step.id + "'", step.paths);
   try {
-    return damped_gait_module(base, resolved.at("damping").get<double>(), resolved.at("behaviour").get<std::string>());
+    return damped_gait_module(base, resolved.at("damping").get<double>(), resolved.at("behaviour").get<std::string>(),
+                              resolved.value("offset", std::map<std::string, double>()));
   } catch (const std::invalid_argument& e) {
     throw JobError("step '" + step.id + "'", {"field '" + step.field + ".damped_gait': " + e.what()}, "campaign");
   }

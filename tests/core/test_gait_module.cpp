@@ -44,6 +44,21 @@ TEST_CASE("damping 1 holds the base's stance, 0 leaves the gait unchanged") {
   }
 }
 
+TEST_CASE("an offset moves the pose the gait is held around, joint group by joint group") {
+  WeightSet base = gait();
+  base.joint_groups = {"BC", "CF", "FT"};
+  const WeightSet plain = damped_gait_module(base, 0.7, "wall");
+  const WeightSet wide = damped_gait_module(base, 0.7, "wall", {{"CF", 0.02}, {"FT", -0.02}});
+  for (size_t k = 0; k < base.weights.size(); ++k) {
+    const double shift = k / kKernels == 1 ? 0.02 : k / kKernels == 2 ? -0.02 : 0.0;
+    CHECK(wide.weights[k] == plain.weights[k] + shift);
+  }
+  CHECK_THAT(wide.provenance.job, Catch::Contains("offset CF 0.02"));
+  CHECK_THROWS_WITH(damped_gait_module(base, 0.7, "wall", {{"TC", 0.1}}), Catch::Contains("'TC' is not a joint group"));
+  base.joint_groups.clear();
+  CHECK_THROWS_WITH(damped_gait_module(base, 0.7, "wall", {{"CF", 0.1}}), Catch::Contains("it names none"));
+}
+
 TEST_CASE("a damping outside 0 to 1 or a base of partial joints is refused") {
   CHECK_THROWS_WITH(damped_gait_module(gait(), 1.5, "wall"), Catch::Contains("damping"));
   WeightSet partial = gait();

@@ -129,6 +129,23 @@ TEST_CASE("a damped_gait step makes the module that damps its base's gait") {
              Catch::Contains("field 'steps[0].damped_gait.damping'"));
 }
 
+TEST_CASE("a damped_gait step's offset moves the joint groups it names, and must be numbers") {
+  const auto step = [](const nlohmann::json& offset) {
+    return campaign({{{"id", "g"},
+                      {"damped_gait", {{"base", "weights/morf/base.json"}, {"damping", 0.7}, {"behaviour", "wall"},
+                                       {"offset", offset}}}}});
+  };
+  const auto derived = [&](const nlohmann::json& offset) {
+    const Campaign c = parse(step(offset));
+    return derive_weights(c.steps[0], resolve_step(c.steps[0], [](const std::string&) { return nullptr; }));
+  };
+  const WeightSet plain = derived(nlohmann::json::object()), moved = derived({{"CF", 0.02}});
+  for (size_t k = 0; k < plain.weights.size(); ++k)
+    CHECK(moved.weights[k] == (k / 20 == 1 ? plain.weights[k] + 0.02 : plain.weights[k]));
+  CHECK_THAT(problems_of(step({{"CF", "wide"}})), Catch::Contains("field 'steps[0].damped_gait.offset'"));
+  CHECK_THROWS_WITH(derived({{"knee", 0.1}}), Catch::Contains("'knee' is not a joint group of the base (BC, CF, FT)"));
+}
+
 TEST_CASE("the shipped campaigns parse") {
   for (const char* robot : {"morf", "quad", "hexa"}) {
     const Campaign c = read_campaign_file(std::string(LOCOMOD_TEST_SOURCE_DIR) + "/jobs/" + robot + "/campaign.json", plugins());
