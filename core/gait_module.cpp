@@ -26,23 +26,33 @@ std::vector<double> offsets_by_joint(const WeightSet& base, size_t joints, const
   return by_joint;
 }
 
+size_t whole_joints(const WeightSet& base) {
+  const size_t kernels = static_cast<size_t>(base.kernels);
+  if (kernels == 0 || base.weights.empty() || base.weights.size() % kernels != 0)
+    throw std::invalid_argument("base: expected whole joints of " + std::to_string(kernels) + " weights, found " +
+                                std::to_string(base.weights.size()));
+  return base.weights.size() / kernels;
+}
+
+std::string offset_text(const std::map<std::string, double>& offset) {
+  std::string text;
+  for (const auto& [name, value] : offset) text += ", offset " + name + " " + std::to_string(value);
+  return text;
+}
+
 }  // namespace
 
 WeightSet damped_gait_module(const WeightSet& base, double damping, const std::string& behaviour,
                              const std::map<std::string, double>& offset) {
   if (!(damping >= 0 && damping <= 1)) throw std::invalid_argument("damping: expected a number in [0, 1]");
   const size_t kernels = static_cast<size_t>(base.kernels);
-  if (kernels == 0 || base.weights.empty() || base.weights.size() % kernels != 0)
-    throw std::invalid_argument("base: expected whole joints of " + std::to_string(kernels) + " weights, found " +
-                                std::to_string(base.weights.size()));
-  const std::vector<double> joint_offset = offsets_by_joint(base, base.weights.size() / kernels, offset);
+  const std::vector<double> joint_offset = offsets_by_joint(base, whole_joints(base), offset);
   WeightSet module = base;
   module.behaviour = behaviour;
   module.params.clear();
   module.learned_on.clear();
   module.provenance = {};
-  module.provenance.job = "damped gait of '" + base.provenance.job + "' by " + std::to_string(damping);
-  for (const auto& [name, value] : offset) module.provenance.job += ", offset " + name + " " + std::to_string(value);
+  module.provenance.job = "damped gait of '" + base.provenance.job + "' by " + std::to_string(damping) + offset_text(offset);
   module.provenance.locomod_version = base.provenance.locomod_version;
   for (size_t first = 0; first < base.weights.size(); first += kernels) {
     // Summed in order from zero, so that the numbers match scripts that made earlier starts.
@@ -57,6 +67,19 @@ WeightSet damped_gait_module(const WeightSet& base, double damping, const std::s
     }
   }
   return module;
+}
+
+WeightSet shifted_gait(const WeightSet& base, const std::map<std::string, double>& offset) {
+  if (offset.empty()) throw std::invalid_argument("offset: expected at least one joint group to move");
+  const size_t kernels = static_cast<size_t>(base.kernels);
+  const std::vector<double> joint_offset = offsets_by_joint(base, whole_joints(base), offset);
+  WeightSet shifted = base;
+  shifted.provenance = {};
+  shifted.provenance.job = "shifted gait of '" + base.provenance.job + "'" + offset_text(offset);
+  shifted.provenance.locomod_version = base.provenance.locomod_version;
+  for (size_t i = 0; i < base.weights.size(); ++i)
+    if (joint_offset[i / kernels] != 0.0) shifted.weights[i] += joint_offset[i / kernels];
+  return shifted;
 }
 
 }  // namespace locomod

@@ -1,5 +1,5 @@
-// A module weight set that damps a base gait: the starting point of a module that must first
-// hold on (wall climbing) rather than walk.
+// Weight sets derived from a base gait without learning: a module that damps it (the starting
+// point of a module that must first hold on, wall climbing) and the gait moved to another pose.
 #pragma once
 
 #include <map>
@@ -19,5 +19,11 @@ namespace locomod {
 /// or an offset names no joint group of the base.
 WeightSet damped_gait_module(const WeightSet& base, double damping, const std::string& behaviour,
                              const std::map<std::string, double>& offset = {});
+
+/// The base gait held around another pose: a base weight set whose every weight of a joint group
+/// named in `offset` is moved by that amount (e.g. a wider stance for a base learned narrow); the
+/// other joints keep their bytes. Throws std::invalid_argument when the base's weights are not
+/// whole joints, `offset` is empty or names no joint group of the base.
+WeightSet shifted_gait(const WeightSet& base, const std::map<std::string, double>& offset);
 
 }  // namespace locomod

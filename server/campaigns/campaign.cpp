@@ -17,8 +17,10 @@ namespace locomod {
 namespace {
 
 const std::set<std::string> kCampaignKeys = {"format", "version", "name", "description", "steps"};
-const std::set<std::string> kStepKeys = {"id", "job", "damped_gait", "eval", "with", "after"};
+const std::set<std::string> kStepKeys = {"id", "job", "damped_gait", "shifted_gait", "eval", "with", "after"};
 const std::set<std::string> kDampedGaitKeys = {"base", "damping", "behaviour", "offset"};
+const std::set<std::string> kShiftedGaitKeys = {"base", "offset"};
+
 constexpr size_t kMaxSteps = 256;
 
 bool is_reference(const nlohmann::json& v) {
@@ -67,7 +69,7 @@ StepOutput output_of(const CampaignStep& s) {
     const nlohmann::json& v = s.with.contains(key) ? s.with[key] : d.contains(key) ? d[key] : nlohmann::json();
     return v.is_string() ? v.get<std::string>() : fallback;
   };
-  return {text("behaviour", ""), text("robot", sim::kDefaultRobot)};
+  return {s.recipe == "shifted_gait" ? "base" : text("behaviour", ""), text("robot", sim::kDefaultRobot)};
 }
 
 /// A weight set with the behaviour and robot a step will make and zero weights: checks a job
@@ -97,6 +99,27 @@ void check_keys(const nlohmann::json& j, const std::set<std::string>& known, con
     }
 }
 
+/// Checks a derived step's recipe (damped_gait or shifted_gait) as far as it can be without its base.
+void check_derive_definition(const CampaignStep& step, Problems& p) {
+  const std::string f = step.field + "." + step.recipe + ".";
+  const nlohmann::json& d = step.definition;
+  const bool damped = step.recipe == "damped_gait";
+  check_keys(d, damped ? kDampedGaitKeys : kShiftedGaitKeys, f, p);
+  if (!d.contains("base")) p.add(f + "base", "missing");
+  if (damped) {
+    const nlohmann::json& damping = d.value("damping", nlohmann::json());
+    if (!damping.is_number() || !(damping.get<double>() >= 0 && damping.get<double>() <= 1))
+      p.add(f + "damping", "expected a number in [0, 1]");
+    const nlohmann::json& b = d.value("behaviour", nlohmann::json());
+    if (!b.is_string() || !valid_behaviour_name(b.get<std::string>()))
+      p.add(f + "behaviour", "expected the behaviour the module is for");
+  }
+  const nlohmann::json& o = d.value("offset", damped ? nlohmann::json::object() : nlohmann::json());
+  if (!o.is_object() || (!damped && o.empty()) ||
+      !std::all_of(o.begin(), o.end(), [](const nlohmann::json& x) { return x.is_number(); }))
+    p.add(f + "offset", "expected an object of numbers by joint group, e.g. {\"CF\": 0.02}");
+}
+
 /// Reads one step's fields (not yet its references' targets).
 CampaignStep read_step(const nlohmann::json& s, size_t index, const JobPaths& inline_paths,
                        const DefinitionReader& read, Problems& p) {
@@ -111,10 +134,15 @@ CampaignStep read_step(const nlohmann::json& s, size_t index, const JobPaths& in
   if (!s.contains("id") || !s["id"].is_string() || !valid_behaviour_name(s["id"].get<std::string>()))
     p.add(f + "id", "expected a name of lowercase letters, digits, '_' or '-'");
   else step.id = s["id"].get<std::string>();
-  const int kinds = int(s.contains("job")) + int(s.contains("damped_gait")) + int(s.contains("eval"));
-  if (kinds != 1) p.add(step.field, "expected exactly one of 'job', 'damped_gait', 'eval'");
-  const char* key = s.contains("job") ? "job" : s.contains("eval") ? "eval" : "damped_gait";
+  const int kinds = int(s.contains("job")) + int(s.contains("damped_gait")) + int(s.contains("shifted_gait")) +
+                    int(s.contains("eval"));
+  if (kinds != 1) p.add(step.field, "expected exactly one of 'job', 'damped_gait', 'shifted_gait', 'eval'");
+  const char* key = s.contains("job")            ? "job"
+                    : s.contains("eval")         ? "eval"
+                    : s.contains("shifted_gait") ? "shifted_gait"
+                                                 : "damped_gait";
   step.kind = s.contains("job") ? StepKind::job : s.contains("eval") ? StepKind::eval : StepKind::derive;
+  if (step.kind == StepKind::derive) step.recipe = key;
   step.paths = inline_paths;
   const nlohmann::json& d = s.contains(key) ? s[key] : nlohmann::json();
   if (d.is_string() && step.kind != StepKind::derive) {
@@ -128,21 +156,9 @@ CampaignStep read_step(const nlohmann::json& s, size_t index, const JobPaths& in
   } else if (kinds == 1) {
     p.add(f + key, step.kind == StepKind::derive ? "expected an object" : "expected a file path or an object");
   }
-  if (step.kind == StepKind::derive && step.definition.is_object()) {
-    check_keys(step.definition, kDampedGaitKeys, f + "damped_gait.", p);
-    const nlohmann::json& damping = step.definition.value("damping", nlohmann::json());
-    if (!damping.is_number() || !(damping.get<double>() >= 0 && damping.get<double>() <= 1))
-      p.add(f + "damped_gait.damping", "expected a number in [0, 1]");
-    if (!step.definition.contains("base")) p.add(f + "damped_gait.base", "missing");
-    const nlohmann::json& b = step.definition.value("behaviour", nlohmann::json());
-    if (!b.is_string() || !valid_behaviour_name(b.get<std::string>()))
-      p.add(f + "damped_gait.behaviour", "expected the behaviour the module is for");
-    const nlohmann::json& o = step.definition.value("offset", nlohmann::json::object());
-    if (!o.is_object() || !std::all_of(o.begin(), o.end(), [](const nlohmann::json& x) { return x.is_number(); }))
-      p.add(f + "damped_gait.offset", "expected an object of numbers by joint group, e.g. {\"CF\": 0.02}");
-  }
+  if (step.kind == StepKind::derive && step.definition.is_object()) check_derive_definition(step, p);
   if (s.contains("with")) {
-    if (step.kind == StepKind::derive) p.add(f + "with", "a damped_gait step names its inputs itself");
+    if (step.kind == StepKind::derive) p.add(f + "with", "a " + step.recipe + " step names its inputs itself");
     else if (!s["with"].is_object()) p.add(f + "with", "expected an object of the fields to replace");
     else step.with = s["with"];
   }
@@ -210,13 +226,15 @@ nlohmann::json resolve_step(const CampaignStep& step,
 }
 
 WeightSet derive_weights(const CampaignStep& step, const nlohmann::json& resolved) {
-  const WeightSet base = read_weights_field(resolved.at("base"), step.field + ".damped_gait.base",
-                                            "step '" + step.id + "'", step.paths);
+  const std::string field = step.field + "." + step.recipe;
+  const WeightSet base = read_weights_field(resolved.at("base"), field + ".base", "step '" + step.id + "'", step.paths);
+  const auto offset = resolved.value("offset", std::map<std::string, double>());
   try {
+    if (step.recipe == "shifted_gait") return shifted_gait(base, offset);
     return damped_gait_module(base, resolved.at("damping").get<double>(), resolved.at("behaviour").get<std::string>(),
-                              resolved.value("offset", std::map<std::string, double>()));
+                              offset);
   } catch (const std::invalid_argument& e) {
-    throw JobError("step '" + step.id + "'", {"field '" + step.field + ".damped_gait': " + e.what()}, "campaign");
+    throw JobError("step '" + step.id + "'", {"field '" + field + "': " + e.what()}, "campaign");
   }
 }
 

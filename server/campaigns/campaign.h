@@ -17,7 +17,7 @@
 namespace locomod {
 
 /// What a step makes: a training job's best weights, a weight set derived from another
-/// (damped_gait), or an evaluation report.
+/// (damped_gait, shifted_gait), or an evaluation report.
 enum class StepKind { job, derive, eval };
 const char* to_string(StepKind k);
 
@@ -27,7 +27,8 @@ struct CampaignStep {
   std::string id;
   StepKind kind = StepKind::job;
   std::string field;           // "steps[3]", for errors found later
-  nlohmann::json definition;   // the job file's JSON, the damped_gait object or the plan's JSON
+  std::string recipe;          // a derived step's key: "damped_gait" or "shifted_gait"
+  nlohmann::json definition;   // the job file's JSON, the derived step's object or the plan's JSON
   JobPaths paths;              // where the definition's relative paths resolve
   nlohmann::json with = nlohmann::json::object();  // fields of the definition replaced
   std::vector<std::string> after;  // every step this one needs: its "@" references and "after"
@@ -71,7 +72,7 @@ nlohmann::json inline_campaign_file(const std::string& path);
 /// The step's definition with its "with" applied and every "@id" replaced by output(id).
 nlohmann::json resolve_step(const CampaignStep& step, const std::function<nlohmann::json(const std::string&)>& output);
 
-/// The weight set a damped_gait step makes, from its resolved definition.
+/// The weight set a derived step (damped_gait, shifted_gait) makes, from its resolved definition.
 WeightSet derive_weights(const CampaignStep& step, const nlohmann::json& resolved);
 
 }  // namespace locomod

@@ -65,3 +65,23 @@ TEST_CASE("a damping outside 0 to 1 or a base of partial joints is refused") {
   partial.weights.pop_back();
   CHECK_THROWS_WITH(damped_gait_module(partial, 0.5, "wall"), Catch::Contains("whole joints"));
 }
+
+TEST_CASE("a shifted gait is the base's gait moved by the offset, other joints byte for byte") {
+  WeightSet base = gait();
+  base.joint_groups = {"BC", "CF", "FT"};
+  base.weights[3] = -0.0;
+  const WeightSet wide = shifted_gait(base, {{"BC", 0.03}, {"FT", -0.02}});
+  CHECK(wide.behaviour == "base");
+  CHECK(wide.robot == "morf");
+  for (size_t k = 0; k < base.weights.size(); ++k) {
+    const double shift = k / kKernels == 0 ? 0.03 : k / kKernels == 2 ? -0.02 : 0.0;
+    CHECK(wide.weights[k] == base.weights[k] + shift);
+    if (k / kKernels == 1) CHECK(std::signbit(wide.weights[k]) == std::signbit(base.weights[k]));
+  }
+  CHECK_THAT(wide.provenance.job, Catch::Contains("shifted gait") && Catch::Contains("offset BC 0.03"));
+  CHECK_THROWS_WITH(shifted_gait(base, {}), Catch::Contains("at least one joint group"));
+  CHECK_THROWS_WITH(shifted_gait(base, {{"TC", 0.1}}), Catch::Contains("'TC' is not a joint group"));
+  WeightSet partial = base;
+  partial.weights.pop_back();
+  CHECK_THROWS_WITH(shifted_gait(partial, {{"CF", 0.1}}), Catch::Contains("whole joints"));
+}

@@ -146,10 +146,36 @@ TEST_CASE("a damped_gait step's offset moves the joint groups it names, and must
   CHECK_THROWS_WITH(derived({{"knee", 0.1}}), Catch::Contains("'knee' is not a joint group of the base (BC, CF, FT)"));
 }
 
+TEST_CASE("a shifted_gait step makes a base that later steps learn on") {
+  const nlohmann::json wide = {{"id", "wide"},
+                               {"shifted_gait", {{"base", "weights/morf/base-from-stance.json"},
+                                                 {"offset", {{"BC", 0.03}, {"CF", 0.02}, {"FT", -0.02}}}}}};
+  const Campaign c = parse(campaign({wide, {{"id", "m"}, {"job", short_job("obstacle")}, {"with", {{"base", "@wide"}}}}}));
+  const WeightSet w = derive_weights(c.steps[0], resolve_step(c.steps[0], [](const std::string&) { return nullptr; }));
+  const WeightSet stance = read_weight_set(std::string(LOCOMOD_TEST_SOURCE_DIR) + "/weights/morf/base-from-stance.json");
+  CHECK(w.behaviour == "base");
+  REQUIRE(w.weights.size() == stance.weights.size());
+  CHECK(w.weights[0] == stance.weights[0] + 0.03);
+  CHECK(w.weights[59] == stance.weights[59] - 0.02);
+  nlohmann::json no_offset = wide;
+  no_offset["shifted_gait"].erase("offset");
+  CHECK_THAT(problems_of(campaign({no_offset})), Catch::Contains("field 'steps[0].shifted_gait.offset'"));
+  nlohmann::json damped = wide;
+  damped["shifted_gait"]["damping"] = 0.5;
+  CHECK_THAT(problems_of(campaign({damped})), Catch::Contains("steps[0].shifted_gait.damping"));
+  CHECK_THAT(problems_of(campaign({{{"id", "w"}, {"shifted_gait", wide["shifted_gait"]}, {"damped_gait", {}}}})),
+             Catch::Contains("exactly one of"));
+}
+
 TEST_CASE("the shipped campaigns parse") {
   for (const char* robot : {"morf", "quad", "hexa"}) {
     const Campaign c = read_campaign_file(std::string(LOCOMOD_TEST_SOURCE_DIR) + "/jobs/" + robot + "/campaign.json", plugins());
     CHECK(c.name == robot);
     CHECK(c.steps.size() >= 4);
   }
+  const Campaign wide =
+      read_campaign_file(std::string(LOCOMOD_TEST_SOURCE_DIR) + "/jobs/morf/campaign-wide-stance.json", plugins());
+  const CampaignStep* pipe = wide.find("pipe");
+  REQUIRE(pipe);
+  CHECK(pipe->after == std::vector<std::string>{"base-wide", "direction", "obstacle", "pipe-entry", "posture"});
 }
