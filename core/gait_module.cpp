@@ -70,6 +70,8 @@ WeightSet damped_gait_module(const WeightSet& base, double damping, const std::s
 }
 
 WeightSet shifted_gait(const WeightSet& base, const std::map<std::string, double>& offset) {
+  if (base.behaviour != "base")
+    throw std::invalid_argument("base: expected a base weight set, found one for '" + base.behaviour + "'");
   if (offset.empty()) throw std::invalid_argument("offset: expected at least one joint group to move");
   const size_t kernels = static_cast<size_t>(base.kernels);
   const std::vector<double> joint_offset = offsets_by_joint(base, whole_joints(base), offset);

@@ -22,8 +22,8 @@ WeightSet damped_gait_module(const WeightSet& base, double damping, const std::s
 
 /// The base gait held around another pose: a base weight set whose every weight of a joint group
 /// named in `offset` is moved by that amount (e.g. a wider stance for a base learned narrow); the
-/// other joints keep their bytes. Throws std::invalid_argument when the base's weights are not
-/// whole joints, `offset` is empty or names no joint group of the base.
+/// other joints keep their bytes. Throws std::invalid_argument when `base` is not a base weight set,
+/// its weights are not whole joints, `offset` is empty or names no joint group of the base.
 WeightSet shifted_gait(const WeightSet& base, const std::map<std::string, double>& offset);
 
 }  // namespace locomod

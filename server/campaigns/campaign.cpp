@@ -69,7 +69,8 @@ StepOutput output_of(const CampaignStep& s) {
     const nlohmann::json& v = s.with.contains(key) ? s.with[key] : d.contains(key) ? d[key] : nlohmann::json();
     return v.is_string() ? v.get<std::string>() : fallback;
   };
-  return {s.recipe == "shifted_gait" ? "base" : text("behaviour", ""), text("robot", sim::kDefaultRobot)};
+  const bool base = s.kind == StepKind::derive && s.recipe == DeriveRecipe::shifted_gait;
+  return {base ? "base" : text("behaviour", ""), text("robot", sim::kDefaultRobot)};
 }
 
 /// A weight set with the behaviour and robot a step will make and zero weights: checks a job
@@ -101,9 +102,9 @@ void check_keys(const nlohmann::json& j, const std::set<std::string>& known, con
 
 /// Checks a derived step's recipe (damped_gait or shifted_gait) as far as it can be without its base.
 void check_derive_definition(const CampaignStep& step, Problems& p) {
-  const std::string f = step.field + "." + step.recipe + ".";
+  const std::string f = step.field + "." + to_string(step.recipe) + ".";
   const nlohmann::json& d = step.definition;
-  const bool damped = step.recipe == "damped_gait";
+  const bool damped = step.recipe == DeriveRecipe::damped_gait;
   check_keys(d, damped ? kDampedGaitKeys : kShiftedGaitKeys, f, p);
   if (!d.contains("base")) p.add(f + "base", "missing");
   if (damped) {
@@ -142,7 +143,7 @@ CampaignStep read_step(const nlohmann::json& s, size_t index, const JobPaths& in
                     : s.contains("shifted_gait") ? "shifted_gait"
                                                  : "damped_gait";
   step.kind = s.contains("job") ? StepKind::job : s.contains("eval") ? StepKind::eval : StepKind::derive;
-  if (step.kind == StepKind::derive) step.recipe = key;
+  if (s.contains("shifted_gait")) step.recipe = DeriveRecipe::shifted_gait;
   step.paths = inline_paths;
   const nlohmann::json& d = s.contains(key) ? s[key] : nlohmann::json();
   if (d.is_string() && step.kind != StepKind::derive) {
@@ -158,7 +159,7 @@ CampaignStep read_step(const nlohmann::json& s, size_t index, const JobPaths& in
   }
   if (step.kind == StepKind::derive && step.definition.is_object()) check_derive_definition(step, p);
   if (s.contains("with")) {
-    if (step.kind == StepKind::derive) p.add(f + "with", "a " + step.recipe + " step names its inputs itself");
+    if (step.kind == StepKind::derive) p.add(f + "with", std::string("a ") + to_string(step.recipe) + " step names its inputs itself");
     else if (!s["with"].is_object()) p.add(f + "with", "expected an object of the fields to replace");
     else step.with = s["with"];
   }
@@ -206,6 +207,8 @@ const char* to_string(StepKind k) {
   return "?";
 }
 
+const char* to_string(DeriveRecipe r) { return r == DeriveRecipe::shifted_gait ? "shifted_gait" : "damped_gait"; }
+
 const CampaignStep* Campaign::find(const std::string& id) const {
   for (const CampaignStep& s : steps)
     if (s.id == id) return &s;
@@ -226,11 +229,11 @@ nlohmann::json resolve_step(const CampaignStep& step,
 }
 
 WeightSet derive_weights(const CampaignStep& step, const nlohmann::json& resolved) {
-  const std::string field = step.field + "." + step.recipe;
+  const std::string field = step.field + "." + to_string(step.recipe);
   const WeightSet base = read_weights_field(resolved.at("base"), field + ".base", "step '" + step.id + "'", step.paths);
   const auto offset = resolved.value("offset", std::map<std::string, double>());
   try {
-    if (step.recipe == "shifted_gait") return shifted_gait(base, offset);
+    if (step.recipe == DeriveRecipe::shifted_gait) return shifted_gait(base, offset);
     return damped_gait_module(base, resolved.at("damping").get<double>(), resolved.at("behaviour").get<std::string>(),
                               offset);
   } catch (const std::invalid_argument& e) {

@@ -21,13 +21,17 @@ namespace locomod {
 enum class StepKind { job, derive, eval };
 const char* to_string(StepKind k);
 
+/// How a derived step makes its weight set; to_string gives the step's key in the campaign file.
+enum class DeriveRecipe { damped_gait, shifted_gait };
+const char* to_string(DeriveRecipe r);
+
 /// One step. Strings "@id" in its definition or `with` stand for step id's output (its weight
 /// set; for an evaluation plan, where that weight set is).
 struct CampaignStep {
   std::string id;
   StepKind kind = StepKind::job;
   std::string field;           // "steps[3]", for errors found later
-  std::string recipe;          // a derived step's key: "damped_gait" or "shifted_gait"
+  DeriveRecipe recipe = DeriveRecipe::damped_gait;  // for a derived step
   nlohmann::json definition;   // the job file's JSON, the derived step's object or the plan's JSON
   JobPaths paths;              // where the definition's relative paths resolve
   nlohmann::json with = nlohmann::json::object();  // fields of the definition replaced

@@ -84,4 +84,7 @@ TEST_CASE("a shifted gait is the base's gait moved by the offset, other joints b
   WeightSet partial = base;
   partial.weights.pop_back();
   CHECK_THROWS_WITH(shifted_gait(partial, {{"CF", 0.1}}), Catch::Contains("whole joints"));
+  WeightSet module = base;
+  module.behaviour = "wall";
+  CHECK_THROWS_WITH(shifted_gait(module, {{"CF", 0.1}}), Catch::Contains("expected a base weight set, found one for 'wall'"));
 }
