@@ -198,13 +198,15 @@ DeclaredSizes declared_sizes(const JsonFields& sizes) {
 }
 
 ServoConfig servo_config(const JsonFields& servo) {
-  servo.check_keys({"max_torque_nm", "max_speed_rad_s", "kp_nm_per_rad", "kd_nm_s_per_rad", "armature_kg_m2"});
+  servo.check_keys(
+      {"max_torque_nm", "max_speed_rad_s", "kp_nm_per_rad", "kd_nm_s_per_rad", "armature_kg_m2", "velocity_filter_s"});
   ServoConfig s;
   s.max_torque = positive(servo, "max_torque_nm", 1e4);
   s.max_speed = positive(servo, "max_speed_rad_s", 1e3);
   s.kp = positive(servo, "kp_nm_per_rad", 1e6);
   s.kd = positive(servo, "kd_nm_s_per_rad", 1e5);
   s.armature = within(servo, "armature_kg_m2", 0, 1e3);
+  if (servo.has("velocity_filter_s")) s.velocity_filter = within(servo, "velocity_filter_s", 0, 1);
   return s;
 }
 

@@ -52,6 +52,9 @@ struct ServoConfig {
   double kp = 60;           // N m/rad
   double kd = 0.3;          // N m s/rad
   double armature = 0.004;  // kg m^2: gearbox-reflected rotor inertia added about each joint axis
+  // s: time constant of the first-order low-pass on the velocity the damping uses (0: none). The
+  // filter keeps the explicit damping stable at physics steps where the raw velocity chatters.
+  double velocity_filter = 0;
 };
 
 /// A sensor fixed to a link: position in the link frame.

@@ -1,6 +1,7 @@
 // Position servos on the robot's joints, modelled on a Dynamixel XM430 in position mode with a
 // velocity profile: the set-point moves toward the target at most at the servo's speed, and a
-// PD torque, limited to the stall torque, tracks the set-point.
+// PD torque, limited to the stall torque, tracks the set-point. The damping acts on the joint
+// velocity, optionally low-passed as a servo's own velocity estimate is.
 #pragma once
 
 #include <deque>
@@ -38,6 +39,7 @@ class JointServos {
   int latency_steps_;
   std::vector<double> targets_;
   std::vector<double> setpoints_;
+  std::vector<double> velocities_;  // what the damping sees: the joint velocity, low-passed
   std::deque<std::vector<double>> delayed_;  // commands not yet applied, oldest first
 };
 

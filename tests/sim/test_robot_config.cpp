@@ -26,6 +26,7 @@ TEST_CASE("robots/morf.json reads legs, tags, phases, joints, servo and sensor s
   CHECK(c.stance == std::vector<double>{0, 0.35, -0.04});
   CHECK(c.sizes.walk_height == 0.07);
   CHECK(c.servo.max_speed == Approx(1.8));
+  CHECK(c.servo.velocity_filter == 0);  // not in the file: the damping sees the raw velocity
   CHECK(c.optic.cutoff == 0.115);
   CHECK(c.optic.forward_of_down == Approx(30 * M_PI / 180));
   CHECK(c.physics.rate_hz / c.physics.controller_rate_hz == Approx(4));
@@ -88,6 +89,8 @@ TEST_CASE("broken robot files fail naming the file and the field", "[robot_confi
       {"r_huge_rate", {"json", "\"rate_hz\": 240", "\"rate_hz\": 600000000"}, "physics.rate_hz", "above 20000"},
       {"r_substeps", {"json", "\"rate_hz\": 240", "\"rate_hz\": 12000"}, "physics.rate_hz", "more than 100"},
       {"r_huge_gain", {"json", "\"kp_nm_per_rad\": 60", "\"kp_nm_per_rad\": 1e300"}, "servo.kp_nm_per_rad", "above"},
+      {"r_filter", {"json", "\"armature_kg_m2\": 0.005", "\"armature_kg_m2\": 0.005, \"velocity_filter_s\": -0.002"},
+       "servo.velocity_filter_s", "outside"},
       {"r_huge_zero", {"json", "\"sign\": 1, \"clamp_deg\": [-175, 0]}", "\"sign\": 1, \"zero_deg\": 1e300, \"clamp_deg\": [-175, 0]}"},
        "legs[0].joints[2].zero_deg", "outside"},
       {"r_huge_clamp", {"json", "\"clamp_deg\": [-175, 0]", "\"clamp_deg\": [-1e300, 0]"}, "legs[0].joints[2].clamp_deg", "beyond"},

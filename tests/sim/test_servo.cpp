@@ -12,9 +12,9 @@ using namespace locomod::sim;
 namespace {
 
 struct Hanging {
-  World world{robot_model("morf"), Scene{}};  // nothing to stand on
+  World world;  // nothing to stand on
   JointServos servos{world};
-  Hanging() {
+  explicit Hanging(const RobotModel& robot = robot_model("morf")) : world(robot, Scene{}) {
     Eigen::Isometry3d up = Eigen::Isometry3d::Identity();
     up.translation().z() = 1.0;
     world.reset_pose(up, {});
@@ -53,6 +53,30 @@ TEST_CASE("servos reach their targets in the air and then hold still, without ch
   // A PD that chatters at the step frequency keeps several rad/s at rest.
   h.run(0.5, max_speed);
   CHECK(max_speed < 0.05);
+}
+
+/// MORF at a physics rate of 180 Hz, its damping on the raw or the low-passed joint velocity.
+RobotModel morf_at_180_hz(double velocity_filter_s) {
+  RobotModel robot = robot_model("morf");
+  robot.config.physics.rate_hz = 180;
+  robot.config.servo.velocity_filter = velocity_filter_s;
+  return robot;
+}
+
+double rest_speed_after_stance(const RobotModel& robot) {
+  Hanging h(robot);
+  h.servos.command(stance());
+  double max_speed = 0;
+  h.run(1.5, max_speed);
+  h.run(0.5, max_speed);
+  return max_speed;
+}
+
+TEST_CASE("at 180 Hz the raw-velocity damping chatters and a 2.4 ms velocity filter holds still", "[servo]") {
+  // The CF-FT pair's coupled mode has about 1e-3 kg m^2 of inertia: kd 0.3 x 1/180 s over it is
+  // past the explicit damping's bound (docs/simulation.md, "Servos").
+  CHECK(rest_speed_after_stance(morf_at_180_hz(0)) > 1.0);
+  CHECK(rest_speed_after_stance(morf_at_180_hz(0.0024)) < 0.05);
 }
 
 TEST_CASE("a large step moves at the servo's speed, not at once", "[servo]") {
