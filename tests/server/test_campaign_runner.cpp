@@ -45,7 +45,7 @@ TEST_CASE("a campaign passes each job's best weights on to the jobs that use the
   Recorder rec;
   test::TempDir dir("campaign");
   const std::string out = dir.path() + "/chain";
-  const auto states = run_campaign(c, pool, *plugins(), {out, 0}, rec);
+  const auto states = run_campaign(c, pool, *plugins(), {out, 0, {}}, rec);
   CHECK(states.at("base") == StepState::done);
   CHECK(states.at("module") == StepState::done);
   CHECK(rec.iterations == 6);
@@ -58,7 +58,7 @@ TEST_CASE("a campaign passes each job's best weights on to the jobs that use the
   alone["base"] = out + "/base/best_mean.json";
   const Campaign single = parse({{{"id", "module"}, {"job", alone}}});
   const std::string out2 = dir.path() + "/alone";
-  run_campaign(single, pool, *plugins(), {out2, 0}, rec);
+  run_campaign(single, pool, *plugins(), {out2, 0, {}}, rec);
   CHECK(read_text(out2 + "/module/best_mean.json") == read_text(out + "/module/best_mean.json"));
 }
 
@@ -71,7 +71,7 @@ TEST_CASE("a job scored on held-out seeds passes on its best_holdout weights, no
   Recorder rec;
   test::TempDir dir("campaign");
   const std::string out = dir.path() + "/held";
-  run_campaign(c, pool, *plugins(), {out, 0}, rec);
+  run_campaign(c, pool, *plugins(), {out, 0, {}}, rec);
   CHECK(step_output_file(out, *c.find("base")) == out + "/base/best_holdout.json");
   CHECK(step_output_file(out, *c.find("module")) == out + "/module/best_mean.json");
   const nlohmann::json module_job = read_json_file(out + "/module/job.json");
@@ -84,21 +84,21 @@ TEST_CASE("a stopped campaign continues where it stopped, bit for bit, and skips
   test::TempDir dir("campaign");
   const std::string whole = dir.path() + "/whole", parts = dir.path() + "/parts";
   Recorder once;
-  run_campaign(c, pool, *plugins(), {whole, 0}, once);
+  run_campaign(c, pool, *plugins(), {whole, 0, {}}, once);
 
   Recorder first;
   first.stop_after = 4;  // one iteration into the module
-  const auto stopped = run_campaign(c, pool, *plugins(), {parts, 0}, first, &first.stop);
+  const auto stopped = run_campaign(c, pool, *plugins(), {parts, 0, {}}, first, &first.stop);
   CHECK(stopped.at("base") == StepState::done);
   CHECK(stopped.at("module") == StepState::stopped);
   Recorder second;
-  const auto finished = run_campaign(c, pool, *plugins(), {parts, 0}, second);
+  const auto finished = run_campaign(c, pool, *plugins(), {parts, 0, {}}, second);
   CHECK(finished.at("module") == StepState::done);
   CHECK(second.iterations == 2);  // the base was done, the module had one iteration of three
   CHECK(read_text(parts + "/module/best_mean.json") == read_text(whole + "/module/best_mean.json"));
   CHECK(read_text(parts + "/module/log.csv") == read_text(whole + "/module/log.csv"));
   Recorder third;
-  run_campaign(c, pool, *plugins(), {parts, 0}, third);
+  run_campaign(c, pool, *plugins(), {parts, 0, {}}, third);
   CHECK(third.iterations == 0);
 }
 
@@ -112,7 +112,7 @@ TEST_CASE("a failed step skips the steps that need it, the others still run") {
   Recorder rec;
   test::TempDir dir("campaign");
   const std::string out = dir.path() + "/failed";
-  const auto states = run_campaign(c, pool, *plugins(), {out, 0}, rec);
+  const auto states = run_campaign(c, pool, *plugins(), {out, 0, {}}, rec);
   CHECK(states.at("broken") == StepState::failed);
   CHECK(states.at("needs-it") == StepState::skipped);
   CHECK(states.at("free") == StepState::done);
@@ -131,7 +131,7 @@ TEST_CASE("an evaluation step runs its plan on a step's output and writes the re
   Recorder rec;
   test::TempDir dir("campaign");
   const std::string out = dir.path() + "/eval";
-  const auto states = run_campaign(c, pool, *plugins(), {out, 0}, rec);
+  const auto states = run_campaign(c, pool, *plugins(), {out, 0, {}}, rec);
   REQUIRE(states.at("walk") == StepState::done);
   const nlohmann::json report = read_json_file(step_output_file(out, c.steps[1]));
   CHECK(report["rollouts"].size() == 2);
