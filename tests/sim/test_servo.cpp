@@ -11,6 +11,16 @@ using namespace locomod::sim;
 
 namespace {
 
+std::vector<double> stance() {
+  std::vector<double> q(18, 0.0);
+  for (int leg = 0; leg < 6; ++leg) {
+    q[3 * leg] = leg < 3 ? -0.3 : 0.3;
+    q[3 * leg + 1] = 1.9;
+    q[3 * leg + 2] = -0.5;
+  }
+  return q;
+}
+
 struct Hanging {
   World world;  // nothing to stand on
   JointServos servos{world};
@@ -30,29 +40,28 @@ struct Hanging {
     }
     return seconds;
   }
-};
-
-std::vector<double> stance() {
-  std::vector<double> q(18, 0.0);
-  for (int leg = 0; leg < 6; ++leg) {
-    q[3 * leg] = leg < 3 ? -0.3 : 0.3;
-    q[3 * leg + 1] = 1.9;
-    q[3 * leg + 2] = -0.5;
+  /// Commands the stance and gives the servos 1.5 s to reach it.
+  void reach_stance() {
+    servos.command(stance());
+    double max_speed = 0;
+    run(1.5, max_speed);
   }
-  return q;
-}
+  /// The fastest joint over the next 0.5 s: a PD that chatters at the step frequency keeps
+  /// several rad/s at rest.
+  double rest_speed() {
+    double max_speed = 0;
+    run(0.5, max_speed);
+    return max_speed;
+  }
+};
 
 }  // namespace
 
 TEST_CASE("servos reach their targets in the air and then hold still, without chatter", "[servo]") {
   Hanging h;
-  h.servos.command(stance());
-  double max_speed = 0;
-  h.run(1.5, max_speed);
+  h.reach_stance();
   for (int j = 0; j < 18; ++j) CHECK(h.world.joint_position(j) == Approx(stance()[j]).margin(0.02));
-  // A PD that chatters at the step frequency keeps several rad/s at rest.
-  h.run(0.5, max_speed);
-  CHECK(max_speed < 0.05);
+  CHECK(h.rest_speed() < 0.05);
 }
 
 /// MORF at a physics rate of 180 Hz, its damping on the raw or the low-passed joint velocity.
@@ -63,20 +72,15 @@ RobotModel morf_at_180_hz(double velocity_filter_s) {
   return robot;
 }
 
-double rest_speed_after_stance(const RobotModel& robot) {
-  Hanging h(robot);
-  h.servos.command(stance());
-  double max_speed = 0;
-  h.run(1.5, max_speed);
-  h.run(0.5, max_speed);
-  return max_speed;
-}
-
 TEST_CASE("at 180 Hz the raw-velocity damping chatters and a 2.4 ms velocity filter holds still", "[servo]") {
   // The CF-FT pair's coupled mode has about 1e-3 kg m^2 of inertia: kd 0.3 x 1/180 s over it is
   // past the explicit damping's bound (docs/simulation.md, "Servos").
-  CHECK(rest_speed_after_stance(morf_at_180_hz(0)) > 1.0);
-  CHECK(rest_speed_after_stance(morf_at_180_hz(0.0024)) < 0.05);
+  const RobotModel raw_model = morf_at_180_hz(0), filtered_model = morf_at_180_hz(0.0024);
+  Hanging raw(raw_model), filtered(filtered_model);  // a World keeps a reference to its model
+  raw.reach_stance();
+  filtered.reach_stance();
+  CHECK(raw.rest_speed() > 1.0);
+  CHECK(filtered.rest_speed() < 0.05);
 }
 
 TEST_CASE("a large step moves at the servo's speed, not at once", "[servo]") {
